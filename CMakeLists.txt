@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.20)
+project(ILK VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+# Assertions stay on in every build of the compiler itself.
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
+set(CMAKE_CXX_FLAGS_RELEASE "-O2")
+
+option(ILK_WERROR "Treat compiler warnings as errors" OFF)
+option(ILK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ILK_BUILD_TESTS "Build the unit tests and the lit suite" ON)
+option(ILK_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+
+add_compile_options(-Wall -Wextra -pedantic)
+if(ILK_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(ILK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+set(ILK_INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include)
+set(ILK_TOOLS_DIR ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${ILK_TOOLS_DIR})
+
+add_subdirectory(lib)
+add_subdirectory(tools)
+
+if(ILK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(unittests)
+  add_subdirectory(test)
+endif()
+if(ILK_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,58 @@
+//===- Builder.h - Creating ops and rewriting function bodies ---*- C++ -*-===//
+#ifndef ILK_IR_BUILDER_H
+#define ILK_IR_BUILDER_H
+
+#include "ilk/IR/IR.h"
+
+#include <unordered_map>
+
+namespace ilk {
+
+/// Creates an op with a result of type \p Ty (ignored for terminators).
+std::unique_ptr<Op> makeOp(OpKind K, Type Ty, std::vector<Value *> Operands,
+                           Location Loc);
+/// A `const` of type f64.
+std::unique_ptr<Op> makeConst(double V, Location Loc);
+/// A `const` of any type from its literal list (see Type::numLiteralValues).
+std::unique_ptr<Op> makeConst(Type Ty, std::vector<double> Nums, Location Loc);
+
+/// If \p V is defined by a `const` of type f64, returns its value.
+bool getConstF64(const Value *V, double &Out);
+/// True if \p V is defined by a `const`.
+bool isConstant(const Value *V);
+
+/// Rewrites a function body in one forward sweep: the body is taken out,
+/// each op is handed back with its operands already mapped through earlier
+/// replacements, and the pass keeps it, replaces its result by another value
+/// or inserts new ops. Dropped ops stay alive until finish(), so value
+/// addresses are never reused during the sweep.
+class BodyRewriter {
+public:
+  explicit BodyRewriter(Function &F);
+  ~BodyRewriter() { finish(); }
+
+  size_t size() const { return Old.size(); }
+  /// Takes op \p I out of the old body, operands remapped.
+  std::unique_ptr<Op> take(size_t I);
+  void keep(std::unique_ptr<Op> O);
+  /// Drops \p O; later uses of its result see \p V instead.
+  void replace(std::unique_ptr<Op> O, Value *V);
+  /// Appends a new op to the new body and returns its result.
+  Value *insert(std::unique_ptr<Op> O);
+  /// Installs the new body. Returns true if anything changed.
+  bool finish();
+  void markChanged() { Changed = true; }
+  /// A stable order of values: arguments first, then ops as emitted.
+  unsigned getOrder(const Value *V) const;
+
+private:
+  Function &F;
+  std::vector<std::unique_ptr<Op>> Old, New, Dropped;
+  std::unordered_map<const Value *, Value *> Repl;
+  std::unordered_map<const Value *, unsigned> Order;
+  bool Changed = false, Done = false;
+};
+
+} // namespace ilk
+
+#endif // ILK_IR_BUILDER_H

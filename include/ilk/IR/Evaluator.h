@@ -1,0 +1,58 @@
+//===- Evaluator.h - Numeric semantics of ILK ops ---------------*- C++ -*-===//
+//
+// The reference implementation of every op: ilk-run evaluates functions with
+// it and constant-fold uses it to compute folded constants, so the two can
+// never disagree. Values are dense matrices in the layout of Type::rows() x
+// Type::cols(): poses are 4x4 homogeneous matrices, twists and accelerations
+// 6-vectors [angular; linear], Jacobians 6xN.
+//
+//===----------------------------------------------------------------------===//
+#ifndef ILK_IR_EVALUATOR_H
+#define ILK_IR_EVALUATOR_H
+
+#include "ilk/IR/IR.h"
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace ilk {
+
+using RtValue = Eigen::MatrixXd;
+
+class Evaluator {
+public:
+  explicit Evaluator(const Module &M);
+
+  /// Evaluates \p O on operand values (in operand order). Returns false and
+  /// sets \p Error when the op cannot be evaluated.
+  bool evalOp(const Op &O, const std::vector<const RtValue *> &Operands,
+              RtValue &Result, std::string &Error) const;
+
+  /// Evaluates a whole function. On failure \p ErrLoc is the failing op.
+  bool evalFunction(const Function &F, const std::vector<RtValue> &Args,
+                    std::vector<RtValue> &Outputs, std::string &Error,
+                    Location &ErrLoc) const;
+
+  /// The value of a `const` op's literal list for type \p T.
+  static RtValue literalToValue(const Type &T, const std::vector<double> &Nums);
+  /// The literal list a `const` of type \p T needs to produce \p V.
+  static std::vector<double> valueToLiteral(const Type &T, const RtValue &V);
+
+private:
+  const Module &M;
+  std::vector<int> JointSucc; ///< successor frame of each joint
+};
+
+/// True if \p R is orthonormal (to 1e-9) with determinant +1: what a `const`
+/// rotation must be.
+bool isRotationMatrix(const Eigen::Matrix3d &R);
+
+/// Exact sine and cosine at multiples of pi/2 (within a few ulps), so that
+/// model angles written as PI/2 fold to exact 0 and +-1.
+double exactSin(double X);
+double exactCos(double X);
+
+} // namespace ilk
+
+#endif // ILK_IR_EVALUATOR_H

@@ -1,0 +1,157 @@
+//===- IR.h - ILK modules, functions, operations and values -----*- C++ -*-===//
+//
+// Ownership: a Module owns its Functions; a Function owns its argument Values
+// and its Ops, kept in program order (straight-line code, one block); an Op
+// owns its result Value. Operands are plain pointers to Values defined
+// earlier. Passes rewrite a function in one forward sweep with a value
+// replacement map, so no use lists are kept.
+//
+//===----------------------------------------------------------------------===//
+#ifndef ILK_IR_IR_H
+#define ILK_IR_IR_H
+
+#include "ilk/IR/Symbol.h"
+#include "ilk/IR/Type.h"
+#include "ilk/Support/SourceMgr.h"
+
+#include <memory>
+#include <optional>
+#include <unordered_map>
+#include <string_view>
+#include <vector>
+
+namespace ilk {
+
+enum class OpKind : uint8_t {
+#define ILK_OP(Enum, Mnemonic, Signature, Props) Enum,
+#include "ilk/IR/Ops.def"
+};
+
+enum OpProp : unsigned {
+  Pure = 1u << 0,
+  Commutative = 1u << 1,
+  ConstantLike = 1u << 2,
+  Move = 1u << 3,
+  Geometric = 1u << 4,
+  Terminator = 1u << 5,
+};
+
+struct OpInfo {
+  const char *Mnemonic;
+  const char *Signature;
+  unsigned Props;
+};
+
+const OpInfo &getOpInfo(OpKind K);
+std::optional<OpKind> lookupOpKind(std::string_view Mnemonic);
+unsigned getNumOpKinds();
+inline bool hasProp(OpKind K, OpProp P) { return getOpInfo(K).Props & P; }
+
+class Op;
+
+/// An SSA value: a function argument or the result of an op.
+class Value {
+public:
+  Type Ty;
+  Op *Def = nullptr; ///< defining op, null for arguments
+  int ArgNo = -1;    ///< argument index, -1 for op results
+  Symbol Name;       ///< optional name hint kept for printing
+};
+
+class Op {
+public:
+  explicit Op(OpKind K, Location Loc = {}) : Kind(K), Loc(Loc) {
+    Result.Def = this;
+  }
+  Op(const Op &) = delete;
+  Op &operator=(const Op &) = delete;
+
+  OpKind Kind;
+  Location Loc;
+  std::vector<Value *> Operands;
+  Symbol Sym;                ///< `s` argument (joint)
+  std::vector<int64_t> Ints; ///< `i` arguments
+  std::vector<double> Nums;  ///< `n` argument
+  Value Result;              ///< unused for terminators
+
+  bool hasResult() const { return !hasProp(Kind, Terminator); }
+  Value *getResult() { return &Result; }
+  const Type &getType() const { return Result.Ty; }
+  const char *getName() const { return getOpInfo(Kind).Mnemonic; }
+};
+
+struct FuncOutput {
+  Symbol Name;
+  Type Ty;
+  Location Loc;
+};
+
+class Function {
+public:
+  Symbol Name;
+  Location Loc;
+  std::vector<std::unique_ptr<Value>> Args;
+  std::vector<FuncOutput> Outputs;
+  std::vector<std::unique_ptr<Op>> Body; ///< ends with `return`
+
+  Value *addArg(Symbol Name, Type Ty);
+  /// The trailing return op, or null if the body does not end with one.
+  Op *getReturn() const;
+  /// Appends an op and returns it.
+  Op *append(std::unique_ptr<Op> O);
+  /// Finds an argument by name.
+  Value *getArg(std::string_view Name, const SymbolTable &Syms) const;
+};
+
+enum class JointKind : uint8_t { Revolute, Prismatic };
+
+struct Joint {
+  Symbol Name;
+  JointKind Kind = JointKind::Revolute;
+  uint32_t Coord = 0;  ///< index in the joint-state vector
+  double Scale = 1.0;  ///< q_joint = Scale * q[Coord] + Offset
+  double Offset = 0.0;
+  double Axis[3] = {0, 0, 1}; ///< unit axis in the joint frame
+  bool HasLimits = false;
+  double Lower = 0.0, Upper = 0.0;
+  Location Loc;
+};
+
+struct Frame {
+  Symbol Name;
+  int Parent = -1; ///< index of the parent frame, -1 for a root
+  int Joint = -1;  ///< joint moving this frame relative to its parent, or -1
+  Location Loc;
+};
+
+class Module {
+public:
+  explicit Module(SymbolTable &Syms) : Syms(&Syms) {}
+
+  SymbolTable &getSymbols() const { return *Syms; }
+  const std::string &str(Symbol S) const { return Syms->str(S); }
+
+  Symbol Name;
+  Location Loc;
+  std::vector<Frame> Frames;
+  std::vector<Joint> Joints;
+  std::vector<std::unique_ptr<Function>> Functions;
+
+  int findFrame(Symbol S) const;
+  int findJoint(Symbol S) const;
+  Function *findFunction(Symbol S) const;
+  /// Number of joint coordinates: one more than the largest coordinate.
+  uint32_t getNumDofs() const;
+  /// Rebuilds the name lookup tables after Frames/Joints were edited.
+  void reindex();
+
+private:
+  SymbolTable *Syms;
+  mutable std::unordered_map<Symbol, int> FrameIndex, JointIndex;
+  mutable size_t IndexedFrames = ~size_t(0), IndexedJoints = ~size_t(0);
+  void ensureIndex() const;
+};
+
+} // namespace ilk
+
+#endif // ILK_IR_IR_H

@@ -1,0 +1,41 @@
+//===- Format.h - Number formatting and small string helpers ----*- C++ -*-===//
+#ifndef ILK_SUPPORT_FORMAT_H
+#define ILK_SUPPORT_FORMAT_H
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace ilk {
+
+/// The shortest decimal text that reads back as exactly \p V ("0.13585",
+/// "1e-05", "-0"). Non-finite values print as "nan", "inf", "-inf".
+std::string formatDouble(double V);
+
+/// Parses a complete decimal floating-point literal. Returns nullopt for
+/// malformed text and for values that overflow to infinity.
+std::optional<double> parseDouble(std::string_view S);
+
+/// Parses a complete (optionally signed) decimal integer within int64.
+std::optional<int64_t> parseInt(std::string_view S);
+
+/// Levenshtein distance, for "did you mean" suggestions.
+unsigned editDistance(std::string_view A, std::string_view B);
+
+/// The candidate closest to \p Name if it is close enough to be a plausible
+/// typo (distance at most a third of the length, at least 1), else empty.
+std::string closestMatch(std::string_view Name,
+                         const std::vector<std::string> &Candidates);
+
+/// Splits on \p Sep, keeping empty fields.
+std::vector<std::string> splitString(std::string_view S, char Sep);
+
+bool isIdentifierStart(char C);
+bool isIdentifierChar(char C);
+bool isIdentifier(std::string_view S);
+
+} // namespace ilk
+
+#endif // ILK_SUPPORT_FORMAT_H

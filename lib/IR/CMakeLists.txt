@@ -1,0 +1,13 @@
+add_library(ILKIR STATIC
+  Builder.cpp
+  Evaluator.cpp
+  FrameGraph.cpp
+  IR.cpp
+  Lexer.cpp
+  Parser.cpp
+  Printer.cpp
+  Symbol.cpp
+  Type.cpp
+  Verifier.cpp
+)
+target_link_libraries(ILKIR PUBLIC ILKSupport Eigen3::Eigen)

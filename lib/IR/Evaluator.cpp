@@ -1,0 +1,357 @@
+//===- Evaluator.cpp - Numeric semantics of ILK ops -----------------------===//
+#include "ilk/IR/Evaluator.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <cmath>
+#include <unordered_map>
+
+using namespace ilk;
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+/// True if \p X is a non-zero multiple K of pi/2 up to rounding; sets K
+/// modulo 4.
+static bool isQuarterTurn(double X, int &K) {
+  if (!(std::fabs(X) < 1e6))
+    return false;
+  double Q = X / (M_PI / 2);
+  double R = std::nearbyint(Q);
+  if (R == 0 || std::fabs(Q - R) > 1e-15 * std::fabs(R))
+    return false;
+  K = int(std::fmod(R, 4.0));
+  if (K < 0)
+    K += 4;
+  return true;
+}
+
+double ilk::exactSin(double X) {
+  static const double S[] = {0, 1, 0, -1};
+  int K;
+  return isQuarterTurn(X, K) ? S[K] : std::sin(X);
+}
+
+double ilk::exactCos(double X) {
+  static const double C[] = {1, 0, -1, 0};
+  int K;
+  return isQuarterTurn(X, K) ? C[K] : std::cos(X);
+}
+
+bool ilk::isRotationMatrix(const Eigen::Matrix3d &R) {
+  double Err = (R.transpose() * R - Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  return Err <= 1e-9 && R.determinant() > 0;
+}
+
+Evaluator::Evaluator(const Module &M) : M(M) {
+  JointSucc.assign(M.Joints.size(), -1);
+  for (size_t I = 0; I < M.Frames.size(); ++I)
+    if (M.Frames[I].Joint >= 0 && M.Frames[I].Joint < int(M.Joints.size()))
+      JointSucc[M.Frames[I].Joint] = int(I);
+}
+
+RtValue Evaluator::literalToValue(const Type &T,
+                                  const std::vector<double> &Nums) {
+  RtValue V(T.rows(), T.cols());
+  if (T.isPose()) {
+    V.setIdentity();
+    for (unsigned R = 0; R < 3; ++R)
+      for (unsigned C = 0; C < 4; ++C)
+        V(R, C) = Nums[R * 4 + C];
+    return V;
+  }
+  for (unsigned R = 0; R < T.rows(); ++R)
+    for (unsigned C = 0; C < T.cols(); ++C)
+      V(R, C) = Nums[R * T.cols() + C];
+  return V;
+}
+
+std::vector<double> Evaluator::valueToLiteral(const Type &T, const RtValue &V) {
+  std::vector<double> Out;
+  unsigned Rows = T.isPose() ? 3 : T.rows();
+  for (unsigned R = 0; R < Rows; ++R)
+    for (unsigned C = 0; C < T.cols(); ++C)
+      Out.push_back(V(R, C));
+  return Out;
+}
+
+static Vector3d axisOf(const Joint &J) {
+  return Vector3d(J.Axis[0], J.Axis[1], J.Axis[2]);
+}
+
+bool Evaluator::evalOp(const Op &O, const std::vector<const RtValue *> &Ops,
+                       RtValue &Res, std::string &Error) const {
+  const Type &T = O.getType();
+  auto S = [&](unsigned I) { return (*Ops[I])(0, 0); };
+  auto V3 = [&](unsigned I) -> Vector3d { return Ops[I]->col(0).head<3>(); };
+  auto Rot = [&](unsigned I) -> Matrix3d {
+    return Ops[I]->topLeftCorner<3, 3>();
+  };
+  auto Pos = [&](unsigned I) -> Vector3d {
+    return Ops[I]->block<3, 1>(0, 3);
+  };
+  auto Ang = [&](unsigned I) -> Vector3d { return Ops[I]->col(0).head<3>(); };
+  auto Lin = [&](unsigned I) -> Vector3d { return Ops[I]->col(0).tail<3>(); };
+  auto Scalar = [&](double X) {
+    Res.resize(1, 1);
+    Res(0, 0) = X;
+  };
+  auto Six = [&](const Vector3d &A, const Vector3d &L) {
+    Res.resize(6, 1);
+    Res.col(0).head<3>() = A;
+    Res.col(0).tail<3>() = L;
+  };
+  auto PoseOf = [&](const Matrix3d &R, const Vector3d &P) {
+    Res.setIdentity(4, 4);
+    Res.topLeftCorner<3, 3>() = R;
+    Res.block<3, 1>(0, 3) = P;
+  };
+  auto JointRef = [&](Symbol Name, const Joint *&J, int &Succ) {
+    int Idx = M.findJoint(Name);
+    if (Idx < 0) {
+      Error = "unknown joint '@" + M.str(Name) + "'";
+      return false;
+    }
+    J = &M.Joints[Idx];
+    Succ = JointSucc[Idx];
+    return true;
+  };
+  auto Coord = [&](const Joint &J, unsigned Operand, double &Out) {
+    if (J.Coord >= Ops[Operand]->rows()) {
+      Error = "joint coordinate out of range";
+      return false;
+    }
+    Out = (*Ops[Operand])(J.Coord, 0);
+    return true;
+  };
+
+  switch (O.Kind) {
+  case OpKind::Const:
+    Res = literalToValue(T, O.Nums);
+    return true;
+  case OpKind::Add:
+    Scalar(S(0) + S(1));
+    return true;
+  case OpKind::Sub:
+    Scalar(S(0) - S(1));
+    return true;
+  case OpKind::Mul:
+    Scalar(S(0) * S(1));
+    return true;
+  case OpKind::Div:
+    Scalar(S(0) / S(1));
+    return true;
+  case OpKind::Neg:
+    Scalar(-S(0));
+    return true;
+  case OpKind::Sin:
+    Scalar(exactSin(S(0)));
+    return true;
+  case OpKind::Cos:
+    Scalar(exactCos(S(0)));
+    return true;
+  case OpKind::Sqrt:
+    Scalar(std::sqrt(S(0)));
+    return true;
+  case OpKind::Atan2:
+    Scalar(std::atan2(S(0), S(1)));
+    return true;
+  case OpKind::JStateGet:
+  case OpKind::Vec3Get:
+  case OpKind::JacGet: {
+    int64_t I = O.Ints[0];
+    if (I < 0 || I >= int64_t(O.Kind == OpKind::JacGet ? Ops[0]->cols()
+                                                        : Ops[0]->rows())) {
+      Error = "index out of range";
+      return false;
+    }
+    if (O.Kind == OpKind::JacGet)
+      Res = Ops[0]->col(I);
+    else
+      Scalar((*Ops[0])(I, 0));
+    return true;
+  }
+  case OpKind::JStateMake:
+  case OpKind::Vec3Make:
+    Res.resize(Ops.size(), 1);
+    for (size_t I = 0; I < Ops.size(); ++I)
+      Res(I, 0) = S(I);
+    return true;
+  case OpKind::Rot3Make:
+    Res.resize(3, 3);
+    for (unsigned I = 0; I < 9; ++I)
+      Res(I / 3, I % 3) = S(I);
+    return true;
+  case OpKind::Rot3Get:
+    if (O.Ints[0] < 0 || O.Ints[0] > 2 || O.Ints[1] < 0 || O.Ints[1] > 2) {
+      Error = "index out of range";
+      return false;
+    }
+    Scalar((*Ops[0])(O.Ints[0], O.Ints[1]));
+    return true;
+  case OpKind::PoseMake:
+    PoseOf(Rot(0), V3(1));
+    return true;
+  case OpKind::PoseRot:
+    Res = Rot(0);
+    return true;
+  case OpKind::PosePos:
+    Res = Pos(0);
+    return true;
+  case OpKind::TwistMake:
+  case OpKind::AccelMake:
+    Six(V3(0), V3(1));
+    return true;
+  case OpKind::TwistAng:
+  case OpKind::AccelAng:
+    Res = Ang(0);
+    return true;
+  case OpKind::TwistLin:
+  case OpKind::AccelLin:
+    Res = Lin(0);
+    return true;
+  case OpKind::JacMake:
+    Res.resize(6, Ops.size());
+    for (size_t I = 0; I < Ops.size(); ++I)
+      Res.col(I) = Ops[I]->col(0);
+    return true;
+
+  case OpKind::PoseJoint: {
+    const Joint *J;
+    int Succ;
+    double Q;
+    if (!JointRef(O.Sym, J, Succ) || !Coord(*J, 0, Q))
+      return false;
+    Q = J->Scale * Q + J->Offset;
+    Matrix3d R = Matrix3d::Identity();
+    Vector3d P = Vector3d::Zero();
+    if (J->Kind == JointKind::Revolute) {
+      // Rodrigues with exact trigonometry, so axis-aligned zero angles stay
+      // exact.
+      Vector3d A = axisOf(*J);
+      double C = exactCos(Q), Sn = exactSin(Q);
+      Matrix3d K;
+      K << 0, -A.z(), A.y(), A.z(), 0, -A.x(), -A.y(), A.x(), 0;
+      R = Matrix3d::Identity() + Sn * K + (1 - C) * K * K;
+    } else {
+      P = axisOf(*J) * Q;
+    }
+    bool Forward = Succ >= 0 && M.Frames[Succ].Name == T.Target;
+    if (Forward)
+      PoseOf(R, P);
+    else
+      PoseOf(R.transpose(), -(R.transpose() * P));
+    return true;
+  }
+  case OpKind::PoseCompose:
+    Res = (*Ops[1]) * (*Ops[0]);
+    return true;
+  case OpKind::PoseInverse: {
+    Matrix3d R = Rot(0).transpose();
+    PoseOf(R, -(R * Pos(0)));
+    return true;
+  }
+  case OpKind::JacCol: {
+    const Joint *J;
+    int Succ;
+    if (!JointRef(O.Sym, J, Succ))
+      return false;
+    double K = double(O.Ints[0]) * J->Scale;
+    Vector3d Z = Rot(0) * axisOf(*J);
+    if (J->Kind == JointKind::Revolute)
+      Six(K * Z, K * Z.cross(Pos(1) - Pos(0)));
+    else
+      Six(Vector3d::Zero(), K * Z);
+    return true;
+  }
+  case OpKind::TwistJoint:
+  case OpKind::AccelJoint: {
+    const Joint *J;
+    int Succ;
+    double Rate;
+    if (!JointRef(O.Sym, J, Succ) || !Coord(*J, 0, Rate))
+      return false;
+    Rate *= J->Scale;
+    if (!(Succ >= 0 && M.Frames[Succ].Name == T.Target))
+      Rate = -Rate;
+    Vector3d A = axisOf(*J) * Rate;
+    if (J->Kind == JointKind::Revolute)
+      Six(A, Vector3d::Zero());
+    else
+      Six(Vector3d::Zero(), A);
+    return true;
+  }
+  case OpKind::TwistTransport: {
+    Matrix3d R = Rot(0);
+    Vector3d W = R * Ang(1);
+    Six(W, R * Lin(1) + Pos(0).cross(W));
+    return true;
+  }
+  case OpKind::TwistRotate:
+  case OpKind::AccelRotate:
+    Six(Rot(0) * Ang(1), Rot(0) * Lin(1));
+    return true;
+  case OpKind::TwistAdd:
+  case OpKind::TwistSum:
+    Res = *Ops[0] + *Ops[1];
+    return true;
+  case OpKind::TwistNeg:
+    Res = -*Ops[0];
+    return true;
+  case OpKind::AccelTransport: {
+    Matrix3d R = Rot(0);
+    Vector3d Rv = -Pos(0); // from the old point to the new one, new coords
+    Vector3d Alpha = R * Ang(1);
+    Vector3d W = R * Ang(2);
+    Six(Alpha, R * Lin(1) + Alpha.cross(Rv) + W.cross(W.cross(Rv)));
+    return true;
+  }
+  case OpKind::AccelAdd: {
+    Vector3d W1 = Ang(2), W2 = Ang(3);
+    Six(Ang(0) + Ang(1) + W2.cross(W1),
+        Lin(0) + Lin(1) + 2.0 * W2.cross(Lin(2)));
+    return true;
+  }
+  case OpKind::Return:
+    Error = "'return' has no value";
+    return false;
+  }
+  Error = "unknown op";
+  return false;
+}
+
+bool Evaluator::evalFunction(const Function &F, const std::vector<RtValue> &Args,
+                             std::vector<RtValue> &Outputs, std::string &Error,
+                             Location &ErrLoc) const {
+  std::unordered_map<const Value *, RtValue> Vals;
+  for (size_t I = 0; I < F.Args.size() && I < Args.size(); ++I)
+    Vals[F.Args[I].get()] = Args[I];
+  std::vector<const RtValue *> In;
+  for (const auto &OP : F.Body) {
+    const Op &O = *OP;
+    In.clear();
+    for (const Value *V : O.Operands) {
+      auto It = Vals.find(V);
+      if (It == Vals.end()) {
+        Error = "use of a value that was not computed";
+        ErrLoc = O.Loc;
+        return false;
+      }
+      In.push_back(&It->second);
+    }
+    if (O.Kind == OpKind::Return) {
+      Outputs.clear();
+      for (const RtValue *V : In)
+        Outputs.push_back(*V);
+      return true;
+    }
+    RtValue R;
+    if (!evalOp(O, In, R, Error)) {
+      ErrLoc = O.Loc;
+      return false;
+    }
+    Vals[&O.Result] = std::move(R);
+  }
+  Error = "function has no 'return'";
+  ErrLoc = F.Loc;
+  return false;
+}

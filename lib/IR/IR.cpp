@@ -1,0 +1,95 @@
+//===- IR.cpp - ILK modules, functions and ops ----------------------------===//
+#include "ilk/IR/IR.h"
+
+#include <algorithm>
+
+using namespace ilk;
+
+static const OpInfo OpTable[] = {
+#define ILK_OP(Enum, Mnemonic, Signature, Props) {Mnemonic, Signature, Props},
+#include "ilk/IR/Ops.def"
+};
+
+const OpInfo &ilk::getOpInfo(OpKind K) { return OpTable[unsigned(K)]; }
+
+unsigned ilk::getNumOpKinds() { return sizeof(OpTable) / sizeof(OpTable[0]); }
+
+std::optional<OpKind> ilk::lookupOpKind(std::string_view Mnemonic) {
+  for (unsigned I = 0, E = getNumOpKinds(); I != E; ++I)
+    if (Mnemonic == OpTable[I].Mnemonic)
+      return OpKind(I);
+  return std::nullopt;
+}
+
+Value *Function::addArg(Symbol Name, Type Ty) {
+  auto V = std::make_unique<Value>();
+  V->Ty = Ty;
+  V->ArgNo = int(Args.size());
+  V->Name = Name;
+  Args.push_back(std::move(V));
+  return Args.back().get();
+}
+
+Op *Function::getReturn() const {
+  if (Body.empty() || Body.back()->Kind != OpKind::Return)
+    return nullptr;
+  return Body.back().get();
+}
+
+Op *Function::append(std::unique_ptr<Op> O) {
+  Body.push_back(std::move(O));
+  return Body.back().get();
+}
+
+Value *Function::getArg(std::string_view N, const SymbolTable &Syms) const {
+  for (const auto &A : Args)
+    if (Syms.str(A->Name) == N)
+      return A.get();
+  return nullptr;
+}
+
+void Module::ensureIndex() const {
+  if (IndexedFrames != Frames.size()) {
+    FrameIndex.clear();
+    for (size_t I = 0; I < Frames.size(); ++I)
+      FrameIndex.emplace(Frames[I].Name, int(I));
+    IndexedFrames = Frames.size();
+  }
+  if (IndexedJoints != Joints.size()) {
+    JointIndex.clear();
+    for (size_t I = 0; I < Joints.size(); ++I)
+      JointIndex.emplace(Joints[I].Name, int(I));
+    IndexedJoints = Joints.size();
+  }
+}
+
+void Module::reindex() {
+  IndexedFrames = IndexedJoints = ~size_t(0);
+  ensureIndex();
+}
+
+int Module::findFrame(Symbol S) const {
+  ensureIndex();
+  auto It = FrameIndex.find(S);
+  return It == FrameIndex.end() ? -1 : It->second;
+}
+
+int Module::findJoint(Symbol S) const {
+  ensureIndex();
+  auto It = JointIndex.find(S);
+  return It == JointIndex.end() ? -1 : It->second;
+}
+
+Function *Module::findFunction(Symbol S) const {
+  for (const auto &F : Functions)
+    if (F->Name == S)
+      return F.get();
+  return nullptr;
+}
+
+uint32_t Module::getNumDofs() const {
+  uint32_t N = 0;
+  for (const Joint &J : Joints)
+    N = std::max(N, J.Coord + 1);
+  return N;
+}

@@ -1,0 +1,93 @@
+//===- Type.cpp - ILK types -----------------------------------------------===//
+#include "ilk/IR/Type.h"
+
+using namespace ilk;
+
+const char *ilk::getTypeKindName(TypeKind K) {
+  switch (K) {
+  case TypeKind::F64:
+    return "f64";
+  case TypeKind::Vec3:
+    return "vec3";
+  case TypeKind::Rot3:
+    return "rot3";
+  case TypeKind::Pose:
+    return "pose";
+  case TypeKind::Twist:
+    return "twist";
+  case TypeKind::Accel:
+    return "accel";
+  case TypeKind::Jac:
+    return "jac";
+  case TypeKind::JState:
+    return "jstate";
+  }
+  return "?";
+}
+
+unsigned Type::rows() const {
+  switch (Kind) {
+  case TypeKind::F64:
+    return 1;
+  case TypeKind::Vec3:
+  case TypeKind::Rot3:
+    return 3;
+  case TypeKind::Pose:
+    return 4;
+  case TypeKind::Twist:
+  case TypeKind::Accel:
+  case TypeKind::Jac:
+    return 6;
+  case TypeKind::JState:
+    return N;
+  }
+  return 1;
+}
+
+unsigned Type::cols() const {
+  switch (Kind) {
+  case TypeKind::Rot3:
+    return 3;
+  case TypeKind::Pose:
+    return 4;
+  case TypeKind::Jac:
+    return N;
+  default:
+    return 1;
+  }
+}
+
+unsigned Type::numLiteralValues() const {
+  // A pose literal lists the top three rows of its homogeneous matrix.
+  if (Kind == TypeKind::Pose)
+    return 12;
+  return rows() * cols();
+}
+
+std::string ilk::typeToString(const Type &T, const SymbolTable &Syms) {
+  auto Sym = [&](Symbol S) { return "@" + Syms.str(S); };
+  std::string Out = getTypeKindName(T.Kind);
+  switch (T.Kind) {
+  case TypeKind::F64:
+  case TypeKind::Vec3:
+  case TypeKind::Rot3:
+    return Out;
+  case TypeKind::JState:
+    return Out + "<" + std::to_string(T.N) + ">";
+  case TypeKind::Pose:
+    return Out + "<" + Sym(T.Target) + " wrt " + Sym(T.Ref) + ">";
+  case TypeKind::Twist:
+  case TypeKind::Accel:
+  case TypeKind::Jac:
+    break;
+  }
+  Out += "<";
+  if (T.Kind == TypeKind::Jac)
+    Out += std::to_string(T.N) + ", ";
+  Out += Sym(T.Target) + " wrt " + Sym(T.Ref);
+  if (T.Point != T.Target)
+    Out += " at " + Sym(T.Point);
+  if (T.Coord != T.Ref)
+    Out += " in " + Sym(T.Coord);
+  return Out + ">";
+}

@@ -1,0 +1,8 @@
+add_library(ILKPasses STATIC
+  Canonicalize.cpp
+  ConstantFold.cpp
+  CSE.cpp
+  DCE.cpp
+  PassManager.cpp
+)
+target_link_libraries(ILKPasses PUBLIC ILKIR)

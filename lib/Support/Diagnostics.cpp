@@ -1,0 +1,239 @@
+//===- Diagnostics.cpp - Located diagnostics and their verifier -----------===//
+#include "ilk/Support/Diagnostics.h"
+#include "ilk/Support/Format.h"
+
+#include <algorithm>
+#include <iostream>
+
+using namespace ilk;
+
+const char *ilk::getSeverityName(Severity S) {
+  switch (S) {
+  case Severity::Error:
+    return "error";
+  case Severity::Warning:
+    return "warning";
+  case Severity::Note:
+    return "note";
+  case Severity::Remark:
+    return "remark";
+  }
+  return "error";
+}
+
+InFlightDiag::~InFlightDiag() {
+  if (Engine)
+    Engine->emit(Diag);
+}
+
+InFlightDiag &InFlightDiag::operator<<(double V) {
+  Diag.Message += formatDouble(V);
+  return *this;
+}
+
+InFlightDiag::NoteBuilder InFlightDiag::attachNote(Location Loc) {
+  Diagnostic N;
+  N.Sev = Severity::Note;
+  N.Loc = Loc;
+  Diag.Notes.push_back(std::move(N));
+  return NoteBuilder{&Diag.Notes.back()};
+}
+
+DiagEngine::DiagEngine(SourceMgr &SM) : SM(SM), Out(&std::cerr) {}
+
+InFlightDiag DiagEngine::report(Severity S, Location Loc) {
+  Diagnostic D;
+  D.Sev = S;
+  D.Loc = Loc;
+  return InFlightDiag(*this, std::move(D));
+}
+
+void DiagEngine::emit(const Diagnostic &D) {
+  if (D.Sev == Severity::Error)
+    ++NumErrors;
+  if (Custom) {
+    Custom(D);
+    return;
+  }
+  print(*Out, D);
+}
+
+void DiagEngine::printOne(std::ostream &OS, const Diagnostic &D) {
+  if (D.Loc.isKnown()) {
+    OS << SM.getFileName(D.Loc.File);
+    if (D.Loc.Line) {
+      OS << ':' << D.Loc.Line;
+      if (D.Loc.Col)
+        OS << ':' << D.Loc.Col;
+    }
+    OS << ": ";
+  }
+  OS << getSeverityName(D.Sev) << ": " << D.Message << '\n';
+  if (!D.Loc.isKnown() || !D.Loc.Line)
+    return;
+  std::string_view Line = SM.getLineText(D.Loc.File, D.Loc.Line);
+  if (Line.empty() && SM.getLineOffset(D.Loc.File, D.Loc.Line) ==
+                          std::string::npos)
+    return;
+  // Show control bytes and invalid UTF-8 as '?', so the terminal stays sane.
+  std::string Shown;
+  for (char C : Line)
+    Shown += (C == '\t' || (unsigned char)C >= 0x20) ? C : '?';
+  OS << Shown << '\n';
+  std::string Caret;
+  for (uint32_t I = 1; I < D.Loc.Col && I - 1 < Shown.size(); ++I)
+    Caret += Shown[I - 1] == '\t' ? '\t' : ' ';
+  OS << Caret << "^\n";
+}
+
+void DiagEngine::print(std::ostream &OS, const Diagnostic &D) {
+  printOne(OS, D);
+  for (const Diagnostic &N : D.Notes)
+    printOne(OS, N);
+  OS.flush();
+}
+
+//===----------------------------------------------------------------------===//
+// DiagVerifier
+//===----------------------------------------------------------------------===//
+
+DiagVerifier::DiagVerifier(DiagEngine &Engine) : Engine(Engine) {
+  Engine.setHandler([this](const Diagnostic &D) { collect(D); });
+}
+
+void DiagVerifier::collect(const Diagnostic &D) {
+  Diagnostic Top = D;
+  Top.Notes.clear();
+  Seen.push_back(Top);
+  for (const Diagnostic &N : D.Notes)
+    Seen.push_back(N);
+}
+
+void DiagVerifier::scanBuffer(uint32_t File, std::vector<Expected> &Out,
+                              bool &Bad) {
+  SourceMgr &SM = Engine.getSourceMgr();
+  const std::string *Text = SM.getText(File);
+  if (!Text)
+    return;
+  static const char *Kinds[] = {"error", "warning", "note", "remark"};
+  static const Severity Sevs[] = {Severity::Error, Severity::Warning,
+                                  Severity::Note, Severity::Remark};
+  size_t Pos = 0;
+  while ((Pos = Text->find("expected-", Pos)) != std::string::npos) {
+    size_t Start = Pos;
+    Pos += 9;
+    int K = -1;
+    for (int I = 0; I < 4; ++I) {
+      size_t L = std::char_traits<char>::length(Kinds[I]);
+      if (Text->compare(Pos, L, Kinds[I]) == 0) {
+        K = I;
+        Pos += L;
+        break;
+      }
+    }
+    if (K < 0)
+      continue;
+    Location CommentLoc = SM.getLocation(File, Start);
+    Location Target = CommentLoc;
+    Target.Col = 0;
+    size_t P = Pos;
+    while (P < Text->size() && (*Text)[P] == ' ')
+      ++P;
+    if (P < Text->size() && (*Text)[P] == '@') {
+      ++P;
+      if (Text->compare(P, 5, "above") == 0) {
+        Target.Line -= 1;
+        P += 5;
+      } else if (Text->compare(P, 5, "below") == 0) {
+        Target.Line += 1;
+        P += 5;
+      } else if (P < Text->size() && ((*Text)[P] == '+' || (*Text)[P] == '-')) {
+        bool Neg = (*Text)[P] == '-';
+        size_t Q = ++P;
+        while (Q < Text->size() && std::isdigit((unsigned char)(*Text)[Q]))
+          ++Q;
+        auto N = parseInt(std::string_view(*Text).substr(P, Q - P));
+        if (!N) {
+          Engine.print(std::cerr, Diagnostic{Severity::Error, CommentLoc,
+                                             "invalid line offset in "
+                                             "expected-* designator",
+                                             {}});
+          Bad = true;
+          continue;
+        }
+        Target.Line = Neg ? Target.Line - uint32_t(*N) : Target.Line + uint32_t(*N);
+        P = Q;
+      } else {
+        Engine.print(std::cerr, Diagnostic{Severity::Error, CommentLoc,
+                                           "unknown expected-* designator",
+                                           {}});
+        Bad = true;
+        continue;
+      }
+      while (P < Text->size() && (*Text)[P] == ' ')
+        ++P;
+    }
+    if (Text->compare(P, 2, "{{") != 0) {
+      Engine.print(std::cerr, Diagnostic{Severity::Error, CommentLoc,
+                                         "expected '{{' after expected-" +
+                                             std::string(Kinds[K]),
+                                         {}});
+      Bad = true;
+      continue;
+    }
+    size_t End = Text->find("}}", P + 2);
+    size_t Nl = Text->find('\n', P);
+    if (End == std::string::npos || (Nl != std::string::npos && End > Nl)) {
+      Engine.print(std::cerr, Diagnostic{Severity::Error, CommentLoc,
+                                         "missing '}}' in expected-" +
+                                             std::string(Kinds[K]),
+                                         {}});
+      Bad = true;
+      continue;
+    }
+    Expected E;
+    E.Sev = Sevs[K];
+    E.Loc = Target;
+    E.CommentLoc = CommentLoc;
+    E.Text = Text->substr(P + 2, End - P - 2);
+    Out.push_back(std::move(E));
+    Pos = End + 2;
+  }
+}
+
+LogicalResult DiagVerifier::finish() {
+  SourceMgr &SM = Engine.getSourceMgr();
+  std::vector<Expected> Exp;
+  bool Bad = false;
+  for (uint32_t File : SM.getLoadedFiles())
+    scanBuffer(File, Exp, Bad);
+  for (const Diagnostic &D : Seen) {
+    auto It = std::find_if(Exp.begin(), Exp.end(), [&](const Expected &E) {
+      return !E.Matched && E.Sev == D.Sev && E.Loc.File == D.Loc.File &&
+             E.Loc.Line == D.Loc.Line &&
+             D.Message.find(E.Text) != std::string::npos;
+    });
+    if (It != Exp.end()) {
+      It->Matched = true;
+      continue;
+    }
+    Diagnostic U = D;
+    U.Sev = Severity::Error;
+    U.Message = std::string("unexpected ") + getSeverityName(D.Sev) + ": " +
+                D.Message;
+    Engine.print(std::cerr, U);
+    Bad = true;
+  }
+  for (const Expected &E : Exp) {
+    if (E.Matched)
+      continue;
+    Diagnostic M;
+    M.Sev = Severity::Error;
+    M.Loc = E.CommentLoc;
+    M.Message = std::string("expected ") + getSeverityName(E.Sev) + " \"" +
+                E.Text + "\" was not produced";
+    Engine.print(std::cerr, M);
+    Bad = true;
+  }
+  return Bad ? failure() : success();
+}

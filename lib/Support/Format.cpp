@@ -1,0 +1,129 @@
+//===- Format.cpp - Number formatting and string helpers ------------------===//
+#include "ilk/Support/Format.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <system_error>
+
+using namespace ilk;
+
+std::string ilk::formatDouble(double V) {
+  if (std::isnan(V))
+    return "nan";
+  if (std::isinf(V))
+    return V < 0 ? "-inf" : "inf";
+  char Buf[64];
+  auto R = std::to_chars(Buf, Buf + sizeof(Buf), V);
+  return std::string(Buf, R.ptr);
+}
+
+std::optional<double> ilk::parseDouble(std::string_view S) {
+  if (S.empty())
+    return std::nullopt;
+  size_t I = 0;
+  if (S[I] == '+' || S[I] == '-')
+    ++I;
+  bool Digits = false;
+  while (I < S.size() && std::isdigit((unsigned char)S[I]))
+    ++I, Digits = true;
+  if (I < S.size() && S[I] == '.') {
+    ++I;
+    while (I < S.size() && std::isdigit((unsigned char)S[I]))
+      ++I, Digits = true;
+  }
+  if (!Digits)
+    return std::nullopt;
+  if (I < S.size() && (S[I] == 'e' || S[I] == 'E')) {
+    ++I;
+    if (I < S.size() && (S[I] == '+' || S[I] == '-'))
+      ++I;
+    bool ExpDigits = false;
+    while (I < S.size() && std::isdigit((unsigned char)S[I]))
+      ++I, ExpDigits = true;
+    if (!ExpDigits)
+      return std::nullopt;
+  }
+  if (I != S.size())
+    return std::nullopt;
+  std::string Tmp(S);
+  char *End = nullptr;
+  double V = std::strtod(Tmp.c_str(), &End);
+  if (End != Tmp.c_str() + Tmp.size() || !std::isfinite(V))
+    return std::nullopt;
+  return V;
+}
+
+std::optional<int64_t> ilk::parseInt(std::string_view S) {
+  if (S.empty())
+    return std::nullopt;
+  const char *B = S.data(), *E = S.data() + S.size();
+  if (*B == '+')
+    ++B;
+  int64_t V = 0;
+  auto R = std::from_chars(B, E, V);
+  if (R.ec != std::errc() || R.ptr != E)
+    return std::nullopt;
+  return V;
+}
+
+unsigned ilk::editDistance(std::string_view A, std::string_view B) {
+  std::vector<unsigned> Row(B.size() + 1);
+  for (unsigned J = 0; J <= B.size(); ++J)
+    Row[J] = J;
+  for (unsigned I = 1; I <= A.size(); ++I) {
+    unsigned Prev = Row[0];
+    Row[0] = I;
+    for (unsigned J = 1; J <= B.size(); ++J) {
+      unsigned Cur = Row[J];
+      unsigned Sub = Prev + (A[I - 1] == B[J - 1] ? 0 : 1);
+      Row[J] = std::min({Row[J] + 1, Row[J - 1] + 1, Sub});
+      Prev = Cur;
+    }
+  }
+  return Row[B.size()];
+}
+
+std::string ilk::closestMatch(std::string_view Name,
+                              const std::vector<std::string> &Candidates) {
+  std::string Best;
+  unsigned BestD = ~0u;
+  for (const std::string &C : Candidates) {
+    unsigned D = editDistance(Name, C);
+    if (D < BestD || (D == BestD && C < Best)) {
+      BestD = D;
+      Best = C;
+    }
+  }
+  unsigned Limit = std::max<unsigned>(1, unsigned(Name.size()) / 3);
+  if (BestD == 0 || BestD > Limit)
+    return {};
+  return Best;
+}
+
+std::vector<std::string> ilk::splitString(std::string_view S, char Sep) {
+  std::vector<std::string> Out;
+  size_t Start = 0;
+  while (true) {
+    size_t P = S.find(Sep, Start);
+    if (P == std::string_view::npos) {
+      Out.emplace_back(S.substr(Start));
+      return Out;
+    }
+    Out.emplace_back(S.substr(Start, P - Start));
+    Start = P + 1;
+  }
+}
+
+bool ilk::isIdentifierStart(char C) {
+  return (C >= 'a' && C <= 'z') || (C >= 'A' && C <= 'Z') || C == '_';
+}
+bool ilk::isIdentifierChar(char C) {
+  return isIdentifierStart(C) || (C >= '0' && C <= '9');
+}
+bool ilk::isIdentifier(std::string_view S) {
+  if (S.empty() || !isIdentifierStart(S[0]))
+    return false;
+  return std::all_of(S.begin(), S.end(), isIdentifierChar);
+}

@@ -1,0 +1,28 @@
+# lit configuration of the ILK regression tests.
+import os
+
+import lit.formats
+
+config.name = "ILK"
+config.test_format = lit.formats.ShTest(execute_external=False)
+config.suffixes = [".ilk", ".test", ".kindsl", ".dtdsl", ".yaml"]
+config.test_source_root = os.path.dirname(__file__)
+config.test_exec_root = os.path.join(config.ilk_obj_root, "test", "lit")
+config.excludes = ["Inputs", "CMakeLists.txt", "lit.cfg.py",
+                   "lit.site.cfg.py.in"]
+
+config.environment["PATH"] = os.pathsep.join(
+    [config.ilk_tools_dir, config.llvm_tools_dir,
+     config.environment.get("PATH", "")])
+# Sanitizer runs must fail on any report.
+config.environment["ASAN_OPTIONS"] = "detect_leaks=1:abort_on_error=0"
+config.environment["UBSAN_OPTIONS"] = "print_stacktrace=1:halt_on_error=1"
+
+# Third-party data lives outside the repository (../shared/data); tests that
+# read it say `REQUIRES: shared-data`.
+config.substitutions.append(("%shared", config.shared_data_dir))
+config.substitutions.append(("%src", config.ilk_src_root))
+if os.path.isdir(config.shared_data_dir):
+    config.available_features.add("shared-data")
+if config.sanitize:
+    config.available_features.add("sanitize")

@@ -1,0 +1,2 @@
+add_subdirectory(ilk-opt)
+add_subdirectory(ilk-run)

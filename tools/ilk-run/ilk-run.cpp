@@ -1,0 +1,300 @@
+//===- ilk-run.cpp - Evaluate ILK functions -------------------------------===//
+//
+// The numeric oracle of the project: evaluates a function with the reference
+// semantics of every op (lib/IR/Evaluator.cpp) and prints each output in full
+// double precision, one matrix row per line. With --check-pipeline it instead
+// compares every function before and after a pass pipeline at random inputs.
+//
+//===----------------------------------------------------------------------===//
+#include "ilk/IR/Evaluator.h"
+#include "ilk/IR/Parser.h"
+#include "ilk/IR/Printer.h"
+#include "ilk/IR/Verifier.h"
+#include "ilk/Passes/Pass.h"
+#include "ilk/Support/CommandLine.h"
+#include "ilk/Support/Format.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <random>
+
+using namespace ilk;
+
+namespace {
+struct Options {
+  std::vector<std::string> Inputs, Args;
+  std::string Function, Q, Qd, Qdd, Passes, CheckPipeline, Samples = "20",
+                                                          Seed = "1",
+                                                          Tolerance = "1e-12";
+  bool O2 = false, Split = false;
+};
+
+/// Deterministic uniform numbers in [Lo, Hi), the same on every platform.
+class Rng {
+public:
+  explicit Rng(uint64_t Seed) : G(Seed) {}
+  double uniform(double Lo, double Hi) {
+    double U = double(G() >> 11) * 0x1.0p-53;
+    return Lo + (Hi - Lo) * U;
+  }
+
+private:
+  std::mt19937_64 G;
+};
+} // namespace
+
+static RtValue randomValue(const Type &T, Rng &R) {
+  RtValue V(T.rows(), T.cols());
+  switch (T.Kind) {
+  case TypeKind::JState:
+    for (unsigned I = 0; I < T.N; ++I)
+      V(I, 0) = R.uniform(-M_PI, M_PI);
+    return V;
+  case TypeKind::Rot3:
+  case TypeKind::Pose: {
+    Eigen::Quaterniond Q(R.uniform(-1, 1), R.uniform(-1, 1), R.uniform(-1, 1),
+                         R.uniform(-1, 1));
+    if (Q.norm() < 1e-3)
+      Q = Eigen::Quaterniond::Identity();
+    Q.normalize();
+    if (T.Kind == TypeKind::Rot3)
+      return Q.toRotationMatrix();
+    V.setIdentity();
+    V.topLeftCorner<3, 3>() = Q.toRotationMatrix();
+    for (int I = 0; I < 3; ++I)
+      V(I, 3) = R.uniform(-1, 1);
+    return V;
+  }
+  default:
+    for (unsigned I = 0; I < V.size(); ++I)
+      V(I) = R.uniform(-2, 2);
+    return V;
+  }
+}
+
+static bool parseValues(const std::string &Text, const Type &T, RtValue &Out,
+                        std::string &Err) {
+  std::vector<double> Nums;
+  for (const std::string &S : splitString(Text, ',')) {
+    auto V = parseDouble(S);
+    if (!V) {
+      Err = "'" + S + "' is not a number";
+      return false;
+    }
+    Nums.push_back(*V);
+  }
+  if (Nums.size() != T.numLiteralValues()) {
+    Err = "needs " + std::to_string(T.numLiteralValues()) + " values, not " +
+          std::to_string(Nums.size());
+    return false;
+  }
+  Out = Evaluator::literalToValue(T, Nums);
+  return true;
+}
+
+static void printValue(std::ostream &OS, const RtValue &V) {
+  for (int R = 0; R < V.rows(); ++R) {
+    OS << " ";
+    for (int C = 0; C < V.cols(); ++C)
+      OS << ' ' << formatDouble(V(R, C));
+    OS << '\n';
+  }
+}
+
+/// Evaluates every function of \p Before and \p After (the same module before
+/// and after a pipeline) at random inputs; returns the worst relative error.
+static bool comparePipeline(const Module &Before, const Module &After,
+                            unsigned Samples, uint64_t Seed, double Tol,
+                            DiagEngine &Diags) {
+  Evaluator EB(Before), EA(After);
+  bool Ok = true;
+  for (size_t FI = 0; FI < Before.Functions.size(); ++FI) {
+    const Function &FB = *Before.Functions[FI];
+    const Function &FA = *After.Functions[FI];
+    Rng R(Seed + FI);
+    double Worst = 0;
+    for (unsigned S = 0; S < Samples; ++S) {
+      std::vector<RtValue> In;
+      for (const auto &A : FB.Args)
+        In.push_back(randomValue(A->Ty, R));
+      std::vector<RtValue> OB, OA;
+      std::string Err;
+      Location L;
+      if (!EB.evalFunction(FB, In, OB, Err, L) ||
+          !EA.evalFunction(FA, In, OA, Err, L)) {
+        Diags.error(L) << "evaluation failed: " << Err;
+        return false;
+      }
+      for (size_t K = 0; K < OB.size(); ++K)
+        for (int I = 0; I < OB[K].size(); ++I) {
+          double A = OB[K](I), B = OA[K](I);
+          double Rel = std::fabs(A - B) /
+                       std::max({1.0, std::fabs(A), std::fabs(B)});
+          if (!(Rel <= Worst))
+            Worst = std::isnan(Rel) ? INFINITY : Rel;
+        }
+    }
+    std::cout << Before.str(FB.Name) << ": max relative difference "
+              << formatDouble(Worst) << " over " << Samples << " samples\n";
+    if (!(Worst <= Tol)) {
+      Diags.error(FB.Loc) << "function @" << Before.str(FB.Name)
+                          << " changed by the pipeline: relative difference "
+                          << Worst << " exceeds " << Tol;
+      Ok = false;
+    }
+  }
+  return Ok;
+}
+
+int main(int Argc, char **Argv) {
+  Options Opt;
+  ArgParser P("ilk-run", "Evaluate an ILK function and print its outputs");
+  P.addPositional(Opt.Inputs, "<module.ilk>", "Input file, '-' for stdin", 1);
+  P.addOption("--function", Opt.Function, "<name>",
+              "Function to evaluate (optional if the module has one)");
+  P.addOption("--q", Opt.Q, "<v1,v2,...>", "Joint positions (argument %q)");
+  P.addOption("--qd", Opt.Qd, "<v1,v2,...>",
+              "Joint velocities (argument %qd)");
+  P.addOption("--qdd", Opt.Qdd, "<v1,v2,...>",
+              "Joint accelerations (argument %qdd)");
+  P.addList("--arg", Opt.Args, "<name=v1,v2,...>",
+            "Value of any other argument (poses list their top three rows)");
+  P.addOption("--passes", Opt.Passes, "<a,b,...>",
+              "Run these passes before evaluating");
+  P.addFlag("-O2", Opt.O2, "Run the optimizing pipeline before evaluating");
+  P.addOption("--check-pipeline", Opt.CheckPipeline, "<passes>",
+              "Compare every function before and after these passes (e.g. "
+              "O2) at random inputs instead of evaluating");
+  P.addOption("--samples", Opt.Samples, "<n>",
+              "Random samples for --check-pipeline (default 20)");
+  P.addOption("--seed", Opt.Seed, "<n>", "Random seed (default 1)");
+  P.addOption("--tolerance", Opt.Tolerance, "<x>",
+              "Allowed relative difference for --check-pipeline (default "
+              "1e-12, relative to max(1, |value|))");
+  P.addFlag("--split-input-file", Opt.Split,
+            "Treat '// -----' chunks as separate modules (with "
+            "--check-pipeline)");
+  if (int RC = P.parse(Argc, Argv, std::cout, std::cerr))
+    return RC < 0 ? 0 : RC;
+
+  auto Fail = [](const std::string &Msg) {
+    std::cerr << "ilk-run: error: " << Msg << "\n";
+    return 1;
+  };
+  std::string Input = Opt.Inputs.empty() ? "-" : Opt.Inputs[0];
+  SourceMgr SM;
+  DiagEngine Diags(SM);
+  std::string Err;
+  auto File = SM.addFile(Input, Err);
+  if (!File)
+    return Fail(Err);
+  const std::string &Text = *SM.getText(*File);
+  auto Chunks = Opt.Split
+                    ? splitInputChunks(Text)
+                    : std::vector<std::pair<size_t, size_t>>{{0, Text.size()}};
+  SymbolTable Syms;
+
+  if (!Opt.CheckPipeline.empty()) {
+    auto Samples = parseInt(Opt.Samples);
+    auto Seed = parseInt(Opt.Seed);
+    auto Tol = parseDouble(Opt.Tolerance);
+    if (!Samples || *Samples <= 0 || !Seed || !Tol || *Tol < 0)
+      return Fail("--samples, --seed and --tolerance need valid numbers");
+    bool Ok = true;
+    for (auto [B, E] : Chunks) {
+      auto Before = parseModule(SM, Diags, Syms, *File, B, E);
+      auto After = parseModule(SM, Diags, Syms, *File, B, E);
+      if (!Before || !After || failed(verifyModule(*Before, Diags)))
+        return 1;
+      PassManager PM;
+      if (!PM.addPipeline(Opt.CheckPipeline, Err))
+        return Fail(Err);
+      if (failed(PM.run(*After, Diags)))
+        return 1;
+      Ok &= comparePipeline(*Before, *After, unsigned(*Samples),
+                            uint64_t(*Seed), *Tol, Diags);
+    }
+    return Ok ? 0 : 1;
+  }
+
+  if (Chunks.size() != 1)
+    return Fail("--split-input-file is only for --check-pipeline");
+  auto M = parseModule(SM, Diags, Syms, *File);
+  if (!M || failed(verifyModule(*M, Diags)))
+    return 1;
+  PassManager PM;
+  if (Opt.O2)
+    PM.add("O2");
+  if (!Opt.Passes.empty() && !PM.addPipeline(Opt.Passes, Err))
+    return Fail(Err);
+  if (failed(PM.run(*M, Diags)))
+    return 1;
+
+  const Function *F = nullptr;
+  if (Opt.Function.empty()) {
+    if (M->Functions.size() != 1)
+      return Fail("the module has " + std::to_string(M->Functions.size()) +
+                  " functions; choose one with --function");
+    F = M->Functions[0].get();
+  } else {
+    F = M->findFunction(Syms.lookup(Opt.Function));
+    if (!F) {
+      std::vector<std::string> Names;
+      for (const auto &G : M->Functions)
+        Names.push_back(M->str(G->Name));
+      std::string Msg = "no function '" + Opt.Function + "' in the module";
+      std::string Near = closestMatch(Opt.Function, Names);
+      if (!Near.empty())
+        Msg += "; did you mean '" + Near + "'?";
+      return Fail(Msg);
+    }
+  }
+
+  std::map<std::string, std::string> Given;
+  if (!Opt.Q.empty())
+    Given["q"] = Opt.Q;
+  if (!Opt.Qd.empty())
+    Given["qd"] = Opt.Qd;
+  if (!Opt.Qdd.empty())
+    Given["qdd"] = Opt.Qdd;
+  for (const std::string &A : Opt.Args) {
+    size_t Eq = A.find('=');
+    if (Eq == std::string::npos)
+      return Fail("--arg needs name=values, not '" + A + "'");
+    Given[A.substr(0, Eq)] = A.substr(Eq + 1);
+  }
+  std::vector<RtValue> In;
+  for (const auto &A : F->Args) {
+    const std::string &Name = M->str(A->Name);
+    auto It = Given.find(Name);
+    if (It == Given.end()) {
+      bool Std = Name == "q" || Name == "qd" || Name == "qdd";
+      return Fail("function @" + M->str(F->Name) + " needs argument %" + Name +
+                  " (" + typeToString(A->Ty, Syms) + "); pass it with " +
+                  (Std ? "--" + Name : "--arg " + Name + "=..."));
+    }
+    RtValue V;
+    if (!parseValues(It->second, A->Ty, V, Err))
+      return Fail("argument %" + Name + " " + Err);
+    In.push_back(V);
+    Given.erase(It);
+  }
+  if (!Given.empty())
+    return Fail("function @" + M->str(F->Name) + " has no argument %" +
+                Given.begin()->first);
+  Evaluator E(*M);
+  std::vector<RtValue> Out;
+  Location L;
+  if (!E.evalFunction(*F, In, Out, Err, L)) {
+    Diags.error(L) << "evaluation failed: " << Err;
+    return 1;
+  }
+  for (size_t I = 0; I < Out.size(); ++I) {
+    std::cout << M->str(F->Outputs[I].Name) << ": "
+              << typeToString(F->Outputs[I].Ty, Syms) << "\n";
+    printValue(std::cout, Out[I]);
+  }
+  return 0;
+}

@@ -1,0 +1,288 @@
+//===- IRTest.cpp - IR building, verification and op semantics ------------===//
+//
+// The semantics of the geometric ops are checked against independent
+// sources: Eigen's AngleAxis for joint poses, and central finite differences
+// of poses for Jacobian columns, twists and accelerations.
+//
+//===----------------------------------------------------------------------===//
+#include "TestUtils.h"
+#include "ilk/IR/Builder.h"
+#include "ilk/IR/Printer.h"
+#include "ilk/IR/Verifier.h"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+using namespace ilk;
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+namespace {
+
+// A chain with an arbitrary-axis revolute joint, a prismatic joint, a mimic
+// joint (coordinate 0 again, scaled and offset), and a side branch.
+const char *Chain = R"(module @chain {
+  joint @j1 revolute coord 0 axis [0.48, 0.6, 0.64]
+  joint @j2 prismatic coord 1 axis [0, 0.6, -0.8]
+  joint @j3 revolute coord 0 scale -1.5 offset 0.3 axis [1, 0, 0]
+  joint @j4 revolute coord 2 axis [0, 0, 1]
+  frame @base
+  frame @fj1 : @base
+  frame @l1 : @fj1 via @j1
+  frame @fj2 : @l1
+  frame @l2 : @fj2 via @j2
+  frame @fj3 : @l2
+  frame @l3 : @fj3 via @j3
+  frame @tool : @l3
+  frame @fj4 : @l1
+  frame @side : @fj4 via @j4
+
+  func @kin(%q: jstate<3>, %qd: jstate<3>, %qdd: jstate<3>) -> (T: pose<@tool wrt @base>, J: jac<2, @tool wrt @base>, Tr: pose<@base wrt @tool>, Jr: jac<2, @base wrt @tool>, L2: pose<@l2 wrt @base>, v: twist<@l2 wrt @base>, a: accel<@l2 wrt @base>, S: pose<@side wrt @tool>, Js: jac<3, @side wrt @tool in @base>) {
+    %C1 = const [0, -1, 0, 0.1, 1, 0, 0, 0.2, 0, 0, 1, 0.5] : pose<@fj1 wrt @base>
+    %J1 = pose.joint @j1, %q : pose<@l1 wrt @fj1>
+    %C2 = const [0, 0, 1, 1, 0, 1, 0, 0, -1, 0, 0, 0.3] : pose<@fj2 wrt @l1>
+    %J2 = pose.joint @j2, %q : pose<@l2 wrt @fj2>
+    %J2i = pose.joint @j2, %q : pose<@fj2 wrt @l2>
+    %C3 = const [1, 0, 0, 0.25, 0, 0.8, -0.6, 0, 0, 0.6, 0.8, -0.1] : pose<@fj3 wrt @l2>
+    %J3 = pose.joint @j3, %q : pose<@l3 wrt @fj3>
+    %C4 = const [1, 0, 0, 0, 0, 1, 0, 0.2, 0, 0, 1, 0.1] : pose<@tool wrt @l3>
+    %C5 = const [0.8, 0, 0.6, -0.4, 0, 1, 0, 0.3, -0.6, 0, 0.8, 0.2] : pose<@fj4 wrt @l1>
+    %J4 = pose.joint @j4, %q : pose<@side wrt @fj4>
+    %l1_base = pose.compose %J1, %C1 : pose<@l1 wrt @base>
+    %fj2_base = pose.compose %C2, %l1_base : pose<@fj2 wrt @base>
+    %l2_base = pose.compose %J2, %fj2_base : pose<@l2 wrt @base>
+    %fj3_base = pose.compose %C3, %l2_base : pose<@fj3 wrt @base>
+    %l3_base = pose.compose %J3, %fj3_base : pose<@l3 wrt @base>
+    %T = pose.compose %C4, %l3_base : pose<@tool wrt @base>
+    %Tinv = pose.inverse %T : pose<@base wrt @tool>
+    %col1 = jac.col @j1, 1, %C1, %T : twist<@tool wrt @base>
+    %col2 = jac.col @j2, 1, %fj2_base, %T : twist<@tool wrt @base>
+    %col3 = jac.col @j3, 1, %fj3_base, %T : twist<@tool wrt @base>
+    %col13 = twist.sum %col1, %col3 : twist<@tool wrt @base>
+    %J = jac.make %col13, %col2 : jac<2, @tool wrt @base>
+    %fj1_tool = pose.compose %C1, %Tinv : pose<@fj1 wrt @tool>
+    %fj2_tool = pose.compose %fj2_base, %Tinv : pose<@fj2 wrt @tool>
+    %fj3_tool = pose.compose %fj3_base, %Tinv : pose<@fj3 wrt @tool>
+    %r1 = jac.col @j1, -1, %fj1_tool, %Tinv : twist<@base wrt @tool>
+    %r2 = jac.col @j2, -1, %fj2_tool, %Tinv : twist<@base wrt @tool>
+    %r3 = jac.col @j3, -1, %fj3_tool, %Tinv : twist<@base wrt @tool>
+    %r13 = twist.sum %r1, %r3 : twist<@base wrt @tool>
+    %Jr = jac.make %r13, %r2 : jac<2, @base wrt @tool>
+    %v1 = twist.joint @j1, %qd : twist<@l1 wrt @fj1 at @l1 in @l1>
+    %l1_fj2 = pose.inverse %C2 : pose<@l1 wrt @fj2>
+    %v1t = twist.transport %l1_fj2, %v1 : twist<@fj2 wrt @base at @fj2 in @fj2>
+    %v1tt = twist.transport %J2i, %v1t : twist<@fj2 wrt @base at @l2 in @l2>
+    %vj2 = twist.joint @j2, %qd : twist<@l2 wrt @fj2 at @l2 in @l2>
+    %v2 = twist.add %vj2, %v1tt : twist<@l2 wrt @base at @l2 in @l2>
+    %v = twist.rotate %l2_base, %v2 : twist<@l2 wrt @base>
+    %a1 = accel.joint @j1, %qdd : accel<@l1 wrt @fj1 at @l1 in @l1>
+    %a1t = accel.transport %l1_fj2, %a1, %v1 : accel<@fj2 wrt @base at @fj2 in @fj2>
+    %a1tt = accel.transport %J2i, %a1t, %v1t : accel<@fj2 wrt @base at @l2 in @l2>
+    %aj2 = accel.joint @j2, %qdd : accel<@l2 wrt @fj2 at @l2 in @l2>
+    %a2 = accel.add %aj2, %a1tt, %vj2, %v1tt : accel<@l2 wrt @base at @l2 in @l2>
+    %a = accel.rotate %l2_base, %a2 : accel<@l2 wrt @base>
+    %side_l1 = pose.compose %J4, %C5 : pose<@side wrt @l1>
+    %side_base = pose.compose %side_l1, %l1_base : pose<@side wrt @base>
+    %S = pose.compose %side_base, %Tinv : pose<@side wrt @tool>
+    %fj4_base = pose.compose %C5, %l1_base : pose<@fj4 wrt @base>
+    %s2 = jac.col @j2, -1, %fj2_base, %side_base : twist<@side wrt @tool at @side in @base>
+    %s3 = jac.col @j3, -1, %fj3_base, %side_base : twist<@side wrt @tool at @side in @base>
+    %s4 = jac.col @j4, 1, %fj4_base, %side_base : twist<@side wrt @tool at @side in @base>
+    %Js = jac.make %s3, %s2, %s4 : jac<3, @side wrt @tool in @base>
+    return %T, %J, %Tinv, %Jr, %l2_base, %v, %a, %S, %Js
+  }
+})";
+
+Vector3d vee(const Matrix3d &W) {
+  return Vector3d(W(2, 1) - W(1, 2), W(0, 2) - W(2, 0), W(1, 0) - W(0, 1)) /
+         2;
+}
+
+struct Kin {
+  std::unique_ptr<TestModule> T;
+  const Function *F = nullptr;
+  Kin() {
+    T = parseIR(Chain);
+    if (T->M)
+      F = T->M->Functions[0].get();
+  }
+  std::vector<RtValue> at(const Eigen::VectorXd &Q,
+                          const Eigen::VectorXd &Qd = Eigen::VectorXd::Zero(3),
+                          const Eigen::VectorXd &Qdd = Eigen::VectorXd::Zero(3)) {
+    return evaluate(*T->M, *F, {Q, Qd, Qdd});
+  }
+};
+
+/// d/dt of pose H(q + t dq) at t = 0 as a twist [omega; pdot] in the
+/// reference frame of H.
+Eigen::Matrix<double, 6, 1> poseRate(Kin &K, unsigned Out,
+                                     const Eigen::VectorXd &Q,
+                                     const Eigen::VectorXd &Dq) {
+  const double H = 1e-6;
+  RtValue P = K.at(Q + H * Dq)[Out], M = K.at(Q - H * Dq)[Out],
+          C = K.at(Q)[Out];
+  Matrix3d Rd = (P.topLeftCorner<3, 3>() - M.topLeftCorner<3, 3>()) / (2 * H);
+  Matrix3d R = C.topLeftCorner<3, 3>();
+  Eigen::Matrix<double, 6, 1> Tw;
+  Tw << vee(Rd * R.transpose()),
+      (P.block<3, 1>(0, 3) - M.block<3, 1>(0, 3)) / (2 * H);
+  return Tw;
+}
+
+} // namespace
+
+TEST(IR, ChainVerifies) {
+  Kin K;
+  ASSERT_TRUE(K.T->M) << K.T->Errors;
+}
+
+TEST(Semantics, JointPoseMatchesAngleAxis) {
+  Kin K;
+  ASSERT_TRUE(K.T->M) << K.T->Errors;
+  Evaluator E(*K.T->M);
+  const Function &F = *K.F;
+  // %J1 (revolute about a skew axis) and %J3 (mimic: -1.5 q0 + 0.3 about x).
+  Eigen::VectorXd Q(3);
+  Q << 0.7, -0.2, 1.1;
+  std::vector<const RtValue *> In;
+  RtValue QV = Q;
+  In.push_back(&QV);
+  for (const auto &O : F.Body) {
+    if (O->Kind != OpKind::PoseJoint)
+      continue;
+    RtValue R;
+    std::string Err;
+    ASSERT_TRUE(E.evalOp(*O, In, R, Err)) << Err;
+    const Joint &J = K.T->M->Joints[K.T->M->findJoint(O->Sym)];
+    Vector3d A(J.Axis[0], J.Axis[1], J.Axis[2]);
+    double Qj = J.Scale * Q(J.Coord) + J.Offset;
+    Eigen::Matrix4d Want = Eigen::Matrix4d::Identity();
+    if (J.Kind == JointKind::Revolute)
+      Want.topLeftCorner<3, 3>() = Eigen::AngleAxisd(Qj, A).toRotationMatrix();
+    else
+      Want.block<3, 1>(0, 3) = A * Qj;
+    bool Inverse = K.T->M->str(O->getType().Target).rfind("fj", 0) == 0;
+    if (Inverse)
+      Want = Eigen::Matrix4d(Want.inverse());
+    EXPECT_LT((R - Want).cwiseAbs().maxCoeff(), 1e-14)
+        << K.T->M->str(O->Sym);
+  }
+}
+
+TEST(Semantics, JacobiansMatchFiniteDifferences) {
+  Kin K;
+  ASSERT_TRUE(K.T->M) << K.T->Errors;
+  std::mt19937_64 G(3);
+  std::uniform_real_distribution<double> U(-2, 2);
+  for (int S = 0; S < 20; ++S) {
+    Eigen::VectorXd Q(3);
+    Q << U(G), U(G), U(G);
+    auto Out = K.at(Q);
+    // Outputs: 0 T, 1 J, 2 Tr, 3 Jr, 7 S (side wrt tool), 8 Js (in base).
+    struct Case {
+      unsigned Pose, Jac;
+      std::vector<unsigned> Coords;
+    } Cases[] = {{0, 1, {0, 1}}, {2, 3, {0, 1}}};
+    for (const Case &C : Cases)
+      for (unsigned Col = 0; Col < C.Coords.size(); ++Col) {
+        Eigen::VectorXd Dq = Eigen::VectorXd::Zero(3);
+        Dq(C.Coords[Col]) = 1;
+        auto Fd = poseRate(K, C.Pose, Q, Dq);
+        EXPECT_LT((Out[C.Jac].col(Col) - Fd).cwiseAbs().maxCoeff(), 1e-7)
+            << "jac output " << C.Jac << " column " << Col;
+      }
+    // Js: side wrt tool, in base coordinates: rotate the FD twist (in tool
+    // coordinates) into base with base_R_tool.
+    Matrix3d BaseRTool = Out[0].topLeftCorner<3, 3>();
+    for (unsigned Col = 0; Col < 3; ++Col) {
+      Eigen::VectorXd Dq = Eigen::VectorXd::Zero(3);
+      Dq(Col) = 1;
+      auto Fd = poseRate(K, 7, Q, Dq);
+      Eigen::Matrix<double, 6, 1> InBase;
+      InBase << BaseRTool * Fd.head<3>(), BaseRTool * Fd.tail<3>();
+      EXPECT_LT((Out[8].col(Col) - InBase).cwiseAbs().maxCoeff(), 1e-7)
+          << "side column " << Col;
+    }
+  }
+}
+
+TEST(Semantics, TwistAndAccelerationMatchFiniteDifferences) {
+  Kin K;
+  ASSERT_TRUE(K.T->M) << K.T->Errors;
+  std::mt19937_64 G(5);
+  std::uniform_real_distribution<double> U(-1.5, 1.5);
+  for (int S = 0; S < 20; ++S) {
+    Eigen::VectorXd Q(3), Qd(3), Qdd(3);
+    Q << U(G), U(G), U(G);
+    Qd << U(G), U(G), U(G);
+    Qdd << U(G), U(G), U(G);
+    auto Out = K.at(Q, Qd, Qdd);
+    // Twist of l2 wrt base (output 5) is d/dt pose(l2 wrt base).
+    auto Fd = poseRate(K, 4, Q, Qd);
+    EXPECT_LT((Out[5] - Fd).cwiseAbs().maxCoeff(), 1e-7);
+    // Acceleration: derivative of the twist along q(t) = q + qd t + qdd t^2/2.
+    const double H = 1e-5;
+    auto Tw = [&](double T) {
+      Eigen::VectorXd Qt = Q + Qd * T + Qdd * (T * T / 2);
+      Eigen::VectorXd Qdt = Qd + Qdd * T;
+      return Eigen::Matrix<double, 6, 1>(K.at(Qt, Qdt)[5]);
+    };
+    Eigen::Matrix<double, 6, 1> Acc = (Tw(H) - Tw(-H)) / (2 * H);
+    EXPECT_LT((Out[6] - Acc).cwiseAbs().maxCoeff(), 1e-6);
+  }
+}
+
+TEST(Verifier, RejectsCompositionOfMismatchedFrames) {
+  auto T = parseIR(R"(module @m {
+  frame @a
+  frame @b : @a
+  frame @c : @a
+  func @f(%x: pose<@b wrt @a>, %y: pose<@c wrt @a>) -> (r: pose<@b wrt @a>) {
+    %z = pose.compose %x, %y : pose<@b wrt @a>
+    return %z
+  }
+})");
+  EXPECT_FALSE(T->M);
+  EXPECT_NE(T->Errors.find("reference frame @a of the first is not the target "
+                           "frame @c of the second"),
+            std::string::npos)
+      << T->Errors;
+  EXPECT_NE(T->Errors.find("test.ilk:6:5:"), std::string::npos) << T->Errors;
+}
+
+TEST(Builder, OpsBuiltInMemoryVerifyAndPrint) {
+  SourceMgr SM;
+  DiagEngine D(SM);
+  SymbolTable Syms;
+  Module M(Syms);
+  M.Name = Syms.intern("built");
+  M.Frames.push_back({Syms.intern("a"), -1, -1, {}});
+  M.Frames.push_back({Syms.intern("b"), 0, -1, {}});
+  M.reindex();
+  auto F = std::make_unique<Function>();
+  F->Name = Syms.intern("f");
+  Value *X = F->addArg(Syms.intern("x"), Type::f64());
+  Value *C = F->append(makeConst(2.0, {}))->getResult();
+  Value *S = F->append(makeOp(OpKind::Mul, Type::f64(), {X, C}, {}))->getResult();
+  Type PT = Type::pose(Syms.intern("b"), Syms.intern("a"));
+  Value *P = F->append(makeConst(PT, {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 3}, {}))
+                 ->getResult();
+  F->Outputs.push_back({Syms.intern("s"), Type::f64(), {}});
+  F->Outputs.push_back({Syms.intern("p"), PT, {}});
+  F->append(makeOp(OpKind::Return, Type(), {S, P}, {}));
+  M.Functions.push_back(std::move(F));
+  EXPECT_TRUE(succeeded(verifyModule(M, D)));
+  std::string Text = printModuleToString(M, SM);
+  EXPECT_NE(Text.find("%1 = mul %x, %0 : f64"), std::string::npos) << Text;
+  auto Back = parseIR(Text);
+  ASSERT_TRUE(Back->M) << Back->Errors;
+  EXPECT_EQ(printIR(*Back), Text);
+
+  // A use before its definition is reported.
+  auto &Body = M.Functions[0]->Body;
+  std::swap(Body[0], Body[1]);
+  std::ostringstream Errs;
+  D.setOutput(&Errs);
+  EXPECT_TRUE(failed(verifyModule(M, D)));
+  EXPECT_NE(Errs.str().find("is not defined before its use"), std::string::npos);
+}

@@ -1,0 +1,107 @@
+//===- SupportTest.cpp - Source manager, diagnostics, formatting ----------===//
+#include "ilk/Support/Diagnostics.h"
+#include "ilk/Support/Format.h"
+
+#include <gtest/gtest.h>
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <sstream>
+
+using namespace ilk;
+
+TEST(Format, ShortestDoubleRoundTrips) {
+  std::mt19937_64 G(7);
+  for (int I = 0; I < 10000; ++I) {
+    double V;
+    uint64_t Bits = G();
+    std::memcpy(&V, &Bits, sizeof(V));
+    if (!std::isfinite(V))
+      continue;
+    std::string S = formatDouble(V);
+    auto Back = parseDouble(S);
+    ASSERT_TRUE(Back.has_value()) << S;
+    EXPECT_EQ(std::memcmp(&V, &*Back, sizeof(V)), 0) << S;
+  }
+  EXPECT_EQ(formatDouble(0.13585), "0.13585");
+  EXPECT_EQ(formatDouble(-0.0), "-0");
+  EXPECT_EQ(formatDouble(1.0), "1");
+}
+
+TEST(Format, ParseDoubleRejectsBadText) {
+  EXPECT_FALSE(parseDouble("1e999").has_value()); // overflow
+  EXPECT_FALSE(parseDouble("nan").has_value());
+  EXPECT_FALSE(parseDouble("inf").has_value());
+  EXPECT_FALSE(parseDouble("1.5x").has_value());
+  EXPECT_FALSE(parseDouble("").has_value());
+  EXPECT_FALSE(parseDouble("1e").has_value());
+  EXPECT_EQ(*parseDouble(".5"), 0.5);
+  EXPECT_EQ(*parseDouble("-2."), -2.0);
+  EXPECT_EQ(*parseDouble("+3e-2"), 0.03);
+  EXPECT_FALSE(parseInt("99999999999999999999").has_value());
+  EXPECT_EQ(*parseInt("-12"), -12);
+}
+
+TEST(Format, ClosestMatchFindsTypos) {
+  std::vector<std::string> C = {"fr_wrist_3", "fr_wrist_2", "fr_base"};
+  EXPECT_EQ(closestMatch("fr_wrsit_3", C), "fr_wrist_3");
+  EXPECT_EQ(closestMatch("fr_bse", C), "fr_base");
+  EXPECT_EQ(closestMatch("completely_else", C), "");
+  EXPECT_EQ(editDistance("kitten", "sitting"), 3u);
+}
+
+TEST(SourceMgr, LineAndColumn) {
+  SourceMgr SM;
+  uint32_t F = SM.addBuffer("x.ilk", "ab\ncde\n\nf");
+  Location L = SM.getLocation(F, 4); // 'd'
+  EXPECT_EQ(L.Line, 2u);
+  EXPECT_EQ(L.Col, 2u);
+  EXPECT_EQ(SM.getLineText(F, 2), "cde");
+  EXPECT_EQ(SM.getLineText(F, 3), "");
+  EXPECT_EQ(SM.getLocation(F, 9).Line, 4u);
+}
+
+TEST(Diagnostics, PrintsLocationSourceLineAndCaret) {
+  SourceMgr SM;
+  uint32_t F = SM.addBuffer("m.ilk", "first\n\tsecond line\n");
+  DiagEngine D(SM);
+  std::ostringstream OS;
+  D.setOutput(&OS);
+  {
+    auto E = D.error(Location{F, 2, 4});
+    E << "bad thing " << 42;
+    E.attachNote(Location{F, 1, 1}) << "see here";
+  }
+  EXPECT_EQ(OS.str(), "m.ilk:2:4: error: bad thing 42\n"
+                      "\tsecond line\n"
+                      "\t  ^\n"
+                      "m.ilk:1:1: note: see here\n"
+                      "first\n"
+                      "^\n");
+  EXPECT_EQ(D.getNumErrors(), 1u);
+}
+
+TEST(Diagnostics, VerifierMatchesAndReportsMismatches) {
+  SourceMgr SM;
+  uint32_t F = SM.addBuffer("v.ilk", "// expected-error @+1 {{oops}}\n"
+                                     "line two\n"
+                                     "line three // expected-warning {{hm}}\n");
+  DiagEngine D(SM);
+  {
+    DiagVerifier V(D);
+    D.error(Location{F, 2, 1}) << "an oops happened";
+    D.warning(Location{F, 3, 1}) << "hm, hm";
+    EXPECT_TRUE(succeeded(V.finish()));
+  }
+  DiagEngine D2(SM);
+  DiagVerifier V2(D2);
+  D2.error(Location{F, 3, 1}) << "an oops happened"; // wrong line
+  testing::internal::CaptureStderr();
+  EXPECT_TRUE(failed(V2.finish()));
+  std::string Err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(Err.find("unexpected error: an oops happened"), std::string::npos);
+  EXPECT_NE(Err.find("expected error \"oops\" was not produced"),
+            std::string::npos);
+  EXPECT_NE(Err.find("expected warning \"hm\" was not produced"),
+            std::string::npos);
+}
