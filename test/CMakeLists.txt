@@ -10,5 +10,8 @@ configure_file(lit/lit.site.cfg.py.in
                ${CMAKE_CURRENT_BINARY_DIR}/lit/lit.site.cfg.py @ONLY)
 
 add_test(NAME lit
-         COMMAND ${Python3_EXECUTABLE} ${ILK_LIT} -sv --timeout 300
+         COMMAND ${Python3_EXECUTABLE} ${ILK_LIT} -sv
                  ${CMAKE_CURRENT_BINARY_DIR}/lit)
+# lit's per-test timeout needs psutil, which is not installed; bound the
+# whole suite instead.
+set_tests_properties(lit PROPERTIES TIMEOUT 1800)

@@ -82,8 +82,11 @@ double ilk::maxRelDiff(const std::vector<RtValue> &A,
     if (A[K].rows() != B[K].rows() || A[K].cols() != B[K].cols())
       return INFINITY;
     for (int I = 0; I < A[K].size(); ++I) {
-      double D = std::fabs(A[K](I) - B[K](I)) /
-                 std::max({1.0, std::fabs(A[K](I)), std::fabs(B[K](I))});
+      double X = A[K](I), Y = B[K](I);
+      double D = (X == Y || (std::isnan(X) && std::isnan(Y)))
+                     ? 0.0
+                     : std::fabs(X - Y) /
+                           std::max({1.0, std::fabs(X), std::fabs(Y)});
       if (!(D <= W))
         W = std::isnan(D) ? INFINITY : D;
     }

@@ -34,7 +34,22 @@ public:
 
 private:
   // Token helpers.
-  void consume() { Cur = Lex.next(); }
+  void consume() {
+    if (HasPeek) {
+      Cur = Peeked;
+      HasPeek = false;
+      return;
+    }
+    Cur = Lex.next();
+  }
+  /// The token after Cur.
+  const Token &peek() {
+    if (!HasPeek) {
+      Peeked = Lex.next();
+      HasPeek = true;
+    }
+    return Peeked;
+  }
   Location loc() { return Lex.getLoc(Cur.Offset); }
   bool isKeyword(std::string_view K) const {
     return Cur.Kind == Tok::Ident && Cur.Text == K;
@@ -80,7 +95,8 @@ private:
   DiagEngine &Diags;
   SymbolTable &Syms;
   Lexer Lex;
-  Token Cur;
+  Token Cur, Peeked;
+  bool HasPeek = false;
 
   struct FrameRef {
     size_t Frame;
@@ -437,8 +453,8 @@ LogicalResult Parser::parseOp(Function &F) {
     if (*P == ',')
       continue;
     if (*P == 'V') {
-      // Zero or more operands.
-      if (Cur.Kind != Tok::ValueName)
+      // Zero or more operands; `%x =` on the next line starts the next op.
+      if (Cur.Kind != Tok::ValueName || peek().Kind == Tok::Equal)
         continue;
       while (true) {
         Value *V;
@@ -613,7 +629,7 @@ std::unique_ptr<Module> Parser::parse() {
   }
   for (const FrameRef &R : PendingVia) {
     int J = -1;
-    for (size_t I = 0; I < M->Joints.size(); ++I)
+    for (size_t I = 0; I < M->Joints.size() && J < 0; ++I)
       if (M->Joints[I].Name == R.Joint)
         J = int(I);
     if (J < 0) {

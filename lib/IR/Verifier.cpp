@@ -111,10 +111,12 @@ bool Verifier::verifyFacts() {
     return Diags.error(L);
   };
   std::unordered_map<Symbol, size_t> Seen;
+  std::vector<bool> Duplicate(M.Joints.size(), false);
   for (size_t I = 0; I < M.Joints.size(); ++I) {
     const Joint &J = M.Joints[I];
     auto [It, New] = Seen.emplace(J.Name, I);
     if (!New) {
+      Duplicate[I] = true;
       auto E = Err(J.Loc);
       E << "redefinition of joint " << str(J.Name);
       E.attachNote(M.Joints[It->second].Loc) << "previous definition is here";
@@ -175,7 +177,7 @@ bool Verifier::verifyFacts() {
     }
   }
   for (size_t J = 0; J < M.Joints.size(); ++J)
-    if (Moves[J] == 0)
+    if (Moves[J] == 0 && !Duplicate[J])
       Err(M.Joints[J].Loc) << "joint " << str(M.Joints[J].Name)
                            << " moves no frame (use 'frame @f : @parent via "
                            << str(M.Joints[J].Name) << "')";

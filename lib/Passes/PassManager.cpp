@@ -82,7 +82,7 @@ LogicalResult PassManager::run(Module &M, DiagEngine &Diags) {
         if (PrintAfterAll) {
           *PrintAfterAll << "// -----// IR Dump After " << P->getName()
                          << (C ? "" : " (unchanged)") << " //----- //\n";
-          printModule(M, Diags.getSourceMgr(), *PrintAfterAll);
+          printModule(M, Diags.getSourceMgr(), *PrintAfterAll, DumpOptions);
         }
         if (Diags.getNumErrors())
           return failure();

@@ -75,14 +75,32 @@ void DiagEngine::printOne(std::ostream &OS, const Diagnostic &D) {
   if (Line.empty() && SM.getLineOffset(D.Loc.File, D.Loc.Line) ==
                           std::string::npos)
     return;
-  // Show control bytes and invalid UTF-8 as '?', so the terminal stays sane.
+  // Show control bytes and bytes that are not UTF-8 as '?', so the terminal
+  // stays sane; each multi-byte character counts as one column for the caret.
   std::string Shown;
-  for (char C : Line)
-    Shown += (C == '\t' || (unsigned char)C >= 0x20) ? C : '?';
+  for (size_t I = 0; I < Line.size();) {
+    unsigned char C = Line[I];
+    unsigned Len = C < 0x80 ? 1 : (C & 0xE0) == 0xC0 ? 2 : (C & 0xF0) == 0xE0 ? 3
+                   : (C & 0xF8) == 0xF0 ? 4 : 0;
+    bool Valid = Len && I + Len <= Line.size();
+    for (unsigned K = 1; Valid && K < Len; ++K)
+      Valid = ((unsigned char)Line[I + K] & 0xC0) == 0x80;
+    if (!Valid || (C < 0x20 && C != '\t') || C == 0x7F) {
+      Shown += '?';
+      ++I;
+      continue;
+    }
+    Shown.append(Line.substr(I, Len));
+    I += Len;
+  }
   OS << Shown << '\n';
   std::string Caret;
-  for (uint32_t I = 1; I < D.Loc.Col && I - 1 < Shown.size(); ++I)
-    Caret += Shown[I - 1] == '\t' ? '\t' : ' ';
+  for (uint32_t I = 1; I < D.Loc.Col && I - 1 < Line.size(); ++I) {
+    unsigned char C = Line[I - 1];
+    if ((C & 0xC0) == 0x80)
+      continue; // continuation byte of a character already counted
+    Caret += C == '\t' ? '\t' : ' ';
+  }
   OS << Caret << "^\n";
 }
 

@@ -152,7 +152,7 @@ int main(int Argc, char **Argv) {
     PassManager PM;
     PM.setVerifyEach(Opt.VerifyEach);
     if (Opt.PrintAfterAll)
-      PM.setPrintAfterAll(&std::cerr);
+      PM.setPrintAfterAll(&std::cerr, PO);
     if (Opt.O2)
       PM.add("O2");
     if (!Opt.Passes.empty() && !PM.addPipeline(Opt.Passes, Err)) {

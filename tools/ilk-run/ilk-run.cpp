@@ -130,8 +130,11 @@ static bool comparePipeline(const Module &Before, const Module &After,
       for (size_t K = 0; K < OB.size(); ++K)
         for (int I = 0; I < OB[K].size(); ++I) {
           double A = OB[K](I), B = OA[K](I);
-          double Rel = std::fabs(A - B) /
-                       std::max({1.0, std::fabs(A), std::fabs(B)});
+          // Equal values (infinities included) and two NaNs agree.
+          double Rel = (A == B || (std::isnan(A) && std::isnan(B)))
+                           ? 0.0
+                           : std::fabs(A - B) /
+                                 std::max({1.0, std::fabs(A), std::fabs(B)});
           if (!(Rel <= Worst))
             Worst = std::isnan(Rel) ? INFINITY : Rel;
         }

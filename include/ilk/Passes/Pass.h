@@ -3,6 +3,7 @@
 #define ILK_PASSES_PASS_H
 
 #include "ilk/IR/IR.h"
+#include "ilk/IR/Printer.h"
 #include "ilk/Support/Diagnostics.h"
 
 #include <iosfwd>
@@ -35,7 +36,10 @@ public:
 
   void setVerifyEach(bool V) { VerifyEach = V; }
   /// Prints the module after each pass, with a header line, to \p OS.
-  void setPrintAfterAll(std::ostream *OS) { PrintAfterAll = OS; }
+  void setPrintAfterAll(std::ostream *OS, PrintOptions PO = {}) {
+    PrintAfterAll = OS;
+    DumpOptions = PO;
+  }
 
   LogicalResult run(Module &M, DiagEngine &Diags);
   bool empty() const { return Steps.empty(); }
@@ -48,6 +52,7 @@ private:
   std::vector<Step> Steps;
   bool VerifyEach = true;
   std::ostream *PrintAfterAll = nullptr;
+  PrintOptions DumpOptions;
 };
 
 struct PassInfo {

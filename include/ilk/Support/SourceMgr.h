@@ -11,6 +11,7 @@
 #define ILK_SUPPORT_SOURCEMGR_H
 
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -72,9 +73,10 @@ private:
   Buffer &getBuffer(uint32_t File);
   void indexLines(Buffer &B);
 
-  std::vector<std::string> Names;
+  // Deques: naming a new file must not move the text a lexer is reading.
+  std::deque<std::string> Names;
   std::unordered_map<std::string, uint32_t> Ids;
-  std::vector<Buffer> Buffers;
+  std::deque<Buffer> Buffers;
   std::vector<uint32_t> Loaded;
 };
 
