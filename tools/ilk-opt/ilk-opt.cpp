@@ -145,6 +145,12 @@ int main(int Argc, char **Argv) {
     unsigned ErrorsBefore = Diags.getNumErrors();
     auto M = parseModule(SM, Diags, Syms, *File, Chunks[C].first,
                          Chunks[C].second);
+    // The printer must reproduce what was parsed, valid or not.
+    if (M && Opt.VerifyRoundTrip &&
+        !checkRoundTrip(*M, printModuleToString(*M, SM, PO), PO, Diags)) {
+      Failed = true;
+      continue;
+    }
     if (!M || failed(verifyModule(*M, Diags))) {
       Failed = true;
       continue;

@@ -1,0 +1,13 @@
+# libFuzzer targets: build with clang and -DILK_BUILD_FUZZERS=ON (see
+# scripts/fuzz.sh). Every library is instrumented for coverage.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "ILK_BUILD_FUZZERS needs clang (CXX=clang++-14)")
+endif()
+
+function(ilk_add_fuzzer name)
+  add_executable(${name} ${ARGN})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(${name} PRIVATE ILKPasses)
+endfunction()
+
+ilk_add_fuzzer(ilk-ir-fuzzer IRFuzzer.cpp)
