@@ -1,2 +1,3 @@
 add_subdirectory(ilk-opt)
 add_subdirectory(ilk-run)
+add_subdirectory(ilk-translate)

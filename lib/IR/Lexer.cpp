@@ -17,34 +17,6 @@ Lexer::Lexer(SourceMgr &SM, DiagEngine &Diags, uint32_t File, size_t Begin,
     : SM(SM), Diags(Diags), File(File), Buf(bufferOf(SM, File)), Pos(Begin),
       End(std::min(End, bufferOf(SM, File).size())) {}
 
-unsigned ilk::validUtf8Length(const std::string &S, size_t P, size_t End) {
-  unsigned char C = S[P];
-  unsigned Len;
-  uint32_t Min;
-  if (C < 0x80)
-    return 1;
-  if ((C & 0xE0) == 0xC0)
-    Len = 2, Min = 0x80;
-  else if ((C & 0xF0) == 0xE0)
-    Len = 3, Min = 0x800;
-  else if ((C & 0xF8) == 0xF0)
-    Len = 4, Min = 0x10000;
-  else
-    return 0;
-  if (P + Len > End)
-    return 0;
-  uint32_t CP = C & (0xFF >> (Len + 1));
-  for (unsigned I = 1; I < Len; ++I) {
-    unsigned char D = S[P + I];
-    if ((D & 0xC0) != 0x80)
-      return 0;
-    CP = (CP << 6) | (D & 0x3F);
-  }
-  if (CP < Min || CP > 0x10FFFF || (CP >= 0xD800 && CP <= 0xDFFF))
-    return 0;
-  return Len;
-}
-
 Token Lexer::make(Tok K, size_t Start, size_t TextStart, size_t TextEnd) {
   Token T;
   T.Kind = K;

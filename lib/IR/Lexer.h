@@ -3,6 +3,7 @@
 #define ILK_LIB_IR_LEXER_H
 
 #include "ilk/Support/Diagnostics.h"
+#include "ilk/Support/Format.h"
 
 #include <string>
 #include <string_view>
@@ -58,9 +59,6 @@ private:
   const std::string &Buf;
   size_t Pos, End;
 };
-
-/// Decodes one UTF-8 sequence at \p P; returns its length, or 0 if invalid.
-unsigned validUtf8Length(const std::string &S, size_t P, size_t End);
 
 } // namespace ilk
 

@@ -16,6 +16,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstring>
 #include <iostream>
 #include <map>
 #include <random>
@@ -27,7 +28,10 @@ struct Options {
   std::vector<std::string> Inputs, Args;
   std::string Function, Q, Qd, Qdd, Passes, CheckPipeline, Samples = "20",
                                                           Seed = "1",
-                                                          Tolerance = "1e-12";
+                                                          Tolerance = "1e-12",
+                                                          Dataset,
+                                                          MaxPosError = "1e-6",
+                                                          MaxRotError = "1e-6";
   bool O2 = false, Split = false;
 };
 
@@ -151,6 +155,86 @@ static bool comparePipeline(const Module &Before, const Module &After,
   return Ok;
 }
 
+/// Compares the pose outputs of \p F with a float32 dataset; prints the
+/// average and largest errors.
+static int compareDataset(const Module &M, const Function &F,
+                          const std::string &Path, double MaxPos,
+                          double MaxRot) {
+  std::string Bytes, Err;
+  if (!readFile(Path, Bytes, Err)) {
+    std::cerr << "ilk-run: error: " << Err << "\n";
+    return 1;
+  }
+  if (F.Args.size() != 1 || !F.Args[0]->Ty.isJState()) {
+    std::cerr << "ilk-run: error: --dataset needs a function of q only\n";
+    return 1;
+  }
+  unsigned Dofs = F.Args[0]->Ty.N, Poses = 0;
+  for (const FuncOutput &O : F.Outputs)
+    Poses += O.Ty.isPose();
+  size_t Record = (Dofs + 12 * Poses) * sizeof(float);
+  if (Poses == 0 || Bytes.empty() || Bytes.size() % Record) {
+    std::cerr << "ilk-run: error: '" << Path << "' is not a dataset of "
+              << Dofs << " joint values and " << Poses << " poses per entry ("
+              << Bytes.size() << " bytes)\n";
+    return 1;
+  }
+  Evaluator E(M);
+  size_t N = Bytes.size() / Record;
+  double SumP = 0, SumR = 0, WorstP = 0, WorstR = 0;
+  size_t WorstAt = 0;
+  for (size_t I = 0; I < N; ++I) {
+    const char *Rec = Bytes.data() + I * Record;
+    auto At = [&](size_t K) {
+      float V;
+      std::memcpy(&V, Rec + K * sizeof(float), sizeof(float));
+      return double(V);
+    };
+    RtValue Q(Dofs, 1);
+    for (unsigned K = 0; K < Dofs; ++K)
+      Q(K) = At(K);
+    std::vector<RtValue> Out;
+    Location L;
+    if (!E.evalFunction(F, {Q}, Out, Err, L)) {
+      std::cerr << "ilk-run: error: " << Err << "\n";
+      return 1;
+    }
+    size_t K = Dofs;
+    for (size_t O = 0; O < Out.size(); ++O) {
+      if (!F.Outputs[O].Ty.isPose())
+        continue;
+      Eigen::Vector3d P(At(K), At(K + 1), At(K + 2));
+      Eigen::Matrix3d R;
+      for (int J = 0; J < 9; ++J)
+        R(J / 3, J % 3) = At(K + 3 + J);
+      K += 12;
+      double Ep = (Out[O].block<3, 1>(0, 3) - P).norm();
+      // The angle of the rotation between expected and computed.
+      Eigen::Matrix3d D = R.transpose() * Out[O].topLeftCorner<3, 3>();
+      Eigen::Vector3d W(D(2, 1) - D(1, 2), D(0, 2) - D(2, 0), D(1, 0) - D(0, 1));
+      double Er = std::atan2(W.norm() / 2, (D.trace() - 1) / 2);
+      SumP += Ep;
+      SumR += Er;
+      if (Ep > WorstP || Er > WorstR)
+        WorstAt = I;
+      WorstP = std::max(WorstP, Ep);
+      WorstR = std::max(WorstR, Er);
+    }
+  }
+  size_t Cmp = N * Poses;
+  std::cout << "entries: " << N << "\nposition error: average "
+            << formatDouble(SumP / Cmp) << " max " << formatDouble(WorstP)
+            << " m\norientation error: average " << formatDouble(SumR / Cmp)
+            << " max " << formatDouble(WorstR) << " rad\n";
+  if (WorstP > MaxPos || WorstR > MaxRot) {
+    std::cerr << "ilk-run: error: dataset entry " << WorstAt
+              << " is off by more than the allowed " << MaxPos << " m / "
+              << MaxRot << " rad\n";
+    return 1;
+  }
+  return 0;
+}
+
 int main(int Argc, char **Argv) {
   Options Opt;
   ArgParser P("ilk-run", "Evaluate an ILK function and print its outputs");
@@ -176,6 +260,14 @@ int main(int Argc, char **Argv) {
   P.addOption("--tolerance", Opt.Tolerance, "<x>",
               "Allowed relative difference for --check-pipeline (default "
               "1e-12, relative to max(1, |value|))");
+  P.addOption("--dataset", Opt.Dataset, "<file>",
+              "Compare the function's pose outputs with a dataset of float32 "
+              "records (q, then position and row-major rotation of each "
+              "pose output), the original tools' binary format");
+  P.addOption("--max-position-error", Opt.MaxPosError, "<m>",
+              "Largest position error allowed by --dataset (default 1e-6)");
+  P.addOption("--max-orientation-error", Opt.MaxRotError, "<rad>",
+              "Largest orientation error allowed by --dataset (default 1e-6)");
   P.addFlag("--split-input-file", Opt.Split,
             "Treat '// -----' chunks as separate modules (with "
             "--check-pipeline)");
@@ -253,6 +345,14 @@ int main(int Argc, char **Argv) {
         Msg += "; did you mean '" + Near + "'?";
       return Fail(Msg);
     }
+  }
+
+  if (!Opt.Dataset.empty()) {
+    auto MP = parseDouble(Opt.MaxPosError), MR = parseDouble(Opt.MaxRotError);
+    if (!MP || !MR)
+      return Fail("--max-position-error and --max-orientation-error need "
+                  "numbers");
+    return compareDataset(*M, *F, Opt.Dataset, *MP, *MR);
   }
 
   std::map<std::string, std::string> Given;

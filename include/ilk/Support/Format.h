@@ -32,6 +32,10 @@ std::string closestMatch(std::string_view Name,
 /// Splits on \p Sep, keeping empty fields.
 std::vector<std::string> splitString(std::string_view S, char Sep);
 
+/// Length of the valid UTF-8 sequence starting at \p P (before \p End), or 0
+/// if the bytes there are not valid UTF-8.
+unsigned validUtf8Length(const std::string &S, size_t P, size_t End);
+
 bool isIdentifierStart(char C);
 bool isIdentifierChar(char C);
 bool isIdentifier(std::string_view S);

@@ -1,0 +1,34 @@
+//===- Frontend.h - Robot model + query -> ILK in one call ------*- C++ -*-===//
+#ifndef ILK_PARSE_FRONTEND_H
+#define ILK_PARSE_FRONTEND_H
+
+#include "ilk/IR/IR.h"
+#include "ilk/Parse/KinDSL.h"
+#include "ilk/Parse/Query.h"
+
+#include <memory>
+#include <optional>
+
+namespace ilk {
+
+struct ImportOptions {
+  std::string ModelPath;
+  enum class Format { Auto, KinDSL, URDF } ModelFormat = Format::Auto;
+  std::string QueryPath; ///< empty: the default query
+  ParamSet Params;
+};
+
+/// Reads a robot model; the format comes from the option or the extension
+/// (.urdf, else KinDSL).
+std::optional<RobotModel> loadRobotModel(const ImportOptions &Opts,
+                                         SourceMgr &SM, DiagEngine &Diags);
+
+/// Reads the model and the query and lowers them to a verified ILK module.
+/// \p ModelOut receives the robot model when not null.
+std::unique_ptr<Module> importRobot(const ImportOptions &Opts, SourceMgr &SM,
+                                    DiagEngine &Diags, SymbolTable &Syms,
+                                    RobotModel *ModelOut = nullptr);
+
+} // namespace ilk
+
+#endif // ILK_PARSE_FRONTEND_H

@@ -1,0 +1,75 @@
+//===- Query.h - What solvers to generate -----------------------*- C++ -*-===//
+//
+// A query names a robot and lists solvers: forward ("sweeping") solvers with
+// pose, velocity, acceleration and Jacobian outputs of frame pairs, and
+// inverse kinematics solvers. Two syntaxes produce it: the query language of
+// the seed (`.dtdsl`) and the YAML format of the newer generator; see
+// docs/Frontend.md.
+//
+//===----------------------------------------------------------------------===//
+#ifndef ILK_PARSE_QUERY_H
+#define ILK_PARSE_QUERY_H
+
+#include "ilk/Support/Diagnostics.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ilk {
+
+struct FrameRef {
+  std::string Name; ///< as written
+  Location Loc;
+};
+
+struct FramePair {
+  FrameRef Target, Ref;
+  /// Coordinate frame (`in C`); empty means the default.
+  FrameRef Coord;
+  /// The default coordinate frame is the target instead of the reference
+  /// (YAML velocities of the original generator).
+  bool DefaultCoordIsTarget = false;
+  /// A YAML `cframe` that names no frame (kept for the warning).
+  std::string UnusedCoord;
+  Location Loc;
+};
+
+struct SolverOutput {
+  enum Kind { Pose, Velocity, Acceleration, Jacobian } K;
+  FramePair Frames;
+};
+
+struct SolverSpec {
+  enum Kind { Forward, Inverse } K = Forward;
+  std::string Name;
+  Location Loc;
+  std::vector<SolverOutput> Outputs; ///< forward solvers
+  enum Level { Velocity, Position } IKLevel = Position;
+  enum Space { Linear, Angular, Full } IKSpace = Full;
+  FramePair IKFrames; ///< inverse solvers
+};
+
+struct Query {
+  std::string Robot;
+  Location RobotLoc;
+  bool HasFramesBlock = false;
+  std::vector<FrameRef> DeclaredFrames;
+  std::vector<SolverSpec> Solvers;
+};
+
+/// Parses the query language of the seed (.dtdsl).
+std::optional<Query> parseQueryDSL(SourceMgr &SM, DiagEngine &Diags,
+                                   uint32_t File);
+/// Parses a YAML query.
+std::optional<Query> parseQueryYAML(SourceMgr &SM, DiagEngine &Diags,
+                                    uint32_t File);
+/// Picks the syntax from the file name (.yaml/.yml) or the first word.
+std::optional<Query> parseQuery(SourceMgr &SM, DiagEngine &Diags,
+                                uint32_t File);
+
+const char *getOutputKindName(SolverOutput::Kind K);
+
+} // namespace ilk
+
+#endif // ILK_PARSE_QUERY_H

@@ -1,0 +1,121 @@
+//===- RobotModel.h - A robot's links, joints and frames --------*- C++ -*-===//
+//
+// What the front ends produce (KinDSL, URDF) and the lowering and exporters
+// read: a kinematic tree of links connected by joints, with user frames on
+// links and inertia kept for the exporters. Conventions:
+//  - a joint's origin is the pose of its joint frame relative to the parent
+//    link frame; the joint moves the child link frame about/along its axis,
+//    expressed in the joint frame; at position 0 the two frames coincide;
+//  - a user frame's pose is relative to its link frame.
+//
+//===----------------------------------------------------------------------===//
+#ifndef ILK_PARSE_ROBOTMODEL_H
+#define ILK_PARSE_ROBOTMODEL_H
+
+#include "ilk/Support/Diagnostics.h"
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace ilk {
+
+/// A rigid transform: the pose of a frame relative to another.
+struct RigidPose {
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d P = Eigen::Vector3d::Zero();
+};
+
+/// T(t) * Rx(rx) * Ry(ry) * Rz(rz): KinDSL's translation then intrinsic X-Y-Z
+/// rotations, with exact values at multiples of pi/2.
+RigidPose poseFromKinDSL(const double T[3], const double R[3]);
+/// URDF `origin xyz rpy`: extrinsic roll-pitch-yaw, R = Rz(y) Ry(p) Rx(r).
+RigidPose poseFromURDF(const double Xyz[3], const double Rpy[3]);
+
+struct InertiaSpec {
+  bool Present = false;
+  double Mass = 0;
+  Eigen::Vector3d CoM = Eigen::Vector3d::Zero();
+  /// KinDSL moments: Ix, Iy, Iz and the products Ixy, Ixz, Iyz (the inertia
+  /// tensor's off-diagonal elements with opposite sign), in RefFrame (empty:
+  /// the link frame) about its origin.
+  double Ix = 0, Iy = 0, Iz = 0, Ixy = 0, Ixz = 0, Iyz = 0;
+  std::string RefFrame;
+  Location Loc;
+};
+
+struct UserFrame {
+  std::string Name;
+  RigidPose Pose; ///< relative to the link frame
+  Location Loc;
+};
+
+struct Link {
+  std::string Name;
+  int Id = 0; ///< the numbering scheme: 0 for the base
+  Location Loc;
+  InertiaSpec Inertia;
+  std::vector<UserFrame> Frames;
+  int ParentJoint = -1;
+  std::vector<int> ChildJoints;
+};
+
+enum class ModelJointKind { Revolute, Prismatic, Fixed };
+
+struct ModelJoint {
+  std::string Name;
+  ModelJointKind Kind = ModelJointKind::Revolute;
+  Location Loc;
+  int Parent = -1, Child = -1; ///< link indices
+  RigidPose Origin;            ///< joint frame relative to the parent link
+  Eigen::Vector3d Axis = Eigen::Vector3d::UnitZ(); ///< unit, joint frame
+  bool HasLimits = false;
+  double Lower = 0, Upper = 0, Velocity = 0, Effort = 0;
+  /// Mimic joints (URDF): q = Multiplier * q[MimicOf] + Offset.
+  int MimicOf = -1;
+  double MimicMultiplier = 1, MimicOffset = 0;
+  /// Index in the joint-state vector; -1 for fixed and mimic joints.
+  int Coord = -1;
+};
+
+/// A named frame of the model, as queries name it.
+struct ModelFrame {
+  enum Kind { LinkFrame, JointFrame, User } K;
+  std::string Name;
+  std::vector<std::string> Aliases; ///< other accepted spellings
+  int Link = -1;                    ///< link of a link or user frame
+  int Joint = -1;                   ///< joint of a joint frame
+  int UserIndex = -1;               ///< index in Links[Link].Frames
+  Location Loc;
+};
+
+struct RobotModel {
+  enum class Format { KinDSL, URDF };
+  std::string Name;
+  Location Loc;
+  Format Source = Format::KinDSL;
+  bool FloatingBase = false;
+  std::vector<Link> Links; ///< Links[0] is the base (root)
+  std::vector<ModelJoint> Joints;
+  std::vector<ModelFrame> Frames; ///< filled by computeFrames()
+
+  int findLink(const std::string &N) const;
+  int findJoint(const std::string &N) const;
+  /// Number of joint-state coordinates.
+  unsigned getNumDofs() const;
+  /// Joints in coordinate order (the layout of q).
+  std::vector<int> getCoordJoints() const;
+  /// Names every frame: KinDSL models name link and joint frames `fr_<x>`
+  /// (bare names accepted too), URDF models by the bare link and joint names
+  /// (`fr_<x>` accepted); a joint frame whose name a link frame already has
+  /// becomes `j_<joint>`. Reports user frames whose names collide.
+  bool computeFrames(DiagEngine *Diags);
+  /// Looks up a frame by name or alias; -1 if none.
+  int findFrame(const std::string &N) const;
+  /// Every accepted frame spelling, for suggestions.
+  std::vector<std::string> getFrameSpellings() const;
+};
+
+} // namespace ilk
+
+#endif // ILK_PARSE_ROBOTMODEL_H

@@ -1,0 +1,52 @@
+//===- Frontend.cpp - Robot model + query -> ILK in one call --------------===//
+#include "ilk/Parse/Frontend.h"
+#include "ilk/IR/Verifier.h"
+#include "ilk/Parse/Lowering.h"
+
+using namespace ilk;
+
+std::optional<RobotModel> ilk::loadRobotModel(const ImportOptions &Opts,
+                                              SourceMgr &SM,
+                                              DiagEngine &Diags) {
+  std::string Err;
+  auto File = SM.addFile(Opts.ModelPath, Err);
+  if (!File) {
+    Diags.error(Location()) << Err;
+    return std::nullopt;
+  }
+  return parseKinDSL(SM, Diags, *File, Opts.Params);
+}
+
+std::unique_ptr<Module> ilk::importRobot(const ImportOptions &Opts,
+                                         SourceMgr &SM, DiagEngine &Diags,
+                                         SymbolTable &Syms,
+                                         RobotModel *ModelOut) {
+  auto Model = loadRobotModel(Opts, SM, Diags);
+  if (!Model)
+    return nullptr;
+  std::optional<Query> Q;
+  if (Opts.QueryPath.empty()) {
+    Q = getDefaultQuery(*Model);
+  } else {
+    std::string Err;
+    auto File = SM.addFile(Opts.QueryPath, Err);
+    if (!File) {
+      Diags.error(Location()) << Err;
+      return nullptr;
+    }
+    Q = parseQuery(SM, Diags, *File);
+  }
+  if (!Q)
+    return nullptr;
+  auto M = lowerToILK(*Model, *Q, Syms, Diags);
+  if (!M)
+    return nullptr;
+  if (failed(verifyModule(*M, Diags))) {
+    Diags.error(M->Loc) << "the front end produced invalid ILK (this is a "
+                        << "bug in ILK)";
+    return nullptr;
+  }
+  if (ModelOut)
+    *ModelOut = std::move(*Model);
+  return M;
+}

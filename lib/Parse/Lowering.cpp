@@ -1,0 +1,635 @@
+//===- Lowering.cpp - From a robot and a query to an ILK module -----------===//
+#include "ilk/Parse/Lowering.h"
+#include "ilk/IR/Builder.h"
+#include "ilk/IR/FrameGraph.h"
+#include "ilk/Support/Format.h"
+
+#include <algorithm>
+#include <map>
+
+using namespace ilk;
+
+namespace {
+
+/// A model frame turned into an ILK frame.
+struct FrameFact {
+  int ModelFrame;     ///< index in RobotModel::Frames
+  RigidPose ToParent; ///< rigid pose relative to the parent frame
+  Location Loc;
+};
+
+/// Resolved frames of one output.
+struct Resolved {
+  int A, B, C; ///< ILK frame indices: target, reference, coordinates
+};
+
+class Lowering {
+public:
+  Lowering(const RobotModel &M, const Query &Q, SymbolTable &Syms,
+           DiagEngine &Diags)
+      : RM(M), Q(Q), Syms(Syms), Diags(Diags) {}
+  std::unique_ptr<Module> run();
+
+private:
+  void buildFacts();
+  bool resolve(const FrameRef &R, int &Out);
+  bool resolvePair(const FramePair &P, Resolved &Out);
+  void lowerForward(const std::string &Name, Location Loc,
+                    const std::vector<SolverOutput> &Outs,
+                    const std::vector<Resolved> &Frames);
+
+  const RobotModel &RM;
+  const Query &Q;
+  SymbolTable &Syms;
+  DiagEngine &Diags;
+  std::unique_ptr<Module> IM;
+  std::vector<FrameFact> Facts;
+  std::vector<int> ModelToILK; ///< model frame -> ILK frame
+  std::vector<int> ModelJointToILK;
+  std::unique_ptr<FrameGraph> G;
+  bool Ok = true;
+};
+
+/// Emits the ops of one function, memoizing poses and motions.
+class FunctionBuilder {
+public:
+  FunctionBuilder(Module &M, const FrameGraph &G,
+                  const std::vector<FrameFact> &Facts, Function &F)
+      : M(M), G(G), Facts(Facts), F(F) {}
+
+  Value *Q = nullptr, *Qd = nullptr, *Qdd = nullptr;
+  Location Loc; ///< where ops built now come from
+
+  Value *pose(int A, int B);
+  Value *jacobian(int A, int B, int C);
+  /// Twist and (if WithAccel) acceleration of A wrt B, at A in C.
+  std::pair<Value *, Value *> motion(int A, int B, int C, bool WithAccel);
+
+private:
+  Symbol sym(int Frame) const { return M.Frames[Frame].Name; }
+  std::string name(int Frame) const { return M.str(sym(Frame)); }
+  Value *emit(std::unique_ptr<Op> O, const std::string &Hint = "") {
+    if (!Hint.empty())
+      O->Result.Name = M.getSymbols().intern(Hint);
+    return F.append(std::move(O))->getResult();
+  }
+  Value *constPose(int A, int B, const RigidPose &P, Location L);
+  Value *prim(int From, int To);
+  Type poseType(int A, int B) const { return Type::pose(sym(A), sym(B)); }
+  Type motionType(TypeKind K, int A, int B, int P, int C) const {
+    return Type::motion(K, sym(A), sym(B), sym(P), sym(C));
+  }
+
+  Module &M;
+  const FrameGraph &G;
+  const std::vector<FrameFact> &Facts;
+  Function &F;
+  std::map<std::pair<int, int>, Value *> Poses;
+  std::map<std::tuple<int, int, bool>, std::pair<Value *, Value *>> Bodies;
+};
+
+} // namespace
+
+Value *FunctionBuilder::constPose(int A, int B, const RigidPose &P,
+                                  Location L) {
+  std::vector<double> N;
+  for (int R = 0; R < 3; ++R) {
+    for (int C = 0; C < 3; ++C)
+      N.push_back(P.R(R, C));
+    N.push_back(P.P(R));
+  }
+  return emit(makeConst(poseType(A, B), N, L), name(A) + "__" + name(B));
+}
+
+Value *FunctionBuilder::prim(int From, int To) {
+  auto Key = std::make_pair(From, To);
+  auto It = Poses.find(Key);
+  if (It != Poses.end())
+    return It->second;
+  bool Up = M.Frames[From].Parent == To; // From is the child
+  int Child = Up ? From : To;
+  const Frame &CF = M.Frames[Child];
+  Location L = Facts[Child].Loc;
+  Value *V;
+  if (CF.Joint >= 0) {
+    auto O = makeOp(OpKind::PoseJoint, poseType(From, To), {Q}, L);
+    O->Sym = M.Joints[CF.Joint].Name;
+    V = emit(std::move(O), name(From) + "__" + name(To));
+  } else if (Up) {
+    V = constPose(From, To, Facts[Child].ToParent, L);
+  } else {
+    RigidPose Inv;
+    Inv.R = Facts[Child].ToParent.R.transpose();
+    Inv.P = -(Inv.R * Facts[Child].ToParent.P);
+    V = constPose(From, To, Inv, L);
+  }
+  Poses[Key] = V;
+  return V;
+}
+
+Value *FunctionBuilder::pose(int A, int B) {
+  auto Key = std::make_pair(A, B);
+  auto It = Poses.find(Key);
+  if (It != Poses.end())
+    return It->second;
+  if (A == B) {
+    Value *I = constPose(A, A, RigidPose(), Loc);
+    Poses[Key] = I;
+    return I;
+  }
+  // pose(f_k wrt B) = pose(f_k wrt f_k+1) o pose(f_k+1 wrt B), built from
+  // the nearest frame on the path whose pose wrt B is already known.
+  std::vector<FrameGraph::Step> Path = G.getPath(A, B);
+  size_t Known = Path.size(); // index of the first frame with a known pose
+  Value *Acc = nullptr;
+  for (size_t K = 1; K < Path.size(); ++K) {
+    auto Hit = Poses.find({Path[K].From, B});
+    if (Hit != Poses.end()) {
+      Known = K;
+      Acc = Hit->second;
+      break;
+    }
+  }
+  if (!Acc) {
+    Known = Path.size() - 1;
+    Acc = prim(Path[Known].From, B);
+  }
+  for (size_t K = Known; K-- > 0;) {
+    int From = Path[K].From;
+    auto O = makeOp(OpKind::PoseCompose, poseType(From, B),
+                    {prim(From, Path[K].To), Acc}, Loc);
+    Acc = emit(std::move(O), name(From) + "__" + name(B));
+    Poses[{From, B}] = Acc;
+  }
+  return Acc;
+}
+
+Value *FunctionBuilder::jacobian(int A, int B, int C) {
+  Type ColTy = motionType(TypeKind::Twist, A, B, A, C);
+  std::vector<std::pair<uint32_t, Value *>> Cols;
+  for (const FrameGraph::Step &S : G.getJointSteps(A, B)) {
+    int Jf = G.getJointFrame(S.Joint);
+    Value *Tj = pose(Jf, C);
+    Value *Tp = pose(A, C);
+    auto O = makeOp(OpKind::JacCol, ColTy, {Tj, Tp}, Loc);
+    O->Sym = M.Joints[S.Joint].Name;
+    O->Ints.push_back(S.Polarity);
+    Cols.push_back({M.Joints[S.Joint].Coord, emit(std::move(O))});
+  }
+  std::stable_sort(Cols.begin(), Cols.end(),
+                   [](const auto &X, const auto &Y) { return X.first < Y.first; });
+  std::vector<Value *> Merged;
+  for (size_t I = 0; I < Cols.size(); ++I) {
+    if (I && Cols[I].first == Cols[I - 1].first) {
+      // Joints sharing a coordinate (mimic joints) add up in one column.
+      Merged.back() = emit(
+          makeOp(OpKind::TwistSum, ColTy, {Merged.back(), Cols[I].second}, Loc));
+      continue;
+    }
+    Merged.push_back(Cols[I].second);
+  }
+  Type JT = Type::jac(Merged.size(), sym(A), sym(B), sym(A), sym(C));
+  return emit(makeOp(OpKind::JacMake, JT, Merged, Loc),
+              "J_" + name(A) + "_" + name(B));
+}
+
+std::pair<Value *, Value *> FunctionBuilder::motion(int A, int B, int C,
+                                                    bool WithAccel) {
+  // The body motion of A wrt B, at A in A, propagated from B outwards.
+  auto Key = std::make_tuple(A, B, WithAccel);
+  std::pair<Value *, Value *> Body;
+  auto It = Bodies.find(Key);
+  if (It != Bodies.end()) {
+    Body = It->second;
+  } else {
+    Value *V = nullptr, *Acc = nullptr;
+    int Target = B; // frame naming the body V describes
+    for (const FrameGraph::Step &S : G.getPath(B, A)) {
+      Value *Vt = nullptr, *At = nullptr;
+      if (V) {
+        Value *T = prim(S.From, S.To);
+        int Named = S.Joint < 0 ? S.To : Target;
+        Vt = emit(makeOp(OpKind::TwistTransport,
+                         motionType(TypeKind::Twist, Named, B, S.To, S.To),
+                         {T, V}, Loc));
+        if (WithAccel)
+          At = emit(makeOp(OpKind::AccelTransport,
+                           motionType(TypeKind::Accel, Named, B, S.To, S.To),
+                           {T, Acc, V}, Loc));
+      }
+      if (S.Joint < 0) {
+        V = Vt, Acc = At;
+        if (V)
+          Target = S.To;
+        continue;
+      }
+      Symbol J = M.Joints[S.Joint].Name;
+      auto JO = makeOp(OpKind::TwistJoint,
+                       motionType(TypeKind::Twist, S.To, S.From, S.To, S.To),
+                       {Qd}, Loc);
+      JO->Sym = J;
+      Value *Vj = emit(std::move(JO));
+      Value *Aj = nullptr;
+      if (WithAccel) {
+        auto AO = makeOp(OpKind::AccelJoint,
+                         motionType(TypeKind::Accel, S.To, S.From, S.To, S.To),
+                         {Qdd}, Loc);
+        AO->Sym = J;
+        Aj = emit(std::move(AO));
+      }
+      if (!V) {
+        V = Vj, Acc = Aj;
+      } else {
+        V = emit(makeOp(OpKind::TwistAdd,
+                        motionType(TypeKind::Twist, S.To, B, S.To, S.To),
+                        {Vj, Vt}, Loc));
+        if (WithAccel)
+          Acc = emit(makeOp(OpKind::AccelAdd,
+                            motionType(TypeKind::Accel, S.To, B, S.To, S.To),
+                            {Aj, At, Vj, Vt}, Loc));
+      }
+      Target = S.To;
+    }
+    if (!V) {
+      // Nothing moves A relative to B.
+      V = emit(makeConst(motionType(TypeKind::Twist, A, B, A, A),
+                         std::vector<double>(6, 0.0), Loc));
+      if (WithAccel)
+        Acc = emit(makeConst(motionType(TypeKind::Accel, A, B, A, A),
+                             std::vector<double>(6, 0.0), Loc));
+    }
+    Body = {V, Acc};
+    Bodies[Key] = Body;
+  }
+  if (C == A)
+    return Body;
+  Value *R = pose(A, C);
+  Value *V = emit(makeOp(OpKind::TwistRotate,
+                         motionType(TypeKind::Twist, A, B, A, C), {R, Body.first},
+                         Loc));
+  Value *Acc = nullptr;
+  if (WithAccel)
+    Acc = emit(makeOp(OpKind::AccelRotate,
+                      motionType(TypeKind::Accel, A, B, A, C),
+                      {R, Body.second}, Loc));
+  return {V, Acc};
+}
+
+void Lowering::buildFacts() {
+  IM->Name = Syms.intern(RM.Name);
+  IM->Loc = RM.Loc;
+  ModelToILK.assign(RM.Frames.size(), -1);
+  ModelJointToILK.assign(RM.Joints.size(), -1);
+  // Movable joints, in coordinate order, mimic joints after their master.
+  std::vector<int> Order = RM.getCoordJoints();
+  for (size_t J = 0; J < RM.Joints.size(); ++J)
+    if (RM.Joints[J].Kind != ModelJointKind::Fixed && RM.Joints[J].Coord < 0)
+      Order.push_back(int(J));
+  for (int J : Order) {
+    const ModelJoint &MJ = RM.Joints[J];
+    Joint IJ;
+    IJ.Name = Syms.intern(MJ.Name);
+    IJ.Kind = MJ.Kind == ModelJointKind::Prismatic ? JointKind::Prismatic
+                                                   : JointKind::Revolute;
+    if (MJ.MimicOf >= 0) {
+      IJ.Coord = uint32_t(RM.Joints[MJ.MimicOf].Coord);
+      IJ.Scale = MJ.MimicMultiplier;
+      IJ.Offset = MJ.MimicOffset;
+    } else {
+      IJ.Coord = uint32_t(MJ.Coord);
+    }
+    for (int K = 0; K < 3; ++K)
+      IJ.Axis[K] = MJ.Axis(K);
+    IJ.HasLimits = MJ.HasLimits;
+    IJ.Lower = MJ.Lower;
+    IJ.Upper = MJ.Upper;
+    IJ.Loc = MJ.Loc;
+    ModelJointToILK[J] = int(IM->Joints.size());
+    IM->Joints.push_back(IJ);
+  }
+  // Frames depth-first from the base: link, its user frames, then for each
+  // child joint the joint frame and the child's subtree.
+  std::vector<int> LinkFrame(RM.Links.size(), -1), JointFrame(RM.Joints.size(), -1);
+  std::vector<std::vector<int>> UserFrames(RM.Links.size());
+  for (size_t I = 0; I < RM.Frames.size(); ++I) {
+    const ModelFrame &MF = RM.Frames[I];
+    if (MF.K == ModelFrame::LinkFrame)
+      LinkFrame[MF.Link] = int(I);
+    else if (MF.K == ModelFrame::JointFrame)
+      JointFrame[MF.Joint] = int(I);
+    else
+      UserFrames[MF.Link].push_back(int(I));
+  }
+  auto Add = [&](int MF, int Parent, int Joint, const RigidPose &P, Location L) {
+    Frame F;
+    F.Name = Syms.intern(RM.Frames[MF].Name);
+    F.Parent = Parent;
+    F.Joint = Joint;
+    F.Loc = L;
+    ModelToILK[MF] = int(IM->Frames.size());
+    IM->Frames.push_back(F);
+    Facts.push_back({MF, P, L});
+    return int(IM->Frames.size()) - 1;
+  };
+  std::vector<std::pair<int, int>> Stack; // (link, its ILK frame)
+  Stack.push_back({0, Add(LinkFrame[0], -1, -1, RigidPose(), RM.Links[0].Loc)});
+  while (!Stack.empty()) {
+    auto [L, LF] = Stack.back();
+    Stack.pop_back();
+    for (int U : UserFrames[L]) {
+      const ModelFrame &MF = RM.Frames[U];
+      const UserFrame &UF = RM.Links[L].Frames[MF.UserIndex];
+      Add(U, LF, -1, UF.Pose, UF.Loc);
+    }
+    const std::vector<int> &Kids = RM.Links[L].ChildJoints;
+    std::vector<std::pair<int, int>> Next;
+    for (int J : Kids) {
+      const ModelJoint &MJ = RM.Joints[J];
+      int JF = Add(JointFrame[J], LF, -1, MJ.Origin, MJ.Loc);
+      int CF = Add(LinkFrame[MJ.Child], JF, ModelJointToILK[J], RigidPose(),
+                   MJ.Loc);
+      Next.push_back({MJ.Child, CF});
+    }
+    // Depth-first in declaration order.
+    for (auto It = Next.rbegin(); It != Next.rend(); ++It)
+      Stack.push_back(*It);
+  }
+  IM->reindex();
+  G = std::make_unique<FrameGraph>(*IM);
+}
+
+bool Lowering::resolve(const FrameRef &R, int &Out) {
+  int MF = RM.findFrame(R.Name);
+  if (MF < 0) {
+    auto E = Diags.error(R.Loc);
+    E << "unknown frame '" << R.Name << "' in robot '" << RM.Name << "'";
+    std::string Near = closestMatch(R.Name, RM.getFrameSpellings());
+    if (!Near.empty())
+      E << "; did you mean '" << Near << "'?";
+    Ok = false;
+    return false;
+  }
+  if (Q.HasFramesBlock) {
+    bool Declared = false;
+    for (const FrameRef &D : Q.DeclaredFrames)
+      Declared |= RM.findFrame(D.Name) == MF;
+    if (!Declared) {
+      auto E = Diags.error(R.Loc);
+      E << "frame '" << R.Name << "' is not declared in the Frames block";
+      E.attachNote(Q.DeclaredFrames.empty() ? Q.RobotLoc
+                                            : Q.DeclaredFrames.front().Loc)
+          << "add it here";
+      Ok = false;
+      return false;
+    }
+  }
+  Out = ModelToILK[MF];
+  return true;
+}
+
+bool Lowering::resolvePair(const FramePair &P, Resolved &Out) {
+  if (!resolve(P.Target, Out.A) || !resolve(P.Ref, Out.B))
+    return false;
+  Out.C = P.DefaultCoordIsTarget ? Out.A : Out.B;
+  if (!P.Coord.Name.empty()) {
+    if (P.DefaultCoordIsTarget && RM.findFrame(P.Coord.Name) < 0) {
+      // The original generator required `cframe` but ignored it.
+      Diags.warning(P.Coord.Loc)
+          << "cframe '" << P.Coord.Name << "' is not a frame of robot '"
+          << RM.Name << "'; using the coordinates of the target '"
+          << P.Target.Name << "', as the original generator did";
+      return true;
+    }
+    if (!resolve(P.Coord, Out.C))
+      return false;
+  }
+  return true;
+}
+
+static std::string identifierOf(const std::string &S) {
+  std::string Out;
+  for (char C : S)
+    Out += isIdentifierChar(C) ? C : '_';
+  if (Out.empty() || !isIdentifierStart(Out[0]))
+    Out = "_" + Out;
+  return Out;
+}
+
+void Lowering::lowerForward(const std::string &Name, Location Loc,
+                            const std::vector<SolverOutput> &Outs,
+                            const std::vector<Resolved> &Frames) {
+  auto F = std::make_unique<Function>();
+  F->Name = Syms.intern(Name);
+  F->Loc = Loc;
+  bool NeedQd = false, NeedQdd = false;
+  for (const SolverOutput &O : Outs) {
+    NeedQd |= O.K == SolverOutput::Velocity || O.K == SolverOutput::Acceleration;
+    NeedQdd |= O.K == SolverOutput::Acceleration;
+  }
+  FunctionBuilder B(*IM, *G, Facts, *F);
+  Type JS = Type::jstate(IM->getNumDofs());
+  B.Q = F->addArg(Syms.intern("q"), JS);
+  if (NeedQd)
+    B.Qd = F->addArg(Syms.intern("qd"), JS);
+  if (NeedQdd)
+    B.Qdd = F->addArg(Syms.intern("qdd"), JS);
+  std::vector<Value *> Rets;
+  std::map<std::string, Location> Names;
+  for (size_t I = 0; I < Outs.size(); ++I) {
+    const SolverOutput &O = Outs[I];
+    const Resolved &R = Frames[I];
+    B.Loc = O.Frames.Loc;
+    std::string T = identifierOf(O.Frames.Target.Name);
+    std::string Ref = identifierOf(O.Frames.Ref.Name);
+    std::string Out;
+    FuncOutput FO;
+    FO.Loc = O.Frames.Loc;
+    Symbol SA = IM->Frames[R.A].Name, SB = IM->Frames[R.B].Name,
+           SC = IM->Frames[R.C].Name;
+    Value *V = nullptr;
+    switch (O.K) {
+    case SolverOutput::Pose:
+      Out = T + "__" + Ref;
+      FO.Ty = Type::pose(SA, SB);
+      V = B.pose(R.A, R.B);
+      break;
+    case SolverOutput::Jacobian: {
+      Out = "J_" + T + "_" + Ref;
+      auto Coords = G->getPathCoords(*IM, R.A, R.B);
+      if (Coords.empty()) {
+        Diags.error(O.Frames.Loc)
+            << "no joint moves '" << O.Frames.Target.Name << "' relative to '"
+            << O.Frames.Ref.Name << "', so their Jacobian has no columns";
+        Ok = false;
+        continue;
+      }
+      FO.Ty = Type::jac(Coords.size(), SA, SB, SA, SC);
+      V = B.jacobian(R.A, R.B, R.C);
+      break;
+    }
+    case SolverOutput::Velocity:
+      Out = "v__" + T + "__" + Ref;
+      FO.Ty = Type::twist(SA, SB, SA, SC);
+      V = B.motion(R.A, R.B, R.C, false).first;
+      break;
+    case SolverOutput::Acceleration:
+      Out = "a__" + T + "__" + Ref;
+      FO.Ty = Type::accel(SA, SB, SA, SC);
+      V = B.motion(R.A, R.B, R.C, true).second;
+      break;
+    }
+    if (!O.Frames.Coord.Name.empty() &&
+        R.C != (O.Frames.DefaultCoordIsTarget ? R.A : R.B))
+      Out += "__in__" + identifierOf(O.Frames.Coord.Name);
+    auto [It, New] = Names.emplace(Out, O.Frames.Loc);
+    if (!New) {
+      auto E = Diags.error(O.Frames.Loc);
+      E << "solver '" << Name << "' already has the " << getOutputKindName(O.K)
+        << " output '" << Out << "'";
+      E.attachNote(It->second) << "requested here first";
+      Ok = false;
+      continue;
+    }
+    FO.Name = Syms.intern(Out);
+    F->Outputs.push_back(FO);
+    Rets.push_back(V);
+  }
+  F->append(makeOp(OpKind::Return, Type(), Rets, Loc));
+  IM->Functions.push_back(std::move(F));
+}
+
+std::unique_ptr<Module> Lowering::run() {
+  IM = std::make_unique<Module>(Syms);
+  if (Q.Robot != RM.Name) {
+    auto E = Diags.error(Q.RobotLoc);
+    E << "the query is for robot '" << Q.Robot << "', but the model is robot '"
+      << RM.Name << "'";
+    E.attachNote(RM.Loc) << "the model's robot is named here";
+    return nullptr;
+  }
+  buildFacts();
+  for (const FrameRef &D : Q.DeclaredFrames)
+    if (RM.findFrame(D.Name) < 0) {
+      auto E = Diags.error(D.Loc);
+      E << "unknown frame '" << D.Name << "' in robot '" << RM.Name << "'";
+      std::string Near = closestMatch(D.Name, RM.getFrameSpellings());
+      if (!Near.empty())
+        E << "; did you mean '" << Near << "'?";
+      Ok = false;
+    }
+
+  std::map<std::string, Location> SolverNames;
+  auto Claim = [&](const std::string &N, Location L) {
+    auto [It, New] = SolverNames.emplace(N, L);
+    if (New)
+      return true;
+    auto E = Diags.error(L);
+    E << "duplicate solver name '" << N << "'";
+    E.attachNote(It->second) << "first used here";
+    Ok = false;
+    return false;
+  };
+  for (const SolverSpec &S : Q.Solvers)
+    if (!isIdentifier(S.Name)) {
+      Diags.error(S.Loc) << "solver name '" << S.Name
+                         << "' is not a valid identifier";
+      Ok = false;
+    } else {
+      Claim(S.Name, S.Loc);
+    }
+  if (!Ok)
+    return nullptr;
+
+  // Forward solvers first, in query order.
+  struct FKSpec {
+    std::string Name;
+    std::vector<std::tuple<int, int, int, int>> Key; // kind, A, B, C
+  };
+  std::vector<FKSpec> Specs;
+  for (const SolverSpec &S : Q.Solvers) {
+    if (S.K != SolverSpec::Forward)
+      continue;
+    std::vector<Resolved> Frames(S.Outputs.size());
+    bool Good = true;
+    FKSpec Spec{S.Name, {}};
+    for (size_t I = 0; I < S.Outputs.size(); ++I) {
+      Good &= resolvePair(S.Outputs[I].Frames, Frames[I]);
+      Spec.Key.push_back({S.Outputs[I].K, Frames[I].A, Frames[I].B, Frames[I].C});
+    }
+    if (!Good)
+      continue;
+    lowerForward(S.Name, S.Loc, S.Outputs, Frames);
+    Specs.push_back(Spec);
+  }
+  // Each IK solver needs the pose and Jacobian of its frame pair.
+  for (const SolverSpec &S : Q.Solvers) {
+    if (S.K != SolverSpec::Inverse)
+      continue;
+    Resolved R;
+    if (!resolvePair(S.IKFrames, R))
+      continue;
+    if (G->getPathCoords(*IM, R.A, R.B).empty()) {
+      Diags.error(S.IKFrames.Loc)
+          << "IK solver '" << S.Name << "': no joint moves '"
+          << S.IKFrames.Target.Name << "' relative to '" << S.IKFrames.Ref.Name
+          << "'";
+      Ok = false;
+      continue;
+    }
+    std::vector<std::tuple<int, int, int, int>> Key = {
+        {SolverOutput::Pose, R.A, R.B, R.B},
+        {SolverOutput::Jacobian, R.A, R.B, R.B}};
+    std::string FK;
+    for (const FKSpec &Sp : Specs)
+      if (Sp.Key == Key)
+        FK = Sp.Name;
+    if (FK.empty()) {
+      FK = "fk__" + S.Name;
+      if (!Claim(FK, S.Loc))
+        continue;
+      SolverOutput P{SolverOutput::Pose, S.IKFrames};
+      SolverOutput J{SolverOutput::Jacobian, S.IKFrames};
+      P.Frames.Coord = J.Frames.Coord = FrameRef();
+      lowerForward(FK, S.Loc, {P, J}, {R, R});
+      Specs.push_back({FK, Key});
+    }
+    Diags.warning(S.Loc) << "IK solver '" << S.Name
+                         << "' is not supported yet; only its forward "
+                         << "kinematics '" << FK << "' is generated";
+  }
+  if (!Ok)
+    return nullptr;
+  return std::move(IM);
+}
+
+std::unique_ptr<Module> ilk::lowerToILK(const RobotModel &M, const Query &Q,
+                                        SymbolTable &Syms, DiagEngine &Diags) {
+  return Lowering(M, Q, Syms, Diags).run();
+}
+
+Query ilk::getDefaultQuery(const RobotModel &M) {
+  Query Q;
+  Q.Robot = M.Name;
+  Q.RobotLoc = M.Loc;
+  int Last = 0;
+  for (size_t L = 0; L < M.Links.size(); ++L)
+    if (M.Links[L].Id > M.Links[Last].Id)
+      Last = int(L);
+  auto Name = [&](int L) {
+    for (const ModelFrame &F : M.Frames)
+      if (F.K == ModelFrame::LinkFrame && F.Link == L)
+        return F.Name;
+    return M.Links[L].Name;
+  };
+  SolverSpec S;
+  S.Name = "fk";
+  S.Loc = M.Loc;
+  SolverOutput O;
+  O.K = SolverOutput::Pose;
+  O.Frames.Target = {Name(Last), M.Links[Last].Loc};
+  O.Frames.Ref = {Name(0), M.Links[0].Loc};
+  O.Frames.Loc = M.Loc;
+  S.Outputs.push_back(O);
+  Q.Solvers.push_back(S);
+  return Q;
+}
