@@ -669,7 +669,7 @@ ilk::splitInputChunks(const std::string &Text) {
       Line.remove_prefix(1);
     if (Line == "// -----") {
       Out.push_back({Start, LineStart});
-      Start = LineEnd;
+      Start = Nl == std::string::npos ? Text.size() : Nl + 1;
     }
     if (Nl == std::string::npos)
       break;

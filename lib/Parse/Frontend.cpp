@@ -17,6 +17,18 @@ std::optional<RobotModel> ilk::loadRobotModel(const ImportOptions &Opts,
   return parseKinDSL(SM, Diags, *File, Opts.Params);
 }
 
+std::unique_ptr<Module> ilk::lowerAndVerify(const RobotModel &Model,
+                                            const Query &Q, SymbolTable &Syms,
+                                            DiagEngine &Diags) {
+  auto M = lowerToILK(Model, Q, Syms, Diags);
+  if (M && failed(verifyModule(*M, Diags))) {
+    Diags.error(M->Loc) << "the front end produced invalid ILK (this is a "
+                        << "bug in ILK)";
+    return nullptr;
+  }
+  return M;
+}
+
 std::unique_ptr<Module> ilk::importRobot(const ImportOptions &Opts,
                                          SourceMgr &SM, DiagEngine &Diags,
                                          SymbolTable &Syms,
@@ -38,14 +50,9 @@ std::unique_ptr<Module> ilk::importRobot(const ImportOptions &Opts,
   }
   if (!Q)
     return nullptr;
-  auto M = lowerToILK(*Model, *Q, Syms, Diags);
+  auto M = lowerAndVerify(*Model, *Q, Syms, Diags);
   if (!M)
     return nullptr;
-  if (failed(verifyModule(*M, Diags))) {
-    Diags.error(M->Loc) << "the front end produced invalid ILK (this is a "
-                        << "bug in ILK)";
-    return nullptr;
-  }
   if (ModelOut)
     *ModelOut = std::move(*Model);
   return M;

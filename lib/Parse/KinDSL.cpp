@@ -160,8 +160,8 @@ struct RawJoint {
 class KinDSLParser {
 public:
   KinDSLParser(SourceMgr &SM, DiagEngine &Diags, uint32_t File,
-               const ParamSet &P)
-      : Diags(Diags), Lex(SM, Diags, File), Params(P) {}
+               const ParamSet &P, size_t Begin, size_t End)
+      : Diags(Diags), Lex(SM, Diags, File, Begin, End), Params(P) {}
 
   std::optional<RobotModel> run();
 
@@ -1015,6 +1015,7 @@ bool KinDSLParser::build(RobotModel &M) {
 }
 
 std::optional<RobotModel> ilk::parseKinDSL(SourceMgr &SM, DiagEngine &Diags,
-                                           uint32_t File, const ParamSet &P) {
-  return KinDSLParser(SM, Diags, File, P).run();
+                                           uint32_t File, const ParamSet &P,
+                                           size_t Begin, size_t End) {
+  return KinDSLParser(SM, Diags, File, P, Begin, End).run();
 }

@@ -501,10 +501,8 @@ void Lowering::lowerForward(const std::string &Name, Location Loc,
 std::unique_ptr<Module> Lowering::run() {
   IM = std::make_unique<Module>(Syms);
   if (Q.Robot != RM.Name) {
-    auto E = Diags.error(Q.RobotLoc);
-    E << "the query is for robot '" << Q.Robot << "', but the model is robot '"
-      << RM.Name << "'";
-    E.attachNote(RM.Loc) << "the model's robot is named here";
+    Diags.error(Q.RobotLoc) << "the query is for robot '" << Q.Robot
+                            << "', but the model is robot '" << RM.Name << "'";
     return nullptr;
   }
   buildFacts();

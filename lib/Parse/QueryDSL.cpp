@@ -21,8 +21,9 @@ using namespace ilk;
 namespace {
 class QueryParser {
 public:
-  QueryParser(SourceMgr &SM, DiagEngine &Diags, uint32_t File)
-      : Diags(Diags), Lex(SM, Diags, File) {}
+  QueryParser(SourceMgr &SM, DiagEngine &Diags, uint32_t File, size_t Begin,
+              size_t End)
+      : Diags(Diags), Lex(SM, Diags, File, Begin, End) {}
   std::optional<Query> run();
 
 private:
@@ -200,8 +201,9 @@ std::optional<Query> QueryParser::run() {
 }
 
 std::optional<Query> ilk::parseQueryDSL(SourceMgr &SM, DiagEngine &Diags,
-                                        uint32_t File) {
-  return QueryParser(SM, Diags, File).run();
+                                        uint32_t File, size_t Begin,
+                                        size_t End) {
+  return QueryParser(SM, Diags, File, Begin, End).run();
 }
 
 const char *ilk::getOutputKindName(SolverOutput::Kind K) {
@@ -219,20 +221,20 @@ const char *ilk::getOutputKindName(SolverOutput::Kind K) {
 }
 
 std::optional<Query> ilk::parseQuery(SourceMgr &SM, DiagEngine &Diags,
-                                     uint32_t File) {
+                                     uint32_t File, size_t Begin, size_t End) {
   const std::string &Name = SM.getFileName(File);
   auto EndsWith = [&](const char *S) {
     size_t L = std::char_traits<char>::length(S);
     return Name.size() >= L && Name.compare(Name.size() - L, L, S) == 0;
   };
   if (EndsWith(".yaml") || EndsWith(".yml"))
-    return parseQueryYAML(SM, Diags, File);
+    return parseQueryYAML(SM, Diags, File, Begin, End);
   if (EndsWith(".dtdsl") || EndsWith(".query"))
-    return parseQueryDSL(SM, Diags, File);
+    return parseQueryDSL(SM, Diags, File, Begin, End);
   // Sniff: a YAML query starts with `robot:` (after comments).
   const std::string *T = SM.getText(File);
-  size_t P = 0;
-  while (T && P < T->size()) {
+  size_t P = Begin;
+  while (T && P < std::min(End, T->size())) {
     P = T->find_first_not_of(" \t\r\n", P);
     if (P == std::string::npos)
       break;
@@ -242,8 +244,8 @@ std::optional<Query> ilk::parseQuery(SourceMgr &SM, DiagEngine &Diags,
     }
     if (T->compare(P, 6, "robot:") == 0 || T->compare(P, 8, "solvers:") == 0 ||
         T->compare(P, 3, "---") == 0)
-      return parseQueryYAML(SM, Diags, File);
+      return parseQueryYAML(SM, Diags, File, Begin, End);
     break;
   }
-  return parseQueryDSL(SM, Diags, File);
+  return parseQueryDSL(SM, Diags, File, Begin, End);
 }

@@ -30,16 +30,21 @@ using namespace ilk;
 namespace {
 class YAMLQueryReader {
 public:
-  YAMLQueryReader(SourceMgr &SM, DiagEngine &Diags, uint32_t File)
-      : SM(SM), Diags(Diags), File(File) {}
+  YAMLQueryReader(SourceMgr &SM, DiagEngine &Diags, uint32_t File,
+                  size_t Begin, size_t End)
+      : SM(SM), Diags(Diags), File(File), Begin(Begin), End(End) {
+    // yaml-cpp sees only the chunk; its marks are shifted by the chunk's
+    // first line.
+    LineBase = SM.getLocation(File, Begin).Line - 1;
+  }
   std::optional<Query> run();
 
 private:
   Location at(const YAML::Node &N) {
     YAML::Mark M = N.Mark();
     if (M.line < 0)
-      return Location{File, 1, 1};
-    return Location{File, uint32_t(M.line + 1), uint32_t(M.column + 1)};
+      return Location{File, LineBase + 1, 1};
+    return mark(M);
   }
   bool fail(const YAML::Node &N, const std::string &Msg) {
     Diags.error(at(N)) << Msg;
@@ -57,6 +62,14 @@ private:
   SourceMgr &SM;
   DiagEngine &Diags;
   uint32_t File;
+  size_t Begin, End;
+  uint32_t LineBase = 0;
+
+public:
+  Location mark(const YAML::Mark &M) {
+    return Location{File, uint32_t(LineBase + M.line + 1),
+                    uint32_t(M.column + 1)};
+  }
 };
 } // namespace
 
@@ -208,18 +221,19 @@ bool YAMLQueryReader::solver(const YAML::Node &N, Query &Q) {
 
 std::optional<Query> YAMLQueryReader::run() {
   const std::string *Text = SM.getText(File);
+  std::string Chunk;
+  if (Text && Begin < Text->size())
+    Chunk = Text->substr(Begin, std::min(End, Text->size()) - Begin);
   YAML::Node Root;
   try {
-    Root = YAML::Load(Text ? *Text : std::string());
+    Root = YAML::Load(Chunk);
   } catch (const YAML::Exception &E) {
-    Diags.error(Location{File, uint32_t(E.mark.line + 1),
-                         uint32_t(E.mark.column + 1)})
-        << "invalid YAML: " << E.msg;
+    Diags.error(mark(E.mark)) << "invalid YAML: " << E.msg;
     return std::nullopt;
   }
   if (!Root || Root.IsNull()) {
-    Diags.error(Location{File, 1, 1}) << "empty query: expected 'robot:' and "
-                                      << "'solvers:'";
+    Diags.error(Location{File, LineBase + 1, 1})
+        << "empty query: expected 'robot:' and 'solvers:'";
     return std::nullopt;
   }
   if (!keys(Root, {"robot", "solvers"}, "a query"))
@@ -243,13 +257,13 @@ std::optional<Query> YAMLQueryReader::run() {
 }
 
 std::optional<Query> ilk::parseQueryYAML(SourceMgr &SM, DiagEngine &Diags,
-                                         uint32_t File) {
+                                         uint32_t File, size_t Begin,
+                                         size_t End) {
+  YAMLQueryReader R(SM, Diags, File, Begin, End);
   try {
-    return YAMLQueryReader(SM, Diags, File).run();
+    return R.run();
   } catch (const YAML::Exception &E) {
-    Diags.error(Location{File, uint32_t(E.mark.line + 1),
-                         uint32_t(E.mark.column + 1)})
-        << "invalid YAML query: " << E.msg;
+    Diags.error(R.mark(E.mark)) << "invalid YAML query: " << E.msg;
     return std::nullopt;
   }
 }

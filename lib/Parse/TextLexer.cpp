@@ -2,6 +2,7 @@
 #include "TextLexer.h"
 #include "ilk/Support/Format.h"
 
+#include <algorithm>
 #include <cstdio>
 
 using namespace ilk;
@@ -12,8 +13,10 @@ static const std::string &textOf(SourceMgr &SM, uint32_t File) {
   return T ? *T : Empty;
 }
 
-TextLexer::TextLexer(SourceMgr &SM, DiagEngine &Diags, uint32_t File)
-    : SM(SM), Diags(Diags), File(File), Buf(textOf(SM, File)) {
+TextLexer::TextLexer(SourceMgr &SM, DiagEngine &Diags, uint32_t File,
+                     size_t Begin, size_t End)
+    : SM(SM), Diags(Diags), File(File), Buf(textOf(SM, File)),
+      Pos(std::min(Begin, Buf.size())), End(std::min(End, Buf.size())) {
   Cur = lex();
 }
 
@@ -44,7 +47,7 @@ std::string TextLexer::describe(const TextToken &T) const {
 
 TextToken TextLexer::error(size_t At, const std::string &Msg) {
   Diags.error(SM.getLocation(File, At)) << Msg;
-  Pos = Buf.size();
+  Pos = End;
   TextToken T;
   T.K = TextToken::Error;
   T.Offset = At;
@@ -52,7 +55,6 @@ TextToken TextLexer::error(size_t At, const std::string &Msg) {
 }
 
 TextToken TextLexer::lex() {
-  size_t End = Buf.size();
   while (Pos < End) {
     char C = Buf[Pos];
     if (C == ' ' || C == '\t' || C == '\n' || C == '\r' || C == '\f') {

@@ -24,7 +24,9 @@ struct TextToken {
 
 class TextLexer {
 public:
-  TextLexer(SourceMgr &SM, DiagEngine &Diags, uint32_t File);
+  /// Lexes bytes [Begin, End) of \p File.
+  TextLexer(SourceMgr &SM, DiagEngine &Diags, uint32_t File, size_t Begin = 0,
+            size_t End = std::string::npos);
 
   const TextToken &cur() const { return Cur; }
   void consume();
@@ -44,7 +46,7 @@ private:
   DiagEngine &Diags;
   uint32_t File;
   const std::string &Buf;
-  size_t Pos = 0;
+  size_t Pos = 0, End = 0;
   TextToken Cur, Next;
   bool HasNext = false;
 };

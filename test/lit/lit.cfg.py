@@ -8,7 +8,7 @@ config.test_format = lit.formats.ShTest(execute_external=False)
 config.suffixes = [".ilk", ".test", ".kindsl", ".dtdsl", ".yaml"]
 config.test_source_root = os.path.dirname(__file__)
 config.test_exec_root = os.path.join(config.ilk_obj_root, "test", "lit")
-config.excludes = ["Inputs", "CMakeLists.txt", "lit.cfg.py",
+config.excludes = ["Inputs", "tools", "CMakeLists.txt", "lit.cfg.py",
                    "lit.site.cfg.py.in"]
 
 config.environment["PATH"] = os.pathsep.join(
@@ -21,6 +21,9 @@ config.environment["UBSAN_OPTIONS"] = "print_stacktrace=1:halt_on_error=1"
 # Third-party data lives outside the repository (../shared/data); tests that
 # read it say `REQUIRES: shared-data`.
 config.substitutions.append(("%shared", config.shared_data_dir))
+config.substitutions.append(
+    ("%numcheck", "python3 " + os.path.join(config.ilk_src_root, "test", "lit",
+                                            "tools", "numcheck.py")))
 config.substitutions.append(("%src", config.ilk_src_root))
 if os.path.isdir(config.shared_data_dir):
     config.available_features.add("shared-data")

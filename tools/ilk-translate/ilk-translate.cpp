@@ -2,60 +2,127 @@
 //
 //   ilk-translate --import-kindsl MODEL [--query QUERY] [-o OUT.ilk]
 //
+// With --split-input-file the query (or, without one, the model) is split at
+// lines `// -----` and each chunk is translated on its own; with
+// --verify-diagnostics the diagnostics are checked against expected-*
+// comments in the inputs instead of printed.
+//
 //===----------------------------------------------------------------------===//
+#include "ilk/IR/Parser.h"
 #include "ilk/IR/Printer.h"
 #include "ilk/Parse/Frontend.h"
+#include "ilk/Parse/Lowering.h"
 #include "ilk/Support/CommandLine.h"
 
 #include <iostream>
 
 using namespace ilk;
 
-int main(int Argc, char **Argv) {
+namespace {
+struct Options {
   std::vector<std::string> Positional, Params;
   std::string ImportKinDSL, Query, Output = "-", ParamFile;
+  bool Split = false, VerifyDiags = false;
+};
+} // namespace
+
+int main(int Argc, char **Argv) {
+  Options O;
   ArgParser P("ilk-translate",
               "Translate robot models and queries to ILK, and ILK to code");
-  P.addPositional(Positional, "", "", 0);
-  P.addOption("--import-kindsl", ImportKinDSL, "<model.kindsl>",
+  P.addPositional(O.Positional, "", "", 0);
+  P.addOption("--import-kindsl", O.ImportKinDSL, "<model.kindsl>",
               "Import a KinDSL robot model ('-' for stdin)");
-  P.addOption("--query", Query, "<query>",
+  P.addOption("--query", O.Query, "<query>",
               "The query (.dtdsl language or YAML); without one, the pose of "
               "the last link wrt the base");
-  P.addList("--param", Params, "<name=value>",
+  P.addList("--param", O.Params, "<name=value>",
             "Value of a model parameter (repeatable)");
-  P.addOption("--params", ParamFile, "<file>",
+  P.addOption("--params", O.ParamFile, "<file>",
               "YAML or JSON file of parameter values");
-  P.addOption("-o,--output", Output, "<file>",
+  P.addOption("-o,--output", O.Output, "<file>",
               "Output file, '-' for stdout (default)");
+  P.addFlag("--split-input-file", O.Split,
+            "Translate each '// -----' chunk of the query (or of the model "
+            "when there is no query) separately");
+  P.addFlag("--verify-diagnostics", O.VerifyDiags,
+            "Check diagnostics against expected-* comments in the inputs");
   if (int RC = P.parse(Argc, Argv, std::cout, std::cerr))
     return RC < 0 ? 0 : RC;
   auto Fail = [](const std::string &Msg) {
     std::cerr << "ilk-translate: error: " << Msg << "\n";
     return 1;
   };
-  if (ImportKinDSL.empty())
+  if (O.ImportKinDSL.empty())
     return Fail("nothing to do: give --import-kindsl MODEL (see --help)");
-  if (!Positional.empty())
-    return Fail("unexpected argument '" + Positional[0] + "'");
+  if (!O.Positional.empty())
+    return Fail("unexpected argument '" + O.Positional[0] + "'");
 
   SourceMgr SM;
   DiagEngine Diags(SM);
-  ImportOptions Opts;
-  Opts.ModelPath = ImportKinDSL;
-  Opts.ModelFormat = ImportOptions::Format::KinDSL;
-  Opts.QueryPath = Query;
+  std::unique_ptr<DiagVerifier> Verifier;
+  if (O.VerifyDiags)
+    Verifier = std::make_unique<DiagVerifier>(Diags);
+  ParamSet Params;
   std::string Err;
-  for (const std::string &A : Params)
-    if (!addParamAssignment(A, Opts.Params, Err))
+  for (const std::string &A : O.Params)
+    if (!addParamAssignment(A, Params, Err))
       return Fail(Err);
-  if (!ParamFile.empty() && !loadParamFile(ParamFile, Opts.Params, SM, Diags))
+  if (!O.ParamFile.empty() && !loadParamFile(O.ParamFile, Params, SM, Diags))
     return 1;
+  auto ModelFile = SM.addFile(O.ImportKinDSL, Err);
+  if (!ModelFile)
+    return Fail(Err);
+  std::optional<uint32_t> QueryFile;
+  if (!O.Query.empty()) {
+    QueryFile = SM.addFile(O.Query, Err);
+    if (!QueryFile)
+      return Fail(Err);
+  }
+  auto Whole = [&](uint32_t F) {
+    return std::vector<std::pair<size_t, size_t>>{{0, SM.getText(F)->size()}};
+  };
+  uint32_t SplitFile = QueryFile ? *QueryFile : *ModelFile;
+  auto Chunks = O.Split ? splitInputChunks(*SM.getText(SplitFile))
+                        : Whole(SplitFile);
   SymbolTable Syms;
-  auto M = importRobot(Opts, SM, Diags, Syms);
-  if (!M)
+  std::string Out;
+  bool Failed = false;
+  std::optional<RobotModel> SharedModel;
+  if (QueryFile) {
+    SharedModel = parseKinDSL(SM, Diags, *ModelFile, Params);
+    if (!SharedModel)
+      Chunks.clear(); // nothing to translate the queries against
+    Failed = !SharedModel;
+  }
+  for (auto [B, E] : Chunks) {
+    std::optional<RobotModel> Model =
+        QueryFile ? SharedModel : parseKinDSL(SM, Diags, *ModelFile, Params, B, E);
+    if (!Model) {
+      Failed = true;
+      continue;
+    }
+    std::optional<Query> Q =
+        QueryFile ? parseQuery(SM, Diags, *QueryFile, B, E)
+                  : std::optional<Query>(getDefaultQuery(*Model));
+    if (!Q) {
+      Failed = true;
+      continue;
+    }
+    auto M = lowerAndVerify(*Model, *Q, Syms, Diags);
+    if (!M) {
+      Failed = true;
+      continue;
+    }
+    if (!Out.empty())
+      Out += "// -----\n";
+    Out += printModuleToString(*M, SM);
+  }
+  if (Verifier)
+    Failed = failed(Verifier->finish());
+  if (Failed)
     return 1;
-  if (!writeFileAtomically(Output, printModuleToString(*M, SM), Err))
+  if (!writeFileAtomically(O.Output, Out, Err))
     return Fail(Err);
   return 0;
 }

@@ -23,6 +23,10 @@ struct ImportOptions {
 std::optional<RobotModel> loadRobotModel(const ImportOptions &Opts,
                                          SourceMgr &SM, DiagEngine &Diags);
 
+/// Lowers \p Q on \p M and verifies the result.
+std::unique_ptr<Module> lowerAndVerify(const RobotModel &M, const Query &Q,
+                                       SymbolTable &Syms, DiagEngine &Diags);
+
 /// Reads the model and the query and lowers them to a verified ILK module.
 /// \p ModelOut receives the robot model when not null.
 std::unique_ptr<Module> importRobot(const ImportOptions &Opts, SourceMgr &SM,

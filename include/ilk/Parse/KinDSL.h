@@ -31,8 +31,11 @@ bool loadParamFile(const std::string &Path, ParamSet &P, SourceMgr &SM,
 /// Parses and checks a KinDSL model. Parameters take their values from \p P,
 /// else from their defaults in the model. Returns nullopt after reporting
 /// errors. Unused entries of \p P are reported as warnings.
+/// Only bytes [Begin, End) of the file are read (--split-input-file).
 std::optional<RobotModel> parseKinDSL(SourceMgr &SM, DiagEngine &Diags,
-                                      uint32_t File, const ParamSet &P);
+                                      uint32_t File, const ParamSet &P,
+                                      size_t Begin = 0,
+                                      size_t End = std::string::npos);
 
 } // namespace ilk
 

@@ -58,15 +58,19 @@ struct Query {
   std::vector<SolverSpec> Solvers;
 };
 
+/// Each parser reads bytes [Begin, End) of the file (--split-input-file).
 /// Parses the query language of the seed (.dtdsl).
 std::optional<Query> parseQueryDSL(SourceMgr &SM, DiagEngine &Diags,
-                                   uint32_t File);
+                                   uint32_t File, size_t Begin = 0,
+                                   size_t End = std::string::npos);
 /// Parses a YAML query.
 std::optional<Query> parseQueryYAML(SourceMgr &SM, DiagEngine &Diags,
-                                    uint32_t File);
+                                    uint32_t File, size_t Begin = 0,
+                                    size_t End = std::string::npos);
 /// Picks the syntax from the file name (.yaml/.yml) or the first word.
 std::optional<Query> parseQuery(SourceMgr &SM, DiagEngine &Diags,
-                                uint32_t File);
+                                uint32_t File, size_t Begin = 0,
+                                size_t End = std::string::npos);
 
 const char *getOutputKindName(SolverOutput::Kind K);
 
