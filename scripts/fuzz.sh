@@ -17,8 +17,12 @@ cmake --build build/fuzz --target "$target"
 corpus=build/fuzz/corpus/$target
 crashes=build/fuzz/crashes/$target
 mkdir -p "$corpus" "$crashes"
+shared=../shared/data
 case $target in
   ilk-ir-fuzzer) seeds=$(find test/lit examples -name '*.ilk') ;;
+  ilk-kindsl-fuzzer) seeds=$(find test/lit examples $shared -name '*.kindsl' 2>/dev/null) ;;
+  ilk-query-fuzzer) seeds=$(find test/lit examples $shared -name '*.dtdsl' 2>/dev/null) ;;
+  ilk-yaml-query-fuzzer) seeds=$(find test/lit $shared/kin-gen -name '*.yaml' 2>/dev/null) ;;
   *) seeds=$(find test/lit examples -type f) ;;
 esac
 python3 - "$corpus" $seeds <<'PY'

@@ -1,0 +1,34 @@
+//===- KinDSLFuzzer.cpp - libFuzzer target for KinDSL models --------------===//
+//
+// Parses arbitrary bytes as a KinDSL model; a model that parses must lower
+// (with the default query) to ILK that verifies.
+//
+//===----------------------------------------------------------------------===//
+#include "ilk/Parse/Frontend.h"
+#include "ilk/Parse/Lowering.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+using namespace ilk;
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t *Data, size_t Size) {
+  if (Size > 20000)
+    return 0;
+  SourceMgr SM;
+  DiagEngine Diags(SM);
+  std::ostringstream Sink;
+  Diags.setOutput(&Sink);
+  uint32_t F = SM.addBuffer(
+      "fuzz.kindsl", std::string(reinterpret_cast<const char *>(Data), Size));
+  auto Model = parseKinDSL(SM, Diags, F, ParamSet());
+  if (!Model)
+    return 0;
+  SymbolTable Syms;
+  if (!lowerAndVerify(*Model, getDefaultQuery(*Model), Syms, Diags)) {
+    std::fprintf(stderr, "a valid model did not lower:\n%s\n", Sink.str().c_str());
+    std::abort();
+  }
+  return 0;
+}
