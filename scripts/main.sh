@@ -1,19 +1,23 @@
 #!/usr/bin/env bash
-# The main job: sets everything up and runs ILK on its example. Installs
-# missing Debian packages when run as root.
+# The main job: builds ILK, compiles the seed's UR5 model and query
+# (examples/ur5) into a C++ package with ilkc, builds the package and runs its
+# generated tests, then prints one FK pose and Jacobian from the generated
+# code. Installs missing Debian packages when run as root.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib/deps.sh
 ilk_ensure_deps
 
+echo "== building ILK"
 cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DILK_BUILD_TESTS=OFF >/dev/null
 cmake --build build/release -j "$(nproc)"
 bin=build/release/bin
 
-example=examples/arm/arm.ilk
-echo "== $example, optimized (ilk-opt -O2 --stats)"
-"$bin/ilk-opt" -O2 --stats "$example" -o build/release/arm.O2.ilk
-echo "== pose and Jacobian at q = (0.5, -0.25, 0.1), before and after -O2"
-"$bin/ilk-run" "$example" --function fk --q 0.5,-0.25,0.1
-"$bin/ilk-run" build/release/arm.O2.ilk --function fk --q 0.5,-0.25,0.1
+echo "== ilkc: examples/ur5 -> build/ur5-package (optimized, built, tested)"
+"$bin/ilkc" examples/ur5/ur5.kindsl examples/ur5/ur5.dtdsl -O2 \
+  -o build/ur5-package --emit-ilk build/ur5-package.ilk --build
+
+q=0.1,0.2,0.3,0.4,0.5,0.6
+echo "== pose of fr_wrist_3 wrt fr_base and its Jacobian at q = ($q), from the generated code"
+build/ur5-package/build/fk__ik1-main "$q"

@@ -1,6 +1,7 @@
 //===- ilk-translate.cpp - Translations into and out of ILK ---------------===//
 //
 //   ilk-translate --import-kindsl MODEL [--query QUERY] [-o OUT.ilk]
+//   ilk-translate --emit-eigen MODULE.ilk -o DIR
 //
 // With --split-input-file the query (or, without one, the model) is split at
 // lines `// -----` and each chunk is translated on its own; with
@@ -8,7 +9,9 @@
 // comments in the inputs instead of printed.
 //
 //===----------------------------------------------------------------------===//
+#include "ilk/CodeGen/EigenEmitter.h"
 #include "ilk/IR/Parser.h"
+#include "ilk/IR/Verifier.h"
 #include "ilk/IR/Printer.h"
 #include "ilk/Parse/Frontend.h"
 #include "ilk/Parse/Lowering.h"
@@ -21,18 +24,56 @@ using namespace ilk;
 namespace {
 struct Options {
   std::vector<std::string> Positional, Params;
-  std::string ImportKinDSL, Query, Output = "-", ParamFile;
-  bool Split = false, VerifyDiags = false;
+  std::string Query, Output, ParamFile;
+  bool ImportKinDSL = false, EmitEigen = false, Split = false,
+       VerifyDiags = false;
 };
 } // namespace
+
+/// --emit-eigen: ILK module -> package directory.
+static int emitEigen(const Options &O) {
+  if (O.Output.empty() || O.Output == "-") {
+    std::cerr << "ilk-translate: error: --emit-eigen writes a directory: give "
+                 "-o DIR\n";
+    return 1;
+  }
+  SourceMgr SM;
+  DiagEngine Diags(SM);
+  std::string Err;
+  std::string In = O.Positional.empty() ? "-" : O.Positional[0];
+  auto File = SM.addFile(In, Err);
+  if (!File) {
+    std::cerr << "ilk-translate: error: " << Err << "\n";
+    return 1;
+  }
+  SymbolTable Syms;
+  auto M = parseModule(SM, Diags, Syms, *File);
+  if (!M || failed(verifyModule(*M, Diags)))
+    return 1;
+  FileMap Files;
+  EigenOptions EO;
+  EO.Origin = SM.getFileName(*File);
+  if (failed(emitEigenPackage(*M, Diags, EO, Files)))
+    return 1;
+  if (!writeDirectoryAtomically(O.Output, Files, Err)) {
+    std::cerr << "ilk-translate: error: " << Err << "\n";
+    return 1;
+  }
+  return 0;
+}
 
 int main(int Argc, char **Argv) {
   Options O;
   ArgParser P("ilk-translate",
               "Translate robot models and queries to ILK, and ILK to code");
-  P.addPositional(O.Positional, "", "", 0);
-  P.addOption("--import-kindsl", O.ImportKinDSL, "<model.kindsl>",
-              "Import a KinDSL robot model ('-' for stdin)");
+  P.addPositional(O.Positional, "<input>",
+                  "The model to import or the ILK module to emit ('-' for "
+                  "stdin)",
+                  1);
+  P.addFlag("--import-kindsl", O.ImportKinDSL,
+            "Import a KinDSL robot model (and a query) into ILK");
+  P.addFlag("--emit-eigen", O.EmitEigen,
+            "Translate an ILK module into an Eigen C++ package in directory -o");
   P.addOption("--query", O.Query, "<query>",
               "The query (.dtdsl language or YAML); without one, the pose of "
               "the last link wrt the base");
@@ -41,7 +82,8 @@ int main(int Argc, char **Argv) {
   P.addOption("--params", O.ParamFile, "<file>",
               "YAML or JSON file of parameter values");
   P.addOption("-o,--output", O.Output, "<file>",
-              "Output file, '-' for stdout (default)");
+              "Output file, '-' for stdout (default); a directory for "
+              "--emit-eigen");
   P.addFlag("--split-input-file", O.Split,
             "Translate each '// -----' chunk of the query (or of the model "
             "when there is no query) separately");
@@ -53,10 +95,15 @@ int main(int Argc, char **Argv) {
     std::cerr << "ilk-translate: error: " << Msg << "\n";
     return 1;
   };
-  if (O.ImportKinDSL.empty())
-    return Fail("nothing to do: give --import-kindsl MODEL (see --help)");
-  if (!O.Positional.empty())
-    return Fail("unexpected argument '" + O.Positional[0] + "'");
+  if (O.ImportKinDSL + O.EmitEigen != 1)
+    return Fail("choose one translation: --import-kindsl MODEL or "
+                "--emit-eigen MODULE (see --help)");
+  if (O.EmitEigen)
+    return emitEigen(O);
+  if (O.Positional.empty())
+    return Fail("--import-kindsl needs a model file");
+  std::string ModelPath = O.Positional[0];
+  std::string Output = O.Output.empty() ? "-" : O.Output;
 
   SourceMgr SM;
   DiagEngine Diags(SM);
@@ -70,7 +117,7 @@ int main(int Argc, char **Argv) {
       return Fail(Err);
   if (!O.ParamFile.empty() && !loadParamFile(O.ParamFile, Params, SM, Diags))
     return 1;
-  auto ModelFile = SM.addFile(O.ImportKinDSL, Err);
+  auto ModelFile = SM.addFile(ModelPath, Err);
   if (!ModelFile)
     return Fail(Err);
   std::optional<uint32_t> QueryFile;
@@ -122,7 +169,7 @@ int main(int Argc, char **Argv) {
     Failed = failed(Verifier->finish());
   if (Failed)
     return 1;
-  if (!writeFileAtomically(O.Output, Out, Err))
+  if (!writeFileAtomically(Output, Out, Err))
     return Fail(Err);
   return 0;
 }

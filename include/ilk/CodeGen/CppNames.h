@@ -1,0 +1,33 @@
+//===- CppNames.h - Turning ILK names into C++ identifiers ------*- C++ -*-===//
+#ifndef ILK_CODEGEN_CPPNAMES_H
+#define ILK_CODEGEN_CPPNAMES_H
+
+#include <set>
+#include <string>
+
+namespace ilk {
+
+/// A valid C++ identifier for \p Name: characters outside [A-Za-z0-9_]
+/// become '_', a leading digit gets an 'x' in front, and C++ keywords get a
+/// trailing '_' (`class` -> `class_`).
+std::string cppIdentifier(const std::string &Name);
+
+bool isCppKeyword(const std::string &S);
+
+/// Hands out identifiers unique within a scope: the first request for a name
+/// gets it (sanitized), later ones get a numeric suffix.
+class NameScope {
+public:
+  explicit NameScope(std::set<std::string> Reserved = {})
+      : Used(std::move(Reserved)) {}
+  std::string unique(const std::string &Name);
+  void reserve(const std::string &Name) { Used.insert(Name); }
+  bool taken(const std::string &Name) const { return Used.count(Name); }
+
+private:
+  std::set<std::string> Used;
+};
+
+} // namespace ilk
+
+#endif // ILK_CODEGEN_CPPNAMES_H

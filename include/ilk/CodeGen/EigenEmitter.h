@@ -1,0 +1,42 @@
+//===- EigenEmitter.h - ILK to Eigen C++ ------------------------*- C++ -*-===//
+//
+// Translates an ILK module into the files of a C++ package (docs/CodeGen.md):
+// <robot>.h/.cpp with the solvers, robot-defs.h, CMakeLists.txt, metadata.yml
+// and generated tests. Geometric ops become calls into the ILK runtime,
+// scalar ops plain C++ expressions, so modules at any optimization level
+// translate.
+//
+//===----------------------------------------------------------------------===//
+#ifndef ILK_CODEGEN_EIGENEMITTER_H
+#define ILK_CODEGEN_EIGENEMITTER_H
+
+#include "ilk/IR/IR.h"
+#include "ilk/Support/Diagnostics.h"
+
+#include <map>
+#include <string>
+
+namespace ilk {
+
+struct EigenOptions {
+  /// Text placed in the header banners, e.g. how the package was made.
+  std::string Origin;
+};
+
+/// The generated files, by path relative to the package directory.
+using FileMap = std::map<std::string, std::string>;
+
+/// Emits the package of \p M into \p Files. Reports untranslatable ops with
+/// their locations and returns failure.
+LogicalResult emitEigenPackage(const Module &M, DiagEngine &Diags,
+                               const EigenOptions &Opts, FileMap &Files);
+
+/// Writes \p Files into directory \p Dir so that it is never half written:
+/// everything goes to a temporary sibling directory first, which then
+/// replaces \p Dir.
+bool writeDirectoryAtomically(const std::string &Dir, const FileMap &Files,
+                              std::string &Error);
+
+} // namespace ilk
+
+#endif // ILK_CODEGEN_EIGENEMITTER_H

@@ -1,0 +1,51 @@
+//===- CppNames.cpp - Turning ILK names into C++ identifiers --------------===//
+#include "ilk/CodeGen/CppNames.h"
+
+#include <algorithm>
+
+using namespace ilk;
+
+static const char *const Keywords[] = {
+    "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor",
+    "bool", "break", "case", "catch", "char", "char16_t", "char32_t",
+    "char8_t", "class", "co_await", "co_return", "co_yield", "compl",
+    "concept", "const", "const_cast", "consteval", "constexpr", "constinit",
+    "continue", "decltype", "default", "delete", "do", "double",
+    "dynamic_cast", "else", "enum", "explicit", "export", "extern", "false",
+    "float", "for", "friend", "goto", "if", "inline", "int", "long",
+    "mutable", "namespace", "new", "noexcept", "not", "not_eq", "nullptr",
+    "operator", "or", "or_eq", "private", "protected", "public", "register",
+    "reinterpret_cast", "requires", "return", "short", "signed", "sizeof",
+    "static", "static_assert", "static_cast", "struct", "switch", "template",
+    "this", "thread_local", "throw", "true", "try", "typedef", "typeid",
+    "typename", "union", "unsigned", "using", "virtual", "void", "volatile",
+    "wchar_t", "while", "xor", "xor_eq",
+    // Names the generated code itself uses.
+    "std", "Eigen", "ilk", "main"};
+
+bool ilk::isCppKeyword(const std::string &S) {
+  return std::find(std::begin(Keywords), std::end(Keywords), S) !=
+         std::end(Keywords);
+}
+
+std::string ilk::cppIdentifier(const std::string &Name) {
+  std::string Out;
+  for (char C : Name)
+    Out += (std::isalnum((unsigned char)C) || C == '_') ? C : '_';
+  if (Out.empty())
+    return "x";
+  if (std::isdigit((unsigned char)Out[0]))
+    Out = "x" + Out;
+  if (isCppKeyword(Out))
+    Out += "_";
+  return Out;
+}
+
+std::string NameScope::unique(const std::string &Name) {
+  std::string Base = cppIdentifier(Name);
+  std::string N = Base;
+  for (unsigned I = 2; Used.count(N); ++I)
+    N = Base + "_" + std::to_string(I);
+  Used.insert(N);
+  return N;
+}

@@ -1,0 +1,407 @@
+//===- EigenEmitter.cpp - ILK to Eigen C++: the solvers -------------------===//
+//
+// Each function becomes one C++ function of straight-line code. Values become
+// locals named after their ILK names; a value returned only once is computed
+// straight into its output parameter. Constant poses become members of the
+// `mc_config` struct. The dispatch is one switch over the op table without a
+// default, so a new op that is not handled here is a compiler warning.
+//
+//===----------------------------------------------------------------------===//
+#include "EigenEmitterImpl.h"
+#include "ilk/CodeGen/CppNames.h"
+#include "ilk/Support/Format.h"
+
+#include <algorithm>
+#include <sstream>
+#include <unordered_map>
+#include <unordered_set>
+
+using namespace ilk;
+
+std::string ilk::cppDouble(double V) {
+  std::string S = formatDouble(V);
+  if (S.find_first_of(".e") == std::string::npos)
+    S += ".0";
+  return S;
+}
+
+std::string EigenModel::cppType(const Type &T) const {
+  switch (T.Kind) {
+  case TypeKind::F64:
+    return "double";
+  case TypeKind::Vec3:
+    return "ilk::vector3_t";
+  case TypeKind::Rot3:
+    return "ilk::rot_m_t";
+  case TypeKind::Pose:
+    return "ilk::pose_t";
+  case TypeKind::Twist:
+  case TypeKind::Accel:
+    return "ilk::twist_t";
+  case TypeKind::Jac:
+    return "ilk::jacobian_t<" + std::to_string(T.N) + ">";
+  case TypeKind::JState:
+    return T.N == Dofs ? std::string("joint_state")
+                       : "ilk::joint_state_t<" + std::to_string(T.N) + ">";
+  }
+  return "double";
+}
+
+std::string EigenModel::describe(const Type &T) const {
+  auto S = [&](Symbol X) { return M.str(X); };
+  switch (T.Kind) {
+  case TypeKind::Pose:
+    return "pose of " + S(T.Target) + " wrt " + S(T.Ref);
+  case TypeKind::Twist:
+  case TypeKind::Accel:
+  case TypeKind::Jac: {
+    std::string K = T.isJac() ? "Jacobian (6x" + std::to_string(T.N) + ")"
+                              : T.isTwist() ? "twist [angular; linear]"
+                                            : "acceleration [angular; linear]";
+    std::string D = K + " of " + S(T.Target) + " wrt " + S(T.Ref);
+    if (T.Point != T.Target)
+      D += " at the origin of " + S(T.Point);
+    return D + ", in " + S(T.Coord) + " coordinates";
+  }
+  default:
+    return typeToString(T, M.getSymbols());
+  }
+}
+
+LogicalResult EigenModel::collect() {
+  Robot = cppIdentifier(M.str(M.Name));
+  Dofs = M.getNumDofs();
+  // Joint names per coordinate: the joint that is the coordinate itself
+  // (scale 1, offset 0) if any.
+  CoordJoint.assign(Dofs, -1);
+  for (size_t J = 0; J < M.Joints.size(); ++J) {
+    const Joint &Jt = M.Joints[J];
+    int &C = CoordJoint[Jt.Coord];
+    bool Plain = Jt.Scale == 1.0 && Jt.Offset == 0.0;
+    if (C < 0 || (Plain && !(M.Joints[C].Scale == 1.0 && M.Joints[C].Offset == 0.0)))
+      C = int(J);
+  }
+  NameScope Globals({"mc_config", "joint_state", "Jacobian_t", "dofs_count",
+                     "joint_names", "joint_has_limits", "joint_lower",
+                     "joint_upper", "mc", Robot});
+  NameScope Members;
+  std::map<std::string, std::string> TypedefSeen;
+  bool Ok = true;
+  for (const auto &FP : M.Functions) {
+    const Function &F = *FP;
+    Solver S;
+    S.F = &F;
+    S.Name = Globals.unique(M.str(F.Name));
+    NameScope Params({"mc"});
+    for (const auto &A : F.Args) {
+      S.ArgNames.push_back(Params.unique(M.str(A->Name)));
+      S.AllJState &= A->Ty.isJState() && A->Ty.N == Dofs;
+    }
+    for (const FuncOutput &O : F.Outputs) {
+      S.OutNames.push_back(Params.unique(M.str(O.Name)));
+      std::string Ty = cppType(O.Ty);
+      if (O.Ty.isJac()) {
+        // A named Jacobian type per output, as the seed's API has them.
+        std::string TD = "t_" + cppIdentifier(M.str(O.Name));
+        auto It = TypedefSeen.find(TD);
+        if (It != TypedefSeen.end() && It->second != Ty)
+          TD = Globals.unique(TD);
+        else if (It == TypedefSeen.end())
+          Globals.reserve(TD);
+        TypedefSeen[TD] = Ty;
+        Typedefs[TD] = Ty;
+        Ty = TD;
+      }
+      S.OutTypes.push_back(Ty);
+      S.HasPose |= O.Ty.isPose();
+    }
+    for (const auto &O : F.Body) {
+      if (O->Kind != OpKind::Const || !O->getType().isPose())
+        continue;
+      std::string Base = cppIdentifier(M.str(O->getType().Target) + "__" +
+                                       M.str(O->getType().Ref));
+      // Equal constants share one member.
+      std::string Found;
+      for (const McMember &Mm : McMembers)
+        if (Mm.Base == Base && Mm.Nums == O->Nums)
+          Found = Mm.Name;
+      if (Found.empty()) {
+        Found = Members.unique(Base);
+        McMembers.push_back({Found, Base, O->Nums});
+      }
+      ConstMember[O.get()] = Found;
+    }
+    Solvers.push_back(S);
+  }
+  std::sort(McMembers.begin(), McMembers.end(),
+            [](const McMember &A, const McMember &B) { return A.Name < B.Name; });
+  return Ok ? success() : failure();
+}
+
+namespace {
+/// Emits one function body.
+class FunctionEmitter {
+public:
+  FunctionEmitter(const EigenModel &E, const EigenModel::Solver &S,
+                  std::ostream &OS)
+      : E(E), M(E.M), S(S), F(*S.F), OS(OS) {}
+  void run();
+
+private:
+  const std::string &name(const Value *V) { return Names[V]; }
+  std::string num(double V) { return cppDouble(V); }
+  /// The joint's rate of motion given the coordinate rates \p Q: s * q(c).
+  std::string jointRate(const Joint &J, const Value *Q) {
+    std::string X = name(Q) + "(" + std::to_string(J.Coord) + ")";
+    return J.Scale != 1.0 ? num(J.Scale) + " * " + X : X;
+  }
+  /// The joint's position: s * q(c) + o.
+  std::string jointValue(const Joint &J, const Value *Q) {
+    std::string X = jointRate(J, Q);
+    return J.Offset != 0.0 ? X + " + " + num(J.Offset) : X;
+  }
+  std::string axis(const Joint &J) {
+    return num(J.Axis[0]) + ", " + num(J.Axis[1]) + ", " + num(J.Axis[2]);
+  }
+  const Joint &joint(const Op &O) { return M.Joints[M.findJoint(O.Sym)]; }
+  bool isForward(const Op &O) {
+    int J = M.findJoint(O.Sym);
+    for (const Frame &Fr : M.Frames)
+      if (Fr.Joint == J)
+        return Fr.Name == O.getType().Target;
+    return true;
+  }
+  void emitOp(const Op &O);
+
+  const EigenModel &E;
+  const Module &M;
+  const EigenModel::Solver &S;
+  const Function &F;
+  std::ostream &OS;
+  std::unordered_map<const Value *, std::string> Names;
+  std::unordered_set<const Op *> Live;
+  std::unordered_map<const Value *, int> DirectOut; ///< value -> output slot
+};
+} // namespace
+
+void FunctionEmitter::run() {
+  const Op *Ret = F.getReturn();
+  // Liveness, and which results go straight into an output parameter.
+  std::unordered_map<const Value *, unsigned> Uses;
+  for (size_t I = F.Body.size(); I-- > 0;) {
+    const Op &O = *F.Body[I];
+    if (O.hasResult() && !Uses.count(&O.Result) && hasProp(O.Kind, Pure))
+      continue;
+    Live.insert(&O);
+    for (const Value *V : O.Operands)
+      ++Uses[V];
+  }
+  if (Ret)
+    for (size_t K = 0; K < Ret->Operands.size(); ++K) {
+      const Value *V = Ret->Operands[K];
+      if (V->Def && V->Def->Kind != OpKind::Const && Uses[V] == 1)
+        DirectOut[V] = int(K);
+    }
+  NameScope Scope({"mc"});
+  for (size_t I = 0; I < F.Args.size(); ++I) {
+    Names[F.Args[I].get()] = S.ArgNames[I];
+    Scope.reserve(S.ArgNames[I]);
+  }
+  for (const std::string &N : S.OutNames)
+    Scope.reserve(N);
+  bool UsesMc = false;
+  for (const auto &O : F.Body) {
+    if (!Live.count(O.get()) || !O->hasResult())
+      continue;
+    const Value *V = &O->Result;
+    auto D = DirectOut.find(V);
+    if (D != DirectOut.end()) {
+      Names[V] = S.OutNames[D->second];
+    } else if (O->Kind == OpKind::Const && O->getType().isF64()) {
+      Names[V] = num(O->Nums[0]);
+    } else if (O->Kind == OpKind::Const && O->getType().isPose()) {
+      Names[V] = "mc." + E.ConstMember.at(O.get());
+      UsesMc = true;
+    } else {
+      Names[V] = Scope.unique(V->Name ? M.str(V->Name) : "v");
+    }
+  }
+
+  // Signature.
+  OS << "void " << S.Name << "(const mc_config &" << (UsesMc ? "mc" : "/*mc*/");
+  for (size_t I = 0; I < F.Args.size(); ++I) {
+    const Type &T = F.Args[I]->Ty;
+    bool Used = Uses.count(F.Args[I].get());
+    OS << ", ";
+    OS << (T.isF64() ? "double " : "const " + E.cppType(T) + " &");
+    OS << (Used ? S.ArgNames[I] : "/*" + S.ArgNames[I] + "*/");
+  }
+  for (size_t K = 0; K < F.Outputs.size(); ++K)
+    OS << ", " << S.OutTypes[K] << " &" << S.OutNames[K];
+  OS << ") {\n";
+  for (const auto &O : F.Body)
+    if (Live.count(O.get()))
+      emitOp(*O);
+  OS << "}\n";
+}
+
+void FunctionEmitter::emitOp(const Op &O) {
+  const Type &T = O.getType();
+  const std::string &R = O.hasResult() ? name(&O.Result) : std::string();
+  bool Direct = O.hasResult() && DirectOut.count(&O.Result);
+  std::string Ty = O.hasResult() ? E.cppType(T) : "";
+  auto A = [&](unsigned I) -> const std::string & { return name(O.Operands[I]); };
+  auto Decl = [&]() {
+    if (!Direct)
+      OS << "  " << Ty << " " << R << ";\n";
+  };
+  auto Assign = [&](const std::string &Expr) {
+    if (Direct)
+      OS << "  " << R << " = " << Expr << ";\n";
+    else
+      OS << "  const " << Ty << " " << R << " = " << Expr << ";\n";
+  };
+  auto Binary = [&](const char *Opr) { Assign(A(0) + " " + Opr + " " + A(1)); };
+  auto Call = [&](const std::string &Fn, const std::string &Args) {
+    Decl();
+    OS << "  " << Fn << "(" << Args << ", " << R << ");\n";
+  };
+  auto CommaInit = [&](const std::vector<std::string> &Parts) {
+    Decl();
+    OS << "  " << R << " <<";
+    for (size_t I = 0; I < Parts.size(); ++I)
+      OS << (I ? ", " : " ") << Parts[I];
+    OS << ";\n";
+  };
+  auto Operands = [&]() {
+    std::vector<std::string> P;
+    for (size_t I = 0; I < O.Operands.size(); ++I)
+      P.push_back(A(I));
+    return P;
+  };
+
+  switch (O.Kind) {
+  case OpKind::Const: {
+    if (T.isF64() || T.isPose())
+      return; // a literal or an mc_config member
+    std::vector<std::string> P;
+    for (double V : O.Nums)
+      P.push_back(num(V));
+    CommaInit(P);
+    return;
+  }
+  case OpKind::Add:
+    return Binary("+");
+  case OpKind::Sub:
+    return Binary("-");
+  case OpKind::Mul:
+    return Binary("*");
+  case OpKind::Div:
+    return Binary("/");
+  case OpKind::Neg:
+    return Assign("-" + A(0));
+  case OpKind::Sin:
+    return Assign("std::sin(" + A(0) + ")");
+  case OpKind::Cos:
+    return Assign("std::cos(" + A(0) + ")");
+  case OpKind::Sqrt:
+    return Assign("std::sqrt(" + A(0) + ")");
+  case OpKind::Atan2:
+    return Assign("std::atan2(" + A(0) + ", " + A(1) + ")");
+  case OpKind::JStateGet:
+  case OpKind::Vec3Get:
+    return Assign(A(0) + "(" + std::to_string(O.Ints[0]) + ")");
+  case OpKind::Rot3Get:
+    return Assign(A(0) + "(" + std::to_string(O.Ints[0]) + ", " +
+                  std::to_string(O.Ints[1]) + ")");
+  case OpKind::JStateMake:
+  case OpKind::Rot3Make:
+    return CommaInit(Operands());
+  case OpKind::Vec3Make:
+    return Assign(Ty + "(" + A(0) + ", " + A(1) + ", " + A(2) + ")");
+  case OpKind::PoseMake:
+    return Call("ilk::make_pose", A(0) + ", " + A(1));
+  case OpKind::PoseRot:
+    return Assign("ilk::rotation(" + A(0) + ")");
+  case OpKind::PosePos:
+    return Assign("ilk::position(" + A(0) + ")");
+  case OpKind::TwistMake:
+  case OpKind::AccelMake:
+    return CommaInit({A(0), A(1)});
+  case OpKind::TwistAng:
+  case OpKind::AccelAng:
+    return Assign("ilk::angular(" + A(0) + ")");
+  case OpKind::TwistLin:
+  case OpKind::AccelLin:
+    return Assign("ilk::linear(" + A(0) + ")");
+  case OpKind::JacMake:
+    Decl();
+    for (size_t I = 0; I < O.Operands.size(); ++I)
+      OS << "  " << R << ".col(" << I << ") = " << A(I) << ";\n";
+    return;
+  case OpKind::JacGet:
+    return Assign(A(0) + ".col(" + std::to_string(O.Ints[0]) + ")");
+  case OpKind::PoseJoint: {
+    const Joint &J = joint(O);
+    std::string Fn = J.Kind == JointKind::Revolute ? "ilk::revolute_" : "ilk::prismatic_";
+    Fn += isForward(O) ? "a_x_b" : "b_x_a";
+    return Call(Fn, axis(J) + ", " + jointValue(J, O.Operands[0]));
+  }
+  case OpKind::PoseCompose:
+    return Call("ilk::compose", A(0) + ", " + A(1));
+  case OpKind::PoseInverse:
+    return Call("ilk::inverse", A(0));
+  case OpKind::JacCol: {
+    const Joint &J = joint(O);
+    std::string K = num(double(O.Ints[0]) * J.Scale);
+    std::string Ax = "ilk::vector3_t(" + axis(J) + ")";
+    if (J.Kind == JointKind::Revolute)
+      return Call("ilk::jcol_revolute", K + ", " + Ax + ", " + A(0) + ", " + A(1));
+    return Call("ilk::jcol_prismatic", K + ", " + Ax + ", " + A(0));
+  }
+  case OpKind::TwistJoint:
+  case OpKind::AccelJoint: {
+    const Joint &J = joint(O);
+    std::string Rate = jointRate(J, O.Operands[0]);
+    if (!isForward(O))
+      Rate = "-(" + Rate + ")";
+    std::vector<std::string> P;
+    bool Rev = J.Kind == JointKind::Revolute;
+    for (int Half = 0; Half < 2; ++Half)
+      for (int I = 0; I < 3; ++I) {
+        bool Moving = (Half == 0) == Rev;
+        P.push_back(Moving && J.Axis[I] != 0.0
+                        ? (J.Axis[I] == 1.0 ? Rate : num(J.Axis[I]) + " * " + Rate)
+                        : "0.0");
+      }
+    return CommaInit(P);
+  }
+  case OpKind::TwistTransport:
+    return Call("ilk::twist_transport", A(0) + ", " + A(1));
+  case OpKind::TwistRotate:
+  case OpKind::AccelRotate:
+    return Call("ilk::motion_rotate", A(0) + ", " + A(1));
+  case OpKind::TwistAdd:
+  case OpKind::TwistSum:
+    return Binary("+");
+  case OpKind::TwistNeg:
+    return Assign("-" + A(0));
+  case OpKind::AccelTransport:
+    return Call("ilk::accel_transport", A(0) + ", " + A(1) + ", " + A(2));
+  case OpKind::AccelAdd:
+    return Call("ilk::accel_add",
+                A(0) + ", " + A(1) + ", " + A(2) + ", " + A(3));
+  case OpKind::Return:
+    for (size_t K = 0; K < O.Operands.size(); ++K) {
+      if (DirectOut.count(O.Operands[K]) &&
+          DirectOut.at(O.Operands[K]) == int(K))
+        continue;
+      OS << "  " << S.OutNames[K] << " = " << A(K) << ";\n";
+    }
+    return;
+  }
+}
+
+void EigenModel::emitFunction(const Solver &S, std::ostream &OS) const {
+  FunctionEmitter(*this, S, OS).run();
+}

@@ -1,0 +1,75 @@
+//===- ctransforms.h - Twists, accelerations, Jacobian columns --*- C++ -*-===//
+//
+// Part of the ILK runtime. The semantics of each function is that of the ILK
+// op of the same name (docs/LangRef.md): twists and accelerations are 6D
+// [angular; linear], the linear part being the (classical) velocity or
+// acceleration of a point of the moving body.
+//
+//===----------------------------------------------------------------------===//
+#ifndef ILK_RUNTIME_CTRANSFORMS_H
+#define ILK_RUNTIME_CTRANSFORMS_H
+
+#include "ilk/runtime/core-types.h"
+
+#include <Eigen/Geometry>
+
+namespace ilk {
+
+/// twist.transport: the motion seen at the origin of D, in D's axes, given
+/// D_H_C and the motion at C's origin in C's axes.
+inline void twist_transport(const pose_t &c_wrt_d, const twist_t &v,
+                            twist_t &out) {
+  const auto R = rotation(c_wrt_d);
+  const vector3_t w = R * angular(v);
+  linear(out) = R * linear(v) + position(c_wrt_d).cross(w);
+  angular(out) = w;
+}
+
+/// twist.rotate / accel.rotate: change of coordinates only.
+inline void motion_rotate(const pose_t &c_wrt_d, const twist_t &v,
+                          twist_t &out) {
+  const auto R = rotation(c_wrt_d);
+  const vector3_t a = R * angular(v), l = R * linear(v);
+  angular(out) = a;
+  linear(out) = l;
+}
+
+/// accel.transport: acceleration of the body point at D's origin, given the
+/// acceleration \p a and the twist \p v at C's origin, in C's axes.
+inline void accel_transport(const pose_t &c_wrt_d, const accel_t &a,
+                            const twist_t &v, accel_t &out) {
+  const auto R = rotation(c_wrt_d);
+  const vector3_t r = -position(c_wrt_d);
+  const vector3_t alpha = R * angular(a), w = R * angular(v);
+  linear(out) = R * linear(a) + alpha.cross(r) + w.cross(w.cross(r));
+  angular(out) = alpha;
+}
+
+/// accel.add: acceleration of A wrt C from A wrt B (a1, v1) and B wrt C
+/// (a2, v2), with the Coriolis term.
+inline void accel_add(const accel_t &a1, const accel_t &a2, const twist_t &v1,
+                      const twist_t &v2, accel_t &out) {
+  const vector3_t w1 = angular(v1), w2 = angular(v2);
+  angular(out) = angular(a1) + angular(a2) + w2.cross(w1);
+  linear(out) = linear(a1) + linear(a2) + 2.0 * w2.cross(linear(v1));
+}
+
+/// jac.col for a revolute joint: k * [z; z x (p - o)] with z = R_j * axis.
+inline void jcol_revolute(double k, const vector3_t &axis,
+                          const pose_t &joint_wrt_c, const pose_t &point_wrt_c,
+                          twist_t &col) {
+  const vector3_t z = k * (rotation(joint_wrt_c) * axis);
+  linear(col) = z.cross(position(point_wrt_c) - position(joint_wrt_c));
+  angular(col) = z;
+}
+
+/// jac.col for a prismatic joint: k * [0; R_j * axis].
+inline void jcol_prismatic(double k, const vector3_t &axis,
+                           const pose_t &joint_wrt_c, twist_t &col) {
+  angular(col).setZero();
+  linear(col) = k * (rotation(joint_wrt_c) * axis);
+}
+
+} // namespace ilk
+
+#endif // ILK_RUNTIME_CTRANSFORMS_H

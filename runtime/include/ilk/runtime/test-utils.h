@@ -1,0 +1,73 @@
+//===- test-utils.h - Helpers for generated tests ----------------*- C++ -*-===//
+//
+// Part of the ILK runtime: deterministic random joint states, pose errors,
+// timing statistics.
+//
+//===----------------------------------------------------------------------===//
+#ifndef ILK_RUNTIME_TEST_UTILS_H
+#define ILK_RUNTIME_TEST_UTILS_H
+
+#include "ilk/runtime/core-types.h"
+#include "ilk/runtime/rots.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace ilk {
+
+/// A small deterministic generator (SplitMix64), the same on every platform.
+class Rng {
+public:
+  explicit Rng(uint64_t Seed) : State(Seed) {}
+  uint64_t next() {
+    uint64_t Z = (State += 0x9E3779B97F4A7C15ull);
+    Z = (Z ^ (Z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    Z = (Z ^ (Z >> 27)) * 0x94D049BB133111EBull;
+    return Z ^ (Z >> 31);
+  }
+  /// Uniform in [Lo, Hi).
+  double uniform(double Lo, double Hi) {
+    return Lo + (Hi - Lo) * double(next() >> 11) * 0x1.0p-53;
+  }
+
+private:
+  uint64_t State;
+};
+
+/// Position and orientation distance between two poses.
+inline void pose_error(const pose_t &A, const pose_t &B, double &Pos,
+                       double &Rot) {
+  Pos = (position(A) - position(B)).norm();
+  Rot = orientation_distance(rot_m_t(rotation(A)), rot_m_t(rotation(B)));
+}
+
+/// Running mean and standard deviation.
+struct Stats {
+  double Sum = 0, SumSq = 0, Max = 0;
+  size_t N = 0;
+  void add(double X) {
+    Sum += X;
+    SumSq += X * X;
+    Max = N ? std::max(Max, X) : X;
+    ++N;
+  }
+  double mean() const { return N ? Sum / N : 0; }
+  double stddev() const {
+    if (N < 2)
+      return 0;
+    double M = mean();
+    return std::sqrt(std::max(0.0, (SumSq - N * M * M) / (N - 1)));
+  }
+};
+
+inline double now_ns() {
+  return double(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                    std::chrono::steady_clock::now().time_since_epoch())
+                    .count());
+}
+
+} // namespace ilk
+
+#endif // ILK_RUNTIME_TEST_UTILS_H
