@@ -181,6 +181,7 @@ std::string PackageWriter::cmake() {
      << "  endif()\n"
      << "  target_include_directories(${lib} PUBLIC\n"
      << "    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>\n"
+     << "    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>\n"
      << "    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/" << P << ">)\n"
      << "  target_link_libraries(${lib} PUBLIC Eigen3::Eigen ilk::runtime)\n"
      << "  target_compile_features(${lib} PUBLIC cxx_std_14)\n"

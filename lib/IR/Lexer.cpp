@@ -101,8 +101,12 @@ Token Lexer::next() {
     return make(Tok::Arrow, Start, Start, Pos);
   }
   if (C == '%' || C == '@') {
+    // Symbols may also hold '-' and '.', as URDF link and joint names do.
+    auto SymChar = [&](char X) {
+      return isIdentifierChar(X) || (C == '@' && (X == '-' || X == '.'));
+    };
     size_t P = Pos + 1;
-    while (P < End && isIdentifierChar(Buf[P]))
+    while (P < End && SymChar(Buf[P]))
       ++P;
     if (P == Pos + 1)
       return error(Start, std::string("expected a name after '") + C + "'");

@@ -25,6 +25,22 @@ config.substitutions.append(
     ("%numcheck", "python3 " + os.path.join(config.ilk_src_root, "test", "lit",
                                             "tools", "numcheck.py")))
 config.substitutions.append(("%src", config.ilk_src_root))
+# Compiling generated code: %cxx (the compiler ILK is built with) and
+# %clangxx, with the runtime and Eigen on the include path.
+gen_flags = ("-std=c++14 -Wall -Wextra -pedantic -Werror -I%s -I%s" %
+             (os.path.join(config.ilk_src_root, "runtime", "include"),
+              config.eigen_include))
+config.substitutions.append(("%cxxgen", config.cxx_compiler + " " + gen_flags))
+config.substitutions.append(("%clangxxgen", "clang++-14 " + gen_flags))
+# After the longer names it is a prefix of.
+config.substitutions.append(("%cxx", config.cxx_compiler))
+config.substitutions.append(("%cmake", config.cmake))
+config.substitutions.append(
+    ("%checkpkg", "python3 " + os.path.join(config.ilk_src_root, "test", "lit",
+                                            "tools", "check-package.py")))
+if config.sanitize:
+    config.environment["ILK_PACKAGE_CXXFLAGS"] = \
+        "-fsanitize=address,undefined -fno-sanitize-recover=undefined"
 if os.path.isdir(config.shared_data_dir):
     config.available_features.add("shared-data")
 if config.sanitize:

@@ -29,7 +29,7 @@ public:
   }
   /// Uniform in [Lo, Hi).
   double uniform(double Lo, double Hi) {
-    return Lo + (Hi - Lo) * double(next() >> 11) * 0x1.0p-53;
+    return Lo + (Hi - Lo) * (double(next() >> 11) / 9007199254740992.0);
   }
 
 private:

@@ -1,0 +1,176 @@
+//===- RuntimeTest.cpp - The runtime library, on its own ------------------===//
+//
+// Built without any compiler header or library: only Eigen and runtime/.
+// Each function is checked against an independent formulation.
+//
+//===----------------------------------------------------------------------===//
+#include <ilk/runtime/ctransforms.h>
+#include <ilk/runtime/dataset.h>
+#include <ilk/runtime/joint-transforms.h>
+#include <ilk/runtime/lsq.h>
+#include <ilk/runtime/rots.h>
+#include <ilk/runtime/test-utils.h>
+
+#include <Eigen/Geometry>
+#include <Eigen/QR>
+#include <cstdio>
+#include <fstream>
+#include <gtest/gtest.h>
+
+using namespace ilk;
+
+namespace {
+rot_m_t randomRotation(Rng &G) {
+  Eigen::Quaterniond Q(G.uniform(-1, 1), G.uniform(-1, 1), G.uniform(-1, 1),
+                       G.uniform(-1, 1));
+  return Q.normalized().toRotationMatrix();
+}
+pose_t randomPose(Rng &G) {
+  pose_t H = pose_t::Identity();
+  rotation(H) = randomRotation(G);
+  position(H) = vector3_t(G.uniform(-1, 1), G.uniform(-1, 1), G.uniform(-1, 1));
+  return H;
+}
+Matrix<3, 3> skew(const vector3_t &V) {
+  Matrix<3, 3> S;
+  S << 0, -V.z(), V.y(), V.z(), 0, -V.x(), -V.y(), V.x(), 0;
+  return S;
+}
+} // namespace
+
+TEST(Runtime, JointTransformsMatchAngleAxis) {
+  Rng G(1);
+  for (int I = 0; I < 100; ++I) {
+    vector3_t A(G.uniform(-1, 1), G.uniform(-1, 1), G.uniform(-1, 1));
+    A.normalize();
+    double Q = G.uniform(-4, 4);
+    pose_t H, Hi;
+    revolute_a_x_b(A.x(), A.y(), A.z(), Q, H);
+    revolute_b_x_a(A.x(), A.y(), A.z(), Q, Hi);
+    EXPECT_LT((rotation(H) - Eigen::AngleAxisd(Q, A).toRotationMatrix()).norm(), 1e-14);
+    EXPECT_LT((H * Hi - pose_t::Identity()).norm(), 1e-14);
+    prismatic_a_x_b(A.x(), A.y(), A.z(), Q, H);
+    EXPECT_LT((position(H) - A * Q).norm(), 1e-15);
+  }
+}
+
+TEST(Runtime, ComposeAndInverseMatchMatrixProducts) {
+  Rng G(2);
+  for (int I = 0; I < 100; ++I) {
+    pose_t A = randomPose(G), B = randomPose(G), C, Inv;
+    compose(A, B, C);
+    EXPECT_LT((C - B * A).norm(), 1e-14);
+    inverse(A, Inv);
+    EXPECT_LT((Inv - A.inverse()).norm(), 1e-13);
+  }
+}
+
+TEST(Runtime, TwistTransportIsThePlueckerTransform) {
+  Rng G(3);
+  for (int I = 0; I < 100; ++I) {
+    pose_t T = randomPose(G);
+    twist_t V = twist_t::Random(), Out;
+    Matrix<6, 6> X = Matrix<6, 6>::Zero();
+    X.topLeftCorner<3, 3>() = rotation(T);
+    X.bottomRightCorner<3, 3>() = rotation(T);
+    X.bottomLeftCorner<3, 3>() = skew(position(T)) * rotation(T);
+    twist_transport(T, V, Out);
+    EXPECT_LT((Out - X * V).norm(), 1e-14);
+    motion_rotate(T, V, Out);
+    EXPECT_LT((angular(Out) - rotation(T) * angular(V)).norm(), 1e-14);
+  }
+}
+
+TEST(Runtime, AccelerationTransportMatchesRigidBodyKinematics) {
+  // A body point at r from the origin: a_r = a_o + alpha x r + w x (w x r).
+  Rng G(4);
+  for (int I = 0; I < 100; ++I) {
+    pose_t T = pose_t::Identity();
+    position(T) = vector3_t(G.uniform(-1, 1), G.uniform(-1, 1), G.uniform(-1, 1));
+    accel_t A = accel_t::Random(), Out;
+    twist_t V = twist_t::Random();
+    accel_transport(T, A, V, Out);
+    vector3_t R = -position(T);
+    vector3_t W = angular(V), Alpha = angular(A);
+    vector3_t Want = linear(A) + Alpha.cross(R) + W.cross(W.cross(R));
+    EXPECT_LT((linear(Out) - Want).norm(), 1e-14);
+  }
+}
+
+TEST(Runtime, JacobianColumnsMatchTheirDefinition) {
+  Rng G(5);
+  pose_t J = randomPose(G), P = randomPose(G);
+  vector3_t Axis(0, 0.6, 0.8);
+  twist_t C;
+  jcol_revolute(-2.0, Axis, J, P, C);
+  vector3_t Z = -2.0 * (rotation(J) * Axis);
+  EXPECT_LT((angular(C) - Z).norm(), 1e-14);
+  EXPECT_LT((linear(C) - Z.cross(position(P) - position(J))).norm(), 1e-14);
+  jcol_prismatic(1.0, Axis, J, C);
+  EXPECT_LT(angular(C).norm(), 1e-15);
+  EXPECT_LT((linear(C) - rotation(J) * Axis).norm(), 1e-14);
+}
+
+TEST(Runtime, LeastSquaresMatchThePseudoInverse) {
+  Rng G(6);
+  for (int I = 0; I < 50; ++I) {
+    Matrix<6, 7> A;
+    for (int K = 0; K < A.size(); ++K)
+      A(K) = G.uniform(-1, 1);
+    if (I % 2) // rank deficient
+      A.col(6) = A.col(0) + A.col(1);
+    Matrix<6, 1> B;
+    for (int K = 0; K < 6; ++K)
+      B(K) = G.uniform(-1, 1);
+    Matrix<7, 1> X;
+    least_squares(A, B, X);
+    Eigen::MatrixXd Pinv = Eigen::MatrixXd(A).completeOrthogonalDecomposition().pseudoInverse();
+    EXPECT_LT((X - Pinv * B).norm(), 1e-9);
+    // Damped: the normal equations (A^T A + l^2 I) x = A^T b.
+    double L = 0.1;
+    damped_least_squares(A, B, L, X);
+    Matrix<7, 7> N = A.transpose() * A + L * L * Matrix<7, 7>::Identity();
+    EXPECT_LT((N * X - A.transpose() * B).norm(), 1e-10);
+  }
+  EXPECT_NEAR(singular_values(Matrix<2, 2>(Matrix<2, 2>::Identity() * 3))(0), 3, 1e-15);
+}
+
+TEST(Runtime, OrientationErrorIsExactAtEveryAngle) {
+  Rng G(7);
+  for (double Angle : {0.0, 1e-9, 0.3, 2.0, M_PI - 1e-7, M_PI}) {
+    for (int I = 0; I < 20; ++I) {
+      vector3_t Axis(G.uniform(-1, 1), G.uniform(-1, 1), G.uniform(-1, 1));
+      Axis.normalize();
+      rot_m_t Act = randomRotation(G);
+      rot_m_t Des = Eigen::AngleAxisd(Angle, Axis).toRotationMatrix() * Act;
+      vector3_t E = orientation_error(Des, Act);
+      EXPECT_NEAR(E.norm(), Angle, 1e-9);
+      // Applying the error rotates the actual orientation onto the desired.
+      rot_m_t Back = Eigen::AngleAxisd(E.norm(), E.norm() > 0 ? vector3_t(E.normalized())
+                                                              : vector3_t::UnitX())
+                         .toRotationMatrix() * Act;
+      EXPECT_LT((Back - Des).norm(), 1e-9) << "angle " << Angle;
+    }
+  }
+}
+
+TEST(Runtime, DatasetsReadBothEncodings) {
+  std::string Bin = testing::TempDir() + "/ds.bin", Txt = testing::TempDir() + "/ds.txt";
+  {
+    std::ofstream B(Bin, std::ios::binary);
+    for (int I = 0; I < 6; ++I) {
+      float F = float(I) / 4;
+      B.write(reinterpret_cast<const char *>(&F), sizeof(F));
+    }
+    std::ofstream T(Txt);
+    T << "# comment\n0 0.25 0.5\n0.75 1 1.25\n";
+  }
+  Dataset D;
+  ASSERT_TRUE(D.load(Bin, false, 3)) << D.Error;
+  EXPECT_EQ(D.size(), 2u);
+  EXPECT_EQ(D.record(1)[2], 1.25);
+  ASSERT_TRUE(D.load(Txt, true, 3)) << D.Error;
+  EXPECT_EQ(D.record(1)[0], 0.75);
+  EXPECT_FALSE(D.load(Txt, true, 4));
+  EXPECT_NE(D.Error.find("does not hold records of 4 values"), std::string::npos);
+}
