@@ -10,7 +10,6 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <sstream>
 
 using namespace ilk;
 
@@ -31,8 +30,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *Data, size_t Size) {
     return 0;
   SourceMgr SM;
   DiagEngine Diags(SM);
-  std::ostringstream Sink;
-  Diags.setOutput(&Sink);
+  // Look at messages only: printed diagnostics echo the input's text.
+  bool Bug = false;
+  Diags.setHandler([&](const Diagnostic &D) {
+    Bug |= D.Message.find("bug in ILK") != std::string::npos;
+  });
   static std::optional<RobotModel> Model = [] {
     SourceMgr S;
     DiagEngine D(S);
@@ -56,8 +58,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *Data, size_t Size) {
     std::fprintf(stderr, "a query was rejected without an error\n");
     std::abort();
   }
-  if (Sink.str().find("bug in ILK") != std::string::npos) {
-    std::fprintf(stderr, "%s\n", Sink.str().c_str());
+  if (Bug) {
+    std::fprintf(stderr, "lowering produced invalid ILK\n");
     std::abort();
   }
   return 0;
