@@ -68,29 +68,33 @@ TEST(CSE, CommutativeOperandsAndDeterminism) {
   EXPECT_EQ(runPasses(In, "cse,dce"), Out);
 }
 
-// -O2 keeps the numbers of random modules, never grows them, and is
-// idempotent.
-TEST(Pipeline, O2PreservesRandomModules) {
-  for (uint64_t Seed = 1; Seed <= 150; ++Seed) {
-    std::string Text = randomModuleText(Seed);
-    auto A = parseIR(Text), B = parseIR(Text);
-    ASSERT_TRUE(A->M && B->M) << A->Errors;
-    PassManager PM;
-    PM.add("O2");
-    ASSERT_TRUE(succeeded(PM.run(*B->M, B->Diags))) << "seed " << Seed;
-    std::mt19937_64 G(Seed);
-    for (size_t I = 0; I < A->M->Functions.size(); ++I) {
-      auto In = randomArgs(*A->M->Functions[I], G);
-      auto OA = evaluate(*A->M, *A->M->Functions[I], In);
-      auto OB = evaluate(*B->M, *B->M->Functions[I], In);
-      EXPECT_LE(maxRelDiff(OA, OB), 1e-12) << "seed " << Seed;
-      EXPECT_LE(B->M->Functions[I]->Body.size(),
-                A->M->Functions[I]->Body.size());
+// -O1 keeps the numbers of random modules and never grows them; -O2 (which
+// lowers to scalars) keeps the numbers too; both are idempotent.
+TEST(Pipeline, PipelinesPreserveRandomModules) {
+  for (const char *Pipe : {"O1", "O2"}) {
+    for (uint64_t Seed = 1; Seed <= 150; ++Seed) {
+      std::string Text = randomModuleText(Seed);
+      auto A = parseIR(Text), B = parseIR(Text);
+      ASSERT_TRUE(A->M && B->M) << A->Errors;
+      PassManager PM;
+      PM.add(Pipe);
+      ASSERT_TRUE(succeeded(PM.run(*B->M, B->Diags))) << Pipe << " seed " << Seed;
+      std::mt19937_64 G(Seed);
+      for (size_t I = 0; I < A->M->Functions.size(); ++I) {
+        auto In = randomArgs(*A->M->Functions[I], G);
+        auto OA = evaluate(*A->M, *A->M->Functions[I], In);
+        auto OB = evaluate(*B->M, *B->M->Functions[I], In);
+        EXPECT_LE(maxRelDiff(OA, OB), 1e-12) << Pipe << " seed " << Seed;
+        if (std::string(Pipe) == "O1") {
+          EXPECT_LE(B->M->Functions[I]->Body.size(),
+                    A->M->Functions[I]->Body.size());
+        }
+      }
+      std::string Once = printIR(*B);
+      PassManager Again;
+      Again.add(Pipe);
+      ASSERT_TRUE(succeeded(Again.run(*B->M, B->Diags)));
+      EXPECT_EQ(printIR(*B), Once) << Pipe << " seed " << Seed;
     }
-    std::string Once = printIR(*B);
-    PassManager Again;
-    Again.add("O2");
-    ASSERT_TRUE(succeeded(Again.run(*B->M, B->Diags)));
-    EXPECT_EQ(printIR(*B), Once) << "seed " << Seed;
   }
 }

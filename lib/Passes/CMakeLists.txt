@@ -3,6 +3,7 @@ add_library(ILKPasses STATIC
   ConstantFold.cpp
   CSE.cpp
   DCE.cpp
+  LowerToScalar.cpp
   PassManager.cpp
 )
 target_link_libraries(ILKPasses PUBLIC ILKIR)

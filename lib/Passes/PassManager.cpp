@@ -38,9 +38,19 @@ const std::vector<PassInfo> &ilk::getRegisteredPasses() {
 
 bool PassManager::add(const std::string &Name) {
   if (const char *Pipe = findPipeline(Name)) {
+    std::vector<std::string> Parts = splitString(Pipe, ',');
+    bool AllPasses = true;
+    for (const std::string &P : Parts)
+      AllPasses &= !findPipeline(P);
+    if (!AllPasses) {
+      for (const std::string &P : Parts)
+        if (!add(P))
+          return false;
+      return true;
+    }
     Step S;
     S.Repeat = true;
-    for (const std::string &P : splitString(Pipe, ','))
+    for (const std::string &P : Parts)
       S.Passes.push_back(createPass(P));
     Steps.push_back(std::move(S));
     return true;

@@ -32,11 +32,23 @@ public:
   ~BodyRewriter() { finish(); }
 
   size_t size() const { return Old.size(); }
+  /// Op \p I of the old body, not yet taken.
+  const Op &peek(size_t I) const { return *Old[I]; }
+  /// Keeps every op of the old body unchanged.
+  void keepAll() {
+    for (size_t I = 0; I < Old.size(); ++I)
+      keep(take(I));
+  }
   /// Takes op \p I out of the old body, operands remapped.
   std::unique_ptr<Op> take(size_t I);
   void keep(std::unique_ptr<Op> O);
   /// Drops \p O; later uses of its result see \p V instead.
   void replace(std::unique_ptr<Op> O, Value *V);
+  /// Drops \p O whose result no later op refers to directly.
+  void drop(std::unique_ptr<Op> O) {
+    Dropped.push_back(std::move(O));
+    Changed = true;
+  }
   /// Appends a new op to the new body and returns its result.
   Value *insert(std::unique_ptr<Op> O);
   /// Installs the new body. Returns true if anything changed.
