@@ -174,3 +174,49 @@ TEST(Runtime, DatasetsReadBothEncodings) {
   EXPECT_FALSE(D.load(Txt, true, 4));
   EXPECT_NE(D.Error.find("does not hold records of 4 values"), std::string::npos);
 }
+
+#include <ilk/runtime/sincos.h>
+
+namespace {
+/// Distance in units in the last place.
+double ulps(double A, double B) {
+  if (A == B)
+    return 0;
+  double U = std::nextafter(std::fabs(B), INFINITY) - std::fabs(B);
+  return std::fabs(A - B) / U;
+}
+} // namespace
+
+// The batch sin/cos against glibc: 1 ulp up to |x| = 100 and 2 ulp up to
+// 1e5 (what sincos.h documents); exact at quarter turns' neighbours and 0.
+TEST(Runtime, SinCosBatchIsAccurate) {
+  Rng G(8);
+  for (double Range : {3.2, 100.0, 1e5}) {
+    double Worst = 0;
+    for (int I = 0; I < 1000000; ++I) {
+      double X[4], S[4], C[4];
+      for (double &V : X)
+        V = G.uniform(-Range, Range);
+      sincos_batch(X, S, C);
+      for (int K = 0; K < 4; ++K) {
+        Worst = std::max(Worst, ulps(S[K], std::sin(X[K])));
+        Worst = std::max(Worst, ulps(C[K], std::cos(X[K])));
+      }
+    }
+    EXPECT_LE(Worst, Range <= 100 ? 1.0 : 2.0) << "range " << Range;
+  }
+  // Near the zeros of sin and cos the small results keep their precision.
+  double X[4] = {0.0, M_PI / 2 + 1e-10, M_PI - 1e-12, -3 * M_PI / 2}, S[4], C[4];
+  sincos_batch(X, S, C);
+  EXPECT_EQ(S[0], 0.0);
+  EXPECT_EQ(C[0], 1.0);
+  for (int K = 1; K < 4; ++K) {
+    EXPECT_LE(ulps(S[K], std::sin(X[K])), 1.0) << X[K];
+    EXPECT_LE(ulps(C[K], std::cos(X[K])), 1.0) << X[K];
+  }
+  // Large and non-finite angles fall back to libm.
+  double Y[2] = {1e9, NAN}, Sy[2], Cy[2];
+  sincos_batch(Y, Sy, Cy);
+  EXPECT_EQ(Sy[0], std::sin(1e9));
+  EXPECT_TRUE(std::isnan(Cy[1]));
+}

@@ -18,6 +18,21 @@
 
 using namespace ilk;
 
+bool ilk::parseTrigMode(const std::string &Name, EigenOptions &Opts) {
+  if (Name == "libm")
+    Opts.TrigMode = EigenOptions::Trig::Libm;
+  else if (Name == "batch")
+    Opts.TrigMode = EigenOptions::Trig::Batch;
+  else
+    return false;
+  return true;
+}
+
+const char *const ilk::TrigOptionHelp =
+    "How generated code computes sines and cosines: 'batch' (default) "
+    "evaluates all of a call's joint angles at once with the runtime's "
+    "vectorized polynomial (<= 2 ulp), 'libm' calls std::sin/std::cos";
+
 std::string ilk::cppDouble(double V) {
   std::string S = formatDouble(V);
   if (S.find_first_of(".e") == std::string::npos)
@@ -115,6 +130,17 @@ LogicalResult EigenModel::collect() {
       S.OutTypes.push_back(Ty);
       S.HasPose |= O.Ty.isPose();
     }
+    // An overload with precomputed sines and cosines fits when each is of a
+    // plain coordinate of the first input.
+    bool AnyTrig = false, PlainTrig = !F.Args.empty() && F.Args[0]->Ty.isJState();
+    for (const auto &O : F.Body)
+      if (O->Kind == OpKind::Sin || O->Kind == OpKind::Cos) {
+        AnyTrig = true;
+        const Op *D = O->Operands[0]->Def;
+        PlainTrig &= D && D->Kind == OpKind::JStateGet &&
+                     D->Operands[0] == F.Args[0].get();
+      }
+    S.TrigGiven = AnyTrig && PlainTrig;
     for (const auto &O : F.Body) {
       if (O->Kind != OpKind::Const || !O->getType().isPose())
         continue;
@@ -143,8 +169,8 @@ namespace {
 class FunctionEmitter {
 public:
   FunctionEmitter(const EigenModel &E, const EigenModel::Solver &S,
-                  std::ostream &OS)
-      : E(E), M(E.M), S(S), F(*S.F), OS(OS) {}
+                  std::ostream &OS, bool GivenTrig)
+      : E(E), M(E.M), S(S), F(*S.F), OS(OS), GivenTrig(GivenTrig) {}
   void run();
 
 private:
@@ -172,37 +198,189 @@ private:
     return true;
   }
   void emitOp(const Op &O);
+  void planTrig(NameScope &Scope);
+  /// Writes value \p V into rows/columns starting at (R0, C0) of \p Target,
+  /// element by element through the make ops folded into the output.
+  void assignInto(const std::string &Target, const Value *V, int R0, int C0);
+  const Type *OutTy = nullptr; ///< the type of assignInto's target
 
   const EigenModel &E;
   const Module &M;
   const EigenModel::Solver &S;
   const Function &F;
   std::ostream &OS;
+  bool GivenTrig;
   std::unordered_map<const Value *, std::string> Names;
-  std::unordered_set<const Op *> Live;
+  std::unordered_set<const Op *> Live, Inlined, EarlyDone;
+  std::unordered_map<const Value *, unsigned> Uses;
   std::unordered_map<const Value *, int> DirectOut; ///< value -> output slot
+  std::vector<const Op *> Early; ///< ops computing batched trig arguments
+  std::vector<const Value *> TrigArgs;
+  std::string TrigX, TrigS, TrigC; ///< names of the batch's arrays
 };
 } // namespace
 
+static bool isMakeOp(OpKind K) {
+  switch (K) {
+  case OpKind::PoseMake:
+  case OpKind::TwistMake:
+  case OpKind::AccelMake:
+  case OpKind::JacMake:
+  case OpKind::JStateMake:
+  case OpKind::Rot3Make:
+  case OpKind::Vec3Make:
+    return true;
+  default:
+    return false;
+  }
+}
+
+void FunctionEmitter::planTrig(NameScope &Scope) {
+  if (GivenTrig || E.Opts.TrigMode != EigenOptions::Trig::Batch)
+    return;
+  // Arguments of sin/cos that depend on no other sin/cos are computed first
+  // and evaluated together.
+  std::unordered_set<const Value *> TrigDependent;
+  std::unordered_map<const Value *, unsigned> ArgIndex;
+  auto IsTrig = [](const Op &O) {
+    return O.Kind == OpKind::Sin || O.Kind == OpKind::Cos;
+  };
+  for (const auto &O : F.Body) {
+    if (!Live.count(O.get()) || !O->hasResult())
+      continue;
+    bool Dep = IsTrig(*O);
+    for (const Value *V : O->Operands)
+      Dep |= TrigDependent.count(V) > 0;
+    if (Dep)
+      TrigDependent.insert(&O->Result);
+    if (IsTrig(*O) && !TrigDependent.count(O->Operands[0]) &&
+        ArgIndex.emplace(O->Operands[0], TrigArgs.size()).second)
+      TrigArgs.push_back(O->Operands[0]);
+  }
+  if (TrigArgs.size() < 2) { // nothing to gain over one libm call
+    TrigArgs.clear();
+    return;
+  }
+  // The ops the arguments need, in program order.
+  std::unordered_set<const Op *> Need;
+  std::vector<const Value *> Work(TrigArgs.begin(), TrigArgs.end());
+  while (!Work.empty()) {
+    const Value *V = Work.back();
+    Work.pop_back();
+    if (!V->Def || !Need.insert(V->Def).second)
+      continue;
+    for (const Value *X : V->Def->Operands)
+      Work.push_back(X);
+  }
+  for (const auto &O : F.Body)
+    if (Need.count(O.get()))
+      Early.push_back(O.get());
+  TrigX = Scope.unique("trig_x");
+  TrigS = Scope.unique("trig_s");
+  TrigC = Scope.unique("trig_c");
+  for (const auto &O : F.Body) {
+    if (!Live.count(O.get()) || !IsTrig(*O))
+      continue;
+    auto It = ArgIndex.find(O->Operands[0]);
+    if (It == ArgIndex.end())
+      continue;
+    Names[&O->Result] = (O->Kind == OpKind::Sin ? TrigS : TrigC) + "[" +
+                        std::to_string(It->second) + "]";
+    EarlyDone.insert(O.get()); // computed by the batch
+  }
+}
+
+void FunctionEmitter::assignInto(const std::string &T, const Value *V, int R0,
+                                 int C0) {
+  const Op *D = V->Def;
+  // The output is a column vector (jstate, vec3, twist) or a matrix.
+  bool Vector = OutTy->cols() == 1;
+  auto At = [&](int R, int C) {
+    if (Vector)
+      return T + "(" + std::to_string(R0 + R) + ")";
+    return T + "(" + std::to_string(R0 + R) + ", " + std::to_string(C0 + C) +
+           ")";
+  };
+  if (!D || !Inlined.count(D)) { // a computed part: one block assignment
+    unsigned Rows = V->Ty.rows(), Cols = V->Ty.cols();
+    OS << "  ";
+    if (V->Ty.isF64())
+      OS << At(0, 0);
+    else if (Vector)
+      OS << T << ".segment<" << Rows << ">(" << R0 << ")";
+    else if (Cols == 1 && Rows == OutTy->rows())
+      OS << T << ".col(" << C0 << ")";
+    else
+      OS << T << ".block<" << Rows << ", " << Cols << ">(" << R0 << ", " << C0
+         << ")";
+    OS << " = " << name(V) << ";\n";
+    return;
+  }
+  switch (D->Kind) {
+  case OpKind::PoseMake:
+    assignInto(T, D->Operands[0], R0, C0);
+    assignInto(T, D->Operands[1], R0, C0 + 3);
+    OS << "  " << T << ".row(3) << 0.0, 0.0, 0.0, 1.0;\n";
+    return;
+  case OpKind::Rot3Make:
+    for (int I = 0; I < 9; ++I)
+      OS << "  " << At(I / 3, I % 3) << " = " << name(D->Operands[I]) << ";\n";
+    return;
+  case OpKind::Vec3Make:
+  case OpKind::JStateMake:
+    for (size_t I = 0; I < D->Operands.size(); ++I)
+      OS << "  " << At(int(I), 0) << " = " << name(D->Operands[I]) << ";\n";
+    return;
+  case OpKind::TwistMake:
+  case OpKind::AccelMake:
+    assignInto(T, D->Operands[0], R0, C0);
+    assignInto(T, D->Operands[1], R0 + 3, C0);
+    return;
+  case OpKind::JacMake:
+    for (size_t I = 0; I < D->Operands.size(); ++I)
+      assignInto(T, D->Operands[I], R0, C0 + int(I));
+    return;
+  default:
+    return;
+  }
+}
+
 void FunctionEmitter::run() {
   const Op *Ret = F.getReturn();
-  // Liveness, and which results go straight into an output parameter.
-  std::unordered_map<const Value *, unsigned> Uses;
+  auto IsTrig = [](const Op &O) {
+    return O.Kind == OpKind::Sin || O.Kind == OpKind::Cos;
+  };
+  // Liveness. With the sines and cosines given, trig ops read no operand.
   for (size_t I = F.Body.size(); I-- > 0;) {
     const Op &O = *F.Body[I];
     if (O.hasResult() && !Uses.count(&O.Result) && hasProp(O.Kind, Pure))
       continue;
     Live.insert(&O);
-    for (const Value *V : O.Operands)
-      ++Uses[V];
+    if (!(GivenTrig && IsTrig(O)))
+      for (const Value *V : O.Operands)
+        ++Uses[V];
   }
+  // Results that go straight into an output parameter; aggregates built only
+  // for an output are written into it element by element.
   if (Ret)
     for (size_t K = 0; K < Ret->Operands.size(); ++K) {
       const Value *V = Ret->Operands[K];
-      if (V->Def && V->Def->Kind != OpKind::Const && Uses[V] == 1)
-        DirectOut[V] = int(K);
+      if (!V->Def || V->Def->Kind == OpKind::Const || Uses[V] != 1)
+        continue;
+      DirectOut[V] = int(K);
+      std::vector<const Op *> Work = {V->Def};
+      while (!Work.empty()) {
+        const Op *D = Work.back();
+        Work.pop_back();
+        if (!isMakeOp(D->Kind))
+          continue;
+        Inlined.insert(D);
+        for (const Value *X : D->Operands)
+          if (X->Def && !X->Ty.isF64() && Uses[X] == 1)
+            Work.push_back(X->Def);
+      }
     }
-  NameScope Scope({"mc"});
+  NameScope Scope({"mc", "sin_q", "cos_q"});
   for (size_t I = 0; I < F.Args.size(); ++I) {
     Names[F.Args[I].get()] = S.ArgNames[I];
     Scope.reserve(S.ArgNames[I]);
@@ -215,7 +393,11 @@ void FunctionEmitter::run() {
       continue;
     const Value *V = &O->Result;
     auto D = DirectOut.find(V);
-    if (D != DirectOut.end()) {
+    if (GivenTrig && IsTrig(*O)) {
+      Names[V] = std::string(O->Kind == OpKind::Sin ? "sin_q(" : "cos_q(") +
+                 std::to_string(O->Operands[0]->Def->Ints[0]) + ")";
+      EarlyDone.insert(O.get());
+    } else if (D != DirectOut.end()) {
       Names[V] = S.OutNames[D->second];
     } else if (O->Kind == OpKind::Const && O->getType().isF64()) {
       Names[V] = num(O->Nums[0]);
@@ -226,22 +408,34 @@ void FunctionEmitter::run() {
       Names[V] = Scope.unique(V->Name ? M.str(V->Name) : "v");
     }
   }
+  planTrig(Scope);
 
-  // Signature.
-  OS << "void " << S.Name << "(const mc_config &" << (UsesMc ? "mc" : "/*mc*/");
-  for (size_t I = 0; I < F.Args.size(); ++I) {
-    const Type &T = F.Args[I]->Ty;
-    bool Used = Uses.count(F.Args[I].get());
-    OS << ", ";
-    OS << (T.isF64() ? "double " : "const " + E.cppType(T) + " &");
-    OS << (Used ? S.ArgNames[I] : "/*" + S.ArgNames[I] + "*/");
+  std::vector<bool> UsedArgs;
+  for (const auto &A : F.Args)
+    UsedArgs.push_back(Uses.count(A.get()) > 0);
+  OS << E.signature(S, GivenTrig, &UsedArgs, UsesMc) << " {\n";
+  if (!TrigArgs.empty()) {
+    for (const Op *O : Early)
+      if (EarlyDone.insert(O).second)
+        emitOp(*O);
+    size_t N = TrigArgs.size();
+    OS << "  const double " << TrigX << "[" << N << "] = {";
+    for (size_t I = 0; I < N; ++I)
+      OS << (I ? ", " : "") << name(TrigArgs[I]);
+    OS << "};\n  double " << TrigS << "[" << N << "], " << TrigC << "[" << N
+       << "];\n  ilk::sincos_batch(" << TrigX << ", " << TrigS << ", "
+       << TrigC << ");\n";
   }
-  for (size_t K = 0; K < F.Outputs.size(); ++K)
-    OS << ", " << S.OutTypes[K] << " &" << S.OutNames[K];
-  OS << ") {\n";
-  for (const auto &O : F.Body)
-    if (Live.count(O.get()))
+  for (const auto &O : F.Body) {
+    if (!Live.count(O.get()) || EarlyDone.count(O.get()))
+      continue;
+    if (!Inlined.count(O.get()))
       emitOp(*O);
+    else if (DirectOut.count(&O->Result)) { // the top of an inlined tree
+      OutTy = &O->getType();
+      assignInto(name(&O->Result), &O->Result, 0, 0);
+    }
+  }
   OS << "}\n";
 }
 
@@ -402,6 +596,27 @@ void FunctionEmitter::emitOp(const Op &O) {
   }
 }
 
-void EigenModel::emitFunction(const Solver &S, std::ostream &OS) const {
-  FunctionEmitter(*this, S, OS).run();
+std::string EigenModel::signature(const Solver &S, bool GivenTrig,
+                                  const std::vector<bool> *UsedArgs,
+                                  bool UsesMc) const {
+  const Function &F = *S.F;
+  std::string Out = "void " + S.Name + "(const mc_config &" +
+                    (UsesMc || !UsedArgs ? "mc" : "/*mc*/");
+  for (size_t I = 0; I < F.Args.size(); ++I) {
+    const Type &T = F.Args[I]->Ty;
+    bool Used = !UsedArgs || (*UsedArgs)[I];
+    Out += ", ";
+    Out += T.isF64() ? "double " : "const " + cppType(T) + " &";
+    Out += Used ? S.ArgNames[I] : "/*" + S.ArgNames[I] + "*/";
+    if (GivenTrig && I == 0)
+      Out += ", const " + cppType(T) + " &sin_q, const " + cppType(T) + " &cos_q";
+  }
+  for (size_t K = 0; K < F.Outputs.size(); ++K)
+    Out += ", " + S.OutTypes[K] + " &" + S.OutNames[K];
+  return Out + ")";
+}
+
+void EigenModel::emitFunction(const Solver &S, std::ostream &OS,
+                              bool GivenTrig) const {
+  FunctionEmitter(*this, S, OS, GivenTrig).run();
 }

@@ -88,15 +88,12 @@ std::string PackageWriter::header() {
     for (size_t K = 0; K < F.Outputs.size(); ++K)
       OS << "///  - " << S.OutNames[K] << ": " << E.describe(F.Outputs[K].Ty)
          << "\n";
-    OS << "void " << S.Name << "(const mc_config &mc";
-    for (size_t I = 0; I < F.Args.size(); ++I) {
-      const Type &T = F.Args[I]->Ty;
-      OS << ", " << (T.isF64() ? "double " : "const " + E.cppType(T) + " &")
-         << S.ArgNames[I];
-    }
-    for (size_t K = 0; K < F.Outputs.size(); ++K)
-      OS << ", " << S.OutTypes[K] << " &" << S.OutNames[K];
-    OS << ");\n";
+    OS << E.signature(S, false, nullptr, true) << ";\n";
+    if (S.TrigGiven)
+      OS << "/// The same, with sin_q(i) and cos_q(i) the sine and cosine of q(i)\n"
+            "/// computed by the caller; entries of non-revolute coordinates are\n"
+            "/// not read.\n"
+         << E.signature(S, true, nullptr, true) << ";\n";
   }
   OS << "\n} // namespace " << E.Robot << "\n\n#endif // " << guard("") << "\n";
   return OS.str();
@@ -106,7 +103,11 @@ std::string PackageWriter::source() {
   std::ostringstream OS;
   OS << banner() << "#include \"" << E.Robot << ".h\"\n\n"
      << "#include <ilk/runtime/ctransforms.h>\n"
-     << "#include <ilk/runtime/joint-transforms.h>\n\n#include <cmath>\n\n"
+     << "#include <ilk/runtime/joint-transforms.h>\n"
+     << (O.TrigMode == EigenOptions::Trig::Batch
+             ? "#include <ilk/runtime/sincos.h>\n"
+             : "")
+     << "\n#include <cmath>\n\n"
      << "namespace " << E.Robot << " {\n\nmc_config::mc_config() {\n";
   for (const auto &Mm : E.McMembers) {
     OS << "  ilk::set_pose(" << Mm.Name;
@@ -117,7 +118,11 @@ std::string PackageWriter::source() {
   OS << "}\n";
   for (const auto &S : E.Solvers) {
     OS << "\n";
-    E.emitFunction(S, OS);
+    E.emitFunction(S, OS, false);
+    if (S.TrigGiven) {
+      OS << "\n";
+      E.emitFunction(S, OS, true);
+    }
   }
   OS << "\n} // namespace " << E.Robot << "\n";
   return OS.str();
@@ -376,8 +381,9 @@ std::string PackageWriter::cmpTest(const EigenModel::Solver &S) {
      << "// output; binary float32 (the original tools' format) or --text.\n"
      << "// Prints average and largest errors; with --tolerance, fails above it.\n"
      << "#include \"" << E.Robot << ".h\"\n\n#include <ilk/runtime/dataset.h>\n"
-     << "#include <ilk/runtime/test-utils.h>\n\n#include <cstdio>\n#include <cstdlib>\n"
-     << "#include <cstring>\n\nusing namespace " << E.Robot << ";\n\n"
+     << "#include <ilk/runtime/test-utils.h>\n\n#include <cmath>\n#include <cstdio>\n"
+     << "#include <cstdlib>\n#include <cstring>\n\nusing namespace " << E.Robot
+     << ";\n\n"
      << "int main(int argc, char **argv) {\n"
      << "  const char *Path = nullptr;\n  bool Text = false;\n  double Tol = -1;\n"
      << "  for (int I = 1; I < argc; ++I) {\n"
@@ -395,14 +401,32 @@ std::string PackageWriter::cmpTest(const EigenModel::Solver &S) {
      << "    const double *Rec = D.record(R);\n"
      << "    for (unsigned I = 0; I < dofs_count; ++I)\n      in[0](I) = Rec[I];\n"
      << callSolver(S, "    ", inputArray(N));
-  for (size_t P = 0; P < Poses.size(); ++P) {
-    std::string Off = "dofs_count + " + std::to_string(12 * P);
-    OS << "    {\n      ilk::pose_t Want;\n      const double *W = Rec + " << Off
-       << ";\n      ilk::set_pose(Want, W[3], W[4], W[5], W[0], W[6], W[7], W[8], "
-          "W[1], W[9], W[10], W[11], W[2]);\n"
-       << "      double Ep, Er;\n      ilk::pose_error("
-       << S.OutNames[Poses[P]] << ", Want, Ep, Er);\n"
-       << "      Pos.add(Ep);\n      Rot.add(Er);\n    }\n";
+  auto Compare = [&](const std::string &Ind) {
+    for (size_t P = 0; P < Poses.size(); ++P) {
+      std::string Off = "dofs_count + " + std::to_string(12 * P);
+      OS << Ind << "{\n" << Ind << "  ilk::pose_t Want;\n"
+         << Ind << "  const double *W = Rec + " << Off << ";\n"
+         << Ind << "  ilk::set_pose(Want, W[3], W[4], W[5], W[0], W[6], W[7], "
+                   "W[8], W[1], W[9], W[10], W[11], W[2]);\n"
+         << Ind << "  double Ep, Er;\n"
+         << Ind << "  ilk::pose_error(" << S.OutNames[Poses[P]]
+         << ", Want, Ep, Er);\n"
+         << Ind << "  Pos.add(Ep);\n" << Ind << "  Rot.add(Er);\n"
+         << Ind << "}\n";
+    }
+  };
+  Compare("    ");
+  if (S.TrigGiven) {
+    // The overload taking sines and cosines must agree as well.
+    std::vector<std::string> In = inputArray(N);
+    In[0] += ", sin_q, cos_q";
+    OS << "    {\n      joint_state sin_q, cos_q;\n"
+       << "      for (unsigned I = 0; I < dofs_count; ++I) {\n"
+       << "        sin_q(I) = std::sin(in[0](I));\n"
+       << "        cos_q(I) = std::cos(in[0](I));\n      }\n"
+       << callSolver(S, "      ", In);
+    Compare("      ");
+    OS << "    }\n";
   }
   OS << "  }\n"
      << "  std::printf(\"" << S.Name << ": %zu entries\\n\", D.size());\n"
@@ -557,7 +581,7 @@ void PackageWriter::run() {
 
 LogicalResult ilk::emitEigenPackage(const Module &M, DiagEngine &Diags,
                                     const EigenOptions &Opts, FileMap &Files) {
-  EigenModel E(M, Diags);
+  EigenModel E(M, Diags, Opts);
   if (failed(E.collect()))
     return failure();
   PackageWriter(E, Opts, Files).run();

@@ -24,7 +24,7 @@ using namespace ilk;
 namespace {
 struct Options {
   std::vector<std::string> Positional, Params;
-  std::string Query, Output, ParamFile;
+  std::string Query, Output, ParamFile, Trig = "batch";
   bool ImportKinDSL = false, EmitEigen = false, Split = false,
        VerifyDiags = false;
 };
@@ -52,6 +52,11 @@ static int emitEigen(const Options &O) {
     return 1;
   FileMap Files;
   EigenOptions EO;
+  if (!parseTrigMode(O.Trig, EO)) {
+    std::cerr << "ilk-translate: error: --trig must be 'libm' or 'batch', not '"
+              << O.Trig << "'\n";
+    return 1;
+  }
   EO.Origin = SM.getFileName(*File);
   if (failed(emitEigenPackage(*M, Diags, EO, Files)))
     return 1;
@@ -74,6 +79,7 @@ int main(int Argc, char **Argv) {
             "Import a KinDSL robot model (and a query) into ILK");
   P.addFlag("--emit-eigen", O.EmitEigen,
             "Translate an ILK module into an Eigen C++ package in directory -o");
+  P.addOption("--trig", O.Trig, "<libm|batch>", TrigOptionHelp);
   P.addOption("--query", O.Query, "<query>",
               "The query (.dtdsl language or YAML); without one, the pose of "
               "the last link wrt the base");

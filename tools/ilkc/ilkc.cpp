@@ -35,7 +35,7 @@ static int run(const std::string &Cmd) {
 
 int main(int Argc, char **Argv) {
   std::vector<std::string> Pos, Params, CMakeArgs;
-  std::string Out, EmitILK, ParamFile, RuntimeDir;
+  std::string Out, EmitILK, ParamFile, RuntimeDir, Trig = "batch";
   bool O0 = false, O2 = false, Build = false;
   ArgParser P("ilkc", "Compile a robot model and a query into a C++ package");
   P.addPositional(Pos, "<model> [<query>]",
@@ -45,6 +45,7 @@ int main(int Argc, char **Argv) {
   P.addOption("-o,--output", Out, "<dir>", "The package directory to write");
   P.addFlag("-O0", O0, "Do not optimize");
   P.addFlag("-O2", O2, "Optimize (default)");
+  P.addOption("--trig", Trig, "<libm|batch>", TrigOptionHelp);
   P.addOption("--emit-ilk", EmitILK, "<file>",
               "Also write the ILK the package is generated from");
   P.addList("--param", Params, "<name=value>", "Value of a model parameter");
@@ -69,6 +70,9 @@ int main(int Argc, char **Argv) {
     return Fail("no output directory: give -o DIR");
   if (O0 && O2)
     return Fail("-O0 and -O2 are exclusive");
+  EigenOptions EO;
+  if (!parseTrigMode(Trig, EO))
+    return Fail("--trig must be 'libm' or 'batch', not '" + Trig + "'");
 
   SourceMgr SM;
   DiagEngine Diags(SM);
@@ -95,7 +99,6 @@ int main(int Argc, char **Argv) {
       !writeFileAtomically(EmitILK, printModuleToString(*M, SM), Err))
     return Fail(Err);
   FileMap Files;
-  EigenOptions EO;
   EO.Origin = Opts.ModelPath + (Opts.QueryPath.empty() ? "" : " and " + Opts.QueryPath) +
               (O0 ? " at -O0" : " at -O2");
   if (failed(emitEigenPackage(*M, Diags, EO, Files)))

@@ -21,7 +21,17 @@ namespace ilk {
 struct EigenOptions {
   /// Text placed in the header banners, e.g. how the package was made.
   std::string Origin;
+  /// How sines and cosines are computed: one libm call each, or all joint
+  /// angles of a call at once with the runtime's vectorized polynomial
+  /// (ilk/runtime/sincos.h).
+  enum class Trig { Libm, Batch } TrigMode = Trig::Batch;
 };
+
+/// Reads the value of a --trig option ("libm" or "batch") into \p Opts.
+bool parseTrigMode(const std::string &Name, EigenOptions &Opts);
+
+/// The help text of the --trig option, shared by the tools.
+extern const char *const TrigOptionHelp;
 
 /// The generated files, by path relative to the package directory.
 using FileMap = std::map<std::string, std::string>;

@@ -1,0 +1,87 @@
+//===- sincos.h - Sines and cosines of many angles at once -------*- C++ -*-===//
+//
+// Part of the ILK runtime. Generated code evaluates the sines and cosines of
+// all joint angles with one call, in branch-free Eigen array code that Eigen
+// vectorizes for whatever target it is compiled for (2 lanes with the x86-64
+// baseline SSE2, 4 with AVX, NEON on ARM): no CPU dispatch and no dependency
+// beyond Eigen.
+//
+// Method: Cody-Waite reduction x = k pi/2 + r with pi/2 split in three parts
+// (exact products k * P1 for |k| < 2^20), then Taylor polynomials of degree
+// 17 (sin) and 18 (cos) on |r| <= pi/4 (truncation error below 1e-19), and
+// the quadrant k mod 4. Measured against glibc over 10^7 random angles
+// (unittests/RuntimeTest.cpp): at most 1 ulp apart on |x| <= 100, at most 2
+// ulp for |x| <= 1e5. Beyond 1e5, or for non-finite inputs, the batch falls
+// back to std::sin and std::cos.
+//
+//===----------------------------------------------------------------------===//
+#ifndef ILK_RUNTIME_SINCOS_H
+#define ILK_RUNTIME_SINCOS_H
+
+#include <Eigen/Core>
+#include <cmath>
+
+namespace ilk {
+
+namespace detail {
+// pi/2 = P1 + P2 + P3; P1 and P2 have 33 significant bits.
+constexpr double PiOver2Hi = 1.57079632673412561417e+00;
+constexpr double PiOver2Mid = 6.07710050630396597660e-11;
+constexpr double PiOver2Lo = 2.02226624879595063154e-21;
+constexpr double TwoOverPi = 6.36619772367581382433e-01;
+// 2^52 + 2^51: adding and subtracting it rounds to the nearest integer.
+constexpr double RoundMagic = 6755399441055744.0;
+} // namespace detail
+
+/// s[i] = sin(x[i]), c[i] = cos(x[i]) for i < N, all lanes at once: every
+/// step is an Eigen array operation, which Eigen vectorizes explicitly.
+template <int N>
+inline void sincos_batch(const double (&Xs)[N], double (&Ss)[N], double (&Cs)[N]) {
+  using A = Eigen::Array<double, N, 1>;
+  using namespace detail;
+  const Eigen::Map<const A> X(Xs);
+  Eigen::Map<A> S(Ss), C(Cs);
+  if (!(X.abs().maxCoeff() <= 1e5)) {
+    for (int I = 0; I < N; ++I) {
+      Ss[I] = std::sin(Xs[I]);
+      Cs[I] = std::cos(Xs[I]);
+    }
+    return;
+  }
+  const A K = (X * TwoOverPi + RoundMagic) - RoundMagic;
+  const A R = ((X - K * PiOver2Hi) - K * PiOver2Mid) - K * PiOver2Lo;
+  const A R2 = R * R;
+  // sin r = r - r^3 (1/3! - r^2/5! + ... - r^14/17!)
+  A Sn = A::Constant(-1.0 / 355687428096000.0);     // -1/17!
+  Sn = Sn * R2 + 1.0 / 1307674368000.0;             // 1/15!
+  Sn = Sn * R2 - 1.0 / 6227020800.0;                // -1/13!
+  Sn = Sn * R2 + 1.0 / 39916800.0;                  // 1/11!
+  Sn = Sn * R2 - 1.0 / 362880.0;                    // -1/9!
+  Sn = Sn * R2 + 1.0 / 5040.0;                      // 1/7!
+  Sn = Sn * R2 - 1.0 / 120.0;                       // -1/5!
+  Sn = Sn * R2 + 1.0 / 6.0;                         // 1/3!
+  const A SinR = R - R * R2 * Sn;
+  // cos r = 1 - r^2 (1/2! - r^2/4! + ... + r^16/18!)
+  A Co = A::Constant(1.0 / 6402373705728000.0);     // 1/18!
+  Co = Co * R2 - 1.0 / 20922789888000.0;            // -1/16!
+  Co = Co * R2 + 1.0 / 87178291200.0;               // 1/14!
+  Co = Co * R2 - 1.0 / 479001600.0;                 // -1/12!
+  Co = Co * R2 + 1.0 / 3628800.0;                   // 1/10!
+  Co = Co * R2 - 1.0 / 40320.0;                     // -1/8!
+  Co = Co * R2 + 1.0 / 720.0;                       // 1/6!
+  Co = Co * R2 - 1.0 / 24.0;                        // -1/4!
+  Co = Co * R2 + 0.5;
+  const A CosR = 1.0 - R2 * Co;
+  // The quadrant k mod 4, in doubles: floor(k/4) = round(k/4 - 3/8).
+  const A Q = K - 4.0 * (((K * 0.25 - 0.375) + RoundMagic) - RoundMagic);
+  // Selects rather than blends, and exact signs, keep tiny results exact.
+  const auto Odd = (Q == 1.0) || (Q == 3.0);
+  const A SignS = (Q >= 2.0).select(A::Constant(-1.0), A::Constant(1.0));
+  const A SignC = (Q == 1.0 || Q == 2.0).select(A::Constant(-1.0), A::Constant(1.0));
+  S = SignS * Odd.select(CosR, SinR);
+  C = SignC * Odd.select(SinR, CosR);
+}
+
+} // namespace ilk
+
+#endif // ILK_RUNTIME_SINCOS_H
