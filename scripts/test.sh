@@ -20,6 +20,6 @@ run_suite() {
 }
 
 start=$(date +%s)
-run_suite build/test
+run_suite build/test -DILK_BUILD_BENCH=ON
 run_suite build/asan -DILK_SANITIZE=ON
 echo "== all tests passed in $(( $(date +%s) - start )) s"

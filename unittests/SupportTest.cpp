@@ -1,6 +1,7 @@
 //===- SupportTest.cpp - Source manager, diagnostics, formatting ----------===//
 #include "ilk/Support/Diagnostics.h"
 #include "ilk/Support/Format.h"
+#include "ilk/Support/PtrMap.h"
 
 #include <gtest/gtest.h>
 #include <cmath>
@@ -104,4 +105,33 @@ TEST(Diagnostics, VerifierMatchesAndReportsMismatches) {
             std::string::npos);
   EXPECT_NE(Err.find("expected warning \"hm\" was not produced"),
             std::string::npos);
+}
+
+TEST(Support, PtrMapBehavesLikeAMap) {
+  // Many keys force several rehashes; every value must survive them.
+  std::vector<int> Objects(5000);
+  PtrMap<int, size_t> M;
+  for (size_t I = 0; I < Objects.size(); I += 2)
+    M[&Objects[I]] = I;
+  EXPECT_EQ(M.size(), 2500u);
+  for (size_t I = 0; I < Objects.size(); ++I) {
+    const size_t *V = M.lookup(&Objects[I]);
+    if (I % 2) {
+      EXPECT_EQ(V, nullptr);
+    } else {
+      ASSERT_NE(V, nullptr);
+      EXPECT_EQ(*V, I);
+    }
+  }
+  EXPECT_FALSE(M.insert(&Objects[0], 7));
+  EXPECT_EQ(*M.lookup(&Objects[0]), 0u);
+  EXPECT_TRUE(M.insert(&Objects[1], 7));
+  EXPECT_EQ(M[&Objects[1]], 7u);
+  PtrSet<int> S;
+  EXPECT_TRUE(S.insert(&Objects[3]));
+  EXPECT_FALSE(S.insert(&Objects[3]));
+  EXPECT_TRUE(S.count(&Objects[3]));
+  EXPECT_FALSE(S.count(&Objects[4]));
+  PtrMap<int, int> Empty;
+  EXPECT_EQ(Empty.lookup(&Objects[0]), nullptr);
 }

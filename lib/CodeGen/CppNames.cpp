@@ -1,7 +1,8 @@
 //===- CppNames.cpp - Turning ILK names into C++ identifiers --------------===//
 #include "ilk/CodeGen/CppNames.h"
 
-#include <algorithm>
+#include <cctype>
+#include <unordered_set>
 
 using namespace ilk;
 
@@ -24,8 +25,9 @@ static const char *const Keywords[] = {
     "std", "Eigen", "ilk", "main"};
 
 bool ilk::isCppKeyword(const std::string &S) {
-  return std::find(std::begin(Keywords), std::end(Keywords), S) !=
-         std::end(Keywords);
+  static const std::unordered_set<std::string> Set(std::begin(Keywords),
+                                                   std::end(Keywords));
+  return Set.count(S) > 0;
 }
 
 std::string ilk::cppIdentifier(const std::string &Name) {
@@ -44,8 +46,13 @@ std::string ilk::cppIdentifier(const std::string &Name) {
 std::string NameScope::unique(const std::string &Name) {
   std::string Base = cppIdentifier(Name);
   std::string N = Base;
-  for (unsigned I = 2; Used.count(N); ++I)
-    N = Base + "_" + std::to_string(I);
+  // Suffixes continue where the last request for this base stopped, so
+  // naming n values "v" is linear, not quadratic.
+  unsigned &I = NextSuffix[Base];
+  if (I < 2)
+    I = 2;
+  while (Used.count(N))
+    N = Base + "_" + std::to_string(I++);
   Used.insert(N);
   return N;
 }

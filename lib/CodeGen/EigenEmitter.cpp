@@ -9,6 +9,7 @@
 //===----------------------------------------------------------------------===//
 #include "EigenEmitterImpl.h"
 #include "ilk/CodeGen/CppNames.h"
+#include "ilk/Support/PtrMap.h"
 #include "ilk/Support/Format.h"
 
 #include <algorithm>
@@ -28,10 +29,26 @@ bool ilk::parseTrigMode(const std::string &Name, EigenOptions &Opts) {
   return true;
 }
 
+bool ilk::parseNamespace(const std::string &Name, EigenOptions &Opts,
+                         std::string &Err) {
+  if (Name.empty() || cppIdentifier(Name) != Name || Name.find("__") != std::string::npos ||
+      (Name[0] == '_' && Name.size() > 1 && std::isupper((unsigned char)Name[1]))) {
+    Err = "--namespace needs a C++ identifier (not a keyword, no '__'), not '" +
+          Name + "'";
+    return false;
+  }
+  Opts.Namespace = Name;
+  return true;
+}
+
 const char *const ilk::TrigOptionHelp =
     "How generated code computes sines and cosines: 'batch' (default) "
     "evaluates all of a call's joint angles at once with the runtime's "
     "vectorized polynomial (<= 2 ulp), 'libm' calls std::sin/std::cos";
+
+const char *const ilk::NamespaceOptionHelp =
+    "C++ namespace, file names and package name (ilk_<name>) of the "
+    "generated code (default: the robot name)";
 
 std::string ilk::cppDouble(double V) {
   std::string S = formatDouble(V);
@@ -84,7 +101,7 @@ std::string EigenModel::describe(const Type &T) const {
 }
 
 LogicalResult EigenModel::collect() {
-  Robot = cppIdentifier(M.str(M.Name));
+  Robot = Opts.Namespace.empty() ? cppIdentifier(M.str(M.Name)) : Opts.Namespace;
   Dofs = M.getNumDofs();
   // Joint names per coordinate: the joint that is the coordinate itself
   // (scale 1, offset 0) if any.
@@ -210,10 +227,10 @@ private:
   const Function &F;
   std::ostream &OS;
   bool GivenTrig;
-  std::unordered_map<const Value *, std::string> Names;
-  std::unordered_set<const Op *> Live, Inlined, EarlyDone;
-  std::unordered_map<const Value *, unsigned> Uses;
-  std::unordered_map<const Value *, int> DirectOut; ///< value -> output slot
+  PtrMap<Value, std::string> Names;
+  PtrSet<Op> Live, Inlined, EarlyDone;
+  PtrMap<Value, unsigned> Uses;
+  PtrMap<Value, int> DirectOut; ///< value -> output slot
   std::vector<const Op *> Early; ///< ops computing batched trig arguments
   std::vector<const Value *> TrigArgs;
   std::string TrigX, TrigS, TrigC; ///< names of the batch's arrays
@@ -350,6 +367,11 @@ void FunctionEmitter::run() {
   auto IsTrig = [](const Op &O) {
     return O.Kind == OpKind::Sin || O.Kind == OpKind::Cos;
   };
+  size_t N = F.Args.size() + F.Body.size();
+  for (auto *Map : {&Live, &Inlined, &EarlyDone})
+    Map->reserve(N);
+  Uses.reserve(N);
+  Names.reserve(N);
   // Liveness. With the sines and cosines given, trig ops read no operand.
   for (size_t I = F.Body.size(); I-- > 0;) {
     const Op &O = *F.Body[I];
@@ -392,13 +414,13 @@ void FunctionEmitter::run() {
     if (!Live.count(O.get()) || !O->hasResult())
       continue;
     const Value *V = &O->Result;
-    auto D = DirectOut.find(V);
+    const int *D = DirectOut.lookup(V);
     if (GivenTrig && IsTrig(*O)) {
       Names[V] = std::string(O->Kind == OpKind::Sin ? "sin_q(" : "cos_q(") +
                  std::to_string(O->Operands[0]->Def->Ints[0]) + ")";
       EarlyDone.insert(O.get());
-    } else if (D != DirectOut.end()) {
-      Names[V] = S.OutNames[D->second];
+    } else if (D) {
+      Names[V] = S.OutNames[*D];
     } else if (O->Kind == OpKind::Const && O->getType().isF64()) {
       Names[V] = num(O->Nums[0]);
     } else if (O->Kind == OpKind::Const && O->getType().isPose()) {
@@ -416,7 +438,7 @@ void FunctionEmitter::run() {
   OS << E.signature(S, GivenTrig, &UsedArgs, UsesMc) << " {\n";
   if (!TrigArgs.empty()) {
     for (const Op *O : Early)
-      if (EarlyDone.insert(O).second)
+      if (EarlyDone.insert(O))
         emitOp(*O);
     size_t N = TrigArgs.size();
     OS << "  const double " << TrigX << "[" << N << "] = {";
@@ -587,8 +609,7 @@ void FunctionEmitter::emitOp(const Op &O) {
                 A(0) + ", " + A(1) + ", " + A(2) + ", " + A(3));
   case OpKind::Return:
     for (size_t K = 0; K < O.Operands.size(); ++K) {
-      if (DirectOut.count(O.Operands[K]) &&
-          DirectOut.at(O.Operands[K]) == int(K))
+      if (const int *D = DirectOut.lookup(O.Operands[K]); D && *D == int(K))
         continue;
       OS << "  " << S.OutNames[K] << " = " << A(K) << ";\n";
     }

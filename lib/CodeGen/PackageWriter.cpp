@@ -517,6 +517,7 @@ std::string PackageWriter::reference(const EigenModel::Solver &S) {
   // 20 deterministic configurations, the poses computed by the evaluator:
   // the reference semantics of ILK, independent of the emitted C++.
   Evaluator Ev(M);
+  FunctionEvaluator FE(Ev, *S.F);
   std::mt19937_64 G(20260101);
   std::ostringstream OS;
   OS << "# Reference poses of " << S.Name << " computed by ILK's evaluator: per "
@@ -534,7 +535,7 @@ std::string PackageWriter::reference(const EigenModel::Solver &S) {
     std::vector<RtValue> Out;
     std::string Err;
     Location L;
-    if (!Ev.evalFunction(F, In, Out, Err, L))
+    if (!FE.run(In, Out, Err, L))
       return "";
     std::string Line;
     for (unsigned I = 0; I < E.Dofs; ++I)

@@ -36,6 +36,9 @@ bool ilk::isConstant(const Value *V) {
 
 BodyRewriter::BodyRewriter(Function &F) : F(F), Old(std::move(F.Body)) {
   F.Body.clear();
+  // Sized up front: rehashing dominated large functions.
+  Order.reserve(Old.size() + F.Args.size());
+  New.reserve(Old.size());
   for (const auto &A : F.Args)
     Order[A.get()] = unsigned(Order.size());
 }
@@ -43,9 +46,8 @@ BodyRewriter::BodyRewriter(Function &F) : F(F), Old(std::move(F.Body)) {
 std::unique_ptr<Op> BodyRewriter::take(size_t I) {
   std::unique_ptr<Op> O = std::move(Old[I]);
   for (Value *&V : O->Operands) {
-    auto It = Repl.find(V);
-    if (It != Repl.end())
-      V = It->second;
+    if (Value **To = Repl.lookup(V))
+      V = *To;
   }
   return O;
 }
@@ -70,8 +72,8 @@ Value *BodyRewriter::insert(std::unique_ptr<Op> O) {
 }
 
 unsigned BodyRewriter::getOrder(const Value *V) const {
-  auto It = Order.find(V);
-  return It == Order.end() ? ~0u : It->second;
+  const unsigned *N = Order.lookup(V);
+  return N ? *N : ~0u;
 }
 
 bool BodyRewriter::finish() {

@@ -4,7 +4,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <cmath>
-#include <unordered_map>
+#include "ilk/Support/PtrMap.h"
 
 using namespace ilk;
 using Eigen::Matrix3d;
@@ -322,21 +322,43 @@ bool Evaluator::evalOp(const Op &O, const std::vector<const RtValue *> &Ops,
 bool Evaluator::evalFunction(const Function &F, const std::vector<RtValue> &Args,
                              std::vector<RtValue> &Outputs, std::string &Error,
                              Location &ErrLoc) const {
-  std::unordered_map<const Value *, RtValue> Vals;
-  for (size_t I = 0; I < F.Args.size() && I < Args.size(); ++I)
-    Vals[F.Args[I].get()] = Args[I];
-  std::vector<const RtValue *> In;
-  for (const auto &OP : F.Body) {
-    const Op &O = *OP;
-    In.clear();
+  return FunctionEvaluator(*this, F).run(Args, Outputs, Error, ErrLoc);
+}
+
+FunctionEvaluator::FunctionEvaluator(const Evaluator &E, const Function &F)
+    : E(E), F(F), Slots(F.Args.size() + F.Body.size()) {
+  PtrMap<Value, int> Slot(Slots.size());
+  for (size_t I = 0; I < F.Args.size(); ++I)
+    Slot[F.Args[I].get()] = int(I);
+  OperandSlots.reserve(F.Body.size());
+  for (size_t I = 0; I < F.Body.size(); ++I) {
+    const Op &O = *F.Body[I];
+    std::vector<int> Ops;
     for (const Value *V : O.Operands) {
-      auto It = Vals.find(V);
-      if (It == Vals.end()) {
+      const int *S = Slot.lookup(V);
+      Ops.push_back(S ? *S : -1);
+    }
+    OperandSlots.push_back(std::move(Ops));
+    Slot[&O.Result] = int(F.Args.size() + I);
+  }
+}
+
+bool FunctionEvaluator::run(const std::vector<RtValue> &Args,
+                            std::vector<RtValue> &Outputs, std::string &Error,
+                            Location &ErrLoc) {
+  size_t NA = F.Args.size();
+  for (size_t I = 0; I < NA; ++I)
+    Slots[I] = I < Args.size() ? Args[I] : RtValue();
+  for (size_t I = 0; I < F.Body.size(); ++I) {
+    const Op &O = *F.Body[I];
+    In.clear();
+    for (int S : OperandSlots[I]) {
+      if (S < 0 || (size_t(S) < NA && size_t(S) >= Args.size())) {
         Error = "use of a value that was not computed";
         ErrLoc = O.Loc;
         return false;
       }
-      In.push_back(&It->second);
+      In.push_back(&Slots[S]);
     }
     if (O.Kind == OpKind::Return) {
       Outputs.clear();
@@ -344,12 +366,11 @@ bool Evaluator::evalFunction(const Function &F, const std::vector<RtValue> &Args
         Outputs.push_back(*V);
       return true;
     }
-    RtValue R;
-    if (!evalOp(O, In, R, Error)) {
+    // Written in place: an op's slot is never one of its operands'.
+    if (!E.evalOp(O, In, Slots[NA + I], Error)) {
       ErrLoc = O.Loc;
       return false;
     }
-    Vals[&O.Result] = std::move(R);
   }
   Error = "function has no 'return'";
   ErrLoc = F.Loc;

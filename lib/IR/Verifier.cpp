@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include "ilk/Support/PtrMap.h"
+
 #include <unordered_map>
 #include <unordered_set>
 
@@ -224,7 +226,8 @@ bool Verifier::validType(const Type &T, Location L, const char *What) {
 }
 
 void Verifier::verifyFunction(const Function &F) {
-  std::unordered_map<const Value *, size_t> DefIndex;
+  PtrMap<Value, size_t> DefIndex;
+  DefIndex.reserve(F.Args.size() + F.Body.size());
   for (const auto &A : F.Args) {
     if (!validType(A->Ty, F.Loc, "argument"))
       BadValues.insert(A.get());
@@ -249,8 +252,7 @@ void Verifier::verifyFunction(const Function &F) {
     bool Bad = false;
     for (size_t K = 0; K < O.Operands.size(); ++K) {
       const Value *V = O.Operands[K];
-      auto It = V ? DefIndex.find(V) : DefIndex.end();
-      if (It == DefIndex.end()) {
+      if (!V || !DefIndex.count(V)) {
         Failed = Bad = true;
         Diags.error(O.Loc) << "'" << O.getName() << "' op operand #" << K
                            << " is not defined before its use in function "

@@ -63,6 +63,7 @@ bool CSE::run(Module &M, DiagEngine &) {
   for (auto &F : M.Functions) {
     BodyRewriter R(*F);
     std::unordered_map<std::string, Value *> Seen;
+    Seen.reserve(R.size());
     for (size_t I = 0; I < R.size(); ++I) {
       std::unique_ptr<Op> O = R.take(I);
       if (!hasProp(O->Kind, Pure)) {

@@ -6,7 +6,7 @@
 //===----------------------------------------------------------------------===//
 #include "ilk/Passes/Pass.h"
 
-#include <unordered_set>
+#include "ilk/Support/PtrMap.h"
 
 using namespace ilk;
 
@@ -21,7 +21,7 @@ public:
 bool DCE::run(Module &M, DiagEngine &) {
   bool Changed = false;
   for (auto &F : M.Functions) {
-    std::unordered_set<const Value *> Live;
+    PtrSet<Value> Live;
     std::vector<bool> Keep(F->Body.size(), false);
     for (size_t I = F->Body.size(); I-- > 0;) {
       const Op &O = *F->Body[I];

@@ -15,9 +15,13 @@
 //===----------------------------------------------------------------------===//
 #include "ilk/IR/Builder.h"
 #include "ilk/Passes/Pass.h"
+#include "ilk/Support/PtrMap.h"
 
 #include <array>
 #include <cmath>
+#include <cstring>
+#include <functional>
+#include <tuple>
 #include <unordered_map>
 
 using namespace ilk;
@@ -32,11 +36,12 @@ public:
   bool run();
 
 private:
-  // Scalar builders.
-  Value *emit(OpKind K, std::vector<Value *> Ops) {
-    return R.insert(makeOp(K, Type::f64(), std::move(Ops), Loc));
-  }
-  Value *cst(double V) { return R.insert(makeConst(V, Loc)); }
+  // Scalar builders. They fold constants and x*0, x*1, x*-1, x+0, x-0, 0-x,
+  // -(-x) and reuse an identical earlier op right away (the rules of
+  // constant-fold and cse), so the naive expansion never materializes the
+  // many ops the cleanup would delete: that keeps large robots fast.
+  Value *emit(OpKind K, std::vector<Value *> Ops);
+  Value *cst(double V);
   Value *mul(Value *A, Value *B) { return emit(OpKind::Mul, {A, B}); }
   Value *add(Value *A, Value *B) { return emit(OpKind::Add, {A, B}); }
   Value *sub(Value *A, Value *B) { return emit(OpKind::Sub, {A, B}); }
@@ -74,11 +79,92 @@ private:
   Function &F;
   BodyRewriter R;
   Location Loc;
-  std::unordered_map<const Value *, Comps> Comp;
-  std::unordered_map<const Value *, Value *> Built;
+  PtrMap<Value, Comps> Comp;
+  PtrMap<Value, Value *> Built;
+  std::unordered_map<uint64_t, Value *> Consts; ///< by bit pattern
+  struct KeyHash {
+    size_t operator()(const std::tuple<int, Value *, Value *> &K) const {
+      return std::hash<const void *>()(std::get<1>(K)) * 31 +
+             std::hash<const void *>()(std::get<2>(K)) * 7 +
+             size_t(std::get<0>(K));
+    }
+  };
+  std::unordered_map<std::tuple<int, Value *, Value *>, Value *, KeyHash> Seen;
 };
 
 } // namespace
+
+/// The value of an f64 constant, if \p V is one.
+static bool constValue(const Value *V, double &Out) {
+  if (!V->Def || V->Def->Kind != OpKind::Const || !V->Ty.isF64())
+    return false;
+  Out = V->Def->Nums[0];
+  return true;
+}
+
+Value *ScalarLowering::cst(double V) {
+  uint64_t Bits;
+  std::memcpy(&Bits, &V, sizeof Bits);
+  Value *&C = Consts[Bits];
+  if (!C)
+    C = R.insert(makeConst(V, Loc));
+  return C;
+}
+
+Value *ScalarLowering::emit(OpKind K, std::vector<Value *> Ops) {
+  double A = 0, B = 0;
+  bool CA = !Ops.empty() && constValue(Ops[0], A);
+  bool CB = Ops.size() > 1 && constValue(Ops[1], B);
+  switch (K) {
+  case OpKind::Mul:
+    if (CA && CB)
+      return cst(A * B);
+    if ((CA && A == 0) || (CB && B == 0))
+      return cst(0);
+    if (CA && A == 1)
+      return Ops[1];
+    if (CB && B == 1)
+      return Ops[0];
+    if (CA && A == -1)
+      return emit(OpKind::Neg, {Ops[1]});
+    if (CB && B == -1)
+      return emit(OpKind::Neg, {Ops[0]});
+    break;
+  case OpKind::Add:
+    if (CA && CB)
+      return cst(A + B);
+    if (CA && A == 0)
+      return Ops[1];
+    if (CB && B == 0)
+      return Ops[0];
+    break;
+  case OpKind::Sub:
+    if (CA && CB)
+      return cst(A - B);
+    if (CB && B == 0)
+      return Ops[0];
+    if (CA && A == 0)
+      return emit(OpKind::Neg, {Ops[1]});
+    if (Ops[0] == Ops[1])
+      return cst(0);
+    break;
+  case OpKind::Neg:
+    if (CA)
+      return cst(-A);
+    if (Ops[0]->Def && Ops[0]->Def->Kind == OpKind::Neg)
+      return Ops[0]->Def->Operands[0];
+    break;
+  default:
+    break;
+  }
+  Value *X = Ops[0], *Y = Ops.size() > 1 ? Ops[1] : nullptr;
+  if ((K == OpKind::Mul || K == OpKind::Add) && std::less<Value *>()(Y, X))
+    std::swap(X, Y); // commutative: one key for both orders
+  Value *&Slot = Seen[{int(K), X, Y}];
+  if (!Slot)
+    Slot = R.insert(makeOp(K, Type::f64(), std::move(Ops), Loc));
+  return Slot;
+}
 
 static bool isAggregate(const Type &T) { return !T.isF64(); }
 
@@ -136,9 +222,8 @@ static Comps concat(Comps A, const Comps &B) {
 }
 
 Comps ScalarLowering::components(Value *V) {
-  auto It = Comp.find(V);
-  if (It != Comp.end())
-    return It->second;
+  if (const Comps *C = Comp.lookup(V))
+    return *C;
   const Type &T = V->Ty;
   Comps C;
   auto Get = [&](OpKind K, Value *From, std::vector<int64_t> Ints) {
@@ -234,13 +319,12 @@ Value *ScalarLowering::build(const Type &T, const Comps &C) {
 Value *ScalarLowering::materialize(Value *V) {
   if (!isAggregate(V->Ty) || (!V->Def && !Comp.count(V)))
     return V;
-  auto B = Built.find(V);
-  if (B != Built.end())
-    return B->second;
-  auto It = Comp.find(V);
-  if (It == Comp.end())
+  if (Value **B = Built.lookup(V))
+    return *B;
+  const Comps *C = Comp.lookup(V);
+  if (!C)
     return V; // a value this pass kept as an aggregate
-  Value *Out = build(V->Ty, It->second);
+  Value *Out = build(V->Ty, *C);
   Out->Name = V->Name;
   Built[V] = Out;
   return Out;

@@ -117,6 +117,7 @@ static bool comparePipeline(const Module &Before, const Module &After,
   for (size_t FI = 0; FI < Before.Functions.size(); ++FI) {
     const Function &FB = *Before.Functions[FI];
     const Function &FA = *After.Functions[FI];
+    FunctionEvaluator RB(EB, FB), RA(EA, FA);
     Rng R(Seed + FI);
     double Worst = 0;
     for (unsigned S = 0; S < Samples; ++S) {
@@ -126,8 +127,7 @@ static bool comparePipeline(const Module &Before, const Module &After,
       std::vector<RtValue> OB, OA;
       std::string Err;
       Location L;
-      if (!EB.evalFunction(FB, In, OB, Err, L) ||
-          !EA.evalFunction(FA, In, OA, Err, L)) {
+      if (!RB.run(In, OB, Err, L) || !RA.run(In, OA, Err, L)) {
         Diags.error(L) << "evaluation failed: " << Err;
         return false;
       }
@@ -180,6 +180,7 @@ static int compareDataset(const Module &M, const Function &F,
     return 1;
   }
   Evaluator E(M);
+  FunctionEvaluator FE(E, F);
   size_t N = Bytes.size() / Record;
   double SumP = 0, SumR = 0, WorstP = 0, WorstR = 0;
   size_t WorstAt = 0;
@@ -195,7 +196,7 @@ static int compareDataset(const Module &M, const Function &F,
       Q(K) = At(K);
     std::vector<RtValue> Out;
     Location L;
-    if (!E.evalFunction(F, {Q}, Out, Err, L)) {
+    if (!FE.run({Q}, Out, Err, L)) {
       std::cerr << "ilk-run: error: " << Err << "\n";
       return 1;
     }

@@ -24,7 +24,7 @@ using namespace ilk;
 namespace {
 struct Options {
   std::vector<std::string> Positional, Params;
-  std::string Query, Output, ParamFile, Trig = "batch";
+  std::string Query, Output, ParamFile, Trig = "batch", Namespace;
   bool ImportKinDSL = false, EmitEigen = false, Split = false,
        VerifyDiags = false;
 };
@@ -57,6 +57,10 @@ static int emitEigen(const Options &O) {
               << O.Trig << "'\n";
     return 1;
   }
+  if (!O.Namespace.empty() && !parseNamespace(O.Namespace, EO, Err)) {
+    std::cerr << "ilk-translate: error: " << Err << "\n";
+    return 1;
+  }
   EO.Origin = SM.getFileName(*File);
   if (failed(emitEigenPackage(*M, Diags, EO, Files)))
     return 1;
@@ -80,6 +84,7 @@ int main(int Argc, char **Argv) {
   P.addFlag("--emit-eigen", O.EmitEigen,
             "Translate an ILK module into an Eigen C++ package in directory -o");
   P.addOption("--trig", O.Trig, "<libm|batch>", TrigOptionHelp);
+  P.addOption("--namespace", O.Namespace, "<name>", NamespaceOptionHelp);
   P.addOption("--query", O.Query, "<query>",
               "The query (.dtdsl language or YAML); without one, the pose of "
               "the last link wrt the base");

@@ -9,6 +9,7 @@
 //===----------------------------------------------------------------------===//
 #include "ilk/CodeGen/EigenEmitter.h"
 #include "ilk/IR/Printer.h"
+#include "ilk/IR/Verifier.h"
 #include "ilk/Parse/Frontend.h"
 #include "ilk/Passes/Pass.h"
 #include "ilk/Support/CommandLine.h"
@@ -35,7 +36,8 @@ static int run(const std::string &Cmd) {
 
 int main(int Argc, char **Argv) {
   std::vector<std::string> Pos, Params, CMakeArgs;
-  std::string Out, EmitILK, ParamFile, RuntimeDir, Trig = "batch";
+  std::string Out, EmitILK, ParamFile, RuntimeDir, Trig = "batch",
+      Namespace;
   bool O0 = false, O2 = false, Build = false;
   ArgParser P("ilkc", "Compile a robot model and a query into a C++ package");
   P.addPositional(Pos, "<model> [<query>]",
@@ -46,6 +48,7 @@ int main(int Argc, char **Argv) {
   P.addFlag("-O0", O0, "Do not optimize");
   P.addFlag("-O2", O2, "Optimize (default)");
   P.addOption("--trig", Trig, "<libm|batch>", TrigOptionHelp);
+  P.addOption("--namespace", Namespace, "<name>", NamespaceOptionHelp);
   P.addOption("--emit-ilk", EmitILK, "<file>",
               "Also write the ILK the package is generated from");
   P.addList("--param", Params, "<name=value>", "Value of a model parameter");
@@ -73,6 +76,9 @@ int main(int Argc, char **Argv) {
   EigenOptions EO;
   if (!parseTrigMode(Trig, EO))
     return Fail("--trig must be 'libm' or 'batch', not '" + Trig + "'");
+  std::string NsErr;
+  if (!Namespace.empty() && !parseNamespace(Namespace, EO, NsErr))
+    return Fail(NsErr);
 
   SourceMgr SM;
   DiagEngine Diags(SM);
@@ -90,9 +96,13 @@ int main(int Argc, char **Argv) {
   if (!M)
     return 1;
   if (!O0) {
+    // The imported module is verified; the pipeline's result is verified
+    // once (verifying after every pass costs more than the passes on large
+    // robots; ilk-opt --verify-each is there to hunt pass bugs).
     PassManager PM;
+    PM.setVerifyEach(false);
     PM.add("O2");
-    if (failed(PM.run(*M, Diags)))
+    if (failed(PM.run(*M, Diags)) || failed(verifyModule(*M, Diags)))
       return 1;
   }
   if (!EmitILK.empty() &&

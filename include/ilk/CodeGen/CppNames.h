@@ -2,6 +2,7 @@
 #ifndef ILK_CODEGEN_CPPNAMES_H
 #define ILK_CODEGEN_CPPNAMES_H
 
+#include <map>
 #include <set>
 #include <string>
 
@@ -26,6 +27,7 @@ public:
 
 private:
   std::set<std::string> Used;
+  std::map<std::string, unsigned> NextSuffix;
 };
 
 } // namespace ilk

@@ -25,13 +25,23 @@ struct EigenOptions {
   /// angles of a call at once with the runtime's vectorized polynomial
   /// (ilk/runtime/sincos.h).
   enum class Trig { Libm, Batch } TrigMode = Trig::Batch;
+  /// The C++ namespace, file stem and package suffix; empty: the robot name
+  /// made an identifier. Lets one program link several variants of a robot.
+  std::string Namespace;
 };
+
+/// Reads the value of a --namespace option into \p Opts; false with \p Err
+/// set when it is not a usable C++ identifier.
+bool parseNamespace(const std::string &Name, EigenOptions &Opts,
+                    std::string &Err);
 
 /// Reads the value of a --trig option ("libm" or "batch") into \p Opts.
 bool parseTrigMode(const std::string &Name, EigenOptions &Opts);
 
 /// The help text of the --trig option, shared by the tools.
 extern const char *const TrigOptionHelp;
+/// The help text of the --namespace option.
+extern const char *const NamespaceOptionHelp;
 
 /// The generated files, by path relative to the package directory.
 using FileMap = std::map<std::string, std::string>;

@@ -4,6 +4,8 @@
 
 #include "ilk/IR/IR.h"
 
+#include "ilk/Support/PtrMap.h"
+
 #include <unordered_map>
 
 namespace ilk {
@@ -60,8 +62,8 @@ public:
 private:
   Function &F;
   std::vector<std::unique_ptr<Op>> Old, New, Dropped;
-  std::unordered_map<const Value *, Value *> Repl;
-  std::unordered_map<const Value *, unsigned> Order;
+  PtrMap<Value, Value *> Repl;
+  PtrMap<Value, unsigned> Order;
   bool Changed = false, Done = false;
 };
 

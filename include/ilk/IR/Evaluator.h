@@ -44,6 +44,23 @@ private:
   std::vector<int> JointSucc; ///< successor frame of each joint
 };
 
+/// Evaluates one function repeatedly: operands are resolved to slots once,
+/// and the values' storage is reused from call to call, so evaluating a large
+/// function at many inputs does not allocate per op.
+class FunctionEvaluator {
+public:
+  FunctionEvaluator(const Evaluator &E, const Function &F);
+  bool run(const std::vector<RtValue> &Args, std::vector<RtValue> &Outputs,
+           std::string &Error, Location &ErrLoc);
+
+private:
+  const Evaluator &E;
+  const Function &F;
+  std::vector<std::vector<int>> OperandSlots; ///< per op; -1: undefined
+  std::vector<RtValue> Slots; ///< arguments, then one per op
+  std::vector<const RtValue *> In;
+};
+
 /// True if \p R is orthonormal (to 1e-9) with determinant +1: what a `const`
 /// rotation must be.
 bool isRotationMatrix(const Eigen::Matrix3d &R);

@@ -7,9 +7,8 @@
 // beyond Eigen.
 //
 // Method: Cody-Waite reduction x = k pi/2 + r with pi/2 split in three parts
-// (exact products k * P1 for |k| < 2^20), then Taylor polynomials of degree
-// 17 (sin) and 18 (cos) on |r| <= pi/4 (truncation error below 1e-19), and
-// the quadrant k mod 4. Measured against glibc over 10^7 random angles
+// (exact products k * P1 for |k| < 2^20), then fdlibm's minimax polynomials
+// of degree 13 (sin) and 14 (cos) on |r| <= pi/4, and the quadrant k mod 4. Measured against glibc over 10^7 random angles
 // (unittests/RuntimeTest.cpp): at most 1 ulp apart on |x| <= 100, at most 2
 // ulp for |x| <= 1e5. Beyond 1e5, or for non-finite inputs, the batch falls
 // back to std::sin and std::cos.
@@ -51,27 +50,23 @@ inline void sincos_batch(const double (&Xs)[N], double (&Ss)[N], double (&Cs)[N]
   const A K = (X * TwoOverPi + RoundMagic) - RoundMagic;
   const A R = ((X - K * PiOver2Hi) - K * PiOver2Mid) - K * PiOver2Lo;
   const A R2 = R * R;
-  // sin r = r - r^3 (1/3! - r^2/5! + ... - r^14/17!)
-  A Sn = A::Constant(-1.0 / 355687428096000.0);     // -1/17!
-  Sn = Sn * R2 + 1.0 / 1307674368000.0;             // 1/15!
-  Sn = Sn * R2 - 1.0 / 6227020800.0;                // -1/13!
-  Sn = Sn * R2 + 1.0 / 39916800.0;                  // 1/11!
-  Sn = Sn * R2 - 1.0 / 362880.0;                    // -1/9!
-  Sn = Sn * R2 + 1.0 / 5040.0;                      // 1/7!
-  Sn = Sn * R2 - 1.0 / 120.0;                       // -1/5!
-  Sn = Sn * R2 + 1.0 / 6.0;                         // 1/3!
-  const A SinR = R - R * R2 * Sn;
-  // cos r = 1 - r^2 (1/2! - r^2/4! + ... + r^16/18!)
-  A Co = A::Constant(1.0 / 6402373705728000.0);     // 1/18!
-  Co = Co * R2 - 1.0 / 20922789888000.0;            // -1/16!
-  Co = Co * R2 + 1.0 / 87178291200.0;               // 1/14!
-  Co = Co * R2 - 1.0 / 479001600.0;                 // -1/12!
-  Co = Co * R2 + 1.0 / 3628800.0;                   // 1/10!
-  Co = Co * R2 - 1.0 / 40320.0;                     // -1/8!
-  Co = Co * R2 + 1.0 / 720.0;                       // 1/6!
-  Co = Co * R2 - 1.0 / 24.0;                        // -1/4!
-  Co = Co * R2 + 0.5;
-  const A CosR = 1.0 - R2 * Co;
+  // fdlibm's kernels (__kernel_sin, __kernel_cos): minimax polynomials on
+  // |r| <= pi/4 with errors below 2^-58; cos computes 1 - r^2/2 exactly
+  // enough by recovering the rounding error of w = 1 - r^2/2.
+  A Sn = R2 * 1.58969099521155010221e-10 - 2.50507602534068634195e-08;
+  Sn = Sn * R2 + 2.75573137070700676789e-06;
+  Sn = Sn * R2 - 1.98412698298579493134e-04;
+  Sn = Sn * R2 + 8.33333333332248946124e-03;
+  Sn = Sn * R2 - 1.66666666666666324348e-01;
+  const A SinR = R + R * R2 * Sn;
+  A Co = R2 * -1.13596475577881948265e-11 + 2.08757232129817482790e-09;
+  Co = Co * R2 - 2.75573143513906633035e-07;
+  Co = Co * R2 + 2.48015872894767294178e-05;
+  Co = Co * R2 - 1.38888888888741095749e-03;
+  Co = Co * R2 + 4.16666666666666019037e-02;
+  const A Hz = 0.5 * R2;
+  const A W = 1.0 - Hz;
+  const A CosR = W + (((1.0 - W) - Hz) + R2 * R2 * Co);
   // The quadrant k mod 4, in doubles: floor(k/4) = round(k/4 - 3/8).
   const A Q = K - 4.0 * (((K * 0.25 - 0.375) + RoundMagic) - RoundMagic);
   // Selects rather than blends, and exact signs, keep tiny results exact.

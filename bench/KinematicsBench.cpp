@@ -1,0 +1,233 @@
+//===- KinematicsBench.cpp - Generated code vs Orocos KDL ------------------===//
+//
+// For every robot of BenchRobots.inc (bench/CMakeLists.txt): FK pose and FK
+// pose + Jacobian of the tip wrt the base, by the code ILK generates at -O0
+// and -O2 and by KDL (ChainFkSolverPos_recursive, ChainJntToJacSolver) on the
+// chain built from the same model, cycling over the same 1000 precomputed
+// random configurations. Before timing, every contender is checked against
+// KDL on all configurations; the largest differences go into the output's
+// context ("agreement/...") and the run fails above 1e-12.
+//
+//===----------------------------------------------------------------------===//
+#include "BenchRobots.inc"
+#include "KdlModel.h"
+#include "ilk/Parse/Frontend.h"
+
+#include <benchmark/benchmark.h>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+
+#include <cstdio>
+#include <memory>
+#include <random>
+#include <sstream>
+
+using namespace ilk;
+
+namespace {
+
+constexpr double Tolerance = 1e-12;
+constexpr int NumConfigs = 1000;
+
+/// What the benchmarks of one robot share.
+struct RobotData {
+  std::string Name;
+  KdlChain Kdl;
+  std::vector<Eigen::VectorXd> Q;
+  std::vector<KDL::JntArray> KdlQ;
+  bool Ok = true;
+};
+
+/// Loads the model, builds the KDL chain and draws the configurations
+/// (uniform within joint limits, else in [-pi, pi]).
+std::unique_ptr<RobotData> loadRobot(const char *Name, const char *Model,
+                                     const char *Base, const char *Tip) {
+  auto R = std::make_unique<RobotData>();
+  R->Name = Name;
+  SourceMgr SM;
+  DiagEngine Diags(SM);
+  ImportOptions Opts;
+  Opts.ModelPath = Model;
+  auto M = loadRobotModel(Opts, SM, Diags);
+  std::string Err;
+  if (!M || !buildKdlChain(*M, Base, Tip, R->Kdl, Err)) {
+    std::fprintf(stderr, "ilk-bench: %s: %s\n", Name, Err.c_str());
+    R->Ok = false;
+    return R;
+  }
+  std::mt19937_64 G(2026);
+  std::vector<int> Coords = M->getCoordJoints();
+  for (int S = 0; S < NumConfigs; ++S) {
+    Eigen::VectorXd Q(Coords.size());
+    for (size_t I = 0; I < Coords.size(); ++I) {
+      const ModelJoint &J = M->Joints[Coords[I]];
+      double Lo = J.HasLimits ? J.Lower : -M_PI, Hi = J.HasLimits ? J.Upper : M_PI;
+      Q(Eigen::Index(I)) = std::uniform_real_distribution<double>(Lo, Hi)(G);
+    }
+    R->Q.push_back(Q);
+    R->KdlQ.emplace_back();
+    R->Kdl.toKdl(Q, R->KdlQ.back());
+  }
+  return R;
+}
+
+/// The generated functions of one namespace, in a form templates can use.
+#define ILK_BENCH_VARIANT(NS)                                                  \
+  struct NS##_api {                                                            \
+    using mc = NS::mc_config;                                                  \
+    using js = NS::joint_state;                                                \
+    using jac = ilk::jacobian_t<NS::dofs_count>;                               \
+    static void pose(const mc &M, const js &Q, ilk::pose_t &T) {              \
+      NS::pose(M, Q, T);                                                       \
+    }                                                                          \
+    static void poseJac(const mc &M, const js &Q, ilk::pose_t &T, jac &J) {   \
+      NS::pose_jac(M, Q, T, J);                                                \
+    }                                                                          \
+  };
+
+template <class Api>
+std::vector<typename Api::js> toJointStates(const RobotData &R) {
+  std::vector<typename Api::js> Out(R.Q.size());
+  for (size_t I = 0; I < R.Q.size(); ++I)
+    Out[I] = R.Q[I];
+  return Out;
+}
+
+/// Largest differences of the variant's pose and Jacobian from KDL's.
+template <class Api> void checkAgainstKdl(RobotData &R, const char *Level) {
+  KDL::ChainFkSolverPos_recursive Fk(R.Kdl.Chain);
+  KDL::ChainJntToJacSolver JacS(R.Kdl.Chain);
+  typename Api::mc Mc;
+  auto Qs = toJointStates<Api>(R);
+  double Pose = 0, Jac = 0;
+  for (size_t I = 0; I < Qs.size(); ++I) {
+    ilk::pose_t T, T2;
+    typename Api::jac J;
+    Api::pose(Mc, Qs[I], T);
+    Api::poseJac(Mc, Qs[I], T2, J);
+    KDL::Frame F;
+    KDL::Jacobian KJ(R.KdlQ[I].rows());
+    Fk.JntToCart(R.KdlQ[I], F);
+    JacS.JntToJac(R.KdlQ[I], KJ);
+    Eigen::Matrix4d Want = toMatrix(F);
+    Pose = std::max({Pose, (T - Want).cwiseAbs().maxCoeff(),
+                     (T2 - Want).cwiseAbs().maxCoeff()});
+    Jac = std::max(Jac, (Eigen::MatrixXd(J) - R.Kdl.fromKdl(KJ)).cwiseAbs().maxCoeff());
+  }
+  char Buf[64];
+  std::snprintf(Buf, sizeof Buf, "%.3g %.3g", Pose, Jac);
+  benchmark::AddCustomContext("agreement/" + R.Name + "/ilk-" + Level, Buf);
+  std::fprintf(stderr, "%s ilk-%s vs KDL: pose %.3g, Jacobian %.3g\n",
+               R.Name.c_str(), Level, Pose, Jac);
+  if (!(Pose <= Tolerance && Jac <= Tolerance))
+    R.Ok = false;
+}
+
+template <class Api>
+void benchIlkPose(benchmark::State &St, const RobotData *R) {
+  typename Api::mc Mc;
+  auto Qs = toJointStates<Api>(*R);
+  ilk::pose_t T;
+  size_t I = 0;
+  for (auto _ : St) {
+    Api::pose(Mc, Qs[I], T);
+    benchmark::DoNotOptimize(T.data());
+    benchmark::ClobberMemory();
+    I = I + 1 == Qs.size() ? 0 : I + 1;
+  }
+}
+
+template <class Api>
+void benchIlkPoseJac(benchmark::State &St, const RobotData *R) {
+  typename Api::mc Mc;
+  auto Qs = toJointStates<Api>(*R);
+  ilk::pose_t T;
+  typename Api::jac J;
+  size_t I = 0;
+  for (auto _ : St) {
+    Api::poseJac(Mc, Qs[I], T, J);
+    benchmark::DoNotOptimize(T.data());
+    benchmark::DoNotOptimize(J.data());
+    benchmark::ClobberMemory();
+    I = I + 1 == Qs.size() ? 0 : I + 1;
+  }
+}
+
+void benchKdlPose(benchmark::State &St, const RobotData *R) {
+  KDL::ChainFkSolverPos_recursive Fk(R->Kdl.Chain);
+  KDL::Frame F;
+  size_t I = 0;
+  for (auto _ : St) {
+    Fk.JntToCart(R->KdlQ[I], F);
+    benchmark::DoNotOptimize(F);
+    benchmark::ClobberMemory();
+    I = I + 1 == R->KdlQ.size() ? 0 : I + 1;
+  }
+}
+
+void benchKdlPoseJac(benchmark::State &St, const RobotData *R) {
+  KDL::ChainFkSolverPos_recursive Fk(R->Kdl.Chain);
+  KDL::ChainJntToJacSolver JacS(R->Kdl.Chain);
+  KDL::Frame F;
+  KDL::Jacobian J(R->Kdl.Chain.getNrOfJoints());
+  size_t I = 0;
+  for (auto _ : St) {
+    Fk.JntToCart(R->KdlQ[I], F);
+    JacS.JntToJac(R->KdlQ[I], J);
+    benchmark::DoNotOptimize(F);
+    benchmark::DoNotOptimize(J.data.data());
+    benchmark::ClobberMemory();
+    I = I + 1 == R->KdlQ.size() ? 0 : I + 1;
+  }
+}
+
+std::vector<std::unique_ptr<RobotData>> Robots;
+
+template <class O0, class O2>
+void registerRobot(const char *Name, const char *Model, const char *Base,
+                   const char *Tip) {
+  Robots.push_back(loadRobot(Name, Model, Base, Tip));
+  RobotData *R = Robots.back().get();
+  if (!R->Ok)
+    return;
+  checkAgainstKdl<O0>(*R, "O0");
+  checkAgainstKdl<O2>(*R, "O2");
+  std::string N = Name;
+  benchmark::RegisterBenchmark((N + "/fk/kdl").c_str(), benchKdlPose, R);
+  benchmark::RegisterBenchmark((N + "/fk/ilk-O0").c_str(), benchIlkPose<O0>, R);
+  benchmark::RegisterBenchmark((N + "/fk/ilk-O2").c_str(), benchIlkPose<O2>, R);
+  benchmark::RegisterBenchmark((N + "/fk+jac/kdl").c_str(), benchKdlPoseJac, R);
+  benchmark::RegisterBenchmark((N + "/fk+jac/ilk-O0").c_str(),
+                               benchIlkPoseJac<O0>, R);
+  benchmark::RegisterBenchmark((N + "/fk+jac/ilk-O2").c_str(),
+                               benchIlkPoseJac<O2>, R);
+}
+
+#define ILK_BENCH_ROBOT(Name, Model, Base, Tip)                                \
+  ILK_BENCH_VARIANT(Name##_O0)                                                 \
+  ILK_BENCH_VARIANT(Name##_O2)
+#include "BenchRobots.inc"
+#undef ILK_BENCH_ROBOT
+
+} // namespace
+
+int main(int Argc, char **Argv) {
+  benchmark::Initialize(&Argc, Argv);
+  if (benchmark::ReportUnrecognizedArguments(Argc, Argv))
+    return 1;
+#define ILK_BENCH_ROBOT(Name, Model, Base, Tip)                                \
+  registerRobot<Name##_O0_api, Name##_O2_api>(#Name, Model, Base, Tip);
+#include "BenchRobots.inc"
+#undef ILK_BENCH_ROBOT
+  bool Ok = true;
+  for (const auto &R : Robots)
+    Ok &= R->Ok;
+  if (!Ok) {
+    std::fprintf(stderr, "ilk-bench: results disagree with KDL beyond %g or "
+                         "a robot failed to load\n", Tolerance);
+    return 1;
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

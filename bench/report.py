@@ -1,0 +1,49 @@
+#!/usr/bin/env python3
+"""Turns ilk-bench's JSON output into the Markdown table of the README.
+
+Usage: report.py RESULTS.json [CPU-NAME]
+Rows: robot and operation; columns: ns/call of KDL, ILK -O0 and ILK -O2 (the
+median of the repetitions when there are several), then the speed-ups
+KDL/ILK and the largest difference from KDL.
+"""
+import json
+import statistics
+import sys
+
+
+def main():
+    with open(sys.argv[1]) as f:
+        data = json.load(f)
+    cpu = sys.argv[2] if len(sys.argv) > 2 else "unknown CPU"
+    times = {}
+    have_medians = any(b.get("aggregate_name") == "median"
+                       for b in data["benchmarks"])
+    for b in data["benchmarks"]:
+        if have_medians and b.get("aggregate_name") != "median":
+            continue
+        robot, op, who = b["run_name"].split("/")
+        scale = {"ns": 1, "us": 1e3, "ms": 1e6}[b["time_unit"]]
+        times.setdefault((robot, op), {}).setdefault(who, []).append(
+            b["real_time"] * scale)
+    ctx = data["context"]
+    print(f"ILK vs Orocos KDL, ns per call (median of repetitions), {cpu}, "
+          f"{ctx.get('num_cpus', '?')} cores, generated code built with "
+          "-O3 for the x86-64 baseline.\n")
+    print("| robot | operation | KDL | ILK -O0 | ILK -O2 | KDL/ILK -O0 "
+          "| KDL/ILK -O2 | max diff vs KDL (-O2) |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|")
+    for (robot, op), who in times.items():
+        med = {k: statistics.median(v) for k, v in who.items()}
+        agree = ctx.get(f"agreement/{robot}/ilk-O2", "? ?").split()
+        diff = agree[0] if op == "fk" else max(agree, key=float)
+        kdl = med.get("kdl")
+        cells = [f"{med[k]:.1f}" if k in med else "-"
+                 for k in ("kdl", "ilk-O0", "ilk-O2")]
+        ratios = [f"{kdl / med[k]:.1f}×" if kdl and k in med else "-"
+                  for k in ("ilk-O0", "ilk-O2")]
+        print(f"| {robot} | {op} | " + " | ".join(cells + ratios) +
+              f" | {diff} |")
+
+
+if __name__ == "__main__":
+    main()
