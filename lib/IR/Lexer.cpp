@@ -100,6 +100,21 @@ Token Lexer::next() {
     Pos += 2;
     return make(Tok::Arrow, Start, Start, Pos);
   }
+  if (C == '@' && Pos + 1 < End && Buf[Pos + 1] == '"') {
+    // A quoted symbol: printable ASCII except '"' and '\\', on one line.
+    size_t P = Pos + 2;
+    while (P < End && Buf[P] != '"' && Buf[P] >= 0x20 && Buf[P] <= 0x7e &&
+           Buf[P] != '\\')
+      ++P;
+    if (P >= End || Buf[P] != '"')
+      return error(P < End ? P : Start,
+                   "quoted symbol needs a closing '\"' on the same line (no "
+                   "'\\' or control characters inside)");
+    if (P == Pos + 2)
+      return error(Start, "empty quoted symbol");
+    Pos = P + 1;
+    return make(Tok::SymName, Start, Start + 2, P);
+  }
   if (C == '%' || C == '@') {
     // Symbols may also hold '-' and '.', as URDF link and joint names do.
     auto SymChar = [&](char X) {

@@ -23,7 +23,7 @@ private:
   void printFunction(const Function &F);
   void printOp(const Op &O);
   const std::string &name(const Value *V) { return Names[V]; }
-  std::string sym(Symbol S) { return "@" + M.str(S); }
+  std::string sym(Symbol S) { return formatSymbol(M.str(S)); }
   std::string type(const Type &T) { return typeToString(T, M.getSymbols()); }
   void assignNames(const Function &F);
 

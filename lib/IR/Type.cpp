@@ -65,7 +65,7 @@ unsigned Type::numLiteralValues() const {
 }
 
 std::string ilk::typeToString(const Type &T, const SymbolTable &Syms) {
-  auto Sym = [&](Symbol S) { return "@" + Syms.str(S); };
+  auto Sym = [&](Symbol S) { return formatSymbol(Syms.str(S)); };
   std::string Out = getTypeKindName(T.Kind);
   switch (T.Kind) {
   case TypeKind::F64:

@@ -1,4 +1,6 @@
 find_package(yaml-cpp REQUIRED)
+find_package(urdfdom REQUIRED)
+find_library(ILK_TINYXML_LIBRARY tinyxml REQUIRED)
 add_library(ILKParse STATIC
   Frontend.cpp
   KinDSL.cpp
@@ -7,5 +9,8 @@ add_library(ILKParse STATIC
   QueryYAML.cpp
   RobotModel.cpp
   TextLexer.cpp
+  URDF.cpp
 )
-target_link_libraries(ILKParse PUBLIC ILKIR PRIVATE yaml-cpp)
+target_link_libraries(ILKParse PUBLIC ILKIR
+                      PRIVATE yaml-cpp ${urdfdom_LIBRARIES} ${ILK_TINYXML_LIBRARY})
+target_include_directories(ILKParse SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})

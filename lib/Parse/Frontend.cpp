@@ -1,5 +1,6 @@
 //===- Frontend.cpp - Robot model + query -> ILK in one call --------------===//
 #include "ilk/Parse/Frontend.h"
+#include "ilk/Parse/URDF.h"
 #include "ilk/IR/Verifier.h"
 #include "ilk/Parse/Lowering.h"
 
@@ -14,7 +15,17 @@ std::optional<RobotModel> ilk::loadRobotModel(const ImportOptions &Opts,
     Diags.error(Location()) << Err;
     return std::nullopt;
   }
-  return parseKinDSL(SM, Diags, *File, Opts.Params);
+  bool URDF = Opts.ModelFormat == ImportOptions::Format::URDF;
+  if (Opts.ModelFormat == ImportOptions::Format::Auto) {
+    const std::string &P = Opts.ModelPath;
+    URDF = P.size() >= 5 && P.compare(P.size() - 5, 5, ".urdf") == 0;
+  }
+  if (!URDF)
+    return parseKinDSL(SM, Diags, *File, Opts.Params);
+  for (const auto &[Name, Value] : Opts.Params.Values)
+    Diags.warning(Location()) << "parameter '" << Name
+                              << "' is ignored: URDF models have no parameters";
+  return parseURDF(SM, Diags, *File);
 }
 
 std::unique_ptr<Module> ilk::lowerAndVerify(const RobotModel &Model,

@@ -43,7 +43,7 @@ private:
     return true;
   }
   bool name(FrameRef &R, const char *What) {
-    if (cur().K != TextToken::Ident)
+    if (cur().K != TextToken::Ident && cur().K != TextToken::String)
       return expected(What);
     R.Name = std::string(cur().Text);
     R.Loc = Lex.loc();

@@ -42,6 +42,8 @@ std::string TextLexer::describe(const TextToken &T) const {
     return "end of input";
   if (T.K == TextToken::Error)
     return "an invalid character";
+  if (T.K == TextToken::String)
+    return "'\"" + std::string(T.Text) + "\"'";
   return "'" + std::string(T.Text) + "'";
 }
 
@@ -118,6 +120,22 @@ TextToken TextLexer::lex() {
     if (Pos < End && isIdentifierChar(Buf[Pos]))
       return error(Pos, "unexpected character after number");
     T.K = TextToken::Number;
+  } else if (C == '"') {
+    // Printable ASCII except '"' and '\\', on one line.
+    size_t P = Pos + 1;
+    while (P < End && Buf[P] != '"' && Buf[P] >= 0x20 && Buf[P] <= 0x7e &&
+           Buf[P] != '\\')
+      ++P;
+    if (P >= End || Buf[P] != '"')
+      return error(Start, "quoted name needs a closing '\"' on the same line "
+                          "(no '\\' or control characters inside)");
+    if (P == Pos + 1)
+      return error(Start, "empty quoted name");
+    T.K = TextToken::String;
+    T.Text = std::string_view(Buf).substr(Pos + 1, P - Pos - 1);
+    T.Offset = Start;
+    Pos = P + 1;
+    return T;
   } else if (std::string_view("{}()[]<>,:=*/+-;").find(C) != std::string_view::npos) {
     ++Pos;
     T.K = TextToken::Punct;

@@ -1,7 +1,8 @@
 //===- TextLexer.h - Tokens of KinDSL and the query language ----*- C++ -*-===//
 //
 // Both RobCoGen-style languages share their lexical structure: identifiers,
-// unsigned numbers, single-character punctuation, `//` and `/* */` comments.
+// unsigned numbers, single-character punctuation, `//` and `/* */` comments,
+// and "quoted" names (for URDF names that are not identifiers).
 //
 //===----------------------------------------------------------------------===//
 #ifndef ILK_LIB_PARSE_TEXTLEXER_H
@@ -15,8 +16,8 @@
 namespace ilk {
 
 struct TextToken {
-  enum Kind { Eof, Error, Ident, Number, Punct } K = Eof;
-  std::string_view Text;
+  enum Kind { Eof, Error, Ident, Number, Punct, String } K = Eof;
+  std::string_view Text; ///< for String, the text between the quotes
   size_t Offset = 0;
   bool is(char C) const { return K == Punct && Text.size() == 1 && Text[0] == C; }
   bool isIdent(std::string_view S) const { return K == Ident && Text == S; }

@@ -1,6 +1,7 @@
 //===- ilk-translate.cpp - Translations into and out of ILK ---------------===//
 //
 //   ilk-translate --import-kindsl MODEL [--query QUERY] [-o OUT.ilk]
+//   ilk-translate --import-urdf MODEL.urdf [--query QUERY] [-o OUT.ilk]
 //   ilk-translate --emit-eigen MODULE.ilk -o DIR
 //
 // With --split-input-file the query (or, without one, the model) is split at
@@ -15,6 +16,7 @@
 #include "ilk/IR/Printer.h"
 #include "ilk/Parse/Frontend.h"
 #include "ilk/Parse/Lowering.h"
+#include "ilk/Parse/URDF.h"
 #include "ilk/Support/CommandLine.h"
 
 #include <iostream>
@@ -25,7 +27,7 @@ namespace {
 struct Options {
   std::vector<std::string> Positional, Params;
   std::string Query, Output, ParamFile, Trig = "batch", Namespace;
-  bool ImportKinDSL = false, EmitEigen = false, Split = false,
+  bool ImportKinDSL = false, ImportURDF = false, EmitEigen = false, Split = false,
        VerifyDiags = false;
 };
 } // namespace
@@ -81,6 +83,8 @@ int main(int Argc, char **Argv) {
                   1);
   P.addFlag("--import-kindsl", O.ImportKinDSL,
             "Import a KinDSL robot model (and a query) into ILK");
+  P.addFlag("--import-urdf", O.ImportURDF,
+            "Import a URDF robot model (and a query) into ILK");
   P.addFlag("--emit-eigen", O.EmitEigen,
             "Translate an ILK module into an Eigen C++ package in directory -o");
   P.addOption("--trig", O.Trig, "<libm|batch>", TrigOptionHelp);
@@ -106,13 +110,16 @@ int main(int Argc, char **Argv) {
     std::cerr << "ilk-translate: error: " << Msg << "\n";
     return 1;
   };
-  if (O.ImportKinDSL + O.EmitEigen != 1)
-    return Fail("choose one translation: --import-kindsl MODEL or "
-                "--emit-eigen MODULE (see --help)");
+  if (O.ImportKinDSL + O.ImportURDF + O.EmitEigen != 1)
+    return Fail("choose one translation: --import-kindsl MODEL, --import-urdf "
+                "MODEL or --emit-eigen MODULE (see --help)");
   if (O.EmitEigen)
     return emitEigen(O);
   if (O.Positional.empty())
-    return Fail("--import-kindsl needs a model file");
+    return Fail(std::string(O.ImportURDF ? "--import-urdf" : "--import-kindsl") +
+                " needs a model file");
+  if (O.ImportURDF && O.Split && O.Query.empty())
+    return Fail("--split-input-file splits the query; a URDF model is read whole");
   std::string ModelPath = O.Positional[0];
   std::string Output = O.Output.empty() ? "-" : O.Output;
 
@@ -147,15 +154,22 @@ int main(int Argc, char **Argv) {
   std::string Out;
   bool Failed = false;
   std::optional<RobotModel> SharedModel;
+  auto ParseModel = [&](size_t B, size_t E) {
+    if (O.ImportURDF)
+      return parseURDF(SM, Diags, *ModelFile);
+    return parseKinDSL(SM, Diags, *ModelFile, Params, B, E);
+  };
+  if (O.ImportURDF && !Params.Values.empty())
+    return Fail("URDF models have no parameters (--param, --params)");
   if (QueryFile) {
-    SharedModel = parseKinDSL(SM, Diags, *ModelFile, Params);
+    SharedModel = ParseModel(0, std::string::npos);
     if (!SharedModel)
       Chunks.clear(); // nothing to translate the queries against
     Failed = !SharedModel;
   }
   for (auto [B, E] : Chunks) {
     std::optional<RobotModel> Model =
-        QueryFile ? SharedModel : parseKinDSL(SM, Diags, *ModelFile, Params, B, E);
+        QueryFile ? SharedModel : ParseModel(B, E);
     if (!Model) {
       Failed = true;
       continue;

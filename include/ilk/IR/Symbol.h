@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <deque>
 #include <string>
+#include <string>
 #include <string_view>
 #include <unordered_map>
 
@@ -31,6 +32,15 @@ private:
   std::deque<std::string> Names;
   std::unordered_map<std::string_view, uint32_t> Ids;
 };
+
+/// True for the characters of a bare symbol: [A-Za-z0-9_.-].
+bool isBareSymbolChar(char C);
+/// True if \p Name can be written as a symbol at all: non-empty printable
+/// ASCII without '"' and '\\'.
+bool isValidSymbolName(std::string_view Name);
+/// \p Name as written in ILK text: `@name`, or `@"name"` when it holds other
+/// characters (URDF names such as `arm/link 1`).
+std::string formatSymbol(std::string_view Name);
 
 } // namespace ilk
 

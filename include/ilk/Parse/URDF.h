@@ -1,0 +1,25 @@
+//===- URDF.h - Reading URDF robot models -----------------------*- C++ -*-===//
+//
+// URDF files are read by urdfdom (the ROS parser) after ILK has checked the
+// XML itself, so every error has a file, line and column. See
+// docs/Frontend.md ("URDF models") for what is accepted and how URDF maps
+// onto the robot model.
+//
+//===----------------------------------------------------------------------===//
+#ifndef ILK_PARSE_URDF_H
+#define ILK_PARSE_URDF_H
+
+#include "ilk/Parse/RobotModel.h"
+
+#include <optional>
+
+namespace ilk {
+
+/// Parses and checks the URDF model in \p File. Returns nullopt after
+/// reporting errors.
+std::optional<RobotModel> parseURDF(SourceMgr &SM, DiagEngine &Diags,
+                                    uint32_t File);
+
+} // namespace ilk
+
+#endif // ILK_PARSE_URDF_H

@@ -1,0 +1,554 @@
+//===- URDF.cpp - Reading URDF robot models -------------------------------===//
+//
+// Two passes over the file. First ILK walks the XML (TinyXML, urdfdom's own
+// XML library, which knows line and column of every element) and checks
+// everything a kinematics model depends on, so errors are located: names,
+// joint types, links of joints, the tree shape, numbers, axes, mimic chains.
+// Then urdfdom parses the file; its model gives types, limits, mimic
+// couplings and inertia. Origins and axes are read from the XML text with
+// ILK's own number parser, so that `rpy` angles of +-pi/2 give exact 0 and
+// +-1 (urdfdom keeps rotations as quaternions).
+//
+//===----------------------------------------------------------------------===//
+#include "ilk/Parse/URDF.h"
+#include "ilk/IR/Symbol.h"
+#include "ilk/Support/Format.h"
+
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <cmath>
+#include <map>
+#include <unordered_map>
+
+using namespace ilk;
+
+namespace {
+
+/// Collects urdfdom's messages instead of letting it print them.
+class CapturedLog : public console_bridge::OutputHandler {
+public:
+  CapturedLog() { console_bridge::useOutputHandler(this); }
+  ~CapturedLog() override { console_bridge::restorePreviousOutputHandler(); }
+  void log(const std::string &Text, console_bridge::LogLevel Level,
+           const char *, int) override {
+    if (Level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
+      Errors.push_back(Text);
+  }
+  std::vector<std::string> Errors;
+};
+
+struct XmlJoint {
+  std::string Name, Type, Parent, Child, Mimic;
+  const TiXmlElement *Elem = nullptr, *ParentElem = nullptr,
+                     *ChildElem = nullptr, *AxisElem = nullptr,
+                     *MimicElem = nullptr;
+  double Xyz[3] = {0, 0, 0}, Rpy[3] = {0, 0, 0};
+  double Axis[3] = {1, 0, 0}; ///< URDF's default
+};
+
+class URDFReader {
+public:
+  URDFReader(SourceMgr &SM, DiagEngine &Diags, uint32_t File)
+      : SM(SM), Diags(Diags), File(File) {}
+  std::optional<RobotModel> run();
+
+private:
+  Location loc(const TiXmlBase *N) const {
+    if (!N || N->Row() <= 0)
+      return Location{File, 1, 1};
+    return Location{File, uint32_t(N->Row()), uint32_t(std::max(1, N->Column()))};
+  }
+  InFlightDiag error(const TiXmlBase *N) {
+    Ok = false;
+    return Diags.error(loc(N));
+  }
+  /// Attribute \p A of \p E: required names must be valid symbols.
+  bool name(const TiXmlElement *E, const char *What, std::string &Out);
+  /// Reads \p N numbers from attribute \p A of \p E into \p Out (left alone
+  /// when the attribute is absent and not \p Required).
+  bool numbers(const TiXmlElement *E, const char *A, unsigned N, double *Out,
+               bool Required = false);
+  void readLink(const TiXmlElement *E);
+  void readJoint(const TiXmlElement *E);
+  bool checkTree();
+  bool build(const urdf::ModelInterface &U, RobotModel &M);
+
+  SourceMgr &SM;
+  DiagEngine &Diags;
+  uint32_t File;
+  bool Ok = true;
+  const TiXmlElement *Robot = nullptr;
+  std::string RobotName;
+  std::vector<std::string> LinkNames;
+  std::unordered_map<std::string, const TiXmlElement *> Links;
+  std::vector<XmlJoint> Joints; ///< document order
+  std::unordered_map<std::string, size_t> JointIndex;
+  std::unordered_map<std::string, size_t> ParentJointOf; ///< link -> joint
+  std::string Root;
+  std::vector<const TiXmlElement *> FixedMimics; ///< <mimic> of fixed joints
+};
+
+} // namespace
+
+bool URDFReader::name(const TiXmlElement *E, const char *What,
+                      std::string &Out) {
+  const char *N = E->Attribute("name");
+  if (!N) {
+    error(E) << What << " has no 'name' attribute";
+    return false;
+  }
+  Out = N;
+  if (!isValidSymbolName(Out)) {
+    error(E) << What << " name '" << Out
+             << "' must be non-empty printable ASCII without '\"' and '\\'";
+    return false;
+  }
+  return true;
+}
+
+bool URDFReader::numbers(const TiXmlElement *E, const char *A, unsigned N,
+                         double *Out, bool Required) {
+  const char *Text = E->Attribute(A);
+  if (!Text) {
+    if (Required)
+      error(E) << "<" << E->Value() << "> needs attribute '" << A << "'";
+    return !Required;
+  }
+  std::vector<std::string> Parts;
+  std::string Cur;
+  for (const char *P = Text; *P; ++P) {
+    if (*P == ' ' || *P == '\t' || *P == '\n' || *P == '\r') {
+      if (!Cur.empty())
+        Parts.push_back(Cur);
+      Cur.clear();
+    } else {
+      Cur += *P;
+    }
+  }
+  if (!Cur.empty())
+    Parts.push_back(Cur);
+  if (Parts.size() != N) {
+    error(E) << "attribute '" << A << "' of <" << E->Value() << "> needs " << N
+             << (N == 1 ? " number" : " numbers") << ", found '" << Text << "'";
+    return false;
+  }
+  for (unsigned I = 0; I < N; ++I) {
+    std::optional<double> V = parseDouble(Parts[I]);
+    if (!V || !std::isfinite(*V)) {
+      error(E) << "attribute '" << A << "' of <" << E->Value()
+               << ">: '" << Parts[I] << "' is not a finite number";
+      return false;
+    }
+    Out[I] = *V;
+  }
+  return true;
+}
+
+void URDFReader::readLink(const TiXmlElement *E) {
+  std::string N;
+  if (!name(E, "<link>", N))
+    return;
+  auto [It, New] = Links.emplace(N, E);
+  if (!New) {
+    auto D = error(E);
+    D << "duplicate link name '" << N << "'";
+    D.attachNote(loc(It->second)) << "first defined here";
+    return;
+  }
+  LinkNames.push_back(N);
+  if (const TiXmlElement *In = E->FirstChildElement("inertial")) {
+    double Tmp[3];
+    if (const TiXmlElement *O = In->FirstChildElement("origin")) {
+      numbers(O, "xyz", 3, Tmp);
+      numbers(O, "rpy", 3, Tmp);
+    }
+    if (const TiXmlElement *Ms = In->FirstChildElement("mass"))
+      numbers(Ms, "value", 1, Tmp, true);
+    if (const TiXmlElement *I = In->FirstChildElement("inertia"))
+      for (const char *A : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"})
+        numbers(I, A, 1, Tmp, true);
+  }
+}
+
+void URDFReader::readJoint(const TiXmlElement *E) {
+  XmlJoint J;
+  J.Elem = E;
+  if (!name(E, "<joint>", J.Name))
+    return;
+  auto [It, New] = JointIndex.emplace(J.Name, Joints.size());
+  if (!New) {
+    auto D = error(E);
+    D << "duplicate joint name '" << J.Name << "'";
+    D.attachNote(loc(Joints[It->second].Elem)) << "first defined here";
+    return;
+  }
+  const char *T = E->Attribute("type");
+  J.Type = T ? T : "";
+  if (J.Type == "floating" || J.Type == "planar") {
+    error(E) << "joint '" << J.Name << "' is " << J.Type
+             << ": ILK models fixed-base robots (give the pose of the base "
+                "as a separate input; see docs/Frontend.md)";
+  } else if (J.Type != "revolute" && J.Type != "continuous" &&
+             J.Type != "prismatic" && J.Type != "fixed") {
+    auto D = error(E);
+    D << "joint '" << J.Name << "' has "
+      << (T ? "unknown type '" + J.Type + "'" : std::string("no 'type'"))
+      << "; expected revolute, continuous, prismatic or fixed";
+  }
+  auto Link = [&](const char *Tag, std::string &Out, const TiXmlElement *&El) {
+    El = E->FirstChildElement(Tag);
+    const char *L = El ? El->Attribute("link") : nullptr;
+    if (!L) {
+      error(El ? El : E) << "joint '" << J.Name << "' has no <" << Tag
+                         << " link=\"...\"/>";
+      return;
+    }
+    Out = L;
+  };
+  Link("parent", J.Parent, J.ParentElem);
+  Link("child", J.Child, J.ChildElem);
+  if (const TiXmlElement *O = E->FirstChildElement("origin")) {
+    numbers(O, "xyz", 3, J.Xyz);
+    numbers(O, "rpy", 3, J.Rpy);
+  }
+  if ((J.AxisElem = E->FirstChildElement("axis")) &&
+      numbers(J.AxisElem, "xyz", 3, J.Axis) && J.Type != "fixed") {
+    double N = std::sqrt(J.Axis[0] * J.Axis[0] + J.Axis[1] * J.Axis[1] +
+                         J.Axis[2] * J.Axis[2]);
+    if (N < 1e-12)
+      error(J.AxisElem) << "joint '" << J.Name << "' has a zero axis";
+    else
+      for (double &A : J.Axis)
+        A /= N;
+  }
+  const TiXmlElement *Lim = E->FirstChildElement("limit");
+  double Tmp[2];
+  if (Lim) {
+    numbers(Lim, "lower", 1, Tmp);
+    numbers(Lim, "upper", 1, Tmp + 1);
+    numbers(Lim, "effort", 1, Tmp);
+    numbers(Lim, "velocity", 1, Tmp);
+  } else if (J.Type == "revolute" || J.Type == "prismatic") {
+    error(E) << J.Type << " joint '" << J.Name
+             << "' needs <limit effort=\"...\" velocity=\"...\"/> (URDF "
+                "requires it; a revolute joint without limits is 'continuous')";
+  }
+  if ((J.MimicElem = E->FirstChildElement("mimic"))) {
+    const char *Of = J.MimicElem->Attribute("joint");
+    if (J.Type == "fixed")
+      FixedMimics.push_back(J.MimicElem);
+    else if (!Of)
+      error(J.MimicElem) << "<mimic> of joint '" << J.Name
+                         << "' needs attribute 'joint'";
+    else
+      J.Mimic = Of;
+    numbers(J.MimicElem, "multiplier", 1, Tmp);
+    numbers(J.MimicElem, "offset", 1, Tmp);
+  }
+  Joints.push_back(J);
+}
+
+bool URDFReader::checkTree() {
+  bool Good = true;
+  auto Bad = [&](const TiXmlBase *N) {
+    Good = false;
+    return error(N);
+  };
+  for (size_t I = 0; I < Joints.size(); ++I) {
+    const XmlJoint &J = Joints[I];
+    bool Known = true;
+    for (auto [Name, El] : {std::pair{&J.Parent, J.ParentElem},
+                            std::pair{&J.Child, J.ChildElem}}) {
+      if (Name->empty() || Links.count(*Name))
+        continue;
+      Known = false;
+      auto D = Bad(El);
+      D << "joint '" << J.Name << "' names unknown link '" << *Name << "'";
+      std::string Near = closestMatch(*Name, LinkNames);
+      if (!Near.empty())
+        D << "; did you mean '" << Near << "'?";
+    }
+    if (!Known || J.Parent.empty() || J.Child.empty())
+      continue;
+    if (J.Parent == J.Child) {
+      Bad(J.ChildElem) << "joint '" << J.Name << "' connects link '" << J.Child
+                       << "' to itself";
+      continue;
+    }
+    auto [It, New] = ParentJointOf.emplace(J.Child, I);
+    if (!New) {
+      auto D = Bad(J.ChildElem);
+      D << "link '" << J.Child << "' is the child of two joints, '"
+        << Joints[It->second].Name << "' and '" << J.Name << "'";
+      D.attachNote(loc(Joints[It->second].ChildElem)) << "first parent here";
+    }
+  }
+  if (!Good)
+    return false;
+  std::vector<std::string> Roots;
+  for (const std::string &L : LinkNames)
+    if (!ParentJointOf.count(L))
+      Roots.push_back(L);
+  if (Roots.empty()) {
+    Bad(Robot) << "no root link: every link is the child of a joint, so the "
+                  "joints form a cycle";
+    return false;
+  }
+  if (Roots.size() > 1) {
+    auto D = Bad(Links[Roots[1]]);
+    D << "robot '" << RobotName << "' has more than one root link: '"
+      << Roots[0] << "' and '" << Roots[1] << "'"
+      << (Roots.size() > 2 ? " and others" : "")
+      << " have no parent joint; connect them with joints";
+    D.attachNote(loc(Links[Roots[0]])) << "the first root";
+    return false;
+  }
+  Root = Roots[0];
+  // With one root and one parent per link, links that the root does not
+  // reach lie on a cycle.
+  for (const std::string &L : LinkNames) {
+    std::string X = L;
+    size_t Steps = 0;
+    while (X != Root && Steps++ <= LinkNames.size())
+      X = Joints[ParentJointOf[X]].Parent;
+    if (X != Root) {
+      const XmlJoint &J = Joints[ParentJointOf[L]];
+      Bad(J.Elem) << "joint '" << J.Name << "' is on a cycle of links (link '"
+                  << L << "' does not descend from the root '" << Root << "')";
+      return false;
+    }
+  }
+  // Mimic joints: the master exists, moves, and the chain ends.
+  for (const XmlJoint &J : Joints) {
+    if (J.Mimic.empty())
+      continue;
+    auto It = JointIndex.find(J.Mimic);
+    if (It == JointIndex.end()) {
+      Bad(J.MimicElem) << "joint '" << J.Name << "' mimics unknown joint '"
+                       << J.Mimic << "'";
+      continue;
+    }
+    if (Joints[It->second].Type == "fixed") {
+      Bad(J.MimicElem) << "joint '" << J.Name << "' mimics '" << J.Mimic
+                       << "', which is fixed";
+      continue;
+    }
+    std::string X = J.Mimic;
+    size_t Steps = 0;
+    while (!Joints[JointIndex[X]].Mimic.empty() && Steps++ <= Joints.size())
+      X = Joints[JointIndex[X]].Mimic;
+    if (Steps > Joints.size())
+      Bad(J.MimicElem) << "joint '" << J.Name << "' is on a cycle of mimic joints";
+  }
+  return Good;
+}
+
+/// Inertia of a URDF link in KinDSL's convention: moments about the link
+/// frame origin in link coordinates, products with opposite sign.
+static InertiaSpec inertiaOf(const urdf::Inertial &In, const RigidPose &Frame,
+                             Location L) {
+  InertiaSpec S;
+  S.Present = true;
+  S.Mass = In.mass;
+  S.Loc = L;
+  Eigen::Matrix3d Ic;
+  Ic << In.ixx, In.ixy, In.ixz, In.ixy, In.iyy, In.iyz, In.ixz, In.iyz, In.izz;
+  const Eigen::Vector3d &C = Frame.P;
+  // Rotated into the link frame, then moved to its origin (parallel axes).
+  Eigen::Matrix3d Io = Frame.R * Ic * Frame.R.transpose() +
+                       In.mass * (C.squaredNorm() * Eigen::Matrix3d::Identity() -
+                                  C * C.transpose());
+  S.CoM = C;
+  S.Ix = Io(0, 0);
+  S.Iy = Io(1, 1);
+  S.Iz = Io(2, 2);
+  S.Ixy = -Io(0, 1);
+  S.Ixz = -Io(0, 2);
+  S.Iyz = -Io(1, 2);
+  return S;
+}
+
+bool URDFReader::build(const urdf::ModelInterface &U, RobotModel &M) {
+  M.Name = RobotName;
+  M.Loc = loc(Robot);
+  M.Source = RobotModel::Format::URDF;
+  // Links depth-first from the root, children in document order.
+  std::unordered_map<std::string, std::vector<size_t>> Kids;
+  for (size_t I = 0; I < Joints.size(); ++I)
+    Kids[Joints[I].Parent].push_back(I);
+  std::unordered_map<std::string, int> LinkIndex;
+  std::vector<std::string> Stack = {Root};
+  while (!Stack.empty()) {
+    std::string L = Stack.back();
+    Stack.pop_back();
+    Link Lk;
+    Lk.Name = L;
+    Lk.Id = int(M.Links.size());
+    Lk.Loc = loc(Links[L]);
+    urdf::LinkConstSharedPtr UL = U.getLink(L);
+    if (UL && UL->inertial) {
+      const TiXmlElement *O = Links[L]->FirstChildElement("inertial");
+      O = O ? O->FirstChildElement("origin") : nullptr;
+      double Xyz[3] = {0, 0, 0}, Rpy[3] = {0, 0, 0};
+      if (O) {
+        numbers(O, "xyz", 3, Xyz);
+        numbers(O, "rpy", 3, Rpy);
+      }
+      Lk.Inertia = inertiaOf(*UL->inertial, poseFromURDF(Xyz, Rpy), Lk.Loc);
+    }
+    LinkIndex[L] = int(M.Links.size());
+    M.Links.push_back(Lk);
+    const auto &Ks = Kids[L];
+    for (auto It = Ks.rbegin(); It != Ks.rend(); ++It)
+      Stack.push_back(Joints[*It].Child);
+  }
+  // Joints in document order; coordinates for the independent moving ones.
+  int NextCoord = 0;
+  for (const XmlJoint &XJ : Joints) {
+    urdf::JointConstSharedPtr UJ = U.getJoint(XJ.Name);
+    if (!UJ) {
+      error(XJ.Elem) << "urdfdom did not read joint '" << XJ.Name << "'";
+      return false;
+    }
+    ModelJoint J;
+    J.Name = XJ.Name;
+    J.Loc = loc(XJ.Elem);
+    J.Parent = LinkIndex.at(XJ.Parent);
+    J.Child = LinkIndex.at(XJ.Child);
+    J.Origin = poseFromURDF(XJ.Xyz, XJ.Rpy);
+    J.Axis = Eigen::Vector3d(XJ.Axis[0], XJ.Axis[1], XJ.Axis[2]);
+    switch (UJ->type) {
+    case urdf::Joint::REVOLUTE:
+    case urdf::Joint::CONTINUOUS:
+      J.Kind = ModelJointKind::Revolute;
+      break;
+    case urdf::Joint::PRISMATIC:
+      J.Kind = ModelJointKind::Prismatic;
+      break;
+    default:
+      J.Kind = ModelJointKind::Fixed;
+      break;
+    }
+    if (UJ->limits && UJ->type != urdf::Joint::CONTINUOUS &&
+        J.Kind != ModelJointKind::Fixed) {
+      J.HasLimits = true;
+      J.Lower = UJ->limits->lower;
+      J.Upper = UJ->limits->upper;
+      J.Velocity = UJ->limits->velocity;
+      J.Effort = UJ->limits->effort;
+      if (J.Lower > J.Upper) {
+        error(XJ.Elem->FirstChildElement("limit"))
+            << "joint '" << XJ.Name << "' has lower limit " << J.Lower
+            << " above its upper limit " << J.Upper;
+        return false;
+      }
+    }
+    if (J.Kind != ModelJointKind::Fixed && XJ.Mimic.empty())
+      J.Coord = NextCoord++;
+    M.Joints.push_back(J);
+  }
+  // Mimic couplings, resolved to an independent master:
+  // q = m1 (m2 q0 + o2) + o1.
+  for (size_t I = 0; I < Joints.size(); ++I) {
+    if (Joints[I].Mimic.empty())
+      continue;
+    double Mult = 1, Off = 0;
+    size_t X = I;
+    while (!Joints[X].Mimic.empty()) {
+      urdf::JointConstSharedPtr UJ = U.getJoint(Joints[X].Name);
+      double Mi = UJ->mimic ? UJ->mimic->multiplier : 1.0;
+      double Oi = UJ->mimic ? UJ->mimic->offset : 0.0;
+      // Off_total(x) = Mult * (Mi * q + Oi) + Off
+      Off = Mult * Oi + Off;
+      Mult = Mult * Mi;
+      X = JointIndex.at(Joints[X].Mimic);
+    }
+    M.Joints[I].MimicOf = int(X);
+    M.Joints[I].MimicMultiplier = Mult;
+    M.Joints[I].MimicOffset = Off;
+  }
+  for (const ModelJoint &J : M.Joints) {
+    M.Links[J.Parent].ChildJoints.push_back(int(&J - M.Joints.data()));
+    M.Links[J.Child].ParentJoint = int(&J - M.Joints.data());
+  }
+  return M.computeFrames(&Diags);
+}
+
+std::optional<RobotModel> URDFReader::run() {
+  const std::string *Text = SM.getText(File);
+  if (!Text) {
+    Diags.error(Location{File, 0, 0}) << "cannot read the file";
+    return std::nullopt;
+  }
+  size_t Nul = Text->find('\0');
+  if (Nul != std::string::npos) {
+    Diags.error(SM.getLocation(File, Nul)) << "NUL byte in an XML file";
+    return std::nullopt;
+  }
+  TiXmlDocument Doc;
+  Doc.SetTabSize(1);
+  Doc.Parse(Text->c_str(), nullptr, TIXML_ENCODING_UTF8);
+  if (Doc.Error()) {
+    Location L{File, uint32_t(std::max(1, Doc.ErrorRow())),
+               uint32_t(std::max(1, Doc.ErrorCol()))};
+    Diags.error(L) << "malformed XML: " << Doc.ErrorDesc();
+    return std::nullopt;
+  }
+  Robot = Doc.RootElement();
+  if (!Robot || std::string(Robot->Value()) != "robot") {
+    Diags.error(loc(Robot)) << "a URDF file has one <robot> element at the top";
+    return std::nullopt;
+  }
+  if (!name(Robot, "<robot>", RobotName))
+    return std::nullopt;
+  for (const TiXmlElement *E = Robot->FirstChildElement(); E;
+       E = E->NextSiblingElement()) {
+    std::string Tag = E->Value();
+    if (Tag == "link")
+      readLink(E);
+    else if (Tag == "joint")
+      readJoint(E);
+  }
+  if (!FixedMimics.empty()) {
+    auto W = Diags.warning(loc(FixedMimics[0]));
+    W << "<mimic> of a fixed joint is ignored";
+    if (FixedMimics.size() > 1)
+      W << " (" << FixedMimics.size() << " fixed joints have one)";
+  }
+  if (LinkNames.empty()) {
+    error(Robot) << "robot '" << RobotName << "' has no links";
+    return std::nullopt;
+  }
+  if (!Ok || !checkTree())
+    return std::nullopt;
+
+  urdf::ModelInterfaceSharedPtr U;
+  std::vector<std::string> Errors;
+  {
+    CapturedLog Log;
+    try {
+      U = urdf::parseURDF(*Text);
+    } catch (const std::exception &E) {
+      Log.Errors.push_back(E.what());
+    }
+    Errors = Log.Errors;
+  }
+  if (!U) {
+    auto D = Diags.error(loc(Robot));
+    D << "urdfdom rejected the model";
+    for (const std::string &E : Errors)
+      D << ": " << E;
+    return std::nullopt;
+  }
+  RobotModel M;
+  if (!build(*U, M) || !Ok)
+    return std::nullopt;
+  return M;
+}
+
+std::optional<RobotModel> ilk::parseURDF(SourceMgr &SM, DiagEngine &Diags,
+                                         uint32_t File) {
+  return URDFReader(SM, Diags, File).run();
+}
