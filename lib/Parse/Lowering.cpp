@@ -9,6 +9,25 @@
 
 using namespace ilk;
 
+/// Output names are identifiers: other characters of frame names become
+/// '_' (URDF names such as "lift/carriage"), a leading digit gets a '_'.
+static std::string identifierOf(const std::string &S) {
+  std::string Out;
+  for (char C : S)
+    Out += isIdentifierChar(C) ? C : '_';
+  if (Out.empty() || !isIdentifierStart(Out[0]))
+    Out = "_" + Out;
+  return Out;
+}
+
+/// Value name hints: [A-Za-z0-9_] only.
+static std::string valueNameOf(const std::string &S) {
+  std::string Out;
+  for (char C : S)
+    Out += isIdentifierChar(C) ? C : '_';
+  return Out;
+}
+
 namespace {
 
 /// A model frame turned into an ILK frame.
@@ -70,7 +89,7 @@ private:
   std::string name(int Frame) const { return M.str(sym(Frame)); }
   Value *emit(std::unique_ptr<Op> O, const std::string &Hint = "") {
     if (!Hint.empty())
-      O->Result.Name = M.getSymbols().intern(Hint);
+      O->Result.Name = M.getSymbols().intern(valueNameOf(Hint));
     return F.append(std::move(O))->getResult();
   }
   Value *constPose(int A, int B, const RigidPose &P, Location L);
@@ -406,15 +425,6 @@ bool Lowering::resolvePair(const FramePair &P, Resolved &Out) {
   return true;
 }
 
-static std::string identifierOf(const std::string &S) {
-  std::string Out;
-  for (char C : S)
-    Out += isIdentifierChar(C) ? C : '_';
-  if (Out.empty() || !isIdentifierStart(Out[0]))
-    Out = "_" + Out;
-  return Out;
-}
-
 void Lowering::lowerForward(const std::string &Name, Location Loc,
                             const std::vector<SolverOutput> &Outs,
                             const std::vector<Resolved> &Frames) {
@@ -434,7 +444,8 @@ void Lowering::lowerForward(const std::string &Name, Location Loc,
   if (NeedQdd)
     B.Qdd = F->addArg(Syms.intern("qdd"), JS);
   std::vector<Value *> Rets;
-  std::map<std::string, Location> Names;
+  // Output name -> where it was requested and which output it is.
+  std::map<std::string, std::pair<Location, std::string>> Names;
   for (size_t I = 0; I < Outs.size(); ++I) {
     const SolverOutput &O = Outs[I];
     const Resolved &R = Frames[I];
@@ -481,12 +492,23 @@ void Lowering::lowerForward(const std::string &Name, Location Loc,
     if (!O.Frames.Coord.Name.empty() &&
         R.C != (O.Frames.DefaultCoordIsTarget ? R.A : R.B))
       Out += "__in__" + identifierOf(O.Frames.Coord.Name);
-    auto [It, New] = Names.emplace(Out, O.Frames.Loc);
+    // The same output twice is an error; different frames whose names
+    // sanitize alike ("a-b", "a_b") get numbered names instead.
+    std::string Key = std::to_string(int(O.K)) + " " + std::to_string(R.A) +
+                      " " + std::to_string(R.B) + " " + std::to_string(R.C);
+    const std::string Base = Out;
+    for (unsigned N = 2;; ++N) {
+      auto It = Names.find(Out);
+      if (It == Names.end() || It->second.second == Key)
+        break;
+      Out = Base + "_" + std::to_string(N);
+    }
+    auto [It, New] = Names.emplace(Out, std::make_pair(O.Frames.Loc, Key));
     if (!New) {
       auto E = Diags.error(O.Frames.Loc);
       E << "solver '" << Name << "' already has the " << getOutputKindName(O.K)
         << " output '" << Out << "'";
-      E.attachNote(It->second) << "requested here first";
+      E.attachNote(It->second.first) << "requested here first";
       Ok = false;
       continue;
     }
@@ -503,6 +525,12 @@ std::unique_ptr<Module> Lowering::run() {
   if (Q.Robot != RM.Name) {
     Diags.error(Q.RobotLoc) << "the query is for robot '" << Q.Robot
                             << "', but the model is robot '" << RM.Name << "'";
+    return nullptr;
+  }
+  if (RM.getNumDofs() == 0) {
+    Diags.error(RM.Loc) << "robot '" << RM.Name
+                        << "' has no moving joints: its poses are constants, "
+                           "there is no solver to generate";
     return nullptr;
   }
   buildFacts();

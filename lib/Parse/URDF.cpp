@@ -50,15 +50,19 @@ struct XmlJoint {
 
 class URDFReader {
 public:
-  URDFReader(SourceMgr &SM, DiagEngine &Diags, uint32_t File)
-      : SM(SM), Diags(Diags), File(File) {}
+  URDFReader(SourceMgr &SM, DiagEngine &Diags, uint32_t File, size_t Begin,
+             size_t End)
+      : SM(SM), Diags(Diags), File(File), Begin(Begin), End(End) {}
   std::optional<RobotModel> run();
 
 private:
+  /// TinyXML counts from the start of the chunk.
+  Location loc(int Row, int Col) const {
+    return Location{File, uint32_t(std::max(1, Row)) + FirstLine - 1,
+                    uint32_t(std::max(1, Col))};
+  }
   Location loc(const TiXmlBase *N) const {
-    if (!N || N->Row() <= 0)
-      return Location{File, 1, 1};
-    return Location{File, uint32_t(N->Row()), uint32_t(std::max(1, N->Column()))};
+    return N ? loc(N->Row(), N->Column()) : loc(1, 1);
   }
   InFlightDiag error(const TiXmlBase *N) {
     Ok = false;
@@ -78,6 +82,8 @@ private:
   SourceMgr &SM;
   DiagEngine &Diags;
   uint32_t File;
+  size_t Begin, End;
+  uint32_t FirstLine = 1;
   bool Ok = true;
   const TiXmlElement *Robot = nullptr;
   std::string RobotName;
@@ -477,23 +483,27 @@ bool URDFReader::build(const urdf::ModelInterface &U, RobotModel &M) {
 }
 
 std::optional<RobotModel> URDFReader::run() {
-  const std::string *Text = SM.getText(File);
-  if (!Text) {
+  const std::string *Whole = SM.getText(File);
+  if (!Whole) {
     Diags.error(Location{File, 0, 0}) << "cannot read the file";
     return std::nullopt;
   }
+  End = std::min(End, Whole->size());
+  Begin = std::min(Begin, End);
+  FirstLine = SM.getLocation(File, Begin).Line;
+  const std::string Chunk = Whole->substr(Begin, End - Begin);
+  const std::string *Text = &Chunk;
   size_t Nul = Text->find('\0');
   if (Nul != std::string::npos) {
-    Diags.error(SM.getLocation(File, Nul)) << "NUL byte in an XML file";
+    Diags.error(SM.getLocation(File, Begin + Nul)) << "NUL byte in an XML file";
     return std::nullopt;
   }
   TiXmlDocument Doc;
   Doc.SetTabSize(1);
   Doc.Parse(Text->c_str(), nullptr, TIXML_ENCODING_UTF8);
   if (Doc.Error()) {
-    Location L{File, uint32_t(std::max(1, Doc.ErrorRow())),
-               uint32_t(std::max(1, Doc.ErrorCol()))};
-    Diags.error(L) << "malformed XML: " << Doc.ErrorDesc();
+    Diags.error(loc(Doc.ErrorRow(), Doc.ErrorCol()))
+        << "malformed XML: " << Doc.ErrorDesc();
     return std::nullopt;
   }
   Robot = Doc.RootElement();
@@ -517,7 +527,7 @@ std::optional<RobotModel> URDFReader::run() {
     if (FixedMimics.size() > 1)
       W << " (" << FixedMimics.size() << " fixed joints have one)";
   }
-  if (LinkNames.empty()) {
+  if (Ok && LinkNames.empty()) {
     error(Robot) << "robot '" << RobotName << "' has no links";
     return std::nullopt;
   }
@@ -549,6 +559,7 @@ std::optional<RobotModel> URDFReader::run() {
 }
 
 std::optional<RobotModel> ilk::parseURDF(SourceMgr &SM, DiagEngine &Diags,
-                                         uint32_t File) {
-  return URDFReader(SM, Diags, File).run();
+                                         uint32_t File, size_t Begin,
+                                         size_t End) {
+  return URDFReader(SM, Diags, File, Begin, End).run();
 }

@@ -118,8 +118,6 @@ int main(int Argc, char **Argv) {
   if (O.Positional.empty())
     return Fail(std::string(O.ImportURDF ? "--import-urdf" : "--import-kindsl") +
                 " needs a model file");
-  if (O.ImportURDF && O.Split && O.Query.empty())
-    return Fail("--split-input-file splits the query; a URDF model is read whole");
   std::string ModelPath = O.Positional[0];
   std::string Output = O.Output.empty() ? "-" : O.Output;
 
@@ -156,7 +154,7 @@ int main(int Argc, char **Argv) {
   std::optional<RobotModel> SharedModel;
   auto ParseModel = [&](size_t B, size_t E) {
     if (O.ImportURDF)
-      return parseURDF(SM, Diags, *ModelFile);
+      return parseURDF(SM, Diags, *ModelFile, B, E);
     return parseKinDSL(SM, Diags, *ModelFile, Params, B, E);
   };
   if (O.ImportURDF && !Params.Values.empty())

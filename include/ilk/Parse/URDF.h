@@ -15,10 +15,11 @@
 
 namespace ilk {
 
-/// Parses and checks the URDF model in \p File. Returns nullopt after
-/// reporting errors.
+/// Parses and checks the URDF model in bytes [Begin, End) of \p File
+/// (--split-input-file). Returns nullopt after reporting errors.
 std::optional<RobotModel> parseURDF(SourceMgr &SM, DiagEngine &Diags,
-                                    uint32_t File);
+                                    uint32_t File, size_t Begin = 0,
+                                    size_t End = std::string::npos);
 
 } // namespace ilk
 

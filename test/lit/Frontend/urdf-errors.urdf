@@ -1,0 +1,269 @@
+<!-- Malformed and unsupported URDF: every error names file, line and column.
+RUN: ilk-translate --import-urdf %s --split-input-file --verify-diagnostics -o /dev/null
+-->
+
+<!-- Malformed XML is reported where the XML parser stops. -->
+<robot name="r">
+  <link name="a">
+<!-- expected-error @+1 {{malformed XML: Error reading end tag.}} -->
+</robot>
+
+// -----
+
+<!-- expected-error @+1 {{a URDF file has one <robot> element at the top}} -->
+<model name="r"/>
+
+// -----
+
+<robot name="r">
+  <link name="a"/>
+  <link name="b"/>
+  <!-- expected-error @+1 {{joint 'j' has no <parent link="..."/>}} -->
+  <joint name="j" type="fixed">
+    <child link="b"/>
+  </joint>
+</robot>
+
+// -----
+
+<robot name="r">
+  <link name="base"/>
+  <link name="arm"/>
+  <joint name="j" type="fixed">
+    <parent link="base"/>
+    <!-- expected-error @+1 {{joint 'j' names unknown link 'armm'; did you mean 'arm'?}} -->
+    <child link="armm"/>
+  </joint>
+</robot>
+
+// -----
+
+<!-- expected-error @+1 {{no root link: every link is the child of a joint, so the joints form a cycle}} -->
+<robot name="r">
+  <link name="a"/>
+  <link name="b"/>
+  <joint name="ab" type="fixed"><parent link="a"/><child link="b"/></joint>
+  <joint name="ba" type="fixed"><parent link="b"/><child link="a"/></joint>
+</robot>
+
+// -----
+
+<robot name="r">
+  <link name="base"/>
+  <link name="a"/>
+  <link name="b"/>
+  <joint name="j0" type="fixed"><parent link="base"/><child link="a"/></joint>
+  <joint name="bb" type="fixed"><parent link="b"/><child link="b2"/></joint>
+  <link name="b2"/>
+  <!-- expected-error @+1 {{joint 'b2b' is on a cycle of links (link 'b' does not descend from the root 'base')}} -->
+  <joint name="b2b" type="fixed"><parent link="b2"/><child link="b"/></joint>
+</robot>
+
+// -----
+
+<robot name="r">
+  <!-- expected-note @+1 {{the first root}} -->
+  <link name="base"/>
+  <!-- expected-error @+1 {{robot 'r' has more than one root link: 'base' and 'other' have no parent joint; connect them with joints}} -->
+  <link name="other"/>
+</robot>
+
+// -----
+
+<robot name="r">
+  <link name="base"/>
+  <link name="a"/>
+  <!-- expected-error @+1 {{joint 'j' has unknown type 'revolut'; expected revolute, continuous, prismatic or fixed}} -->
+  <joint name="j" type="revolut"><parent link="base"/><child link="a"/></joint>
+</robot>
+
+// -----
+
+<robot name="r">
+  <link name="world"/>
+  <link name="base"/>
+  <!-- expected-error @+1 {{joint 'free' is floating: ILK models fixed-base robots}} -->
+  <joint name="free" type="floating"><parent link="world"/><child link="base"/></joint>
+</robot>
+
+// -----
+
+<robot name="r">
+  <link name="base"/>
+  <link name="a"/>
+  <joint name="j" type="continuous">
+    <parent link="base"/><child link="a"/>
+    <!-- expected-error @+1 {{attribute 'xyz' of <origin>: 'nan' is not a finite number}} -->
+    <origin xyz="0 nan 0" rpy="0 0 0"/>
+  </joint>
+</robot>
+
+// -----
+
+<robot name="r">
+  <link name="base"/>
+  <link name="a"/>
+  <joint name="j" type="continuous">
+    <parent link="base"/><child link="a"/>
+    <!-- expected-error @+1 {{attribute 'xyz' of <axis>: 'inf' is not a finite number}} -->
+    <axis xyz="inf 0 0"/>
+  </joint>
+</robot>
+
+// -----
+
+<robot name="r">
+  <link name="base"/>
+  <link name="a"/>
+  <joint name="j" type="continuous">
+    <parent link="base"/><child link="a"/>
+    <!-- expected-error @+1 {{joint 'j' has a zero axis}} -->
+    <axis xyz="0 0 0"/>
+  </joint>
+</robot>
+
+// -----
+
+<robot name="r">
+  <link name="base"/>
+  <link name="a"/>
+  <joint name="j" type="continuous">
+    <parent link="base"/><child link="a"/>
+    <!-- expected-error @+1 {{attribute 'rpy' of <origin> needs 3 numbers, found '0 0'}} -->
+    <origin rpy="0 0"/>
+  </joint>
+</robot>
+
+// -----
+
+<robot name="r">
+  <!-- expected-note @+1 {{first defined here}} -->
+  <link name="base"/>
+  <!-- expected-error @+1 {{duplicate link name 'base'}} -->
+  <link name="base"/>
+</robot>
+
+// -----
+
+<robot name="r">
+  <link name="base"/>
+  <link name="a"/>
+  <link name="b"/>
+  <!-- expected-note @+1 {{first defined here}} -->
+  <joint name="j" type="fixed"><parent link="base"/><child link="a"/></joint>
+  <!-- expected-error @+1 {{duplicate joint name 'j'}} -->
+  <joint name="j" type="fixed"><parent link="a"/><child link="b"/></joint>
+</robot>
+
+// -----
+
+<robot name="r">
+  <link name="base"/>
+  <link name="a"/>
+  <link name="b"/>
+  <joint name="j1" type="fixed">
+    <parent link="base"/>
+    <!-- expected-note @+1 {{first parent here}} -->
+    <child link="b"/>
+  </joint>
+  <joint name="j2" type="fixed">
+    <parent link="a"/>
+    <!-- expected-error @+1 {{link 'b' is the child of two joints, 'j1' and 'j2'}} -->
+    <child link="b"/>
+  </joint>
+</robot>
+
+// -----
+
+<robot name="r">
+  <link name="base"/>
+  <link name="a"/>
+  <!-- expected-error @+1 {{revolute joint 'j' needs <limit effort="..." velocity="..."/>}} -->
+  <joint name="j" type="revolute"><parent link="base"/><child link="a"/></joint>
+</robot>
+
+// -----
+
+<robot name="r">
+  <link name="base"/>
+  <link name="a"/>
+  <joint name="j" type="prismatic">
+    <parent link="base"/><child link="a"/>
+    <!-- expected-error @+1 {{joint 'j' has lower limit 0.5 above its upper limit 0.1}} -->
+    <limit lower="0.5" upper="0.1" effort="1" velocity="1"/>
+  </joint>
+</robot>
+
+// -----
+
+<robot name="r">
+  <link name="base"/>
+  <link name="a"/>
+  <joint name="j" type="continuous">
+    <parent link="base"/><child link="a"/>
+    <!-- expected-error @+1 {{joint 'j' mimics unknown joint 'k'}} -->
+    <mimic joint="k"/>
+  </joint>
+</robot>
+
+// -----
+
+<robot name="r">
+  <link name="base"/>
+  <link name="a"/>
+  <link name="b"/>
+  <joint name="f" type="fixed"><parent link="base"/><child link="a"/></joint>
+  <joint name="j" type="continuous">
+    <parent link="a"/><child link="b"/>
+    <!-- expected-error @+1 {{joint 'j' mimics 'f', which is fixed}} -->
+    <mimic joint="f"/>
+  </joint>
+</robot>
+
+// -----
+
+<robot name="r">
+  <link name="base"/>
+  <link name="a"/>
+  <link name="b"/>
+  <joint name="j" type="continuous">
+    <parent link="base"/><child link="a"/>
+    <!-- expected-error @+1 {{joint 'j' is on a cycle of mimic joints}} -->
+    <mimic joint="k"/>
+  </joint>
+  <joint name="k" type="continuous">
+    <parent link="a"/><child link="b"/>
+    <!-- expected-error @+1 {{joint 'k' is on a cycle of mimic joints}} -->
+    <mimic joint="j"/>
+  </joint>
+</robot>
+
+// -----
+
+<robot name="r">
+  <!-- expected-error @+1 {{<link> name 'ba"se' must be non-empty printable ASCII without '"' and '\'}} -->
+  <link name='ba"se'/>
+</robot>
+
+// -----
+
+<robot name="r">
+  <link name="base"/>
+  <link name="a"/>
+  <link name="b"/>
+  <joint name="f" type="fixed">
+    <parent link="base"/><child link="a"/>
+    <!-- expected-warning @+1 {{<mimic> of a fixed joint is ignored}} -->
+    <mimic joint="g"/>
+  </joint>
+  <joint name="g" type="continuous"><parent link="a"/><child link="b"/></joint>
+</robot>
+
+// -----
+
+<!-- expected-error @+1 {{robot 'r' has no moving joints: its poses are constants, there is no solver to generate}} -->
+<robot name="r">
+  <link name="base"/>
+  <link name="a"/>
+  <joint name="f" type="fixed"><parent link="base"/><child link="a"/></joint>
+</robot>
