@@ -1,9 +1,11 @@
 //===- KinDSLFuzzer.cpp - libFuzzer target for KinDSL models --------------===//
 //
-// Parses arbitrary bytes as a KinDSL model; a model that parses must lower
-// (with the default query) to ILK that verifies.
+// Parses arbitrary bytes as a KinDSL model; ILK lowered from a model that
+// parses (with the default query) must verify. Lowering may refuse a valid
+// model (one without moving joints) with an error.
 //
 //===----------------------------------------------------------------------===//
+#include "ilk/IR/Verifier.h"
 #include "ilk/Parse/Frontend.h"
 #include "ilk/Parse/Lowering.h"
 
@@ -26,8 +28,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *Data, size_t Size) {
   if (!Model)
     return 0;
   SymbolTable Syms;
-  if (!lowerAndVerify(*Model, getDefaultQuery(*Model), Syms, Diags)) {
-    std::fprintf(stderr, "a valid model did not lower:\n%s\n", Sink.str().c_str());
+  auto M = lowerToILK(*Model, getDefaultQuery(*Model), Syms, Diags);
+  if (M && failed(verifyModule(*M, Diags))) {
+    std::fprintf(stderr, "lowered ILK does not verify:\n%s\n", Sink.str().c_str());
     std::abort();
   }
   return 0;

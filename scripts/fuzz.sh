@@ -22,6 +22,7 @@ case $target in
   ilk-ir-fuzzer) seeds=$(find test/lit examples -name '*.ilk') ;;
   ilk-kindsl-fuzzer) seeds=$(find test/lit examples $shared -name '*.kindsl' 2>/dev/null) ;;
   ilk-query-fuzzer) seeds=$(find test/lit examples $shared -name '*.dtdsl' 2>/dev/null) ;;
+  ilk-urdf-fuzzer) seeds=$(find test/lit examples $shared -name '*.urdf' 2>/dev/null) ;;
   ilk-yaml-query-fuzzer) seeds=$(find test/lit $shared/kin-gen -name '*.yaml' 2>/dev/null) ;;
   *) seeds=$(find test/lit examples -type f) ;;
 esac

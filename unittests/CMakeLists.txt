@@ -5,12 +5,13 @@ add_executable(ILKUnitTests
   FrontendTest.cpp
   IRTest.cpp
   KdlTest.cpp
+  ModelExportTest.cpp
   PassesTest.cpp
   RoundTripTest.cpp
   SupportTest.cpp
   TestUtils.cpp
 )
-target_link_libraries(ILKUnitTests PRIVATE ILKParse ILKPasses ILKKdlModel GTest::gtest GTest::gtest_main)
+target_link_libraries(ILKUnitTests PRIVATE ILKExport ILKParse ILKPasses ILKKdlModel GTest::gtest GTest::gtest_main)
 target_compile_definitions(ILKUnitTests PRIVATE
   ILK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ILK_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

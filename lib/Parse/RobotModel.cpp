@@ -41,6 +41,26 @@ RigidPose ilk::poseFromURDF(const double Xyz[3], const double Rpy[3]) {
   return P;
 }
 
+// Both decompositions take the middle angle from atan2 (well conditioned
+// near +-pi/2, where asin is not), the first from the matrix, and the last
+// from what remains once the other two are undone, so that their combination
+// is exact even near gimbal lock, where each alone is ill-determined.
+Eigen::Vector3d ilk::kinDSLAnglesOf(const Eigen::Matrix3d &R) {
+  // R = Rx(a) Ry(b) Rz(c); third column = (sin b, -sin a cos b, cos a cos b).
+  double B = std::atan2(R(0, 2), std::hypot(R(0, 0), R(0, 1)));
+  double A = std::atan2(-R(1, 2), R(2, 2));
+  Eigen::Matrix3d Rz = rotY(B).transpose() * rotX(A).transpose() * R;
+  return Eigen::Vector3d(A, B, std::atan2(Rz(1, 0), Rz(0, 0)));
+}
+
+Eigen::Vector3d ilk::urdfRpyOf(const Eigen::Matrix3d &R) {
+  // R = Rz(y) Ry(p) Rx(r); first column = (cos y cos p, sin y cos p, -sin p).
+  double P = std::atan2(-R(2, 0), std::hypot(R(0, 0), R(1, 0)));
+  double Y = std::atan2(R(1, 0), R(0, 0));
+  Eigen::Matrix3d Rx = rotY(P).transpose() * rotZ(Y).transpose() * R;
+  return Eigen::Vector3d(std::atan2(Rx(2, 1), Rx(1, 1)), P, Y);
+}
+
 int RobotModel::findLink(const std::string &N) const {
   for (size_t I = 0; I < Links.size(); ++I)
     if (Links[I].Name == N)

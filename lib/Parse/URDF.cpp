@@ -46,6 +46,9 @@ struct XmlJoint {
                      *MimicElem = nullptr;
   double Xyz[3] = {0, 0, 0}, Rpy[3] = {0, 0, 0};
   double Axis[3] = {1, 0, 0}; ///< URDF's default
+  /// <limit> has lower or upper: without both, urdfdom reads 0 and 0, which
+  /// ILK takes as "no position limits" rather than a locked joint.
+  bool PositionLimits = false;
 };
 
 class URDFReader {
@@ -232,6 +235,7 @@ void URDFReader::readJoint(const TiXmlElement *E) {
   const TiXmlElement *Lim = E->FirstChildElement("limit");
   double Tmp[2];
   if (Lim) {
+    J.PositionLimits = Lim->Attribute("lower") || Lim->Attribute("upper");
     numbers(Lim, "lower", 1, Tmp);
     numbers(Lim, "upper", 1, Tmp + 1);
     numbers(Lim, "effort", 1, Tmp);
@@ -437,13 +441,15 @@ bool URDFReader::build(const urdf::ModelInterface &U, RobotModel &M) {
       J.Kind = ModelJointKind::Fixed;
       break;
     }
-    if (UJ->limits && UJ->type != urdf::Joint::CONTINUOUS &&
+    if (UJ->limits) {
+      J.Velocity = UJ->limits->velocity;
+      J.Effort = UJ->limits->effort;
+    }
+    if (UJ->limits && XJ.PositionLimits && UJ->type != urdf::Joint::CONTINUOUS &&
         J.Kind != ModelJointKind::Fixed) {
       J.HasLimits = true;
       J.Lower = UJ->limits->lower;
       J.Upper = UJ->limits->upper;
-      J.Velocity = UJ->limits->velocity;
-      J.Effort = UJ->limits->effort;
       if (J.Lower > J.Upper) {
         error(XJ.Elem->FirstChildElement("limit"))
             << "joint '" << XJ.Name << "' has lower limit " << J.Lower

@@ -3,6 +3,8 @@
 //   ilk-translate --import-kindsl MODEL [--query QUERY] [-o OUT.ilk]
 //   ilk-translate --import-urdf MODEL.urdf [--query QUERY] [-o OUT.ilk]
 //   ilk-translate --emit-eigen MODULE.ilk -o DIR
+//   ilk-translate --emit-urdf|--emit-kindsl|--emit-dot MODEL [-o OUT]
+//   ilk-translate --emit-dot MODULE.ilk [--function NAME] [-o OUT]
 //
 // With --split-input-file the query (or, without one, the model) is split at
 // lines `// -----` and each chunk is translated on its own; with
@@ -11,6 +13,7 @@
 //
 //===----------------------------------------------------------------------===//
 #include "ilk/CodeGen/EigenEmitter.h"
+#include "ilk/Export/ModelExport.h"
 #include "ilk/IR/Parser.h"
 #include "ilk/IR/Verifier.h"
 #include "ilk/IR/Printer.h"
@@ -26,11 +29,69 @@ using namespace ilk;
 namespace {
 struct Options {
   std::vector<std::string> Positional, Params;
-  std::string Query, Output, ParamFile, Trig = "batch", Namespace;
-  bool ImportKinDSL = false, ImportURDF = false, EmitEigen = false, Split = false,
+  std::string Query, Output, ParamFile, Trig = "batch", Namespace, Function;
+  bool ImportKinDSL = false, ImportURDF = false, EmitEigen = false,
+       EmitURDF = false, EmitKinDSL = false, EmitDot = false, Split = false,
        VerifyDiags = false;
 };
 } // namespace
+
+static bool endsWith(const std::string &S, const std::string &Suffix) {
+  return S.size() >= Suffix.size() &&
+         S.compare(S.size() - Suffix.size(), Suffix.size(), Suffix) == 0;
+}
+
+/// --emit-urdf, --emit-kindsl, --emit-dot: a robot model (KinDSL, or URDF
+/// by extension) to text; --emit-dot of an .ilk module draws a function.
+static int emitModel(const Options &O) {
+  auto Fail = [](const std::string &Msg) {
+    std::cerr << "ilk-translate: error: " << Msg << "\n";
+    return 1;
+  };
+  if (O.Positional.empty())
+    return Fail("no input model given (see --help)");
+  std::string In = O.Positional[0];
+  SourceMgr SM;
+  DiagEngine Diags(SM);
+  std::string Err, Text;
+  if (O.EmitDot && endsWith(In, ".ilk")) {
+    auto File = SM.addFile(In, Err);
+    if (!File)
+      return Fail(Err);
+    SymbolTable Syms;
+    auto M = parseModule(SM, Diags, Syms, *File);
+    if (!M || failed(verifyModule(*M, Diags)))
+      return 1;
+    const Function *F = nullptr;
+    for (const auto &Fn : M->Functions)
+      if (O.Function.empty() || M->str(Fn->Name) == O.Function) {
+        F = Fn.get();
+        break;
+      }
+    if (!F)
+      return Fail(O.Function.empty() ? "the module has no function"
+                                      : "no function '" + O.Function + "'");
+    Text = writeFunctionDot(*M, *F);
+  } else {
+    ImportOptions Opts;
+    Opts.ModelPath = In;
+    for (const std::string &A : O.Params)
+      if (!addParamAssignment(A, Opts.Params, Err))
+        return Fail(Err);
+    if (!O.ParamFile.empty() &&
+        !loadParamFile(O.ParamFile, Opts.Params, SM, Diags))
+      return 1;
+    auto Model = loadRobotModel(Opts, SM, Diags);
+    if (!Model)
+      return 1;
+    Text = O.EmitURDF     ? writeURDF(*Model)
+           : O.EmitKinDSL ? writeKinDSL(*Model, Diags)
+                          : writeModelDot(*Model);
+  }
+  if (!writeFileAtomically(O.Output.empty() ? "-" : O.Output, Text, Err))
+    return Fail(Err);
+  return 0;
+}
 
 /// --emit-eigen: ILK module -> package directory.
 static int emitEigen(const Options &O) {
@@ -85,6 +146,17 @@ int main(int Argc, char **Argv) {
             "Import a KinDSL robot model (and a query) into ILK");
   P.addFlag("--import-urdf", O.ImportURDF,
             "Import a URDF robot model (and a query) into ILK");
+  P.addFlag("--emit-urdf", O.EmitURDF,
+            "Write a robot model (KinDSL or .urdf) as URDF");
+  P.addFlag("--emit-kindsl", O.EmitKinDSL,
+            "Write a robot model (.urdf or KinDSL) as KinDSL: joint axes "
+            "re-aligned to Z, fixed joints pruned into user frames");
+  P.addFlag("--emit-dot", O.EmitDot,
+            "Draw a robot model's kinematic tree, or the dataflow of a "
+            "function of an .ilk module, as Graphviz DOT");
+  P.addOption("--function", O.Function, "<name>",
+              "With --emit-dot of an .ilk module: the function to draw "
+              "(default: the first)");
   P.addFlag("--emit-eigen", O.EmitEigen,
             "Translate an ILK module into an Eigen C++ package in directory -o");
   P.addOption("--trig", O.Trig, "<libm|batch>", TrigOptionHelp);
@@ -110,11 +182,15 @@ int main(int Argc, char **Argv) {
     std::cerr << "ilk-translate: error: " << Msg << "\n";
     return 1;
   };
-  if (O.ImportKinDSL + O.ImportURDF + O.EmitEigen != 1)
-    return Fail("choose one translation: --import-kindsl MODEL, --import-urdf "
-                "MODEL or --emit-eigen MODULE (see --help)");
+  if (O.ImportKinDSL + O.ImportURDF + O.EmitEigen + O.EmitURDF + O.EmitKinDSL +
+          O.EmitDot != 1)
+    return Fail("choose one translation: --import-kindsl, --import-urdf, "
+                "--emit-eigen, --emit-urdf, --emit-kindsl or --emit-dot (see "
+                "--help)");
   if (O.EmitEigen)
     return emitEigen(O);
+  if (O.EmitURDF || O.EmitKinDSL || O.EmitDot)
+    return emitModel(O);
   if (O.Positional.empty())
     return Fail(std::string(O.ImportURDF ? "--import-urdf" : "--import-kindsl") +
                 " needs a model file");

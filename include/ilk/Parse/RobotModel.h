@@ -31,6 +31,10 @@ struct RigidPose {
 RigidPose poseFromKinDSL(const double T[3], const double R[3]);
 /// URDF `origin xyz rpy`: extrinsic roll-pitch-yaw, R = Rz(y) Ry(p) Rx(r).
 RigidPose poseFromURDF(const double Xyz[3], const double Rpy[3]);
+/// The inverses: angles (rx, ry, rz) with R = Rx Ry Rz, and (roll, pitch,
+/// yaw) with R = Rz Ry Rx. At gimbal lock the last angle is 0.
+Eigen::Vector3d kinDSLAnglesOf(const Eigen::Matrix3d &R);
+Eigen::Vector3d urdfRpyOf(const Eigen::Matrix3d &R);
 
 struct InertiaSpec {
   bool Present = false;

@@ -1,0 +1,36 @@
+//===- URDFFuzzer.cpp - libFuzzer target for the URDF importer ------------===//
+//
+// Reads arbitrary bytes as a URDF model (ILK's checks, then urdfdom); ILK
+// lowered from a model that imports (with the default query) must verify.
+//
+//===----------------------------------------------------------------------===//
+#include "ilk/IR/Verifier.h"
+#include "ilk/Parse/Lowering.h"
+#include "ilk/Parse/URDF.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+using namespace ilk;
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t *Data, size_t Size) {
+  if (Size > 30000)
+    return 0;
+  SourceMgr SM;
+  DiagEngine Diags(SM);
+  std::ostringstream Sink;
+  Diags.setOutput(&Sink);
+  uint32_t F = SM.addBuffer(
+      "fuzz.urdf", std::string(reinterpret_cast<const char *>(Data), Size));
+  auto Model = parseURDF(SM, Diags, F);
+  if (!Model)
+    return 0;
+  SymbolTable Syms;
+  auto M = lowerToILK(*Model, getDefaultQuery(*Model), Syms, Diags);
+  if (M && failed(verifyModule(*M, Diags))) {
+    std::fprintf(stderr, "lowered ILK does not verify:\n%s\n", Sink.str().c_str());
+    std::abort();
+  }
+  return 0;
+}

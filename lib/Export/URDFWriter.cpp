@@ -1,0 +1,142 @@
+//===- URDFWriter.cpp - Robot models as URDF ------------------------------===//
+//
+// KinDSL -> URDF as robot-model-tools' exporter does it (reference report
+// §6.2), without its arbitrary limits: the inertia moves to the centre of
+// mass (parallel axes) with the products' signs flipped back, user frames
+// become links attached by fixed joints named `<frame>_fixed`, joint
+// rotations are written as extrinsic roll-pitch-yaw. Joints are written in
+// coordinate order, so reading the file back numbers them the same way.
+//
+//===----------------------------------------------------------------------===//
+#include "ilk/Export/ModelExport.h"
+#include "ilk/Support/Format.h"
+
+#include <algorithm>
+#include <sstream>
+
+using namespace ilk;
+
+static std::string xmlEscape(const std::string &S) {
+  std::string Out;
+  for (char C : S) {
+    switch (C) {
+    case '&': Out += "&amp;"; break;
+    case '<': Out += "&lt;"; break;
+    case '>': Out += "&gt;"; break;
+    case '"': Out += "&quot;"; break;
+    default: Out += C;
+    }
+  }
+  return Out;
+}
+
+static std::string three(const Eigen::Vector3d &V) {
+  // Round-off below 1e-15 prints as 0 so files stay readable.
+  auto Clean = [](double X) { return std::abs(X) < 1e-15 ? 0.0 : X; };
+  return formatDouble(Clean(V(0))) + " " + formatDouble(Clean(V(1))) + " " +
+         formatDouble(Clean(V(2)));
+}
+
+static std::string origin(const RigidPose &P) {
+  return "<origin xyz=\"" + three(P.P) + "\" rpy=\"" + three(urdfRpyOf(P.R)) +
+         "\"/>";
+}
+
+/// The pose of a KinDSL user frame relative to its link.
+static const RigidPose *userFramePose(const Link &L, const std::string &Name) {
+  for (const UserFrame &F : L.Frames)
+    if (F.Name == Name)
+      return &F.Pose;
+  return nullptr;
+}
+
+static void writeInertial(std::ostream &OS, const Link &L) {
+  const InertiaSpec &I = L.Inertia;
+  if (!I.Present)
+    return;
+  // KinDSL: moments about the origin of RefFrame (the link frame when
+  // empty), in its coordinates, products with opposite sign; CoM in the same
+  // coordinates.
+  RigidPose Ref;
+  if (!I.RefFrame.empty())
+    if (const RigidPose *P = userFramePose(L, I.RefFrame))
+      Ref = *P;
+  Eigen::Matrix3d Io;
+  Io << I.Ix, -I.Ixy, -I.Ixz, -I.Ixy, I.Iy, -I.Iyz, -I.Ixz, -I.Iyz, I.Iz;
+  const Eigen::Vector3d &C = I.CoM;
+  Eigen::Matrix3d Ic =
+      Io - I.Mass * (C.squaredNorm() * Eigen::Matrix3d::Identity() - C * C.transpose());
+  RigidPose At;
+  At.R = Ref.R;
+  At.P = Ref.P + Ref.R * C;
+  auto N = [](double X) { return formatDouble(std::abs(X) < 1e-15 ? 0.0 : X); };
+  OS << "    <inertial>\n      " << origin(At) << "\n      <mass value=\""
+     << N(I.Mass) << "\"/>\n      <inertia ixx=\"" << N(Ic(0, 0)) << "\" ixy=\""
+     << N(Ic(0, 1)) << "\" ixz=\"" << N(Ic(0, 2)) << "\" iyy=\"" << N(Ic(1, 1))
+     << "\" iyz=\"" << N(Ic(1, 2)) << "\" izz=\"" << N(Ic(2, 2))
+     << "\"/>\n    </inertial>\n";
+}
+
+std::string ilk::writeURDF(const RobotModel &M) {
+  std::ostringstream OS;
+  OS << "<?xml version=\"1.0\"?>\n<!-- Written by ILK from robot '"
+     << xmlEscape(M.Name) << "'. -->\n<robot name=\"" << xmlEscape(M.Name)
+     << "\">\n";
+  for (const Link &L : M.Links) {
+    OS << "  <link name=\"" << xmlEscape(L.Name) << "\"";
+    if (!L.Inertia.Present) {
+      OS << "/>\n";
+    } else {
+      OS << ">\n";
+      writeInertial(OS, L);
+      OS << "  </link>\n";
+    }
+    for (const UserFrame &F : L.Frames)
+      OS << "  <link name=\"" << xmlEscape(F.Name) << "\"/>\n";
+  }
+  // Moving joints in coordinate order, then fixed and mimic ones.
+  std::vector<int> Order;
+  for (int J : M.getCoordJoints())
+    if (J >= 0)
+      Order.push_back(J);
+  for (size_t J = 0; J < M.Joints.size(); ++J)
+    if (std::find(Order.begin(), Order.end(), int(J)) == Order.end())
+      Order.push_back(int(J));
+  for (int JI : Order) {
+    const ModelJoint &J = M.Joints[JI];
+    const char *Type = "fixed";
+    if (J.Kind == ModelJointKind::Prismatic)
+      Type = "prismatic";
+    else if (J.Kind == ModelJointKind::Revolute)
+      Type = J.HasLimits ? "revolute" : "continuous";
+    OS << "  <joint name=\"" << xmlEscape(J.Name) << "\" type=\"" << Type
+       << "\">\n    <parent link=\"" << xmlEscape(M.Links[J.Parent].Name)
+       << "\"/>\n    <child link=\"" << xmlEscape(M.Links[J.Child].Name)
+       << "\"/>\n    " << origin(J.Origin) << "\n";
+    if (J.Kind != ModelJointKind::Fixed)
+      OS << "    <axis xyz=\"" << three(J.Axis) << "\"/>\n";
+    if (J.Kind == ModelJointKind::Prismatic ||
+        (J.Kind == ModelJointKind::Revolute && J.HasLimits)) {
+      // Without lower/upper, ILK reads a prismatic joint back as unlimited.
+      OS << "    <limit";
+      if (J.HasLimits)
+        OS << " lower=\"" << formatDouble(J.Lower) << "\" upper=\""
+           << formatDouble(J.Upper) << "\"";
+      OS << " effort=\"" << formatDouble(J.Effort) << "\" velocity=\""
+         << formatDouble(J.Velocity) << "\"/>\n";
+    }
+    if (J.MimicOf >= 0)
+      OS << "    <mimic joint=\"" << xmlEscape(M.Joints[J.MimicOf].Name)
+         << "\" multiplier=\"" << formatDouble(J.MimicMultiplier)
+         << "\" offset=\"" << formatDouble(J.MimicOffset) << "\"/>\n";
+    OS << "  </joint>\n";
+  }
+  for (const Link &L : M.Links)
+    for (const UserFrame &F : L.Frames)
+      OS << "  <joint name=\"" << xmlEscape(F.Name + "_fixed")
+         << "\" type=\"fixed\">\n    <parent link=\"" << xmlEscape(L.Name)
+         << "\"/>\n    <child link=\"" << xmlEscape(F.Name) << "\"/>\n    "
+         << origin(F.Pose) << "\n  </joint>\n";
+  OS << "</robot>\n";
+  return OS.str();
+}
