@@ -477,6 +477,13 @@ bool URDFReader::build(const urdf::ModelInterface &U, RobotModel &M) {
       Mult = Mult * Mi;
       X = JointIndex.at(Joints[X].Mimic);
     }
+    if (!std::isfinite(Mult) || Mult == 0 || !std::isfinite(Off)) {
+      error(Joints[I].MimicElem)
+          << "joint '" << Joints[I].Name << "' mimics '" << Joints[X].Name
+          << "' with multiplier " << Mult << " and offset " << Off
+          << ": the multiplier must be finite and non-zero, the offset finite";
+      return false;
+    }
     M.Joints[I].MimicOf = int(X);
     M.Joints[I].MimicMultiplier = Mult;
     M.Joints[I].MimicOffset = Off;

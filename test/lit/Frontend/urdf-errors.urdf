@@ -241,6 +241,20 @@ RUN: ilk-translate --import-urdf %s --split-input-file --verify-diagnostics -o /
 // -----
 
 <robot name="r">
+  <link name="base"/>
+  <link name="a"/>
+  <link name="b"/>
+  <joint name="j" type="continuous"><parent link="base"/><child link="a"/></joint>
+  <joint name="k" type="continuous">
+    <parent link="a"/><child link="b"/>
+    <!-- expected-error @+1 {{joint 'k' mimics 'j' with multiplier 0 and offset 0: the multiplier must be finite and non-zero, the offset finite}} -->
+    <mimic joint="j" multiplier="0"/>
+  </joint>
+</robot>
+
+// -----
+
+<robot name="r">
   <!-- expected-error @+1 {{<link> name 'ba"se' must be non-empty printable ASCII without '"' and '\'}} -->
   <link name='ba"se'/>
 </robot>
