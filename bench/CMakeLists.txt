@@ -31,8 +31,21 @@ function(ilk_bench_robot name model query base tip)
   set(ILK_BENCH_ROBOTS ${ILK_BENCH_ROBOTS} PARENT_SCOPE)
 endfunction()
 
-ilk_bench_robot(ur5 ${PROJECT_SOURCE_DIR}/examples/ur5/ur5.kindsl
-                ${CMAKE_CURRENT_SOURCE_DIR}/robots/ur5.dtdsl base wrist_3)
+set(q ${CMAKE_CURRENT_SOURCE_DIR}/robots)
+ilk_bench_robot(ur5 ${PROJECT_SOURCE_DIR}/examples/ur5/ur5.kindsl ${q}/ur5.dtdsl
+                base wrist_3)
+# Third-party URDFs, when ../shared/data is next to the repository.
+set(urdfs ${PROJECT_SOURCE_DIR}/../shared/data/robots)
+if(EXISTS ${urdfs}/panda.urdf)
+  ilk_bench_robot(panda ${urdfs}/panda.urdf ${q}/panda.dtdsl panda_link0
+                  panda_link8)
+  ilk_bench_robot(iiwa14 ${urdfs}/iiwa14_no_collision.urdf ${q}/iiwa14.dtdsl
+                  base iiwa_link_7)
+  ilk_bench_robot(solo12 ${urdfs}/solo12.urdf ${q}/solo12.dtdsl base_link
+                  FL_FOOT)
+  ilk_bench_robot(talos ${urdfs}/talos_reduced.urdf ${q}/talos.dtdsl base_link
+                  arm_left_7_link)
+endif()
 
 file(WRITE ${ILK_BENCH_GEN}/BenchRobots.inc.tmp
      "${ILK_BENCH_INCLUDES}\n#ifdef ILK_BENCH_ROBOT\n${ILK_BENCH_ROBOTS}#endif\n")

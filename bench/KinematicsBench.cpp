@@ -71,12 +71,17 @@ std::unique_ptr<RobotData> loadRobot(const char *Name, const char *Model,
   return R;
 }
 
+/// The Jacobian type of a generated `pose_jac` (its columns are the
+/// coordinates on the chain, not all of the robot's).
+template <class Mc, class Js, class J>
+J jacobianOf(void (*)(const Mc &, const Js &, ilk::pose_t &, J &));
+
 /// The generated functions of one namespace, in a form templates can use.
 #define ILK_BENCH_VARIANT(NS)                                                  \
   struct NS##_api {                                                            \
     using mc = NS::mc_config;                                                  \
     using js = NS::joint_state;                                                \
-    using jac = ilk::jacobian_t<NS::dofs_count>;                               \
+    using jac = decltype(jacobianOf(&NS::pose_jac));                           \
     static void pose(const mc &M, const js &Q, ilk::pose_t &T) {              \
       NS::pose(M, Q, T);                                                       \
     }                                                                          \
