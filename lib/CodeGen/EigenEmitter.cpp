@@ -9,10 +9,13 @@
 //===----------------------------------------------------------------------===//
 #include "EigenEmitterImpl.h"
 #include "ilk/CodeGen/CppNames.h"
+#include "ilk/IR/IK.h"
 #include "ilk/Support/PtrMap.h"
 #include "ilk/Support/Format.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <sstream>
 #include <unordered_map>
 #include <unordered_set>
@@ -102,6 +105,7 @@ std::string EigenModel::describe(const Type &T) const {
 
 LogicalResult EigenModel::collect() {
   Robot = Opts.Namespace.empty() ? cppIdentifier(M.str(M.Name)) : Opts.Namespace;
+  G = std::make_unique<FrameGraph>(M);
   Dofs = M.getNumDofs();
   // Joint names per coordinate: the joint that is the coordinate itself
   // (scale 1, offset 0) if any.
@@ -159,6 +163,12 @@ LogicalResult EigenModel::collect() {
       }
     S.TrigGiven = AnyTrig && PlainTrig;
     for (const auto &O : F.Body) {
+      S.HasIKPos |= isPositionIK(O->Kind);
+      S.HasIKVel |= isIKOp(O->Kind) && !isPositionIK(O->Kind);
+    }
+    if (S.HasIKPos || S.HasIKVel)
+      S.TrigGiven = false;
+    for (const auto &O : F.Body) {
       if (O->Kind != OpKind::Const || !O->getType().isPose())
         continue;
       std::string Base = cppIdentifier(M.str(O->getType().Target) + "__" +
@@ -215,6 +225,8 @@ private:
     return true;
   }
   void emitOp(const Op &O);
+  /// An ik.* op: a call of the runtime solver with the forward function.
+  void emitIK(const Op &O);
   void planTrig(NameScope &Scope);
   /// Writes value \p V into rows/columns starting at (R0, C0) of \p Target,
   /// element by element through the make ops folded into the output.
@@ -402,14 +414,14 @@ void FunctionEmitter::run() {
             Work.push_back(X->Def);
       }
     }
-  NameScope Scope({"mc", "sin_q", "cos_q"});
+  NameScope Scope({"mc", "sin_q", "cos_q", "cfg", "dbg", "vel_dbg"});
   for (size_t I = 0; I < F.Args.size(); ++I) {
     Names[F.Args[I].get()] = S.ArgNames[I];
     Scope.reserve(S.ArgNames[I]);
   }
   for (const std::string &N : S.OutNames)
     Scope.reserve(N);
-  bool UsesMc = false;
+  bool UsesMc = S.HasIKPos || S.HasIKVel; // the forward function takes mc
   for (const auto &O : F.Body) {
     if (!Live.count(O.get()) || !O->hasResult())
       continue;
@@ -607,6 +619,13 @@ void FunctionEmitter::emitOp(const Op &O) {
   case OpKind::AccelAdd:
     return Call("ilk::accel_add",
                 A(0) + ", " + A(1) + ", " + A(2) + ", " + A(3));
+  case OpKind::IKVel:
+  case OpKind::IKVelLin:
+  case OpKind::IKVelAng:
+  case OpKind::IKPos:
+  case OpKind::IKPosLin:
+  case OpKind::IKPosAng:
+    return emitIK(O);
   case OpKind::Return:
     for (size_t K = 0; K < O.Operands.size(); ++K) {
       if (const int *D = DirectOut.lookup(O.Operands[K]); D && *D == int(K))
@@ -617,12 +636,86 @@ void FunctionEmitter::emitOp(const Op &O) {
   }
 }
 
+void FunctionEmitter::emitIK(const Op &O) {
+  IKInfo Info;
+  std::string Err;
+  getIKInfo(M, *E.G, O, &F, Info, Err); // the verifier accepted the module
+  const EigenModel::Solver *Fk = E.solverOf(Info.FK);
+  const std::string &R = name(&O.Result);
+  const std::string &Q = name(O.Operands[0]), &Target = name(O.Operands[1]);
+  const size_t K = Info.Coords.size();
+  IKSpace Space = getIKSpace(O.Kind);
+  const char *SpaceName = Space == IKSpace::Linear    ? "ilk::ik_space::linear"
+                          : Space == IKSpace::Angular ? "ilk::ik_space::angular"
+                                                      : "ilk::ik_space::pose";
+  if (!DirectOut.count(&O.Result))
+    OS << "  " << E.cppType(O.getType()) << " " << R << ";\n";
+  OS << "  {\n    const int ik_coords[" << K << "] = {";
+  for (size_t C = 0; C < K; ++C)
+    OS << (C ? ", " : "") << Info.Coords[C];
+  OS << "};\n";
+  // The forward function's outputs: the pose and Jacobian used, and any
+  // others it computes.
+  auto FkCall = [&](const std::string &In, const std::string &T,
+                    const std::string &J, const std::string &Ind) {
+    for (size_t K2 = 0; K2 < Fk->OutNames.size(); ++K2)
+      if (K2 != Info.PoseOut && K2 != Info.JacOut)
+        OS << Ind << Fk->OutTypes[K2] << " ik_unused" << K2 << ";\n";
+    OS << Ind << Fk->Name << "(mc, " << In;
+    for (size_t K2 = 0; K2 < Fk->OutNames.size(); ++K2)
+      OS << ", "
+         << (K2 == Info.PoseOut  ? T
+             : K2 == Info.JacOut ? J
+                                 : "ik_unused" + std::to_string(K2));
+    OS << ");\n";
+  };
+  const std::string &JacType = Fk->OutTypes[Info.JacOut];
+  if (isPositionIK(O.Kind)) {
+    std::vector<double> Lo, Hi;
+    getCoordLimits(M, Info.Coords, Lo, Hi);
+    auto Bound = [&](double V) {
+      return std::isinf(V) ? std::string(V < 0 ? "-" : "") +
+                                 "std::numeric_limits<double>::infinity()"
+                           : num(V);
+    };
+    OS << "    const double ik_lo[" << K << "] = {";
+    for (size_t C = 0; C < K; ++C)
+      OS << (C ? ", " : "") << Bound(Lo[C]);
+    OS << "};\n    const double ik_hi[" << K << "] = {";
+    for (size_t C = 0; C < K; ++C)
+      OS << (C ? ", " : "") << Bound(Hi[C]);
+    OS << "};\n    auto ik_fk = [&mc](const joint_state &ik_q, ilk::pose_t &ik_T, "
+       << JacType << " &ik_J) {\n";
+    FkCall("ik_q", "ik_T", "ik_J", "      ");
+    std::string P = Space == IKSpace::Pose     ? "ilk::vector3_t(ilk::position(" + Target + "))"
+                    : Space == IKSpace::Linear ? Target
+                                               : "ilk::vector3_t::Zero()";
+    std::string Rot = Space == IKSpace::Pose ? "ilk::rot_m_t(ilk::rotation(" + Target + "))"
+                      : Space == IKSpace::Angular ? Target
+                                                  : "ilk::rot_m_t::Identity()";
+    OS << "    };\n    ilk::ik_pos_solve(ik_fk, " << SpaceName << ", " << P
+       << ", " << Rot << ", " << Q << ", ik_coords, ik_lo, ik_hi, cfg, " << R
+       << ", dbg);\n  }\n";
+    return;
+  }
+  OS << "    ilk::pose_t ik_T;\n    " << JacType << " ik_J;\n";
+  FkCall(Q, "ik_T", "ik_J", "    ");
+  OS << "    ilk::vector6_t ik_v;\n    ik_v << "
+     << (Space == IKSpace::Pose     ? Target
+         : Space == IKSpace::Linear ? "ilk::vector3_t::Zero(), " + Target
+                                    : Target + ", ilk::vector3_t::Zero()")
+     << ";\n    ilk::ik_vel_solve(ik_J, " << SpaceName << ", ik_v, ik_coords, "
+     << R << ", " << (S.HasIKPos ? "vel_dbg" : "dbg") << ");\n  }\n";
+}
+
 std::string EigenModel::signature(const Solver &S, bool GivenTrig,
                                   const std::vector<bool> *UsedArgs,
                                   bool UsesMc) const {
   const Function &F = *S.F;
   std::string Out = "void " + S.Name + "(const mc_config &" +
                     (UsesMc || !UsedArgs ? "mc" : "/*mc*/");
+  if (S.HasIKPos)
+    Out += ", const ilk::ik_pos_cfg &cfg";
   for (size_t I = 0; I < F.Args.size(); ++I) {
     const Type &T = F.Args[I]->Ty;
     bool Used = !UsedArgs || (*UsedArgs)[I];
@@ -634,6 +727,11 @@ std::string EigenModel::signature(const Solver &S, bool GivenTrig,
   }
   for (size_t K = 0; K < F.Outputs.size(); ++K)
     Out += ", " + S.OutTypes[K] + " &" + S.OutNames[K];
+  if (S.HasIKPos)
+    Out += ", ilk::ik_pos_dbg &dbg";
+  if (S.HasIKVel)
+    Out += std::string(", ilk::ik_vel_dbg *") +
+           (S.HasIKPos ? "vel_dbg" : "dbg") + (UsedArgs ? "" : " = nullptr");
   return Out + ")";
 }
 

@@ -3,9 +3,11 @@
 #define ILK_LIB_CODEGEN_EIGENEMITTERIMPL_H
 
 #include "ilk/CodeGen/EigenEmitter.h"
+#include "ilk/IR/FrameGraph.h"
 
 #include <iosfwd>
 #include <map>
+#include <memory>
 #include <vector>
 
 namespace ilk {
@@ -26,6 +28,10 @@ struct EigenModel {
     /// Every sine and cosine is of a plain coordinate of the first input:
     /// an overload taking them precomputed is emitted.
     bool TrigGiven = false;
+    /// Has ik.pos ops: takes the solver settings and returns diagnostics.
+    bool HasIKPos = false;
+    /// Has ik.vel ops: optional diagnostics (a pointer, null by default).
+    bool HasIKVel = false;
   };
   struct McMember {
     std::string Name, Base;
@@ -45,9 +51,24 @@ struct EigenModel {
   std::string signature(const Solver &S, bool GivenTrig,
                         const std::vector<bool> *UsedArgs, bool UsesMc) const;
 
+  /// The solver of function \p F.
+  const Solver *solverOf(const Function *F) const {
+    for (const Solver &S : Solvers)
+      if (S.F == F)
+        return &S;
+    return nullptr;
+  }
+  bool anyIK() const {
+    for (const Solver &S : Solvers)
+      if (S.HasIKPos || S.HasIKVel)
+        return true;
+    return false;
+  }
+
   const Module &M;
   DiagEngine &Diags;
   const EigenOptions &Opts;
+  std::unique_ptr<FrameGraph> G;
   std::string Robot; ///< the C++ namespace
   unsigned Dofs = 0;
   std::vector<int> CoordJoint; ///< joint index of each coordinate

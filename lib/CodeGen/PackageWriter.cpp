@@ -73,7 +73,9 @@ private:
 std::string PackageWriter::header() {
   std::ostringstream OS;
   OS << banner() << "#ifndef " << guard("") << "\n#define " << guard("")
-     << "\n\n#include <ilk/runtime/core-types.h>\n\n#include \"robot-defs.h\"\n\n"
+     << "\n\n#include <ilk/runtime/core-types.h>\n"
+     << (E.anyIK() ? "#include <ilk/runtime/ik.h>\n" : "")
+     << "\n#include \"robot-defs.h\"\n\n"
      << "namespace " << E.Robot << " {\n\n"
      << "/// The constant geometry of the robot: poses of joint and user frames\n"
      << "/// relative to their links. Code compiled at -O0 reads it; optimized\n"
@@ -107,7 +109,7 @@ std::string PackageWriter::source() {
      << (O.TrigMode == EigenOptions::Trig::Batch
              ? "#include <ilk/runtime/sincos.h>\n"
              : "")
-     << "\n#include <cmath>\n\n"
+     << "\n#include <cmath>\n" << (E.anyIK() ? "#include <limits>\n" : "") << "\n"
      << "namespace " << E.Robot << " {\n\nmc_config::mc_config() {\n";
   for (const auto &Mm : E.McMembers) {
     OS << "  ilk::set_pose(" << Mm.Name;

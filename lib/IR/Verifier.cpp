@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include "ilk/IR/IK.h"
 #include "ilk/Support/PtrMap.h"
 
 #include <unordered_map>
@@ -48,6 +49,7 @@ private:
   const Module &M;
   DiagEngine &Diags;
   std::unique_ptr<FrameGraph> G;
+  const Function *CurF = nullptr;
   bool Failed = false;
   std::unordered_set<const Value *> BadValues;
 };
@@ -226,6 +228,7 @@ bool Verifier::validType(const Type &T, Location L, const char *What) {
 }
 
 void Verifier::verifyFunction(const Function &F) {
+  CurF = &F;
   PtrMap<Value, size_t> DefIndex;
   DefIndex.reserve(F.Args.size() + F.Body.size());
   for (const auto &A : F.Args) {
@@ -684,6 +687,37 @@ void Verifier::verifyOp(const Op &O) {
                                Ty(0).Coord),
                    true);
     return;
+  case OpKind::IKVel:
+  case OpKind::IKVelLin:
+  case OpKind::IKVelAng:
+  case OpKind::IKPos:
+  case OpKind::IKPosLin:
+  case OpKind::IKPosAng: {
+    IKInfo Info;
+    std::string Err;
+    if (!getIKInfo(M, *G, O, CurF, Info, Err)) {
+      C.err() << Err;
+      return;
+    }
+    if (!JStateOperand(0))
+      return;
+    const Type &P = Info.FK->Outputs[Info.PoseOut].Ty;
+    IKSpace Space = getIKSpace(O.Kind);
+    Type Want = Type::vec3();
+    if (Space == IKSpace::Pose)
+      Want = isPositionIK(O.Kind)
+                 ? Type::pose(P.Target, P.Ref)
+                 : Type::twist(P.Target, P.Ref, P.Target, P.Ref);
+    else if (Space == IKSpace::Angular && isPositionIK(O.Kind))
+      Want = Type::rot3();
+    if (!compatible(Ty(1), Want)) {
+      C.err() << "operand #1 must be " << C.type(Want) << " (the target of "
+              << str(O.Sym) << "), but got " << C.type(Ty(1));
+      return;
+    }
+    ExpectResult(Type::jstate(M.getNumDofs()), false);
+    return;
+  }
   case OpKind::Return:
     return;
   }

@@ -53,6 +53,8 @@ private:
   void buildFacts();
   bool resolve(const FrameRef &R, int &Out);
   bool resolvePair(const FramePair &P, Resolved &Out);
+  void lowerInverse(const SolverSpec &S, const Resolved &R,
+                    const std::string &FK);
   void lowerForward(const std::string &Name, Location Loc,
                     const std::vector<SolverOutput> &Outs,
                     const std::vector<Resolved> &Frames);
@@ -520,6 +522,59 @@ void Lowering::lowerForward(const std::string &Name, Location Loc,
   IM->Functions.push_back(std::move(F));
 }
 
+void Lowering::lowerInverse(const SolverSpec &S, const Resolved &R,
+                            const std::string &FK) {
+  // The seed's signatures: ik(desired_position, desired_orientation,
+  // q_guess) -> q_ik at position level, ik(q, vector) -> qd_ik at velocity
+  // level.
+  auto F = std::make_unique<Function>();
+  F->Name = Syms.intern(S.Name);
+  F->Loc = S.Loc;
+  Type JS = Type::jstate(IM->getNumDofs());
+  Symbol A = IM->Frames[R.A].Name, B = IM->Frames[R.B].Name;
+  Location L = S.IKFrames.Loc;
+  bool Pos = S.IKLevel == SolverSpec::Position;
+  OpKind K;
+  Value *Q = nullptr, *Target = nullptr;
+  if (Pos) {
+    Value *P = nullptr, *Rot = nullptr;
+    if (S.IKSpace != SolverSpec::Angular)
+      P = F->addArg(Syms.intern("desired_position"), Type::vec3());
+    if (S.IKSpace != SolverSpec::Linear)
+      Rot = F->addArg(Syms.intern("desired_orientation"), Type::rot3());
+    Q = F->addArg(Syms.intern("q_guess"), JS);
+    if (S.IKSpace == SolverSpec::Full) {
+      Target = F->append(makeOp(OpKind::PoseMake, Type::pose(A, B), {Rot, P}, L))
+                   ->getResult();
+      Target->Name = Syms.intern("desired_pose");
+    } else {
+      Target = P ? P : Rot;
+    }
+    K = S.IKSpace == SolverSpec::Full     ? OpKind::IKPos
+        : S.IKSpace == SolverSpec::Linear ? OpKind::IKPosLin
+                                          : OpKind::IKPosAng;
+  } else {
+    Q = F->addArg(Syms.intern("q"), JS);
+    Target = F->addArg(Syms.intern("vector"),
+                       S.IKSpace == SolverSpec::Full ? Type::twist(A, B, A, B)
+                                                     : Type::vec3());
+    K = S.IKSpace == SolverSpec::Full     ? OpKind::IKVel
+        : S.IKSpace == SolverSpec::Linear ? OpKind::IKVelLin
+                                          : OpKind::IKVelAng;
+  }
+  auto IK = makeOp(K, JS, {Q, Target}, L);
+  IK->Sym = Syms.intern(FK);
+  Value *Res = F->append(std::move(IK))->getResult();
+  Res->Name = Syms.intern(Pos ? "q_ik" : "qd_ik");
+  FuncOutput Out;
+  Out.Name = Syms.intern(Pos ? "q_ik" : "qd_ik");
+  Out.Ty = JS;
+  Out.Loc = L;
+  F->Outputs.push_back(Out);
+  F->append(makeOp(OpKind::Return, Type(), {Res}, S.Loc));
+  IM->Functions.push_back(std::move(F));
+}
+
 std::unique_ptr<Module> Lowering::run() {
   IM = std::make_unique<Module>(Syms);
   if (Q.Robot != RM.Name) {
@@ -619,9 +674,7 @@ std::unique_ptr<Module> Lowering::run() {
       lowerForward(FK, S.Loc, {P, J}, {R, R});
       Specs.push_back({FK, Key});
     }
-    Diags.warning(S.Loc) << "IK solver '" << S.Name
-                         << "' is not supported yet; only its forward "
-                         << "kinematics '" << FK << "' is generated";
+    lowerInverse(S, R, FK);
   }
   if (!Ok)
     return nullptr;

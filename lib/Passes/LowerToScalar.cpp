@@ -555,6 +555,13 @@ bool ScalarLowering::lower(Op &O, Comps &Out) {
   case OpKind::Sqrt:
   case OpKind::Atan2:
   case OpKind::Return:
+  // Iterative solvers stay calls; their operands are rebuilt for them.
+  case OpKind::IKVel:
+  case OpKind::IKVelLin:
+  case OpKind::IKVelAng:
+  case OpKind::IKPos:
+  case OpKind::IKPosLin:
+  case OpKind::IKPosAng:
     return false;
   }
   return false;

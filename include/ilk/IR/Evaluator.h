@@ -10,9 +10,11 @@
 #ifndef ILK_IR_EVALUATOR_H
 #define ILK_IR_EVALUATOR_H
 
+#include "ilk/IR/FrameGraph.h"
 #include "ilk/IR/IR.h"
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -40,8 +42,12 @@ public:
   static std::vector<double> valueToLiteral(const Type &T, const RtValue &V);
 
 private:
+  bool evalIK(const Op &O, const std::vector<const RtValue *> &Operands,
+              RtValue &Result, std::string &Error) const;
+
   const Module &M;
   std::vector<int> JointSucc; ///< successor frame of each joint
+  mutable std::unique_ptr<FrameGraph> G; ///< built on the first ik op
 };
 
 /// Evaluates one function repeatedly: operands are resolved to slots once,

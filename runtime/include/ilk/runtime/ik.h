@@ -1,0 +1,424 @@
+//===- ik.h - Inverse kinematics at velocity and position level --*- C++ -*-===//
+//
+// Part of the ILK runtime; docs/IK.md describes the algorithms. Generated IK
+// solvers instantiate these templates with their own forward kinematics
+// (no virtual calls); with fixed sizes nothing is allocated. ILK's evaluator
+// (ilk-run) uses the same code with dynamic sizes.
+//
+//  - ik_vel_solve: least squares on the requested rows of the Jacobian,
+//    through its SVD; singular directions are damped one by one, the damping
+//    fading in below a singular-value threshold (Maciejewski & Klein's rule
+//    applied per singular value).
+//  - ik_pos_solve: Levenberg-Marquardt with adaptive damping, orientation
+//    error as a rotation vector (exact at 180 degrees), per-iteration step
+//    limits, joint limits enforced on every iterate (projection with an
+//    active set), deterministic random restarts when progress stalls, an
+//    iteration budget and an optional time budget.
+//
+//===----------------------------------------------------------------------===//
+#ifndef ILK_RUNTIME_IK_H
+#define ILK_RUNTIME_IK_H
+
+#include "ilk/runtime/core-types.h"
+#include "ilk/runtime/rots.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/SVD>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace ilk {
+
+/// What an IK solver is asked to reach.
+enum class ik_space { linear, angular, pose };
+
+enum class ik_status {
+  converged,        ///< within both tolerances
+  iteration_budget, ///< max_iter iterations (over all restarts) used up
+  time_budget,      ///< max_time elapsed
+  singular,         ///< stopped at a singular configuration of the task
+  invalid_input     ///< NaN or infinite inputs, a target rotation that is
+                    ///< not one, negative tolerances or budgets
+};
+
+inline const char *ik_status_name(ik_status S) {
+  switch (S) {
+  case ik_status::converged: return "converged";
+  case ik_status::iteration_budget: return "iteration budget";
+  case ik_status::time_budget: return "time budget";
+  case ik_status::singular: return "singular";
+  case ik_status::invalid_input: return "invalid input";
+  }
+  return "?";
+}
+
+/// Settings of ik_pos_solve. The first four fields keep the names of the
+/// original tool chain's kul::ik_pos_cfg.
+struct ik_pos_cfg {
+  double eps_pos_err_norm = 1e-6; ///< position tolerance, m
+  double eps_or_err_norm = 1e-6;  ///< orientation tolerance, rad
+  int max_iter = 500;             ///< iterations over all restarts together
+  double ls_damping = 1e-3;       ///< initial Levenberg-Marquardt damping
+  double max_step = 0.5;          ///< largest change of a coordinate per iteration
+  int max_restarts = 50;          ///< random restarts after stalls
+  int stall_iter = 12;            ///< iterations without progress that make a stall
+  double max_time = 0;            ///< seconds, 0 = no time budget (when it is
+                                  ///< hit, the result depends on the machine)
+  std::uint64_t seed = 1;         ///< restarts are drawn from this seed
+};
+
+/// Result of ik_pos_solve (kul::ik_pos_dbg's fields first).
+struct ik_pos_dbg {
+  int iter_count = 0;          ///< iterations used, over all restarts
+  vector3_t actual_pos = vector3_t::Zero(); ///< position reached
+  rot_m_t actual_or = rot_m_t::Identity();  ///< orientation reached
+  ik_status status = ik_status::invalid_input;
+  int restarts = 0;
+  double pos_error = 0; ///< |p_desired - p_reached|, m (0 if not asked)
+  double or_error = 0;  ///< angle between the orientations, rad (0 if not asked)
+};
+
+/// Diagnostics of ik_vel_solve.
+struct ik_vel_dbg {
+  vector6_t singular_values = vector6_t::Zero(); ///< of the task rows, largest first
+  int rank = 0;                 ///< singular values above 1e-12 x the largest
+  double manipulability = 0;    ///< product of the singular values
+  double damping = 0;           ///< the largest lambda used (0: none)
+};
+
+namespace detail {
+
+// splitmix64: a tiny generator with the same sequence everywhere.
+inline std::uint64_t splitmix(std::uint64_t &S) {
+  std::uint64_t Z = (S += 0x9E3779B97F4A7C15ull);
+  Z = (Z ^ (Z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  Z = (Z ^ (Z >> 27)) * 0x94D049BB133111EBull;
+  return Z ^ (Z >> 31);
+}
+inline double uniform(std::uint64_t &S, double Lo, double Hi) {
+  return Lo + (Hi - Lo) * (double(splitmix(S) >> 11) / 9007199254740992.0);
+}
+
+inline bool finite3(const vector3_t &V) { return V.allFinite(); }
+
+inline bool isRotation(const rot_m_t &R) {
+  return R.allFinite() &&
+         (R.transpose() * R - rot_m_t::Identity()).cwiseAbs().maxCoeff() < 1e-6 &&
+         R.determinant() > 0;
+}
+
+/// The task error [orientation; position] (pose), or one half of it, with
+/// the matching rows of J.
+template <int K>
+int taskRows(ik_space Space, const pose_t &T, const Matrix<6, K> &J,
+             const vector3_t &PDes, const rot_m_t &RDes, Matrix<6, 1> &E,
+             Matrix<6, K> &A, double &PosErr, double &OrErr) {
+  const int Cols = int(J.cols());
+  A.setZero(6, Cols);
+  E.setZero();
+  PosErr = OrErr = 0;
+  int R = 0;
+  if (Space != ik_space::linear) {
+    const vector3_t Eo = orientation_error(RDes, T.template topLeftCorner<3, 3>());
+    OrErr = Eo.norm();
+    E.template segment<3>(R) = Eo;
+    A.template block<3, K>(R, 0, 3, Cols) = J.template topRows<3>();
+    R += 3;
+  }
+  if (Space != ik_space::angular) {
+    const vector3_t Ep = PDes - T.template block<3, 1>(0, 3);
+    PosErr = Ep.norm();
+    E.template segment<3>(R) = Ep;
+    A.template block<3, K>(R, 0, 3, Cols) = J.template bottomRows<3>();
+    R += 3;
+  }
+  return R;
+}
+
+/// The SVD of a 6 x K matrix through the square matrix it is padded to with
+/// zeros: Eigen's QR preconditioner for rectangular matrices trips GCC's
+/// -Wmaybe-uninitialized, and generated code must compile warning-free.
+template <int K> struct PaddedSVD {
+  static constexpr int S = K == Eigen::Dynamic ? Eigen::Dynamic : (K > 6 ? K : 6);
+  using Square = Matrix<S, S>;
+  explicit PaddedSVD(const Matrix<6, K> &A) {
+    const int Cols = int(A.cols()), N = std::max(6, Cols);
+    Square P;
+    P.setZero(N, N);
+    P.topLeftCorner(6, Cols) = A;
+    Svd.compute(P, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  }
+  Eigen::JacobiSVD<Square, Eigen::NoQRPreconditioner> Svd;
+};
+
+} // namespace detail
+
+/// Joint velocities that realize the requested part of a twist: qd = J_sel^+
+/// v_sel, damped near singularities. \p J is the 6 x K geometric Jacobian
+/// ([angular; linear]) of the coordinates \p Coords; \p V holds the desired
+/// [angular; linear] velocity (only the requested half is read). The
+/// result has zeros for coordinates not in \p Coords.
+template <int N, int K>
+void ik_vel_solve(const Matrix<6, K> &J, ik_space Space, const vector6_t &V,
+                  const int *Coords, Matrix<N, 1> &Qd, ik_vel_dbg *Dbg = nullptr) {
+  const int Cols = int(J.cols());
+  Matrix<6, K> A;
+  A.setZero(6, Cols);
+  vector6_t B = vector6_t::Zero();
+  if (Space != ik_space::linear) {
+    A.template block<3, K>(0, 0, 3, Cols) = J.template topRows<3>();
+    B.template head<3>() = V.template head<3>();
+  }
+  if (Space != ik_space::angular) {
+    A.template block<3, K>(3, 0, 3, Cols) = J.template bottomRows<3>();
+    B.template tail<3>() = V.template tail<3>();
+  }
+  for (int I = 0; I < int(Qd.size()); ++I)
+    Qd(I) = 0;
+  if (!A.allFinite() || !B.allFinite()) {
+    if (Dbg)
+      *Dbg = ik_vel_dbg();
+    return;
+  }
+  // Unrequested rows are zero in A and B; they add zero singular values.
+  const detail::PaddedSVD<K> P(A);
+  const auto &Svd = P.Svd;
+  const auto &S = Svd.singularValues();
+  const int Task = Space == ik_space::pose ? 6 : 3;
+  const int NS = std::min<int>(int(S.size()), Task);
+  const double Smax = NS ? S(0) : 0.0;
+  // Each singular direction is damped on its own, only below Eps (per unit
+  // joint rate, in rad/s or m/s): lambda_i^2 = (1 - (s_i/Eps)^2) LambdaMax^2.
+  // Directions away from the singularity are solved exactly.
+  const double Eps = 1e-2, LambdaMax = 5e-2;
+  Matrix<K, 1> X;
+  X.setZero(Cols);
+  int Rank = 0;
+  double Manip = NS ? 1.0 : 0.0, MaxDamping = 0;
+  for (int I = 0; I < NS; ++I) {
+    const double Si = S(I);
+    Manip *= Si;
+    if (Si > 1e-12 * Smax)
+      ++Rank;
+    const double L2 =
+        Si < Eps ? (1 - (Si / Eps) * (Si / Eps)) * LambdaMax * LambdaMax : 0.0;
+    MaxDamping = std::max(MaxDamping, std::sqrt(L2));
+    if (!(Si * Si + L2 > 0))
+      continue;
+    const double W = Si / (Si * Si + L2);
+    X += Svd.matrixV().col(I).head(Cols) *
+         (W * Svd.matrixU().col(I).template head<6>().dot(B));
+  }
+  for (int C = 0; C < Cols; ++C)
+    Qd(Coords[C]) = X(C);
+  if (Dbg) {
+    Dbg->singular_values.setZero();
+    for (int I = 0; I < NS; ++I)
+      Dbg->singular_values(I) = S(I);
+    Dbg->rank = Rank;
+    Dbg->manipulability = Manip;
+    Dbg->damping = MaxDamping;
+  }
+}
+
+/// Joint positions that reach a pose (or its position, or its orientation)
+/// of the target frame relative to the reference frame. \p Fk(q, T, J)
+/// computes the pose T and the 6 x K Jacobian J (of coordinates \p Coords,
+/// in reference coordinates, at the target's origin) at q. Coordinates stay
+/// within [Lo, Hi] on every iteration (use +-infinity for none); the guess is
+/// first clamped into them. Coordinates not in Coords keep the guess's value.
+template <int N, int K, class FkFn>
+void ik_pos_solve(FkFn &&Fk, ik_space Space, const vector3_t &PDes,
+                  const rot_m_t &RDes, const Matrix<N, 1> &Guess,
+                  const int *Coords, const double *Lo, const double *Hi,
+                  int Cols, const ik_pos_cfg &Cfg, Matrix<N, 1> &Q,
+                  ik_pos_dbg &Dbg) {
+  using Clock = std::chrono::steady_clock;
+  const auto Start = Clock::now();
+  Dbg = ik_pos_dbg();
+  Q = Guess;
+  for (int I = 0; I < int(Q.size()); ++I)
+    if (!std::isfinite(Q(I)))
+      Q(I) = 0;
+  auto Clamp = [&](Matrix<N, 1> &X) {
+    for (int C = 0; C < Cols; ++C)
+      X(Coords[C]) = std::min(std::max(X(Coords[C]), Lo[C]), Hi[C]);
+  };
+  Clamp(Q);
+  pose_t T;
+  Matrix<6, K> J, A;
+  J.setZero(6, Cols);
+  A.setZero(6, Cols);
+  Matrix<6, 1> E;
+  auto Finish = [&](ik_status St) {
+    Dbg.status = St;
+    Dbg.actual_pos = T.template block<3, 1>(0, 3);
+    Dbg.actual_or = T.template topLeftCorner<3, 3>();
+  };
+  T.setIdentity();
+  const bool WantPos = Space != ik_space::angular,
+             WantOr = Space != ik_space::linear;
+  bool Valid = Guess.allFinite() && Cfg.eps_pos_err_norm >= 0 &&
+               Cfg.eps_or_err_norm >= 0 && Cfg.max_iter >= 0 &&
+               Cfg.max_restarts >= 0 && Cfg.max_step > 0 &&
+               Cfg.ls_damping >= 0 && Cfg.max_time >= 0 &&
+               (!WantPos || detail::finite3(PDes)) &&
+               (!WantOr || detail::isRotation(RDes));
+  for (int C = 0; C < Cols; ++C)
+    Valid &= !(Lo[C] > Hi[C]);
+  Fk(Q, T, J);
+  double PosErr, OrErr;
+  detail::taskRows<K>(Space, T, J, PDes, RDes, E, A, PosErr, OrErr);
+  Dbg.pos_error = PosErr;
+  Dbg.or_error = OrErr;
+  if (!Valid || !T.allFinite())
+    return Finish(ik_status::invalid_input);
+
+  auto Converged = [&](double P, double O) {
+    return (!WantPos || P <= Cfg.eps_pos_err_norm) &&
+           (!WantOr || O <= Cfg.eps_or_err_norm);
+  };
+  auto Cost = [&](const Matrix<6, 1> &Err) { return 0.5 * Err.squaredNorm(); };
+  double CostQ = Cost(E);
+  Matrix<N, 1> Best = Q;
+  double BestCost = CostQ, BestPos = PosErr, BestOr = OrErr;
+  pose_t BestT = T;
+  std::uint64_t Rng = Cfg.seed ^ 0x5DEECE66Dull;
+  double Lambda = Cfg.ls_damping;
+  int Stalled = 0;
+  Matrix<N, 1> Trial = Q;
+  pose_t TT;
+  Matrix<6, K> JT, AT;
+  JT.setZero(6, Cols);
+  AT.setZero(6, Cols);
+  Matrix<6, 1> ET;
+  ik_status Stop = ik_status::iteration_budget;
+  while (!Converged(PosErr, OrErr)) {
+    if (Dbg.iter_count >= Cfg.max_iter)
+      break;
+    if (Cfg.max_time > 0 &&
+        std::chrono::duration<double>(Clock::now() - Start).count() > Cfg.max_time) {
+      Stop = ik_status::time_budget;
+      break;
+    }
+    ++Dbg.iter_count;
+    // Levenberg-Marquardt step (A^T A + lambda (diag + I)) dq = A^T e,
+    // recomputed without the coordinates a bound blocks.
+    Matrix<K, 1> Dq, Free;
+    Dq.setZero(Cols);
+    Free.setOnes(Cols);
+    for (int Pass = 0; Pass < 2; ++Pass) {
+      Matrix<6, K> Af = A;
+      for (int C = 0; C < Cols; ++C)
+        if (Free(C) == 0)
+          Af.col(C).setZero();
+      Matrix<K, K> H = Af.transpose() * Af;
+      Matrix<K, 1> G = Af.transpose() * E;
+      for (int C = 0; C < Cols; ++C)
+        H(C, C) += Lambda * (H(C, C) + 1e-6);
+      Dq = H.ldlt().solve(G);
+      bool Blocked = false;
+      for (int C = 0; C < Cols; ++C) {
+        double X = Q(Coords[C]);
+        if (Free(C) != 0 && ((X <= Lo[C] && Dq(C) < 0) || (X >= Hi[C] && Dq(C) > 0))) {
+          Free(C) = 0;
+          Blocked = true;
+        }
+      }
+      if (!Blocked)
+        break;
+    }
+    if (!Dq.allFinite())
+      Dq.setZero();
+    const double Big = Dq.cwiseAbs().maxCoeff();
+    if (Big > Cfg.max_step)
+      Dq *= Cfg.max_step / Big;
+    Trial = Q;
+    for (int C = 0; C < Cols; ++C)
+      Trial(Coords[C]) += Dq(C);
+    Clamp(Trial);
+    Fk(Trial, TT, JT);
+    double PT, OT;
+    detail::taskRows<K>(Space, TT, JT, PDes, RDes, ET, AT, PT, OT);
+    const double CostT = TT.allFinite() ? Cost(ET) : std::numeric_limits<double>::infinity();
+    if (CostT < CostQ) {
+      Stalled = CostT > CostQ * (1 - 1e-3) ? Stalled + 1 : 0;
+      Q = Trial;
+      T = TT;
+      J = JT;
+      A = AT;
+      E = ET;
+      CostQ = CostT;
+      PosErr = PT;
+      OrErr = OT;
+      Lambda = std::max(Lambda / 3, 1e-12);
+      if (CostQ < BestCost) {
+        Best = Q;
+        BestCost = CostQ;
+        BestPos = PosErr;
+        BestOr = OrErr;
+        BestT = T;
+      }
+    } else {
+      ++Stalled;
+      Lambda = std::min(Lambda * 4, 1e12);
+    }
+    if ((Stalled >= Cfg.stall_iter || Lambda >= 1e12) && !Converged(PosErr, OrErr)) {
+      if (Dbg.restarts >= Cfg.max_restarts)
+        continue; // keep iterating from here until the budget ends
+      // Restart from a seeded random configuration within the limits.
+      ++Dbg.restarts;
+      for (int C = 0; C < Cols; ++C) {
+        double L = std::isfinite(Lo[C]) ? Lo[C] : Guess(Coords[C]) - M_PI;
+        double Hh = std::isfinite(Hi[C]) ? Hi[C] : Guess(Coords[C]) + M_PI;
+        if (!std::isfinite(L) || !std::isfinite(Hh))
+          L = -M_PI, Hh = M_PI;
+        Q(Coords[C]) = detail::uniform(Rng, L, Hh);
+      }
+      Clamp(Q);
+      Fk(Q, T, J);
+      detail::taskRows<K>(Space, T, J, PDes, RDes, E, A, PosErr, OrErr);
+      CostQ = T.allFinite() ? Cost(E) : std::numeric_limits<double>::infinity();
+      Lambda = Cfg.ls_damping;
+      Stalled = 0;
+    }
+  }
+  if (Converged(PosErr, OrErr)) {
+    Best = Q;
+    BestPos = PosErr;
+    BestOr = OrErr;
+    BestT = T;
+    Stop = ik_status::converged;
+  }
+  Q = Best;
+  T = BestT;
+  Dbg.pos_error = WantPos ? BestPos : 0;
+  Dbg.or_error = WantOr ? BestOr : 0;
+  if (Stop == ik_status::iteration_budget) {
+    // Singular: the task rows of the best configuration lose rank.
+    Fk(Q, TT, JT);
+    detail::taskRows<K>(Space, TT, JT, PDes, RDes, ET, AT, PosErr, OrErr);
+    const detail::PaddedSVD<K> P(AT);
+    const auto &S = P.Svd.singularValues();
+    const int Task = Space == ik_space::pose ? std::min(6, Cols) : std::min(3, Cols);
+    if (Task > 0 && S(Task - 1) < 1e-6 * std::max(S(0), 1e-300))
+      Stop = ik_status::singular;
+  }
+  Finish(Stop);
+}
+
+/// The same with fixed-size arrays of the coordinates and their limits.
+template <int N, int K, class FkFn>
+void ik_pos_solve(FkFn &&Fk, ik_space Space, const vector3_t &PDes,
+                  const rot_m_t &RDes, const Matrix<N, 1> &Guess,
+                  const int (&Coords)[K], const double (&Lo)[K],
+                  const double (&Hi)[K], const ik_pos_cfg &Cfg,
+                  Matrix<N, 1> &Q, ik_pos_dbg &Dbg) {
+  ik_pos_solve<N, K>(Fk, Space, PDes, RDes, Guess, Coords, Lo, Hi, K, Cfg, Q, Dbg);
+}
+
+} // namespace ilk
+
+#endif // ILK_RUNTIME_IK_H
