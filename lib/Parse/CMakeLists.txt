@@ -3,6 +3,7 @@ find_package(urdfdom REQUIRED)
 find_library(ILK_TINYXML_LIBRARY tinyxml REQUIRED)
 add_library(ILKParse STATIC
   Frontend.cpp
+  JointLimits.cpp
   KinDSL.cpp
   Lowering.cpp
   QueryDSL.cpp

@@ -1,5 +1,6 @@
 //===- Frontend.cpp - Robot model + query -> ILK in one call --------------===//
 #include "ilk/Parse/Frontend.h"
+#include "ilk/Parse/JointLimits.h"
 #include "ilk/Parse/URDF.h"
 #include "ilk/IR/Verifier.h"
 #include "ilk/Parse/Lowering.h"
@@ -20,12 +21,20 @@ std::optional<RobotModel> ilk::loadRobotModel(const ImportOptions &Opts,
     const std::string &P = Opts.ModelPath;
     URDF = P.size() >= 5 && P.compare(P.size() - 5, 5, ".urdf") == 0;
   }
-  if (!URDF)
-    return parseKinDSL(SM, Diags, *File, Opts.Params);
-  for (const auto &[Name, Value] : Opts.Params.Values)
-    Diags.warning(Location()) << "parameter '" << Name
-                              << "' is ignored: URDF models have no parameters";
-  return parseURDF(SM, Diags, *File);
+  std::optional<RobotModel> Model;
+  if (URDF) {
+    for (const auto &[Name, Value] : Opts.Params.Values)
+      Diags.warning(Location())
+          << "parameter '" << Name
+          << "' is ignored: URDF models have no parameters";
+    Model = parseURDF(SM, Diags, *File);
+  } else {
+    Model = parseKinDSL(SM, Diags, *File, Opts.Params);
+  }
+  if (Model && !Opts.JointLimitsPath.empty() &&
+      !applyJointLimits(Opts.JointLimitsPath, *Model, SM, Diags))
+    return std::nullopt;
+  return Model;
 }
 
 std::unique_ptr<Module> ilk::lowerAndVerify(const RobotModel &Model,

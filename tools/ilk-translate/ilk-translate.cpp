@@ -18,6 +18,7 @@
 #include "ilk/IR/Verifier.h"
 #include "ilk/IR/Printer.h"
 #include "ilk/Parse/Frontend.h"
+#include "ilk/Parse/JointLimits.h"
 #include "ilk/Parse/Lowering.h"
 #include "ilk/Parse/URDF.h"
 #include "ilk/Support/CommandLine.h"
@@ -29,7 +30,7 @@ using namespace ilk;
 namespace {
 struct Options {
   std::vector<std::string> Positional, Params;
-  std::string Query, Output, ParamFile, Trig = "batch", Namespace, Function;
+  std::string Query, Output, ParamFile, JointLimits, Trig = "batch", Namespace, Function;
   bool ImportKinDSL = false, ImportURDF = false, EmitEigen = false,
        EmitURDF = false, EmitKinDSL = false, EmitDot = false, Split = false,
        VerifyDiags = false;
@@ -75,6 +76,7 @@ static int emitModel(const Options &O) {
   } else {
     ImportOptions Opts;
     Opts.ModelPath = In;
+    Opts.JointLimitsPath = O.JointLimits;
     for (const std::string &A : O.Params)
       if (!addParamAssignment(A, Opts.Params, Err))
         return Fail(Err);
@@ -168,6 +170,9 @@ int main(int Argc, char **Argv) {
             "Value of a model parameter (repeatable)");
   P.addOption("--params", O.ParamFile, "<file>",
               "YAML or JSON file of parameter values");
+  P.addOption("--joint-limits", O.JointLimits, "<file>",
+              "YAML joint limits (robot-model-tools format) applied to the "
+              "model's joints, overriding its own");
   P.addOption("-o,--output", O.Output, "<file>",
               "Output file, '-' for stdout (default); a directory for "
               "--emit-eigen");
@@ -229,9 +234,13 @@ int main(int Argc, char **Argv) {
   bool Failed = false;
   std::optional<RobotModel> SharedModel;
   auto ParseModel = [&](size_t B, size_t E) {
-    if (O.ImportURDF)
-      return parseURDF(SM, Diags, *ModelFile, B, E);
-    return parseKinDSL(SM, Diags, *ModelFile, Params, B, E);
+    std::optional<RobotModel> Model =
+        O.ImportURDF ? parseURDF(SM, Diags, *ModelFile, B, E)
+                     : parseKinDSL(SM, Diags, *ModelFile, Params, B, E);
+    if (Model && !O.JointLimits.empty() &&
+        !applyJointLimits(O.JointLimits, *Model, SM, Diags))
+      Model.reset();
+    return Model;
   };
   if (O.ImportURDF && !Params.Values.empty())
     return Fail("URDF models have no parameters (--param, --params)");

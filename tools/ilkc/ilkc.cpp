@@ -36,7 +36,7 @@ static int run(const std::string &Cmd) {
 
 int main(int Argc, char **Argv) {
   std::vector<std::string> Pos, Params, CMakeArgs;
-  std::string Out, EmitILK, ParamFile, RuntimeDir, Trig = "batch",
+  std::string Out, EmitILK, ParamFile, JointLimits, RuntimeDir, Trig = "batch",
       Namespace;
   bool O0 = false, O2 = false, Build = false;
   ArgParser P("ilkc", "Compile a robot model and a query into a C++ package");
@@ -54,6 +54,9 @@ int main(int Argc, char **Argv) {
   P.addList("--param", Params, "<name=value>", "Value of a model parameter");
   P.addOption("--params", ParamFile, "<file>",
               "YAML or JSON file of parameter values");
+  P.addOption("--joint-limits", JointLimits, "<file>",
+              "YAML joint limits (robot-model-tools format) applied to the "
+              "model's joints, overriding its own; IK solvers respect them");
   P.addFlag("--build", Build,
             "Configure and build the package in <dir>/build and run its tests");
   P.addList("--cmake-arg", CMakeArgs, "<arg>",
@@ -85,6 +88,7 @@ int main(int Argc, char **Argv) {
   ImportOptions Opts;
   Opts.ModelPath = Pos[0];
   Opts.QueryPath = Pos.size() > 1 ? Pos[1] : "";
+  Opts.JointLimitsPath = JointLimits;
   std::string Err;
   for (const std::string &A : Params)
     if (!addParamAssignment(A, Opts.Params, Err))

@@ -16,10 +16,11 @@ struct ImportOptions {
   enum class Format { Auto, KinDSL, URDF } ModelFormat = Format::Auto;
   std::string QueryPath; ///< empty: the default query
   ParamSet Params;
+  std::string JointLimitsPath; ///< empty: the model's own limits
 };
 
 /// Reads a robot model; the format comes from the option or the extension
-/// (.urdf, else KinDSL).
+/// (.urdf, else KinDSL). Applies the joint-limits file if there is one.
 std::optional<RobotModel> loadRobotModel(const ImportOptions &Opts,
                                          SourceMgr &SM, DiagEngine &Diags);
 
