@@ -59,9 +59,61 @@ target_link_libraries(ilk-bench PRIVATE ILKKdlModel benchmark::benchmark)
 # As a user would build generated code for speed.
 target_compile_options(ilk-bench PRIVATE -O3)
 
+# IK: ilk_ik_robot(<ns> <model> <limits or ""> <base link> <tip link>)
+# generates namespace <ns> from bench/robots/<ns>.dtdsl, whose solvers must be
+# `ik` (IKpos, pose) and `ikvel` (IKvel, pose) of the tip wrt the base.
+set(ILK_IK_INCLUDES "")
+set(ILK_IK_ROBOTS "")
+set(ILK_IK_SOURCES "")
+function(ilk_ik_robot ns model limits base tip)
+  set(dir ${ILK_BENCH_GEN}/${ns})
+  set(query ${CMAKE_CURRENT_SOURCE_DIR}/robots/${ns}.dtdsl)
+  set(lim "")
+  if(limits)
+    set(lim --joint-limits ${limits})
+  endif()
+  add_custom_command(
+    OUTPUT ${dir}/${ns}.cpp ${dir}/${ns}.h
+    COMMAND ilkc ${model} ${query} ${lim} -o ${dir} --namespace ${ns} > /dev/null
+    DEPENDS ilkc ${model} ${query} ${limits}
+    COMMENT "Generating ${ns}")
+  set(ILK_IK_SOURCES ${ILK_IK_SOURCES} ${dir}/${ns}.cpp PARENT_SCOPE)
+  set(ILK_IK_INCLUDES "${ILK_IK_INCLUDES}#include \"${ns}/${ns}.h\"\n"
+      PARENT_SCOPE)
+  set(ILK_IK_ROBOTS "${ILK_IK_ROBOTS}ILK_IK_ROBOT(${ns}, \"${model}\", \"${limits}\", \"${base}\", \"${tip}\")\n"
+      PARENT_SCOPE)
+endfunction()
+
+set(shared ${PROJECT_SOURCE_DIR}/../shared/data)
+if(EXISTS ${shared}/kin-gen/models/ur5/ur5-kul.kindsl)
+  # The protocol's UR5: joint-limited to [-pi, pi].
+  ilk_ik_robot(ur5_ik ${shared}/kin-gen/models/ur5/ur5-kul.kindsl
+               ${shared}/limits/ur5-kul-joint-limits.yaml base wrist_3)
+else()
+  ilk_ik_robot(ur5_ik ${PROJECT_SOURCE_DIR}/examples/ur5/ur5.kindsl
+               ${PROJECT_SOURCE_DIR}/examples/ur5/ur5-joint-limits.yaml base
+               wrist_3)
+endif()
+if(EXISTS ${urdfs}/panda.urdf)
+  ilk_ik_robot(panda_ik ${urdfs}/panda.urdf "" panda_link0 panda_link8)
+  ilk_ik_robot(iiwa14_ik ${urdfs}/iiwa14_no_collision.urdf "" base iiwa_link_7)
+endif()
+file(WRITE ${ILK_BENCH_GEN}/IKRobots.inc.tmp
+     "${ILK_IK_INCLUDES}\n#ifdef ILK_IK_ROBOT\n${ILK_IK_ROBOTS}#endif\n")
+configure_file(${ILK_BENCH_GEN}/IKRobots.inc.tmp ${ILK_BENCH_GEN}/IKRobots.inc
+               COPYONLY)
+add_executable(ilk-ik-bench IKBench.cpp ${ILK_IK_SOURCES})
+target_include_directories(ilk-ik-bench PRIVATE ${ILK_BENCH_GEN}
+                           ${PROJECT_SOURCE_DIR}/runtime/include)
+target_link_libraries(ilk-ik-bench PRIVATE ILKKdlModel benchmark::benchmark)
+target_compile_options(ilk-ik-bench PRIVATE -O3)
+
 if(ILK_BUILD_TESTS)
   # Not a timing: runs the agreement check against KDL that precedes the
   # benchmarks, so the benchmark cannot rot.
   add_test(NAME bench-agreement
            COMMAND ilk-bench --benchmark_filter=^none$)
+  # The protocol on a few targets, and the ikvel agreement with KDL.
+  add_test(NAME ik-bench-smoke
+           COMMAND ilk-ik-bench --ik-samples 50 --benchmark_filter=^none$)
 endif()
