@@ -18,7 +18,7 @@ target_compile_definitions(ILKUnitTests PRIVATE
 gtest_discover_tests(ILKUnitTests DISCOVERY_TIMEOUT 60)
 
 # The runtime is tested on its own: only Eigen and runtime/include.
-add_executable(ILKRuntimeTests RuntimeTest.cpp)
+add_executable(ILKRuntimeTests RuntimeTest.cpp IKRuntimeTest.cpp)
 target_include_directories(ILKRuntimeTests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include)
 target_link_libraries(ILKRuntimeTests PRIVATE Eigen3::Eigen GTest::gtest GTest::gtest_main)
 gtest_discover_tests(ILKRuntimeTests DISCOVERY_TIMEOUT 60)

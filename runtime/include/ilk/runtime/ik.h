@@ -20,6 +20,7 @@
 #define ILK_RUNTIME_IK_H
 
 #include "ilk/runtime/core-types.h"
+#include "ilk/runtime/rng.h"
 #include "ilk/runtime/rots.h"
 
 #include <Eigen/Cholesky>
@@ -89,17 +90,6 @@ struct ik_vel_dbg {
 };
 
 namespace detail {
-
-// splitmix64: a tiny generator with the same sequence everywhere.
-inline std::uint64_t splitmix(std::uint64_t &S) {
-  std::uint64_t Z = (S += 0x9E3779B97F4A7C15ull);
-  Z = (Z ^ (Z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  Z = (Z ^ (Z >> 27)) * 0x94D049BB133111EBull;
-  return Z ^ (Z >> 31);
-}
-inline double uniform(std::uint64_t &S, double Lo, double Hi) {
-  return Lo + (Hi - Lo) * (double(splitmix(S) >> 11) / 9007199254740992.0);
-}
 
 inline bool finite3(const vector3_t &V) { return V.allFinite(); }
 
@@ -238,6 +228,8 @@ void ik_pos_solve(FkFn &&Fk, ik_space Space, const vector3_t &PDes,
   using Clock = std::chrono::steady_clock;
   const auto Start = Clock::now();
   Dbg = ik_pos_dbg();
+  // Q may be Guess itself: read what is needed of the guess first.
+  const bool GuessFinite = Guess.allFinite();
   Q = Guess;
   for (int I = 0; I < int(Q.size()); ++I)
     if (!std::isfinite(Q(I)))
@@ -247,6 +239,7 @@ void ik_pos_solve(FkFn &&Fk, ik_space Space, const vector3_t &PDes,
       X(Coords[C]) = std::min(std::max(X(Coords[C]), Lo[C]), Hi[C]);
   };
   Clamp(Q);
+  const Matrix<N, 1> Q0 = Q; // the guess, finite and within the limits
   pose_t T;
   Matrix<6, K> J, A;
   J.setZero(6, Cols);
@@ -260,7 +253,7 @@ void ik_pos_solve(FkFn &&Fk, ik_space Space, const vector3_t &PDes,
   T.setIdentity();
   const bool WantPos = Space != ik_space::angular,
              WantOr = Space != ik_space::linear;
-  bool Valid = Guess.allFinite() && Cfg.eps_pos_err_norm >= 0 &&
+  bool Valid = GuessFinite && Cfg.eps_pos_err_norm >= 0 &&
                Cfg.eps_or_err_norm >= 0 && Cfg.max_iter >= 0 &&
                Cfg.max_restarts >= 0 && Cfg.max_step > 0 &&
                Cfg.ls_damping >= 0 && Cfg.max_time >= 0 &&
@@ -285,7 +278,7 @@ void ik_pos_solve(FkFn &&Fk, ik_space Space, const vector3_t &PDes,
   Matrix<N, 1> Best = Q;
   double BestCost = CostQ, BestPos = PosErr, BestOr = OrErr;
   pose_t BestT = T;
-  std::uint64_t Rng = Cfg.seed ^ 0x5DEECE66Dull;
+  Rng Draw(Cfg.seed ^ 0x5DEECE66Dull);
   double Lambda = Cfg.ls_damping;
   int Stalled = 0;
   Matrix<N, 1> Trial = Q;
@@ -371,11 +364,11 @@ void ik_pos_solve(FkFn &&Fk, ik_space Space, const vector3_t &PDes,
       // Restart from a seeded random configuration within the limits.
       ++Dbg.restarts;
       for (int C = 0; C < Cols; ++C) {
-        double L = std::isfinite(Lo[C]) ? Lo[C] : Guess(Coords[C]) - M_PI;
-        double Hh = std::isfinite(Hi[C]) ? Hi[C] : Guess(Coords[C]) + M_PI;
-        if (!std::isfinite(L) || !std::isfinite(Hh))
-          L = -M_PI, Hh = M_PI;
-        Q(Coords[C]) = detail::uniform(Rng, L, Hh);
+        // Unbounded coordinates: one turn around the guess.
+        const double Turn = 3.14159265358979323846, G = Q0(Coords[C]);
+        double L = std::isfinite(Lo[C]) ? Lo[C] : G - Turn;
+        double H = std::isfinite(Hi[C]) ? Hi[C] : G + Turn;
+        Q(Coords[C]) = Draw.uniform(L, H);
       }
       Clamp(Q);
       Fk(Q, T, J);

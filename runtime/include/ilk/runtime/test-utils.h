@@ -8,6 +8,7 @@
 #define ILK_RUNTIME_TEST_UTILS_H
 
 #include "ilk/runtime/core-types.h"
+#include "ilk/runtime/rng.h"
 #include "ilk/runtime/rots.h"
 
 #include <chrono>
@@ -16,25 +17,6 @@
 #include <vector>
 
 namespace ilk {
-
-/// A small deterministic generator (SplitMix64), the same on every platform.
-class Rng {
-public:
-  explicit Rng(uint64_t Seed) : State(Seed) {}
-  uint64_t next() {
-    uint64_t Z = (State += 0x9E3779B97F4A7C15ull);
-    Z = (Z ^ (Z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    Z = (Z ^ (Z >> 27)) * 0x94D049BB133111EBull;
-    return Z ^ (Z >> 31);
-  }
-  /// Uniform in [Lo, Hi).
-  double uniform(double Lo, double Hi) {
-    return Lo + (Hi - Lo) * (double(next() >> 11) / 9007199254740992.0);
-  }
-
-private:
-  uint64_t State;
-};
 
 /// Position and orientation distance between two poses.
 inline void pose_error(const pose_t &A, const pose_t &B, double &Pos,
