@@ -9,9 +9,11 @@
 #include "EigenEmitterImpl.h"
 #include "ilk/CodeGen/CppNames.h"
 #include "ilk/IR/Evaluator.h"
+#include "ilk/IR/IK.h"
 #include "ilk/Support/CommandLine.h"
 #include "ilk/Support/Format.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -52,6 +54,24 @@ private:
   std::string cmpTest(const EigenModel::Solver &S);
   std::string timingTest(const EigenModel::Solver &S);
   std::string noallocTest();
+  /// The IK-FK consistency test of an IK solver in the form the front end
+  /// lowers queries to (see ikForm); empty if it is not in that form.
+  std::string ikTest(const EigenModel::Solver &S);
+  /// For a solver whose body is one ik op (and the pose.make feeding it)
+  /// returning its result: the op, and per argument its role.
+  struct IKForm {
+    const Op *IK = nullptr;
+    IKInfo Info;
+    /// Per argument of the solver: 'g' guess or current q, 'p' position,
+    /// 'r' rotation, 'T' pose, 'v' vec3 velocity, 'V' twist.
+    std::string Roles;
+  };
+  bool ikForm(const EigenModel::Solver &S, IKForm &Out) const;
+  /// The arguments of a call to an IK solver of form \p F: the joint
+  /// state \p Q, the target pose \p T or twist \p V.
+  std::vector<std::string> ikArgs(const IKForm &F, const std::string &Q,
+                                  const std::string &T,
+                                  const std::string &V) const;
   std::string reference(const EigenModel::Solver &S);
   /// Declarations of the output variables of a call, and the call.
   std::string callSolver(const EigenModel::Solver &S, const std::string &Ind,
@@ -223,6 +243,12 @@ std::string PackageWriter::cmake() {
      << "  endfunction()\n";
   bool Any = false;
   for (const auto &S : E.Solvers) {
+    IKForm F;
+    if (E.Dofs && ikForm(S, F)) {
+      Any = true;
+      OS << "  " << P << "_test(" << S.Name << "-ik)\n"
+         << "  add_test(NAME " << S.Name << "-ik COMMAND " << S.Name << "-ik)\n";
+    }
     if (!testable(S))
       continue;
     Any = true;
@@ -495,6 +521,28 @@ std::string PackageWriter::noallocTest() {
      << "using namespace " << E.Robot << ";\n\nint main() {\n"
      << "  const mc_config mc;\n  ilk::Rng G(7);\n  unsigned long Calls = 0;\n";
   for (const auto &S : E.Solvers) {
+    IKForm F;
+    if (ikForm(S, F)) {
+      // A target the solver may or may not reach: allocation-free either way.
+      bool Pos = isPositionIK(F.IK->Kind);
+      OS << "  {\n    joint_state q;\n    for (unsigned I = 0; I < dofs_count; ++I)\n"
+         << "      q(I) = G.uniform(-1.0, 1.0);\n"
+         << (Pos ? "    ilk::pose_t T = ilk::pose_t::Identity();\n"
+                   "    ilk::position(T) = ilk::vector3_t(0.3, 0.2, 0.1);\n"
+                 : "    ilk::twist_t V = ilk::twist_t::Constant(0.5);\n")
+         << "    joint_state out;\n"
+         << (Pos ? "    ilk::ik_pos_cfg cfg;\n    cfg.max_iter = 100;\n"
+                   "    ilk::ik_pos_dbg dbg;\n"
+                 : "    ilk::ik_vel_dbg dbg;\n")
+         << "    Eigen::internal::set_is_malloc_allowed(false);\n"
+         << "    Counting = true;\n    for (int K = 0; K < 3; ++K, ++Calls)\n"
+         << "      " << S.Name << "(mc" << (Pos ? ", cfg" : "");
+      for (const std::string &A : ikArgs(F, "q", "T", "V"))
+        OS << ", " << A;
+      OS << ", out" << (Pos ? ", dbg" : ", &dbg") << ");\n"
+         << "    Counting = false;\n    Eigen::internal::set_is_malloc_allowed(true);\n  }\n";
+      continue;
+    }
     if (!testable(S))
       continue;
     size_t N = S.F->Args.size();
@@ -556,6 +604,220 @@ std::string PackageWriter::reference(const EigenModel::Solver &S) {
   return OS.str();
 }
 
+bool PackageWriter::ikForm(const EigenModel::Solver &S, IKForm &Out) const {
+  const Function &F = *S.F;
+  if (F.Outputs.size() != 1 || !F.Outputs[0].Ty.isJState())
+    return false;
+  const Op *IK = nullptr;
+  const Op *Make = nullptr;
+  for (const auto &O : F.Body) {
+    if (isIKOp(O->Kind)) {
+      if (IK)
+        return false;
+      IK = O.get();
+    } else if (O->Kind == OpKind::PoseMake && !Make) {
+      Make = O.get();
+    } else if (O->Kind != OpKind::Return) {
+      return false;
+    }
+  }
+  const Op *Ret = F.getReturn();
+  if (!IK || !Ret || Ret->Operands.size() != 1 ||
+      Ret->Operands[0] != &IK->Result)
+    return false;
+  auto IsArg = [&](const Value *V) { return V && V->ArgNo >= 0; };
+  const Value *Q = IK->Operands[0], *Tgt = IK->Operands[1];
+  if (!IsArg(Q))
+    return false;
+  std::string Roles(F.Args.size(), '?');
+  Roles[size_t(Q->ArgNo)] = 'g';
+  bool Pos = isPositionIK(IK->Kind);
+  IKSpace Space = getIKSpace(IK->Kind);
+  if (Make && Tgt == &Make->Result) {
+    const Value *R = Make->Operands[0], *P = Make->Operands[1];
+    if (!Pos || Space != IKSpace::Pose || !IsArg(R) || !IsArg(P))
+      return false;
+    Roles[size_t(R->ArgNo)] = 'r';
+    Roles[size_t(P->ArgNo)] = 'p';
+  } else if (IsArg(Tgt) && !Make) {
+    char Role = Pos ? (Space == IKSpace::Pose     ? 'T'
+                       : Space == IKSpace::Linear ? 'p'
+                                                  : 'r')
+                    : (Space == IKSpace::Pose ? 'V' : 'v');
+    Roles[size_t(Tgt->ArgNo)] = Role;
+  } else {
+    return false;
+  }
+  if (Roles.find('?') != std::string::npos)
+    return false;
+  std::string Err;
+  if (!getIKInfo(M, *E.G, *IK, &F, Out.Info, Err) || !E.solverOf(Out.Info.FK))
+    return false;
+  Out.IK = IK;
+  Out.Roles = Roles;
+  return true;
+}
+
+std::vector<std::string> PackageWriter::ikArgs(const IKForm &F,
+                                               const std::string &Q,
+                                               const std::string &T,
+                                               const std::string &V) const {
+  bool Angular = getIKSpace(F.IK->Kind) == IKSpace::Angular;
+  std::vector<std::string> Args;
+  for (char R : F.Roles)
+    switch (R) {
+    case 'g':
+      Args.push_back(Q);
+      break;
+    case 'p':
+      Args.push_back("ilk::vector3_t(ilk::position(" + T + "))");
+      break;
+    case 'r':
+      Args.push_back("ilk::rot_m_t(ilk::rotation(" + T + "))");
+      break;
+    case 'T':
+      Args.push_back(T);
+      break;
+    case 'v':
+      Args.push_back("ilk::vector3_t(" + V + (Angular ? ".head<3>())" : ".tail<3>())"));
+      break;
+    default:
+      Args.push_back(V);
+    }
+  return Args;
+}
+
+std::string PackageWriter::ikTest(const EigenModel::Solver &S) {
+  IKForm F;
+  ikForm(S, F);
+  const EigenModel::Solver &Fk = *E.solverOf(F.Info.FK);
+  const std::string &PoseOut = Fk.OutNames[F.Info.PoseOut];
+  const std::string &JacOut = Fk.OutNames[F.Info.JacOut];
+  const bool Pos = isPositionIK(F.IK->Kind);
+  const IKSpace Space = getIKSpace(F.IK->Kind);
+  const size_t K = F.Info.Coords.size();
+  std::vector<double> Lo, Hi;
+  getCoordLimits(M, F.Info.Coords, Lo, Hi);
+  std::ostringstream OS;
+  std::string Coords, LoS, HiS, Bounded;
+  for (size_t C = 0; C < K; ++C) {
+    Bounded += std::string(C ? ", " : "") +
+               (std::isfinite(Lo[C]) && std::isfinite(Hi[C]) ? "true" : "false");
+    // Targets of unbounded coordinates are drawn from one turn.
+    Coords += (C ? ", " : "") + std::to_string(F.Info.Coords[C]);
+    LoS += (C ? ", " : "") + cppDouble(std::isfinite(Lo[C]) ? Lo[C] : -3.141592653589793);
+    HiS += (C ? ", " : "") + cppDouble(std::isfinite(Hi[C]) ? Hi[C] : 3.141592653589793);
+  }
+  auto FkCall = [&](const std::string &Ind, const std::string &Q,
+                    const std::string &T, const std::string &J) {
+    std::ostringstream C;
+    C << Ind << "{\n" << callSolver(Fk, Ind + "  ", {Q}) << Ind << "  " << T
+      << " = " << PoseOut << ";\n";
+    if (!J.empty())
+      C << Ind << "  " << J << " = " << JacOut << ";\n";
+    C << Ind << "}\n";
+    return C.str();
+  };
+  OS << banner()
+     << "// IK-FK consistency of " << S.Name << ": "
+     << (Pos ? "random reachable targets (the FK of random configurations "
+               "within\n// the joint limits), each solved from the middle of "
+               "the ranges; every\n// solution must lie within the limits, "
+               "reproduce itself bit for bit, and\n// (when converged) its FK "
+               "must match the target within the tolerances.\n// At least 98 % "
+               "of the targets must converge.\n"
+             : "random configurations within the joint limits and random\n"
+               "// velocities; the joint velocities must solve the normal "
+               "equations of the\n// requested rows of the Jacobian, away "
+               "from singularities.\n")
+     << "#include \"" << E.Robot << ".h\"\n\n#include <ilk/runtime/test-utils.h>\n\n"
+     << "#include <Eigen/SVD>\n#include <cstdio>\n\nusing namespace " << E.Robot
+     << ";\n\n"
+     << "int main() {\n  const mc_config mc;\n  ilk::Rng G(2027);\n"
+     << "  const int coords[" << K << "] = {" << Coords << "};\n"
+     << "  const double lo[" << K << "] = {" << LoS << "};\n"
+     << "  const double hi[" << K << "] = {" << HiS << "};\n"
+     << (Pos ? "  const bool bounded[" + std::to_string(K) + "] = {" + Bounded + "};\n" : "")
+     << "  const int Targets = " << (Pos ? 200 : 500) << ";\n"
+     << (Pos ? "  int Bad = 0, Converged = 0;\n  double WorstPos = 0, WorstRot = 0;\n"
+             : "  int Bad = 0, Checked = 0;\n  double WorstRes = 0;\n")
+     << "  for (int T = 0; T < Targets; ++T) {\n"
+     << "    joint_state q = joint_state::Zero(), mid = joint_state::Zero();\n"
+     << "    for (int C = 0; C < " << K << "; ++C) {\n"
+     << "      q(coords[C]) = G.uniform(lo[C], hi[C]);\n"
+     << "      mid(coords[C]) = 0.5 * (lo[C] + hi[C]);\n    }\n"
+     << "    ilk::pose_t Want;\n"
+     << "    " << Fk.OutTypes[F.Info.JacOut] << " J;\n"
+     << FkCall("    ", "q", "Want", "J");
+  if (Pos) {
+    OS << "    ilk::ik_pos_cfg cfg;\n    ilk::ik_pos_dbg dbg, dbg2;\n"
+       << "    joint_state sol, sol2;\n"
+       << "    " << S.Name << "(mc, cfg";
+    for (const std::string &A : ikArgs(F, "mid", "Want", ""))
+      OS << ", " << A;
+    OS << ", sol, dbg);\n    " << S.Name << "(mc, cfg";
+    for (const std::string &A : ikArgs(F, "mid", "Want", ""))
+      OS << ", " << A;
+    OS << ", sol2, dbg2);\n"
+       << "    bool Ok = sol.allFinite() && dbg2.status == dbg.status;\n"
+       << "    for (unsigned I = 0; I < dofs_count; ++I)\n"
+       << "      Ok = Ok && sol(I) == sol2(I);\n"
+       << "    for (int C = 0; C < " << K << "; ++C)\n"
+       << "      Ok = Ok && (!bounded[C] || (sol(coords[C]) >= lo[C] - 1e-12 &&\n"
+       << "                                  sol(coords[C]) <= hi[C] + 1e-12));\n"
+       << "    if (dbg.status == ilk::ik_status::converged) {\n"
+       << "      ++Converged;\n      ilk::pose_t Got;\n"
+       << FkCall("      ", "sol", "Got", "")
+       << "      double Ep, Er;\n      ilk::pose_error(Got, Want, Ep, Er);\n";
+    if (Space != IKSpace::Angular)
+      OS << "      WorstPos = std::max(WorstPos, Ep);\n"
+         << "      Ok = Ok && Ep <= cfg.eps_pos_err_norm * (1 + 1e-9);\n";
+    if (Space != IKSpace::Linear)
+      OS << "      WorstRot = std::max(WorstRot, Er);\n"
+         << "      Ok = Ok && Er <= cfg.eps_or_err_norm * (1 + 1e-9);\n";
+    OS << "    }\n"
+       << "    if (!Ok) {\n      ++Bad;\n"
+       << "      std::fprintf(stderr, \"target %d: status %s, %d iterations\\n\", T,\n"
+       << "                   ilk::ik_status_name(dbg.status), dbg.iter_count);\n    }\n"
+       << "  }\n"
+       << "  std::printf(\"" << S.Name << ": %d / %d targets converged, worst "
+       << "position error %.3g m, orientation error %.3g rad\\n\", Converged,\n"
+       << "              Targets, WorstPos, WorstRot);\n"
+       << "  return Bad || Converged < Targets * 98 / 100;\n}\n";
+    return OS.str();
+  }
+  int R0 = Space == IKSpace::Linear ? 3 : 0;
+  int Rows = Space == IKSpace::Pose ? 6 : 3;
+  OS << "    ilk::twist_t V;\n    for (int I = 0; I < 6; ++I)\n"
+     << "      V(I) = G.uniform(-1, 1);\n    joint_state qd;\n"
+     << "    " << S.Name << "(mc";
+  for (const std::string &A : ikArgs(F, "q", "", "V"))
+    OS << ", " << A;
+  OS << ", qd);\n"
+     << "    Eigen::Matrix<double, " << Rows << ", " << K << "> A = J.block<" << Rows
+     << ", " << K << ">(" << R0 << ", 0);\n"
+     << "    Eigen::Matrix<double, " << Rows << ", 1> b = V.segment<" << Rows << ">("
+     << R0 << ");\n"
+     << "    Eigen::Matrix<double, " << K << ", 1> x;\n"
+     << "    for (int C = 0; C < " << K << "; ++C)\n      x(C) = qd(coords[C]);\n"
+     << "    bool Ok = qd.allFinite();\n"
+     << "    for (unsigned I = 0; I < dofs_count; ++I) {\n      bool In = false;\n"
+     << "      for (int C = 0; C < " << K << "; ++C)\n        In = In || coords[C] == int(I);\n"
+     << "      Ok = Ok && (In || qd(I) == 0);\n    }\n"
+     << "    Eigen::JacobiSVD<Eigen::MatrixXd> Svd(A);\n"
+     << "    const auto &Sv = Svd.singularValues();\n"
+     << "    if (Sv(Sv.size() - 1) > 0.05) {\n      ++Checked;\n"
+     << "      double Res = (A.transpose() * (A * x - b)).norm();\n"
+     << "      WorstRes = std::max(WorstRes, Res);\n"
+     << "      Ok = Ok && Res <= 1e-9;\n    }\n"
+     << "    if (!Ok) {\n      ++Bad;\n      std::fprintf(stderr, \"sample %d fails\\n\", T);\n    }\n"
+     << "  }\n"
+     << "  std::printf(\"" << S.Name << ": %d / %d samples away from singularities, "
+     << "worst normal-equation residual %.3g\\n\", Checked, Targets, WorstRes);\n"
+     << "  return Bad || Checked == 0;\n}\n";
+  return OS.str();
+}
+
 void PackageWriter::run() {
   Files[E.Robot + ".h"] = header();
   Files[E.Robot + ".cpp"] = source();
@@ -568,6 +830,11 @@ void PackageWriter::run() {
   Files["metadata.yml"] = metadata();
   bool Any = false;
   for (const auto &S : E.Solvers) {
+    IKForm F;
+    if (E.Dofs && ikForm(S, F)) {
+      Files["test/" + S.Name + "-ik.cpp"] = ikTest(S);
+      Any = true;
+    }
     if (!testable(S))
       continue;
     Any = true;
