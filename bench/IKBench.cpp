@@ -220,7 +220,9 @@ template <class Api> Stats runIlk(const Robot &R) {
   return S;
 }
 
-std::string row(const std::string &Robot, const char *Who, const Stats &S) {
+std::string row(std::string Robot, const char *Who, const Stats &S) {
+  if (Robot.size() > 3 && Robot.compare(Robot.size() - 3, 3, "_ik") == 0)
+    Robot.resize(Robot.size() - 3); // the namespace names the robot
   double Mean = 0;
   for (double U : S.Us)
     Mean += U;

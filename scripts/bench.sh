@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds bench/ in Release and runs it: generated code at -O0 and -O2 against
-# Orocos KDL on the same configurations. Prints the table and writes it to
+# Orocos KDL on the same configurations, then generated IK against KDL's
+# (ilk-ik-bench: the TRAC-IK protocol, written to build/bench/ik-results.md). Prints the table and writes it to
 # build/bench/bench-results.md (raw numbers: bench-results.json).
 # Extra arguments go to the benchmark binary (e.g. --benchmark_filter=ur5).
 set -euo pipefail
@@ -11,10 +12,15 @@ ilk_ensure_deps
 dir=build/bench
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DILK_BUILD_BENCH=ON \
       -DILK_BUILD_TESTS=OFF >/dev/null
-cmake --build "$dir" --target ilk-bench -j "$(nproc)"
+cmake --build "$dir" --target ilk-bench ilk-ik-bench -j "$(nproc)"
 cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
 "$dir/bin/ilk-bench" --benchmark_repetitions=5 \
   --benchmark_out="$dir/bench-results.json" --benchmark_out_format=json \
   --benchmark_report_aggregates_only=true "$@" >/dev/null
 python3 bench/report.py "$dir/bench-results.json" "${cpu:-unknown CPU}" \
   | tee "$dir/bench-results.md"
+
+echo
+"$dir/bin/ilk-ik-bench" --ik-out "$dir/ik-results.md" \
+  --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+  "$@"

@@ -2,7 +2,7 @@
 # The main job: builds ILK, compiles the seed's UR5 model and query
 # (examples/ur5) into a C++ package with ilkc, builds the package and runs its
 # generated tests, then prints one FK pose and Jacobian from the generated
-# code. Installs missing Debian packages when run as root.
+# code and runs its position IK on random reachable targets. Installs missing Debian packages when run as root.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib/deps.sh
@@ -16,8 +16,10 @@ bin=build/release/bin
 
 echo "== ilkc: examples/ur5 -> build/ur5-package (optimized, built, tested)"
 "$bin/ilkc" examples/ur5/ur5.kindsl examples/ur5/ur5.dtdsl -O2 \
-  -o build/ur5-package --emit-ilk build/ur5-package.ilk --build
+  --joint-limits examples/ur5/ur5-joint-limits.yaml -o build/ur5-package --emit-ilk build/ur5-package.ilk --build
 
 q=0.1,0.2,0.3,0.4,0.5,0.6
 echo "== pose of fr_wrist_3 wrt fr_base and its Jacobian at q = ($q), from the generated code"
 build/ur5-package/build/fk__ik1-main "$q"
+echo "== position IK (ik2) on 200 random reachable targets within the joint limits"
+build/ur5-package/build/ik2-ik
