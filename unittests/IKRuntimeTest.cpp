@@ -483,7 +483,7 @@ TEST(IKVel, SingularConfigurationIsDamped) {
   EXPECT_LT(Qd.norm(), 1e3);
   EXPECT_LT(D.rank, 6);
   EXPECT_GT(D.damping, 0.0);
-  EXPECT_LT(D.singular_values(5), 1e-9);
+  EXPECT_LT(D.singular_values(5), 1e-6);
   // NaN in: zeros out.
   V(2) = std::numeric_limits<double>::quiet_NaN();
   ik_vel_solve<6, 6>(J, ik_space::pose, V, Coords, Qd, &D);

@@ -5,10 +5,10 @@
 // (no virtual calls); with fixed sizes nothing is allocated. ILK's evaluator
 // (ilk-run) uses the same code with dynamic sizes.
 //
-//  - ik_vel_solve: least squares on the requested rows of the Jacobian,
-//    through its SVD; singular directions are damped one by one, the damping
-//    fading in below a singular-value threshold (Maciejewski & Klein's rule
-//    applied per singular value).
+//  - ik_vel_solve: least squares on the requested rows of the Jacobian;
+//    singular directions are damped one by one, the damping fading in below
+//    a singular-value threshold (Maciejewski & Klein's rule applied per
+//    singular value); well-conditioned cases skip the decomposition.
 //  - ik_pos_solve: Levenberg-Marquardt with adaptive damping, orientation
 //    error as a rotation vector (exact at 180 degrees), per-iteration step
 //    limits, joint limits enforced on every iterate (projection with an
@@ -24,6 +24,7 @@
 #include "ilk/runtime/rots.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <chrono>
 #include <cmath>
@@ -84,7 +85,7 @@ struct ik_pos_dbg {
 /// Diagnostics of ik_vel_solve.
 struct ik_vel_dbg {
   vector6_t singular_values = vector6_t::Zero(); ///< of the task rows, largest first
-  int rank = 0;                 ///< singular values above 1e-12 x the largest
+  int rank = 0;                 ///< singular values above 1e-6 x the largest
   double manipulability = 0;    ///< product of the singular values
   double damping = 0;           ///< the largest lambda used (0: none)
 };
@@ -150,66 +151,86 @@ template <int K> struct PaddedSVD {
 /// ([angular; linear]) of the coordinates \p Coords; \p V holds the desired
 /// [angular; linear] velocity (only the requested half is read). The
 /// result has zeros for coordinates not in \p Coords.
+///
+/// With A the requested rows and M = A A^T (or A^T A when A has fewer
+/// columns than rows), M = U diag(s^2) U^T gives the damped pseudo-inverse
+/// A^T U diag(1 / (s_i^2 + lambda_i^2)) U^T. Each singular direction is
+/// damped on its own, only below Eps (per unit joint rate, in rad/s or m/s):
+/// lambda_i^2 = (1 - (s_i/Eps)^2) LambdaMax^2. When a cheap bound shows
+/// every s_i >= Eps (||M^-1||_inf <= 1/Eps^2), nothing is damped and M is
+/// solved by LDL^T instead of being decomposed.
 template <int N, int K>
 void ik_vel_solve(const Matrix<6, K> &J, ik_space Space, const vector6_t &V,
                   const int *Coords, Matrix<N, 1> &Qd, ik_vel_dbg *Dbg = nullptr) {
+  using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+  using SmallVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+  const double Eps = 1e-2, LambdaMax = 5e-2;
   const int Cols = int(J.cols());
-  Matrix<6, K> A;
-  A.setZero(6, Cols);
-  vector6_t B = vector6_t::Zero();
-  if (Space != ik_space::linear) {
-    A.template block<3, K>(0, 0, 3, Cols) = J.template topRows<3>();
-    B.template head<3>() = V.template head<3>();
-  }
-  if (Space != ik_space::angular) {
-    A.template block<3, K>(3, 0, 3, Cols) = J.template bottomRows<3>();
-    B.template tail<3>() = V.template tail<3>();
-  }
+  const int R0 = Space == ik_space::linear ? 3 : 0;
+  const int Rows = Space == ik_space::pose ? 6 : 3;
   for (int I = 0; I < int(Qd.size()); ++I)
     Qd(I) = 0;
-  if (!A.allFinite() || !B.allFinite()) {
-    if (Dbg)
-      *Dbg = ik_vel_dbg();
+  if (Dbg)
+    *Dbg = ik_vel_dbg();
+  const auto A = J.middleRows(R0, Rows);
+  const auto B = V.segment(R0, Rows);
+  if (Cols == 0 || !A.allFinite() || !B.allFinite())
     return;
+  const bool Wide = Cols >= Rows; // M = A A^T; else M = A^T A
+  const int S = Wide ? Rows : Cols;
+  Small M(S, S);
+  SmallVec Rhs(S);
+  if (Wide) {
+    M.noalias() = A * A.transpose();
+    Rhs = B;
+  } else {
+    M.noalias() = A.transpose() * A;
+    Rhs.noalias() = A.transpose() * B;
   }
-  // Unrequested rows are zero in A and B; they add zero singular values.
-  const detail::PaddedSVD<K> P(A);
-  const auto &Svd = P.Svd;
-  const auto &S = Svd.singularValues();
-  const int Task = Space == ik_space::pose ? 6 : 3;
-  const int NS = std::min<int>(int(S.size()), Task);
-  const double Smax = NS ? S(0) : 0.0;
-  // Each singular direction is damped on its own, only below Eps (per unit
-  // joint rate, in rad/s or m/s): lambda_i^2 = (1 - (s_i/Eps)^2) LambdaMax^2.
-  // Directions away from the singularity are solved exactly.
-  const double Eps = 1e-2, LambdaMax = 5e-2;
-  Matrix<K, 1> X;
-  X.setZero(Cols);
-  int Rank = 0;
-  double Manip = NS ? 1.0 : 0.0, MaxDamping = 0;
-  for (int I = 0; I < NS; ++I) {
-    const double Si = S(I);
-    Manip *= Si;
-    if (Si > 1e-12 * Smax)
-      ++Rank;
-    const double L2 =
-        Si < Eps ? (1 - (Si / Eps) * (Si / Eps)) * LambdaMax * LambdaMax : 0.0;
-    MaxDamping = std::max(MaxDamping, std::sqrt(L2));
-    if (!(Si * Si + L2 > 0))
-      continue;
-    const double W = Si / (Si * Si + L2);
-    X += Svd.matrixV().col(I).head(Cols) *
-         (W * Svd.matrixU().col(I).template head<6>().dot(B));
+  SmallVec Y(S);
+  bool Damped = true;
+  {
+    Eigen::LDLT<Small> L(M);
+    if (L.info() == Eigen::Success && L.isPositive()) {
+      Small Inv = L.solve(Small::Identity(S, S));
+      if (Inv.allFinite() &&
+          Inv.cwiseAbs().rowwise().sum().maxCoeff() * Eps * Eps <= 1) {
+        Y.noalias() = Inv * Rhs;
+        Damped = false;
+      }
+    }
+  }
+  Eigen::SelfAdjointEigenSolver<Small> E;
+  if (Damped) {
+    E.compute(M);
+    const auto &Ev = E.eigenvalues();
+    SmallVec W(S);
+    for (int I = 0; I < S; ++I) {
+      const double S2 = std::max(Ev(I), 0.0);
+      const double L2 = S2 < Eps * Eps ? (1 - S2 / (Eps * Eps)) * LambdaMax * LambdaMax : 0.0;
+      W(I) = 1 / (S2 + L2);
+    }
+    Y.noalias() = E.eigenvectors() * W.cwiseProduct(E.eigenvectors().transpose() * Rhs);
+  } else if (Dbg) {
+    E.compute(M, Eigen::EigenvaluesOnly);
   }
   for (int C = 0; C < Cols; ++C)
-    Qd(Coords[C]) = X(C);
+    Qd(Coords[C]) = Wide ? A.col(C).dot(Y) : Y(C);
   if (Dbg) {
-    Dbg->singular_values.setZero();
-    for (int I = 0; I < NS; ++I)
-      Dbg->singular_values(I) = S(I);
-    Dbg->rank = Rank;
+    // Eigenvalues ascending: singular values descending.
+    const auto &Ev = E.eigenvalues();
+    double Manip = 1, Smax = std::sqrt(std::max(Ev(S - 1), 0.0)), MaxDamping = 0;
+    for (int I = 0; I < S; ++I) {
+      const double Si = std::sqrt(std::max(Ev(S - 1 - I), 0.0));
+      Dbg->singular_values(I) = Si;
+      Manip *= Si;
+      if (Si > 1e-6 * Smax)
+        ++Dbg->rank;
+      if (Si < Eps)
+        MaxDamping = std::max(MaxDamping, std::sqrt(1 - (Si / Eps) * (Si / Eps)) * LambdaMax);
+    }
     Dbg->manipulability = Manip;
-    Dbg->damping = MaxDamping;
+    Dbg->damping = Damped ? MaxDamping : 0.0;
   }
 }
 
