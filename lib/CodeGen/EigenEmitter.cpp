@@ -619,12 +619,7 @@ void FunctionEmitter::emitOp(const Op &O) {
   case OpKind::AccelAdd:
     return Call("ilk::accel_add",
                 A(0) + ", " + A(1) + ", " + A(2) + ", " + A(3));
-  case OpKind::IKVel:
-  case OpKind::IKVelLin:
-  case OpKind::IKVelAng:
-  case OpKind::IKPos:
-  case OpKind::IKPosLin:
-  case OpKind::IKPosAng:
+  ILK_IK_OP_CASES:
     return emitIK(O);
   case OpKind::Return:
     for (size_t K = 0; K < O.Operands.size(); ++K) {

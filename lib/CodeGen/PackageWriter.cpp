@@ -304,13 +304,25 @@ std::string PackageWriter::metadata() {
   OS << banner("#") << "# One entry per solver, for the TASTE integration.\n";
   for (const auto &S : E.Solvers) {
     const Function &F = *S.F;
+    const bool IK = S.HasIKPos || S.HasIKVel;
     OS << S.Name << ":\n  solver_name: " << S.Name << "\n  robot_name: "
-       << M.str(M.Name) << "\n  type: forward\n  outputs:\n";
+       << M.str(M.Name) << "\n  type: " << (IK ? "inverse" : "forward") << "\n";
+    // Settings and diagnostics are extra arguments of IK solvers (the
+    // velocity solver's diagnostics pointer is optional).
+    if (IK)
+      OS << "  ik: {kind: " << (S.HasIKPos ? "pos" : "vel") << "}\n";
+    OS << "  outputs:\n";
     for (size_t K = 0; K < F.Outputs.size(); ++K)
       OS << "  - {target: " << S.OutNames[K]
          << ", otype: " << metatype("", F.Outputs[K].Ty) << ", meaning: \""
          << E.describe(F.Outputs[K].Ty) << "\"}\n";
+    if (S.HasIKPos)
+      OS << "  - {target: dbg, otype: ikDbg}\n";
+    else if (S.HasIKVel)
+      OS << "  - {target: dbg, otype: ikVelDbg, optional: true}\n";
     OS << "  inputs:\n  - {target: mc, otype: ModelConstants}\n";
+    if (S.HasIKPos)
+      OS << "  - {target: cfg, otype: ikCfg}\n";
     for (size_t I = 0; I < F.Args.size(); ++I)
       OS << "  - {target: " << S.ArgNames[I]
          << ", otype: " << metatype(S.ArgNames[I], F.Args[I]->Ty) << "}\n";
@@ -321,7 +333,13 @@ std::string PackageWriter::metadata() {
         Ty = E.Robot + "::" + Ty;
       OS << "  - [" << Ty << ", " << S.OutNames[K] << "]\n";
     }
+    if (S.HasIKPos)
+      OS << "  - [ilk::ik_pos_dbg, dbg]\n";
+    else if (S.HasIKVel)
+      OS << "  - [ilk::ik_vel_dbg *, dbg]\n";
     OS << "  ilist:\n  - [" << E.Robot << "::mc_config, mc]\n";
+    if (S.HasIKPos)
+      OS << "  - [ilk::ik_pos_cfg, cfg]\n";
     for (size_t I = 0; I < F.Args.size(); ++I) {
       std::string Ty = E.cppType(F.Args[I]->Ty);
       if (Ty == "joint_state")

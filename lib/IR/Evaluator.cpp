@@ -314,12 +314,7 @@ bool Evaluator::evalOp(const Op &O, const std::vector<const RtValue *> &Ops,
         Lin(0) + Lin(1) + 2.0 * W2.cross(Lin(2)));
     return true;
   }
-  case OpKind::IKVel:
-  case OpKind::IKVelLin:
-  case OpKind::IKVelAng:
-  case OpKind::IKPos:
-  case OpKind::IKPosLin:
-  case OpKind::IKPosAng:
+  ILK_IK_OP_CASES:
     return evalIK(O, Ops, Res, Error);
   case OpKind::Return:
     Error = "'return' has no value";

@@ -5,19 +5,7 @@
 
 using namespace ilk;
 
-bool ilk::isIKOp(OpKind K) {
-  switch (K) {
-  case OpKind::IKVel:
-  case OpKind::IKVelLin:
-  case OpKind::IKVelAng:
-  case OpKind::IKPos:
-  case OpKind::IKPosLin:
-  case OpKind::IKPosAng:
-    return true;
-  default:
-    return false;
-  }
-}
+bool ilk::isIKOp(OpKind K) { return hasProp(K, Iterative); }
 
 bool ilk::isPositionIK(OpKind K) {
   return K == OpKind::IKPos || K == OpKind::IKPosLin || K == OpKind::IKPosAng;

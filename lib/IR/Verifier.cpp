@@ -2,12 +2,12 @@
 #include "ilk/IR/Verifier.h"
 #include "ilk/IR/Evaluator.h"
 #include "ilk/IR/FrameGraph.h"
+#include "ilk/IR/IK.h"
 #include "ilk/Support/Format.h"
+#include "ilk/Support/PtrMap.h"
 
 #include <Eigen/Core>
 #include <cmath>
-#include "ilk/IR/IK.h"
-#include "ilk/Support/PtrMap.h"
 
 #include <unordered_map>
 #include <unordered_set>
@@ -687,12 +687,7 @@ void Verifier::verifyOp(const Op &O) {
                                Ty(0).Coord),
                    true);
     return;
-  case OpKind::IKVel:
-  case OpKind::IKVelLin:
-  case OpKind::IKVelAng:
-  case OpKind::IKPos:
-  case OpKind::IKPosLin:
-  case OpKind::IKPosAng: {
+  ILK_IK_OP_CASES: {
     IKInfo Info;
     std::string Err;
     if (!getIKInfo(M, *G, O, CurF, Info, Err)) {

@@ -14,6 +14,7 @@
 //
 //===----------------------------------------------------------------------===//
 #include "ilk/IR/Builder.h"
+#include "ilk/IR/IK.h"
 #include "ilk/Passes/Pass.h"
 #include "ilk/Support/PtrMap.h"
 
@@ -556,12 +557,7 @@ bool ScalarLowering::lower(Op &O, Comps &Out) {
   case OpKind::Atan2:
   case OpKind::Return:
   // Iterative solvers stay calls; their operands are rebuilt for them.
-  case OpKind::IKVel:
-  case OpKind::IKVelLin:
-  case OpKind::IKVelAng:
-  case OpKind::IKPos:
-  case OpKind::IKPosLin:
-  case OpKind::IKPosAng:
+  ILK_IK_OP_CASES:
     return false;
   }
   return false;

@@ -19,6 +19,15 @@ namespace ilk {
 
 enum class IKSpace { Linear, Angular, Pose };
 
+/// The case labels of the ik.* ops, for switches that cover every op.
+#define ILK_IK_OP_CASES                                                        \
+  case OpKind::IKVel:                                                          \
+  case OpKind::IKVelLin:                                                       \
+  case OpKind::IKVelAng:                                                       \
+  case OpKind::IKPos:                                                          \
+  case OpKind::IKPosLin:                                                       \
+  case OpKind::IKPosAng
+
 bool isIKOp(OpKind K);
 bool isPositionIK(OpKind K);
 IKSpace getIKSpace(OpKind K);

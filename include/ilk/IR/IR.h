@@ -34,6 +34,7 @@ enum OpProp : unsigned {
   Move = 1u << 3,
   Geometric = 1u << 4,
   Terminator = 1u << 5,
+  Iterative = 1u << 6, ///< an ik.* op: a solver loop around a forward function
 };
 
 struct OpInfo {

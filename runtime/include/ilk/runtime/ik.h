@@ -23,9 +23,6 @@
 #include "ilk/runtime/rng.h"
 #include "ilk/runtime/rots.h"
 
-#include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -63,9 +60,9 @@ struct ik_pos_cfg {
   double eps_or_err_norm = 1e-6;  ///< orientation tolerance, rad
   int max_iter = 500;             ///< iterations over all restarts together
   double ls_damping = 1e-3;       ///< initial Levenberg-Marquardt damping
-  double max_step = 0.5;          ///< largest change of a coordinate per iteration
+  double max_step = 1.0;          ///< largest change of a coordinate per iteration
   int max_restarts = 50;          ///< random restarts after stalls
-  int stall_iter = 12;            ///< iterations without progress that make a stall
+  int stall_iter = 4;             ///< iterations without progress that make a stall
   double max_time = 0;            ///< seconds, 0 = no time budget (when it is
                                   ///< hit, the result depends on the machine)
   std::uint64_t seed = 1;         ///< restarts are drawn from this seed
@@ -128,21 +125,126 @@ int taskRows(ik_space Space, const pose_t &T, const Matrix<6, K> &J,
   return R;
 }
 
-/// The SVD of a 6 x K matrix through the square matrix it is padded to with
-/// zeros: Eigen's QR preconditioner for rectangular matrices trips GCC's
-/// -Wmaybe-uninitialized, and generated code must compile warning-free.
-template <int K> struct PaddedSVD {
-  static constexpr int S = K == Eigen::Dynamic ? Eigen::Dynamic : (K > 6 ? K : 6);
-  using Square = Matrix<S, S>;
-  explicit PaddedSVD(const Matrix<6, K> &A) {
-    const int Cols = int(A.cols()), N = std::max(6, Cols);
-    Square P;
-    P.setZero(N, N);
-    P.topLeftCorner(6, Cols) = A;
-    Svd.compute(P, Eigen::ComputeFullU | Eigen::ComputeFullV);
+/// At most 6 x 6, without heap allocation: the normal matrix of the task.
+using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+using SmallVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+
+/// M = A A^T when A (at most 6 rows) has at least as many columns as rows,
+/// else A^T A: the smaller normal matrix, whose eigenvalues are the squared
+/// singular values of A. Returns which one (true: A A^T). Decomposing M
+/// instead of A keeps one small instantiation for every K and compiles and
+/// runs several times faster than an SVD of A.
+template <class D> bool normalMatrix(const Eigen::MatrixBase<D> &A, Small &M) {
+  const bool Wide = A.cols() >= A.rows();
+  if (Wide)
+    M.noalias() = A * A.transpose();
+  else
+    M.noalias() = A.transpose() * A;
+  return Wide;
+}
+
+/// Cholesky factorization in place (the lower triangle becomes L, H = L L^T)
+/// of a small symmetric positive definite matrix; false if it is not one.
+/// Hand-written: the matrices are at most a few joints wide, and Eigen's
+/// decompositions cost seconds of compile time in every generated package.
+template <class MatT> bool choleskyFactor(MatT &H) {
+  const int N = int(H.rows());
+  for (int J = 0; J < N; ++J) {
+    double D = H(J, J);
+    for (int K = 0; K < J; ++K)
+      D -= H(J, K) * H(J, K);
+    if (!(D > 0) || !std::isfinite(D))
+      return false;
+    D = std::sqrt(D);
+    H(J, J) = D;
+    for (int I = J + 1; I < N; ++I) {
+      double S = H(I, J);
+      for (int K = 0; K < J; ++K)
+        S -= H(I, K) * H(J, K);
+      H(I, J) = S / D;
+    }
   }
-  Eigen::JacobiSVD<Square, Eigen::NoQRPreconditioner> Svd;
-};
+  return true;
+}
+
+/// Solves L L^T x = b in place, L from choleskyFactor.
+template <class MatT, class VecT> void choleskySolve(const MatT &L, VecT &B) {
+  const int N = int(L.rows());
+  for (int I = 0; I < N; ++I) {
+    double S = B(I);
+    for (int K = 0; K < I; ++K)
+      S -= L(I, K) * B(K);
+    B(I) = S / L(I, I);
+  }
+  for (int I = N - 1; I >= 0; --I) {
+    double S = B(I);
+    for (int K = I + 1; K < N; ++K)
+      S -= L(K, I) * B(K);
+    B(I) = S / L(I, I);
+  }
+}
+
+/// Eigen-decomposition of the symmetric matrix \p A (destroyed) by cyclic
+/// Jacobi rotations: \p Ev the eigenvalues in ascending order, the columns
+/// of \p V the eigenvectors. Accurate to the last bits on these small
+/// matrices, and far cheaper to compile than Eigen's general solver.
+inline void symmetricEigen(Small &A, SmallVec &Ev, Small *V) {
+  const int N = int(A.rows());
+  if (V)
+    V->setIdentity(N, N);
+  for (int Sweep = 0; Sweep < 60; ++Sweep) {
+    double Off = 0, Diag = 0;
+    for (int P = 0; P < N; ++P) {
+      Diag += A(P, P) * A(P, P);
+      for (int Q = P + 1; Q < N; ++Q)
+        Off += A(P, Q) * A(P, Q);
+    }
+    if (!(Off > 1e-34 * Diag)) // off-diagonal norm below 1e-17 of the diagonal's
+      break;
+    for (int P = 0; P < N; ++P)
+      for (int Q = P + 1; Q < N; ++Q) {
+        const double Apq = A(P, Q);
+        if (Apq == 0)
+          continue;
+        const double Theta = (A(Q, Q) - A(P, P)) / (2 * Apq);
+        const double T = (Theta >= 0 ? 1.0 : -1.0) /
+                         (std::abs(Theta) + std::sqrt(Theta * Theta + 1));
+        const double C = 1 / std::sqrt(T * T + 1), S = T * C;
+        for (int K = 0; K < N; ++K) { // columns p, q
+          const double Akp = A(K, P), Akq = A(K, Q);
+          A(K, P) = C * Akp - S * Akq;
+          A(K, Q) = S * Akp + C * Akq;
+        }
+        for (int K = 0; K < N; ++K) { // rows p, q
+          const double Apk = A(P, K), Aqk = A(Q, K);
+          A(P, K) = C * Apk - S * Aqk;
+          A(Q, K) = S * Apk + C * Aqk;
+        }
+        A(P, Q) = A(Q, P) = 0; // what the rotation is chosen to achieve
+        if (V)
+          for (int K = 0; K < N; ++K) {
+            const double Vkp = (*V)(K, P), Vkq = (*V)(K, Q);
+            (*V)(K, P) = C * Vkp - S * Vkq;
+            (*V)(K, Q) = S * Vkp + C * Vkq;
+          }
+      }
+  }
+  // Sort ascending (selection sort: N <= 6), eigenvectors along.
+  Ev.resize(N);
+  for (int I = 0; I < N; ++I)
+    Ev(I) = A(I, I);
+  for (int I = 0; I < N; ++I) {
+    int Min = I;
+    for (int J = I + 1; J < N; ++J)
+      if (Ev(J) < Ev(Min))
+        Min = J;
+    if (Min != I) {
+      std::swap(Ev(I), Ev(Min));
+      if (V)
+        V->col(I).swap(V->col(Min));
+    }
+  }
+}
 
 } // namespace detail
 
@@ -162,8 +264,8 @@ template <int K> struct PaddedSVD {
 template <int N, int K>
 void ik_vel_solve(const Matrix<6, K> &J, ik_space Space, const vector6_t &V,
                   const int *Coords, Matrix<N, 1> &Qd, ik_vel_dbg *Dbg = nullptr) {
-  using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
-  using SmallVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+  using detail::Small;
+  using detail::SmallVec;
   const double Eps = 1e-2, LambdaMax = 5e-2;
   const int Cols = int(J.cols());
   const int R0 = Space == ik_space::linear ? 3 : 0;
@@ -176,49 +278,52 @@ void ik_vel_solve(const Matrix<6, K> &J, ik_space Space, const vector6_t &V,
   const auto B = V.segment(R0, Rows);
   if (Cols == 0 || !A.allFinite() || !B.allFinite())
     return;
-  const bool Wide = Cols >= Rows; // M = A A^T; else M = A^T A
-  const int S = Wide ? Rows : Cols;
-  Small M(S, S);
+  Small M;
+  const bool Wide = detail::normalMatrix(A, M);
+  const int S = int(M.rows());
   SmallVec Rhs(S);
-  if (Wide) {
-    M.noalias() = A * A.transpose();
+  if (Wide)
     Rhs = B;
-  } else {
-    M.noalias() = A.transpose() * A;
+  else
     Rhs.noalias() = A.transpose() * B;
-  }
   SmallVec Y(S);
   bool Damped = true;
   {
-    Eigen::LDLT<Small> L(M);
-    if (L.info() == Eigen::Success && L.isPositive()) {
-      Small Inv = L.solve(Small::Identity(S, S));
-      if (Inv.allFinite() &&
-          Inv.cwiseAbs().rowwise().sum().maxCoeff() * Eps * Eps <= 1) {
-        Y.noalias() = Inv * Rhs;
+    Small L = M;
+    if (detail::choleskyFactor(L)) {
+      // The rows of M^-1 bound its largest eigenvalue 1/s_min^2.
+      double Bound = 0;
+      for (int I = 0; I < S; ++I) {
+        SmallVec E = SmallVec::Zero(S);
+        E(I) = 1;
+        detail::choleskySolve(L, E);
+        Bound = std::max(Bound, E.cwiseAbs().sum()); // M^-1 is symmetric
+      }
+      if (std::isfinite(Bound) && Bound * Eps * Eps <= 1) {
+        Y = Rhs;
+        detail::choleskySolve(L, Y);
         Damped = false;
       }
     }
   }
-  Eigen::SelfAdjointEigenSolver<Small> E;
-  if (Damped) {
-    E.compute(M);
-    const auto &Ev = E.eigenvalues();
-    SmallVec W(S);
-    for (int I = 0; I < S; ++I) {
-      const double S2 = std::max(Ev(I), 0.0);
-      const double L2 = S2 < Eps * Eps ? (1 - S2 / (Eps * Eps)) * LambdaMax * LambdaMax : 0.0;
-      W(I) = 1 / (S2 + L2);
+  SmallVec Ev;
+  if (Damped || Dbg) {
+    Small Work = M, U;
+    detail::symmetricEigen(Work, Ev, Damped ? &U : nullptr);
+    if (Damped) {
+      SmallVec W(S);
+      for (int I = 0; I < S; ++I) {
+        const double S2 = std::max(Ev(I), 0.0);
+        const double L2 = S2 < Eps * Eps ? (1 - S2 / (Eps * Eps)) * LambdaMax * LambdaMax : 0.0;
+        W(I) = 1 / (S2 + L2);
+      }
+      Y.noalias() = U * W.cwiseProduct(U.transpose() * Rhs);
     }
-    Y.noalias() = E.eigenvectors() * W.cwiseProduct(E.eigenvectors().transpose() * Rhs);
-  } else if (Dbg) {
-    E.compute(M, Eigen::EigenvaluesOnly);
   }
   for (int C = 0; C < Cols; ++C)
     Qd(Coords[C]) = Wide ? A.col(C).dot(Y) : Y(C);
   if (Dbg) {
     // Eigenvalues ascending: singular values descending.
-    const auto &Ev = E.eigenvalues();
     double Manip = 1, Smax = std::sqrt(std::max(Ev(S - 1), 0.0)), MaxDamping = 0;
     for (int I = 0; I < S; ++I) {
       const double Si = std::sqrt(std::max(Ev(S - 1 - I), 0.0));
@@ -332,7 +437,11 @@ void ik_pos_solve(FkFn &&Fk, ik_space Space, const vector3_t &PDes,
       Matrix<K, 1> G = Af.transpose() * E;
       for (int C = 0; C < Cols; ++C)
         H(C, C) += Lambda * (H(C, C) + 1e-6);
-      Dq = H.ldlt().solve(G);
+      Dq = G;
+      if (!detail::choleskyFactor(H))
+        Dq.setZero(); // rejected below; the damping grows
+      else
+        detail::choleskySolve(H, Dq);
       bool Blocked = false;
       for (int C = 0; C < Cols; ++C) {
         double X = Q(Coords[C]);
@@ -413,11 +522,12 @@ void ik_pos_solve(FkFn &&Fk, ik_space Space, const vector3_t &PDes,
   if (Stop == ik_status::iteration_budget) {
     // Singular: the task rows of the best configuration lose rank.
     Fk(Q, TT, JT);
-    detail::taskRows<K>(Space, TT, JT, PDes, RDes, ET, AT, PosErr, OrErr);
-    const detail::PaddedSVD<K> P(AT);
-    const auto &S = P.Svd.singularValues();
-    const int Task = Space == ik_space::pose ? std::min(6, Cols) : std::min(3, Cols);
-    if (Task > 0 && S(Task - 1) < 1e-6 * std::max(S(0), 1e-300))
+    const int R = detail::taskRows<K>(Space, TT, JT, PDes, RDes, ET, AT, PosErr, OrErr);
+    detail::Small M;
+    detail::normalMatrix(AT.topRows(R), M);
+    detail::SmallVec Ev; // squared singular values, ascending
+    detail::symmetricEigen(M, Ev, nullptr);
+    if (Ev.size() > 0 && Ev(0) < 1e-12 * Ev(Ev.size() - 1))
       Stop = ik_status::singular;
   }
   Finish(Stop);
