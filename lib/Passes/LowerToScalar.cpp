@@ -33,7 +33,7 @@ using Comps = std::vector<Value *>;
 
 class ScalarLowering {
 public:
-  ScalarLowering(Module &M, Function &F) : M(M), F(F), R(F) {}
+  ScalarLowering(Module &M, Function &F) : M(M), R(F) {}
   bool run();
 
 private:
@@ -77,7 +77,6 @@ private:
   Value *jointScalar(const Joint &J, Value *State, bool WithOffset);
 
   Module &M;
-  Function &F;
   BodyRewriter R;
   Location Loc;
   PtrMap<Value, Comps> Comp;
