@@ -67,6 +67,8 @@ private:
     std::string Roles;
   };
   bool ikForm(const EigenModel::Solver &S, IKForm &Out) const;
+  /// What the result of an IK solver of form \p F is, for the header.
+  std::string ikMeaning(const IKForm &F) const;
   /// The arguments of a call to an IK solver of form \p F: the joint
   /// state \p Q, the target pose \p T or twist \p V.
   std::vector<std::string> ikArgs(const IKForm &F, const std::string &Q,
@@ -107,9 +109,11 @@ std::string PackageWriter::header() {
   for (const auto &S : E.Solvers) {
     const Function &F = *S.F;
     OS << "\n/// " << S.Name << ": computes\n";
+    IKForm IF;
+    const bool IsIK = ikForm(S, IF);
     for (size_t K = 0; K < F.Outputs.size(); ++K)
-      OS << "///  - " << S.OutNames[K] << ": " << E.describe(F.Outputs[K].Ty)
-         << "\n";
+      OS << "///  - " << S.OutNames[K] << ": "
+         << (IsIK ? ikMeaning(IF) : E.describe(F.Outputs[K].Ty)) << "\n";
     OS << E.signature(S, false, nullptr, true) << ";\n";
     if (S.TrigGiven)
       OS << "/// The same, with sin_q(i) and cos_q(i) the sine and cosine of q(i)\n"
@@ -674,6 +678,24 @@ bool PackageWriter::ikForm(const EigenModel::Solver &S, IKForm &Out) const {
   Out.IK = IK;
   Out.Roles = Roles;
   return true;
+}
+
+std::string PackageWriter::ikMeaning(const IKForm &F) const {
+  const Type &P = F.Info.FK->Outputs[F.Info.PoseOut].Ty;
+  const IKSpace S = getIKSpace(F.IK->Kind);
+  const std::string Of =
+      " of " + M.str(P.Target) + " wrt " + M.str(P.Ref) + " (docs/IK.md)";
+  if (isPositionIK(F.IK->Kind))
+    return std::string("joint positions within the limits reaching the ") +
+           (S == IKSpace::Linear    ? "position"
+            : S == IKSpace::Angular ? "orientation"
+                                    : "pose") +
+           Of;
+  return std::string("joint velocities realizing the ") +
+         (S == IKSpace::Linear    ? "linear velocity"
+          : S == IKSpace::Angular ? "angular velocity"
+                                  : "twist") +
+         Of;
 }
 
 std::vector<std::string> PackageWriter::ikArgs(const IKForm &F,
