@@ -72,10 +72,11 @@ bool ilk::getIKInfo(const Module &M, const FrameGraph &G, const Op &O,
     return false;
   }
   const Type &P = F->Outputs[Pose].Ty, &J = F->Outputs[Jac].Ty;
+  // The forward function may not be verified yet: frames may be unknown.
   int A = M.findFrame(P.Target), B = M.findFrame(P.Ref);
-  if (A < 0 || B < 0 || !G.sameBody(A, M.findFrame(J.Target)) ||
-      !G.sameBody(B, M.findFrame(J.Ref)) || J.Point != P.Target ||
-      J.Coord != P.Ref) {
+  int JA = M.findFrame(J.Target), JB = M.findFrame(J.Ref);
+  if (A < 0 || B < 0 || JA < 0 || JB < 0 || !G.sameBody(A, JA) ||
+      !G.sameBody(B, JB) || J.Point != P.Target || J.Coord != P.Ref) {
     Err = "needs the Jacobian of " + Name + " to be of the pose's frames, at " +
           formatSymbol(M.str(P.Target)) + ", in " + formatSymbol(M.str(P.Ref));
     return false;

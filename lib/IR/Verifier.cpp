@@ -237,8 +237,10 @@ void Verifier::verifyFunction(const Function &F) {
     DefIndex[A.get()] = 0;
   }
   std::unordered_set<Symbol> OutNames;
+  std::vector<bool> OutOk; // reported once here, skipped at the return
   for (const FuncOutput &Out : F.Outputs) {
-    validType(Out.Ty, Out.Loc.isKnown() ? Out.Loc : F.Loc, "output");
+    OutOk.push_back(
+        validType(Out.Ty, Out.Loc.isKnown() ? Out.Loc : F.Loc, "output"));
     if (!OutNames.insert(Out.Name).second) {
       Failed = true;
       Diags.error(Out.Loc.isKnown() ? Out.Loc : F.Loc)
@@ -291,7 +293,7 @@ void Verifier::verifyFunction(const Function &F) {
       for (size_t K = 0; K < F.Outputs.size(); ++K) {
         const Type &Want = F.Outputs[K].Ty;
         const Type &Got = O.Operands[K]->Ty;
-        if (!validType(Want, F.Loc, "output") || compatible(Want, Got))
+        if (!OutOk[K] || compatible(Want, Got))
           continue;
         Failed = true;
         Diags.error(O.Loc) << "'return' op output #" << K << " '"

@@ -511,6 +511,20 @@ std::optional<RobotModel> URDFReader::run() {
     Diags.error(SM.getLocation(File, Begin + Nul)) << "NUL byte in an XML file";
     return std::nullopt;
   }
+  // TinyXML 2.6 steps over a UTF-8 sequence by its lead byte, so a sequence
+  // cut short at the end reads past the terminator: reject invalid UTF-8.
+  for (size_t P = 0; P < Text->size();) {
+    if (static_cast<unsigned char>((*Text)[P]) < 0x80) {
+      ++P;
+      continue;
+    }
+    unsigned Len = validUtf8Length(*Text, P, Text->size());
+    if (!Len) {
+      Diags.error(SM.getLocation(File, Begin + P)) << "invalid UTF-8 in an XML file";
+      return std::nullopt;
+    }
+    P += Len;
+  }
   TiXmlDocument Doc;
   Doc.SetTabSize(1);
   Doc.Parse(Text->c_str(), nullptr, TIXML_ENCODING_UTF8);
