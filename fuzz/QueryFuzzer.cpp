@@ -32,8 +32,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *Data, size_t Size) {
   DiagEngine Diags(SM);
   // Look at messages only: printed diagnostics echo the input's text.
   bool Bug = false;
+  // The message must start with it: user text (a robot name) may contain
+  // the words too.
   Diags.setHandler([&](const Diagnostic &D) {
-    Bug |= D.Message.find("bug in ILK") != std::string::npos;
+    Bug |= D.Message.rfind("the front end produced invalid ILK", 0) == 0;
   });
   static std::optional<RobotModel> Model = [] {
     SourceMgr S;
