@@ -168,9 +168,6 @@ void checkModel(const std::string &Path, const std::vector<Triple> &Ts,
   }
 }
 
-std::string shared(const char *P) {
-  return std::string(ILK_SHARED_DATA_DIR) + "/" + P;
-}
 bool haveShared() {
   return std::ifstream(shared("kin-gen/models/ur5/ur5-kul.kindsl")).good();
 }

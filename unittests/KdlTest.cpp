@@ -24,12 +24,6 @@ using namespace ilk;
 
 namespace {
 
-std::string shared(const std::string &P) {
-  return std::string(ILK_SHARED_DATA_DIR) + "/" + P;
-}
-std::string source(const std::string &P) {
-  return std::string(ILK_SOURCE_DIR) + "/" + P;
-}
 
 /// Compares ILK and KDL on the chain \p Base -> \p Tip of the model at
 /// \p Path; frames are named as the model's format names link frames.

@@ -8,6 +8,7 @@
 // get the coupled value.
 //
 //===----------------------------------------------------------------------===//
+#include "TestUtils.h"
 #include "ilk/Export/ModelExport.h"
 #include "ilk/IR/Evaluator.h"
 #include "ilk/Parse/Frontend.h"
@@ -23,12 +24,6 @@ using namespace ilk;
 
 namespace {
 
-std::string shared(const std::string &P) {
-  return std::string(ILK_SHARED_DATA_DIR) + "/" + P;
-}
-std::string source(const std::string &P) {
-  return std::string(ILK_SOURCE_DIR) + "/" + P;
-}
 
 struct Ctx {
   SourceMgr SM;

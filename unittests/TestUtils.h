@@ -44,6 +44,14 @@ std::vector<RtValue> randomArgs(const Function &F, std::mt19937_64 &G);
 
 double maxRelDiff(const std::vector<RtValue> &A, const std::vector<RtValue> &B);
 
+/// Paths of third-party data (../shared/data) and of repository files.
+inline std::string shared(const std::string &P) {
+  return std::string(ILK_SHARED_DATA_DIR) + "/" + P;
+}
+inline std::string source(const std::string &P) {
+  return std::string(ILK_SOURCE_DIR) + "/" + P;
+}
+
 } // namespace ilk
 
 #endif // ILK_UNITTESTS_TESTUTILS_H
