@@ -5,6 +5,7 @@
 // any failure of those invariants aborts so the fuzzer records it.
 //
 //===----------------------------------------------------------------------===//
+#include "FuzzInput.h"
 #include "ilk/IR/Parser.h"
 #include "ilk/IR/Printer.h"
 #include "ilk/IR/Verifier.h"
@@ -19,13 +20,12 @@ using namespace ilk;
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *Data, size_t Size) {
   if (Size > 20000)
     return 0;
-  SourceMgr SM;
-  DiagEngine Diags(SM);
-  std::ostringstream Sink;
-  Diags.setOutput(&Sink);
+  FuzzInput In("fuzz.ilk", Data, Size);
+  SourceMgr &SM = In.SM;
+  DiagEngine &Diags = In.Diags;
+  std::ostringstream &Sink = In.Sink;
+  const uint32_t File = In.File;
   SymbolTable Syms;
-  uint32_t File =
-      SM.addBuffer("fuzz.ilk", std::string(reinterpret_cast<const char *>(Data), Size));
   auto M = parseModule(SM, Diags, Syms, File);
   if (!M || failed(verifyModule(*M, Diags)))
     return 0;

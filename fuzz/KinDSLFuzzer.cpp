@@ -5,6 +5,7 @@
 // model (one without moving joints) with an error.
 //
 //===----------------------------------------------------------------------===//
+#include "FuzzInput.h"
 #include "ilk/IR/Verifier.h"
 #include "ilk/Parse/Frontend.h"
 #include "ilk/Parse/Lowering.h"
@@ -18,12 +19,11 @@ using namespace ilk;
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *Data, size_t Size) {
   if (Size > 20000)
     return 0;
-  SourceMgr SM;
-  DiagEngine Diags(SM);
-  std::ostringstream Sink;
-  Diags.setOutput(&Sink);
-  uint32_t F = SM.addBuffer(
-      "fuzz.kindsl", std::string(reinterpret_cast<const char *>(Data), Size));
+  FuzzInput In("fuzz.kindsl", Data, Size);
+  SourceMgr &SM = In.SM;
+  DiagEngine &Diags = In.Diags;
+  std::ostringstream &Sink = In.Sink;
+  const uint32_t F = In.File;
   auto Model = parseKinDSL(SM, Diags, F, ParamSet());
   if (!Model)
     return 0;

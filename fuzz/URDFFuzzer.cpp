@@ -4,6 +4,7 @@
 // lowered from a model that imports (with the default query) must verify.
 //
 //===----------------------------------------------------------------------===//
+#include "FuzzInput.h"
 #include "ilk/IR/Verifier.h"
 #include "ilk/Parse/Lowering.h"
 #include "ilk/Parse/URDF.h"
@@ -17,12 +18,11 @@ using namespace ilk;
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *Data, size_t Size) {
   if (Size > 30000)
     return 0;
-  SourceMgr SM;
-  DiagEngine Diags(SM);
-  std::ostringstream Sink;
-  Diags.setOutput(&Sink);
-  uint32_t F = SM.addBuffer(
-      "fuzz.urdf", std::string(reinterpret_cast<const char *>(Data), Size));
+  FuzzInput In("fuzz.urdf", Data, Size);
+  SourceMgr &SM = In.SM;
+  DiagEngine &Diags = In.Diags;
+  std::ostringstream &Sink = In.Sink;
+  const uint32_t F = In.File;
   auto Model = parseURDF(SM, Diags, F);
   if (!Model)
     return 0;
