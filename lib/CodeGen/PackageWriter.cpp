@@ -54,9 +54,6 @@ private:
   std::string cmpTest(const EigenModel::Solver &S);
   std::string timingTest(const EigenModel::Solver &S);
   std::string noallocTest();
-  /// The IK-FK consistency test of an IK solver in the form the front end
-  /// lowers queries to (see ikForm); empty if it is not in that form.
-  std::string ikTest(const EigenModel::Solver &S);
   /// For a solver whose body is one ik op (and the pose.make feeding it)
   /// returning its result: the op, and per argument its role.
   struct IKForm {
@@ -67,6 +64,8 @@ private:
     std::string Roles;
   };
   bool ikForm(const EigenModel::Solver &S, IKForm &Out) const;
+  /// The IK-FK consistency test of IK solver \p S of form \p F.
+  std::string ikTest(const EigenModel::Solver &S, const IKForm &F);
   /// What the result of an IK solver of form \p F is, for the header.
   std::string ikMeaning(const IKForm &F) const;
   /// The arguments of a call to an IK solver of form \p F: the joint
@@ -727,9 +726,8 @@ std::vector<std::string> PackageWriter::ikArgs(const IKForm &F,
   return Args;
 }
 
-std::string PackageWriter::ikTest(const EigenModel::Solver &S) {
-  IKForm F;
-  ikForm(S, F);
+std::string PackageWriter::ikTest(const EigenModel::Solver &S,
+                                  const IKForm &F) {
   const EigenModel::Solver &Fk = *E.solverOf(F.Info.FK);
   const std::string &PoseOut = Fk.OutNames[F.Info.PoseOut];
   const std::string &JacOut = Fk.OutNames[F.Info.JacOut];
@@ -872,7 +870,7 @@ void PackageWriter::run() {
   for (const auto &S : E.Solvers) {
     IKForm F;
     if (E.Dofs && ikForm(S, F)) {
-      Files["test/" + S.Name + "-ik.cpp"] = ikTest(S);
+      Files["test/" + S.Name + "-ik.cpp"] = ikTest(S, F);
       Any = true;
     }
     if (!testable(S))
