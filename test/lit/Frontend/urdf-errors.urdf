@@ -1,5 +1,5 @@
 <!-- Malformed and unsupported URDF: every error names file, line and column.
-RUN: ilk-translate --import-urdf %s --split-input-file --verify-diagnostics -o /dev/null
+RUN: ilk-translate --import-urdf %s --split-input-file --verify-diagnostics -o %t.discard
 -->
 
 <!-- Malformed XML is reported where the XML parser stops. -->
