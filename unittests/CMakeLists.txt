@@ -6,6 +6,7 @@ add_executable(ILKUnitTests
   IRTest.cpp
   KdlTest.cpp
   ModelExportTest.cpp
+  OutputTest.cpp
   PassesTest.cpp
   RoundTripTest.cpp
   SupportTest.cpp

@@ -888,78 +888,13 @@ void PackageWriter::run() {
 }
 
 LogicalResult ilk::emitEigenPackage(const Module &M, DiagEngine &Diags,
-                                    const EigenOptions &Opts, FileMap &Files) {
+                                    const EigenOptions &Opts, FileMap &Files,
+                                    std::string *PackageName) {
   EigenModel E(M, Diags, Opts);
   if (failed(E.collect()))
     return failure();
   PackageWriter(E, Opts, Files).run();
+  if (PackageName)
+    *PackageName = "ilk_" + E.Robot;
   return success();
-}
-
-bool ilk::writeDirectoryAtomically(const std::string &Dir, const FileMap &Files,
-                                   std::string &Error) {
-  std::error_code EC;
-  fs::path Target(Dir);
-  if (fs::exists(Target, EC) && !fs::is_directory(Target, EC)) {
-    Error = "'" + Dir + "' exists and is not a directory";
-    return false;
-  }
-  fs::path Parent = Target.parent_path();
-  if (!Parent.empty())
-    fs::create_directories(Parent, EC);
-  std::string Tmpl = (Target.string() + ".tmp-XXXXXX");
-  std::vector<char> Buf(Tmpl.begin(), Tmpl.end());
-  Buf.push_back('\0');
-  if (!mkdtemp(Buf.data())) {
-    Error = "cannot create a temporary directory next to '" + Dir + "'";
-    return false;
-  }
-  fs::path Tmp(Buf.data());
-  auto Cleanup = [&]() { fs::remove_all(Tmp, EC); };
-  for (const auto &[Rel, Text] : Files) {
-    fs::path P = Tmp / Rel;
-    fs::create_directories(P.parent_path(), EC);
-    std::ofstream Out(P, std::ios::binary);
-    Out.write(Text.data(), std::streamsize(Text.size()));
-    Out.close();
-    if (!Out) {
-      Error = "cannot write '" + (Target / Rel).string() + "'";
-      Cleanup();
-      return false;
-    }
-  }
-  fs::permissions(Tmp, fs::perms::owner_all | fs::perms::group_read |
-                           fs::perms::group_exec | fs::perms::others_read |
-                           fs::perms::others_exec,
-                  EC);
-  fs::path Old;
-  if (fs::exists(Target, EC)) {
-    std::string OT = Target.string() + ".old-XXXXXX";
-    std::vector<char> OB(OT.begin(), OT.end());
-    OB.push_back('\0');
-    if (!mkdtemp(OB.data())) {
-      Error = "cannot move the previous '" + Dir + "' aside";
-      Cleanup();
-      return false;
-    }
-    Old = OB.data();
-    fs::rename(Target, Old, EC); // replaces the empty placeholder
-    if (EC) {
-      Error = "cannot move the previous '" + Dir + "' aside: " + EC.message();
-      fs::remove(Old, EC);
-      Cleanup();
-      return false;
-    }
-  }
-  fs::rename(Tmp, Target, EC);
-  if (EC) {
-    Error = "cannot create '" + Dir + "': " + EC.message();
-    if (!Old.empty())
-      fs::rename(Old, Target, EC);
-    Cleanup();
-    return false;
-  }
-  if (!Old.empty())
-    fs::remove_all(Old, EC);
-  return true;
 }

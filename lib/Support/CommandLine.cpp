@@ -1,5 +1,6 @@
 //===- CommandLine.cpp - A small command-line option parser ---------------===//
 #include "ilk/Support/CommandLine.h"
+#include "ilk/Support/Diagnostics.h"
 #include "ilk/Support/Format.h"
 
 #include <algorithm>
@@ -99,12 +100,27 @@ int ArgParser::parse(int Argc, char **Argv, std::ostream &Out,
       Value = A.substr(Eq + 1);
       HasValue = true;
     }
+    if (Name == "--error-limit") {
+      if (!HasValue && I + 1 < Argc) {
+        Value = Argv[++I];
+        HasValue = true;
+      }
+      auto N = parseInt(Value);
+      if (!HasValue || !N || *N < 0 || *N > 1000000000) {
+        Err << Tool << ": error: option '--error-limit' needs a count (0 for "
+            << "no limit), not '" << Value << "'\n";
+        return 1;
+      }
+      DiagEngine::setDefaultErrorLimit(unsigned(*N));
+      continue;
+    }
     const Opt *O = find(Name);
     if (!O) {
       std::vector<std::string> All;
       for (const Opt &Op : Opts)
         for (const std::string &N : Op.Names)
           All.push_back(N);
+      All.insert(All.end(), {"--help", "--version", "--error-limit"});
       Err << Tool << ": error: unknown option '" << Name << "'";
       std::string Near = closestMatch(Name, All);
       if (!Near.empty())
@@ -158,6 +174,9 @@ void ArgParser::printHelp(std::ostream &OS) const {
       Head += " " + O.Meta;
     OS << Head << "\n      " << O.Help << "\n";
   }
-  OS << "  -h, --help\n      Print this help and exit\n"
+  OS << "  --error-limit <n>\n      Stop showing errors after n of them "
+        "(default "
+     << DiagEngine::DefaultErrorLimit << "; 0: show all)\n"
+     << "  -h, --help\n      Print this help and exit\n"
      << "  --version\n      Print the version and exit\n";
 }

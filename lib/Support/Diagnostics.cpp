@@ -39,7 +39,18 @@ InFlightDiag::NoteBuilder InFlightDiag::attachNote(Location Loc) {
   return NoteBuilder{&Diag.Notes.back()};
 }
 
-DiagEngine::DiagEngine(SourceMgr &SM) : SM(SM), Out(&std::cerr) {}
+static unsigned DefaultLimit = DiagEngine::DefaultErrorLimit;
+static std::string &toolName() {
+  static std::string Name;
+  return Name;
+}
+
+void DiagEngine::setDefaultErrorLimit(unsigned N) { DefaultLimit = N; }
+void DiagEngine::setToolName(std::string Name) { toolName() = std::move(Name); }
+const std::string &DiagEngine::getToolName() { return toolName(); }
+
+DiagEngine::DiagEngine(SourceMgr &SM)
+    : SM(SM), Out(&std::cerr), ErrorLimit(DefaultLimit) {}
 
 InFlightDiag DiagEngine::report(Severity S, Location Loc) {
   Diagnostic D;
@@ -55,6 +66,17 @@ void DiagEngine::emit(const Diagnostic &D) {
     Custom(D);
     return;
   }
+  if (ErrorLimit && NumErrors > ErrorLimit) {
+    if (!LimitReported && D.Sev == Severity::Error) {
+      LimitReported = true;
+      if (!getToolName().empty())
+        *Out << getToolName() << ": ";
+      *Out << "error: too many errors; stopped showing them after "
+           << ErrorLimit << " (--error-limit=0 shows all)\n";
+      Out->flush();
+    }
+    return;
+  }
   print(*Out, D);
 }
 
@@ -67,6 +89,8 @@ void DiagEngine::printOne(std::ostream &OS, const Diagnostic &D) {
         OS << ':' << D.Loc.Col;
     }
     OS << ": ";
+  } else if (!getToolName().empty() && D.Sev != Severity::Note) {
+    OS << getToolName() << ": ";
   }
   OS << getSeverityName(D.Sev) << ": " << D.Message << '\n';
   if (!D.Loc.isKnown() || !D.Loc.Line)
@@ -75,6 +99,26 @@ void DiagEngine::printOne(std::ostream &OS, const Diagnostic &D) {
   if (Line.empty() && SM.getLineOffset(D.Loc.File, D.Loc.Line) ==
                           std::string::npos)
     return;
+  // A very long line is shown as a window around the column, cut at
+  // character boundaries, marked with "...".
+  uint32_t Col = D.Loc.Col;
+  std::string Cut;
+  if (Line.size() > MaxShownLine) {
+    size_t At = Col ? std::min<size_t>(Col - 1, Line.size()) : 0;
+    size_t Begin = At > MaxShownLine / 2 ? At - MaxShownLine / 2 : 0;
+    while (Begin > 0 && (static_cast<unsigned char>(Line[Begin]) & 0xC0) == 0x80)
+      --Begin;
+    size_t End = std::min(Line.size(), Begin + MaxShownLine);
+    while (End < Line.size() &&
+           (static_cast<unsigned char>(Line[End]) & 0xC0) == 0x80)
+      ++End;
+    Cut = std::string(Begin ? "..." : "") +
+          std::string(Line.substr(Begin, End - Begin)) +
+          (End < Line.size() ? "..." : "");
+    if (Col)
+      Col = uint32_t(At - Begin + (Begin ? 3 : 0) + 1);
+    Line = Cut;
+  }
   // Show control bytes and bytes that are not UTF-8 as '?', so the terminal
   // stays sane; each multi-byte character counts as one column for the caret.
   std::string Shown;
@@ -95,7 +139,7 @@ void DiagEngine::printOne(std::ostream &OS, const Diagnostic &D) {
   }
   OS << Shown << '\n';
   std::string Caret;
-  for (uint32_t I = 1; I < D.Loc.Col && I - 1 < Line.size(); ++I) {
+  for (uint32_t I = 1; I < Col && I - 1 < Line.size(); ++I) {
     unsigned char C = Line[I - 1];
     if ((C & 0xC0) == 0x80)
       continue; // continuation byte of a character already counted

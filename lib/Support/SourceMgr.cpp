@@ -44,6 +44,8 @@ void SourceMgr::indexLines(Buffer &B) {
 }
 
 uint32_t SourceMgr::addBuffer(std::string Name, std::string Text) {
+  if (Text.compare(0, 3, "\xEF\xBB\xBF") == 0)
+    Text.erase(0, 3); // a byte-order mark, as readFile drops it
   uint32_t Id = getFileId(Name);
   Buffer &B = Buffers[Id];
   B.Text = std::move(Text);
@@ -113,12 +115,42 @@ std::string_view SourceMgr::getLineText(uint32_t File, uint32_t Line) {
   return std::string_view(T).substr(Start, End - Start);
 }
 
+/// Drops a UTF-8 byte-order mark: every input format accepts one.
+static void stripByteOrderMark(std::string &Text) {
+  if (Text.compare(0, 3, "\xEF\xBB\xBF") == 0)
+    Text.erase(0, 3);
+}
+
+static bool StdinTaken = false;
+
 bool ilk::readFile(const std::string &Path, std::string &Out,
                    std::string &Error) {
+  auto TooLarge = [&]() {
+    Error = "'" + (Path == "-" ? std::string("<stdin>") : Path) +
+            "' is larger than " + std::to_string(MaxInputBytes >> 20) +
+            " MiB, the largest input ILK reads";
+    Out.clear();
+    return false;
+  };
+  char Buf[65536];
+  Out.clear();
   if (Path == "-") {
-    std::ostringstream SS;
-    SS << std::cin.rdbuf();
-    Out = SS.str();
+    if (StdinTaken) {
+      Error = "standard input ('-') is named twice: it can be read only once";
+      return false;
+    }
+    StdinTaken = true;
+    std::cin.clear();
+    while (std::cin.read(Buf, sizeof Buf) || std::cin.gcount() > 0) {
+      Out.append(Buf, size_t(std::cin.gcount()));
+      if (Out.size() > MaxInputBytes)
+        return TooLarge();
+    }
+    if (std::cin.bad()) {
+      Error = "cannot read standard input";
+      return false;
+    }
+    stripByteOrderMark(Out);
     return true;
   }
   struct stat St;
@@ -131,61 +163,20 @@ bool ilk::readFile(const std::string &Path, std::string &Out,
     Error = "cannot open '" + Path + "': " + std::strerror(errno);
     return false;
   }
-  Out.clear();
-  char Buf[65536];
   size_t N;
-  while ((N = std::fread(Buf, 1, sizeof(Buf), F)) > 0)
+  while ((N = std::fread(Buf, 1, sizeof(Buf), F)) > 0) {
     Out.append(Buf, N);
+    if (Out.size() > MaxInputBytes) {
+      std::fclose(F);
+      return TooLarge();
+    }
+  }
   bool Bad = std::ferror(F);
   std::fclose(F);
   if (Bad) {
     Error = "cannot read '" + Path + "'";
     return false;
   }
-  return true;
-}
-
-bool ilk::writeFileAtomically(const std::string &Path, std::string_view Data,
-                              std::string &Error) {
-  if (Path == "-") {
-    std::cout.write(Data.data(), Data.size());
-    std::cout.flush();
-    if (!std::cout) {
-      Error = "cannot write to standard output";
-      return false;
-    }
-    return true;
-  }
-  std::string Tmp = Path + ".tmp-XXXXXX";
-  std::vector<char> Name(Tmp.begin(), Tmp.end());
-  Name.push_back('\0');
-  int FD = mkstemp(Name.data());
-  if (FD < 0) {
-    Error = "cannot create a temporary file next to '" + Path +
-            "': " + std::strerror(errno);
-    return false;
-  }
-  size_t Done = 0;
-  while (Done < Data.size()) {
-    ssize_t W = ::write(FD, Data.data() + Done, Data.size() - Done);
-    if (W < 0) {
-      if (errno == EINTR)
-        continue;
-      Error = "cannot write '" + Path + "': " + std::strerror(errno);
-      ::close(FD);
-      ::unlink(Name.data());
-      return false;
-    }
-    Done += size_t(W);
-  }
-  // mkstemp creates 0600; give the result the usual permissions.
-  mode_t Mask = umask(0);
-  umask(Mask);
-  fchmod(FD, 0666 & ~Mask);
-  if (::close(FD) != 0 || std::rename(Name.data(), Path.c_str()) != 0) {
-    Error = "cannot write '" + Path + "': " + std::strerror(errno);
-    ::unlink(Name.data());
-    return false;
-  }
+  stripByteOrderMark(Out);
   return true;
 }

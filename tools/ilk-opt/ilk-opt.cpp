@@ -9,6 +9,8 @@
 #include "ilk/IR/Verifier.h"
 #include "ilk/Passes/Pass.h"
 #include "ilk/Support/CommandLine.h"
+#include "ilk/Support/OutputFile.h"
+#include "ilk/Support/ToolMain.h"
 
 #include <iostream>
 #include <sstream>
@@ -67,7 +69,7 @@ static bool checkRoundTrip(const Module &M, const std::string &Text,
   return false;
 }
 
-int main(int Argc, char **Argv) {
+static int toolMain(int Argc, char **Argv) {
   Options Opt;
   ArgParser P("ilk-opt", "ILK modular optimizer: parse, verify, transform "
                          "and print ILK modules");
@@ -185,9 +187,13 @@ int main(int Argc, char **Argv) {
     Failed = failed(Verifier->finish());
   if (Failed)
     return 1;
-  if (!writeFileAtomically(Opt.Output, Out, Err)) {
+  if (!writeOutputFile(Opt.Output, Out, Err)) {
     std::cerr << "ilk-opt: error: " << Err << "\n";
     return 1;
   }
   return 0;
+}
+
+int main(int Argc, char **Argv) {
+  return runTool("ilk-opt", Argc, Argv, toolMain);
 }

@@ -12,6 +12,8 @@
 #include "ilk/IR/Verifier.h"
 #include "ilk/Passes/Pass.h"
 #include "ilk/Support/CommandLine.h"
+#include "ilk/Support/OutputFile.h"
+#include "ilk/Support/ToolMain.h"
 #include "ilk/Support/Format.h"
 
 #include <Eigen/Geometry>
@@ -236,7 +238,7 @@ static int compareDataset(const Module &M, const Function &F,
   return 0;
 }
 
-int main(int Argc, char **Argv) {
+static int toolMain(int Argc, char **Argv) {
   Options Opt;
   ArgParser P("ilk-run", "Evaluate an ILK function and print its outputs");
   P.addPositional(Opt.Inputs, "<module.ilk>", "Input file, '-' for stdin", 1);
@@ -401,4 +403,8 @@ int main(int Argc, char **Argv) {
     printValue(std::cout, Out[I]);
   }
   return 0;
+}
+
+int main(int Argc, char **Argv) {
+  return runTool("ilk-run", Argc, Argv, toolMain);
 }

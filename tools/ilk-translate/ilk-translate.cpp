@@ -22,6 +22,9 @@
 #include "ilk/Parse/Lowering.h"
 #include "ilk/Parse/URDF.h"
 #include "ilk/Support/CommandLine.h"
+#include "ilk/Support/OutputFile.h"
+#include "ilk/Support/PackageDirectory.h"
+#include "ilk/Support/ToolMain.h"
 
 #include <iostream>
 
@@ -90,7 +93,7 @@ static int emitModel(const Options &O) {
            : O.EmitKinDSL ? writeKinDSL(*Model, Diags)
                           : writeModelDot(*Model);
   }
-  if (!writeFileAtomically(O.Output.empty() ? "-" : O.Output, Text, Err))
+  if (!writeOutputFile(O.Output.empty() ? "-" : O.Output, Text, Err))
     return Fail(Err);
   return 0;
 }
@@ -106,6 +109,12 @@ static int emitEigen(const Options &O) {
   DiagEngine Diags(SM);
   std::string Err;
   std::string In = O.Positional.empty() ? "-" : O.Positional[0];
+  if (In != "-" && isPathWithin(In, O.Output)) {
+    std::cerr << "ilk-translate: error: input '" << In
+              << "' is inside the output directory '" << O.Output
+              << "', which --emit-eigen replaces\n";
+    return 1;
+  }
   auto File = SM.addFile(In, Err);
   if (!File) {
     std::cerr << "ilk-translate: error: " << Err << "\n";
@@ -129,14 +138,18 @@ static int emitEigen(const Options &O) {
   EO.Origin = SM.getFileName(*File);
   if (failed(emitEigenPackage(*M, Diags, EO, Files)))
     return 1;
-  if (!writeDirectoryAtomically(O.Output, Files, Err)) {
+  std::vector<std::string> Notes;
+  bool Written = writePackageDirectory(O.Output, Files, Err, &Notes);
+  for (const std::string &N : Notes)
+    std::cerr << "ilk-translate: note: " << N << "\n";
+  if (!Written) {
     std::cerr << "ilk-translate: error: " << Err << "\n";
     return 1;
   }
   return 0;
 }
 
-int main(int Argc, char **Argv) {
+static int toolMain(int Argc, char **Argv) {
   Options O;
   ArgParser P("ilk-translate",
               "Translate robot models and queries to ILK, and ILK to code");
@@ -277,7 +290,11 @@ int main(int Argc, char **Argv) {
     Failed = failed(Verifier->finish());
   if (Failed)
     return 1;
-  if (!writeFileAtomically(Output, Out, Err))
+  if (!writeOutputFile(Output, Out, Err))
     return Fail(Err);
   return 0;
+}
+
+int main(int Argc, char **Argv) {
+  return runTool("ilk-translate", Argc, Argv, toolMain);
 }

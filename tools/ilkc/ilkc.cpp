@@ -13,31 +13,22 @@
 #include "ilk/Parse/Frontend.h"
 #include "ilk/Passes/Pass.h"
 #include "ilk/Support/CommandLine.h"
+#include "ilk/Support/OutputFile.h"
+#include "ilk/Support/PackageDirectory.h"
+#include "ilk/Support/Process.h"
+#include "ilk/Support/ToolMain.h"
 
-#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <thread>
 
 using namespace ilk;
 
-static std::string quote(const std::string &S) {
-  std::string Q = "'";
-  for (char C : S)
-    Q += C == '\'' ? std::string("'\\''") : std::string(1, C);
-  return Q + "'";
-}
-
-static int run(const std::string &Cmd) {
-  std::cout << "ilkc: " << Cmd << std::endl;
-  int RC = std::system(Cmd.c_str());
-  return RC == 0 ? 0 : 1;
-}
-
-int main(int Argc, char **Argv) {
+static int toolMain(int Argc, char **Argv) {
   std::vector<std::string> Pos, Params, CMakeArgs;
   std::string Out, EmitILK, ParamFile, JointLimits, RuntimeDir, Trig = "batch",
-      Namespace;
+      Namespace, CMake = "cmake";
   bool O0 = false, O2 = false, Build = false;
   ArgParser P("ilkc", "Compile a robot model and a query into a C++ package");
   P.addPositional(Pos, "<model> [<query>]",
@@ -61,6 +52,9 @@ int main(int Argc, char **Argv) {
             "Configure and build the package in <dir>/build and run its tests");
   P.addList("--cmake-arg", CMakeArgs, "<arg>",
             "Extra argument for configuring the package (with --build)");
+  P.addOption("--cmake", CMake, "<program>",
+              "The cmake used by --build (default: cmake on PATH); ctest "
+              "is taken from the same directory");
   P.addOption("--runtime-dir", RuntimeDir, "<dir>",
               "Directory of ilk-runtimeConfig.cmake (default: this ILK's "
               "runtime)");
@@ -74,6 +68,29 @@ int main(int Argc, char **Argv) {
     return Fail("no robot model given (see --help)");
   if (Out.empty())
     return Fail("no output directory: give -o DIR");
+  if (Out == "-")
+    return Fail("a package is a directory and cannot go to standard output: "
+                "give -o DIR");
+  // The package directory is replaced as a whole: no input may live in it,
+  // and --emit-ilk must not land in it or on an input.
+  std::vector<std::string> Inputs = Pos;
+  for (const std::string *F : {&JointLimits, &ParamFile})
+    if (!F->empty())
+      Inputs.push_back(*F);
+  for (const std::string &In : Inputs)
+    if (In != "-" && isPathWithin(In, Out))
+      return Fail("input '" + In + "' is inside the output directory '" + Out +
+                  "', which ilkc replaces");
+  if (!EmitILK.empty() && EmitILK != "-") {
+    if (isPathWithin(EmitILK, Out))
+      return Fail("--emit-ilk '" + EmitILK +
+                  "' is inside the output directory '" + Out +
+                  "', which ilkc replaces; write it elsewhere");
+    for (const std::string &In : Inputs)
+      if (In != "-" && isSameFile(EmitILK, In))
+        return Fail("--emit-ilk '" + EmitILK + "' would overwrite the input '" +
+                    In + "'");
+  }
   if (O0 && O2)
     return Fail("-O0 and -O2 are exclusive");
   EigenOptions EO;
@@ -109,42 +126,86 @@ int main(int Argc, char **Argv) {
     if (failed(PM.run(*M, Diags)) || failed(verifyModule(*M, Diags)))
       return 1;
   }
-  if (!EmitILK.empty() &&
-      !writeFileAtomically(EmitILK, printModuleToString(*M, SM), Err))
-    return Fail(Err);
   FileMap Files;
-  EO.Origin = Opts.ModelPath + (Opts.QueryPath.empty() ? "" : " and " + Opts.QueryPath) +
+  std::string PkgName;
+  EO.Origin = Opts.ModelPath +
+              (Opts.QueryPath.empty() ? "" : " and " + Opts.QueryPath) +
               (O0 ? " at -O0" : " at -O2");
-  if (failed(emitEigenPackage(*M, Diags, EO, Files)))
+  if (failed(emitEigenPackage(*M, Diags, EO, Files, &PkgName)))
     return 1;
-  if (!writeDirectoryAtomically(Out, Files, Err))
+
+  PackageDirectory Dir(Out);
+  if (!Dir.stage(Files, Err))
+    return Fail(Err);
+  for (const std::string &N : Dir.notes())
+    std::cerr << "ilkc: note: " << N << "\n";
+  if (!Dir.install(Err))
     return Fail(Err);
   std::cout << "ilkc: wrote " << Files.size() << " files to " << Out << "\n";
-  if (!Build)
-    return 0;
-
-  std::string Pkg;
-  for (const auto &[Name, Text] : Files)
-    if (Name.size() > 15 && Name.compare(Name.size() - 15, 15, "Config.cmake.in") == 0)
-      Pkg = Name.substr(0, Name.size() - 15);
-  if (RuntimeDir.empty())
-    RuntimeDir = ILK_RUNTIME_CMAKE_DIR;
-  std::string BuildDir = (std::filesystem::path(Out) / "build").string();
-  std::string Cfg = "cmake -S " + quote(Out) + " -B " + quote(BuildDir) +
-                    " -DCMAKE_BUILD_TYPE=Release -D" + Pkg + "_BUILD_TESTS=ON";
-  if (std::filesystem::exists(RuntimeDir))
-    Cfg += " -Dilk-runtime_DIR=" + quote(RuntimeDir);
-  for (const std::string &A : CMakeArgs)
-    Cfg += " " + quote(A);
-  unsigned Jobs = std::max(1u, std::thread::hardware_concurrency());
-  std::string Log = BuildDir + "-configure.log";
-  if (run(Cfg + " > " + quote(Log) + " 2>&1")) {
-    run("cat " + quote(Log));
-    return Fail("configuring the package failed");
+  // Until commit() the previous package is kept aside; every failure from
+  // here on puts it back.
+  auto Abandon = [&](const std::string &Msg) {
+    Dir.rollback();
+    return Fail(Msg + "; the previous contents of '" + Out + "' are kept");
+  };
+  if (Build) {
+    if (RuntimeDir.empty())
+      RuntimeDir = ILK_RUNTIME_CMAKE_DIR;
+    std::string BuildDir = (std::filesystem::path(Dir.path()) / "build").string();
+    std::string CTest = "ctest";
+    size_t Slash = CMake.rfind('/');
+    if (Slash != std::string::npos)
+      CTest = CMake.substr(0, Slash + 1) + "ctest";
+    std::vector<std::string> Cfg = {CMake, "-S", Dir.path(), "-B", BuildDir,
+                                    "-DCMAKE_BUILD_TYPE=Release",
+                                    "-D" + PkgName + "_BUILD_TESTS=ON"};
+    if (std::filesystem::exists(RuntimeDir))
+      Cfg.push_back("-Dilk-runtime_DIR=" + RuntimeDir);
+    Cfg.insert(Cfg.end(), CMakeArgs.begin(), CMakeArgs.end());
+    unsigned Jobs = std::max(1u, std::thread::hardware_concurrency());
+    struct Step {
+      std::vector<std::string> Args;
+      std::string Log, What;
+    } Steps[] = {
+        {Cfg, BuildDir + "-configure.log", "configuring the package"},
+        {{CMake, "--build", BuildDir, "-j", std::to_string(Jobs)},
+         "",
+         "building the package"},
+        {{CTest, "--test-dir", BuildDir, "--output-on-failure"},
+         "",
+         "running the package's tests"}};
+    for (const Step &S : Steps) {
+      std::cout << "ilkc: " << sys::formatCommandLine(S.Args)
+                << (S.Log.empty() ? "" : " > " + S.Log) << std::endl;
+      sys::ProgramResult R = sys::runProgram(S.Args, S.Log);
+      if (int Sig = sys::interrupted()) {
+        Dir.rollback();
+        std::cerr << "ilkc: interrupted; the previous contents of '" << Out
+                  << "' are kept\n";
+        sys::exitForSignal(Sig);
+      }
+      if (R.succeeded())
+        continue;
+      if (!S.Log.empty()) {
+        std::ifstream In(S.Log);
+        if (In)
+          std::cout << In.rdbuf() << std::flush;
+      }
+      if (!R.Started)
+        return Abandon(S.What + " failed: " + R.Error);
+      return Abandon(S.What + " failed (" +
+                     (R.Signal ? "killed by signal " + std::to_string(R.Signal)
+                               : "exit code " + std::to_string(R.ExitCode)) +
+                     ")");
+    }
   }
-  if (run("cmake --build " + quote(BuildDir) + " -j " + std::to_string(Jobs)))
-    return Fail("building the package failed");
-  if (run("ctest --test-dir " + quote(BuildDir) + " --output-on-failure"))
-    return Fail("the package's tests failed");
+  if (!EmitILK.empty() &&
+      !writeOutputFile(EmitILK, printModuleToString(*M, SM), Err))
+    return Abandon(Err);
+  Dir.commit();
   return 0;
+}
+
+int main(int Argc, char **Argv) {
+  return runTool("ilkc", Argc, Argv, toolMain);
 }

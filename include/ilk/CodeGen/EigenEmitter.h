@@ -12,6 +12,7 @@
 
 #include "ilk/IR/IR.h"
 #include "ilk/Support/Diagnostics.h"
+#include "ilk/Support/PackageDirectory.h"
 
 #include <map>
 #include <string>
@@ -43,19 +44,12 @@ extern const char *const TrigOptionHelp;
 /// The help text of the --namespace option.
 extern const char *const NamespaceOptionHelp;
 
-/// The generated files, by path relative to the package directory.
-using FileMap = std::map<std::string, std::string>;
-
 /// Emits the package of \p M into \p Files. Reports untranslatable ops with
-/// their locations and returns failure.
+/// their locations and returns failure. \p PackageName, when given, receives
+/// the CMake package name (`ilk_<robot>`).
 LogicalResult emitEigenPackage(const Module &M, DiagEngine &Diags,
-                               const EigenOptions &Opts, FileMap &Files);
-
-/// Writes \p Files into directory \p Dir so that it is never half written:
-/// everything goes to a temporary sibling directory first, which then
-/// replaces \p Dir.
-bool writeDirectoryAtomically(const std::string &Dir, const FileMap &Files,
-                              std::string &Error);
+                               const EigenOptions &Opts, FileMap &Files,
+                               std::string *PackageName = nullptr);
 
 } // namespace ilk
 

@@ -118,6 +118,22 @@ public:
   /// Where diagnostics are printed when no handler is set (default stderr).
   void setOutput(std::ostream *OS) { Out = OS; }
 
+  /// Printed errors stop after this many (0: no limit); the rest are
+  /// counted, not shown. Diagnostics routed to a handler are never limited.
+  void setErrorLimit(unsigned N) { ErrorLimit = N; }
+  /// The limit new engines start with (the tools' --error-limit).
+  static void setDefaultErrorLimit(unsigned N);
+  static constexpr unsigned DefaultErrorLimit = 20;
+
+  /// The tool name printed before diagnostics without a location
+  /// ("ilkc: error: cannot open ..."); empty for none.
+  static void setToolName(std::string Name);
+  static const std::string &getToolName();
+
+  /// The longest source line shown under a diagnostic, in bytes; longer
+  /// lines are cut around the column.
+  static constexpr size_t MaxShownLine = 240;
+
 private:
   void printOne(std::ostream &OS, const Diagnostic &D);
 
@@ -125,6 +141,8 @@ private:
   Handler Custom;
   std::ostream *Out;
   unsigned NumErrors = 0;
+  unsigned ErrorLimit;
+  bool LimitReported = false;
 };
 
 /// Implements --verify-diagnostics: collects the diagnostics of a run and

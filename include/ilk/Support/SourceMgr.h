@@ -80,15 +80,15 @@ private:
   std::vector<uint32_t> Loaded;
 };
 
-/// Reads a whole file ("-" = stdin). Returns false and sets \p Error on
+/// The largest input file ILK reads (256 MiB): more is certainly not a robot
+/// model, a query or an ILK module, and reading on would exhaust memory
+/// (`ilk-opt /dev/zero`).
+constexpr size_t MaxInputBytes = size_t(256) << 20;
+
+/// Reads a whole file ("-" = stdin, which can be read once per process).
+/// A UTF-8 byte-order mark is dropped. Returns false and sets \p Error on
 /// failure.
 bool readFile(const std::string &Path, std::string &Out, std::string &Error);
-
-/// Writes \p Data to \p Path atomically: a temporary file in the same
-/// directory is written and renamed, so the destination is never left half
-/// written. "-" writes to standard output.
-bool writeFileAtomically(const std::string &Path, std::string_view Data,
-                         std::string &Error);
 
 } // namespace ilk
 
