@@ -57,8 +57,11 @@ void Module::ensureIndex() const {
   }
   if (IndexedJoints != Joints.size()) {
     JointIndex.clear();
-    for (size_t I = 0; I < Joints.size(); ++I)
+    NumDofs = 0;
+    for (size_t I = 0; I < Joints.size(); ++I) {
       JointIndex.emplace(Joints[I].Name, int(I));
+      NumDofs = std::max(NumDofs, Joints[I].Coord + 1);
+    }
     IndexedJoints = Joints.size();
   }
 }
@@ -88,8 +91,6 @@ Function *Module::findFunction(Symbol S) const {
 }
 
 uint32_t Module::getNumDofs() const {
-  uint32_t N = 0;
-  for (const Joint &J : Joints)
-    N = std::max(N, J.Coord + 1);
-  return N;
+  ensureIndex();
+  return NumDofs;
 }

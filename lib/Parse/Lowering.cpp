@@ -379,7 +379,39 @@ void Lowering::buildFacts() {
   G = std::make_unique<FrameGraph>(*IM);
 }
 
+/// What frame \p F of \p RM is, for messages.
+static std::string describeFrame(const RobotModel &RM, int F) {
+  const ModelFrame &MF = RM.Frames[F];
+  switch (MF.K) {
+  case ModelFrame::LinkFrame:
+    return "the frame '" + MF.Name + "' of link '" + RM.Links[MF.Link].Name +
+           "'";
+  case ModelFrame::JointFrame:
+    return "the frame '" + MF.Name + "' of joint '" +
+           RM.Joints[MF.Joint].Name + "'";
+  case ModelFrame::User:
+    return "the user frame '" + MF.Name + "' of link '" +
+           RM.Links[MF.Link].Name + "'";
+  }
+  return "'" + MF.Name + "'";
+}
+
 bool Lowering::resolve(const FrameRef &R, int &Out) {
+  std::vector<int> Amb = RM.findAmbiguous(R.Name);
+  if (!Amb.empty()) {
+    auto E = Diags.error(R.Loc);
+    E << "frame name '" << R.Name << "' is ambiguous in robot '" << RM.Name
+      << "': it could be";
+    for (size_t I = 0; I < Amb.size(); ++I)
+      E << (I ? (I + 1 == Amb.size() ? " or " : ", ") : " ")
+        << describeFrame(RM, Amb[I]);
+    E << "; use a frame's full name, or rename one of them";
+    for (int F : Amb)
+      E.attachNote(RM.Frames[F].Loc) << "'" << RM.Frames[F].Name
+                                     << "' is defined here";
+    Ok = false;
+    return false;
+  }
   int MF = RM.findFrame(R.Name);
   if (MF < 0) {
     auto E = Diags.error(R.Loc);

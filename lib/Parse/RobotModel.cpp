@@ -75,12 +75,7 @@ int RobotModel::findJoint(const std::string &N) const {
   return -1;
 }
 
-unsigned RobotModel::getNumDofs() const {
-  int N = 0;
-  for (const ModelJoint &J : Joints)
-    N = std::max(N, J.Coord + 1);
-  return unsigned(N);
-}
+unsigned RobotModel::getNumDofs() const { return NumDofs; }
 
 std::vector<int> RobotModel::getCoordJoints() const {
   std::vector<int> Out(getNumDofs(), -1);
@@ -92,25 +87,20 @@ std::vector<int> RobotModel::getCoordJoints() const {
 
 bool RobotModel::computeFrames(DiagEngine *Diags) {
   Frames.clear();
+  Shadowed.clear();
   bool Fr = Source == Format::KinDSL;
-  auto Prefixed = [&](const std::string &N) { return "fr_" + N; };
+  auto Spelled = [&](const std::string &N) { return Fr ? "fr_" + N : N; };
   std::unordered_map<std::string, int> Taken;
+  // Link frames first, then user frames (their names are the user's), then
+  // joint frames, which take the first free one of <j>, j_<j>, j_<j>_2, ...
+  // so that no two frames share a name whatever the model calls things. The
+  // Frames vector keeps the order links, joints, user frames.
+  std::vector<ModelFrame> LinkFs, JointFs, UserFs;
   for (size_t L = 0; L < Links.size(); ++L) {
-    ModelFrame F{ModelFrame::LinkFrame, Fr ? Prefixed(Links[L].Name)
-                                          : Links[L].Name,
-                 {}, int(L), -1, -1, Links[L].Loc};
-    Taken[F.Name] = int(Frames.size());
-    Frames.push_back(F);
-  }
-  for (size_t J = 0; J < Joints.size(); ++J) {
-    std::string Base = Joints[J].Name;
-    std::string Name = Fr ? Prefixed(Base) : Base;
-    if (Taken.count(Name))
-      Name = Fr ? Prefixed("j_" + Base) : "j_" + Base;
-    ModelFrame F{ModelFrame::JointFrame, Name, {}, -1, int(J), -1,
-                 Joints[J].Loc};
-    Taken[F.Name] = int(Frames.size());
-    Frames.push_back(F);
+    ModelFrame F{ModelFrame::LinkFrame, Spelled(Links[L].Name), {}, int(L),
+                 -1, -1, Links[L].Loc};
+    Taken.emplace(F.Name, int(LinkFs.size()));
+    LinkFs.push_back(F);
   }
   bool Ok = true;
   for (size_t L = 0; L < Links.size(); ++L)
@@ -122,16 +112,31 @@ bool RobotModel::computeFrames(DiagEngine *Diags) {
         if (Diags) {
           auto E = Diags->error(UF.Loc);
           E << "frame name '" << UF.Name << "' is already taken";
-          E.attachNote(Frames[It->second].Loc) << "by this definition";
+          const ModelFrame &By = It->second < int(LinkFs.size())
+                                     ? LinkFs[It->second]
+                                     : UserFs[It->second - LinkFs.size()];
+          E.attachNote(By.Loc) << "by this definition";
         }
         continue;
       }
-      ModelFrame F{ModelFrame::User, UF.Name, {}, int(L), -1, int(U), UF.Loc};
-      Taken[F.Name] = int(Frames.size());
-      Frames.push_back(F);
+      Taken.emplace(UF.Name, int(LinkFs.size() + UserFs.size()));
+      UserFs.push_back(
+          ModelFrame{ModelFrame::User, UF.Name, {}, int(L), -1, int(U), UF.Loc});
     }
+  for (size_t J = 0; J < Joints.size(); ++J) {
+    const std::string &Base = Joints[J].Name;
+    std::string Name = Spelled(Base);
+    for (unsigned K = 1; Taken.count(Name); ++K)
+      Name = Spelled("j_" + Base + (K > 1 ? "_" + std::to_string(K) : ""));
+    Taken.emplace(Name, -1);
+    JointFs.push_back(
+        ModelFrame{ModelFrame::JointFrame, Name, {}, -1, int(J), -1, Joints[J].Loc});
+  }
+  for (auto *V : {&LinkFs, &JointFs, &UserFs})
+    Frames.insert(Frames.end(), V->begin(), V->end());
   // Alternative spellings: bare names for fr_ frames, fr_ names for bare
-  // ones; an alias that is ambiguous or shadows a name is dropped.
+  // ones. One that two frames would share, or that is another frame's name,
+  // is dropped and remembered, so that a query using it hears why.
   std::unordered_map<std::string, int> AliasCount;
   std::vector<std::pair<int, std::string>> Cands;
   for (size_t I = 0; I < Frames.size(); ++I) {
@@ -140,16 +145,37 @@ bool RobotModel::computeFrames(DiagEngine *Diags) {
       continue;
     std::string Bare = F.K == ModelFrame::LinkFrame ? Links[F.Link].Name
                                                     : Joints[F.Joint].Name;
-    std::string Alt = Fr ? Bare : Prefixed(Bare);
+    std::string Alt = Fr ? Bare : "fr_" + Bare;
     if (Alt != F.Name)
       Cands.push_back({int(I), Alt});
   }
   for (auto &[I, A] : Cands)
     ++AliasCount[A];
-  for (auto &[I, A] : Cands)
+  for (auto &[I, A] : Cands) {
     if (AliasCount[A] == 1 && !Taken.count(A))
       Frames[I].Aliases.push_back(A);
+    else
+      Shadowed.push_back({A, I});
+  }
+  NumDofs = 0;
+  for (const ModelJoint &J : Joints)
+    NumDofs = std::max(NumDofs, unsigned(J.Coord + 1));
   return Ok;
+}
+
+std::vector<int> RobotModel::findAmbiguous(const std::string &N) const {
+  std::vector<int> Out;
+  for (const auto &[A, F] : Shadowed)
+    if (A == N)
+      Out.push_back(F);
+  if (Out.empty())
+    return Out;
+  for (size_t I = 0; I < Frames.size(); ++I)
+    if (Frames[I].Name == N)
+      Out.insert(Out.begin(), int(I));
+  if (Out.size() < 2)
+    Out.clear();
+  return Out;
 }
 
 int RobotModel::findFrame(const std::string &N) const {

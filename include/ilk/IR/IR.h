@@ -141,15 +141,18 @@ public:
   int findFrame(Symbol S) const;
   int findJoint(Symbol S) const;
   Function *findFunction(Symbol S) const;
-  /// Number of joint coordinates: one more than the largest coordinate.
+  /// Number of joint coordinates: one more than the largest coordinate
+  /// (cached with the name index).
   uint32_t getNumDofs() const;
-  /// Rebuilds the name lookup tables after Frames/Joints were edited.
+  /// Rebuilds the name lookup tables (and the coordinate count) after
+  /// Frames/Joints were edited.
   void reindex();
 
 private:
   SymbolTable *Syms;
   mutable std::unordered_map<Symbol, int> FrameIndex, JointIndex;
   mutable size_t IndexedFrames = ~size_t(0), IndexedJoints = ~size_t(0);
+  mutable uint32_t NumDofs = 0;
   void ensureIndex() const;
 };
 

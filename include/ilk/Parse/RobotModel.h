@@ -103,19 +103,33 @@ struct RobotModel {
   std::vector<ModelJoint> Joints;
   std::vector<ModelFrame> Frames; ///< filled by computeFrames()
 
+private:
+  unsigned NumDofs = 0;
+  /// Spellings dropped as aliases because they were ambiguous: (spelling,
+  /// frame that would have had it).
+  std::vector<std::pair<std::string, int>> Shadowed;
+
+public:
+
   int findLink(const std::string &N) const;
   int findJoint(const std::string &N) const;
-  /// Number of joint-state coordinates.
+  /// Number of joint-state coordinates (computed by computeFrames, which
+  /// every front end calls last).
   unsigned getNumDofs() const;
   /// Joints in coordinate order (the layout of q).
   std::vector<int> getCoordJoints() const;
   /// Names every frame: KinDSL models name link and joint frames `fr_<x>`
   /// (bare names accepted too), URDF models by the bare link and joint names
-  /// (`fr_<x>` accepted); a joint frame whose name a link frame already has
-  /// becomes `j_<joint>`. Reports user frames whose names collide.
+  /// (`fr_<x>` accepted); a joint frame whose name is taken becomes
+  /// `j_<joint>`, then `j_<joint>_2`, ... until it is unique. Reports user
+  /// frames whose names collide. Also counts the coordinates.
   bool computeFrames(DiagEngine *Diags);
   /// Looks up a frame by name or alias; -1 if none.
   int findFrame(const std::string &N) const;
+  /// When \p N could mean several frames (a name that is also another
+  /// frame's bare spelling, or a spelling two frames share), those frames,
+  /// the one findFrame picks first; else empty.
+  std::vector<int> findAmbiguous(const std::string &N) const;
   /// Every accepted frame spelling, for suggestions.
   std::vector<std::string> getFrameSpellings() const;
 };
