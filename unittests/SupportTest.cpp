@@ -25,7 +25,9 @@ TEST(Format, ShortestDoubleRoundTrips) {
     EXPECT_EQ(std::memcmp(&V, &*Back, sizeof(V)), 0) << S;
   }
   EXPECT_EQ(formatDouble(0.13585), "0.13585");
-  EXPECT_EQ(formatDouble(-0.0), "-0");
+  EXPECT_EQ(formatDouble(-0.0), "-0"); // ILK text keeps the sign of zero
+  EXPECT_EQ(formatNumber(-0.0), "0");  // people's text does not
+  EXPECT_EQ(formatNumber(-1.5), "-1.5");
   EXPECT_EQ(formatDouble(1.0), "1");
 }
 

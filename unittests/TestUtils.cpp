@@ -351,10 +351,25 @@ std::string RandomModule::build() {
     JointInfo J{"j" + std::to_string(L), G() % 3 != 0, 0};
     bool Mimic = Dofs > 0 && G() % 5 == 0;
     J.Coord = Mimic ? int(G() % Dofs) : Dofs++;
+    // Random unit axes, coordinate axes, and coordinate axes with a small
+    // component beside an exact +-1 (unit within the verifier's 1e-9: the
+    // lowering used to drop the small component).
     Eigen::Vector3d Axis(uni(G, -1, 1), uni(G, -1, 1), uni(G, -1, 1));
-    if (G() % 2)
-      Axis = Eigen::Vector3d::UnitZ();
     Axis.normalize();
+    int K = int(G() % 3);
+    switch (G() % 4) {
+    case 0:
+      Axis = Eigen::Vector3d::Zero();
+      Axis[K] = G() % 2 ? 1 : -1;
+      break;
+    case 1:
+      Axis = Eigen::Vector3d::Zero();
+      Axis[K] = G() % 2 ? 1 : -1;
+      Axis[(K + 1 + G() % 2) % 3] = uni(G, -3e-5, 3e-5);
+      break;
+    default:
+      break;
+    }
     Facts << "  joint @" << J.Name << (J.Revolute ? " revolute" : " prismatic")
           << " coord " << J.Coord;
     if (Mimic)

@@ -396,13 +396,14 @@ std::string PackageWriter::mainTest(const EigenModel::Solver &S) {
      << "  std::printf(\"%s:\\n\", Name);\n"
      << "  for (int R = 0; R < X.rows(); ++R) {\n    std::printf(\" \");\n"
      << "    for (int C = 0; C < X.cols(); ++C)\n"
-     << "      std::printf(\" %.17g\", X(R, C));\n    std::printf(\"\\n\");\n  }\n}\n";
+     << "      std::printf(\" %.17g\", X(R, C) + 0.0); // -0 prints as 0\n"
+     << "    std::printf(\"\\n\");\n  }\n}\n";
   bool Scalars = false;
   for (const FuncOutput &O : S.F->Outputs)
     Scalars |= O.Ty.isF64();
   if (Scalars)
     OS << "static void print(const char *Name, double X) {\n"
-       << "  std::printf(\"%s:\\n  %.17g\\n\", Name, X);\n}\n";
+       << "  std::printf(\"%s:\\n  %.17g\\n\", Name, X + 0.0);\n}\n";
   OS << "\nint main(int argc, char **argv) {\n"
      << "  joint_state in[" << N << "];\n"
      << "  for (int I = 0; I < " << N << "; ++I) {\n    in[I].setZero();\n"
@@ -610,14 +611,14 @@ std::string PackageWriter::reference(const EigenModel::Solver &S) {
       return "";
     std::string Line;
     for (unsigned I = 0; I < E.Dofs; ++I)
-      Line += formatDouble(Q(I)) + " ";
+      Line += formatNumber(Q(I)) + " ";
     for (size_t K = 0; K < Out.size(); ++K) {
       if (!F.Outputs[K].Ty.isPose())
         continue;
       for (int I = 0; I < 3; ++I)
-        Line += formatDouble(Out[K](I, 3)) + " ";
+        Line += formatNumber(Out[K](I, 3)) + " ";
       for (int I = 0; I < 9; ++I)
-        Line += formatDouble(Out[K](I / 3, I % 3)) + " ";
+        Line += formatNumber(Out[K](I / 3, I % 3)) + " ";
     }
     Line.pop_back();
     OS << Line << "\n";

@@ -27,7 +27,7 @@ static std::string quoted(const std::string &S) {
 }
 
 static std::string vec(const Eigen::Vector3d &V) {
-  auto N = [](double X) { return formatDouble(std::abs(X) < 1e-15 ? 0.0 : X); };
+  auto N = [](double X) { return formatNumber(std::abs(X) < 1e-15 ? 0.0 : X); };
   return "(" + N(V(0)) + ", " + N(V(1)) + ", " + N(V(2)) + ")";
 }
 
@@ -66,9 +66,9 @@ std::string ilk::writeModelDot(const RobotModel &M) {
     if (J.Coord >= 0)
       Label += "\nq[" + std::to_string(J.Coord) + "]";
     if (J.MimicOf >= 0)
-      Label += "\n= " + formatDouble(J.MimicMultiplier) + " q[" +
+      Label += "\n= " + formatNumber(J.MimicMultiplier) + " q[" +
                std::to_string(M.Joints[J.MimicOf].Coord) + "] + " +
-               formatDouble(J.MimicOffset);
+               formatNumber(J.MimicOffset);
     OS << "  L" << J.Parent << " -> L" << J.Child << " [label=" << quoted(Label)
        << (J.Kind == ModelJointKind::Fixed ? ", style=bold, color=gray40" : "")
        << "];\n";
@@ -108,7 +108,7 @@ std::string ilk::writeFunctionDot(const Module &Mod, const Function &F) {
       for (int64_t X : O.Ints)
         Label += " " + std::to_string(X);
       if (O.Kind == OpKind::Const && O.Nums.size() == 1)
-        Label += " " + formatDouble(O.Nums[0]);
+        Label += " " + formatNumber(O.Nums[0]);
       Label += "\n" + typeToString(O.getType(), Syms);
     }
     OS << "  " << N << " [shape="

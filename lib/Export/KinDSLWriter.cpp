@@ -16,6 +16,8 @@
 #include "ilk/Export/ModelExport.h"
 #include "ilk/Support/Format.h"
 
+#include <cassert>
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <map>
@@ -97,7 +99,10 @@ Body lumped(const std::vector<Body> &Bs) {
   return Sum;
 }
 
+/// A number as KinDSL text. Import bounds every value
+/// (RobotModel::checkValues), so what is derived from them is finite.
 std::string num(double X) {
+  assert(std::isfinite(X) && "exporting a non-finite number");
   if (std::abs(X) < 1e-15)
     return "0.0";
   std::string S = formatDouble(X);

@@ -3,7 +3,8 @@
 // KinDSL -> URDF as robot-model-tools' exporter does it (reference report
 // §6.2), without its arbitrary limits: the inertia moves to the centre of
 // mass (parallel axes) with the products' signs flipped back, user frames
-// become links attached by fixed joints named `<frame>_fixed`, joint
+// become links attached by fixed joints named `<frame>_fixed` (a suffix _2,
+// _3, ... where a name is taken), joint
 // rotations are written as extrinsic roll-pitch-yaw. Joints are written in
 // coordinate order, so reading the file back numbers them the same way.
 //
@@ -12,6 +13,10 @@
 #include "ilk/Support/Format.h"
 
 #include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <map>
+#include <set>
 #include <sstream>
 
 using namespace ilk;
@@ -30,11 +35,16 @@ static std::string xmlEscape(const std::string &S) {
   return Out;
 }
 
+/// A number as URDF text; round-off below 1e-15 prints as 0 so files stay
+/// readable. Import bounds every value (RobotModel::checkValues), so what is
+/// derived from them is finite.
+static std::string num(double X) {
+  assert(std::isfinite(X) && "exporting a non-finite number");
+  return formatDouble(std::abs(X) < 1e-15 ? 0.0 : X);
+}
+
 static std::string three(const Eigen::Vector3d &V) {
-  // Round-off below 1e-15 prints as 0 so files stay readable.
-  auto Clean = [](double X) { return std::abs(X) < 1e-15 ? 0.0 : X; };
-  return formatDouble(Clean(V(0))) + " " + formatDouble(Clean(V(1))) + " " +
-         formatDouble(Clean(V(2)));
+  return num(V(0)) + " " + num(V(1)) + " " + num(V(2));
 }
 
 static std::string origin(const RigidPose &P) {
@@ -69,7 +79,7 @@ static void writeInertial(std::ostream &OS, const Link &L) {
   RigidPose At;
   At.R = Ref.R;
   At.P = Ref.P + Ref.R * C;
-  auto N = [](double X) { return formatDouble(std::abs(X) < 1e-15 ? 0.0 : X); };
+  auto N = num;
   OS << "    <inertial>\n      " << origin(At) << "\n      <mass value=\""
      << N(I.Mass) << "\"/>\n      <inertia ixx=\"" << N(Ic(0, 0)) << "\" ixy=\""
      << N(Ic(0, 1)) << "\" ixz=\"" << N(Ic(0, 2)) << "\" iyy=\"" << N(Ic(1, 1))
@@ -78,6 +88,26 @@ static void writeInertial(std::ostream &OS, const Link &L) {
 }
 
 std::string ilk::writeURDF(const RobotModel &M) {
+  // User frames become links and fixed joints; their names must not clash
+  // with the model's links and joints (URDF has one namespace for each).
+  std::set<std::string> LinkNames, JointNames;
+  for (const Link &L : M.Links)
+    LinkNames.insert(L.Name);
+  for (const ModelJoint &J : M.Joints)
+    JointNames.insert(J.Name);
+  auto Unique = [](std::set<std::string> &Taken, const std::string &Want) {
+    std::string N = Want;
+    for (unsigned K = 2; Taken.count(N); ++K)
+      N = Want + "_" + std::to_string(K);
+    Taken.insert(N);
+    return N;
+  };
+  std::map<const UserFrame *, std::pair<std::string, std::string>> FrameNames;
+  for (const Link &L : M.Links)
+    for (const UserFrame &F : L.Frames) {
+      std::string LN = Unique(LinkNames, F.Name);
+      FrameNames[&F] = {LN, Unique(JointNames, LN + "_fixed")};
+    }
   std::ostringstream OS;
   OS << "<?xml version=\"1.0\"?>\n<!-- Written by ILK from robot '"
      << xmlEscape(M.Name) << "'. -->\n<robot name=\"" << xmlEscape(M.Name)
@@ -92,7 +122,7 @@ std::string ilk::writeURDF(const RobotModel &M) {
       OS << "  </link>\n";
     }
     for (const UserFrame &F : L.Frames)
-      OS << "  <link name=\"" << xmlEscape(F.Name) << "\"/>\n";
+      OS << "  <link name=\"" << xmlEscape(FrameNames[&F].first) << "\"/>\n";
   }
   // Moving joints in coordinate order, then fixed and mimic ones.
   std::vector<int> Order;
@@ -120,22 +150,23 @@ std::string ilk::writeURDF(const RobotModel &M) {
       // Without lower/upper, ILK reads a prismatic joint back as unlimited.
       OS << "    <limit";
       if (J.HasLimits)
-        OS << " lower=\"" << formatDouble(J.Lower) << "\" upper=\""
-           << formatDouble(J.Upper) << "\"";
-      OS << " effort=\"" << formatDouble(J.Effort) << "\" velocity=\""
-         << formatDouble(J.Velocity) << "\"/>\n";
+        OS << " lower=\"" << num(J.Lower) << "\" upper=\"" << num(J.Upper)
+           << "\"";
+      OS << " effort=\"" << num(J.Effort) << "\" velocity=\""
+         << num(J.Velocity) << "\"/>\n";
     }
     if (J.MimicOf >= 0)
       OS << "    <mimic joint=\"" << xmlEscape(M.Joints[J.MimicOf].Name)
-         << "\" multiplier=\"" << formatDouble(J.MimicMultiplier)
-         << "\" offset=\"" << formatDouble(J.MimicOffset) << "\"/>\n";
+         << "\" multiplier=\"" << num(J.MimicMultiplier) << "\" offset=\""
+         << num(J.MimicOffset) << "\"/>\n";
     OS << "  </joint>\n";
   }
   for (const Link &L : M.Links)
     for (const UserFrame &F : L.Frames)
-      OS << "  <joint name=\"" << xmlEscape(F.Name + "_fixed")
+      OS << "  <joint name=\"" << xmlEscape(FrameNames[&F].second)
          << "\" type=\"fixed\">\n    <parent link=\"" << xmlEscape(L.Name)
-         << "\"/>\n    <child link=\"" << xmlEscape(F.Name) << "\"/>\n    "
+         << "\"/>\n    <child link=\"" << xmlEscape(FrameNames[&F].first)
+         << "\"/>\n    "
          << origin(F.Pose) << "\n  </joint>\n";
   OS << "</robot>\n";
   return OS.str();

@@ -228,13 +228,15 @@ bool Evaluator::evalOp(const Op &O, const std::vector<const RtValue *> &Ops,
     Matrix3d R = Matrix3d::Identity();
     Vector3d P = Vector3d::Zero();
     if (J->Kind == JointKind::Revolute) {
-      // Rodrigues with exact trigonometry, so axis-aligned zero angles stay
-      // exact.
+      // Rodrigues as c I + s [a]x + (1 - c) a a^T, the form lower-to-scalar
+      // and the runtime use (the axis is unit only within the verifier's
+      // 1e-9, and I + s K + (1 - c) K^2 differs from it by (1 - c)(1 - |a|^2)),
+      // with exact trigonometry, so axis-aligned zero angles stay exact.
       Vector3d A = axisOf(*J);
       double C = exactCos(Q), Sn = exactSin(Q);
       Matrix3d K;
       K << 0, -A.z(), A.y(), A.z(), 0, -A.x(), -A.y(), A.x(), 0;
-      R = Matrix3d::Identity() + Sn * K + (1 - C) * K * K;
+      R = C * Matrix3d::Identity() + Sn * K + (1 - C) * (A * A.transpose());
     } else {
       P = axisOf(*J) * Q;
     }

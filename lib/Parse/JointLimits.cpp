@@ -111,10 +111,10 @@ bool LimitsReader::entry(const YAML::Node &Name, const YAML::Node &Body) {
     return fail(Name, "joint '" + J + "' needs both lower_pos and upper_pos, "
                       "or neither");
   if (Has[0] && V[0] > V[1])
-    return fail(Body["lower_pos"], "lower_pos " + formatDouble(V[0]) +
+    return fail(Body["lower_pos"], "lower_pos " + formatNumber(V[0]) +
                                        " of joint '" + J +
                                        "' is above its upper_pos " +
-                                       formatDouble(V[1]));
+                                       formatNumber(V[1]));
   if (Has[0]) {
     MJ.HasLimits = true;
     MJ.Lower = V[0];

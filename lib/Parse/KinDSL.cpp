@@ -809,6 +809,7 @@ bool KinDSLParser::build(RobotModel &M) {
       InertiaSpec &I = L.Inertia;
       I.Present = true;
       I.Loc = RL.Inertia.Loc;
+      I.MassLoc = RL.Inertia.Mass->Loc;
       double C[3], Mo[6];
       if (!evaluate(*RL.Inertia.Mass, I.Mass) || !evalVec3(*RL.Inertia.CoM, C))
         return false;
@@ -818,10 +819,6 @@ bool KinDSLParser::build(RobotModel &M) {
       I.CoM = Eigen::Vector3d(C[0], C[1], C[2]);
       I.Ix = Mo[0], I.Iy = Mo[1], I.Iz = Mo[2];
       I.Ixy = Mo[3], I.Ixz = Mo[4], I.Iyz = Mo[5];
-      if (I.Mass < 0)
-        Err(RL.Inertia.Mass->Loc) << "mass of link '" << RL.Name
-                                  << "' must not be negative, but is "
-                                  << I.Mass;
       if (!RL.Inertia.RefFrame.empty()) {
         bool Found = false;
         for (const UserFrame &U : L.Frames)
@@ -1011,7 +1008,7 @@ bool KinDSLParser::build(RobotModel &M) {
   // The coordinate of a joint is the id of the link it moves, minus one.
   for (ModelJoint &J : M.Joints)
     J.Coord = M.Links[J.Child].Id - 1;
-  return M.computeFrames(&Diags) && Ok;
+  return M.checkValues(Diags) && M.computeFrames(&Diags) && Ok;
 }
 
 std::optional<RobotModel> ilk::parseKinDSL(SourceMgr &SM, DiagEngine &Diags,

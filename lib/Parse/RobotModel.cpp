@@ -1,8 +1,12 @@
 //===- RobotModel.cpp - A robot's links, joints and frames ----------------===//
 #include "ilk/Parse/RobotModel.h"
 #include "ilk/IR/Evaluator.h"
+#include "ilk/Support/Format.h"
+
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <cmath>
 #include <unordered_map>
 
 using namespace ilk;
@@ -160,6 +164,89 @@ bool RobotModel::computeFrames(DiagEngine *Diags) {
   NumDofs = 0;
   for (const ModelJoint &J : Joints)
     NumDofs = std::max(NumDofs, unsigned(J.Coord + 1));
+  return Ok;
+}
+
+bool RobotModel::checkValues(DiagEngine &Diags) {
+  bool Ok = true;
+  auto InRange = [](double V) { return std::fabs(V) <= MaxModelValue; };
+  auto Vec = [](const Eigen::Vector3d &V) {
+    return "(" + formatNumber(V[0]) + ", " + formatNumber(V[1]) + ", " +
+           formatNumber(V[2]) + ")";
+  };
+  auto OutOfRange = [&](Location L, const std::string &What) {
+    Ok = false;
+    Diags.error(L) << What << " is outside ILK's numeric range: values must "
+                   << "lie within +-" << MaxModelValue
+                   << " so that no kinematic quantity overflows";
+  };
+  auto CheckPose = [&](const RigidPose &P, Location L, const std::string &Of) {
+    if (!P.P.allFinite() || !InRange(P.P.cwiseAbs().maxCoeff()))
+      OutOfRange(L, "translation " + Vec(P.P) + " of " + Of);
+  };
+  for (const ModelJoint &J : Joints) {
+    CheckPose(J.Origin, J.Loc, "joint '" + J.Name + "'");
+    if (J.HasLimits && !(InRange(J.Lower) && InRange(J.Upper)))
+      OutOfRange(J.Loc, "limit [" + formatNumber(J.Lower) + ", " +
+                            formatNumber(J.Upper) + "] of joint '" + J.Name +
+                            "'");
+    if (J.MimicOf >= 0 &&
+        !(InRange(J.MimicMultiplier) && InRange(J.MimicOffset)))
+      OutOfRange(J.Loc, "mimic multiplier " +
+                            formatNumber(J.MimicMultiplier) + " or offset " +
+                            formatNumber(J.MimicOffset) + " of joint '" +
+                            J.Name + "'");
+  }
+  for (Link &L : Links) {
+    for (const UserFrame &U : L.Frames)
+      CheckPose(U.Pose, U.Loc, "frame '" + U.Name + "'");
+    InertiaSpec &I = L.Inertia;
+    if (!I.Present)
+      continue;
+    const double Moments[6] = {I.Ix, I.Iy, I.Iz, I.Ixy, I.Ixz, I.Iyz};
+    bool Finite = InRange(I.Mass) && I.CoM.allFinite() &&
+                  InRange(I.CoM.cwiseAbs().maxCoeff());
+    for (double M : Moments)
+      Finite &= std::fabs(M) <= MaxModelValue * MaxModelValue;
+    if (!Finite) {
+      OutOfRange(I.Loc, "the inertia of link '" + L.Name + "' (mass " +
+                            formatNumber(I.Mass) + ", centre of mass " +
+                            Vec(I.CoM) + ")");
+      continue;
+    }
+    if (I.Mass < 0) {
+      Ok = false;
+      Diags.error(I.MassLoc.isKnown() ? I.MassLoc : I.Loc)
+          << "mass of link '" << L.Name
+                         << "' must not be negative, but is " << I.Mass;
+      continue;
+    }
+    // The tensor about the centre of mass (parallel axes back from the
+    // reference point) must be positive semi-definite, or the exporters would
+    // write an inertia no simulator accepts. (Real URDFs break the triangle
+    // inequality of the principal moments by a few percent, TALOS's gripper
+    // motors among them; that is left to the simulators that care.)
+    Eigen::Matrix3d Io;
+    Io << I.Ix, -I.Ixy, -I.Ixz, -I.Ixy, I.Iy, -I.Iyz, -I.Ixz, -I.Iyz, I.Iz;
+    const Eigen::Vector3d &C = I.CoM;
+    Eigen::Matrix3d Ic =
+        Io - I.Mass * (C.squaredNorm() * Eigen::Matrix3d::Identity() -
+                       C * C.transpose());
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> ES(Ic, Eigen::EigenvaluesOnly);
+    Eigen::Vector3d P = ES.eigenvalues();
+    double Scale = std::max({1e-12, Io.cwiseAbs().maxCoeff(),
+                             I.Mass * C.squaredNorm()});
+    bool Valid = P.minCoeff() >= -1e-9 * Scale;
+    if (!Valid) {
+      Diags.warning(I.Loc)
+          << "the inertia of link '" << L.Name
+          << "' is not physically valid (principal moments about the centre "
+          << "of mass " << Vec(P) << " must not be negative); "
+          << "it is dropped: the kinematics do not use it, the exporters "
+          << "write none";
+      I = InertiaSpec();
+    }
+  }
   return Ok;
 }
 

@@ -18,6 +18,7 @@
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <unordered_map>
@@ -224,13 +225,20 @@ void URDFReader::readJoint(const TiXmlElement *E) {
   }
   if ((J.AxisElem = E->FirstChildElement("axis")) &&
       numbers(J.AxisElem, "xyz", 3, J.Axis) && J.Type != "fixed") {
-    double N = std::sqrt(J.Axis[0] * J.Axis[0] + J.Axis[1] * J.Axis[1] +
-                         J.Axis[2] * J.Axis[2]);
-    if (N < 1e-12)
+    // Scaled by the largest component first, so that neither 1e200 nor
+    // 1e-160 components overflow or underflow the norm.
+    double Big = std::max({std::fabs(J.Axis[0]), std::fabs(J.Axis[1]),
+                           std::fabs(J.Axis[2])});
+    if (Big == 0) {
       error(J.AxisElem) << "joint '" << J.Name << "' has a zero axis";
-    else
+    } else {
+      for (double &A : J.Axis)
+        A /= Big;
+      double N = std::sqrt(J.Axis[0] * J.Axis[0] + J.Axis[1] * J.Axis[1] +
+                           J.Axis[2] * J.Axis[2]);
       for (double &A : J.Axis)
         A /= N;
+    }
   }
   const TiXmlElement *Lim = E->FirstChildElement("limit");
   double Tmp[2];
@@ -406,7 +414,12 @@ bool URDFReader::build(const urdf::ModelInterface &U, RobotModel &M) {
         numbers(O, "xyz", 3, Xyz);
         numbers(O, "rpy", 3, Rpy);
       }
-      Lk.Inertia = inertiaOf(*UL->inertial, poseFromURDF(Xyz, Rpy), Lk.Loc);
+      const TiXmlElement *In = Links[L]->FirstChildElement("inertial");
+      const TiXmlElement *Mass = In ? In->FirstChildElement("mass") : nullptr;
+      Lk.Inertia = inertiaOf(*UL->inertial, poseFromURDF(Xyz, Rpy),
+                             In ? loc(In) : Lk.Loc);
+      if (Mass)
+        Lk.Inertia.MassLoc = loc(Mass);
     }
     LinkIndex[L] = int(M.Links.size());
     M.Links.push_back(Lk);
@@ -492,7 +505,7 @@ bool URDFReader::build(const urdf::ModelInterface &U, RobotModel &M) {
     M.Links[J.Parent].ChildJoints.push_back(int(&J - M.Joints.data()));
     M.Links[J.Child].ParentJoint = int(&J - M.Joints.data());
   }
-  return M.computeFrames(&Diags);
+  return M.checkValues(Diags) && M.computeFrames(&Diags);
 }
 
 std::optional<RobotModel> URDFReader::run() {

@@ -37,7 +37,8 @@ public:
   bool run();
 
 private:
-  // Scalar builders. They fold constants and x*0, x*1, x*-1, x+0, x-0, 0-x,
+  // Scalar builders. They fold constants (unless the result overflows,
+  // which constants may not) and x*0, x*1, x*-1, x+0, x-0, 0-x,
   // -(-x) and reuse an identical earlier op right away (the rules of
   // constant-fold and cse), so the naive expansion never materializes the
   // many ops the cleanup would delete: that keeps large robots fast.
@@ -117,7 +118,7 @@ Value *ScalarLowering::emit(OpKind K, std::vector<Value *> Ops) {
   bool CB = Ops.size() > 1 && constValue(Ops[1], B);
   switch (K) {
   case OpKind::Mul:
-    if (CA && CB)
+    if (CA && CB && std::isfinite(A * B))
       return cst(A * B);
     if ((CA && A == 0) || (CB && B == 0))
       return cst(0);
@@ -131,7 +132,7 @@ Value *ScalarLowering::emit(OpKind K, std::vector<Value *> Ops) {
       return emit(OpKind::Neg, {Ops[0]});
     break;
   case OpKind::Add:
-    if (CA && CB)
+    if (CA && CB && std::isfinite(A + B))
       return cst(A + B);
     if (CA && A == 0)
       return Ops[1];
@@ -139,7 +140,7 @@ Value *ScalarLowering::emit(OpKind K, std::vector<Value *> Ops) {
       return Ops[0];
     break;
   case OpKind::Sub:
-    if (CA && CB)
+    if (CA && CB && std::isfinite(A - B))
       return cst(A - B);
     if (CB && B == 0)
       return Ops[0];
@@ -429,9 +430,13 @@ bool ScalarLowering::lower(Op &O, Comps &Out) {
         P.push_back(mul(cst(A[I]), Q));
     } else {
       Value *Cq = emit(OpKind::Cos, {Q}), *Sq = emit(OpKind::Sin, {Q});
+      // Only an axis that is exactly a coordinate axis: the verifier accepts
+      // axes whose norm is 1 within 1e-9, so [0, 1, 1e-5] has a component
+      // of exactly 1 and a small one that must not be dropped.
       int Aligned = -1;
       for (int I = 0; I < 3; ++I)
-        if (std::fabs(A[I]) == 1.0)
+        if (std::fabs(A[I]) == 1.0 && A[(I + 1) % 3] == 0.0 &&
+            A[(I + 2) % 3] == 0.0)
           Aligned = I;
       if (Aligned >= 0) {
         // An elementary rotation: no (1 - c) terms that folding cannot

@@ -27,7 +27,7 @@ InFlightDiag::~InFlightDiag() {
 }
 
 InFlightDiag &InFlightDiag::operator<<(double V) {
-  Diag.Message += formatDouble(V);
+  Diag.Message += formatNumber(V);
   return *this;
 }
 

@@ -19,6 +19,10 @@ std::string ilk::formatDouble(double V) {
   return std::string(Buf, R.ptr);
 }
 
+std::string ilk::formatNumber(double V) {
+  return formatDouble(V == 0 ? 0.0 : V);
+}
+
 std::optional<double> ilk::parseDouble(std::string_view S) {
   if (S.empty())
     return std::nullopt;

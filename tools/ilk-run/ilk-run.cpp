@@ -104,7 +104,7 @@ static void printValue(std::ostream &OS, const RtValue &V) {
   for (int R = 0; R < V.rows(); ++R) {
     OS << " ";
     for (int C = 0; C < V.cols(); ++C)
-      OS << ' ' << formatDouble(V(R, C));
+      OS << ' ' << formatNumber(V(R, C));
     OS << '\n';
   }
 }
@@ -146,7 +146,7 @@ static bool comparePipeline(const Module &Before, const Module &After,
         }
     }
     std::cout << Before.str(FB.Name) << ": max relative difference "
-              << formatDouble(Worst) << " over " << Samples << " samples\n";
+              << formatNumber(Worst) << " over " << Samples << " samples\n";
     if (!(Worst <= Tol)) {
       Diags.error(FB.Loc) << "function @" << Before.str(FB.Name)
                           << " changed by the pipeline: relative difference "
@@ -226,9 +226,9 @@ static int compareDataset(const Module &M, const Function &F,
   }
   size_t Cmp = N * Poses;
   std::cout << "entries: " << N << "\nposition error: average "
-            << formatDouble(SumP / Cmp) << " max " << formatDouble(WorstP)
-            << " m\norientation error: average " << formatDouble(SumR / Cmp)
-            << " max " << formatDouble(WorstR) << " rad\n";
+            << formatNumber(SumP / Cmp) << " max " << formatNumber(WorstP)
+            << " m\norientation error: average " << formatNumber(SumR / Cmp)
+            << " max " << formatNumber(WorstR) << " rad\n";
   if (WorstP > MaxPos || WorstR > MaxRot) {
     std::cerr << "ilk-run: error: dataset entry " << WorstAt
               << " is off by more than the allowed " << MaxPos << " m / "

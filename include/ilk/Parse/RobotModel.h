@@ -46,6 +46,7 @@ struct InertiaSpec {
   double Ix = 0, Iy = 0, Iz = 0, Ixy = 0, Ixz = 0, Iyz = 0;
   std::string RefFrame;
   Location Loc;
+  Location MassLoc; ///< where the mass is written, if known
 };
 
 struct UserFrame {
@@ -93,6 +94,14 @@ struct ModelFrame {
   Location Loc;
 };
 
+/// ILK's numeric range for the numbers of a model: lengths (translations,
+/// centres of mass, prismatic limits), angles, mimic multipliers and offsets
+/// and masses lie within +-MaxModelValue. Kinematic constants are sums of
+/// products of at most one such number with unit-bounded factors, so within
+/// this range no compile-time value overflows (a model with translations of
+/// 1e308 made lower-to-scalar fold to infinity).
+constexpr double MaxModelValue = 1e12;
+
 struct RobotModel {
   enum class Format { KinDSL, URDF };
   std::string Name;
@@ -124,6 +133,10 @@ public:
   /// `j_<joint>`, then `j_<joint>_2`, ... until it is unique. Reports user
   /// frames whose names collide. Also counts the coordinates.
   bool computeFrames(DiagEngine *Diags);
+  /// Reports, located, every number outside +-MaxModelValue and every
+  /// inertia that is not physically valid (a warning: it is dropped, the
+  /// kinematics do not use it). False on errors.
+  bool checkValues(DiagEngine &Diags);
   /// Looks up a frame by name or alias; -1 if none.
   int findFrame(const std::string &N) const;
   /// When \p N could mean several frames (a name that is also another

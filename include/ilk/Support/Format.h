@@ -11,8 +11,13 @@
 namespace ilk {
 
 /// The shortest decimal text that reads back as exactly \p V ("0.13585",
-/// "1e-05", "-0"). Non-finite values print as "nan", "inf", "-inf".
+/// "1e-05", "-0"), for ILK text, whose constants keep the sign of zero.
+/// Non-finite values print as "nan", "inf", "-inf".
 std::string formatDouble(double V);
+
+/// The same for people (tool output, messages, exported models): -0 prints
+/// as "0", its sign meaning nothing there.
+std::string formatNumber(double V);
 
 /// Parses a complete decimal floating-point literal. Returns nullopt for
 /// malformed text and for values that overflow to infinity.

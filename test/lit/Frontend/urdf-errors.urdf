@@ -281,3 +281,52 @@ RUN: ilk-translate --import-urdf %s --split-input-file --verify-diagnostics -o %
   <link name="a"/>
   <joint name="f" type="fixed"><parent link="base"/><child link="a"/></joint>
 </robot>
+
+// -----
+
+<!-- Numbers outside ILK's range are rejected where they are, not by a pass
+     folding them to infinity. -->
+<robot name="r">
+  <link name="base"/>
+  <link name="a"/>
+  <!-- expected-error @+1 {{translation (1e+308, 0, 0) of joint 'j' is outside ILK's numeric range: values must lie within +-1e+12 so that no kinematic quantity overflows}} -->
+  <joint name="j" type="continuous">
+    <parent link="base"/><child link="a"/>
+    <origin xyz="1e308 0 0"/>
+  </joint>
+</robot>
+
+// -----
+
+<!-- A negative mass is an error (the KinDSL exporter wrote it, and ILK
+     then rejected the KinDSL). -->
+<robot name="r">
+  <link name="base"/>
+  <link name="a">
+    <inertial>
+      <!-- expected-error @+1 {{mass of link 'a' must not be negative, but is -2}} -->
+      <mass value="-2"/>
+      <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/>
+    </inertial>
+  </link>
+  <joint name="j" type="continuous">
+    <parent link="base"/><child link="a"/>
+  </joint>
+</robot>
+
+// -----
+
+<!-- An inertia tensor that is not positive semi-definite is dropped. -->
+<robot name="r">
+  <link name="base"/>
+  <link name="a">
+    <!-- expected-warning @+1 {{the inertia of link 'a' is not physically valid (principal moments about the centre of mass (-1, 1, 1) must not be negative); it is dropped}} -->
+    <inertial>
+      <mass value="2"/>
+      <inertia ixx="-1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/>
+    </inertial>
+  </link>
+  <joint name="j" type="continuous">
+    <parent link="base"/><child link="a"/>
+  </joint>
+</robot>
