@@ -438,8 +438,12 @@ std::string PackageWriter::cmpTest(const EigenModel::Solver &S) {
      << "  const char *Path = nullptr;\n  bool Text = false;\n  double Tol = -1;\n"
      << "  for (int I = 1; I < argc; ++I) {\n"
      << "    if (!std::strcmp(argv[I], \"--text\"))\n      Text = true;\n"
-     << "    else if (!std::strcmp(argv[I], \"--tolerance\") && I + 1 < argc)\n"
-     << "      Tol = std::atof(argv[++I]);\n    else\n      Path = argv[I];\n  }\n"
+     << "    else if (!std::strcmp(argv[I], \"--tolerance\") && I + 1 < argc) {\n"
+     << "      if (!ilk::parse_tolerance(argv[++I], Tol)) {\n"
+     << "        std::fprintf(stderr, \"" << S.Name
+     << "-cmp: --tolerance needs a number >= 0, not '%s'\\n\", argv[I]);\n"
+     << "        return 2;\n      }\n"
+     << "    } else\n      Path = argv[I];\n  }\n"
      << "  if (!Path) {\n    std::fprintf(stderr, \"usage: " << S.Name
      << "-cmp DATASET [--text] [--tolerance X]\\n\");\n    return 1;\n  }\n"
      << "  ilk::Dataset D;\n  if (!D.load(Path, Text, dofs_count + " << 12 * Poses.size()
@@ -482,7 +486,8 @@ std::string PackageWriter::cmpTest(const EigenModel::Solver &S) {
      << "  std::printf(\"" << S.Name << ": %zu entries\\n\", D.size());\n"
      << "  std::printf(\"position error: average %.3g max %.3g m\\n\", Pos.mean(), Pos.Max);\n"
      << "  std::printf(\"orientation error: average %.3g max %.3g rad\\n\", Rot.mean(), Rot.Max);\n"
-     << "  if (Tol >= 0 && (Pos.Max > Tol || Rot.Max > Tol)) {\n"
+     << "  // NaN fails too: a comparison with it is false.\n"
+     << "  if (Tol >= 0 && !(Pos.Max <= Tol && Rot.Max <= Tol)) {\n"
      << "    std::fprintf(stderr, \"" << S.Name << "-cmp: errors above %g\\n\", Tol);\n"
      << "    return 1;\n  }\n  return 0;\n}\n";
   return OS.str();

@@ -185,7 +185,12 @@ static int compareDataset(const Module &M, const Function &F,
   FunctionEvaluator FE(E, F);
   size_t N = Bytes.size() / Record;
   double SumP = 0, SumR = 0, WorstP = 0, WorstR = 0;
-  size_t WorstAt = 0;
+  size_t Bad = 0, FirstBad = 0;
+  // A NaN error is the worst there is: it sticks and it fails.
+  auto Worse = [](double E, double &Worst) {
+    if (std::isnan(E) || (!std::isnan(Worst) && E > Worst))
+      Worst = E;
+  };
   for (size_t I = 0; I < N; ++I) {
     const char *Rec = Bytes.data() + I * Record;
     auto At = [&](size_t K) {
@@ -203,6 +208,7 @@ static int compareDataset(const Module &M, const Function &F,
       return 1;
     }
     size_t K = Dofs;
+    bool EntryBad = false;
     for (size_t O = 0; O < Out.size(); ++O) {
       if (!F.Outputs[O].Ty.isPose())
         continue;
@@ -216,23 +222,27 @@ static int compareDataset(const Module &M, const Function &F,
       Eigen::Matrix3d D = R.transpose() * Out[O].topLeftCorner<3, 3>();
       Eigen::Vector3d W(D(2, 1) - D(1, 2), D(0, 2) - D(2, 0), D(1, 0) - D(0, 1));
       double Er = std::atan2(W.norm() / 2, (D.trace() - 1) / 2);
+      if (!Q.allFinite() || !R.allFinite() || !P.allFinite())
+        Ep = Er = NAN;
       SumP += Ep;
       SumR += Er;
-      if (Ep > WorstP || Er > WorstR)
-        WorstAt = I;
-      WorstP = std::max(WorstP, Ep);
-      WorstR = std::max(WorstR, Er);
+      Worse(Ep, WorstP);
+      Worse(Er, WorstR);
+      EntryBad |= !(Ep <= MaxPos && Er <= MaxRot);
     }
+    if (EntryBad && Bad++ == 0)
+      FirstBad = I;
   }
   size_t Cmp = N * Poses;
   std::cout << "entries: " << N << "\nposition error: average "
             << formatNumber(SumP / Cmp) << " max " << formatNumber(WorstP)
             << " m\norientation error: average " << formatNumber(SumR / Cmp)
             << " max " << formatNumber(WorstR) << " rad\n";
-  if (WorstP > MaxPos || WorstR > MaxRot) {
-    std::cerr << "ilk-run: error: dataset entry " << WorstAt
-              << " is off by more than the allowed " << MaxPos << " m / "
-              << MaxRot << " rad\n";
+  if (Bad) {
+    std::cerr << "ilk-run: error: " << Bad << " of " << N
+              << " dataset entries are off by more than the allowed " << MaxPos
+              << " m / " << MaxRot << " rad or are not finite (the first is "
+              << "entry " << FirstBad << ")\n";
     return 1;
   }
   return 0;
@@ -298,8 +308,14 @@ static int toolMain(int Argc, char **Argv) {
     auto Samples = parseInt(Opt.Samples);
     auto Seed = parseInt(Opt.Seed);
     auto Tol = parseDouble(Opt.Tolerance);
-    if (!Samples || *Samples <= 0 || !Seed || !Tol || *Tol < 0)
-      return Fail("--samples, --seed and --tolerance need valid numbers");
+    if (!Samples || *Samples <= 0 || *Samples > 100000000)
+      return Fail("--samples needs a count from 1 to 100000000, not '" +
+                  Opt.Samples + "'");
+    if (!Seed)
+      return Fail("--seed needs an integer, not '" + Opt.Seed + "'");
+    if (!Tol || *Tol < 0)
+      return Fail("--tolerance needs a number >= 0, not '" + Opt.Tolerance +
+                  "'");
     bool Ok = true;
     for (auto [B, E] : Chunks) {
       auto Before = parseModule(SM, Diags, Syms, *File, B, E);
@@ -352,9 +368,9 @@ static int toolMain(int Argc, char **Argv) {
 
   if (!Opt.Dataset.empty()) {
     auto MP = parseDouble(Opt.MaxPosError), MR = parseDouble(Opt.MaxRotError);
-    if (!MP || !MR)
+    if (!MP || !MR || *MP < 0 || *MR < 0)
       return Fail("--max-position-error and --max-orientation-error need "
-                  "numbers");
+                  "numbers >= 0");
     return compareDataset(*M, *F, Opt.Dataset, *MP, *MR);
   }
 

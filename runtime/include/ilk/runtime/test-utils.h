@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <vector>
 
 namespace ilk {
@@ -25,14 +26,16 @@ inline void pose_error(const pose_t &A, const pose_t &B, double &Pos,
   Rot = orientation_distance(rot_m_t(rotation(A)), rot_m_t(rotation(B)));
 }
 
-/// Running mean and standard deviation.
+/// Running mean, standard deviation and maximum. A NaN sample makes the
+/// maximum (and the mean) NaN for good, so that no check passes on it.
 struct Stats {
   double Sum = 0, SumSq = 0, Max = 0;
   size_t N = 0;
   void add(double X) {
     Sum += X;
     SumSq += X * X;
-    Max = N ? std::max(Max, X) : X;
+    if (N == 0 || std::isnan(X) || (!std::isnan(Max) && X > Max))
+      Max = X;
     ++N;
   }
   double mean() const { return N ? Sum / N : 0; }
@@ -43,6 +46,17 @@ struct Stats {
     return std::sqrt(std::max(0.0, (SumSq - N * M * M) / (N - 1)));
   }
 };
+
+/// Reads a tolerance given on a command line: a finite number >= 0 and
+/// nothing else. False for "nan", "-1", "1e999", "0.1x".
+inline bool parse_tolerance(const char *Text, double &Out) {
+  char *End = nullptr;
+  double V = std::strtod(Text, &End);
+  if (End == Text || *End != '\0' || !std::isfinite(V) || V < 0)
+    return false;
+  Out = V;
+  return true;
+}
 
 inline double now_ns() {
   return double(std::chrono::duration_cast<std::chrono::nanoseconds>(
