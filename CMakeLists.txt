@@ -20,6 +20,9 @@ option(ILK_BUILD_BENCH "Build the benchmarks against Orocos KDL (bench/)" OFF)
 option(ILK_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra -pedantic)
+# The evaluator runs the IK runtime: no FMA contraction, like the generated
+# packages, so that ilk-run and generated code agree whatever -march.
+add_compile_options(-ffp-contract=off)
 if(ILK_WERROR)
   add_compile_options(-Werror)
 endif()

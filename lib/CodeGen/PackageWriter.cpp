@@ -202,6 +202,8 @@ std::string PackageWriter::cmake() {
      << "if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)\n"
      << "  set(CMAKE_BUILD_TYPE Release CACHE STRING \"Build type\" FORCE)\n"
      << "endif()\n\n"
+     << "set(" << P << "_FP_FLAGS\n"
+     << "  $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang,IntelLLVM>:-ffp-contract=off>)\n\n"
      << "find_package(Eigen3 3.3 REQUIRED NO_MODULE)\n"
      << "find_package(ilk-runtime REQUIRED)\ninclude(GNUInstallDirs)\n\n"
      << "foreach(lib " << P << " " << P << "_static)\n"
@@ -218,6 +220,9 @@ std::string PackageWriter::cmake() {
      << "  target_compile_definitions(${lib} PRIVATE\n"
      << "    $<$<CONFIG:Release>:EIGEN_NO_DEBUG>)\n"
      << "  set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)\n"
+     << "  # No fused multiply-add contraction: -mfma or -march builds give the\n"
+     << "  # same bits as baseline ones (IK restarts would amplify the difference).\n"
+     << "  target_compile_options(${lib} PRIVATE ${" << P << "_FP_FLAGS})\n"
      << "endforeach()\n\n"
      << "install(TARGETS " << P << " " << P << "_static EXPORT " << P
      << "Targets\n  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}\n"
@@ -243,6 +248,7 @@ std::string PackageWriter::cmake() {
      << "  function(" << P << "_test name)\n"
      << "    add_executable(${name} test/${name}.cpp)\n"
      << "    target_link_libraries(${name} PRIVATE " << P << "_static)\n"
+     << "    target_compile_options(${name} PRIVATE ${" << P << "_FP_FLAGS})\n"
      << "  endfunction()\n";
   bool Any = false;
   for (const auto &S : E.Solvers) {
@@ -273,6 +279,7 @@ std::string PackageWriter::cmake() {
           "${CMAKE_CURRENT_SOURCE_DIR})\n"
        << "  target_link_libraries(noalloc PRIVATE Eigen3::Eigen ilk::runtime)\n"
        << "  target_compile_definitions(noalloc PRIVATE EIGEN_RUNTIME_NO_MALLOC)\n"
+       << "  target_compile_options(noalloc PRIVATE ${" << P << "_FP_FLAGS})\n"
        << "  target_compile_options(noalloc PRIVATE -UNDEBUG -UEIGEN_NO_DEBUG)\n"
        << "  add_test(NAME noalloc COMMAND noalloc)\n";
   OS << "endif()\n";
@@ -784,6 +791,7 @@ std::string PackageWriter::ikTest(const EigenModel::Solver &S,
      << (Pos ? "  const bool bounded[" + std::to_string(K) + "] = {" + Bounded + "};\n" : "")
      << "  const int Targets = " << (Pos ? 200 : 500) << ";\n"
      << (Pos ? "  int Bad = 0, Converged = 0;\n  double WorstPos = 0, WorstRot = 0;\n"
+               "  uint64_t Digest = ilk::digest_init;\n"
              : "  int Bad = 0, Checked = 0;\n  double WorstRes = 0;\n")
      << "  for (int T = 0; T < Targets; ++T) {\n"
      << "    joint_state q = joint_state::Zero(), mid = joint_state::Zero();\n"
@@ -803,6 +811,7 @@ std::string PackageWriter::ikTest(const EigenModel::Solver &S,
     for (const std::string &A : ikArgs(F, "mid", "Want", ""))
       OS << ", " << A;
     OS << ", sol2, dbg2);\n"
+       << "    Digest = ilk::digest(Digest, sol.data(), dofs_count);\n"
        << "    bool Ok = sol.allFinite() && dbg2.status == dbg.status;\n"
        << "    for (unsigned I = 0; I < dofs_count; ++I)\n"
        << "      Ok = Ok && sol(I) == sol2(I);\n"
@@ -825,8 +834,9 @@ std::string PackageWriter::ikTest(const EigenModel::Solver &S,
        << "                   ilk::ik_status_name(dbg.status), dbg.iter_count);\n    }\n"
        << "  }\n"
        << "  std::printf(\"" << S.Name << ": %d / %d targets converged, worst "
-       << "position error %.3g m, orientation error %.3g rad\\n\", Converged,\n"
-       << "              Targets, WorstPos, WorstRot);\n"
+       << "position error %.3g m, orientation error %.3g rad, solutions digest "
+       << "%016llx\\n\",\n              Converged, Targets, WorstPos, WorstRot,\n"
+       << "              static_cast<unsigned long long>(Digest));\n"
        << "  return Bad || Converged < Targets * 98 / 100;\n}\n";
     return OS.str();
   }

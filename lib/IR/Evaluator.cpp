@@ -326,6 +326,12 @@ bool Evaluator::evalOp(const Op &O, const std::vector<const RtValue *> &Ops,
   return false;
 }
 
+void Evaluator::getIKPosTolerances(double &Pos, double &Rot) {
+  ilk::ik_pos_cfg Cfg;
+  Pos = Cfg.eps_pos_err_norm;
+  Rot = Cfg.eps_or_err_norm;
+}
+
 bool Evaluator::evalIK(const Op &O, const std::vector<const RtValue *> &Ops,
                        RtValue &Res, std::string &Error) const {
   // The runtime's solvers (ilk/runtime/ik.h) with dynamic sizes and the
@@ -405,10 +411,13 @@ bool Evaluator::evalFunction(const Function &F, const std::vector<RtValue> &Args
 }
 
 FunctionEvaluator::FunctionEvaluator(const Evaluator &E, const Function &F)
-    : E(E), F(F), Slots(F.Args.size() + F.Body.size()) {
+    : E(E), F(F), Slots(F.Args.size() + F.Body.size()),
+      SlotValue(Slots.size(), nullptr) {
   PtrMap<Value, int> Slot(Slots.size());
-  for (size_t I = 0; I < F.Args.size(); ++I)
+  for (size_t I = 0; I < F.Args.size(); ++I) {
     Slot[F.Args[I].get()] = int(I);
+    SlotValue[I] = F.Args[I].get();
+  }
   OperandSlots.reserve(F.Body.size());
   for (size_t I = 0; I < F.Body.size(); ++I) {
     const Op &O = *F.Body[I];
@@ -419,7 +428,15 @@ FunctionEvaluator::FunctionEvaluator(const Evaluator &E, const Function &F)
     }
     OperandSlots.push_back(std::move(Ops));
     Slot[&O.Result] = int(F.Args.size() + I);
+    SlotValue[F.Args.size() + I] = &O.Result;
   }
+}
+
+const RtValue *FunctionEvaluator::valueOf(const Value *V) const {
+  for (size_t I = 0; I < SlotValue.size(); ++I)
+    if (SlotValue[I] == V)
+      return &Slots[I];
+  return nullptr;
 }
 
 bool FunctionEvaluator::run(const std::vector<RtValue> &Args,

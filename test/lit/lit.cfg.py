@@ -45,3 +45,10 @@ if os.path.isdir(config.shared_data_dir):
     config.available_features.add("shared-data")
 if config.sanitize:
     config.available_features.add("sanitize")
+# Tests that run code compiled with -mfma need a CPU that has it.
+try:
+    with open("/proc/cpuinfo") as f:
+        if " fma " in f.read():
+            config.available_features.add("fma")
+except OSError:
+    pass

@@ -7,6 +7,7 @@
 //
 //===----------------------------------------------------------------------===//
 #include "ilk/IR/Evaluator.h"
+#include "ilk/IR/IK.h"
 #include "ilk/IR/Parser.h"
 #include "ilk/IR/Printer.h"
 #include "ilk/IR/Verifier.h"
@@ -109,8 +110,110 @@ static void printValue(std::ostream &OS, const RtValue &V) {
   }
 }
 
+/// The ik.pos* op whose result is output \p K of \p F, or null.
+static const Op *positionIKOutput(const Function &F, size_t K) {
+  for (const auto &O : F.Body)
+    if (O->Kind == OpKind::Return) {
+      const Value *V = K < O->Operands.size() ? O->Operands[K] : nullptr;
+      return V && V->Def && isIKOp(V->Def->Kind) && isPositionIK(V->Def->Kind)
+                 ? V->Def
+                 : nullptr;
+    }
+  return nullptr;
+}
+
+/// Whether the solution of ik.pos* op \p O in the last run of \p FE reaches
+/// the op's target: the pose its forward function gives there, against the
+/// target, within the tolerances the op solves to.
+static bool reachesTarget(const Module &M, const Evaluator &E,
+                          const FunctionEvaluator &FE, const Op &O) {
+  FrameGraph G(M);
+  IKInfo Info;
+  std::string Err;
+  const RtValue *Sol = FE.valueOf(&O.Result);
+  const RtValue *Target = FE.valueOf(O.Operands[1]);
+  if (!Sol || !Target || !getIKInfo(M, G, O, nullptr, Info, Err))
+    return false;
+  FunctionEvaluator FK(E, *Info.FK);
+  std::vector<RtValue> Out;
+  Location L;
+  if (!FK.run({*Sol}, Out, Err, L))
+    return false;
+  const RtValue &T = Out[Info.PoseOut];
+  double TolP, TolR;
+  Evaluator::getIKPosTolerances(TolP, TolR);
+  IKSpace Space = getIKSpace(O.Kind);
+  bool Ok = true;
+  if (Space != IKSpace::Angular) {
+    Eigen::Vector3d Want = Space == IKSpace::Pose ? Eigen::Vector3d(Target->block<3, 1>(0, 3))
+                                                  : Eigen::Vector3d(Target->col(0).head<3>());
+    Ok &= (T.block<3, 1>(0, 3) - Want).norm() <= TolP * (1 + 1e-9);
+  }
+  if (Space != IKSpace::Linear) {
+    Eigen::Matrix3d D = Target->topLeftCorner<3, 3>().transpose() *
+                        T.topLeftCorner<3, 3>();
+    Eigen::Vector3d W(D(2, 1) - D(1, 2), D(0, 2) - D(2, 0), D(1, 0) - D(0, 1));
+    Ok &= std::atan2(W.norm() / 2, (D.trace() - 1) / 2) <= TolR * (1 + 1e-9);
+  }
+  return Ok;
+}
+
+/// Makes the target of ik.pos* op \p O reachable: where it comes straight
+/// from arguments (a pose, or the pose.make of a rotation and a position),
+/// they become the forward pose of random joint positions within the limits.
+static void makeReachable(const Module &M, const Evaluator &E,
+                          const Function &F, const Op &O,
+                          std::vector<RtValue> &In, Rng &R) {
+  FrameGraph G(M);
+  IKInfo Info;
+  std::string Err;
+  if (!getIKInfo(M, G, O, nullptr, Info, Err))
+    return;
+  std::vector<double> Lo, Hi;
+  getCoordLimits(M, Info.Coords, Lo, Hi);
+  RtValue Q = RtValue::Zero(M.getNumDofs(), 1);
+  for (size_t C = 0; C < Info.Coords.size(); ++C)
+    Q(Info.Coords[C]) = std::isfinite(Lo[C]) && std::isfinite(Hi[C])
+                            ? R.uniform(Lo[C], Hi[C])
+                            : R.uniform(-M_PI, M_PI);
+  FunctionEvaluator FK(E, *Info.FK);
+  std::vector<RtValue> Out;
+  Location L;
+  if (!FK.run({Q}, Out, Err, L))
+    return;
+  const RtValue &T = Out[Info.PoseOut];
+  auto ArgIndex = [&](const Value *V) {
+    for (size_t I = 0; I < F.Args.size(); ++I)
+      if (F.Args[I].get() == V)
+        return int(I);
+    return -1;
+  };
+  auto Assign = [&](const Value *V) {
+    int I = ArgIndex(V);
+    if (I < 0)
+      return;
+    if (V->Ty.isPose())
+      In[I] = T;
+    else if (V->Ty.Kind == TypeKind::Rot3)
+      In[I] = T.topLeftCorner<3, 3>();
+    else if (V->Ty.Kind == TypeKind::Vec3)
+      In[I] = T.block<3, 1>(0, 3);
+  };
+  const Value *Target = O.Operands[1];
+  if (Target->Def && Target->Def->Kind == OpKind::PoseMake)
+    for (const Value *V : Target->Def->Operands)
+      Assign(V);
+  else
+    Assign(Target);
+}
+
 /// Evaluates every function of \p Before and \p After (the same module before
-/// and after a pipeline) at random inputs; returns the worst relative error.
+/// and after a pipeline) at random inputs; reports the worst relative error.
+/// Outputs that are position-IK solutions are compared by what they achieve,
+/// not by their bits: a different arithmetic order (optimized forward
+/// kinematics) can lead the solver to another, equally valid, solution. They
+/// must reach their target before the pipeline exactly when they do after;
+/// their targets are made reachable where they are arguments.
 static bool comparePipeline(const Module &Before, const Module &After,
                             unsigned Samples, uint64_t Seed, double Tol,
                             DiagEngine &Diags) {
@@ -120,12 +223,23 @@ static bool comparePipeline(const Module &Before, const Module &After,
     const Function &FB = *Before.Functions[FI];
     const Function &FA = *After.Functions[FI];
     FunctionEvaluator RB(EB, FB), RA(EA, FA);
+    std::vector<const Op *> IKB, IKA;
+    bool AnyIK = false;
+    for (size_t K = 0; K < FB.Outputs.size(); ++K) {
+      IKB.push_back(positionIKOutput(FB, K));
+      IKA.push_back(positionIKOutput(FA, K));
+      AnyIK |= IKB.back() && IKA.back();
+    }
     Rng R(Seed + FI);
     double Worst = 0;
+    unsigned Reached = 0, Solves = 0;
     for (unsigned S = 0; S < Samples; ++S) {
       std::vector<RtValue> In;
       for (const auto &A : FB.Args)
         In.push_back(randomValue(A->Ty, R));
+      for (const Op *O : IKB)
+        if (O)
+          makeReachable(Before, EB, FB, *O, In, R);
       std::vector<RtValue> OB, OA;
       std::string Err;
       Location L;
@@ -133,7 +247,23 @@ static bool comparePipeline(const Module &Before, const Module &After,
         Diags.error(L) << "evaluation failed: " << Err;
         return false;
       }
-      for (size_t K = 0; K < OB.size(); ++K)
+      for (size_t K = 0; K < OB.size(); ++K) {
+        if (IKB[K] && IKA[K]) {
+          bool RBk = reachesTarget(Before, EB, RB, *IKB[K]);
+          bool RAk = reachesTarget(After, EA, RA, *IKA[K]);
+          ++Solves;
+          Reached += RBk && RAk;
+          if (RBk != RAk) {
+            Diags.error(FB.Loc)
+                << "function @" << Before.str(FB.Name) << " changed by the "
+                << "pipeline: the IK solution '" << Before.str(FB.Outputs[K].Name)
+                << "' reaches its target " << (RBk ? "before" : "after")
+                << " the pipeline but not " << (RBk ? "after" : "before")
+                << " it (sample " << S << ")";
+            Ok = false;
+          }
+          continue;
+        }
         for (int I = 0; I < OB[K].size(); ++I) {
           double A = OB[K](I), B = OA[K](I);
           // Equal values (infinities included) and two NaNs agree.
@@ -144,9 +274,14 @@ static bool comparePipeline(const Module &Before, const Module &After,
           if (!(Rel <= Worst))
             Worst = std::isnan(Rel) ? INFINITY : Rel;
         }
+      }
     }
     std::cout << Before.str(FB.Name) << ": max relative difference "
-              << formatNumber(Worst) << " over " << Samples << " samples\n";
+              << formatNumber(Worst) << " over " << Samples << " samples";
+    if (AnyIK)
+      std::cout << "; IK solutions reaching their target before and after: "
+                << Reached << " of " << Solves;
+    std::cout << "\n";
     if (!(Worst <= Tol)) {
       Diags.error(FB.Loc) << "function @" << Before.str(FB.Name)
                           << " changed by the pipeline: relative difference "

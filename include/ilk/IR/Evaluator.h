@@ -36,6 +36,9 @@ public:
                     std::vector<RtValue> &Outputs, std::string &Error,
                     Location &ErrLoc) const;
 
+  /// The tolerances ik.pos* ops solve to (the runtime's defaults).
+  static void getIKPosTolerances(double &Pos, double &Rot);
+
   /// The value of a `const` op's literal list for type \p T.
   static RtValue literalToValue(const Type &T, const std::vector<double> &Nums);
   /// The literal list a `const` of type \p T needs to produce \p V.
@@ -58,12 +61,16 @@ public:
   FunctionEvaluator(const Evaluator &E, const Function &F);
   bool run(const std::vector<RtValue> &Args, std::vector<RtValue> &Outputs,
            std::string &Error, Location &ErrLoc);
+  /// After a successful run: the value computed for \p V (an argument or an
+  /// op result of the function), or null.
+  const RtValue *valueOf(const Value *V) const;
 
 private:
   const Evaluator &E;
   const Function &F;
   std::vector<std::vector<int>> OperandSlots; ///< per op; -1: undefined
   std::vector<RtValue> Slots; ///< arguments, then one per op
+  std::vector<const Value *> SlotValue; ///< the value of each slot
   std::vector<const RtValue *> In;
 };
 

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <vector>
 
 namespace ilk {
@@ -56,6 +57,22 @@ inline bool parse_tolerance(const char *Text, double &Out) {
     return false;
   Out = V;
   return true;
+}
+
+/// Folds the bits of \p N doubles into an FNV-1a digest \p H (start with
+/// digest_init): equal digests mean bit-identical results, which is how
+/// builds with different flags are compared.
+constexpr uint64_t digest_init = 14695981039346656037ull;
+inline uint64_t digest(uint64_t H, const double *V, size_t N) {
+  for (size_t I = 0; I < N; ++I) {
+    uint64_t Bits;
+    std::memcpy(&Bits, &V[I], sizeof Bits);
+    for (int B = 0; B < 8; ++B) {
+      H ^= (Bits >> (8 * B)) & 0xFF;
+      H *= 1099511628211ull;
+    }
+  }
+  return H;
 }
 
 inline double now_ns() {
