@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(ILKUnitTests
+  CodeGenTest.cpp
   FrontendTest.cpp
   IRTest.cpp
   KdlTest.cpp
@@ -12,7 +13,7 @@ add_executable(ILKUnitTests
   SupportTest.cpp
   TestUtils.cpp
 )
-target_link_libraries(ILKUnitTests PRIVATE ILKExport ILKParse ILKPasses ILKKdlModel GTest::gtest GTest::gtest_main)
+target_link_libraries(ILKUnitTests PRIVATE ILKCodeGen ILKExport ILKParse ILKPasses ILKKdlModel GTest::gtest GTest::gtest_main)
 target_compile_definitions(ILKUnitTests PRIVATE
   ILK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ILK_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

@@ -45,6 +45,11 @@ std::string ilk::cppIdentifier(const std::string &Name) {
 
 std::string NameScope::unique(const std::string &Name) {
   std::string Base = cppIdentifier(Name);
+  for (const std::string &P : Prefixes)
+    if (Base.compare(0, P.size(), P) == 0) {
+      Base = "x_" + Base;
+      break;
+    }
   std::string N = Base;
   // Suffixes continue where the last request for this base stopped, so
   // naming n values "v" is linear, not quadratic.

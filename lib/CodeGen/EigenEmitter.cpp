@@ -103,6 +103,54 @@ std::string EigenModel::describe(const Type &T) const {
   }
 }
 
+/// Eigen refuses fixed-size objects above EIGEN_STACK_ALLOCATION_LIMIT
+/// (128 KiB, 16384 doubles) at compile time; the generated code holds every
+/// value in one, and position IK a K x K matrix for its K coordinates.
+static constexpr unsigned EigenMaxFixedDoubles = 16384;
+
+LogicalResult EigenModel::checkSizes(const Function &F) const {
+  bool Ok = true;
+  auto Check = [&](const Type &T, Location L, const std::string &What) {
+    size_t N = size_t(T.rows()) * T.cols();
+    if (N <= EigenMaxFixedDoubles)
+      return;
+    Ok = false;
+    Diags.error(L) << What << " of type " << typeToString(T, M.getSymbols())
+                   << " holds " << unsigned(N) << " doubles, more than the "
+                   << EigenMaxFixedDoubles
+                   << " Eigen allows in a fixed-size matrix on the stack "
+                      "(EIGEN_STACK_ALLOCATION_LIMIT): the Eigen back end "
+                      "supports up to 16384 joint coordinates and Jacobians "
+                      "of up to 2730 columns";
+  };
+  for (const auto &A : F.Args)
+    Check(A->Ty, F.Loc, "argument %" + M.str(A->Name));
+  for (const FuncOutput &O : F.Outputs)
+    Check(O.Ty, F.Loc, "output '" + M.str(O.Name) + "'");
+  for (const auto &O : F.Body) {
+    if (O->hasResult() && Ok)
+      Check(O->getType(), O->Loc, "the result");
+    if (!isIKOp(O->Kind) || !isPositionIK(O->Kind))
+      continue;
+    IKInfo Info;
+    std::string Err;
+    if (!getIKInfo(M, *G, *O, &F, Info, Err))
+      continue; // the verifier reports it
+    size_t K = Info.Coords.size();
+    if (K * K > EigenMaxFixedDoubles) {
+      Ok = false;
+      Diags.error(O->Loc) << "position IK over " << unsigned(K)
+                          << " coordinates needs a " << unsigned(K) << "x"
+                          << unsigned(K)
+                          << " matrix, more than Eigen allows on the stack "
+                             "(EIGEN_STACK_ALLOCATION_LIMIT, 16384 doubles): "
+                             "the Eigen back end solves position IK over up "
+                             "to 128 coordinates";
+    }
+  }
+  return Ok ? success() : failure();
+}
+
 LogicalResult EigenModel::collect() {
   Robot = Opts.Namespace.empty() ? cppIdentifier(M.str(M.Name)) : Opts.Namespace;
   G = std::make_unique<FrameGraph>(M);
@@ -117,6 +165,10 @@ LogicalResult EigenModel::collect() {
     if (C < 0 || (Plain && !(M.Joints[C].Scale == 1.0 && M.Joints[C].Offset == 0.0)))
       C = int(J);
   }
+  // Namespace-level names: the generated ones, then the solvers, then the
+  // Jacobian typedefs. Parameters and locals avoid all of them (an output
+  // named dofs_count or joint_state would shadow what the signature and the
+  // body refer to), and the fixed names of function bodies.
   NameScope Globals({"mc_config", "joint_state", "Jacobian_t", "dofs_count",
                      "joint_names", "joint_has_limits", "joint_lower",
                      "joint_upper", "mc", Robot});
@@ -124,17 +176,14 @@ LogicalResult EigenModel::collect() {
   std::map<std::string, std::string> TypedefSeen;
   bool Ok = true;
   for (const auto &FP : M.Functions) {
-    const Function &F = *FP;
     Solver S;
-    S.F = &F;
-    S.Name = Globals.unique(M.str(F.Name));
-    NameScope Params({"mc"});
-    for (const auto &A : F.Args) {
-      S.ArgNames.push_back(Params.unique(M.str(A->Name)));
-      S.AllJState &= A->Ty.isJState() && A->Ty.N == Dofs;
-    }
-    for (const FuncOutput &O : F.Outputs) {
-      S.OutNames.push_back(Params.unique(M.str(O.Name)));
+    S.F = FP.get();
+    S.Name = Globals.unique(M.str(FP->Name));
+    Solvers.push_back(S);
+  }
+  for (Solver &S : Solvers)
+    for (size_t K = 0; K < S.F->Outputs.size(); ++K) {
+      const FuncOutput &O = S.F->Outputs[K];
       std::string Ty = cppType(O.Ty);
       if (O.Ty.isJac()) {
         // A named Jacobian type per output, as the seed's API has them.
@@ -149,6 +198,20 @@ LogicalResult EigenModel::collect() {
         Ty = TD;
       }
       S.OutTypes.push_back(Ty);
+    }
+  LocalReserved = Globals.used();
+  for (const char *N : {"mc", "cfg", "dbg", "vel_dbg", "sin_q", "cos_q"})
+    LocalReserved.insert(N);
+  for (Solver &S : Solvers) {
+    const Function &F = *S.F;
+    Ok &= succeeded(checkSizes(F));
+    NameScope Params = localScope();
+    for (const auto &A : F.Args) {
+      S.ArgNames.push_back(Params.unique(M.str(A->Name)));
+      S.AllJState &= A->Ty.isJState() && A->Ty.N == Dofs;
+    }
+    for (const FuncOutput &O : F.Outputs) {
+      S.OutNames.push_back(Params.unique(M.str(O.Name)));
       S.HasPose |= O.Ty.isPose();
     }
     // An overload with precomputed sines and cosines fits when each is of a
@@ -184,7 +247,6 @@ LogicalResult EigenModel::collect() {
       }
       ConstMember[O.get()] = Found;
     }
-    Solvers.push_back(S);
   }
   std::sort(McMembers.begin(), McMembers.end(),
             [](const McMember &A, const McMember &B) { return A.Name < B.Name; });
@@ -414,7 +476,7 @@ void FunctionEmitter::run() {
             Work.push_back(X->Def);
       }
     }
-  NameScope Scope({"mc", "sin_q", "cos_q", "cfg", "dbg", "vel_dbg"});
+  NameScope Scope = E.localScope();
   for (size_t I = 0; I < F.Args.size(); ++I) {
     Names[F.Args[I].get()] = S.ArgNames[I];
     Scope.reserve(S.ArgNames[I]);

@@ -2,12 +2,14 @@
 #ifndef ILK_LIB_CODEGEN_EIGENEMITTERIMPL_H
 #define ILK_LIB_CODEGEN_EIGENEMITTERIMPL_H
 
+#include "ilk/CodeGen/CppNames.h"
 #include "ilk/CodeGen/EigenEmitter.h"
 #include "ilk/IR/FrameGraph.h"
 
 #include <iosfwd>
 #include <map>
 #include <memory>
+#include <set>
 #include <vector>
 
 namespace ilk {
@@ -41,6 +43,8 @@ struct EigenModel {
   EigenModel(const Module &M, DiagEngine &D, const EigenOptions &O)
       : M(M), Diags(D), Opts(O) {}
   LogicalResult collect();
+  /// Reports values too large for Eigen's fixed-size matrices.
+  LogicalResult checkSizes(const Function &F) const;
   std::string cppType(const Type &T) const;
   /// A one-line description of what a value of type \p T is.
   std::string describe(const Type &T) const;
@@ -50,6 +54,15 @@ struct EigenModel {
   /// The declaration of the function (without ';' or body).
   std::string signature(const Solver &S, bool GivenTrig,
                         const std::vector<bool> *UsedArgs, bool UsesMc) const;
+
+  /// A scope for parameter and local names: it avoids every namespace-level
+  /// name, the fixed parameter names (mc, cfg, dbg, sin_q, ...) and the ik_
+  /// prefix of the names IK code uses.
+  NameScope localScope() const {
+    NameScope S(LocalReserved);
+    S.reservePrefix("ik_");
+    return S;
+  }
 
   /// The solver of function \p F.
   const Solver *solverOf(const Function *F) const {
@@ -76,6 +89,7 @@ struct EigenModel {
   std::vector<McMember> McMembers;
   std::map<const Op *, std::string> ConstMember;
   std::map<std::string, std::string> Typedefs; ///< name -> type
+  std::set<std::string> LocalReserved;         ///< see localScope()
 };
 
 } // namespace ilk

@@ -5,26 +5,13 @@
 //===----------------------------------------------------------------------===//
 #include "ilk/Export/ModelExport.h"
 #include "ilk/IR/Printer.h"
+#include "ilk/Support/Escape.h"
 #include "ilk/Support/Format.h"
 
 #include <sstream>
 #include <unordered_map>
 
 using namespace ilk;
-
-static std::string quoted(const std::string &S) {
-  std::string Out = "\"";
-  for (char C : S) {
-    if (C == '"' || C == '\\')
-      Out += '\\';
-    if (C == '\n') {
-      Out += "\\n";
-      continue;
-    }
-    Out += C;
-  }
-  return Out + "\"";
-}
 
 static std::string vec(const Eigen::Vector3d &V) {
   auto N = [](double X) { return formatNumber(std::abs(X) < 1e-15 ? 0.0 : X); };
@@ -35,16 +22,16 @@ std::string ilk::writeModelDot(const RobotModel &M) {
   std::ostringstream OS;
   OS << "// The kinematic tree of robot '" << M.Name
      << "'. Render: dot -Tsvg file.dot -o file.svg\n"
-     << "digraph " << quoted(M.Name) << " {\n"
+     << "digraph " << dotString(M.Name) << " {\n"
      << "  rankdir=TB;\n  node [fontname=\"Helvetica\", fontsize=11];\n"
      << "  edge [fontname=\"Helvetica\", fontsize=9];\n";
   for (size_t L = 0; L < M.Links.size(); ++L) {
     OS << "  L" << L << " [shape=box, style=" << (L == 0 ? "\"bold\"" : "solid")
-       << ", label=" << quoted(M.Links[L].Name) << "];\n";
+       << ", label=" << dotString(M.Links[L].Name) << "];\n";
     for (size_t U = 0; U < M.Links[L].Frames.size(); ++U) {
       const UserFrame &F = M.Links[L].Frames[U];
       OS << "  F" << L << "_" << U << " [shape=ellipse, style=dashed, label="
-         << quoted(F.Name) << "];\n  L" << L << " -> F" << L << "_" << U
+         << dotString(F.Name) << "];\n  L" << L << " -> F" << L << "_" << U
          << " [style=dashed, arrowhead=none];\n";
     }
   }
@@ -69,7 +56,7 @@ std::string ilk::writeModelDot(const RobotModel &M) {
       Label += "\n= " + formatNumber(J.MimicMultiplier) + " q[" +
                std::to_string(M.Joints[J.MimicOf].Coord) + "] + " +
                formatNumber(J.MimicOffset);
-    OS << "  L" << J.Parent << " -> L" << J.Child << " [label=" << quoted(Label)
+    OS << "  L" << J.Parent << " -> L" << J.Child << " [label=" << dotString(Label)
        << (J.Kind == ModelJointKind::Fixed ? ", style=bold, color=gray40" : "")
        << "];\n";
   }
@@ -82,14 +69,14 @@ std::string ilk::writeFunctionDot(const Module &Mod, const Function &F) {
   const SymbolTable &Syms = Mod.getSymbols();
   OS << "// The dataflow of function " << formatSymbol(Mod.str(F.Name))
      << ". Render: dot -Tsvg file.dot -o file.svg\n"
-     << "digraph " << quoted(Mod.str(F.Name)) << " {\n"
+     << "digraph " << dotString(Mod.str(F.Name)) << " {\n"
      << "  rankdir=TB;\n  node [fontname=\"Helvetica\", fontsize=10];\n";
   std::unordered_map<const Value *, std::string> Id;
   for (size_t I = 0; I < F.Args.size(); ++I) {
     const Value &A = *F.Args[I];
     Id[&A] = "a" + std::to_string(I);
     OS << "  a" << I << " [shape=invhouse, label="
-       << quoted("%" + Mod.str(A.Name) + " : " + typeToString(A.Ty, Syms))
+       << dotString("%" + Mod.str(A.Name) + " : " + typeToString(A.Ty, Syms))
        << "];\n";
   }
   for (size_t I = 0; I < F.Body.size(); ++I) {
@@ -113,12 +100,12 @@ std::string ilk::writeFunctionDot(const Module &Mod, const Function &F) {
     }
     OS << "  " << N << " [shape="
        << (O.Kind == OpKind::Return ? "house" : O.Kind == OpKind::Const ? "plaintext" : "box")
-       << ", label=" << quoted(Label) << "];\n";
+       << ", label=" << dotString(Label) << "];\n";
     for (size_t K = 0; K < O.Operands.size(); ++K) {
       auto It = Id.find(O.Operands[K]);
       if (It != Id.end())
         OS << "  " << It->second << " -> " << N
-           << (O.Operands.size() > 1 ? " [taillabel=" + quoted(std::to_string(K)) + "]" : "")
+           << (O.Operands.size() > 1 ? " [taillabel=" + dotString(std::to_string(K)) + "]" : "")
            << ";\n";
     }
     if (O.hasResult())

@@ -10,6 +10,7 @@
 //
 //===----------------------------------------------------------------------===//
 #include "ilk/Export/ModelExport.h"
+#include "ilk/Support/Escape.h"
 #include "ilk/Support/Format.h"
 
 #include <algorithm>
@@ -20,20 +21,6 @@
 #include <sstream>
 
 using namespace ilk;
-
-static std::string xmlEscape(const std::string &S) {
-  std::string Out;
-  for (char C : S) {
-    switch (C) {
-    case '&': Out += "&amp;"; break;
-    case '<': Out += "&lt;"; break;
-    case '>': Out += "&gt;"; break;
-    case '"': Out += "&quot;"; break;
-    default: Out += C;
-    }
-  }
-  return Out;
-}
 
 /// A number as URDF text; round-off below 1e-15 prints as 0 so files stay
 /// readable. Import bounds every value (RobotModel::checkValues), so what is
@@ -110,10 +97,10 @@ std::string ilk::writeURDF(const RobotModel &M) {
     }
   std::ostringstream OS;
   OS << "<?xml version=\"1.0\"?>\n<!-- Written by ILK from robot '"
-     << xmlEscape(M.Name) << "'. -->\n<robot name=\"" << xmlEscape(M.Name)
+     << xmlCommentText(M.Name) << "'. -->\n<robot name=\"" << xmlText(M.Name)
      << "\">\n";
   for (const Link &L : M.Links) {
-    OS << "  <link name=\"" << xmlEscape(L.Name) << "\"";
+    OS << "  <link name=\"" << xmlText(L.Name) << "\"";
     if (!L.Inertia.Present) {
       OS << "/>\n";
     } else {
@@ -122,7 +109,7 @@ std::string ilk::writeURDF(const RobotModel &M) {
       OS << "  </link>\n";
     }
     for (const UserFrame &F : L.Frames)
-      OS << "  <link name=\"" << xmlEscape(FrameNames[&F].first) << "\"/>\n";
+      OS << "  <link name=\"" << xmlText(FrameNames[&F].first) << "\"/>\n";
   }
   // Moving joints in coordinate order, then fixed and mimic ones.
   std::vector<int> Order;
@@ -139,9 +126,9 @@ std::string ilk::writeURDF(const RobotModel &M) {
       Type = "prismatic";
     else if (J.Kind == ModelJointKind::Revolute)
       Type = J.HasLimits ? "revolute" : "continuous";
-    OS << "  <joint name=\"" << xmlEscape(J.Name) << "\" type=\"" << Type
-       << "\">\n    <parent link=\"" << xmlEscape(M.Links[J.Parent].Name)
-       << "\"/>\n    <child link=\"" << xmlEscape(M.Links[J.Child].Name)
+    OS << "  <joint name=\"" << xmlText(J.Name) << "\" type=\"" << Type
+       << "\">\n    <parent link=\"" << xmlText(M.Links[J.Parent].Name)
+       << "\"/>\n    <child link=\"" << xmlText(M.Links[J.Child].Name)
        << "\"/>\n    " << origin(J.Origin) << "\n";
     if (J.Kind != ModelJointKind::Fixed)
       OS << "    <axis xyz=\"" << three(J.Axis) << "\"/>\n";
@@ -156,16 +143,16 @@ std::string ilk::writeURDF(const RobotModel &M) {
          << num(J.Velocity) << "\"/>\n";
     }
     if (J.MimicOf >= 0)
-      OS << "    <mimic joint=\"" << xmlEscape(M.Joints[J.MimicOf].Name)
+      OS << "    <mimic joint=\"" << xmlText(M.Joints[J.MimicOf].Name)
          << "\" multiplier=\"" << num(J.MimicMultiplier) << "\" offset=\""
          << num(J.MimicOffset) << "\"/>\n";
     OS << "  </joint>\n";
   }
   for (const Link &L : M.Links)
     for (const UserFrame &F : L.Frames)
-      OS << "  <joint name=\"" << xmlEscape(FrameNames[&F].second)
-         << "\" type=\"fixed\">\n    <parent link=\"" << xmlEscape(L.Name)
-         << "\"/>\n    <child link=\"" << xmlEscape(FrameNames[&F].first)
+      OS << "  <joint name=\"" << xmlText(FrameNames[&F].second)
+         << "\" type=\"fixed\">\n    <parent link=\"" << xmlText(L.Name)
+         << "\"/>\n    <child link=\"" << xmlText(FrameNames[&F].first)
          << "\"/>\n    "
          << origin(F.Pose) << "\n  </joint>\n";
   OS << "</robot>\n";

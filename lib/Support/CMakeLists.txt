@@ -1,6 +1,7 @@
 add_library(ILKSupport STATIC
   CommandLine.cpp
   Diagnostics.cpp
+  Escape.cpp
   Format.cpp
   OutputFile.cpp
   PackageDirectory.cpp

@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace ilk {
 
@@ -23,10 +24,15 @@ public:
       : Used(std::move(Reserved)) {}
   std::string unique(const std::string &Name);
   void reserve(const std::string &Name) { Used.insert(Name); }
+  /// Names starting with \p Prefix are the generator's: requests for them
+  /// get an "x_" in front.
+  void reservePrefix(const std::string &Prefix) { Prefixes.push_back(Prefix); }
   bool taken(const std::string &Name) const { return Used.count(Name); }
+  const std::set<std::string> &used() const { return Used; }
 
 private:
   std::set<std::string> Used;
+  std::vector<std::string> Prefixes;
   std::map<std::string, unsigned> NextSuffix;
 };
 
