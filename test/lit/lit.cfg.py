@@ -25,6 +25,9 @@ config.substitutions.append(
     ("%numcheck", "python3 " + os.path.join(config.ilk_src_root, "test", "lit",
                                             "tools", "numcheck.py")))
 config.substitutions.append(("%src", config.ilk_src_root))
+config.substitutions.append(
+    ("%chainmodel", "python3 " + os.path.join(config.ilk_src_root, "test", "lit",
+                                              "tools", "chain-model.py")))
 # Compiling generated code: %cxx (the compiler ILK is built with) and
 # %clangxx, with the runtime and Eigen on the include path.
 gen_flags = ("-std=c++14 -Wall -Wextra -pedantic -Werror -I%s -I%s" %
