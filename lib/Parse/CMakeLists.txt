@@ -11,6 +11,7 @@ add_library(ILKParse STATIC
   RobotModel.cpp
   TextLexer.cpp
   URDF.cpp
+  YAMLText.cpp
 )
 target_link_libraries(ILKParse PUBLIC ILKIR
                       PRIVATE yaml-cpp ${urdfdom_LIBRARIES} ${ILK_TINYXML_LIBRARY})

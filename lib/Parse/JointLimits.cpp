@@ -1,5 +1,6 @@
 //===- JointLimits.cpp - Joint limits from a YAML file --------------------===//
 #include "ilk/Parse/JointLimits.h"
+#include "YAMLText.h"
 #include "ilk/Support/Format.h"
 
 #include <yaml-cpp/yaml.h>
@@ -172,14 +173,9 @@ bool ilk::applyJointLimits(const std::string &Path, RobotModel &Model,
     return false;
   }
   YAML::Node Root;
-  try {
-    Root = YAML::Load(*SM.getText(*File));
-  } catch (const YAML::Exception &E) {
-    Diags.error(Location{*File, uint32_t(E.mark.line + 1),
-                         uint32_t(E.mark.column + 1)})
-        << "invalid joint-limits file: " << E.msg;
+  if (!parseYAML(*SM.getText(*File), *File, 0, "invalid joint-limits file",
+                 Diags, Root))
     return false;
-  }
   if (!Root || Root.IsNull()) {
     Diags.error(Location{*File, 1, 1})
         << "empty joint-limits file: expected 'limits:'";

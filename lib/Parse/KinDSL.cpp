@@ -25,6 +25,7 @@
 //===----------------------------------------------------------------------===//
 #include "ilk/Parse/KinDSL.h"
 #include "TextLexer.h"
+#include "YAMLText.h"
 #include "ilk/Support/Format.h"
 
 #include <cmath>
@@ -43,8 +44,11 @@ bool ilk::addParamAssignment(const std::string &Text, ParamSet &P,
   }
   auto V = parseDouble(Text.substr(Eq + 1));
   if (!V) {
-    Err = "value of parameter '" + Text.substr(0, Eq) + "' is not a number: '" +
-          Text.substr(Eq + 1) + "'";
+    Err = "value of parameter '" + Text.substr(0, Eq) + "' " +
+          (isOutOfRangeNumber(Text.substr(Eq + 1))
+               ? "is out of range (beyond +-1.8e308)"
+               : "is not a number") +
+          ": '" + Text.substr(Eq + 1) + "'";
     return false;
   }
   P.Values[Text.substr(0, Eq)] = *V;
@@ -62,14 +66,8 @@ bool ilk::loadParamFile(const std::string &Path, ParamSet &P, SourceMgr &SM,
   }
   const std::string &Text = *SM.getText(*File);
   YAML::Node Root;
-  try {
-    Root = YAML::Load(Text);
-  } catch (const YAML::Exception &E) {
-    Diags.error(Location{*File, uint32_t(E.mark.line + 1),
-                         uint32_t(E.mark.column + 1)})
-        << "invalid parameter file: " << E.msg;
+  if (!parseYAML(Text, *File, 0, "invalid parameter file", Diags, Root))
     return false;
-  }
   auto At = [&](const YAML::Node &N) {
     return Location{*File, uint32_t(N.Mark().line + 1),
                     uint32_t(N.Mark().column + 1)};
@@ -85,10 +83,21 @@ bool ilk::loadParamFile(const std::string &Path, ParamSet &P, SourceMgr &SM,
     std::optional<double> V;
     if (KV.second.IsScalar())
       V = parseDouble(KV.second.Scalar());
-    if (!isIdentifier(Name) || !V) {
+    if (!isIdentifier(Name)) {
       Diags.error(At(KV.first))
-          << "expected 'name: number', found a "
-          << (KV.second.IsScalar() ? "non-numeric value" : "non-scalar value");
+          << "expected 'name: number', where the name is an identifier";
+      Ok = false;
+      continue;
+    }
+    if (!V) {
+      auto E = Diags.error(At(KV.second));
+      E << "value of parameter '" << Name << "' ";
+      if (!KV.second.IsScalar())
+        E << "must be a number, not a " << (KV.second.IsMap() ? "mapping" : "list");
+      else if (isOutOfRangeNumber(KV.second.Scalar()))
+        E << "is out of range (beyond +-1.8e308): '" << KV.second.Scalar() << "'";
+      else
+        E << "is not a number: '" << KV.second.Scalar() << "'";
       Ok = false;
       continue;
     }

@@ -21,6 +21,7 @@
 //
 //===----------------------------------------------------------------------===//
 #include "ilk/Parse/Query.h"
+#include "YAMLText.h"
 #include "ilk/Support/Format.h"
 
 #include <yaml-cpp/yaml.h>
@@ -225,12 +226,8 @@ std::optional<Query> YAMLQueryReader::run() {
   if (Text && Begin < Text->size())
     Chunk = Text->substr(Begin, std::min(End, Text->size()) - Begin);
   YAML::Node Root;
-  try {
-    Root = YAML::Load(Chunk);
-  } catch (const YAML::Exception &E) {
-    Diags.error(mark(E.mark)) << "invalid YAML: " << E.msg;
+  if (!parseYAML(Chunk, File, LineBase, "invalid YAML", Diags, Root))
     return std::nullopt;
-  }
   if (!Root || Root.IsNull()) {
     Diags.error(Location{File, LineBase + 1, 1})
         << "empty query: expected 'robot:' and 'solvers:'";

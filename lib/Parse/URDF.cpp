@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <unordered_map>
 
@@ -508,6 +509,50 @@ bool URDFReader::build(const urdf::ModelInterface &U, RobotModel &M) {
   return M.checkValues(Diags) && M.computeFrames(&Diags);
 }
 
+/// The offset of the first element nested deeper than \p Max in XML text,
+/// or npos. Comments, CDATA, processing instructions, declarations and
+/// quoted attribute values are skipped; malformed text is left to the
+/// parser.
+static size_t findTooDeepElement(const std::string &T, size_t Max) {
+  size_t Depth = 0;
+  auto Skip = [&](size_t P, const char *End) {
+    size_t E = T.find(End, P);
+    return E == std::string::npos ? T.size() : E + std::strlen(End);
+  };
+  for (size_t P = T.find('<'); P < T.size(); P = T.find('<', P)) {
+    if (T.compare(P, 4, "<!--") == 0) {
+      P = Skip(P + 4, "-->");
+    } else if (T.compare(P, 9, "<![CDATA[") == 0) {
+      P = Skip(P + 9, "]]>");
+    } else if (T.compare(P, 2, "<?") == 0) {
+      P = Skip(P + 2, "?>");
+    } else if (T.compare(P, 2, "<!") == 0) {
+      P = Skip(P + 2, ">");
+    } else if (T.compare(P, 2, "</") == 0) {
+      Depth -= Depth > 0;
+      P = Skip(P + 2, ">");
+    } else {
+      size_t Start = P++;
+      char Quote = 0;
+      for (; P < T.size(); ++P) {
+        char C = T[P];
+        if (Quote) {
+          Quote = C == Quote ? 0 : Quote;
+        } else if (C == '"' || C == '\'') {
+          Quote = C;
+        } else if (C == '>') {
+          break;
+        }
+      }
+      bool SelfClosing = P < T.size() && T[P - 1] == '/';
+      if (!SelfClosing && ++Depth > Max)
+        return Start;
+      ++P;
+    }
+  }
+  return std::string::npos;
+}
+
 std::optional<RobotModel> URDFReader::run() {
   const std::string *Whole = SM.getText(File);
   if (!Whole) {
@@ -537,6 +582,15 @@ std::optional<RobotModel> URDFReader::run() {
       return std::nullopt;
     }
     P += Len;
+  }
+  // TinyXML recurses once per level of nesting (a file 40,000 levels deep
+  // crashed it) and its time grows with the square of the depth.
+  if (size_t At = findTooDeepElement(*Text, MaxURDFDepth); At != std::string::npos) {
+    Diags.error(SM.getLocation(File, Begin + At))
+        << "elements nest more than " << unsigned(MaxURDFDepth)
+        << " levels deep here; URDF files nest a few levels (robot, link, "
+           "visual, geometry, ...)";
+    return std::nullopt;
   }
   TiXmlDocument Doc;
   Doc.SetTabSize(1);

@@ -80,6 +80,23 @@ void DiagEngine::emit(const Diagnostic &D) {
   print(*Out, D);
 }
 
+/// A message that quotes a huge name is cut in the middle, at character
+/// boundaries, so that one diagnostic stays readable.
+static std::string shortened(const std::string &M) {
+  const size_t Max = DiagEngine::MaxShownLine * 4, Half = Max / 2;
+  if (M.size() <= Max)
+    return M;
+  auto Boundary = [&](size_t P) {
+    while (P > 0 && P < M.size() &&
+           (static_cast<unsigned char>(M[P]) & 0xC0) == 0x80)
+      --P;
+    return P;
+  };
+  size_t Head = Boundary(Half), Tail = Boundary(M.size() - Half);
+  return M.substr(0, Head) + " [... " + std::to_string(Tail - Head) +
+         " bytes ...] " + M.substr(Tail);
+}
+
 void DiagEngine::printOne(std::ostream &OS, const Diagnostic &D) {
   if (D.Loc.isKnown()) {
     OS << SM.getFileName(D.Loc.File);
@@ -92,7 +109,7 @@ void DiagEngine::printOne(std::ostream &OS, const Diagnostic &D) {
   } else if (!getToolName().empty() && D.Sev != Severity::Note) {
     OS << getToolName() << ": ";
   }
-  OS << getSeverityName(D.Sev) << ": " << D.Message << '\n';
+  OS << getSeverityName(D.Sev) << ": " << shortened(D.Message) << '\n';
   if (!D.Loc.isKnown() || !D.Loc.Line)
     return;
   std::string_view Line = SM.getLineText(D.Loc.File, D.Loc.Line);

@@ -23,9 +23,10 @@ std::string ilk::formatNumber(double V) {
   return formatDouble(V == 0 ? 0.0 : V);
 }
 
-std::optional<double> ilk::parseDouble(std::string_view S) {
+/// Whether \p S is a complete decimal floating-point literal.
+static bool isDecimalLiteral(std::string_view S) {
   if (S.empty())
-    return std::nullopt;
+    return false;
   size_t I = 0;
   if (S[I] == '+' || S[I] == '-')
     ++I;
@@ -38,7 +39,7 @@ std::optional<double> ilk::parseDouble(std::string_view S) {
       ++I, Digits = true;
   }
   if (!Digits)
-    return std::nullopt;
+    return false;
   if (I < S.size() && (S[I] == 'e' || S[I] == 'E')) {
     ++I;
     if (I < S.size() && (S[I] == '+' || S[I] == '-'))
@@ -47,9 +48,13 @@ std::optional<double> ilk::parseDouble(std::string_view S) {
     while (I < S.size() && std::isdigit((unsigned char)S[I]))
       ++I, ExpDigits = true;
     if (!ExpDigits)
-      return std::nullopt;
+      return false;
   }
-  if (I != S.size())
+  return I == S.size();
+}
+
+std::optional<double> ilk::parseDouble(std::string_view S) {
+  if (!isDecimalLiteral(S))
     return std::nullopt;
   std::string Tmp(S);
   char *End = nullptr;
@@ -57,6 +62,13 @@ std::optional<double> ilk::parseDouble(std::string_view S) {
   if (End != Tmp.c_str() + Tmp.size() || !std::isfinite(V))
     return std::nullopt;
   return V;
+}
+
+bool ilk::isOutOfRangeNumber(std::string_view S) {
+  if (!isDecimalLiteral(S))
+    return false;
+  std::string Tmp(S);
+  return !std::isfinite(std::strtod(Tmp.c_str(), nullptr));
 }
 
 std::optional<int64_t> ilk::parseInt(std::string_view S) {
@@ -72,35 +84,49 @@ std::optional<int64_t> ilk::parseInt(std::string_view S) {
   return V;
 }
 
-unsigned ilk::editDistance(std::string_view A, std::string_view B) {
+unsigned ilk::editDistance(std::string_view A, std::string_view B,
+                           unsigned Limit) {
+  if (std::max(A.size(), B.size()) - std::min(A.size(), B.size()) > Limit)
+    return Limit + 1;
   std::vector<unsigned> Row(B.size() + 1);
   for (unsigned J = 0; J <= B.size(); ++J)
     Row[J] = J;
   for (unsigned I = 1; I <= A.size(); ++I) {
     unsigned Prev = Row[0];
     Row[0] = I;
+    unsigned RowMin = Row[0];
     for (unsigned J = 1; J <= B.size(); ++J) {
       unsigned Cur = Row[J];
       unsigned Sub = Prev + (A[I - 1] == B[J - 1] ? 0 : 1);
       Row[J] = std::min({Row[J] + 1, Row[J - 1] + 1, Sub});
+      RowMin = std::min(RowMin, Row[J]);
       Prev = Cur;
     }
+    if (RowMin > Limit)
+      return Limit + 1; // every later row is at least as far
   }
-  return Row[B.size()];
+  return std::min(Row[B.size()], Limit + 1);
 }
 
 std::string ilk::closestMatch(std::string_view Name,
                               const std::vector<std::string> &Candidates) {
+  // Suggestions are for typos in names people type: long names get none,
+  // and candidates whose length alone puts them too far are skipped, so that
+  // the cost stays linear in the candidates.
+  if (Name.size() > MaxSuggestedNameLength)
+    return {};
+  unsigned Limit = std::max<unsigned>(1, unsigned(Name.size()) / 3);
   std::string Best;
-  unsigned BestD = ~0u;
+  unsigned BestD = Limit + 1;
   for (const std::string &C : Candidates) {
-    unsigned D = editDistance(Name, C);
+    if (C.size() > Name.size() + Limit || C.size() + Limit < Name.size())
+      continue;
+    unsigned D = editDistance(Name, C, Limit);
     if (D < BestD || (D == BestD && C < Best)) {
       BestD = D;
       Best = C;
     }
   }
-  unsigned Limit = std::max<unsigned>(1, unsigned(Name.size()) / 3);
   if (BestD == 0 || BestD > Limit)
     return {};
   return Best;

@@ -15,6 +15,10 @@
 
 namespace ilk {
 
+/// The deepest nesting of XML elements a URDF file may have (checked before
+/// parsing: the XML parser recurses once per level).
+constexpr size_t MaxURDFDepth = 100;
+
 /// Parses and checks the URDF model in bytes [Begin, End) of \p File
 /// (--split-input-file). Returns nullopt after reporting errors.
 std::optional<RobotModel> parseURDF(SourceMgr &SM, DiagEngine &Diags,

@@ -23,14 +23,26 @@ std::string formatNumber(double V);
 /// malformed text and for values that overflow to infinity.
 std::optional<double> parseDouble(std::string_view S);
 
+/// True when \p S is a well-formed decimal literal whose value overflows a
+/// double (parseDouble rejects it as well, but the message differs).
+bool isOutOfRangeNumber(std::string_view S);
+
 /// Parses a complete (optionally signed) decimal integer within int64.
 std::optional<int64_t> parseInt(std::string_view S);
 
-/// Levenshtein distance, for "did you mean" suggestions.
-unsigned editDistance(std::string_view A, std::string_view B);
+/// Levenshtein distance, for "did you mean" suggestions; any distance above
+/// \p Limit is reported as Limit + 1 (found in O(|A| |B|) at worst, often
+/// much sooner).
+unsigned editDistance(std::string_view A, std::string_view B,
+                      unsigned Limit = ~0u - 1);
+
+/// Names longer than this get no "did you mean" suggestion.
+constexpr size_t MaxSuggestedNameLength = 256;
 
 /// The candidate closest to \p Name if it is close enough to be a plausible
 /// typo (distance at most a third of the length, at least 1), else empty.
+/// Linear in the number of candidates for names up to
+/// MaxSuggestedNameLength; none for longer names.
 std::string closestMatch(std::string_view Name,
                          const std::vector<std::string> &Candidates);
 

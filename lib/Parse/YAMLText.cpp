@@ -1,0 +1,25 @@
+//===- YAMLText.cpp - Parsing YAML inputs with located errors -------------===//
+#include "YAMLText.h"
+
+#include <yaml-cpp/depthguard.h>
+
+using namespace ilk;
+
+bool ilk::parseYAML(const std::string &Text, uint32_t File, uint32_t LineBase,
+                    const char *What, DiagEngine &Diags, YAML::Node &Out) {
+  auto At = [&](const YAML::Mark &M) {
+    return Location{File, LineBase + uint32_t(M.line + 1),
+                    uint32_t(M.column + 1)};
+  };
+  try {
+    Out = YAML::Load(Text);
+  } catch (const YAML::DeepRecursion &E) {
+    Diags.error(At(E.mark)) << What << ": nested more than " << E.depth()
+                            << " levels deep (the YAML reader's limit)";
+    return false;
+  } catch (const YAML::Exception &E) {
+    Diags.error(At(E.mark)) << What << ": " << E.msg;
+    return false;
+  }
+  return true;
+}
