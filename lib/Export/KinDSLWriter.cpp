@@ -215,6 +215,14 @@ std::string KinDSLWriter::run() {
   for (int L : Order)
     if (Owner[L] == L)
       Kept.push_back(L);
+  if (Kept.size() < 2) {
+    // KinDSL needs a link and a joint besides the base.
+    Diags.error(M.Loc) << "robot '" << M.Name
+                       << "' has no moving joints: KinDSL cannot describe it "
+                          "(a KinDSL robot has at least one link and one "
+                          "joint besides its base)";
+    return "";
+  }
   for (int L : Kept)
     ident(M.Links[L].Name);
   for (const ModelJoint &J : M.Joints)

@@ -130,48 +130,57 @@ bool PackageDirectory::checkReplaceable(const FileMap &Files,
   return true;
 }
 
-/// True for a leftover directory of an interrupted run that may be removed:
-/// empty (interrupted before the marker was written) or an ILK package.
+/// True for a leftover directory of an interrupted run: an ILK package (by
+/// its marker or legacy header). An empty directory with such a name may be
+/// the user's and stays.
 static bool isOurLeftover(const fs::path &P) {
   std::error_code EC;
   if (!fs::is_directory(fs::symlink_status(P, EC)))
     return false;
   std::set<std::string> Ignored;
-  return fs::is_empty(P, EC) || readMarker(P, Ignored) || isLegacyPackage(P);
+  return readMarker(P, Ignored) || isLegacyPackage(P);
+}
+
+/// The leftovers of interrupted runs next to \p Target.
+static void findLeftovers(const fs::path &T, std::vector<fs::path> &Tmps,
+                          std::vector<fs::path> &Olds) {
+  std::string Base = T.filename().string();
+  std::error_code EC;
+  for (const fs::directory_entry &E : fs::directory_iterator(T.parent_path(), EC)) {
+    std::string N = E.path().filename().string();
+    if (N.size() != Base.size() + 15 || !isOurLeftover(E.path()))
+      continue;
+    if (N.rfind(Base + ".ilk-tmp-", 0) == 0)
+      Tmps.push_back(E.path());
+    else if (N.rfind(Base + ".ilk-old-", 0) == 0)
+      Olds.push_back(E.path());
+  }
+}
+
+void PackageDirectory::restoreInterrupted() {
+  std::error_code EC;
+  fs::path T(Target);
+  if (fs::exists(fs::symlink_status(T, EC)))
+    return;
+  // Interrupted between moving the previous package aside and moving the
+  // new one in: the previous one comes back.
+  std::vector<fs::path> Tmps, Olds;
+  findLeftovers(T, Tmps, Olds);
+  if (Olds.size() != 1)
+    return;
+  fs::rename(Olds[0], T, EC);
+  if (!EC)
+    Notes.push_back("restored '" + Given + "' from '" + Olds[0].string() +
+                    "', left by an interrupted run");
 }
 
 void PackageDirectory::cleanLeftovers() {
-  fs::path T(Target);
-  fs::path Parent = T.parent_path();
-  std::string Base = T.filename().string();
   std::error_code EC;
   std::vector<fs::path> Tmps, Olds;
-  for (const fs::directory_entry &E : fs::directory_iterator(Parent, EC)) {
-    std::string N = E.path().filename().string();
-    if (N.rfind(Base + ".ilk-tmp-", 0) == 0 && N.size() == Base.size() + 15)
-      Tmps.push_back(E.path());
-    else if (N.rfind(Base + ".ilk-old-", 0) == 0 &&
-             N.size() == Base.size() + 15)
-      Olds.push_back(E.path());
-  }
-  for (const fs::path &P : Tmps)
-    if (isOurLeftover(P) && fs::remove_all(P, EC) != size_t(-1) && !EC)
-      Notes.push_back("removed '" + P.string() +
-                      "', left by an interrupted run");
-  // Interrupted between moving the previous package aside and moving the
-  // new one in: the previous one comes back.
-  if (!fs::exists(fs::symlink_status(T, EC)) && Olds.size() == 1 &&
-      isOurLeftover(Olds[0])) {
-    fs::rename(Olds[0], T, EC);
-    if (!EC) {
-      Notes.push_back("restored '" + Given + "' from '" + Olds[0].string() +
-                      "', left by an interrupted run");
-      Olds.clear();
-    }
-  }
-  if (fs::exists(fs::symlink_status(T, EC)))
-    for (const fs::path &P : Olds)
-      if (isOurLeftover(P) && fs::remove_all(P, EC) != size_t(-1) && !EC)
+  findLeftovers(fs::path(Target), Tmps, Olds);
+  for (const std::vector<fs::path> *V : {&Tmps, &Olds})
+    for (const fs::path &P : *V)
+      if (fs::remove_all(P, EC) != static_cast<std::uintmax_t>(-1) && !EC)
         Notes.push_back("removed '" + P.string() +
                         "', left by an interrupted run");
 }
@@ -204,9 +213,12 @@ bool PackageDirectory::stage(const FileMap &Files, std::string &Error) {
       return false;
     }
   }
-  cleanLeftovers();
+  // Nothing is touched before the directory is known to be replaceable,
+  // except putting back a package an interrupted run moved aside.
+  restoreInterrupted();
   if (!checkReplaceable(Files, Error))
     return false;
+  cleanLeftovers();
   Tmp = makeTempDir(Target + ".ilk-tmp-XXXXXX");
   if (Tmp.empty()) {
     Error = "cannot create a temporary directory next to '" + Given +

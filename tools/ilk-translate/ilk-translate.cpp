@@ -89,9 +89,12 @@ static int emitModel(const Options &O) {
     auto Model = loadRobotModel(Opts, SM, Diags);
     if (!Model)
       return 1;
+    unsigned Errors = Diags.getNumErrors();
     Text = O.EmitURDF     ? writeURDF(*Model)
            : O.EmitKinDSL ? writeKinDSL(*Model, Diags)
                           : writeModelDot(*Model);
+    if (Diags.getNumErrors() != Errors)
+      return 1;
   }
   if (!writeOutputFile(O.Output.empty() ? "-" : O.Output, Text, Err))
     return Fail(Err);

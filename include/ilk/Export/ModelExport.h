@@ -25,7 +25,8 @@ std::string writeURDF(const RobotModel &M);
 /// frame that no longer coincides with its KinDSL link frame stays
 /// available as user frame `urdf_<link>`. Names become KinDSL identifiers.
 /// Mimic couplings cannot be written; they are reported to \p Diags as
-/// warnings and the joints become independent.
+/// warnings and the joints become independent. A robot without moving
+/// joints cannot be written either: an error, and the result is empty.
 std::string writeKinDSL(const RobotModel &M, DiagEngine &Diags);
 
 /// The kinematic tree as Graphviz DOT: links, joints with kind and axis,

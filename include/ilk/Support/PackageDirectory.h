@@ -2,8 +2,10 @@
 //
 // A package directory (ilkc -o DIR, ilk-translate --emit-eigen -o DIR) is
 // replaced as a whole, in steps that can each be undone:
-//   stage    check that DIR may be replaced, clean up after an interrupted
-//            earlier run, write the files into a temporary sibling;
+//   stage    put back a package an interrupted run moved aside, check that
+//            DIR may be replaced, remove what interrupted runs left next to
+//            it (only directories with the marker), write the files into a
+//            temporary sibling;
 //   install  move the previous DIR aside and the new one into place (two
 //            renames with interrupts blocked between them);
 //   commit   delete the previous package; or
@@ -60,6 +62,7 @@ public:
 
 private:
   bool checkReplaceable(const FileMap &Files, std::string &Error);
+  void restoreInterrupted();
   void cleanLeftovers();
 
   std::string Given, Target, Tmp, Old;
