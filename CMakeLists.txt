@@ -9,12 +9,23 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-# Assertions stay on in every build of the compiler itself.
-set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
-set(CMAKE_CXX_FLAGS_RELEASE "-O2")
+# Assertions stay on in every build of the compiler itself. ILK_DEBUG_FLAGS is
+# the debug information of RelWithDebInfo: scripts/test.sh asks for line
+# tables only (-g1), enough for sanitizer reports and a third less compile
+# time than -g. Sanitizer builds optimize at -O1, as the ASan docs advise:
+# the instrumented Eigen code compiles in half the time of -O2.
+set(ILK_DEBUG_FLAGS "-g" CACHE STRING
+    "Debug-information flags of RelWithDebInfo builds")
+option(ILK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(ILK_SANITIZE)
+  set(ilk_opt -O1)
+else()
+  set(ilk_opt -O2)
+endif()
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "${ilk_opt} ${ILK_DEBUG_FLAGS}")
+set(CMAKE_CXX_FLAGS_RELEASE "${ilk_opt}")
 
 option(ILK_WERROR "Treat compiler warnings as errors" OFF)
-option(ILK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ILK_BUILD_TESTS "Build the unit tests and the lit suite" ON)
 option(ILK_BUILD_BENCH "Build the benchmarks against Orocos KDL (bench/)" OFF)
 option(ILK_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)

@@ -12,7 +12,7 @@ run_suite() {
   local dir=$1; shift
   echo "== configure $dir"
   cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-        -DILK_WERROR=ON "$@" >/dev/null
+        -DILK_DEBUG_FLAGS=-g1 -DILK_WERROR=ON "$@" >/dev/null
   echo "== build $dir"
   cmake --build "$dir" -j "$jobs"
   echo "== test $dir"
