@@ -27,6 +27,11 @@ set(CMAKE_CXX_FLAGS_RELEASE "${ilk_opt}")
 
 option(ILK_WERROR "Treat compiler warnings as errors" OFF)
 option(ILK_BUILD_TESTS "Build the unit tests and the lit suite" ON)
+# scripts/test.sh runs each test once, where it checks most: the GoogleTest
+# unit and runtime tests in the sanitizer build (the same assertions, plus
+# memory and UB checks), generated code against KDL and the package builds
+# in the plain one.
+option(ILK_BUILD_UNIT_TESTS "With ILK_BUILD_TESTS: the GoogleTest unit and runtime tests" ON)
 option(ILK_BUILD_BENCH "Build the benchmarks against Orocos KDL (bench/)" OFF)
 option(ILK_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 

@@ -10,16 +10,22 @@ ilk_ensure_deps
 jobs=$(nproc)
 run_suite() {
   local dir=$1; shift
+  local t0=$(date +%s)
   echo "== configure $dir"
   cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
         -DILK_DEBUG_FLAGS=-g1 -DILK_WERROR=ON "$@" >/dev/null
   echo "== build $dir"
   cmake --build "$dir" -j "$jobs"
-  echo "== test $dir"
+  local t1=$(date +%s)
+  echo "== test $dir (built in $(( t1 - t0 )) s)"
   ctest --test-dir "$dir" --output-on-failure -j "$jobs"
+  echo "== $dir tested in $(( $(date +%s) - t1 )) s"
 }
 
 start=$(date +%s)
-run_suite build/test -DILK_BUILD_BENCH=ON
+# Each test runs once, where it checks most (CMakeLists.txt): generated code
+# against KDL, the benchmarks' agreement checks and the package builds in the
+# plain build; the unit and runtime tests under the sanitizers.
+run_suite build/test -DILK_BUILD_BENCH=ON -DILK_BUILD_UNIT_TESTS=OFF
 run_suite build/asan -DILK_SANITIZE=ON
 echo "== all tests passed in $(( $(date +%s) - start )) s"

@@ -23,7 +23,7 @@ TEST(CodeGen, MetadataIsYAMLWhateverTheNames) {
       // Not every byte is allowed in a symbol; those cannot reach the back end.
       continue;
     }
-    EigenOptions O;
+    CodeGenOptions O;
     O.Origin = "dir/model\nwith: newline #.kindsl";
     FileMap Files;
     ASSERT_TRUE(succeeded(emitEigenPackage(*T->M, T->Diags, O, Files)));

@@ -10,6 +10,7 @@
 #include "EigenEmitterImpl.h"
 #include "ilk/CodeGen/CppNames.h"
 #include "ilk/IR/IK.h"
+#include "ilk/Support/ErrorHandling.h"
 #include "ilk/Support/PtrMap.h"
 #include "ilk/Support/Format.h"
 
@@ -21,37 +22,6 @@
 #include <unordered_set>
 
 using namespace ilk;
-
-bool ilk::parseTrigMode(const std::string &Name, EigenOptions &Opts) {
-  if (Name == "libm")
-    Opts.TrigMode = EigenOptions::Trig::Libm;
-  else if (Name == "batch")
-    Opts.TrigMode = EigenOptions::Trig::Batch;
-  else
-    return false;
-  return true;
-}
-
-bool ilk::parseNamespace(const std::string &Name, EigenOptions &Opts,
-                         std::string &Err) {
-  if (Name.empty() || cppIdentifier(Name) != Name || Name.find("__") != std::string::npos ||
-      (Name[0] == '_' && Name.size() > 1 && std::isupper((unsigned char)Name[1]))) {
-    Err = "--namespace needs a C++ identifier (not a keyword, no '__'), not '" +
-          Name + "'";
-    return false;
-  }
-  Opts.Namespace = Name;
-  return true;
-}
-
-const char *const ilk::TrigOptionHelp =
-    "How generated code computes sines and cosines: 'batch' (default) "
-    "evaluates all of a call's joint angles at once with the runtime's "
-    "vectorized polynomial (<= 2 ulp), 'libm' calls std::sin/std::cos";
-
-const char *const ilk::NamespaceOptionHelp =
-    "C++ namespace, file names and package name (ilk_<name>) of the "
-    "generated code (default: the robot name)";
 
 std::string ilk::cppDouble(double V) {
   std::string S = formatDouble(V);
@@ -132,11 +102,7 @@ LogicalResult EigenModel::checkSizes(const Function &F) const {
       Check(O->getType(), O->Loc, "the result");
     if (!isIKOp(O->Kind) || !isPositionIK(O->Kind))
       continue;
-    IKInfo Info;
-    std::string Err;
-    if (!getIKInfo(M, *G, *O, &F, Info, Err))
-      continue; // the verifier reports it
-    size_t K = Info.Coords.size();
+    size_t K = Plan.ikInfo(*O).Coords.size();
     if (K * K > EigenMaxFixedDoubles) {
       Ok = false;
       Diags.error(O->Loc) << "position IK over " << unsigned(K)
@@ -153,18 +119,6 @@ LogicalResult EigenModel::checkSizes(const Function &F) const {
 
 LogicalResult EigenModel::collect() {
   Robot = Opts.Namespace.empty() ? cppIdentifier(M.str(M.Name)) : Opts.Namespace;
-  G = std::make_unique<FrameGraph>(M);
-  Dofs = M.getNumDofs();
-  // Joint names per coordinate: the joint that is the coordinate itself
-  // (scale 1, offset 0) if any.
-  CoordJoint.assign(Dofs, -1);
-  for (size_t J = 0; J < M.Joints.size(); ++J) {
-    const Joint &Jt = M.Joints[J];
-    int &C = CoordJoint[Jt.Coord];
-    bool Plain = Jt.Scale == 1.0 && Jt.Offset == 0.0;
-    if (C < 0 || (Plain && !(M.Joints[C].Scale == 1.0 && M.Joints[C].Offset == 0.0)))
-      C = int(J);
-  }
   // Namespace-level names: the generated ones, then the solvers, then the
   // Jacobian typedefs. Parameters and locals avoid all of them (an output
   // named dofs_count or joint_state would shadow what the signature and the
@@ -172,13 +126,12 @@ LogicalResult EigenModel::collect() {
   NameScope Globals({"mc_config", "joint_state", "Jacobian_t", "dofs_count",
                      "joint_names", "joint_has_limits", "joint_lower",
                      "joint_upper", "mc", Robot});
-  NameScope Members;
   std::map<std::string, std::string> TypedefSeen;
   bool Ok = true;
-  for (const auto &FP : M.Functions) {
+  for (const SolverPlan &SP : Plan.solvers()) {
     Solver S;
-    S.F = FP.get();
-    S.Name = Globals.unique(M.str(FP->Name));
+    static_cast<SolverPlan &>(S) = SP;
+    S.Name = Globals.unique(M.str(SP.F->Name));
     Solvers.push_back(S);
   }
   for (Solver &S : Solvers)
@@ -206,60 +159,34 @@ LogicalResult EigenModel::collect() {
     const Function &F = *S.F;
     Ok &= succeeded(checkSizes(F));
     NameScope Params = localScope();
-    for (const auto &A : F.Args) {
+    for (const auto &A : F.Args)
       S.ArgNames.push_back(Params.unique(M.str(A->Name)));
-      S.AllJState &= A->Ty.isJState() && A->Ty.N == Dofs;
-    }
-    for (const FuncOutput &O : F.Outputs) {
+    for (const FuncOutput &O : F.Outputs)
       S.OutNames.push_back(Params.unique(M.str(O.Name)));
-      S.HasPose |= O.Ty.isPose();
-    }
-    // An overload with precomputed sines and cosines fits when each is of a
-    // plain coordinate of the first input.
-    bool AnyTrig = false, PlainTrig = !F.Args.empty() && F.Args[0]->Ty.isJState();
-    for (const auto &O : F.Body)
-      if (O->Kind == OpKind::Sin || O->Kind == OpKind::Cos) {
-        AnyTrig = true;
-        const Op *D = O->Operands[0]->Def;
-        PlainTrig &= D && D->Kind == OpKind::JStateGet &&
-                     D->Operands[0] == F.Args[0].get();
-      }
-    S.TrigGiven = AnyTrig && PlainTrig;
-    for (const auto &O : F.Body) {
-      S.HasIKPos |= isPositionIK(O->Kind);
-      S.HasIKVel |= isIKOp(O->Kind) && !isPositionIK(O->Kind);
-    }
-    if (S.HasIKPos || S.HasIKVel)
-      S.TrigGiven = false;
-    for (const auto &O : F.Body) {
-      if (O->Kind != OpKind::Const || !O->getType().isPose())
-        continue;
-      std::string Base = cppIdentifier(M.str(O->getType().Target) + "__" +
-                                       M.str(O->getType().Ref));
-      // Equal constants share one member.
-      std::string Found;
-      for (const McMember &Mm : McMembers)
-        if (Mm.Base == Base && Mm.Nums == O->Nums)
-          Found = Mm.Name;
-      if (Found.empty()) {
-        Found = Members.unique(Base);
-        McMembers.push_back({Found, Base, O->Nums});
-      }
-      ConstMember[O.get()] = Found;
-    }
   }
+  // mc_config members, named after their frame pair.
+  NameScope Members;
+  for (const ConstantPose &C : Plan.constants())
+    ConstantNames.push_back(
+        Members.unique(cppIdentifier(M.str(C.Target) + "__" + M.str(C.Ref))));
+  for (size_t I = 0; I < ConstantNames.size(); ++I)
+    McMembers.push_back({ConstantNames[I], &Plan.constants()[I]});
   std::sort(McMembers.begin(), McMembers.end(),
             [](const McMember &A, const McMember &B) { return A.Name < B.Name; });
   return Ok ? success() : failure();
 }
 
 namespace {
-/// Emits one function body.
+/// Prints one function body of the emission plan as Eigen C++.
 class FunctionEmitter {
 public:
   FunctionEmitter(const EigenModel &E, const EigenModel::Solver &S,
                   std::ostream &OS, bool GivenTrig)
-      : E(E), M(E.M), S(S), F(*S.F), OS(OS), GivenTrig(GivenTrig) {}
+      : E(E), M(E.M), S(S), F(*S.F), OS(OS), GivenTrig(GivenTrig),
+        B(E.Plan, S,
+          GivenTrig ? TrigStrategy::Given
+          : E.Opts.TrigMode == CodeGenOptions::Trig::Batch ? TrigStrategy::Batch
+                                                         : TrigStrategy::Libm) {}
   void run();
 
 private:
@@ -278,18 +205,12 @@ private:
   std::string axis(const Joint &J) {
     return num(J.Axis[0]) + ", " + num(J.Axis[1]) + ", " + num(J.Axis[2]);
   }
-  const Joint &joint(const Op &O) { return M.Joints[M.findJoint(O.Sym)]; }
-  bool isForward(const Op &O) {
-    int J = M.findJoint(O.Sym);
-    for (const Frame &Fr : M.Frames)
-      if (Fr.Joint == J)
-        return Fr.Name == O.getType().Target;
-    return true;
-  }
+  const Joint &joint(const Op &O) { return E.Plan.joint(O); }
+  bool isForward(const Op &O) { return E.Plan.isForward(O); }
   void emitOp(const Op &O);
   /// An ik.* op: a call of the runtime solver with the forward function.
   void emitIK(const Op &O);
-  void planTrig(NameScope &Scope);
+  void emitTrigBatch();
   /// Writes value \p V into rows/columns starting at (R0, C0) of \p Target,
   /// element by element through the make ops folded into the output.
   void assignInto(const std::string &Target, const Value *V, int R0, int C0);
@@ -301,85 +222,11 @@ private:
   const Function &F;
   std::ostream &OS;
   bool GivenTrig;
+  BodyPlan B;
   PtrMap<Value, std::string> Names;
-  PtrSet<Op> Live, Inlined, EarlyDone;
-  PtrMap<Value, unsigned> Uses;
-  PtrMap<Value, int> DirectOut; ///< value -> output slot
-  std::vector<const Op *> Early; ///< ops computing batched trig arguments
-  std::vector<const Value *> TrigArgs;
   std::string TrigX, TrigS, TrigC; ///< names of the batch's arrays
 };
 } // namespace
-
-static bool isMakeOp(OpKind K) {
-  switch (K) {
-  case OpKind::PoseMake:
-  case OpKind::TwistMake:
-  case OpKind::AccelMake:
-  case OpKind::JacMake:
-  case OpKind::JStateMake:
-  case OpKind::Rot3Make:
-  case OpKind::Vec3Make:
-    return true;
-  default:
-    return false;
-  }
-}
-
-void FunctionEmitter::planTrig(NameScope &Scope) {
-  if (GivenTrig || E.Opts.TrigMode != EigenOptions::Trig::Batch)
-    return;
-  // Arguments of sin/cos that depend on no other sin/cos are computed first
-  // and evaluated together.
-  std::unordered_set<const Value *> TrigDependent;
-  std::unordered_map<const Value *, unsigned> ArgIndex;
-  auto IsTrig = [](const Op &O) {
-    return O.Kind == OpKind::Sin || O.Kind == OpKind::Cos;
-  };
-  for (const auto &O : F.Body) {
-    if (!Live.count(O.get()) || !O->hasResult())
-      continue;
-    bool Dep = IsTrig(*O);
-    for (const Value *V : O->Operands)
-      Dep |= TrigDependent.count(V) > 0;
-    if (Dep)
-      TrigDependent.insert(&O->Result);
-    if (IsTrig(*O) && !TrigDependent.count(O->Operands[0]) &&
-        ArgIndex.emplace(O->Operands[0], TrigArgs.size()).second)
-      TrigArgs.push_back(O->Operands[0]);
-  }
-  if (TrigArgs.size() < 2) { // nothing to gain over one libm call
-    TrigArgs.clear();
-    return;
-  }
-  // The ops the arguments need, in program order.
-  std::unordered_set<const Op *> Need;
-  std::vector<const Value *> Work(TrigArgs.begin(), TrigArgs.end());
-  while (!Work.empty()) {
-    const Value *V = Work.back();
-    Work.pop_back();
-    if (!V->Def || !Need.insert(V->Def).second)
-      continue;
-    for (const Value *X : V->Def->Operands)
-      Work.push_back(X);
-  }
-  for (const auto &O : F.Body)
-    if (Need.count(O.get()))
-      Early.push_back(O.get());
-  TrigX = Scope.unique("trig_x");
-  TrigS = Scope.unique("trig_s");
-  TrigC = Scope.unique("trig_c");
-  for (const auto &O : F.Body) {
-    if (!Live.count(O.get()) || !IsTrig(*O))
-      continue;
-    auto It = ArgIndex.find(O->Operands[0]);
-    if (It == ArgIndex.end())
-      continue;
-    Names[&O->Result] = (O->Kind == OpKind::Sin ? TrigS : TrigC) + "[" +
-                        std::to_string(It->second) + "]";
-    EarlyDone.insert(O.get()); // computed by the batch
-  }
-}
 
 void FunctionEmitter::assignInto(const std::string &T, const Value *V, int R0,
                                  int C0) {
@@ -392,7 +239,7 @@ void FunctionEmitter::assignInto(const std::string &T, const Value *V, int R0,
     return T + "(" + std::to_string(R0 + R) + ", " + std::to_string(C0 + C) +
            ")";
   };
-  if (!D || !Inlined.count(D)) { // a computed part: one block assignment
+  if (!D || !B.Inlined.count(D)) { // a computed part: one block assignment
     unsigned Rows = V->Ty.rows(), Cols = V->Ty.cols();
     OS << "  ";
     if (V->Ty.isF64())
@@ -432,50 +279,15 @@ void FunctionEmitter::assignInto(const std::string &T, const Value *V, int R0,
       assignInto(T, D->Operands[I], R0, C0 + int(I));
     return;
   default:
-    return;
+    ilk_unreachable("an inlined op that is not a make op");
   }
 }
 
 void FunctionEmitter::run() {
-  const Op *Ret = F.getReturn();
-  auto IsTrig = [](const Op &O) {
-    return O.Kind == OpKind::Sin || O.Kind == OpKind::Cos;
-  };
-  size_t N = F.Args.size() + F.Body.size();
-  for (auto *Map : {&Live, &Inlined, &EarlyDone})
-    Map->reserve(N);
-  Uses.reserve(N);
-  Names.reserve(N);
-  // Liveness. With the sines and cosines given, trig ops read no operand.
-  for (size_t I = F.Body.size(); I-- > 0;) {
-    const Op &O = *F.Body[I];
-    if (O.hasResult() && !Uses.count(&O.Result) && hasProp(O.Kind, Pure))
-      continue;
-    Live.insert(&O);
-    if (!(GivenTrig && IsTrig(O)))
-      for (const Value *V : O.Operands)
-        ++Uses[V];
-  }
-  // Results that go straight into an output parameter; aggregates built only
-  // for an output are written into it element by element.
-  if (Ret)
-    for (size_t K = 0; K < Ret->Operands.size(); ++K) {
-      const Value *V = Ret->Operands[K];
-      if (!V->Def || V->Def->Kind == OpKind::Const || Uses[V] != 1)
-        continue;
-      DirectOut[V] = int(K);
-      std::vector<const Op *> Work = {V->Def};
-      while (!Work.empty()) {
-        const Op *D = Work.back();
-        Work.pop_back();
-        if (!isMakeOp(D->Kind))
-          continue;
-        Inlined.insert(D);
-        for (const Value *X : D->Operands)
-          if (X->Def && !X->Ty.isF64() && Uses[X] == 1)
-            Work.push_back(X->Def);
-      }
-    }
+  // Names: outputs computed in place take the output's name, f64 constants
+  // are literals, constant poses mc_config members, precomputed sines and
+  // cosines entries of sin_q/cos_q or of the batch's arrays.
+  Names.reserve(F.Args.size() + F.Body.size());
   NameScope Scope = E.localScope();
   for (size_t I = 0; I < F.Args.size(); ++I) {
     Names[F.Args[I].get()] = S.ArgNames[I];
@@ -483,62 +295,64 @@ void FunctionEmitter::run() {
   }
   for (const std::string &N : S.OutNames)
     Scope.reserve(N);
-  bool UsesMc = S.HasIKPos || S.HasIKVel; // the forward function takes mc
   for (const auto &O : F.Body) {
-    if (!Live.count(O.get()) || !O->hasResult())
+    if (!B.Live.count(O.get()) || !O->hasResult())
       continue;
     const Value *V = &O->Result;
-    const int *D = DirectOut.lookup(V);
-    if (GivenTrig && IsTrig(*O)) {
+    const int *D = B.DirectOut.lookup(V);
+    if (GivenTrig && (O->Kind == OpKind::Sin || O->Kind == OpKind::Cos))
       Names[V] = std::string(O->Kind == OpKind::Sin ? "sin_q(" : "cos_q(") +
                  std::to_string(O->Operands[0]->Def->Ints[0]) + ")";
-      EarlyDone.insert(O.get());
-    } else if (D) {
+    else if (D)
       Names[V] = S.OutNames[*D];
-    } else if (O->Kind == OpKind::Const && O->getType().isF64()) {
+    else if (O->Kind == OpKind::Const && O->getType().isF64())
       Names[V] = num(O->Nums[0]);
-    } else if (O->Kind == OpKind::Const && O->getType().isPose()) {
-      Names[V] = "mc." + E.ConstMember.at(O.get());
-      UsesMc = true;
-    } else {
+    else if (O->Kind == OpKind::Const && O->getType().isPose())
+      Names[V] = "mc." + E.ConstantNames[E.Plan.constantOf(*O)];
+    else
       Names[V] = Scope.unique(V->Name ? M.str(V->Name) : "v");
-    }
   }
-  planTrig(Scope);
+  if (!B.TrigArgs.empty()) {
+    TrigX = Scope.unique("trig_x");
+    TrigS = Scope.unique("trig_s");
+    TrigC = Scope.unique("trig_c");
+    for (const auto &O : F.Body)
+      if (const unsigned *Slot = B.TrigSlot.lookup(O.get()))
+        Names[&O->Result] = (O->Kind == OpKind::Sin ? TrigS : TrigC) + "[" +
+                            std::to_string(*Slot) + "]";
+  }
 
-  std::vector<bool> UsedArgs;
-  for (const auto &A : F.Args)
-    UsedArgs.push_back(Uses.count(A.get()) > 0);
-  OS << E.signature(S, GivenTrig, &UsedArgs, UsesMc) << " {\n";
-  if (!TrigArgs.empty()) {
-    for (const Op *O : Early)
-      if (EarlyDone.insert(O))
-        emitOp(*O);
-    size_t N = TrigArgs.size();
-    OS << "  const double " << TrigX << "[" << N << "] = {";
-    for (size_t I = 0; I < N; ++I)
-      OS << (I ? ", " : "") << name(TrigArgs[I]);
-    OS << "};\n  double " << TrigS << "[" << N << "], " << TrigC << "[" << N
-       << "];\n  ilk::sincos_batch(" << TrigX << ", " << TrigS << ", "
-       << TrigC << ");\n";
-  }
-  for (const auto &O : F.Body) {
-    if (!Live.count(O.get()) || EarlyDone.count(O.get()))
-      continue;
-    if (!Inlined.count(O.get()))
-      emitOp(*O);
-    else if (DirectOut.count(&O->Result)) { // the top of an inlined tree
-      OutTy = &O->getType();
-      assignInto(name(&O->Result), &O->Result, 0, 0);
+  OS << E.signature(S, GivenTrig, &B) << " {\n";
+  for (const Statement &St : B.Statements)
+    switch (St.K) {
+    case Statement::Compute:
+      emitOp(*St.O);
+      break;
+    case Statement::TrigBatch:
+      emitTrigBatch();
+      break;
+    case Statement::WriteOutput:
+      OutTy = &St.O->getType();
+      assignInto(name(&St.O->Result), &St.O->Result, 0, 0);
+      break;
     }
-  }
   OS << "}\n";
+}
+
+void FunctionEmitter::emitTrigBatch() {
+  size_t N = B.TrigArgs.size();
+  OS << "  const double " << TrigX << "[" << N << "] = {";
+  for (size_t I = 0; I < N; ++I)
+    OS << (I ? ", " : "") << name(B.TrigArgs[I]);
+  OS << "};\n  double " << TrigS << "[" << N << "], " << TrigC << "[" << N
+     << "];\n  ilk::sincos_batch(" << TrigX << ", " << TrigS << ", " << TrigC
+     << ");\n";
 }
 
 void FunctionEmitter::emitOp(const Op &O) {
   const Type &T = O.getType();
   const std::string &R = O.hasResult() ? name(&O.Result) : std::string();
-  bool Direct = O.hasResult() && DirectOut.count(&O.Result);
+  bool Direct = O.hasResult() && B.DirectOut.count(&O.Result);
   std::string Ty = O.hasResult() ? E.cppType(T) : "";
   auto A = [&](unsigned I) -> const std::string & { return name(O.Operands[I]); };
   auto Decl = [&]() {
@@ -685,7 +499,7 @@ void FunctionEmitter::emitOp(const Op &O) {
     return emitIK(O);
   case OpKind::Return:
     for (size_t K = 0; K < O.Operands.size(); ++K) {
-      if (const int *D = DirectOut.lookup(O.Operands[K]); D && *D == int(K))
+      if (const int *D = B.DirectOut.lookup(O.Operands[K]); D && *D == int(K))
         continue;
       OS << "  " << S.OutNames[K] << " = " << A(K) << ";\n";
     }
@@ -694,10 +508,8 @@ void FunctionEmitter::emitOp(const Op &O) {
 }
 
 void FunctionEmitter::emitIK(const Op &O) {
-  IKInfo Info;
-  std::string Err;
-  getIKInfo(M, *E.G, O, &F, Info, Err); // the verifier accepted the module
-  const EigenModel::Solver *Fk = E.solverOf(Info.FK);
+  const IKInfo &Info = E.Plan.ikInfo(O);
+  const EigenModel::Solver *Fk = &E.solverOf(Info.FK);
   const std::string &R = name(&O.Result);
   const std::string &Q = name(O.Operands[0]), &Target = name(O.Operands[1]);
   const size_t K = Info.Coords.size();
@@ -705,7 +517,7 @@ void FunctionEmitter::emitIK(const Op &O) {
   const char *SpaceName = Space == IKSpace::Linear    ? "ilk::ik_space::linear"
                           : Space == IKSpace::Angular ? "ilk::ik_space::angular"
                                                       : "ilk::ik_space::pose";
-  if (!DirectOut.count(&O.Result))
+  if (!B.DirectOut.count(&O.Result))
     OS << "  " << E.cppType(O.getType()) << " " << R << ";\n";
   OS << "  {\n    const int ik_coords[" << K << "] = {";
   for (size_t C = 0; C < K; ++C)
@@ -766,16 +578,15 @@ void FunctionEmitter::emitIK(const Op &O) {
 }
 
 std::string EigenModel::signature(const Solver &S, bool GivenTrig,
-                                  const std::vector<bool> *UsedArgs,
-                                  bool UsesMc) const {
+                                  const BodyPlan *Body) const {
   const Function &F = *S.F;
   std::string Out = "void " + S.Name + "(const mc_config &" +
-                    (UsesMc || !UsedArgs ? "mc" : "/*mc*/");
+                    (!Body || Body->ReadsConstants ? "mc" : "/*mc*/");
   if (S.HasIKPos)
     Out += ", const ilk::ik_pos_cfg &cfg";
   for (size_t I = 0; I < F.Args.size(); ++I) {
     const Type &T = F.Args[I]->Ty;
-    bool Used = !UsedArgs || (*UsedArgs)[I];
+    bool Used = !Body || Body->usesArg(I);
     Out += ", ";
     Out += T.isF64() ? "double " : "const " + cppType(T) + " &";
     Out += Used ? S.ArgNames[I] : "/*" + S.ArgNames[I] + "*/";
@@ -788,7 +599,7 @@ std::string EigenModel::signature(const Solver &S, bool GivenTrig,
     Out += ", ilk::ik_pos_dbg &dbg";
   if (S.HasIKVel)
     Out += std::string(", ilk::ik_vel_dbg *") +
-           (S.HasIKPos ? "vel_dbg" : "dbg") + (UsedArgs ? "" : " = nullptr");
+           (S.HasIKPos ? "vel_dbg" : "dbg") + (Body ? "" : " = nullptr");
   return Out + ")";
 }
 

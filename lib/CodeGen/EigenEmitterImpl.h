@@ -4,7 +4,7 @@
 
 #include "ilk/CodeGen/CppNames.h"
 #include "ilk/CodeGen/EigenEmitter.h"
-#include "ilk/IR/FrameGraph.h"
+#include "ilk/CodeGen/EmissionPlan.h"
 
 #include <iosfwd>
 #include <map>
@@ -17,31 +17,23 @@ namespace ilk {
 /// A double as a C++ literal that reads back exactly ("1.0", "0.13585").
 std::string cppDouble(double V);
 
-/// What the generated files need to know about a module: C++ names of
-/// everything, the constant poses of mc_config, the Jacobian typedefs.
+/// The Eigen back end's view of a module: the emission plan, and the C++
+/// names of everything (solvers, parameters, mc_config members, Jacobian
+/// typedefs) with the checks of what Eigen cannot hold.
 struct EigenModel {
 
-  struct Solver {
-    const Function *F = nullptr;
+  /// A solver of the plan with its C++ names.
+  struct Solver : SolverPlan {
     std::string Name;
     std::vector<std::string> ArgNames, OutNames, OutTypes;
-    bool AllJState = true; ///< inputs are joint states only (q, qd, qdd)
-    bool HasPose = false;
-    /// Every sine and cosine is of a plain coordinate of the first input:
-    /// an overload taking them precomputed is emitted.
-    bool TrigGiven = false;
-    /// Has ik.pos ops: takes the solver settings and returns diagnostics.
-    bool HasIKPos = false;
-    /// Has ik.vel ops: optional diagnostics (a pointer, null by default).
-    bool HasIKVel = false;
   };
   struct McMember {
-    std::string Name, Base;
-    std::vector<double> Nums; ///< const literal: top three rows of the pose
+    std::string Name;
+    const ConstantPose *C;
   };
 
-  EigenModel(const Module &M, DiagEngine &D, const EigenOptions &O)
-      : M(M), Diags(D), Opts(O) {}
+  EigenModel(const Module &M, DiagEngine &D, const CodeGenOptions &O)
+      : M(M), Diags(D), Opts(O), Plan(M), Dofs(Plan.getNumDofs()) {}
   LogicalResult collect();
   /// Reports values too large for Eigen's fixed-size matrices.
   LogicalResult checkSizes(const Function &F) const;
@@ -51,9 +43,10 @@ struct EigenModel {
   /// Emits the function; with \p GivenTrig, the overload whose sines and
   /// cosines of q come from the arguments sin_q and cos_q.
   void emitFunction(const Solver &S, std::ostream &OS, bool GivenTrig) const;
-  /// The declaration of the function (without ';' or body).
+  /// The declaration of the function (without ';' or body): with \p Body,
+  /// unread arguments are commented out and mc only named when read.
   std::string signature(const Solver &S, bool GivenTrig,
-                        const std::vector<bool> *UsedArgs, bool UsesMc) const;
+                        const BodyPlan *Body) const;
 
   /// A scope for parameter and local names: it avoids every namespace-level
   /// name, the fixed parameter names (mc, cfg, dbg, sin_q, ...) and the ik_
@@ -65,29 +58,20 @@ struct EigenModel {
   }
 
   /// The solver of function \p F.
-  const Solver *solverOf(const Function *F) const {
-    for (const Solver &S : Solvers)
-      if (S.F == F)
-        return &S;
-    return nullptr;
+  const Solver &solverOf(const Function *F) const {
+    return Solvers[Plan.indexOf(F)];
   }
-  bool anyIK() const {
-    for (const Solver &S : Solvers)
-      if (S.HasIKPos || S.HasIKVel)
-        return true;
-    return false;
-  }
+  bool anyIK() const { return Plan.anyIK(); }
 
   const Module &M;
   DiagEngine &Diags;
-  const EigenOptions &Opts;
-  std::unique_ptr<FrameGraph> G;
+  const CodeGenOptions &Opts;
+  ModulePlan Plan;
+  unsigned Dofs;
   std::string Robot; ///< the C++ namespace
-  unsigned Dofs = 0;
-  std::vector<int> CoordJoint; ///< joint index of each coordinate
   std::vector<Solver> Solvers;
-  std::vector<McMember> McMembers;
-  std::map<const Op *, std::string> ConstMember;
+  std::vector<McMember> McMembers;              ///< sorted by name
+  std::vector<std::string> ConstantNames;       ///< per Plan.constants()
   std::map<std::string, std::string> Typedefs; ///< name -> type
   std::set<std::string> LocalReserved;         ///< see localScope()
 };

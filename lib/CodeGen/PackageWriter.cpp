@@ -28,7 +28,7 @@ namespace {
 
 class PackageWriter {
 public:
-  PackageWriter(const EigenModel &E, const EigenOptions &O, FileMap &Files)
+  PackageWriter(const EigenModel &E, const CodeGenOptions &O, FileMap &Files)
       : E(E), M(E.M), O(O), Files(Files), Pkg("ilk_" + E.Robot) {}
   void run();
 
@@ -56,16 +56,6 @@ private:
   std::string cmpTest(const EigenModel::Solver &S);
   std::string timingTest(const EigenModel::Solver &S);
   std::string noallocTest();
-  /// For a solver whose body is one ik op (and the pose.make feeding it)
-  /// returning its result: the op, and per argument its role.
-  struct IKForm {
-    const Op *IK = nullptr;
-    IKInfo Info;
-    /// Per argument of the solver: 'g' guess or current q, 'p' position,
-    /// 'r' rotation, 'T' pose, 'v' vec3 velocity, 'V' twist.
-    std::string Roles;
-  };
-  bool ikForm(const EigenModel::Solver &S, IKForm &Out) const;
   /// The IK-FK consistency test of IK solver \p S of form \p F.
   std::string ikTest(const EigenModel::Solver &S, const IKForm &F);
   /// What the result of an IK solver of form \p F is, for the header.
@@ -86,7 +76,7 @@ private:
 
   const EigenModel &E;
   const Module &M;
-  const EigenOptions &O;
+  const CodeGenOptions &O;
   FileMap &Files;
   std::string Pkg;
 };
@@ -110,18 +100,18 @@ std::string PackageWriter::header() {
   for (const auto &S : E.Solvers) {
     const Function &F = *S.F;
     OS << "\n/// " << S.Name << ": computes\n";
-    IKForm IF;
-    const bool IsIK = ikForm(S, IF);
+    const bool IsIK = S.HasIKForm;
+    const IKForm &IF = S.Form;
     for (size_t K = 0; K < F.Outputs.size(); ++K)
       OS << "///  - " << S.OutNames[K] << ": "
          << commentText(IsIK ? ikMeaning(IF) : E.describe(F.Outputs[K].Ty))
          << "\n";
-    OS << E.signature(S, false, nullptr, true) << ";\n";
+    OS << E.signature(S, false, nullptr) << ";\n";
     if (S.TrigGiven)
       OS << "/// The same, with sin_q(i) and cos_q(i) the sine and cosine of q(i)\n"
             "/// computed by the caller; entries of non-revolute coordinates are\n"
             "/// not read.\n"
-         << E.signature(S, true, nullptr, true) << ";\n";
+         << E.signature(S, true, nullptr) << ";\n";
   }
   OS << "\n} // namespace " << E.Robot << "\n\n#endif // " << guard("") << "\n";
   return OS.str();
@@ -132,14 +122,14 @@ std::string PackageWriter::source() {
   OS << banner() << "#include \"" << E.Robot << ".h\"\n\n"
      << "#include <ilk/runtime/ctransforms.h>\n"
      << "#include <ilk/runtime/joint-transforms.h>\n"
-     << (O.TrigMode == EigenOptions::Trig::Batch
+     << (O.TrigMode == CodeGenOptions::Trig::Batch
              ? "#include <ilk/runtime/sincos.h>\n"
              : "")
      << "\n#include <cmath>\n" << (E.anyIK() ? "#include <limits>\n" : "") << "\n"
      << "namespace " << E.Robot << " {\n\nmc_config::mc_config() {\n";
   for (const auto &Mm : E.McMembers) {
     OS << "  ilk::set_pose(" << Mm.Name;
-    for (double V : Mm.Nums)
+    for (double V : Mm.C->Nums)
       OS << ", " << cppDouble(V);
     OS << ");\n";
   }
@@ -172,7 +162,7 @@ std::string PackageWriter::robotDefs() {
        << "constexpr const char *joint_names[dofs_count] = {";
     bool Limits = false;
     for (unsigned C = 0; C < E.Dofs; ++C) {
-      const Joint &J = M.Joints[E.CoordJoint[C]];
+      const Joint &J = E.Plan.getCoordJoint(C);
       OS << (C ? ", " : "") << cppStringLiteral(M.str(J.Name));
       Limits |= J.HasLimits;
     }
@@ -180,7 +170,7 @@ std::string PackageWriter::robotDefs() {
     if (Limits) {
       std::string Has, Lo, Hi;
       for (unsigned C = 0; C < E.Dofs; ++C) {
-        const Joint &J = M.Joints[E.CoordJoint[C]];
+        const Joint &J = E.Plan.getCoordJoint(C);
         Has += std::string(C ? ", " : "") + (J.HasLimits ? "true" : "false");
         Lo += std::string(C ? ", " : "") + cppDouble(J.HasLimits ? J.Lower : 0.0);
         Hi += std::string(C ? ", " : "") + cppDouble(J.HasLimits ? J.Upper : 0.0);
@@ -255,8 +245,7 @@ std::string PackageWriter::cmake() {
      << "  endfunction()\n";
   bool Any = false;
   for (const auto &S : E.Solvers) {
-    IKForm F;
-    if (E.Dofs && ikForm(S, F)) {
+    if (E.Dofs && S.HasIKForm) {
       Any = true;
       OS << "  " << P << "_test(" << S.Name << "-ik)\n"
          << "  add_test(NAME " << S.Name << "-ik COMMAND " << S.Name << "-ik)\n";
@@ -559,8 +548,8 @@ std::string PackageWriter::noallocTest() {
      << "using namespace " << E.Robot << ";\n\nint main() {\n"
      << "  const mc_config mc;\n  ilk::Rng G(7);\n  unsigned long Calls = 0;\n";
   for (const auto &S : E.Solvers) {
-    IKForm F;
-    if (ikForm(S, F)) {
+    if (S.HasIKForm) {
+      const IKForm &F = S.Form;
       // A target the solver may or may not reach: allocation-free either way.
       bool Pos = isPositionIK(F.IK->Kind);
       OS << "  {\n    joint_state q;\n    for (unsigned I = 0; I < dofs_count; ++I)\n"
@@ -642,60 +631,6 @@ std::string PackageWriter::reference(const EigenModel::Solver &S) {
   return OS.str();
 }
 
-bool PackageWriter::ikForm(const EigenModel::Solver &S, IKForm &Out) const {
-  const Function &F = *S.F;
-  if (F.Outputs.size() != 1 || !F.Outputs[0].Ty.isJState())
-    return false;
-  const Op *IK = nullptr;
-  const Op *Make = nullptr;
-  for (const auto &O : F.Body) {
-    if (isIKOp(O->Kind)) {
-      if (IK)
-        return false;
-      IK = O.get();
-    } else if (O->Kind == OpKind::PoseMake && !Make) {
-      Make = O.get();
-    } else if (O->Kind != OpKind::Return) {
-      return false;
-    }
-  }
-  const Op *Ret = F.getReturn();
-  if (!IK || !Ret || Ret->Operands.size() != 1 ||
-      Ret->Operands[0] != &IK->Result)
-    return false;
-  auto IsArg = [&](const Value *V) { return V && V->ArgNo >= 0; };
-  const Value *Q = IK->Operands[0], *Tgt = IK->Operands[1];
-  if (!IsArg(Q))
-    return false;
-  std::string Roles(F.Args.size(), '?');
-  Roles[size_t(Q->ArgNo)] = 'g';
-  bool Pos = isPositionIK(IK->Kind);
-  IKSpace Space = getIKSpace(IK->Kind);
-  if (Make && Tgt == &Make->Result) {
-    const Value *R = Make->Operands[0], *P = Make->Operands[1];
-    if (!Pos || Space != IKSpace::Pose || !IsArg(R) || !IsArg(P))
-      return false;
-    Roles[size_t(R->ArgNo)] = 'r';
-    Roles[size_t(P->ArgNo)] = 'p';
-  } else if (IsArg(Tgt) && !Make) {
-    char Role = Pos ? (Space == IKSpace::Pose     ? 'T'
-                       : Space == IKSpace::Linear ? 'p'
-                                                  : 'r')
-                    : (Space == IKSpace::Pose ? 'V' : 'v');
-    Roles[size_t(Tgt->ArgNo)] = Role;
-  } else {
-    return false;
-  }
-  if (Roles.find('?') != std::string::npos)
-    return false;
-  std::string Err;
-  if (!getIKInfo(M, *E.G, *IK, &F, Out.Info, Err) || !E.solverOf(Out.Info.FK))
-    return false;
-  Out.IK = IK;
-  Out.Roles = Roles;
-  return true;
-}
-
 std::string PackageWriter::ikMeaning(const IKForm &F) const {
   const Type &P = F.Info.FK->Outputs[F.Info.PoseOut].Ty;
   const IKSpace S = getIKSpace(F.IK->Kind);
@@ -745,7 +680,7 @@ std::vector<std::string> PackageWriter::ikArgs(const IKForm &F,
 
 std::string PackageWriter::ikTest(const EigenModel::Solver &S,
                                   const IKForm &F) {
-  const EigenModel::Solver &Fk = *E.solverOf(F.Info.FK);
+  const EigenModel::Solver &Fk = E.solverOf(F.Info.FK);
   const std::string &PoseOut = Fk.OutNames[F.Info.PoseOut];
   const std::string &JacOut = Fk.OutNames[F.Info.JacOut];
   const bool Pos = isPositionIK(F.IK->Kind);
@@ -888,9 +823,8 @@ void PackageWriter::run() {
   Files["metadata.yml"] = metadata();
   bool Any = false;
   for (const auto &S : E.Solvers) {
-    IKForm F;
-    if (E.Dofs && ikForm(S, F)) {
-      Files["test/" + S.Name + "-ik.cpp"] = ikTest(S, F);
+    if (E.Dofs && S.HasIKForm) {
+      Files["test/" + S.Name + "-ik.cpp"] = ikTest(S, S.Form);
       Any = true;
     }
     if (!testable(S))
@@ -908,7 +842,7 @@ void PackageWriter::run() {
 }
 
 LogicalResult ilk::emitEigenPackage(const Module &M, DiagEngine &Diags,
-                                    const EigenOptions &Opts, FileMap &Files,
+                                    const CodeGenOptions &Opts, FileMap &Files,
                                     std::string *PackageName) {
   EigenModel E(M, Diags, Opts);
   if (failed(E.collect()))

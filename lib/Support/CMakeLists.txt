@@ -1,6 +1,7 @@
 add_library(ILKSupport STATIC
   CommandLine.cpp
   Diagnostics.cpp
+  ErrorHandling.cpp
   Escape.cpp
   Format.cpp
   OutputFile.cpp

@@ -2,7 +2,8 @@
 //
 //   ilk-translate --import-kindsl MODEL [--query QUERY] [-o OUT.ilk]
 //   ilk-translate --import-urdf MODEL.urdf [--query QUERY] [-o OUT.ilk]
-//   ilk-translate --emit-eigen MODULE.ilk -o DIR
+//   ilk-translate --emit-eigen MODULE.ilk -o DIR   (--emit-<target>, or
+//   ilk-translate --target NAME MODULE.ilk -o DIR   any row of Targets.def)
 //   ilk-translate --emit-urdf|--emit-kindsl|--emit-dot MODEL [-o OUT]
 //   ilk-translate --emit-dot MODULE.ilk [--function NAME] [-o OUT]
 //
@@ -12,7 +13,7 @@
 // comments in the inputs instead of printed.
 //
 //===----------------------------------------------------------------------===//
-#include "ilk/CodeGen/EigenEmitter.h"
+#include "ilk/CodeGen/Targets.h"
 #include "ilk/Export/ModelExport.h"
 #include "ilk/IR/Parser.h"
 #include "ilk/IR/Verifier.h"
@@ -33,8 +34,12 @@ using namespace ilk;
 namespace {
 struct Options {
   std::vector<std::string> Positional, Params;
-  std::string Query, Output, ParamFile, JointLimits, Trig = "batch", Namespace, Function;
-  bool ImportKinDSL = false, ImportURDF = false, EmitEigen = false,
+  std::string Query, Output, ParamFile, JointLimits, Trig = "batch", Namespace,
+      Function, Target;
+  /// The --target, or the --emit-<target> given (the flag's spelling).
+  const ilk::Target *Emit = nullptr;
+  std::string EmitFlag;
+  bool ImportKinDSL = false, ImportURDF = false,
        EmitURDF = false, EmitKinDSL = false, EmitDot = false, Split = false,
        VerifyDiags = false;
 };
@@ -101,11 +106,11 @@ static int emitModel(const Options &O) {
   return 0;
 }
 
-/// --emit-eigen: ILK module -> package directory.
-static int emitEigen(const Options &O) {
+/// --emit-<target>: ILK module -> package directory.
+static int emitPackage(const Options &O) {
   if (O.Output.empty() || O.Output == "-") {
-    std::cerr << "ilk-translate: error: --emit-eigen writes a directory: give "
-                 "-o DIR\n";
+    std::cerr << "ilk-translate: error: " << O.EmitFlag
+              << " writes a directory: give -o DIR\n";
     return 1;
   }
   SourceMgr SM;
@@ -115,7 +120,7 @@ static int emitEigen(const Options &O) {
   if (In != "-" && isPathWithin(In, O.Output)) {
     std::cerr << "ilk-translate: error: input '" << In
               << "' is inside the output directory '" << O.Output
-              << "', which --emit-eigen replaces\n";
+              << "', which " << O.EmitFlag << " replaces\n";
     return 1;
   }
   auto File = SM.addFile(In, Err);
@@ -128,7 +133,7 @@ static int emitEigen(const Options &O) {
   if (!M || failed(verifyModule(*M, Diags)))
     return 1;
   FileMap Files;
-  EigenOptions EO;
+  CodeGenOptions EO;
   if (!parseTrigMode(O.Trig, EO)) {
     std::cerr << "ilk-translate: error: --trig must be 'libm' or 'batch', not '"
               << O.Trig << "'\n";
@@ -139,7 +144,7 @@ static int emitEigen(const Options &O) {
     return 1;
   }
   EO.Origin = SM.getFileName(*File);
-  if (failed(emitEigenPackage(*M, Diags, EO, Files)))
+  if (failed(O.Emit->Emit(*M, Diags, EO, Files, nullptr)))
     return 1;
   std::vector<std::string> Notes;
   bool Written = writePackageDirectory(O.Output, Files, Err, &Notes);
@@ -175,8 +180,16 @@ static int toolMain(int Argc, char **Argv) {
   P.addOption("--function", O.Function, "<name>",
               "With --emit-dot of an .ilk module: the function to draw "
               "(default: the first)");
-  P.addFlag("--emit-eigen", O.EmitEigen,
-            "Translate an ILK module into an Eigen C++ package in directory -o");
+  // One --emit-<target> per back end.
+  const std::vector<Target> &Targets = getTargets();
+  std::unique_ptr<bool[]> EmitTarget(new bool[Targets.size()]());
+  for (size_t I = 0; I < Targets.size(); ++I)
+    P.addFlag(std::string("--emit-") + Targets[I].Name, EmitTarget[I],
+              "Translate an ILK module into a package in directory -o: " +
+                  std::string(Targets[I].Description));
+  P.addOption("--target", O.Target, "<name>",
+              "Translate an ILK module into the package of back end <name> "
+              "in directory -o (" + listTargetNames() + ")");
   P.addOption("--trig", O.Trig, "<libm|batch>", TrigOptionHelp);
   P.addOption("--namespace", O.Namespace, "<name>", NamespaceOptionHelp);
   P.addOption("--query", O.Query, "<query>",
@@ -191,7 +204,7 @@ static int toolMain(int Argc, char **Argv) {
               "model's joints, overriding its own");
   P.addOption("-o,--output", O.Output, "<file>",
               "Output file, '-' for stdout (default); a directory for "
-              "--emit-eigen");
+              "--emit-<target>");
   P.addFlag("--split-input-file", O.Split,
             "Translate each '// -----' chunk of the query (or of the model "
             "when there is no query) separately");
@@ -203,13 +216,27 @@ static int toolMain(int Argc, char **Argv) {
     std::cerr << "ilk-translate: error: " << Msg << "\n";
     return 1;
   };
-  if (O.ImportKinDSL + O.ImportURDF + O.EmitEigen + O.EmitURDF + O.EmitKinDSL +
-          O.EmitDot != 1)
+  unsigned Translations = O.ImportKinDSL + O.ImportURDF + O.EmitURDF +
+                          O.EmitKinDSL + O.EmitDot + !O.Target.empty();
+  for (size_t I = 0; I < Targets.size(); ++I)
+    if (EmitTarget[I]) {
+      ++Translations;
+      O.Emit = &Targets[I];
+      O.EmitFlag = std::string("--emit-") + Targets[I].Name;
+    }
+  if (!O.Target.empty()) {
+    O.Emit = findTarget(O.Target);
+    O.EmitFlag = "--target " + O.Target;
+    if (!O.Emit)
+      return Fail("unknown target '" + O.Target + "' (targets: " +
+                  listTargetNames() + ")");
+  }
+  if (Translations != 1)
     return Fail("choose one translation: --import-kindsl, --import-urdf, "
-                "--emit-eigen, --emit-urdf, --emit-kindsl or --emit-dot (see "
-                "--help)");
-  if (O.EmitEigen)
-    return emitEigen(O);
+                "--emit-<target> or --target <name>, --emit-urdf, "
+                "--emit-kindsl or --emit-dot (see --help)");
+  if (O.Emit)
+    return emitPackage(O);
   if (O.EmitURDF || O.EmitKinDSL || O.EmitDot)
     return emitModel(O);
   if (O.Positional.empty())

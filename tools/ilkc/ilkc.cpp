@@ -1,13 +1,13 @@
 //===- ilkc.cpp - Robot model + query -> built C++ package -----------------===//
 //
-//   ilkc MODEL QUERY -o DIR [-O0|-O2] [--emit-ilk FILE] [--build]
+//   ilkc MODEL QUERY -o DIR [-O0|-O2] [--target NAME] [--emit-ilk FILE] [--build]
 //
-// Imports, optimizes (-O2 by default) and emits the Eigen package in one
-// process; --build then configures and builds it in DIR/build and runs its
-// generated tests.
+// Imports, optimizes (-O2 by default) and emits the package of a back end
+// (Targets.def; Eigen C++ by default) in one process; --build then configures
+// and builds it in DIR/build and runs its generated tests.
 //
 //===----------------------------------------------------------------------===//
-#include "ilk/CodeGen/EigenEmitter.h"
+#include "ilk/CodeGen/Targets.h"
 #include "ilk/IR/Printer.h"
 #include "ilk/IR/Verifier.h"
 #include "ilk/Parse/Frontend.h"
@@ -28,7 +28,7 @@ using namespace ilk;
 static int toolMain(int Argc, char **Argv) {
   std::vector<std::string> Pos, Params, CMakeArgs;
   std::string Out, EmitILK, ParamFile, JointLimits, RuntimeDir, Trig = "batch",
-      Namespace, CMake = "cmake";
+      Namespace, CMake = "cmake", TargetName = getTargets().front().Name;
   bool O0 = false, O2 = false, Build = false;
   ArgParser P("ilkc", "Compile a robot model and a query into a C++ package");
   P.addPositional(Pos, "<model> [<query>]",
@@ -38,6 +38,9 @@ static int toolMain(int Argc, char **Argv) {
   P.addOption("-o,--output", Out, "<dir>", "The package directory to write");
   P.addFlag("-O0", O0, "Do not optimize");
   P.addFlag("-O2", O2, "Optimize (default)");
+  P.addOption("--target", TargetName, "<name>",
+              "The back end: " + listTargetNames() + " (default: " +
+                  TargetName + ")");
   P.addOption("--trig", Trig, "<libm|batch>", TrigOptionHelp);
   P.addOption("--namespace", Namespace, "<name>", NamespaceOptionHelp);
   P.addOption("--emit-ilk", EmitILK, "<file>",
@@ -93,7 +96,11 @@ static int toolMain(int Argc, char **Argv) {
   }
   if (O0 && O2)
     return Fail("-O0 and -O2 are exclusive");
-  EigenOptions EO;
+  const Target *Tgt = findTarget(TargetName);
+  if (!Tgt)
+    return Fail("unknown target '" + TargetName + "' (targets: " +
+                listTargetNames() + ")");
+  CodeGenOptions EO;
   if (!parseTrigMode(Trig, EO))
     return Fail("--trig must be 'libm' or 'batch', not '" + Trig + "'");
   std::string NsErr;
@@ -131,7 +138,7 @@ static int toolMain(int Argc, char **Argv) {
   EO.Origin = Opts.ModelPath +
               (Opts.QueryPath.empty() ? "" : " and " + Opts.QueryPath) +
               (O0 ? " at -O0" : " at -O2");
-  if (failed(emitEigenPackage(*M, Diags, EO, Files, &PkgName)))
+  if (failed(Tgt->Emit(*M, Diags, EO, Files, &PkgName)))
     return 1;
 
   PackageDirectory Dir(Out);

@@ -1,0 +1,37 @@
+//===- CodeGenOptions.h - Options every back end takes ----------*- C++ -*-===//
+#ifndef ILK_CODEGEN_CODEGENOPTIONS_H
+#define ILK_CODEGEN_CODEGENOPTIONS_H
+
+#include <string>
+
+namespace ilk {
+
+struct CodeGenOptions {
+  /// Text placed in the header banners, e.g. how the package was made.
+  std::string Origin;
+  /// How sines and cosines are computed: one libm call each, or all joint
+  /// angles of a call at once with the runtime's vectorized polynomial
+  /// (ilk/runtime/sincos.h).
+  enum class Trig { Libm, Batch } TrigMode = Trig::Batch;
+  /// The namespace (or name prefix), file stem and package suffix; empty:
+  /// the robot name made an identifier. Lets one program link several
+  /// variants of a robot.
+  std::string Namespace;
+};
+
+/// Reads the value of a --namespace option into \p Opts; false with \p Err
+/// set when it is not a usable identifier.
+bool parseNamespace(const std::string &Name, CodeGenOptions &Opts,
+                    std::string &Err);
+
+/// Reads the value of a --trig option ("libm" or "batch") into \p Opts.
+bool parseTrigMode(const std::string &Name, CodeGenOptions &Opts);
+
+/// The help text of the --trig option, shared by the tools.
+extern const char *const TrigOptionHelp;
+/// The help text of the --namespace option.
+extern const char *const NamespaceOptionHelp;
+
+} // namespace ilk
+
+#endif // ILK_CODEGEN_CODEGENOPTIONS_H

@@ -1,0 +1,148 @@
+//===- EmissionPlan.h - What every back end prints --------------*- C++ -*-===//
+//
+// The target-neutral decisions of code generation, made once: per module the
+// solvers and what they take, the joint of each coordinate, the distinct
+// constant poses, the facts of every ik.* op and the IK solvers' forms; per
+// function body the live ops, the values computed straight into an output,
+// the make ops written element by element into one, the statement order and
+// the batch of sines and cosines evaluated together. A back end (Targets.def)
+// names things in its language and prints the plan; it decides none of this.
+//
+// The module must have passed the verifier.
+//
+//===----------------------------------------------------------------------===//
+#ifndef ILK_CODEGEN_EMISSIONPLAN_H
+#define ILK_CODEGEN_EMISSIONPLAN_H
+
+#include "ilk/IR/FrameGraph.h"
+#include "ilk/IR/IK.h"
+#include "ilk/IR/IR.h"
+#include "ilk/Support/PtrMap.h"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ilk {
+
+/// A solver whose body is one ik.* op (and the pose.make feeding it)
+/// returning its result: generated tests call it with targets of its FK.
+struct IKForm {
+  const Op *IK = nullptr;
+  IKInfo Info;
+  /// Per argument of the solver: 'g' guess or current q, 'p' position,
+  /// 'r' rotation, 'T' pose, 'v' vec3 velocity, 'V' twist.
+  std::string Roles;
+};
+
+/// What a back end needs to know of one function before printing it.
+struct SolverPlan {
+  const Function *F = nullptr;
+  bool AllJState = true; ///< inputs are joint states only (q, qd, qdd)
+  bool HasPose = false;  ///< some output is a pose
+  /// Every sine and cosine is of a plain coordinate of the first input: an
+  /// overload taking them precomputed can be emitted.
+  bool TrigGiven = false;
+  bool HasIKPos = false; ///< has ik.pos ops (solver settings, diagnostics)
+  bool HasIKVel = false; ///< has ik.vel ops
+  bool HasIKForm = false;
+  IKForm Form; ///< when HasIKForm
+};
+
+/// A distinct constant pose of the module (equal literals share one).
+struct ConstantPose {
+  Symbol Target, Ref;
+  std::vector<double> Nums; ///< the literal: top three rows of the pose
+};
+
+/// The module-level plan.
+class ModulePlan {
+public:
+  explicit ModulePlan(const Module &M);
+
+  const Module &getModule() const { return M; }
+  const FrameGraph &getFrameGraph() const { return G; }
+  unsigned getNumDofs() const { return Dofs; }
+  /// The joint named after coordinate \p C: the one that is the coordinate
+  /// itself (scale 1, offset 0) if any, else the first one it moves.
+  const Joint &getCoordJoint(unsigned C) const;
+
+  const std::vector<SolverPlan> &solvers() const { return Solvers; }
+  /// The plan of function \p F (one of the module's).
+  const SolverPlan &solverOf(const Function *F) const;
+  /// Index of \p F among the module's functions.
+  size_t indexOf(const Function *F) const;
+  bool anyIK() const;
+
+  const std::vector<ConstantPose> &constants() const { return Constants; }
+  /// The index in constants() of pose-typed const op \p O.
+  unsigned constantOf(const Op &O) const;
+  /// The facts of ik.* op \p O (its forward function, coordinates...).
+  const IKInfo &ikInfo(const Op &O) const;
+
+  /// The joint op \p O (pose.joint, jac.col, twist.joint...) refers to.
+  const Joint &joint(const Op &O) const;
+  /// Whether joint op \p O is its joint's motion (successor wrt joint frame)
+  /// rather than the inverse one.
+  bool isForward(const Op &O) const;
+
+private:
+  bool matchIKForm(const Function &F, IKForm &Out) const;
+
+  const Module &M;
+  FrameGraph G;
+  unsigned Dofs = 0;
+  std::vector<int> CoordJoint;
+  std::vector<SolverPlan> Solvers;
+  std::vector<ConstantPose> Constants;
+  std::map<const Op *, unsigned> ConstantIndex;
+  std::map<const Op *, IKInfo> IK;
+};
+
+/// How sines and cosines of a function body are computed.
+enum class TrigStrategy {
+  Libm,  ///< one call each
+  Batch, ///< the arguments independent of other sin/cos all at once
+  Given, ///< read from the caller's sin_q/cos_q (SolverPlan::TrigGiven)
+};
+
+/// One statement of a body, in order.
+struct Statement {
+  enum Kind {
+    Compute,     ///< op O, into a local or straight into its output
+    TrigBatch,   ///< the batched sines and cosines (BodyPlan::TrigArgs)
+    WriteOutput, ///< make-op tree topped by O written element-wise into it
+  } K;
+  const Op *O = nullptr;
+};
+
+/// The plan of one function body for one trig strategy.
+struct BodyPlan {
+  BodyPlan(const ModulePlan &P, const SolverPlan &S, TrigStrategy Trig);
+
+  const SolverPlan &S;
+  TrigStrategy Trig;
+  PtrSet<Op> Live;               ///< ops whose result or effect is needed
+  PtrMap<Value, unsigned> Uses;  ///< uses by live ops
+  PtrMap<Value, int> DirectOut;  ///< value computed into output slot K
+  PtrSet<Op> Inlined;            ///< make ops written element-wise
+  std::vector<const Value *> TrigArgs; ///< arguments of the batch
+  PtrMap<Op, unsigned> TrigSlot; ///< batched sin/cos op -> index in TrigArgs
+  std::vector<Statement> Statements;
+  /// The body reads the constant poses (or calls a function that does).
+  bool ReadsConstants = false;
+
+  /// Whether sin/cos op \p O reads a precomputed value (given or batched)
+  /// instead of being computed by a statement.
+  bool isPrecomputedTrig(const Op &O) const;
+  /// Whether argument \p I is read.
+  bool usesArg(size_t I) const { return Uses.count(S.F->Args[I].get()) > 0; }
+};
+
+/// Whether \p K builds an aggregate from its operands (pose.make, ...).
+bool isMakeOp(OpKind K);
+
+} // namespace ilk
+
+#endif // ILK_CODEGEN_EMISSIONPLAN_H

@@ -1,0 +1,43 @@
+//===- Targets.h - The registry of back ends --------------------*- C++ -*-===//
+//
+// Every back end turns a verified module into the files of a package; the
+// table (Targets.def) is the one place the tools learn which there are.
+//
+//===----------------------------------------------------------------------===//
+#ifndef ILK_CODEGEN_TARGETS_H
+#define ILK_CODEGEN_TARGETS_H
+
+#include "ilk/CodeGen/CodeGenOptions.h"
+#include "ilk/IR/IR.h"
+#include "ilk/Support/Diagnostics.h"
+#include "ilk/Support/PackageDirectory.h"
+
+#include <string>
+#include <vector>
+
+namespace ilk {
+
+/// Emits the package of verified module \p M into \p Files; reports what the
+/// target cannot translate, with locations, and fails. \p PackageName, when
+/// given, receives the name the package's build system knows it by.
+using EmitPackageFn = LogicalResult (*)(const Module &M, DiagEngine &Diags,
+                                        const CodeGenOptions &Opts,
+                                        FileMap &Files,
+                                        std::string *PackageName);
+
+struct Target {
+  const char *Name;
+  const char *Description;
+  EmitPackageFn Emit;
+};
+
+/// The back ends, in table order; the first is the default.
+const std::vector<Target> &getTargets();
+/// The target called \p Name, or null.
+const Target *findTarget(const std::string &Name);
+/// "eigen" or "eigen, c99": for help texts and messages.
+std::string listTargetNames();
+
+} // namespace ilk
+
+#endif // ILK_CODEGEN_TARGETS_H

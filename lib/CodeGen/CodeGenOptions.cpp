@@ -1,0 +1,38 @@
+//===- CodeGenOptions.cpp - Options every back end takes ------------------===//
+#include "ilk/CodeGen/CodeGenOptions.h"
+#include "ilk/CodeGen/CppNames.h"
+
+#include <cctype>
+
+using namespace ilk;
+
+bool ilk::parseTrigMode(const std::string &Name, CodeGenOptions &Opts) {
+  if (Name == "libm")
+    Opts.TrigMode = CodeGenOptions::Trig::Libm;
+  else if (Name == "batch")
+    Opts.TrigMode = CodeGenOptions::Trig::Batch;
+  else
+    return false;
+  return true;
+}
+
+bool ilk::parseNamespace(const std::string &Name, CodeGenOptions &Opts,
+                         std::string &Err) {
+  if (Name.empty() || cppIdentifier(Name) != Name || Name.find("__") != std::string::npos ||
+      (Name[0] == '_' && Name.size() > 1 && std::isupper((unsigned char)Name[1]))) {
+    Err = "--namespace needs a C++ identifier (not a keyword, no '__'), not '" +
+          Name + "'";
+    return false;
+  }
+  Opts.Namespace = Name;
+  return true;
+}
+
+const char *const ilk::TrigOptionHelp =
+    "How generated code computes sines and cosines: 'batch' (default) "
+    "evaluates all of a call's joint angles at once with the runtime's "
+    "vectorized polynomial (<= 2 ulp), 'libm' calls std::sin/std::cos";
+
+const char *const ilk::NamespaceOptionHelp =
+    "C++ namespace, file names and package name (ilk_<name>) of the "
+    "generated code (default: the robot name)";

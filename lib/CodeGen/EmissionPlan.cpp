@@ -1,0 +1,301 @@
+//===- EmissionPlan.cpp - What every back end prints ----------------------===//
+#include "ilk/CodeGen/EmissionPlan.h"
+#include "ilk/Support/ErrorHandling.h"
+
+#include <unordered_map>
+#include <unordered_set>
+
+using namespace ilk;
+
+bool ilk::isMakeOp(OpKind K) {
+  switch (K) {
+  case OpKind::PoseMake:
+  case OpKind::TwistMake:
+  case OpKind::AccelMake:
+  case OpKind::JacMake:
+  case OpKind::JStateMake:
+  case OpKind::Rot3Make:
+  case OpKind::Vec3Make:
+    return true;
+  default:
+    return false;
+  }
+}
+
+static bool isTrig(const Op &O) {
+  return O.Kind == OpKind::Sin || O.Kind == OpKind::Cos;
+}
+
+//===----------------------------------------------------------------------===//
+// ModulePlan
+//===----------------------------------------------------------------------===//
+
+ModulePlan::ModulePlan(const Module &M) : M(M), G(M), Dofs(M.getNumDofs()) {
+  // The joint named after each coordinate: the one that is the coordinate
+  // itself (scale 1, offset 0) if any.
+  CoordJoint.assign(Dofs, -1);
+  auto Plain = [&](int J) {
+    return M.Joints[J].Scale == 1.0 && M.Joints[J].Offset == 0.0;
+  };
+  for (size_t J = 0; J < M.Joints.size(); ++J) {
+    int &C = CoordJoint[M.Joints[J].Coord];
+    if (C < 0 || (Plain(int(J)) && !Plain(C)))
+      C = int(J);
+  }
+  for (const auto &FP : M.Functions) {
+    const Function &F = *FP;
+    SolverPlan S;
+    S.F = &F;
+    for (const auto &A : F.Args)
+      S.AllJState &= A->Ty.isJState() && A->Ty.N == Dofs;
+    for (const FuncOutput &O : F.Outputs)
+      S.HasPose |= O.Ty.isPose();
+    bool AnyTrig = false;
+    bool PlainTrig = !F.Args.empty() && F.Args[0]->Ty.isJState();
+    for (const auto &O : F.Body) {
+      if (isTrig(*O)) {
+        AnyTrig = true;
+        const Op *D = O->Operands[0]->Def;
+        PlainTrig &= D && D->Kind == OpKind::JStateGet &&
+                     D->Operands[0] == F.Args[0].get();
+      }
+      S.HasIKPos |= isPositionIK(O->Kind);
+      S.HasIKVel |= isIKOp(O->Kind) && !isPositionIK(O->Kind);
+      if (isIKOp(O->Kind)) {
+        IKInfo Info;
+        std::string Err;
+        bool Ok = getIKInfo(M, G, *O, &F, Info, Err);
+        ILK_ASSERT(Ok, "ik op of a verified module without a valid forward "
+                       "function");
+        IK[O.get()] = std::move(Info);
+      }
+      if (O->Kind == OpKind::Const && O->getType().isPose()) {
+        const Type &T = O->getType();
+        unsigned Found = unsigned(Constants.size());
+        for (unsigned I = 0; I < Constants.size(); ++I)
+          if (Constants[I].Target == T.Target && Constants[I].Ref == T.Ref &&
+              Constants[I].Nums == O->Nums)
+            Found = I;
+        if (Found == Constants.size())
+          Constants.push_back({T.Target, T.Ref, O->Nums});
+        ConstantIndex[O.get()] = Found;
+      }
+    }
+    // IK code calls the forward function with its own sines and cosines.
+    S.TrigGiven = AnyTrig && PlainTrig && !S.HasIKPos && !S.HasIKVel;
+    Solvers.push_back(std::move(S));
+  }
+  for (SolverPlan &S : Solvers)
+    S.HasIKForm = matchIKForm(*S.F, S.Form);
+}
+
+const Joint &ModulePlan::getCoordJoint(unsigned C) const {
+  ILK_ASSERT(C < Dofs && CoordJoint[C] >= 0, "a coordinate no joint moves");
+  return M.Joints[CoordJoint[C]];
+}
+
+const SolverPlan &ModulePlan::solverOf(const Function *F) const {
+  return Solvers[indexOf(F)];
+}
+
+size_t ModulePlan::indexOf(const Function *F) const {
+  for (size_t I = 0; I < Solvers.size(); ++I)
+    if (Solvers[I].F == F)
+      return I;
+  ilk_unreachable("function of another module");
+}
+
+bool ModulePlan::anyIK() const {
+  for (const SolverPlan &S : Solvers)
+    if (S.HasIKPos || S.HasIKVel)
+      return true;
+  return false;
+}
+
+unsigned ModulePlan::constantOf(const Op &O) const {
+  auto It = ConstantIndex.find(&O);
+  ILK_ASSERT(It != ConstantIndex.end(), "not a constant pose of the module");
+  return It->second;
+}
+
+const IKInfo &ModulePlan::ikInfo(const Op &O) const {
+  auto It = IK.find(&O);
+  ILK_ASSERT(It != IK.end(), "not an ik op of the module");
+  return It->second;
+}
+
+const Joint &ModulePlan::joint(const Op &O) const {
+  int J = M.findJoint(O.Sym);
+  ILK_ASSERT(J >= 0, "joint op of a verified module names no joint");
+  return M.Joints[J];
+}
+
+bool ModulePlan::isForward(const Op &O) const {
+  int J = M.findJoint(O.Sym);
+  ILK_ASSERT(J >= 0, "joint op of a verified module names no joint");
+  int Succ = G.getSuccessorFrame(J);
+  return Succ < 0 || M.Frames[Succ].Name == O.getType().Target;
+}
+
+bool ModulePlan::matchIKForm(const Function &F, IKForm &Out) const {
+  if (F.Outputs.size() != 1 || !F.Outputs[0].Ty.isJState())
+    return false;
+  const Op *IKOp = nullptr;
+  const Op *Make = nullptr;
+  for (const auto &O : F.Body) {
+    if (isIKOp(O->Kind)) {
+      if (IKOp)
+        return false;
+      IKOp = O.get();
+    } else if (O->Kind == OpKind::PoseMake && !Make) {
+      Make = O.get();
+    } else if (O->Kind != OpKind::Return) {
+      return false;
+    }
+  }
+  const Op *Ret = F.getReturn();
+  if (!IKOp || !Ret || Ret->Operands.size() != 1 ||
+      Ret->Operands[0] != &IKOp->Result)
+    return false;
+  auto IsArg = [&](const Value *V) { return V && V->ArgNo >= 0; };
+  const Value *Q = IKOp->Operands[0], *Tgt = IKOp->Operands[1];
+  if (!IsArg(Q))
+    return false;
+  std::string Roles(F.Args.size(), '?');
+  Roles[size_t(Q->ArgNo)] = 'g';
+  bool Pos = isPositionIK(IKOp->Kind);
+  IKSpace Space = getIKSpace(IKOp->Kind);
+  if (Make && Tgt == &Make->Result) {
+    const Value *R = Make->Operands[0], *P = Make->Operands[1];
+    if (!Pos || Space != IKSpace::Pose || !IsArg(R) || !IsArg(P))
+      return false;
+    Roles[size_t(R->ArgNo)] = 'r';
+    Roles[size_t(P->ArgNo)] = 'p';
+  } else if (IsArg(Tgt) && !Make) {
+    char Role = Pos ? (Space == IKSpace::Pose     ? 'T'
+                       : Space == IKSpace::Linear ? 'p'
+                                                  : 'r')
+                    : (Space == IKSpace::Pose ? 'V' : 'v');
+    Roles[size_t(Tgt->ArgNo)] = Role;
+  } else {
+    return false;
+  }
+  if (Roles.find('?') != std::string::npos)
+    return false;
+  Out.IK = IKOp;
+  Out.Info = ikInfo(*IKOp);
+  Out.Roles = Roles;
+  return true;
+}
+
+//===----------------------------------------------------------------------===//
+// BodyPlan
+//===----------------------------------------------------------------------===//
+
+BodyPlan::BodyPlan(const ModulePlan &P, const SolverPlan &S, TrigStrategy Trig)
+    : S(S), Trig(Trig) {
+  const Function &F = *S.F;
+  const bool Given = Trig == TrigStrategy::Given;
+  ILK_ASSERT(!Given || S.TrigGiven, "precomputed trig for a solver without");
+  size_t N = F.Args.size() + F.Body.size();
+  Live.reserve(N);
+  Inlined.reserve(N);
+  Uses.reserve(N);
+  // Liveness. With the sines and cosines given, trig ops read no operand.
+  for (size_t I = F.Body.size(); I-- > 0;) {
+    const Op &O = *F.Body[I];
+    if (O.hasResult() && !Uses.count(&O.Result) && hasProp(O.Kind, Pure))
+      continue;
+    Live.insert(&O);
+    if (!(Given && isTrig(O)))
+      for (const Value *V : O.Operands)
+        ++Uses[V];
+  }
+  // Results that go straight into an output parameter; aggregates built only
+  // for an output are written into it element by element.
+  if (const Op *Ret = F.getReturn())
+    for (size_t K = 0; K < Ret->Operands.size(); ++K) {
+      const Value *V = Ret->Operands[K];
+      if (!V->Def || V->Def->Kind == OpKind::Const || Uses[V] != 1)
+        continue;
+      DirectOut[V] = int(K);
+      std::vector<const Op *> Work = {V->Def};
+      while (!Work.empty()) {
+        const Op *D = Work.back();
+        Work.pop_back();
+        if (!isMakeOp(D->Kind))
+          continue;
+        Inlined.insert(D);
+        for (const Value *X : D->Operands)
+          if (X->Def && !X->Ty.isF64() && Uses[X] == 1)
+            Work.push_back(X->Def);
+      }
+    }
+  ReadsConstants = S.HasIKPos || S.HasIKVel; // the forward function takes mc
+  for (const auto &O : F.Body)
+    if (Live.count(O.get()) && O->Kind == OpKind::Const &&
+        O->getType().isPose() && !DirectOut.count(&O->Result))
+      ReadsConstants = true;
+  (void)P;
+
+  // The batch: arguments of sin/cos that depend on no other sin/cos are
+  // computed first and evaluated together.
+  PtrSet<Op> Before; // ops not emitted in the main sequence
+  if (Trig == TrigStrategy::Batch) {
+    std::unordered_set<const Value *> TrigDependent;
+    std::unordered_map<const Value *, unsigned> ArgIndex;
+    for (const auto &O : F.Body) {
+      if (!Live.count(O.get()) || !O->hasResult())
+        continue;
+      bool Dep = isTrig(*O);
+      for (const Value *V : O->Operands)
+        Dep |= TrigDependent.count(V) > 0;
+      if (Dep)
+        TrigDependent.insert(&O->Result);
+      if (isTrig(*O) && !TrigDependent.count(O->Operands[0]) &&
+          ArgIndex.emplace(O->Operands[0], TrigArgs.size()).second)
+        TrigArgs.push_back(O->Operands[0]);
+    }
+    if (TrigArgs.size() < 2) // nothing to gain over one libm call
+      TrigArgs.clear();
+    if (!TrigArgs.empty()) {
+      // The ops the arguments need, in program order, before the batch.
+      std::unordered_set<const Op *> Need;
+      std::vector<const Value *> Work(TrigArgs.begin(), TrigArgs.end());
+      while (!Work.empty()) {
+        const Value *V = Work.back();
+        Work.pop_back();
+        if (!V->Def || !Need.insert(V->Def).second)
+          continue;
+        for (const Value *X : V->Def->Operands)
+          Work.push_back(X);
+      }
+      for (const auto &O : F.Body) {
+        if (!Live.count(O.get()) || !isTrig(*O))
+          continue;
+        auto It = ArgIndex.find(O->Operands[0]);
+        if (It == ArgIndex.end())
+          continue;
+        TrigSlot[O.get()] = It->second;
+        Before.insert(O.get());
+      }
+      for (const auto &O : F.Body)
+        if (Need.count(O.get()) && Before.insert(O.get()))
+          Statements.push_back({Statement::Compute, O.get()});
+      Statements.push_back({Statement::TrigBatch, nullptr});
+    }
+  }
+  for (const auto &O : F.Body) {
+    if (!Live.count(O.get()) || Before.count(O.get()) ||
+        (Given && isTrig(*O)))
+      continue;
+    if (!Inlined.count(O.get()))
+      Statements.push_back({Statement::Compute, O.get()});
+    else if (DirectOut.count(&O->Result)) // the top of an inlined tree
+      Statements.push_back({Statement::WriteOutput, O.get()});
+  }
+}
+
+bool BodyPlan::isPrecomputedTrig(const Op &O) const {
+  return isTrig(O) && (Trig == TrigStrategy::Given || TrigSlot.count(&O));
+}

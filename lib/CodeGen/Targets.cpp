@@ -1,0 +1,27 @@
+//===- Targets.cpp - The registry of back ends ----------------------------===//
+#include "ilk/CodeGen/Targets.h"
+#include "ilk/CodeGen/EigenEmitter.h"
+
+using namespace ilk;
+
+const std::vector<Target> &ilk::getTargets() {
+  static const std::vector<Target> Table = {
+#define ILK_TARGET(Name, Description, Emit) {#Name, Description, Emit},
+#include "ilk/CodeGen/Targets.def"
+  };
+  return Table;
+}
+
+const Target *ilk::findTarget(const std::string &Name) {
+  for (const Target &T : getTargets())
+    if (Name == T.Name)
+      return &T;
+  return nullptr;
+}
+
+std::string ilk::listTargetNames() {
+  std::string S;
+  for (const Target &T : getTargets())
+    S += (S.empty() ? "" : ", ") + std::string(T.Name);
+  return S;
+}
