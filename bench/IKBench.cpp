@@ -1,4 +1,4 @@
-//===- IKBench.cpp - Generated IK vs Orocos KDL, the TRAC-IK protocol ------===//
+//===- IKBench.cpp - Generated IK vs Orocos KDL, TRAC-IK protocol ---------===//
 //
 // For every robot of IKRobots.inc (bench/CMakeLists.txt):
 //
@@ -25,12 +25,12 @@
 #include "KdlModel.h"
 #include "ilk/Parse/Frontend.h"
 
+#include <Eigen/SVD>
 #include <benchmark/benchmark.h>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainiksolverpos_nr_jl.hpp>
 #include <kdl/chainiksolvervel_pinv.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
-#include <Eigen/SVD>
 
 #include <algorithm>
 #include <chrono>
@@ -47,8 +47,8 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-constexpr double Tol = 1e-5;     // m and rad
-constexpr double Budget = 5e-3;  // s per solve
+constexpr double Tol = 1e-5;    // m and rad
+constexpr double Budget = 5e-3; // s per solve
 constexpr double Pi = 3.14159265358979323846;
 
 struct Robot {
@@ -228,7 +228,8 @@ std::string row(std::string Robot, const char *Who, const Stats &S) {
     Mean += U;
   Mean /= std::max<size_t>(1, S.Us.size());
   char Buf[256];
-  std::snprintf(Buf, sizeof Buf, "| %s | %s | %d / %d | %.2f %% | %.1f | %.1f | %.1f |\n",
+  std::snprintf(Buf, sizeof Buf,
+                "| %s | %s | %d / %d | %.2f %% | %.1f | %.1f | %.1f |\n",
                 Robot.c_str(), Who, S.Success, S.Total,
                 100.0 * S.Success / std::max(1, S.Total), Mean,
                 percentile(S.Us, 0.5), percentile(S.Us, 0.99));
@@ -237,7 +238,8 @@ std::string row(std::string Robot, const char *Who, const Stats &S) {
 
 /// The generated functions of one namespace, in a form templates can use.
 template <class Mc, class Js, class Tw>
-Tw twistOf(void (*)(const Mc &, const Js &, const Tw &, Js &, ilk::ik_vel_dbg *));
+Tw twistOf(void (*)(const Mc &, const Js &, const Tw &, Js &,
+                    ilk::ik_vel_dbg *));
 
 #define ILK_IK_ROBOT(NS, Model, Limits, Base, Tip)                             \
   struct NS##_api {                                                            \

@@ -1,4 +1,4 @@
-//===- KinematicsBench.cpp - Generated code vs Orocos KDL ------------------===//
+//===- KinematicsBench.cpp - Generated code vs Orocos KDL -----------------===//
 //
 // For every robot of BenchRobots.inc (bench/CMakeLists.txt): FK pose and FK
 // pose + Jacobian of the tip wrt the base, by the code ILK generates at -O0
@@ -61,7 +61,8 @@ std::unique_ptr<RobotData> loadRobot(const char *Name, const char *Model,
     Eigen::VectorXd Q(Coords.size());
     for (size_t I = 0; I < Coords.size(); ++I) {
       const ModelJoint &J = M->Joints[Coords[I]];
-      double Lo = J.HasLimits ? J.Lower : -M_PI, Hi = J.HasLimits ? J.Upper : M_PI;
+      double Lo = J.HasLimits ? J.Lower : -M_PI,
+             Hi = J.HasLimits ? J.Upper : M_PI;
       Q(Eigen::Index(I)) = std::uniform_real_distribution<double>(Lo, Hi)(G);
     }
     R->Q.push_back(Q);
@@ -82,10 +83,10 @@ J jacobianOf(void (*)(const Mc &, const Js &, ilk::pose_t &, J &));
     using mc = NS::mc_config;                                                  \
     using js = NS::joint_state;                                                \
     using jac = decltype(jacobianOf(&NS::pose_jac));                           \
-    static void pose(const mc &M, const js &Q, ilk::pose_t &T) {              \
+    static void pose(const mc &M, const js &Q, ilk::pose_t &T) {               \
       NS::pose(M, Q, T);                                                       \
     }                                                                          \
-    static void poseJac(const mc &M, const js &Q, ilk::pose_t &T, jac &J) {   \
+    static void poseJac(const mc &M, const js &Q, ilk::pose_t &T, jac &J) {    \
       NS::pose_jac(M, Q, T, J);                                                \
     }                                                                          \
   };
@@ -117,7 +118,8 @@ template <class Api> void checkAgainstKdl(RobotData &R, const char *Level) {
     Eigen::Matrix4d Want = toMatrix(F);
     Pose = std::max({Pose, (T - Want).cwiseAbs().maxCoeff(),
                      (T2 - Want).cwiseAbs().maxCoeff()});
-    Jac = std::max(Jac, (Eigen::MatrixXd(J) - R.Kdl.fromKdl(KJ)).cwiseAbs().maxCoeff());
+    Jac = std::max(
+        Jac, (Eigen::MatrixXd(J) - R.Kdl.fromKdl(KJ)).cwiseAbs().maxCoeff());
   }
   char Buf[64];
   std::snprintf(Buf, sizeof Buf, "%.3g %.3g", Pose, Jac);
@@ -228,8 +230,10 @@ int main(int Argc, char **Argv) {
   for (const auto &R : Robots)
     Ok &= R->Ok;
   if (!Ok) {
-    std::fprintf(stderr, "ilk-bench: results disagree with KDL beyond %g or "
-                         "a robot failed to load\n", Tolerance);
+    std::fprintf(stderr,
+                 "ilk-bench: results disagree with KDL beyond %g or "
+                 "a robot failed to load\n",
+                 Tolerance);
     return 1;
   }
   benchmark::RunSpecifiedBenchmarks();

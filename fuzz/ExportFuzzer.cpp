@@ -44,8 +44,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *Data, size_t Size) {
     auto Back = read(In, F, K == 0);
     if (!Back || In.Diags.getNumErrors() != Errors ||
         Back->getNumDofs() != Model->getNumDofs() + (K ? Mimics : 0)) {
-      std::fprintf(stderr, "the %s export does not import as the model:\n%s\n%s\n",
-                   K ? "KinDSL" : "URDF", In.Sink.str().c_str(), Texts[K].c_str());
+      std::fprintf(
+          stderr, "the %s export does not import as the model:\n%s\n%s\n",
+          K ? "KinDSL" : "URDF", In.Sink.str().c_str(), Texts[K].c_str());
       std::abort();
     }
   }

@@ -20,8 +20,8 @@ namespace ilk {
 struct FuzzInput {
   FuzzInput(const char *Name, const uint8_t *Data, size_t Size) {
     Diags.setOutput(&Sink);
-    File = SM.addBuffer(Name,
-                        std::string(reinterpret_cast<const char *>(Data), Size));
+    File = SM.addBuffer(
+        Name, std::string(reinterpret_cast<const char *>(Data), Size));
   }
   SourceMgr SM;
   DiagEngine Diags{SM};

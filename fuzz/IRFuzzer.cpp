@@ -41,7 +41,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *Data, size_t Size) {
   }
   PO.NativeFile = Again;
   if (printModuleToString(*M2, SM, PO) != Text) {
-    std::fprintf(stderr, "print/parse is not the identity:\n%s\n", Text.c_str());
+    std::fprintf(stderr, "print/parse is not the identity:\n%s\n",
+                 Text.c_str());
     std::abort();
   }
   PassManager PM;

@@ -30,7 +30,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *Data, size_t Size) {
   SymbolTable Syms;
   auto M = lowerToILK(*Model, getDefaultQuery(*Model), Syms, Diags);
   if (M && failed(verifyModule(*M, Diags))) {
-    std::fprintf(stderr, "lowered ILK does not verify:\n%s\n", Sink.str().c_str());
+    std::fprintf(stderr, "lowered ILK does not verify:\n%s\n",
+                 Sink.str().c_str());
     std::abort();
   }
   return 0;

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# The whole test suite: a warnings-as-errors build running every unit test and
-# lit test, then the same suite under AddressSanitizer + UndefinedBehavior-
-# Sanitizer. Installs missing Debian packages when run as root.
+# The whole test suite: the format check (.clang-format), a warnings-as-errors
+# build running the lit tests, generated code against KDL and the benchmarks'
+# agreement checks, then a build under AddressSanitizer + UndefinedBehavior-
+# Sanitizer running the unit tests, the runtime tests and the lit tests again.
+# Installs missing Debian packages when run as root.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib/deps.sh
@@ -23,6 +25,7 @@ run_suite() {
 }
 
 start=$(date +%s)
+scripts/check-format.sh
 # Each test runs once, where it checks most (CMakeLists.txt): generated code
 # against KDL, the benchmarks' agreement checks and the package builds in the
 # plain build; the unit and runtime tests under the sanitizers.

@@ -12,12 +12,13 @@ using namespace ilk;
 TEST(CodeGen, MetadataIsYAMLWhateverTheNames) {
   const char *Names[] = {"r: x #y", "a\"b\\c", "- list", "true", "x'y"};
   for (const char *Name : Names) {
-    std::string Text = std::string("module @\"") + Name +
-                       "\" {\n  joint @j revolute coord 0 axis [0, 0, 1]\n"
-                       "  frame @a\n  frame @\"b: #c\" : @a via @j\n"
-                       "  func @fk(%q: jstate<1>) -> (T: pose<@\"b: #c\" wrt @a>) {\n"
-                       "    %T = pose.joint @j, %q : pose<@\"b: #c\" wrt @a>\n"
-                       "    return %T\n  }\n}\n";
+    std::string Text =
+        std::string("module @\"") + Name +
+        "\" {\n  joint @j revolute coord 0 axis [0, 0, 1]\n"
+        "  frame @a\n  frame @\"b: #c\" : @a via @j\n"
+        "  func @fk(%q: jstate<1>) -> (T: pose<@\"b: #c\" wrt @a>) {\n"
+        "    %T = pose.joint @j, %q : pose<@\"b: #c\" wrt @a>\n"
+        "    return %T\n  }\n}\n";
     auto T = parseIR(Text);
     if (!T->M) {
       // Not every byte is allowed in a symbol; those cannot reach the back end.

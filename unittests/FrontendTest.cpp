@@ -127,7 +127,8 @@ void checkModel(const std::string &Path, const std::vector<Triple> &Ts,
         const double H = 1e-6;
         Eigen::VectorXd Z = Eigen::VectorXd::Zero(N);
         RtValue P = Eval(Q + H * Dq, Z, Z)[0], M = Eval(Q - H * Dq, Z, Z)[0];
-        Matrix3d Rd = (P.topLeftCorner<3, 3>() - M.topLeftCorner<3, 3>()) / (2 * H);
+        Matrix3d Rd =
+            (P.topLeftCorner<3, 3>() - M.topLeftCorner<3, 3>()) / (2 * H);
         Vec6 T;
         T << vee(Rd * Out[0].topLeftCorner<3, 3>().transpose()),
             (P.block<3, 1>(0, 3) - M.block<3, 1>(0, 3)) / (2 * H);
@@ -174,10 +175,10 @@ bool haveShared() {
 
 const std::vector<Triple> UR5 = {
     {"fr_wrist_3", "fr_base", "fr_base"},
-    {"fr_base", "fr_wrist_3", "fr_wrist_3"},    // reversed
-    {"fr_wrist_3", "fr_elbow", "fr_shoulder"},  // joint frame reference
+    {"fr_base", "fr_wrist_3", "fr_wrist_3"},   // reversed
+    {"fr_wrist_3", "fr_elbow", "fr_shoulder"}, // joint frame reference
     {"fr_wrist_1", "fr_upper_arm", "fr_wrist_3"},
-    {"wrist_2", "shoulder", "base"}};           // bare names
+    {"wrist_2", "shoulder", "base"}}; // bare names
 const std::vector<Triple> Fancy = {{"ee", "fr_base0", "fr_base0"},
                                    {"fr_base0", "ee", "fr_link3"},
                                    {"fr_link4", "fr_jB", "ee"}};
@@ -185,7 +186,7 @@ const std::vector<Triple> CMM = {{"fr_HROLink", "fr_Wall", "fr_Wall"},
                                  {"fr_Wall", "fr_HROLink", "fr_Body0"},
                                  {"fr_CROLink", "fr_Lift", "fr_HROLink"}};
 const std::vector<Triple> Branched = {
-    {"l_tool", "r_tool", "camera"},        // across the two arms
+    {"l_tool", "r_tool", "camera"}, // across the two arms
     {"r_tool", "l_tool", "r_tool"},
     {"camera", "l_tool", "fr_base"},
     {"fr_l_fore", "mount", "fr_r_upper"},
@@ -215,7 +216,8 @@ TEST(Frontend, CMMMatchesFiniteDifferences) {
 }
 
 TEST(Frontend, BranchedRobotMatchesFiniteDifferences) {
-  std::string P = std::string(ILK_SOURCE_DIR) + "/examples/branched/branched.kindsl";
+  std::string P =
+      std::string(ILK_SOURCE_DIR) + "/examples/branched/branched.kindsl";
   checkModel(P, Branched, false);
   checkModel(P, Branched, true);
 }

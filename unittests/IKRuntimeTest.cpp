@@ -70,8 +70,8 @@ Arm<6> sixR() {
   Arm<6> A;
   vector3_t Ax[6] = {{0, 0, 1}, {0, 1, 0}, {0, 1, 0},
                      {0, 1, 0}, {0, 0, 1}, {0, 1, 0}};
-  vector3_t Off[7] = {{0, 0, 0.089},   {0, 0.136, 0},  {0, -0.12, 0.425},
-                      {0, 0, 0.392},   {0, 0.093, 0},  {0, 0, 0.095},
+  vector3_t Off[7] = {{0, 0, 0.089}, {0, 0.136, 0}, {0, -0.12, 0.425},
+                      {0, 0, 0.392}, {0, 0.093, 0}, {0, 0, 0.095},
                       {0, 0.082, 0}};
   for (int I = 0; I < 6; ++I)
     A.Axis[I] = Ax[I];
@@ -137,9 +137,8 @@ TEST(IKPos, ConvergesOnReachableTargetsWithinLimits) {
       QT(I) = G.uniform(-Pi, Pi);
     pose_t Want = A.pose(QT);
     ik_pos_dbg D;
-    ik_pos_solve<6, 6>(A.fn(), ik_space::pose, position(Want),
-                       rotation(Want), Guess, L.Coords, L.Lo, L.Hi,
-                       strictCfg(), Q, D);
+    ik_pos_solve<6, 6>(A.fn(), ik_space::pose, position(Want), rotation(Want),
+                       Guess, L.Coords, L.Lo, L.Hi, strictCfg(), Q, D);
     Converged += D.status == ik_status::converged;
     ASSERT_EQ(D.status, ik_status::converged) << "target " << K;
     expectReaches(A, Q, Want, ik_space::pose, 1e-8);
@@ -293,8 +292,8 @@ TEST(IKPos, UnreachableTargetReturnsBestWithinBudget) {
   C.max_iter = 300;
   ik_pos_dbg D;
   vector3_t Far(5, 0, 0);
-  ik_pos_solve<6, 6>(A.fn(), ik_space::linear, Far, rot_m_t::Identity(),
-                     Guess, L.Coords, L.Lo, L.Hi, C, Q, D);
+  ik_pos_solve<6, 6>(A.fn(), ik_space::linear, Far, rot_m_t::Identity(), Guess,
+                     L.Coords, L.Lo, L.Hi, C, Q, D);
   EXPECT_TRUE(D.status == ik_status::iteration_budget ||
               D.status == ik_status::singular);
   EXPECT_EQ(D.iter_count, 300);
@@ -328,8 +327,8 @@ TEST(IKPos, BadInputsGiveInvalidInput) {
   pose_t Want = A.pose(Matrix<6, 1>::Constant(0.4));
   vector3_t P = position(Want);
   rot_m_t R = rotation(Want);
-  auto Run = [&](const vector3_t &PD, const rot_m_t &RD,
-                 const Matrix<6, 1> &G, const ik_pos_cfg &C, ik_space S) {
+  auto Run = [&](const vector3_t &PD, const rot_m_t &RD, const Matrix<6, 1> &G,
+                 const ik_pos_cfg &C, ik_space S) {
     ik_pos_dbg D;
     ik_pos_solve<6, 6>(A.fn(), S, PD, RD, G, L.Coords, L.Lo, L.Hi, C, Q, D);
     EXPECT_TRUE(Q.allFinite());
@@ -426,8 +425,8 @@ TEST(IKVel, LeastSquaresAndMinimumNorm) {
     if (S7.singularValues()(5) > 0.05) {
       int C7[7] = {0, 1, 2, 3, 4, 5, 6};
       ik_vel_solve<7, 7>(J7, ik_space::pose, V, C7, Qd7);
-      Matrix<7, 1> Want = J7.transpose() *
-                          (J7 * J7.transpose()).colPivHouseholderQr().solve(V);
+      Matrix<7, 1> Want =
+          J7.transpose() * (J7 * J7.transpose()).colPivHouseholderQr().solve(V);
       EXPECT_LE((Qd7 - Want).norm(), 1e-9);
     }
     // Linear rows only, 6 joints: redundant for 3 rows.

@@ -11,7 +11,10 @@
 #include "ilk/IR/Verifier.h"
 
 #include <Eigen/Geometry>
+#include <cctype>
+#include <fstream>
 #include <gtest/gtest.h>
+#include <sstream>
 
 using namespace ilk;
 using Eigen::Matrix3d;
@@ -94,8 +97,7 @@ const char *Chain = R"(module @chain {
 })";
 
 Vector3d vee(const Matrix3d &W) {
-  return Vector3d(W(2, 1) - W(1, 2), W(0, 2) - W(2, 0), W(1, 0) - W(0, 1)) /
-         2;
+  return Vector3d(W(2, 1) - W(1, 2), W(0, 2) - W(2, 0), W(1, 0) - W(0, 1)) / 2;
 }
 
 struct Kin {
@@ -106,9 +108,10 @@ struct Kin {
     if (T->M)
       F = T->M->Functions[0].get();
   }
-  std::vector<RtValue> at(const Eigen::VectorXd &Q,
-                          const Eigen::VectorXd &Qd = Eigen::VectorXd::Zero(3),
-                          const Eigen::VectorXd &Qdd = Eigen::VectorXd::Zero(3)) {
+  std::vector<RtValue>
+  at(const Eigen::VectorXd &Q,
+     const Eigen::VectorXd &Qd = Eigen::VectorXd::Zero(3),
+     const Eigen::VectorXd &Qdd = Eigen::VectorXd::Zero(3)) {
     return evaluate(*T->M, *F, {Q, Qd, Qdd});
   }
 };
@@ -164,8 +167,7 @@ TEST(Semantics, JointPoseMatchesAngleAxis) {
     bool Inverse = K.T->M->str(O->getType().Target).rfind("fj", 0) == 0;
     if (Inverse)
       Want = Eigen::Matrix4d(Want.inverse());
-    EXPECT_LT((R - Want).cwiseAbs().maxCoeff(), 1e-14)
-        << K.T->M->str(O->Sym);
+    EXPECT_LT((R - Want).cwiseAbs().maxCoeff(), 1e-14) << K.T->M->str(O->Sym);
   }
 }
 
@@ -263,7 +265,8 @@ TEST(Builder, OpsBuiltInMemoryVerifyAndPrint) {
   F->Name = Syms.intern("f");
   Value *X = F->addArg(Syms.intern("x"), Type::f64());
   Value *C = F->append(makeConst(2.0, {}))->getResult();
-  Value *S = F->append(makeOp(OpKind::Mul, Type::f64(), {X, C}, {}))->getResult();
+  Value *S =
+      F->append(makeOp(OpKind::Mul, Type::f64(), {X, C}, {}))->getResult();
   Type PT = Type::pose(Syms.intern("b"), Syms.intern("a"));
   Value *P = F->append(makeConst(PT, {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 3}, {}))
                  ->getResult();
@@ -284,5 +287,44 @@ TEST(Builder, OpsBuiltInMemoryVerifyAndPrint) {
   std::ostringstream Errs;
   D.setOutput(&Errs);
   EXPECT_TRUE(failed(verifyModule(M, D)));
-  EXPECT_NE(Errs.str().find("is not defined before its use"), std::string::npos);
+  EXPECT_NE(Errs.str().find("is not defined before its use"),
+            std::string::npos);
+}
+
+// Every op of the table is documented and round-trips: an op added to
+// Ops.def without a LangRef entry or a roundtrip.ilk case fails here.
+TEST(Ops, EveryMnemonicIsDocumentedAndRoundTripped) {
+  auto Read = [](const std::string &Rel) {
+    std::ifstream In(std::string(ILK_SOURCE_DIR) + "/" + Rel);
+    EXPECT_TRUE(In.good()) << Rel;
+    std::stringstream SS;
+    SS << In.rdbuf();
+    return SS.str();
+  };
+  const std::string LangRef = Read("docs/LangRef.md");
+  const std::string RoundTrip = Read("test/lit/IR/roundtrip.ilk");
+  // A mnemonic appears as `mnemonic` in the docs and as an op in the test
+  // (followed by a space or a newline: "const" must not match "const.x").
+  auto InText = [](const std::string &Text, const std::string &M) {
+    for (size_t P = Text.find(M); P != std::string::npos;
+         P = Text.find(M, P + 1)) {
+      bool Start = P == 0 || !(std::isalnum((unsigned char)Text[P - 1]) ||
+                               Text[P - 1] == '.' || Text[P - 1] == '_');
+      size_t E = P + M.size();
+      bool End = E == Text.size() || Text[E] == ' ' || Text[E] == '\n' ||
+                 Text[E] == '`';
+      if (Start && End)
+        return true;
+    }
+    return false;
+  };
+  unsigned N = 0;
+#define ILK_OP(Enum, Mnemonic, Signature, Props)                               \
+  ++N;                                                                         \
+  EXPECT_TRUE(InText(LangRef, Mnemonic))                                       \
+      << "'" << Mnemonic << "' is not described in docs/LangRef.md";           \
+  EXPECT_TRUE(InText(RoundTrip, Mnemonic))                                     \
+      << "'" << Mnemonic << "' has no case in test/lit/IR/roundtrip.ilk";
+#include "ilk/IR/Ops.def"
+  EXPECT_GT(N, 30u);
 }

@@ -1,4 +1,4 @@
-//===- KdlTest.cpp - ILK kinematics vs Orocos KDL --------------------------===//
+//===- KdlTest.cpp - ILK kinematics vs Orocos KDL -------------------------===//
 //
 // Poses and geometric Jacobians of the tip link wrt the base, computed by the
 // ILK evaluator from the lowered module (at -O0 and -O2), must agree with
@@ -23,7 +23,6 @@
 using namespace ilk;
 
 namespace {
-
 
 /// Compares ILK and KDL on the chain \p Base -> \p Tip of the model at
 /// \p Path; frames are named as the model's format names link frames.
@@ -79,8 +78,10 @@ void compareWithKdl(const std::string &Path, const std::string &Base,
     ASSERT_GE(Fk.JntToCart(Kq, F), 0);
     KDL::Jacobian J(Kq.rows());
     ASSERT_GE(JacSolver.JntToJac(Kq, J), 0);
-    WorstPose = std::max(WorstPose, (Out[0] - toMatrix(F)).cwiseAbs().maxCoeff());
-    WorstJac = std::max(WorstJac, (Out[1] - K.fromKdl(J)).cwiseAbs().maxCoeff());
+    WorstPose =
+        std::max(WorstPose, (Out[0] - toMatrix(F)).cwiseAbs().maxCoeff());
+    WorstJac =
+        std::max(WorstJac, (Out[1] - K.fromKdl(J)).cwiseAbs().maxCoeff());
   }
   EXPECT_LE(WorstPose, 1e-12);
   EXPECT_LE(WorstJac, 1e-12);

@@ -8,8 +8,8 @@
 // get the coupled value.
 //
 //===----------------------------------------------------------------------===//
-#include "TestUtils.h"
 #include "ilk/Export/ModelExport.h"
+#include "TestUtils.h"
 #include "ilk/IR/Evaluator.h"
 #include "ilk/Parse/Frontend.h"
 #include "ilk/Parse/KinDSL.h"
@@ -23,7 +23,6 @@
 using namespace ilk;
 
 namespace {
-
 
 struct Ctx {
   SourceMgr SM;
@@ -83,16 +82,18 @@ poses(Ctx &C, const RobotModel &M, const std::vector<std::string> &Frames,
 
 /// Joint positions of \p To's coordinates from those of \p From, by joint
 /// name (a joint that mimics in From but not in To gets the coupled value).
-Eigen::VectorXd mapCoords(const RobotModel &From, const RobotModel &To,
-                          const Eigen::VectorXd &Q,
-                          const std::function<std::string(const std::string &)> &Rename) {
+Eigen::VectorXd
+mapCoords(const RobotModel &From, const RobotModel &To,
+          const Eigen::VectorXd &Q,
+          const std::function<std::string(const std::string &)> &Rename) {
   Eigen::VectorXd Out = Eigen::VectorXd::Zero(To.getNumDofs());
   for (const ModelJoint &J : From.Joints) {
     if (J.Kind == ModelJointKind::Fixed)
       continue;
-    double V = J.MimicOf >= 0 ? J.MimicMultiplier * Q(From.Joints[J.MimicOf].Coord) +
-                                    J.MimicOffset
-                              : Q(J.Coord);
+    double V = J.MimicOf >= 0
+                   ? J.MimicMultiplier * Q(From.Joints[J.MimicOf].Coord) +
+                         J.MimicOffset
+                   : Q(J.Coord);
     int T = To.findJoint(Rename(J.Name));
     EXPECT_GE(T, 0) << J.Name;
     if (T >= 0 && To.Joints[T].Coord >= 0)
@@ -106,8 +107,10 @@ Eigen::VectorXd mapCoords(const RobotModel &From, const RobotModel &To,
 std::string kindslName(const std::string &N) {
   std::string Out;
   for (char C : N)
-    Out += C == '-' ? std::string("__")
-                    : std::string(1, std::isalnum((unsigned char)C) || C == '_' ? C : '_');
+    Out += C == '-'
+               ? std::string("__")
+               : std::string(
+                     1, std::isalnum((unsigned char)C) || C == '_' ? C : '_');
   return Out;
 }
 
@@ -162,8 +165,8 @@ void urdfRoundTrips(const std::string &Path) {
   for (const std::string &F : Frames) {
     std::string N = kindslName(F);
     KFrames.push_back(K->findFrame("urdf_" + N) >= 0 ? "urdf_" + N
-                      : K->findFrame(N) >= 0        ? N
-                                                    : "fr_" + N);
+                      : K->findFrame(N) >= 0         ? N
+                                                     : "fr_" + N);
   }
   std::vector<Eigen::VectorXd> KQs;
   for (const auto &Q : Qs)
@@ -212,9 +215,7 @@ void kindslRoundTrip(const std::string &Path) {
   EXPECT_EQ(K->getNumDofs(), A->getNumDofs());
 }
 
-bool haveShared() {
-  return std::ifstream(shared("robots/panda.urdf")).good();
-}
+bool haveShared() { return std::ifstream(shared("robots/panda.urdf")).good(); }
 
 } // namespace
 
@@ -235,9 +236,9 @@ TEST(ModelExport, SharedKinDSLModelsRoundTrip) {
 TEST(ModelExport, SharedURDFsRoundTrip) {
   if (!haveShared())
     GTEST_SKIP() << "../shared/data not present";
-  for (const char *R : {"baxter", "double_pendulum_continuous",
-                        "iiwa14_no_collision", "kinova", "panda", "solo12",
-                        "talos_reduced", "ur5_robot"})
+  for (const char *R :
+       {"baxter", "double_pendulum_continuous", "iiwa14_no_collision", "kinova",
+        "panda", "solo12", "talos_reduced", "ur5_robot"})
     urdfRoundTrips(shared(std::string("robots/") + R + ".urdf"));
   urdfRoundTrips(shared("kin-gen/models/ur5/ur5-gmv.urdf"));
 }
@@ -268,8 +269,10 @@ TEST(ModelExport, AngleDecompositionsReconstructRotations) {
     RigidPose K = poseFromKinDSL(T, A), R = poseFromURDF(T, A);
     Eigen::Vector3d KA = kinDSLAnglesOf(K.R), RA = urdfRpyOf(R.R);
     double KAd[3] = {KA(0), KA(1), KA(2)}, RAd[3] = {RA(0), RA(1), RA(2)};
-    Worst = std::max(Worst, (poseFromKinDSL(T, KAd).R - K.R).cwiseAbs().maxCoeff());
-    Worst = std::max(Worst, (poseFromURDF(T, RAd).R - R.R).cwiseAbs().maxCoeff());
+    Worst =
+        std::max(Worst, (poseFromKinDSL(T, KAd).R - K.R).cwiseAbs().maxCoeff());
+    Worst =
+        std::max(Worst, (poseFromURDF(T, RAd).R - R.R).cwiseAbs().maxCoeff());
   }
   EXPECT_LE(Worst, 1e-14);
 }

@@ -78,7 +78,8 @@ TEST(Pipeline, PipelinesPreserveRandomModules) {
       ASSERT_TRUE(A->M && B->M) << A->Errors;
       PassManager PM;
       PM.add(Pipe);
-      ASSERT_TRUE(succeeded(PM.run(*B->M, B->Diags))) << Pipe << " seed " << Seed;
+      ASSERT_TRUE(succeeded(PM.run(*B->M, B->Diags)))
+          << Pipe << " seed " << Seed;
       std::mt19937_64 G(Seed);
       for (size_t I = 0; I < A->M->Functions.size(); ++I) {
         auto In = randomArgs(*A->M->Functions[I], G);

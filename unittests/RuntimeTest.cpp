@@ -47,7 +47,8 @@ TEST(Runtime, JointTransformsMatchAngleAxis) {
     pose_t H, Hi;
     revolute_a_x_b(A.x(), A.y(), A.z(), Q, H);
     revolute_b_x_a(A.x(), A.y(), A.z(), Q, Hi);
-    EXPECT_LT((rotation(H) - Eigen::AngleAxisd(Q, A).toRotationMatrix()).norm(), 1e-14);
+    EXPECT_LT((rotation(H) - Eigen::AngleAxisd(Q, A).toRotationMatrix()).norm(),
+              1e-14);
     EXPECT_LT((H * Hi - pose_t::Identity()).norm(), 1e-14);
     prismatic_a_x_b(A.x(), A.y(), A.z(), Q, H);
     EXPECT_LT((position(H) - A * Q).norm(), 1e-15);
@@ -86,7 +87,8 @@ TEST(Runtime, AccelerationTransportMatchesRigidBodyKinematics) {
   Rng G(4);
   for (int I = 0; I < 100; ++I) {
     pose_t T = pose_t::Identity();
-    position(T) = vector3_t(G.uniform(-1, 1), G.uniform(-1, 1), G.uniform(-1, 1));
+    position(T) =
+        vector3_t(G.uniform(-1, 1), G.uniform(-1, 1), G.uniform(-1, 1));
     accel_t A = accel_t::Random(), Out;
     twist_t V = twist_t::Random();
     accel_transport(T, A, V, Out);
@@ -124,7 +126,8 @@ TEST(Runtime, LeastSquaresMatchThePseudoInverse) {
       B(K) = G.uniform(-1, 1);
     Matrix<7, 1> X;
     least_squares(A, B, X);
-    Eigen::MatrixXd Pinv = Eigen::MatrixXd(A).completeOrthogonalDecomposition().pseudoInverse();
+    Eigen::MatrixXd Pinv =
+        Eigen::MatrixXd(A).completeOrthogonalDecomposition().pseudoInverse();
     EXPECT_LT((X - Pinv * B).norm(), 1e-9);
     // Damped: the normal equations (A^T A + l^2 I) x = A^T b.
     double L = 0.1;
@@ -132,7 +135,8 @@ TEST(Runtime, LeastSquaresMatchThePseudoInverse) {
     Matrix<7, 7> N = A.transpose() * A + L * L * Matrix<7, 7>::Identity();
     EXPECT_LT((N * X - A.transpose() * B).norm(), 1e-10);
   }
-  EXPECT_NEAR(singular_values(Matrix<2, 2>(Matrix<2, 2>::Identity() * 3))(0), 3, 1e-15);
+  EXPECT_NEAR(singular_values(Matrix<2, 2>(Matrix<2, 2>::Identity() * 3))(0), 3,
+              1e-15);
 }
 
 TEST(Runtime, OrientationErrorIsExactAtEveryAngle) {
@@ -146,16 +150,19 @@ TEST(Runtime, OrientationErrorIsExactAtEveryAngle) {
       vector3_t E = orientation_error(Des, Act);
       EXPECT_NEAR(E.norm(), Angle, 1e-9);
       // Applying the error rotates the actual orientation onto the desired.
-      rot_m_t Back = Eigen::AngleAxisd(E.norm(), E.norm() > 0 ? vector3_t(E.normalized())
-                                                              : vector3_t::UnitX())
-                         .toRotationMatrix() * Act;
+      rot_m_t Back =
+          Eigen::AngleAxisd(E.norm(), E.norm() > 0 ? vector3_t(E.normalized())
+                                                   : vector3_t::UnitX())
+              .toRotationMatrix() *
+          Act;
       EXPECT_LT((Back - Des).norm(), 1e-9) << "angle " << Angle;
     }
   }
 }
 
 TEST(Runtime, DatasetsReadBothEncodings) {
-  std::string Bin = testing::TempDir() + "/ds.bin", Txt = testing::TempDir() + "/ds.txt";
+  std::string Bin = testing::TempDir() + "/ds.bin",
+              Txt = testing::TempDir() + "/ds.txt";
   {
     std::ofstream B(Bin, std::ios::binary);
     for (int I = 0; I < 6; ++I) {
@@ -172,7 +179,8 @@ TEST(Runtime, DatasetsReadBothEncodings) {
   ASSERT_TRUE(D.load(Txt, true, 3)) << D.Error;
   EXPECT_EQ(D.record(1)[0], 0.75);
   EXPECT_FALSE(D.load(Txt, true, 4));
-  EXPECT_NE(D.Error.find("does not hold records of 4 values"), std::string::npos);
+  EXPECT_NE(D.Error.find("does not hold records of 4 values"),
+            std::string::npos);
 }
 
 #include <ilk/runtime/sincos.h>
@@ -206,7 +214,8 @@ TEST(Runtime, SinCosBatchIsAccurate) {
     EXPECT_LE(Worst, Range <= 100 ? 1.0 : 2.0) << "range " << Range;
   }
   // Near the zeros of sin and cos the small results keep their precision.
-  double X[4] = {0.0, M_PI / 2 + 1e-10, M_PI - 1e-12, -3 * M_PI / 2}, S[4], C[4];
+  double X[4] = {0.0, M_PI / 2 + 1e-10, M_PI - 1e-12, -3 * M_PI / 2}, S[4],
+         C[4];
   sincos_batch(X, S, C);
   EXPECT_EQ(S[0], 0.0);
   EXPECT_EQ(C[0], 1.0);

@@ -3,9 +3,9 @@
 #include "ilk/Support/Format.h"
 #include "ilk/Support/PtrMap.h"
 
-#include <gtest/gtest.h>
 #include <cmath>
 #include <cstring>
+#include <gtest/gtest.h>
 #include <random>
 #include <sstream>
 

@@ -83,10 +83,10 @@ double ilk::maxRelDiff(const std::vector<RtValue> &A,
       return INFINITY;
     for (int I = 0; I < A[K].size(); ++I) {
       double X = A[K](I), Y = B[K](I);
-      double D = (X == Y || (std::isnan(X) && std::isnan(Y)))
-                     ? 0.0
-                     : std::fabs(X - Y) /
-                           std::max({1.0, std::fabs(X), std::fabs(Y)});
+      double D =
+          (X == Y || (std::isnan(X) && std::isnan(Y)))
+              ? 0.0
+              : std::fabs(X - Y) / std::max({1.0, std::fabs(X), std::fabs(Y)});
       if (!(D <= W))
         W = std::isnan(D) ? INFINITY : D;
     }
@@ -163,8 +163,8 @@ std::string RandomModule::edgePose(int Child, bool Up) {
   int P = F.Parent;
   std::string V = fresh();
   if (F.Joint >= 0) {
-    Body << "    " << V << " = pose.joint @" << Joints[F.Joint].Name << ", %q : "
-         << (Up ? poseType(P, Child) : poseType(Child, P)) << "\n";
+    Body << "    " << V << " = pose.joint @" << Joints[F.Joint].Name
+         << ", %q : " << (Up ? poseType(P, Child) : poseType(Child, P)) << "\n";
     return V;
   }
   Body << "    " << V << " = const " << F.Const << " : " << poseType(Child, P)
@@ -229,8 +229,8 @@ std::string RandomModule::pose(int A, int B) {
   if (Cur.empty()) {
     Cur = fresh();
     Body << "    " << Cur
-         << " = const [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0] : "
-         << poseType(A, A) << "\n";
+         << " = const [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0] : " << poseType(A, A)
+         << "\n";
   }
   (void)CurFrame;
   PoseCache[Key] = Cur;
@@ -282,8 +282,8 @@ void RandomModule::function(unsigned Index) {
         return std::find(X.begin(), X.end(), F) != X.end() &&
                std::find(Y.begin(), Y.end(), F) == Y.end();
       };
-      std::string Ty = "twist<@" + Frames[A].Name + " wrt @" +
-                       Frames[B].Name + ">";
+      std::string Ty =
+          "twist<@" + Frames[A].Name + " wrt @" + Frames[B].Name + ">";
       for (int F = 0; F < N; ++F) {
         if (Frames[F].Joint < 0)
           continue;
@@ -381,8 +381,8 @@ std::string RandomModule::build() {
     Frames.push_back({"l" + std::to_string(L), int(Frames.size()) - 1,
                       int(Joints.size()) - 1, ""});
     if (G() % 3 == 0)
-      Frames.push_back({"u" + std::to_string(L), int(Frames.size()) - 1, -1,
-                        poseLiteral()});
+      Frames.push_back(
+          {"u" + std::to_string(L), int(Frames.size()) - 1, -1, poseLiteral()});
   }
   for (const FrameInfo &F : Frames) {
     Facts << "  frame @" << F.Name;

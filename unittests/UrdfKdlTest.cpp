@@ -102,7 +102,8 @@ struct Reference {
         WorstPose = std::max(WorstPose, std::abs(T(R, 3) - F.p(R)));
       }
       // KDL rows are [linear; angular], one column per chain joint.
-      Eigen::MatrixXd Want = Eigen::MatrixXd::Zero(6, Eigen::Index(Cols.size()));
+      Eigen::MatrixXd Want =
+          Eigen::MatrixXd::Zero(6, Eigen::Index(Cols.size()));
       for (size_t K = 0; K < Maps.size(); ++K) {
         auto Col = std::lower_bound(Cols.begin(), Cols.end(), Maps[K].Coord) -
                    Cols.begin();
@@ -110,7 +111,8 @@ struct Reference {
           Want((R + 3) % 6, Col) += Maps[K].Mult * KJ(unsigned(R), unsigned(K));
       }
       ASSERT_EQ(Jg.cols(), Want.cols());
-      WorstJac = std::max(WorstJac, (Eigen::MatrixXd(Jg) - Want).cwiseAbs().maxCoeff());
+      WorstJac = std::max(WorstJac,
+                          (Eigen::MatrixXd(Jg) - Want).cwiseAbs().maxCoeff());
     }
     EXPECT_LT(WorstPose, 1e-9);
     EXPECT_LT(WorstJac, 1e-9);

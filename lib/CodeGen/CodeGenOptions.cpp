@@ -18,8 +18,10 @@ bool ilk::parseTrigMode(const std::string &Name, CodeGenOptions &Opts) {
 
 bool ilk::parseNamespace(const std::string &Name, CodeGenOptions &Opts,
                          std::string &Err) {
-  if (Name.empty() || cppIdentifier(Name) != Name || Name.find("__") != std::string::npos ||
-      (Name[0] == '_' && Name.size() > 1 && std::isupper((unsigned char)Name[1]))) {
+  if (Name.empty() || cppIdentifier(Name) != Name ||
+      Name.find("__") != std::string::npos ||
+      (Name[0] == '_' && Name.size() > 1 &&
+       std::isupper((unsigned char)Name[1]))) {
     Err = "--namespace needs a C++ identifier (not a keyword, no '__'), not '" +
           Name + "'";
     return false;

@@ -11,8 +11,8 @@
 #include "ilk/CodeGen/CppNames.h"
 #include "ilk/IR/IK.h"
 #include "ilk/Support/ErrorHandling.h"
-#include "ilk/Support/PtrMap.h"
 #include "ilk/Support/Format.h"
+#include "ilk/Support/PtrMap.h"
 
 #include <algorithm>
 #include <cctype>
@@ -49,7 +49,7 @@ std::string EigenModel::cppType(const Type &T) const {
     return T.N == Dofs ? std::string("joint_state")
                        : "ilk::joint_state_t<" + std::to_string(T.N) + ">";
   }
-  return "double";
+  ilk_unreachable("a type kind without a C++ type");
 }
 
 std::string EigenModel::describe(const Type &T) const {
@@ -60,9 +60,9 @@ std::string EigenModel::describe(const Type &T) const {
   case TypeKind::Twist:
   case TypeKind::Accel:
   case TypeKind::Jac: {
-    std::string K = T.isJac() ? "Jacobian (6x" + std::to_string(T.N) + ")"
-                              : T.isTwist() ? "twist [angular; linear]"
-                                            : "acceleration [angular; linear]";
+    std::string K = T.isJac()     ? "Jacobian (6x" + std::to_string(T.N) + ")"
+                    : T.isTwist() ? "twist [angular; linear]"
+                                  : "acceleration [angular; linear]";
     std::string D = K + " of " + S(T.Target) + " wrt " + S(T.Ref);
     if (T.Point != T.Target)
       D += " at the origin of " + S(T.Point);
@@ -118,7 +118,8 @@ LogicalResult EigenModel::checkSizes(const Function &F) const {
 }
 
 LogicalResult EigenModel::collect() {
-  Robot = Opts.Namespace.empty() ? cppIdentifier(M.str(M.Name)) : Opts.Namespace;
+  Robot =
+      Opts.Namespace.empty() ? cppIdentifier(M.str(M.Name)) : Opts.Namespace;
   // Namespace-level names: the generated ones, then the solvers, then the
   // Jacobian typedefs. Parameters and locals avoid all of them (an output
   // named dofs_count or joint_state would shadow what the signature and the
@@ -171,8 +172,9 @@ LogicalResult EigenModel::collect() {
         Members.unique(cppIdentifier(M.str(C.Target) + "__" + M.str(C.Ref))));
   for (size_t I = 0; I < ConstantNames.size(); ++I)
     McMembers.push_back({ConstantNames[I], &Plan.constants()[I]});
-  std::sort(McMembers.begin(), McMembers.end(),
-            [](const McMember &A, const McMember &B) { return A.Name < B.Name; });
+  std::sort(
+      McMembers.begin(), McMembers.end(),
+      [](const McMember &A, const McMember &B) { return A.Name < B.Name; });
   return Ok ? success() : failure();
 }
 
@@ -185,8 +187,9 @@ public:
       : E(E), M(E.M), S(S), F(*S.F), OS(OS), GivenTrig(GivenTrig),
         B(E.Plan, S,
           GivenTrig ? TrigStrategy::Given
-          : E.Opts.TrigMode == CodeGenOptions::Trig::Batch ? TrigStrategy::Batch
-                                                         : TrigStrategy::Libm) {}
+          : E.Opts.TrigMode == CodeGenOptions::Trig::Batch
+              ? TrigStrategy::Batch
+              : TrigStrategy::Libm) {}
   void run();
 
 private:
@@ -354,7 +357,9 @@ void FunctionEmitter::emitOp(const Op &O) {
   const std::string &R = O.hasResult() ? name(&O.Result) : std::string();
   bool Direct = O.hasResult() && B.DirectOut.count(&O.Result);
   std::string Ty = O.hasResult() ? E.cppType(T) : "";
-  auto A = [&](unsigned I) -> const std::string & { return name(O.Operands[I]); };
+  auto A = [&](unsigned I) -> const std::string & {
+    return name(O.Operands[I]);
+  };
   auto Decl = [&]() {
     if (!Direct)
       OS << "  " << Ty << " " << R << ";\n";
@@ -447,7 +452,8 @@ void FunctionEmitter::emitOp(const Op &O) {
     return Assign(A(0) + ".col(" + std::to_string(O.Ints[0]) + ")");
   case OpKind::PoseJoint: {
     const Joint &J = joint(O);
-    std::string Fn = J.Kind == JointKind::Revolute ? "ilk::revolute_" : "ilk::prismatic_";
+    std::string Fn =
+        J.Kind == JointKind::Revolute ? "ilk::revolute_" : "ilk::prismatic_";
     Fn += isForward(O) ? "a_x_b" : "b_x_a";
     return Call(Fn, axis(J) + ", " + jointValue(J, O.Operands[0]));
   }
@@ -460,7 +466,8 @@ void FunctionEmitter::emitOp(const Op &O) {
     std::string K = num(double(O.Ints[0]) * J.Scale);
     std::string Ax = "ilk::vector3_t(" + axis(J) + ")";
     if (J.Kind == JointKind::Revolute)
-      return Call("ilk::jcol_revolute", K + ", " + Ax + ", " + A(0) + ", " + A(1));
+      return Call("ilk::jcol_revolute",
+                  K + ", " + Ax + ", " + A(0) + ", " + A(1));
     return Call("ilk::jcol_prismatic", K + ", " + Ax + ", " + A(0));
   }
   case OpKind::TwistJoint:
@@ -474,9 +481,10 @@ void FunctionEmitter::emitOp(const Op &O) {
     for (int Half = 0; Half < 2; ++Half)
       for (int I = 0; I < 3; ++I) {
         bool Moving = (Half == 0) == Rev;
-        P.push_back(Moving && J.Axis[I] != 0.0
-                        ? (J.Axis[I] == 1.0 ? Rate : num(J.Axis[I]) + " * " + Rate)
-                        : "0.0");
+        P.push_back(
+            Moving && J.Axis[I] != 0.0
+                ? (J.Axis[I] == 1.0 ? Rate : num(J.Axis[I]) + " * " + Rate)
+                : "0.0");
       }
     return CommaInit(P);
   }
@@ -553,13 +561,16 @@ void FunctionEmitter::emitIK(const Op &O) {
     OS << "};\n    const double ik_hi[" << K << "] = {";
     for (size_t C = 0; C < K; ++C)
       OS << (C ? ", " : "") << Bound(Hi[C]);
-    OS << "};\n    auto ik_fk = [&mc](const joint_state &ik_q, ilk::pose_t &ik_T, "
+    OS << "};\n    auto ik_fk = [&mc](const joint_state &ik_q, ilk::pose_t "
+          "&ik_T, "
        << JacType << " &ik_J) {\n";
     FkCall("ik_q", "ik_T", "ik_J", "      ");
-    std::string P = Space == IKSpace::Pose     ? "ilk::vector3_t(ilk::position(" + Target + "))"
+    std::string P = Space == IKSpace::Pose
+                        ? "ilk::vector3_t(ilk::position(" + Target + "))"
                     : Space == IKSpace::Linear ? Target
                                                : "ilk::vector3_t::Zero()";
-    std::string Rot = Space == IKSpace::Pose ? "ilk::rot_m_t(ilk::rotation(" + Target + "))"
+    std::string Rot = Space == IKSpace::Pose
+                          ? "ilk::rot_m_t(ilk::rotation(" + Target + "))"
                       : Space == IKSpace::Angular ? Target
                                                   : "ilk::rot_m_t::Identity()";
     OS << "    };\n    ilk::ik_pos_solve(ik_fk, " << SpaceName << ", " << P
@@ -591,7 +602,8 @@ std::string EigenModel::signature(const Solver &S, bool GivenTrig,
     Out += T.isF64() ? "double " : "const " + cppType(T) + " &";
     Out += Used ? S.ArgNames[I] : "/*" + S.ArgNames[I] + "*/";
     if (GivenTrig && I == 0)
-      Out += ", const " + cppType(T) + " &sin_q, const " + cppType(T) + " &cos_q";
+      Out +=
+          ", const " + cppType(T) + " &sin_q, const " + cppType(T) + " &cos_q";
   }
   for (size_t K = 0; K < F.Outputs.size(); ++K)
     Out += ", " + S.OutTypes[K] + " &" + S.OutNames[K];

@@ -70,8 +70,8 @@ struct EigenModel {
   unsigned Dofs;
   std::string Robot; ///< the C++ namespace
   std::vector<Solver> Solvers;
-  std::vector<McMember> McMembers;              ///< sorted by name
-  std::vector<std::string> ConstantNames;       ///< per Plan.constants()
+  std::vector<McMember> McMembers;             ///< sorted by name
+  std::vector<std::string> ConstantNames;      ///< per Plan.constants()
   std::map<std::string, std::string> Typedefs; ///< name -> type
   std::set<std::string> LocalReserved;         ///< see localScope()
 };

@@ -124,18 +124,9 @@ const IKInfo &ModulePlan::ikInfo(const Op &O) const {
   return It->second;
 }
 
-const Joint &ModulePlan::joint(const Op &O) const {
-  int J = M.findJoint(O.Sym);
-  ILK_ASSERT(J >= 0, "joint op of a verified module names no joint");
-  return M.Joints[J];
-}
+const Joint &ModulePlan::joint(const Op &O) const { return M.getJointOf(O); }
 
-bool ModulePlan::isForward(const Op &O) const {
-  int J = M.findJoint(O.Sym);
-  ILK_ASSERT(J >= 0, "joint op of a verified module names no joint");
-  int Succ = G.getSuccessorFrame(J);
-  return Succ < 0 || M.Frames[Succ].Name == O.getType().Target;
-}
+bool ModulePlan::isForward(const Op &O) const { return G.isForwardJointOp(O); }
 
 bool ModulePlan::matchIKForm(const Function &F, IKForm &Out) const {
   if (F.Outputs.size() != 1 || !F.Outputs[0].Ty.isJState())
@@ -286,8 +277,7 @@ BodyPlan::BodyPlan(const ModulePlan &P, const SolverPlan &S, TrigStrategy Trig)
     }
   }
   for (const auto &O : F.Body) {
-    if (!Live.count(O.get()) || Before.count(O.get()) ||
-        (Given && isTrig(*O)))
+    if (!Live.count(O.get()) || Before.count(O.get()) || (Given && isTrig(*O)))
       continue;
     if (!Inlined.count(O.get()))
       Statements.push_back({Statement::Compute, O.get()});

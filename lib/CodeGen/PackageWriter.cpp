@@ -8,6 +8,7 @@
 //===----------------------------------------------------------------------===//
 #include "EigenEmitterImpl.h"
 #include "ilk/CodeGen/CppNames.h"
+#include "ilk/CodeGen/Templates.h"
 #include "ilk/IR/Evaluator.h"
 #include "ilk/IR/IK.h"
 #include "ilk/Support/CommandLine.h"
@@ -42,7 +43,8 @@ private:
     return B + ". Do not edit.\n";
   }
   std::string guard(const std::string &What) const {
-    std::string G = "ILK_GEN_" + E.Robot + (What.empty() ? "" : "_" + What) + "_H";
+    std::string G =
+        "ILK_GEN_" + E.Robot + (What.empty() ? "" : "_" + What) + "_H";
     for (char &C : G)
       C = std::toupper((unsigned char)C);
     return G;
@@ -90,8 +92,10 @@ std::string PackageWriter::header() {
      << (E.anyIK() ? "#include <ilk/runtime/ik.h>\n" : "")
      << "\n#include \"robot-defs.h\"\n\n"
      << "namespace " << E.Robot << " {\n\n"
-     << "/// The constant geometry of the robot: poses of joint and user frames\n"
-     << "/// relative to their links. Code compiled at -O0 reads it; optimized\n"
+     << "/// The constant geometry of the robot: poses of joint and user "
+        "frames\n"
+     << "/// relative to their links. Code compiled at -O0 reads it; "
+        "optimized\n"
      << "/// code has these values folded in.\n"
      << "struct mc_config {\n  mc_config();\n";
   for (const auto &Mm : E.McMembers)
@@ -108,8 +112,10 @@ std::string PackageWriter::header() {
          << "\n";
     OS << E.signature(S, false, nullptr) << ";\n";
     if (S.TrigGiven)
-      OS << "/// The same, with sin_q(i) and cos_q(i) the sine and cosine of q(i)\n"
-            "/// computed by the caller; entries of non-revolute coordinates are\n"
+      OS << "/// The same, with sin_q(i) and cos_q(i) the sine and cosine of "
+            "q(i)\n"
+            "/// computed by the caller; entries of non-revolute coordinates "
+            "are\n"
             "/// not read.\n"
          << E.signature(S, true, nullptr) << ";\n";
   }
@@ -125,7 +131,8 @@ std::string PackageWriter::source() {
      << (O.TrigMode == CodeGenOptions::Trig::Batch
              ? "#include <ilk/runtime/sincos.h>\n"
              : "")
-     << "\n#include <cmath>\n" << (E.anyIK() ? "#include <limits>\n" : "") << "\n"
+     << "\n#include <cmath>\n"
+     << (E.anyIK() ? "#include <limits>\n" : "") << "\n"
      << "namespace " << E.Robot << " {\n\nmc_config::mc_config() {\n";
   for (const auto &Mm : E.McMembers) {
     OS << "  ilk::set_pose(" << Mm.Name;
@@ -172,8 +179,10 @@ std::string PackageWriter::robotDefs() {
       for (unsigned C = 0; C < E.Dofs; ++C) {
         const Joint &J = E.Plan.getCoordJoint(C);
         Has += std::string(C ? ", " : "") + (J.HasLimits ? "true" : "false");
-        Lo += std::string(C ? ", " : "") + cppDouble(J.HasLimits ? J.Lower : 0.0);
-        Hi += std::string(C ? ", " : "") + cppDouble(J.HasLimits ? J.Upper : 0.0);
+        Lo +=
+            std::string(C ? ", " : "") + cppDouble(J.HasLimits ? J.Lower : 0.0);
+        Hi +=
+            std::string(C ? ", " : "") + cppDouble(J.HasLimits ? J.Upper : 0.0);
       }
       OS << "/// Position limits (meaningful where joint_has_limits is true).\n"
          << "constexpr bool joint_has_limits[dofs_count] = {" << Has << "};\n"
@@ -196,11 +205,14 @@ std::string PackageWriter::cmake() {
      << "  set(CMAKE_BUILD_TYPE Release CACHE STRING \"Build type\" FORCE)\n"
      << "endif()\n\n"
      << "set(" << P << "_FP_FLAGS\n"
-     << "  $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang,IntelLLVM>:-ffp-contract=off>)\n\n"
+     << "  "
+        "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang,IntelLLVM>:-ffp-contract=off>"
+        ")\n\n"
      << "find_package(Eigen3 3.3 REQUIRED NO_MODULE)\n"
      << "find_package(ilk-runtime REQUIRED)\ninclude(GNUInstallDirs)\n\n"
      << "# The solvers are compiled once, position-independent, for both\n"
-     << "# libraries. No fused multiply-add contraction: -mfma or -march builds\n"
+     << "# libraries. No fused multiply-add contraction: -mfma or -march "
+        "builds\n"
      << "# give the same bits as baseline ones (IK restarts would amplify the\n"
      << "# difference).\n"
      << "add_library(" << P << "_objects OBJECT " << E.Robot << ".cpp)\n"
@@ -245,7 +257,8 @@ std::string PackageWriter::cmake() {
      << "  ${CMAKE_CURRENT_BINARY_DIR}/" << P << "ConfigVersion.cmake\n"
      << "  VERSION 1.0.0 COMPATIBILITY SameMajorVersion)\n"
      << "install(FILES ${CMAKE_CURRENT_BINARY_DIR}/" << P << "Config.cmake\n"
-     << "              ${CMAKE_CURRENT_BINARY_DIR}/" << P << "ConfigVersion.cmake\n"
+     << "              ${CMAKE_CURRENT_BINARY_DIR}/" << P
+     << "ConfigVersion.cmake\n"
      << "  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/" << P << ")\n";
   OS << "\nif(" << P << "_BUILD_TESTS)\n  enable_testing()\n"
      << "  function(" << P << "_test name)\n"
@@ -258,13 +271,15 @@ std::string PackageWriter::cmake() {
     if (E.Dofs && S.HasIKForm) {
       Any = true;
       OS << "  " << P << "_test(" << S.Name << "-ik)\n"
-         << "  add_test(NAME " << S.Name << "-ik COMMAND " << S.Name << "-ik)\n";
+         << "  add_test(NAME " << S.Name << "-ik COMMAND " << S.Name
+         << "-ik)\n";
     }
     if (!testable(S))
       continue;
     Any = true;
     OS << "  " << P << "_test(" << S.Name << "-main)\n"
-       << "  add_test(NAME " << S.Name << "-main COMMAND " << S.Name << "-main)\n"
+       << "  add_test(NAME " << S.Name << "-main COMMAND " << S.Name
+       << "-main)\n"
        << "  " << P << "_test(" << S.Name << "-timing)\n"
        << "  add_test(NAME " << S.Name << "-timing COMMAND " << S.Name
        << "-timing 2 1000)\n";
@@ -279,10 +294,13 @@ std::string PackageWriter::cmake() {
        << "  add_executable(noalloc test/noalloc.cpp " << E.Robot << ".cpp)\n"
        << "  target_include_directories(noalloc PRIVATE "
           "${CMAKE_CURRENT_SOURCE_DIR})\n"
-       << "  target_link_libraries(noalloc PRIVATE Eigen3::Eigen ilk::runtime)\n"
-       << "  target_compile_definitions(noalloc PRIVATE EIGEN_RUNTIME_NO_MALLOC)\n"
+       << "  target_link_libraries(noalloc PRIVATE Eigen3::Eigen "
+          "ilk::runtime)\n"
+       << "  target_compile_definitions(noalloc PRIVATE "
+          "EIGEN_RUNTIME_NO_MALLOC)\n"
        << "  target_compile_options(noalloc PRIVATE ${" << P << "_FP_FLAGS})\n"
-       << "  target_compile_options(noalloc PRIVATE -UNDEBUG -UEIGEN_NO_DEBUG)\n"
+       << "  target_compile_options(noalloc PRIVATE -UNDEBUG "
+          "-UEIGEN_NO_DEBUG)\n"
        << "  add_test(NAME noalloc COMMAND noalloc)\n";
   OS << "endif()\n";
   return OS.str();
@@ -327,8 +345,8 @@ std::string PackageWriter::metadata() {
     OS << "  outputs:\n";
     for (size_t K = 0; K < F.Outputs.size(); ++K)
       OS << "  - {target: " << yamlScalar(S.OutNames[K])
-         << ", otype: " << metatype("", F.Outputs[K].Ty) << ", meaning: "
-         << yamlScalar(E.describe(F.Outputs[K].Ty)) << "}\n";
+         << ", otype: " << metatype("", F.Outputs[K].Ty)
+         << ", meaning: " << yamlScalar(E.describe(F.Outputs[K].Ty)) << "}\n";
     if (S.HasIKPos)
       OS << "  - {target: dbg, otype: ikDbg}\n";
     else if (S.HasIKVel)
@@ -389,42 +407,24 @@ static std::vector<std::string> inputArray(size_t N) {
 
 std::string PackageWriter::mainTest(const EigenModel::Solver &S) {
   size_t N = S.F->Args.size();
-  std::ostringstream OS;
-  OS << banner()
-     << "// Usage: " << S.Name << "-main [Q [QD [QDD]]], each a comma-separated\n"
-     << "// list of joint values (default zeros). Prints every output, one\n"
-     << "// matrix row per line, like ilk-run.\n"
-     << "#include \"" << E.Robot << ".h\"\n\n#include <cstdio>\n#include <cstdlib>\n\n"
-     << "using namespace " << E.Robot << ";\n\n"
-     << "static bool parse(const char *Text, joint_state &Out) {\n"
-     << "  for (unsigned I = 0; I < dofs_count; ++I) {\n"
-     << "    char *End;\n    Out(I) = std::strtod(Text, &End);\n"
-     << "    if (End == Text)\n      return false;\n"
-     << "    Text = End;\n    if (I + 1 < dofs_count && *Text++ != ',')\n"
-     << "      return false;\n  }\n  return *Text == '\\0';\n}\n\n"
-     << "template <typename T> static void print(const char *Name, const T &X) {\n"
-     << "  std::printf(\"%s:\\n\", Name);\n"
-     << "  for (int R = 0; R < X.rows(); ++R) {\n    std::printf(\" \");\n"
-     << "    for (int C = 0; C < X.cols(); ++C)\n"
-     << "      std::printf(\" %.17g\", X(R, C) + 0.0); // -0 prints as 0\n"
-     << "    std::printf(\"\\n\");\n  }\n}\n";
   bool Scalars = false;
   for (const FuncOutput &O : S.F->Outputs)
     Scalars |= O.Ty.isF64();
-  if (Scalars)
-    OS << "static void print(const char *Name, double X) {\n"
-       << "  std::printf(\"%s:\\n  %.17g\\n\", Name, X + 0.0);\n}\n";
-  OS << "\nint main(int argc, char **argv) {\n"
-     << "  joint_state in[" << N << "];\n"
-     << "  for (int I = 0; I < " << N << "; ++I) {\n    in[I].setZero();\n"
-     << "    if (I + 1 < argc && !parse(argv[I + 1], in[I])) {\n"
-     << "      std::fprintf(stderr, \"" << S.Name << "-main: argument %d needs %u "
-     << "comma-separated numbers\\n\", I + 1, dofs_count);\n      return 1;\n    }\n  }\n"
-     << "  const mc_config mc;\n" << callSolver(S, "  ", inputArray(N));
+  std::string Prints;
   for (const std::string &Out : S.OutNames)
-    OS << "  print(\"" << Out << "\", " << Out << ");\n";
-  OS << "  return 0;\n}\n";
-  return OS.str();
+    Prints += "  print(\"" + Out + "\", " + Out + ");\n";
+  return renderTemplate(
+      "eigen/main.cpp",
+      {{"BANNER", banner()},
+       {"SOLVER", S.Name},
+       {"ROBOT", E.Robot},
+       {"NUM_INPUTS", std::to_string(N)},
+       {"SCALAR_PRINT",
+        Scalars ? "static void print(const char *Name, double X) {\n"
+                  "  std::printf(\"%s:\\n  %.17g\\n\", Name, X + 0.0);\n}\n"
+                : ""},
+       {"CALL", callSolver(S, "  ", inputArray(N))},
+       {"PRINTS", Prints}});
 }
 
 std::string PackageWriter::cmpTest(const EigenModel::Solver &S) {
@@ -434,48 +434,21 @@ std::string PackageWriter::cmpTest(const EigenModel::Solver &S) {
     if (S.F->Outputs[K].Ty.isPose())
       Poses.push_back(K);
   std::ostringstream OS;
-  OS << banner()
-     << "// Usage: " << S.Name << "-cmp DATASET [--text] [--tolerance X]\n"
-     << "// Compares the pose outputs with a dataset: records of the joint\n"
-     << "// positions, then the position and row-major rotation of each pose\n"
-     << "// output; binary float32 (the original tools' format) or --text.\n"
-     << "// Prints average and largest errors; with --tolerance, fails above it.\n"
-     << "#include \"" << E.Robot << ".h\"\n\n#include <ilk/runtime/dataset.h>\n"
-     << "#include <ilk/runtime/test-utils.h>\n\n#include <cmath>\n#include <cstdio>\n"
-     << "#include <cstdlib>\n#include <cstring>\n\nusing namespace " << E.Robot
-     << ";\n\n"
-     << "int main(int argc, char **argv) {\n"
-     << "  const char *Path = nullptr;\n  bool Text = false;\n  double Tol = -1;\n"
-     << "  for (int I = 1; I < argc; ++I) {\n"
-     << "    if (!std::strcmp(argv[I], \"--text\"))\n      Text = true;\n"
-     << "    else if (!std::strcmp(argv[I], \"--tolerance\") && I + 1 < argc) {\n"
-     << "      if (!ilk::parse_tolerance(argv[++I], Tol)) {\n"
-     << "        std::fprintf(stderr, \"" << S.Name
-     << "-cmp: --tolerance needs a number >= 0, not '%s'\\n\", argv[I]);\n"
-     << "        return 2;\n      }\n"
-     << "    } else\n      Path = argv[I];\n  }\n"
-     << "  if (!Path) {\n    std::fprintf(stderr, \"usage: " << S.Name
-     << "-cmp DATASET [--text] [--tolerance X]\\n\");\n    return 1;\n  }\n"
-     << "  ilk::Dataset D;\n  if (!D.load(Path, Text, dofs_count + " << 12 * Poses.size()
-     << ")) {\n    std::fprintf(stderr, \"" << S.Name << "-cmp: %s\\n\", D.Error.c_str());\n"
-     << "    return 1;\n  }\n  const mc_config mc;\n  joint_state in[" << N << "];\n"
-     << "  for (auto &X : in)\n    X.setZero();\n"
-     << "  ilk::Stats Pos, Rot;\n"
-     << "  for (size_t R = 0; R < D.size(); ++R) {\n"
-     << "    const double *Rec = D.record(R);\n"
-     << "    for (unsigned I = 0; I < dofs_count; ++I)\n      in[0](I) = Rec[I];\n"
-     << callSolver(S, "    ", inputArray(N));
+  OS << callSolver(S, "    ", inputArray(N));
   auto Compare = [&](const std::string &Ind) {
     for (size_t P = 0; P < Poses.size(); ++P) {
       std::string Off = "dofs_count + " + std::to_string(12 * P);
-      OS << Ind << "{\n" << Ind << "  ilk::pose_t Want;\n"
+      OS << Ind << "{\n"
+         << Ind << "  ilk::pose_t Want;\n"
          << Ind << "  const double *W = Rec + " << Off << ";\n"
-         << Ind << "  ilk::set_pose(Want, W[3], W[4], W[5], W[0], W[6], W[7], "
-                   "W[8], W[1], W[9], W[10], W[11], W[2]);\n"
+         << Ind
+         << "  ilk::set_pose(Want, W[3], W[4], W[5], W[0], W[6], W[7], "
+            "W[8], W[1], W[9], W[10], W[11], W[2]);\n"
          << Ind << "  double Ep, Er;\n"
          << Ind << "  ilk::pose_error(" << S.OutNames[Poses[P]]
          << ", Want, Ep, Er);\n"
-         << Ind << "  Pos.add(Ep);\n" << Ind << "  Rot.add(Er);\n"
+         << Ind << "  Pos.add(Ep);\n"
+         << Ind << "  Rot.add(Er);\n"
          << Ind << "}\n";
     }
   };
@@ -492,69 +465,58 @@ std::string PackageWriter::cmpTest(const EigenModel::Solver &S) {
     Compare("      ");
     OS << "    }\n";
   }
-  OS << "  }\n"
-     << "  std::printf(\"" << S.Name << ": %zu entries\\n\", D.size());\n"
-     << "  std::printf(\"position error: average %.3g max %.3g m\\n\", Pos.mean(), Pos.Max);\n"
-     << "  std::printf(\"orientation error: average %.3g max %.3g rad\\n\", Rot.mean(), Rot.Max);\n"
-     << "  // NaN fails too: a comparison with it is false.\n"
-     << "  if (Tol >= 0 && !(Pos.Max <= Tol && Rot.Max <= Tol)) {\n"
-     << "    std::fprintf(stderr, \"" << S.Name << "-cmp: errors above %g\\n\", Tol);\n"
-     << "    return 1;\n  }\n  return 0;\n}\n";
-  return OS.str();
+  return renderTemplate("eigen/cmp.cpp",
+                        {{"BANNER", banner()},
+                         {"SOLVER", S.Name},
+                         {"ROBOT", E.Robot},
+                         {"NUM_INPUTS", std::to_string(N)},
+                         {"POSE_FLOATS", std::to_string(12 * Poses.size())},
+                         {"COMPARE", OS.str()}});
 }
 
 std::string PackageWriter::timingTest(const EigenModel::Solver &S) {
   size_t N = S.F->Args.size();
-  std::ostringstream OS;
-  OS << banner()
-     << "// Usage: " << S.Name << "-timing [CONFIGURATIONS=10] [CALLS=100000]\n"
-     << "// Times CALLS calls at each of CONFIGURATIONS random joint states.\n"
-     << "#include \"" << E.Robot << ".h\"\n\n#include <ilk/runtime/test-utils.h>\n\n"
-     << "#include <cstdio>\n#include <cstdlib>\n\nusing namespace " << E.Robot << ";\n\n"
-     << "int main(int argc, char **argv) {\n"
-     << "  const long Configs = argc > 1 ? std::atol(argv[1]) : 10;\n"
-     << "  const long Calls = argc > 2 ? std::atol(argv[2]) : 100000;\n"
-     << "  if (Configs < 1 || Calls < 1) {\n    std::fprintf(stderr, \"usage: "
-     << S.Name << "-timing [CONFIGURATIONS] [CALLS]\\n\");\n    return 1;\n  }\n"
-     << "  const mc_config mc;\n  ilk::Rng G(42);\n  ilk::Stats T;\n"
-     << "  volatile double Sink = 0;\n  joint_state in[" << N << "];\n";
+  std::string Decls, Consume;
   for (size_t K = 0; K < S.OutNames.size(); ++K)
-    OS << "  " << S.OutTypes[K] << " " << S.OutNames[K] << ";\n";
-  OS << "  for (long C = 0; C < Configs; ++C) {\n    for (auto &X : in)\n"
-     << "      for (unsigned I = 0; I < dofs_count; ++I)\n"
-     << "        X(I) = G.uniform(-3.14159, 3.14159);\n"
-     << "    const double Start = ilk::now_ns();\n"
-     << "    for (long K = 0; K < Calls; ++K) {\n"
-     << callSolver(S, "      ", inputArray(N), false);
+    Decls += "  " + S.OutTypes[K] + " " + S.OutNames[K] + ";\n";
   // Consume one entry of the first output so the calls are not elided.
-  if (!S.OutNames.empty()) {
-    bool Scalar = S.F->Outputs[0].Ty.isF64();
-    OS << "      Sink = Sink + " << S.OutNames[0] << (Scalar ? "" : "(0, 0)")
-       << ";\n";
-  }
-  OS << "    }\n    T.add((ilk::now_ns() - Start) / double(Calls));\n  }\n"
-     << "  std::printf(\"" << S.Name << ": mean %.1f ns/call, std dev %.1f ns (%ld "
-     << "configurations x %ld calls)\\n\", T.mean(), T.stddev(), Configs, Calls);\n"
-     << "  return Sink == 12345.678 ? 2 : 0;\n}\n";
-  return OS.str();
+  if (!S.OutNames.empty())
+    Consume = "      Sink = Sink + " + S.OutNames[0] +
+              (S.F->Outputs[0].Ty.isF64() ? "" : "(0, 0)") + ";\n";
+  return renderTemplate(
+      "eigen/timing.cpp",
+      {{"BANNER", banner()},
+       {"SOLVER", S.Name},
+       {"ROBOT", E.Robot},
+       {"NUM_INPUTS", std::to_string(N)},
+       {"OUTPUT_DECLS", Decls},
+       {"CALL", callSolver(S, "      ", inputArray(N), false)},
+       {"CONSUME", Consume}});
 }
 
 std::string PackageWriter::noallocTest() {
   std::ostringstream OS;
   OS << banner()
      << "// Calls every solver with heap allocation forbidden: Eigen's own\n"
-     << "// check (EIGEN_RUNTIME_NO_MALLOC) aborts on any Eigen allocation, and\n"
+     << "// check (EIGEN_RUNTIME_NO_MALLOC) aborts on any Eigen allocation, "
+        "and\n"
      << "// operator new counts every other one.\n"
-     << "#include \"" << E.Robot << ".h\"\n\n#include <ilk/runtime/test-utils.h>\n\n"
+     << "#include \"" << E.Robot
+     << ".h\"\n\n#include <ilk/runtime/test-utils.h>\n\n"
      << "#include <cstdio>\n#include <cstdlib>\n#include <new>\n\n"
-     << "static unsigned long Allocations = 0;\nstatic bool Counting = false;\n\n"
-     << "void *operator new(std::size_t N) {\n  if (Counting)\n    ++Allocations;\n"
-     << "  void *P = std::malloc(N ? N : 1);\n  if (!P)\n    std::abort();\n  return P;\n}\n"
+     << "static unsigned long Allocations = 0;\nstatic bool Counting = "
+        "false;\n\n"
+     << "void *operator new(std::size_t N) {\n  if (Counting)\n    "
+        "++Allocations;\n"
+     << "  void *P = std::malloc(N ? N : 1);\n  if (!P)\n    std::abort();\n  "
+        "return P;\n}\n"
      << "void *operator new[](std::size_t N) { return operator new(N); }\n"
      << "void operator delete(void *P) noexcept { std::free(P); }\n"
      << "void operator delete[](void *P) noexcept { std::free(P); }\n"
-     << "void operator delete(void *P, std::size_t) noexcept { std::free(P); }\n"
-     << "void operator delete[](void *P, std::size_t) noexcept { std::free(P); }\n\n"
+     << "void operator delete(void *P, std::size_t) noexcept { std::free(P); "
+        "}\n"
+     << "void operator delete[](void *P, std::size_t) noexcept { std::free(P); "
+        "}\n\n"
      << "using namespace " << E.Robot << ";\n\nint main() {\n"
      << "  const mc_config mc;\n  ilk::Rng G(7);\n  unsigned long Calls = 0;\n";
   for (const auto &S : E.Solvers) {
@@ -562,7 +524,8 @@ std::string PackageWriter::noallocTest() {
       const IKForm &F = S.Form;
       // A target the solver may or may not reach: allocation-free either way.
       bool Pos = isPositionIK(F.IK->Kind);
-      OS << "  {\n    joint_state q;\n    for (unsigned I = 0; I < dofs_count; ++I)\n"
+      OS << "  {\n    joint_state q;\n    for (unsigned I = 0; I < dofs_count; "
+            "++I)\n"
          << "      q(I) = G.uniform(-1.0, 1.0);\n"
          << (Pos ? "    ilk::pose_t T = ilk::pose_t::Identity();\n"
                    "    ilk::position(T) = ilk::vector3_t(0.3, 0.2, 0.1);\n"
@@ -577,7 +540,8 @@ std::string PackageWriter::noallocTest() {
       for (const std::string &A : ikArgs(F, "q", "T", "V"))
         OS << ", " << A;
       OS << ", out" << (Pos ? ", dbg" : ", &dbg") << ");\n"
-         << "    Counting = false;\n    Eigen::internal::set_is_malloc_allowed(true);\n  }\n";
+         << "    Counting = false;\n    "
+            "Eigen::internal::set_is_malloc_allowed(true);\n  }\n";
       continue;
     }
     if (!testable(S))
@@ -591,9 +555,11 @@ std::string PackageWriter::noallocTest() {
     OS << "    Eigen::internal::set_is_malloc_allowed(false);\n"
        << "    Counting = true;\n    for (int K = 0; K < 10; ++K, ++Calls) {\n"
        << callSolver(S, "      ", inputArray(N), false) << "    }\n"
-       << "    Counting = false;\n    Eigen::internal::set_is_malloc_allowed(true);\n  }\n";
+       << "    Counting = false;\n    "
+          "Eigen::internal::set_is_malloc_allowed(true);\n  }\n";
   }
-  OS << "  if (Allocations) {\n    std::fprintf(stderr, \"%lu heap allocations in "
+  OS << "  if (Allocations) {\n    std::fprintf(stderr, \"%lu heap allocations "
+        "in "
         "%lu solver calls\\n\", Allocations, Calls);\n    return 1;\n  }\n"
      << "  std::printf(\"no heap allocation in %lu solver calls\\n\", Calls);\n"
      << "  return 0;\n}\n";
@@ -607,7 +573,8 @@ std::string PackageWriter::reference(const EigenModel::Solver &S) {
   FunctionEvaluator FE(Ev, *S.F);
   std::mt19937_64 G(20260101);
   std::ostringstream OS;
-  OS << "# Reference poses of " << S.Name << " computed by ILK's evaluator: per "
+  OS << "# Reference poses of " << S.Name
+     << " computed by ILK's evaluator: per "
      << "line the joint positions, then\n# per pose output its position and "
         "row-major rotation.\n";
   const Function &F = *S.F;
@@ -680,7 +647,8 @@ std::vector<std::string> PackageWriter::ikArgs(const IKForm &F,
       Args.push_back(T);
       break;
     case 'v':
-      Args.push_back("ilk::vector3_t(" + V + (Angular ? ".head<3>())" : ".tail<3>())"));
+      Args.push_back("ilk::vector3_t(" + V +
+                     (Angular ? ".head<3>())" : ".tail<3>())"));
       break;
     default:
       Args.push_back(V);
@@ -701,25 +669,28 @@ std::string PackageWriter::ikTest(const EigenModel::Solver &S,
   std::ostringstream OS;
   std::string Coords, LoS, HiS, Bounded;
   for (size_t C = 0; C < K; ++C) {
-    Bounded += std::string(C ? ", " : "") +
-               (std::isfinite(Lo[C]) && std::isfinite(Hi[C]) ? "true" : "false");
+    Bounded +=
+        std::string(C ? ", " : "") +
+        (std::isfinite(Lo[C]) && std::isfinite(Hi[C]) ? "true" : "false");
     // Targets of unbounded coordinates are drawn from one turn.
     Coords += (C ? ", " : "") + std::to_string(F.Info.Coords[C]);
-    LoS += (C ? ", " : "") + cppDouble(std::isfinite(Lo[C]) ? Lo[C] : -3.141592653589793);
-    HiS += (C ? ", " : "") + cppDouble(std::isfinite(Hi[C]) ? Hi[C] : 3.141592653589793);
+    LoS += (C ? ", " : "") +
+           cppDouble(std::isfinite(Lo[C]) ? Lo[C] : -3.141592653589793);
+    HiS += (C ? ", " : "") +
+           cppDouble(std::isfinite(Hi[C]) ? Hi[C] : 3.141592653589793);
   }
   auto FkCall = [&](const std::string &Ind, const std::string &Q,
                     const std::string &T, const std::string &J) {
     std::ostringstream C;
-    C << Ind << "{\n" << callSolver(Fk, Ind + "  ", {Q}) << Ind << "  " << T
-      << " = " << PoseOut << ";\n";
+    C << Ind << "{\n"
+      << callSolver(Fk, Ind + "  ", {Q}) << Ind << "  " << T << " = " << PoseOut
+      << ";\n";
     if (!J.empty())
       C << Ind << "  " << J << " = " << JacOut << ";\n";
     C << Ind << "}\n";
     return C.str();
   };
-  OS << banner()
-     << "// IK-FK consistency of " << S.Name << ": "
+  OS << banner() << "// IK-FK consistency of " << S.Name << ": "
      << (Pos ? "random reachable targets (the FK of random configurations "
                "within\n// the joint limits), each solved from the middle of "
                "the ranges; every\n// solution must lie within the limits, "
@@ -730,16 +701,20 @@ std::string PackageWriter::ikTest(const EigenModel::Solver &S,
                "// velocities; the joint velocities must solve the normal "
                "equations of the\n// requested rows of the Jacobian, away "
                "from singularities.\n")
-     << "#include \"" << E.Robot << ".h\"\n\n#include <ilk/runtime/test-utils.h>\n\n"
+     << "#include \"" << E.Robot
+     << ".h\"\n\n#include <ilk/runtime/test-utils.h>\n\n"
      << "#include <Eigen/SVD>\n#include <cstdio>\n\nusing namespace " << E.Robot
      << ";\n\n"
      << "int main() {\n  const mc_config mc;\n  ilk::Rng G(2027);\n"
      << "  const int coords[" << K << "] = {" << Coords << "};\n"
      << "  const double lo[" << K << "] = {" << LoS << "};\n"
      << "  const double hi[" << K << "] = {" << HiS << "};\n"
-     << (Pos ? "  const bool bounded[" + std::to_string(K) + "] = {" + Bounded + "};\n" : "")
+     << (Pos ? "  const bool bounded[" + std::to_string(K) + "] = {" + Bounded +
+                   "};\n"
+             : "")
      << "  const int Targets = " << (Pos ? 200 : 500) << ";\n"
-     << (Pos ? "  int Bad = 0, Converged = 0;\n  double WorstPos = 0, WorstRot = 0;\n"
+     << (Pos ? "  int Bad = 0, Converged = 0;\n  double WorstPos = 0, WorstRot "
+               "= 0;\n"
                "  uint64_t Digest = ilk::digest_init;\n"
              : "  int Bad = 0, Checked = 0;\n  double WorstRes = 0;\n")
      << "  for (int T = 0; T < Targets; ++T) {\n"
@@ -765,8 +740,10 @@ std::string PackageWriter::ikTest(const EigenModel::Solver &S,
        << "    for (unsigned I = 0; I < dofs_count; ++I)\n"
        << "      Ok = Ok && sol(I) == sol2(I);\n"
        << "    for (int C = 0; C < " << K << "; ++C)\n"
-       << "      Ok = Ok && (!bounded[C] || (sol(coords[C]) >= lo[C] - 1e-12 &&\n"
-       << "                                  sol(coords[C]) <= hi[C] + 1e-12));\n"
+       << "      Ok = Ok && (!bounded[C] || (sol(coords[C]) >= lo[C] - 1e-12 "
+          "&&\n"
+       << "                                  sol(coords[C]) <= hi[C] + "
+          "1e-12));\n"
        << "    if (dbg.status == ilk::ik_status::converged) {\n"
        << "      ++Converged;\n      ilk::pose_t Got;\n"
        << FkCall("      ", "sol", "Got", "")
@@ -779,12 +756,15 @@ std::string PackageWriter::ikTest(const EigenModel::Solver &S,
          << "      Ok = Ok && Er <= cfg.eps_or_err_norm * (1 + 1e-9);\n";
     OS << "    }\n"
        << "    if (!Ok) {\n      ++Bad;\n"
-       << "      std::fprintf(stderr, \"target %d: status %s, %d iterations\\n\", T,\n"
-       << "                   ilk::ik_status_name(dbg.status), dbg.iter_count);\n    }\n"
+       << "      std::fprintf(stderr, \"target %d: status %s, %d "
+          "iterations\\n\", T,\n"
+       << "                   ilk::ik_status_name(dbg.status), "
+          "dbg.iter_count);\n    }\n"
        << "  }\n"
        << "  std::printf(\"" << S.Name << ": %d / %d targets converged, worst "
        << "position error %.3g m, orientation error %.3g rad, solutions digest "
-       << "%016llx\\n\",\n              Converged, Targets, WorstPos, WorstRot,\n"
+       << "%016llx\\n\",\n              Converged, Targets, WorstPos, "
+          "WorstRot,\n"
        << "              static_cast<unsigned long long>(Digest));\n"
        << "  return Bad || Converged < Targets * 98 / 100;\n}\n";
     return OS.str();
@@ -797,15 +777,18 @@ std::string PackageWriter::ikTest(const EigenModel::Solver &S,
   for (const std::string &A : ikArgs(F, "q", "", "V"))
     OS << ", " << A;
   OS << ", qd);\n"
-     << "    Eigen::Matrix<double, " << Rows << ", " << K << "> A = J.block<" << Rows
-     << ", " << K << ">(" << R0 << ", 0);\n"
-     << "    Eigen::Matrix<double, " << Rows << ", 1> b = V.segment<" << Rows << ">("
-     << R0 << ");\n"
+     << "    Eigen::Matrix<double, " << Rows << ", " << K << "> A = J.block<"
+     << Rows << ", " << K << ">(" << R0 << ", 0);\n"
+     << "    Eigen::Matrix<double, " << Rows << ", 1> b = V.segment<" << Rows
+     << ">(" << R0 << ");\n"
      << "    Eigen::Matrix<double, " << K << ", 1> x;\n"
-     << "    for (int C = 0; C < " << K << "; ++C)\n      x(C) = qd(coords[C]);\n"
+     << "    for (int C = 0; C < " << K
+     << "; ++C)\n      x(C) = qd(coords[C]);\n"
      << "    bool Ok = qd.allFinite();\n"
-     << "    for (unsigned I = 0; I < dofs_count; ++I) {\n      bool In = false;\n"
-     << "      for (int C = 0; C < " << K << "; ++C)\n        In = In || coords[C] == int(I);\n"
+     << "    for (unsigned I = 0; I < dofs_count; ++I) {\n      bool In = "
+        "false;\n"
+     << "      for (int C = 0; C < " << K
+     << "; ++C)\n        In = In || coords[C] == int(I);\n"
      << "      Ok = Ok && (In || qd(I) == 0);\n    }\n"
      << "    Eigen::JacobiSVD<Eigen::MatrixXd> Svd(A);\n"
      << "    const auto &Sv = Svd.singularValues();\n"
@@ -813,10 +796,13 @@ std::string PackageWriter::ikTest(const EigenModel::Solver &S,
      << "      double Res = (A.transpose() * (A * x - b)).norm();\n"
      << "      WorstRes = std::max(WorstRes, Res);\n"
      << "      Ok = Ok && Res <= 1e-9;\n    }\n"
-     << "    if (!Ok) {\n      ++Bad;\n      std::fprintf(stderr, \"sample %d fails\\n\", T);\n    }\n"
+     << "    if (!Ok) {\n      ++Bad;\n      std::fprintf(stderr, \"sample %d "
+        "fails\\n\", T);\n    }\n"
      << "  }\n"
-     << "  std::printf(\"" << S.Name << ": %d / %d samples away from singularities, "
-     << "worst normal-equation residual %.3g\\n\", Checked, Targets, WorstRes);\n"
+     << "  std::printf(\"" << S.Name
+     << ": %d / %d samples away from singularities, "
+     << "worst normal-equation residual %.3g\\n\", Checked, Targets, "
+        "WorstRes);\n"
      << "  return Bad || Checked == 0;\n}\n";
   return OS.str();
 }
@@ -827,9 +813,7 @@ void PackageWriter::run() {
   Files["robot-defs.h"] = robotDefs();
   Files["CMakeLists.txt"] = cmake();
   Files[Pkg + "Config.cmake.in"] =
-      "@PACKAGE_INIT@\ninclude(CMakeFindDependencyMacro)\n"
-      "find_dependency(Eigen3 3.3 NO_MODULE)\nfind_dependency(ilk-runtime)\n"
-      "include(\"${CMAKE_CURRENT_LIST_DIR}/" + Pkg + "Targets.cmake\")\n";
+      renderTemplate("eigen/Config.cmake.in", {{"PACKAGE", Pkg}});
   Files["metadata.yml"] = metadata();
   bool Any = false;
   for (const auto &S : E.Solvers) {

@@ -30,8 +30,9 @@ std::string ilk::writeModelDot(const RobotModel &M) {
        << ", label=" << dotString(M.Links[L].Name) << "];\n";
     for (size_t U = 0; U < M.Links[L].Frames.size(); ++U) {
       const UserFrame &F = M.Links[L].Frames[U];
-      OS << "  F" << L << "_" << U << " [shape=ellipse, style=dashed, label="
-         << dotString(F.Name) << "];\n  L" << L << " -> F" << L << "_" << U
+      OS << "  F" << L << "_" << U
+         << " [shape=ellipse, style=dashed, label=" << dotString(F.Name)
+         << "];\n  L" << L << " -> F" << L << "_" << U
          << " [style=dashed, arrowhead=none];\n";
     }
   }
@@ -56,7 +57,8 @@ std::string ilk::writeModelDot(const RobotModel &M) {
       Label += "\n= " + formatNumber(J.MimicMultiplier) + " q[" +
                std::to_string(M.Joints[J.MimicOf].Coord) + "] + " +
                formatNumber(J.MimicOffset);
-    OS << "  L" << J.Parent << " -> L" << J.Child << " [label=" << dotString(Label)
+    OS << "  L" << J.Parent << " -> L" << J.Child
+       << " [label=" << dotString(Label)
        << (J.Kind == ModelJointKind::Fixed ? ", style=bold, color=gray40" : "")
        << "];\n";
   }
@@ -99,13 +101,17 @@ std::string ilk::writeFunctionDot(const Module &Mod, const Function &F) {
       Label += "\n" + typeToString(O.getType(), Syms);
     }
     OS << "  " << N << " [shape="
-       << (O.Kind == OpKind::Return ? "house" : O.Kind == OpKind::Const ? "plaintext" : "box")
+       << (O.Kind == OpKind::Return  ? "house"
+           : O.Kind == OpKind::Const ? "plaintext"
+                                     : "box")
        << ", label=" << dotString(Label) << "];\n";
     for (size_t K = 0; K < O.Operands.size(); ++K) {
       auto It = Id.find(O.Operands[K]);
       if (It != Id.end())
         OS << "  " << It->second << " -> " << N
-           << (O.Operands.size() > 1 ? " [taillabel=" + dotString(std::to_string(K)) + "]" : "")
+           << (O.Operands.size() > 1
+                   ? " [taillabel=" + dotString(std::to_string(K)) + "]"
+                   : "")
            << ";\n";
     }
     if (O.hasResult())

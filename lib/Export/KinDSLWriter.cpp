@@ -56,7 +56,8 @@ struct Body {
 };
 
 Eigen::Matrix3d shift(double M, const Eigen::Vector3d &C) {
-  return M * (C.squaredNorm() * Eigen::Matrix3d::Identity() - C * C.transpose());
+  return M *
+         (C.squaredNorm() * Eigen::Matrix3d::Identity() - C * C.transpose());
 }
 
 /// The inertia of link \p L in its own frame.
@@ -116,7 +117,7 @@ std::string angle(double X) {
   struct Named {
     double V;
     const char *Text;
-  } Names[] = {{Pi, "PI"},        {-Pi, "-PI"},         {Pi / 2, "PI/2.0"},
+  } Names[] = {{Pi, "PI"},           {-Pi, "-PI"},       {Pi / 2, "PI/2.0"},
                {-Pi / 2, "-PI/2.0"}, {Pi / 4, "PI/4.0"}, {-Pi / 4, "-PI/4.0"}};
   for (const Named &N : Names)
     if (std::abs(X - N.V) < 1e-12)
@@ -132,8 +133,8 @@ public:
 private:
   /// A KinDSL identifier for \p Name, unique in the file.
   std::string ident(const std::string &Name);
-  void frameBlock(std::ostream &OS, const std::string &Name,
-                  const RigidPose &P, const char *Ind);
+  void frameBlock(std::ostream &OS, const std::string &Name, const RigidPose &P,
+                  const char *Ind);
 
   const RobotModel &M;
   DiagEngine &Diags;
@@ -258,8 +259,8 @@ std::string KinDSLWriter::run() {
       Body B = lumped(Bodies[L]);
       Eigen::Matrix3d I = B.Icom + shift(B.Mass, B.CoM);
       OS << "    inertia_properties {\n        mass = " << num(B.Mass)
-         << "\n        CoM = (" << num(B.CoM(0)) << ", " << num(B.CoM(1)) << ", "
-         << num(B.CoM(2)) << ")\n        Ix = " << num(I(0, 0))
+         << "\n        CoM = (" << num(B.CoM(0)) << ", " << num(B.CoM(1))
+         << ", " << num(B.CoM(2)) << ")\n        Ix = " << num(I(0, 0))
          << "  Iy = " << num(I(1, 1)) << "  Iz = " << num(I(2, 2))
          << "  Ixy = " << num(-I(0, 1)) << "  Ixz = " << num(-I(0, 2))
          << "  Iyz = " << num(-I(1, 2)) << "\n    }\n";

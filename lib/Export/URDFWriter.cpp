@@ -62,7 +62,8 @@ static void writeInertial(std::ostream &OS, const Link &L) {
   Io << I.Ix, -I.Ixy, -I.Ixz, -I.Ixy, I.Iy, -I.Iyz, -I.Ixz, -I.Iyz, I.Iz;
   const Eigen::Vector3d &C = I.CoM;
   Eigen::Matrix3d Ic =
-      Io - I.Mass * (C.squaredNorm() * Eigen::Matrix3d::Identity() - C * C.transpose());
+      Io - I.Mass * (C.squaredNorm() * Eigen::Matrix3d::Identity() -
+                     C * C.transpose());
   RigidPose At;
   At.R = Ref.R;
   At.P = Ref.P + Ref.R * C;
@@ -139,8 +140,8 @@ std::string ilk::writeURDF(const RobotModel &M) {
       if (J.HasLimits)
         OS << " lower=\"" << num(J.Lower) << "\" upper=\"" << num(J.Upper)
            << "\"";
-      OS << " effort=\"" << num(J.Effort) << "\" velocity=\""
-         << num(J.Velocity) << "\"/>\n";
+      OS << " effort=\"" << num(J.Effort) << "\" velocity=\"" << num(J.Velocity)
+         << "\"/>\n";
     }
     if (J.MimicOf >= 0)
       OS << "    <mimic joint=\"" << xmlText(M.Joints[J.MimicOf].Name)
@@ -153,8 +154,7 @@ std::string ilk::writeURDF(const RobotModel &M) {
       OS << "  <joint name=\"" << xmlText(FrameNames[&F].second)
          << "\" type=\"fixed\">\n    <parent link=\"" << xmlText(L.Name)
          << "\"/>\n    <child link=\"" << xmlText(FrameNames[&F].first)
-         << "\"/>\n    "
-         << origin(F.Pose) << "\n  </joint>\n";
+         << "\"/>\n    " << origin(F.Pose) << "\n  </joint>\n";
   OS << "</robot>\n";
   return OS.str();
 }

@@ -1,6 +1,7 @@
 add_library(ILKIR STATIC
   Builder.cpp
   Evaluator.cpp
+  EvaluatorIK.cpp
   FrameGraph.cpp
   IK.cpp
   IR.cpp

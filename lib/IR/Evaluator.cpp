@@ -1,13 +1,12 @@
 //===- Evaluator.cpp - Numeric semantics of ILK ops -----------------------===//
 #include "ilk/IR/Evaluator.h"
 
+#include "ilk/IR/IK.h"
+#include "ilk/Support/ErrorHandling.h"
+#include "ilk/Support/PtrMap.h"
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <cmath>
-#include "ilk/IR/IK.h"
-#include "ilk/Support/PtrMap.h"
-
-#include <ilk/runtime/ik.h>
 
 using namespace ilk;
 using Eigen::Matrix3d;
@@ -45,12 +44,8 @@ bool ilk::isRotationMatrix(const Eigen::Matrix3d &R) {
   return Err <= 1e-9 && R.determinant() > 0;
 }
 
-Evaluator::Evaluator(const Module &M) : M(M) {
-  JointSucc.assign(M.Joints.size(), -1);
-  for (size_t I = 0; I < M.Frames.size(); ++I)
-    if (M.Frames[I].Joint >= 0 && M.Frames[I].Joint < int(M.Joints.size()))
-      JointSucc[M.Frames[I].Joint] = int(I);
-}
+Evaluator::Evaluator(const Module &M)
+    : M(M), G(std::make_unique<FrameGraph>(M)) {}
 
 RtValue Evaluator::literalToValue(const Type &T,
                                   const std::vector<double> &Nums) {
@@ -89,9 +84,7 @@ bool Evaluator::evalOp(const Op &O, const std::vector<const RtValue *> &Ops,
   auto Rot = [&](unsigned I) -> Matrix3d {
     return Ops[I]->topLeftCorner<3, 3>();
   };
-  auto Pos = [&](unsigned I) -> Vector3d {
-    return Ops[I]->block<3, 1>(0, 3);
-  };
+  auto Pos = [&](unsigned I) -> Vector3d { return Ops[I]->block<3, 1>(0, 3); };
   auto Ang = [&](unsigned I) -> Vector3d { return Ops[I]->col(0).head<3>(); };
   auto Lin = [&](unsigned I) -> Vector3d { return Ops[I]->col(0).tail<3>(); };
   auto Scalar = [&](double X) {
@@ -115,7 +108,7 @@ bool Evaluator::evalOp(const Op &O, const std::vector<const RtValue *> &Ops,
       return false;
     }
     J = &M.Joints[Idx];
-    Succ = JointSucc[Idx];
+    Succ = G->getSuccessorFrame(Idx);
     return true;
   };
   auto Coord = [&](const Joint &J, unsigned Operand, double &Out) {
@@ -163,7 +156,7 @@ bool Evaluator::evalOp(const Op &O, const std::vector<const RtValue *> &Ops,
   case OpKind::JacGet: {
     int64_t I = O.Ints[0];
     if (I < 0 || I >= int64_t(O.Kind == OpKind::JacGet ? Ops[0]->cols()
-                                                        : Ops[0]->rows())) {
+                                                       : Ops[0]->rows())) {
       Error = "index out of range";
       return false;
     }
@@ -322,89 +315,11 @@ bool Evaluator::evalOp(const Op &O, const std::vector<const RtValue *> &Ops,
     Error = "'return' has no value";
     return false;
   }
-  Error = "unknown op";
-  return false;
+  ilk_unreachable("an op kind the evaluator does not handle");
 }
 
-void Evaluator::getIKPosTolerances(double &Pos, double &Rot) {
-  ilk::ik_pos_cfg Cfg;
-  Pos = Cfg.eps_pos_err_norm;
-  Rot = Cfg.eps_or_err_norm;
-}
-
-bool Evaluator::evalIK(const Op &O, const std::vector<const RtValue *> &Ops,
-                       RtValue &Res, std::string &Error) const {
-  // The runtime's solvers (ilk/runtime/ik.h) with dynamic sizes and the
-  // default configuration, so ilk-run and generated code agree.
-  if (!G)
-    G = std::make_unique<FrameGraph>(M);
-  IKInfo Info;
-  if (!getIKInfo(M, *G, O, nullptr, Info, Error))
-    return false;
-  const int K = int(Info.Coords.size());
-  std::vector<int> Coords(Info.Coords.begin(), Info.Coords.end());
-  std::vector<double> Lo, Hi;
-  getCoordLimits(M, Info.Coords, Lo, Hi);
-  FunctionEvaluator FK(*this, *Info.FK);
-  bool FkOk = true;
-  std::string FkErr;
-  auto Fk = [&](const Eigen::VectorXd &Q, ilk::pose_t &T,
-                Eigen::Matrix<double, 6, Eigen::Dynamic> &J) {
-    std::vector<RtValue> Out;
-    Location L;
-    if (!FK.run({Q}, Out, FkErr, L)) {
-      FkOk = false;
-      T.setConstant(NAN);
-      J.setConstant(6, K, NAN);
-      return;
-    }
-    T = Out[Info.PoseOut];
-    J = Out[Info.JacOut];
-  };
-  ilk::ik_space Space = getIKSpace(O.Kind) == IKSpace::Linear ? ilk::ik_space::linear
-                        : getIKSpace(O.Kind) == IKSpace::Angular
-                            ? ilk::ik_space::angular
-                            : ilk::ik_space::pose;
-  const RtValue &Target = *Ops[1];
-  Eigen::VectorXd Q = *Ops[0], Out;
-  if (isPositionIK(O.Kind)) {
-    ilk::vector3_t P = ilk::vector3_t::Zero();
-    ilk::rot_m_t R = ilk::rot_m_t::Identity();
-    if (Space == ilk::ik_space::pose) {
-      P = Target.block<3, 1>(0, 3);
-      R = Target.topLeftCorner<3, 3>();
-    } else if (Space == ilk::ik_space::linear) {
-      P = Target.col(0).head<3>();
-    } else {
-      R = Target.topLeftCorner<3, 3>();
-    }
-    ilk::ik_pos_cfg Cfg;
-    ilk::ik_pos_dbg Dbg;
-    ilk::ik_pos_solve<Eigen::Dynamic, Eigen::Dynamic>(
-        Fk, Space, P, R, Q, Coords.data(), Lo.data(), Hi.data(), K, Cfg, Out, Dbg);
-  } else {
-    ilk::pose_t T;
-    Eigen::Matrix<double, 6, Eigen::Dynamic> J;
-    Fk(Q, T, J);
-    ilk::vector6_t V = ilk::vector6_t::Zero();
-    if (Space == ilk::ik_space::pose)
-      V = Target.col(0).head<6>();
-    else if (Space == ilk::ik_space::linear)
-      V.tail<3>() = Target.col(0).head<3>();
-    else
-      V.head<3>() = Target.col(0).head<3>();
-    Out.resize(Q.size());
-    ilk::ik_vel_solve<Eigen::Dynamic, Eigen::Dynamic>(J, Space, V, Coords.data(), Out);
-  }
-  if (!FkOk) {
-    Error = "the forward function failed: " + FkErr;
-    return false;
-  }
-  Res = Out;
-  return true;
-}
-
-bool Evaluator::evalFunction(const Function &F, const std::vector<RtValue> &Args,
+bool Evaluator::evalFunction(const Function &F,
+                             const std::vector<RtValue> &Args,
                              std::vector<RtValue> &Outputs, std::string &Error,
                              Location &ErrLoc) const {
   return FunctionEvaluator(*this, F).run(Args, Outputs, Error, ErrLoc);

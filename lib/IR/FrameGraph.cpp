@@ -1,8 +1,8 @@
 //===- FrameGraph.cpp - Queries on a module's frame tree ------------------===//
 #include "ilk/IR/FrameGraph.h"
+#include "ilk/Support/ErrorHandling.h"
 
 #include <algorithm>
-#include <cassert>
 
 using namespace ilk;
 
@@ -23,7 +23,7 @@ FrameGraph::FrameGraph(const Module &M) : M(M) {
       Body[I] = Root[I] = int(I);
       continue;
     }
-    assert(F.Parent < int(I) && "frame parent must precede the frame");
+    ILK_ASSERT(F.Parent < int(I), "frame parent must precede the frame");
     Children[F.Parent].push_back(int(I));
     Root[I] = Root[F.Parent];
     Depth[I] = Depth[F.Parent] + 1;
@@ -110,14 +110,10 @@ std::vector<uint32_t> FrameGraph::getPathCoords(const Module &Mod, int Target,
   return C;
 }
 
-bool ilk::isCompatibleType(const Module &M, const FrameGraph &G, const Type &X,
-                           const Type &Y) {
-  if (!X.isMotion() || !Y.isMotion())
-    return X == Y;
-  auto Same = [&](Symbol A, Symbol B) {
-    int FA = M.findFrame(A), FB = M.findFrame(B);
-    return FA >= 0 && FB >= 0 && G.sameBody(FA, FB);
-  };
-  return X.Kind == Y.Kind && X.N == Y.N && Same(X.Target, Y.Target) &&
-         Same(X.Ref, Y.Ref) && X.Point == Y.Point && X.Coord == Y.Coord;
+bool FrameGraph::isForwardJointOp(const Op &O) const {
+  int J = M.findJoint(O.Sym);
+  ILK_ASSERT(J >= 0, "joint op naming no joint (unverified module)");
+  int S = JointSucc[J];
+  ILK_ASSERT(S >= 0, "joint op of a joint no frame names (unverified module)");
+  return M.Frames[S].Name == O.getType().Target;
 }

@@ -36,8 +36,7 @@ void ilk::getCoordLimits(const Module &M, const std::vector<uint32_t> &Coords,
 }
 
 bool ilk::getIKInfo(const Module &M, const FrameGraph &G, const Op &O,
-                    const Function *Containing, IKInfo &Out,
-                    std::string &Err) {
+                    const Function *Containing, IKInfo &Out, std::string &Err) {
   const Function *F = M.findFunction(O.Sym);
   std::string Name = formatSymbol(M.str(O.Sym));
   if (!F) {
@@ -88,7 +87,8 @@ bool ilk::getIKInfo(const Module &M, const FrameGraph &G, const Op &O,
   Out.Ref = B;
   Out.Coords = G.getPathCoords(M, A, B);
   if (Out.Coords.size() != J.N) {
-    Err = "needs the Jacobian of " + Name + " to have one column per "
+    Err = "needs the Jacobian of " + Name +
+          " to have one column per "
           "coordinate between the frames";
     return false;
   }

@@ -1,5 +1,6 @@
 //===- IR.cpp - ILK modules, functions and ops ----------------------------===//
 #include "ilk/IR/IR.h"
+#include "ilk/Support/ErrorHandling.h"
 
 #include <algorithm>
 
@@ -81,6 +82,12 @@ int Module::findJoint(Symbol S) const {
   ensureIndex();
   auto It = JointIndex.find(S);
   return It == JointIndex.end() ? -1 : It->second;
+}
+
+const Joint &Module::getJointOf(const Op &O) const {
+  int J = findJoint(O.Sym);
+  ILK_ASSERT(J >= 0, "joint op naming no joint (unverified module)");
+  return Joints[J];
 }
 
 Function *Module::findFunction(Symbol S) const {

@@ -52,8 +52,8 @@ Token Lexer::next() {
       while (Pos < End && Buf[Pos] != '\n') {
         unsigned L = validUtf8Length(Buf, Pos, End);
         if (L == 0)
-          return error(Pos, "invalid UTF-8 byte " +
-                                describeByte(Buf[Pos]) + " in comment");
+          return error(Pos, "invalid UTF-8 byte " + describeByte(Buf[Pos]) +
+                                " in comment");
         if (Buf[Pos] == '\0')
           return error(Pos, "NUL byte in comment");
         Pos += L;

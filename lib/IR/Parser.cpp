@@ -3,7 +3,8 @@
 // Grammar (docs/LangRef.md has the full version):
 //   module   ::= 'module' @name loc? '{' (joint | frame | func)* '}'
 //   joint    ::= 'joint' @name ('revolute'|'prismatic') 'coord' int
-//                ('scale' num)? ('offset' num)? 'axis' '[' num ',' num ',' num ']'
+//                ('scale' num)? ('offset' num)? 'axis' '[' num ',' num ',' num
+//                ']'
 //                ('limits' '[' num ',' num ']')? loc?
 //   frame    ::= 'frame' @name (':' @parent ('via' @joint)?)? loc?
 //   func     ::= 'func' @name '(' args? ')' '->' '(' outs? ')' loc? '{' op* '}'
@@ -153,10 +154,9 @@ LogicalResult Parser::parseInteger(int64_t &Out) {
   auto V = parseInt(Cur.Text);
   if (!V) {
     bool Digits = Cur.Text.find_first_of(".eE") == std::string_view::npos;
-    return emitError(Digits ? "integer '" + std::string(Cur.Text) +
-                                  "' is out of range"
-                            : "expected an integer, found '" +
-                                  std::string(Cur.Text) + "'");
+    return emitError(
+        Digits ? "integer '" + std::string(Cur.Text) + "' is out of range"
+               : "expected an integer, found '" + std::string(Cur.Text) + "'");
   }
   Out = *V;
   consume();
@@ -404,8 +404,7 @@ LogicalResult Parser::parseOperand(Value *&V) {
     return expected("a value '%name'");
   auto It = Values.find(std::string(Cur.Text));
   if (It == Values.end())
-    return emitError("use of undefined value '%" + std::string(Cur.Text) +
-                     "'");
+    return emitError("use of undefined value '%" + std::string(Cur.Text) + "'");
   V = It->second;
   consume();
   return success();
@@ -520,8 +519,8 @@ LogicalResult Parser::parseOp(Function &F) {
       D.attachNote(ValueLocs[ResultName]) << "previous definition is here";
       return failure();
     }
-    bool Numeric = ResultName.find_first_not_of("0123456789") ==
-                   std::string::npos;
+    bool Numeric =
+        ResultName.find_first_not_of("0123456789") == std::string::npos;
     if (!Numeric)
       O->Result.Name = Syms.intern(ResultName);
     Values[ResultName] = &O->Result;
@@ -662,8 +661,8 @@ ilk::splitInputChunks(const std::string &Text) {
     size_t Nl = Text.find('\n', LineStart);
     size_t LineEnd = Nl == std::string::npos ? Text.size() : Nl;
     std::string_view Line(Text.data() + LineStart, LineEnd - LineStart);
-    while (!Line.empty() && (Line.back() == ' ' || Line.back() == '\r' ||
-                             Line.back() == '\t'))
+    while (!Line.empty() &&
+           (Line.back() == ' ' || Line.back() == '\r' || Line.back() == '\t'))
       Line.remove_suffix(1);
     while (!Line.empty() && (Line.front() == ' ' || Line.front() == '\t'))
       Line.remove_prefix(1);

@@ -1,5 +1,6 @@
 //===- Type.cpp - ILK types -----------------------------------------------===//
 #include "ilk/IR/Type.h"
+#include "ilk/Support/ErrorHandling.h"
 
 using namespace ilk;
 
@@ -22,7 +23,7 @@ const char *ilk::getTypeKindName(TypeKind K) {
   case TypeKind::JState:
     return "jstate";
   }
-  return "?";
+  ilk_unreachable("a type kind without a name");
 }
 
 unsigned Type::rows() const {

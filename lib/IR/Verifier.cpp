@@ -135,8 +135,8 @@ bool Verifier::verifyFacts() {
                  << " needs a finite non-zero scale and a finite offset";
     if (J.HasLimits && !(J.Lower <= J.Upper))
       Err(J.Loc) << "limits of joint " << str(J.Name)
-                 << " must satisfy lower <= upper, but are [" << J.Lower
-                 << ", " << J.Upper << "]";
+                 << " must satisfy lower <= upper, but are [" << J.Lower << ", "
+                 << J.Upper << "]";
   }
   uint32_t Dofs = M.getNumDofs();
   std::vector<bool> Driven(Dofs, false);
@@ -217,8 +217,7 @@ bool Verifier::validType(const Type &T, Location L, const char *What) {
       for (const Frame &F : M.Frames)
         Names.push_back(M.str(F.Name));
       auto E = Diags.error(L);
-      E << What << " type " << type(T) << " names unknown frame "
-        << str(Fs[I]);
+      E << What << " type " << type(T) << " names unknown frame " << str(Fs[I]);
       std::string Near = closestMatch(M.str(Fs[I]), Names);
       if (!Near.empty())
         E << "; did you mean @" << Near << "?";
@@ -433,8 +432,7 @@ void Verifier::verifyOp(const Op &O) {
     return;
   case OpKind::Rot3Make:
     if (O.Operands.size() != 9) {
-      C.err() << "takes 9 operands (row-major), but has "
-              << O.Operands.size();
+      C.err() << "takes 9 operands (row-major), but has " << O.Operands.size();
       return;
     }
     if (C.operandsKind(TypeKind::F64))
@@ -477,15 +475,15 @@ void Verifier::verifyOp(const Op &O) {
     if (!C.resultKind(TypeKind::Jac))
       return;
     if (O.Operands.size() != T.N) {
-      C.err() << "result " << C.type(T) << " has " << T.N
-              << " columns, but " << O.Operands.size() << " were given";
+      C.err() << "result " << C.type(T) << " has " << T.N << " columns, but "
+              << O.Operands.size() << " were given";
       return;
     }
     Type Col = Type::twist(T.Target, T.Ref, T.Point, T.Coord);
     for (unsigned I = 0; I < O.Operands.size(); ++I)
       if (!motionEqual(Ty(I), Col)) {
-        C.err() << "column #" << I << " must be " << C.type(Col)
-                << ", but got " << C.type(Ty(I));
+        C.err() << "column #" << I << " must be " << C.type(Col) << ", but got "
+                << C.type(Ty(I));
         return;
       }
     std::vector<uint32_t> Coords =
@@ -519,8 +517,8 @@ void Verifier::verifyOp(const Op &O) {
               << C.type(Ty(0));
       return;
     }
-    ExpectResult(
-        Type::twist(Ty(0).Target, Ty(0).Ref, Ty(0).Point, Ty(0).Coord), true);
+    ExpectResult(Type::twist(Ty(0).Target, Ty(0).Ref, Ty(0).Point, Ty(0).Coord),
+                 true);
     return;
 
   case OpKind::PoseJoint: {
@@ -540,10 +538,10 @@ void Verifier::verifyOp(const Op &O) {
     if (!C.operandKind(0, TypeKind::Pose) || !C.operandKind(1, TypeKind::Pose))
       return;
     if (Ty(0).Ref != Ty(1).Target) {
-      C.err() << "cannot compose " << C.type(Ty(0)) << " with "
-              << C.type(Ty(1)) << ": reference frame " << str(Ty(0).Ref)
-              << " of the first is not the target frame "
-              << str(Ty(1).Target) << " of the second";
+      C.err() << "cannot compose " << C.type(Ty(0)) << " with " << C.type(Ty(1))
+              << ": reference frame " << str(Ty(0).Ref)
+              << " of the first is not the target frame " << str(Ty(1).Target)
+              << " of the second";
       return;
     }
     ExpectResult(Type::pose(Ty(0).Target, Ty(1).Ref), false);
@@ -599,8 +597,8 @@ void Verifier::verifyOp(const Op &O) {
     bool OnAxis = (FrameIs(T.Point, Jf) || FrameIs(T.Point, Succ)) &&
                   (FrameIs(T.Coord, Jf) || FrameIs(T.Coord, Succ));
     if ((!Fwd && !Bwd) || !OnAxis)
-      C.err() << "result must relate the bodies joined by joint "
-              << str(O.Sym) << " (" << str(M.Frames[Succ].Name) << " wrt "
+      C.err() << "result must relate the bodies joined by joint " << str(O.Sym)
+              << " (" << str(M.Frames[Succ].Name) << " wrt "
               << str(M.Frames[Jf].Name) << " or the reverse), at and in one "
               << "of those two frames, but got " << C.type(T);
     return;
@@ -618,8 +616,8 @@ void Verifier::verifyOp(const Op &O) {
               << str(P.Target) << ", but got " << C.type(V);
       return;
     }
-    if (!Tw && !motionEqual(Ty(2), Type::twist(V.Target, V.Ref, V.Point,
-                                                 V.Coord))) {
+    if (!Tw &&
+        !motionEqual(Ty(2), Type::twist(V.Target, V.Ref, V.Point, V.Coord))) {
       C.err() << "operand #2 must be the twist matching " << C.type(V)
               << ", but got " << C.type(Ty(2));
       return;
@@ -674,7 +672,8 @@ void Verifier::verifyOp(const Op &O) {
     return;
   }
   case OpKind::TwistSum:
-    if (!C.operandKind(0, TypeKind::Twist) || !C.operandKind(1, TypeKind::Twist))
+    if (!C.operandKind(0, TypeKind::Twist) ||
+        !C.operandKind(1, TypeKind::Twist))
       return;
     if (!motionEqual(Ty(0), Ty(1))) {
       C.err() << "cannot sum contributions to different motions "
@@ -685,11 +684,10 @@ void Verifier::verifyOp(const Op &O) {
     return;
   case OpKind::TwistNeg:
     if (C.operandKind(0, TypeKind::Twist))
-      ExpectResult(Type::twist(Ty(0).Ref, Ty(0).Target, Ty(0).Point,
-                               Ty(0).Coord),
-                   true);
+      ExpectResult(
+          Type::twist(Ty(0).Ref, Ty(0).Target, Ty(0).Point, Ty(0).Coord), true);
     return;
-  ILK_IK_OP_CASES: {
+  ILK_IK_OP_CASES : {
     IKInfo Info;
     std::string Err;
     if (!getIKInfo(M, *G, O, CurF, Info, Err)) {

@@ -1,9 +1,9 @@
 //===- Frontend.cpp - Robot model + query -> ILK in one call --------------===//
 #include "ilk/Parse/Frontend.h"
-#include "ilk/Parse/JointLimits.h"
-#include "ilk/Parse/URDF.h"
 #include "ilk/IR/Verifier.h"
+#include "ilk/Parse/JointLimits.h"
 #include "ilk/Parse/Lowering.h"
+#include "ilk/Parse/URDF.h"
 
 using namespace ilk;
 

@@ -103,19 +103,19 @@ bool LimitsReader::entry(const YAML::Node &Name, const YAML::Node &Body) {
     }
     Has[I] = true;
     if (I >= 2 && V[I] < 0)
-      Ok = fail(KV.second, "'" + K + "' of joint '" + J +
-                               "' must not be negative");
+      Ok = fail(KV.second,
+                "'" + K + "' of joint '" + J + "' must not be negative");
   }
   if (!Ok)
     return false;
   if (Has[0] != Has[1])
-    return fail(Name, "joint '" + J + "' needs both lower_pos and upper_pos, "
-                      "or neither");
+    return fail(Name, "joint '" + J +
+                          "' needs both lower_pos and upper_pos, "
+                          "or neither");
   if (Has[0] && V[0] > V[1])
-    return fail(Body["lower_pos"], "lower_pos " + formatNumber(V[0]) +
-                                       " of joint '" + J +
-                                       "' is above its upper_pos " +
-                                       formatNumber(V[1]));
+    return fail(Body["lower_pos"],
+                "lower_pos " + formatNumber(V[0]) + " of joint '" + J +
+                    "' is above its upper_pos " + formatNumber(V[1]));
   if (Has[0]) {
     MJ.HasLimits = true;
     MJ.Lower = V[0];

@@ -93,9 +93,11 @@ bool ilk::loadParamFile(const std::string &Path, ParamSet &P, SourceMgr &SM,
       auto E = Diags.error(At(KV.second));
       E << "value of parameter '" << Name << "' ";
       if (!KV.second.IsScalar())
-        E << "must be a number, not a " << (KV.second.IsMap() ? "mapping" : "list");
+        E << "must be a number, not a "
+          << (KV.second.IsMap() ? "mapping" : "list");
       else if (isOutOfRangeNumber(KV.second.Scalar()))
-        E << "is out of range (beyond +-1.8e308): '" << KV.second.Scalar() << "'";
+        E << "is out of range (beyond +-1.8e308): '" << KV.second.Scalar()
+          << "'";
       else
         E << "is not a number: '" << KV.second.Scalar() << "'";
       Ok = false;
@@ -242,8 +244,8 @@ bool KinDSLParser::unexpectedItem(const std::vector<std::string> &Valid,
                                   const char *Ctx) {
   std::string List;
   for (size_t I = 0; I < Valid.size(); ++I)
-    List += (I ? (I + 1 == Valid.size() ? " or '" : ", '") : "'") + Valid[I] +
-            "'";
+    List +=
+        (I ? (I + 1 == Valid.size() ? " or '" : ", '") : "'") + Valid[I] + "'";
   std::string Msg =
       "expected " + List + " " + Ctx + ", found " + Lex.describe(cur());
   if (cur().K == TextToken::Ident) {
@@ -332,9 +334,8 @@ bool KinDSLParser::parseValue(Expr &E) {
       Lex.consume();
       continue;
     }
-    bool Juxtaposed =
-        cur().K == TextToken::Number || cur().is('<') ||
-        (cur().K == TextToken::Ident && !Lex.peek().is('='));
+    bool Juxtaposed = cur().K == TextToken::Number || cur().is('<') ||
+                      (cur().K == TextToken::Ident && !Lex.peek().is('='));
     if (!Juxtaposed)
       return true;
   }
@@ -359,8 +360,8 @@ bool KinDSLParser::parseRotoTrasl(Vec3Expr &T, Vec3Expr &R) {
   while (cur().isIdent("translation") || cur().isIdent("rotation")) {
     bool IsT = cur().isIdent("translation");
     if ((IsT && HasT) || (!IsT && HasR))
-      return fail(std::string("duplicate '") + (IsT ? "translation" : "rotation") +
-                  "'");
+      return fail(std::string("duplicate '") +
+                  (IsT ? "translation" : "rotation") + "'");
     Lex.consume();
     if (!expectPunct('=') || !parseVec3(IsT ? T : R))
       return false;
@@ -383,8 +384,8 @@ bool KinDSLParser::parseInertia(RawInertia &I) {
   if (!expectPunct('{'))
     return false;
   static const char *Moments[6] = {"Ix", "Iy", "Iz", "Ixy", "Ixz", "Iyz"};
-  std::vector<std::string> Items = {"mass", "CoM", "Ix", "Iy", "Iz",
-                                    "Ixy", "Ixz", "Iyz", "ref_frame", "}"};
+  std::vector<std::string> Items = {"mass", "CoM", "Ix",  "Iy",        "Iz",
+                                    "Ixy",  "Ixz", "Iyz", "ref_frame", "}"};
   while (!cur().is('}')) {
     if (cur().K != TextToken::Ident)
       return unexpectedItem(Items, "in inertia properties");
@@ -521,7 +522,8 @@ bool KinDSLParser::parseLinkBody(RawLink &L) {
     } else if (cur().isIdent("id") && L.IsBase) {
       return fail("the robot base has no 'id' (it is number 0)");
     } else {
-      return unexpectedItem(Items, L.IsBase ? "in the robot base" : "in a link");
+      return unexpectedItem(Items,
+                            L.IsBase ? "in the robot base" : "in a link");
     }
   }
   Lex.consume();
@@ -650,8 +652,8 @@ bool KinDSLParser::evaluate(const Expr &E, double &Out) {
       auto It = Constants.find(F.Name);
       if (It == Constants.end()) {
         Diags.error(F.Loc) << "named constant '<" << F.Name
-                           << ">' is not defined (define it once as <"
-                           << F.Name << "=value>)";
+                           << ">' is not defined (define it once as <" << F.Name
+                           << "=value>)";
         return false;
       }
       X = It->second.first;
@@ -667,8 +669,8 @@ bool KinDSLParser::evaluate(const Expr &E, double &Out) {
         X = Def->second.first;
       } else {
         Diags.error(F.Loc) << "parameter '" << F.Name
-                           << "' has no value: give it with --param "
-                           << F.Name << "=<value> or --params FILE, or a "
+                           << "' has no value: give it with --param " << F.Name
+                           << "=<value> or --params FILE, or a "
                            << "default in the model as " << F.Name
                            << "[<value>]";
         return false;
@@ -732,9 +734,9 @@ std::optional<RobotModel> KinDSLParser::run() {
   for (const auto &[Name, V] : Params.Values)
     if (std::find(UsedParams.begin(), UsedParams.end(), Name) ==
         UsedParams.end())
-      Diags.warning(RobotLoc) << "parameter '" << Name << "' (from "
-                              << Params.Origin.at(Name)
-                              << ") is not used by robot '" << M.Name << "'";
+      Diags.warning(RobotLoc)
+          << "parameter '" << Name << "' (from " << Params.Origin.at(Name)
+          << ") is not used by robot '" << M.Name << "'";
   return M;
 }
 
@@ -755,8 +757,8 @@ bool KinDSLParser::build(RobotModel &M) {
       if (Base >= 0) {
         auto E = Err(Links[I].Loc);
         E << "a robot has exactly one RobotBase";
-        E.attachNote(Links[Base].Loc) << "the base is already '"
-                                      << Links[Base].Name << "'";
+        E.attachNote(Links[Base].Loc)
+            << "the base is already '" << Links[Base].Name << "'";
         return false;
       }
       Base = int(I);
@@ -833,10 +835,9 @@ bool KinDSLParser::build(RobotModel &M) {
         for (const UserFrame &U : L.Frames)
           Found |= U.Name == RL.Inertia.RefFrame;
         if (!Found)
-          Err(RL.Inertia.RefLoc) << "inertia 'ref_frame' '"
-                                 << RL.Inertia.RefFrame
-                                 << "' is not a frame of link '" << RL.Name
-                                 << "'";
+          Err(RL.Inertia.RefLoc)
+              << "inertia 'ref_frame' '" << RL.Inertia.RefFrame
+              << "' is not a frame of link '" << RL.Name << "'";
         I.RefFrame = RL.Inertia.RefFrame;
       }
     }
@@ -849,7 +850,8 @@ bool KinDSLParser::build(RobotModel &M) {
     ModelJoint J;
     J.Name = RJ.Name;
     J.Loc = RJ.Loc;
-    J.Kind = RJ.Prismatic ? ModelJointKind::Prismatic : ModelJointKind::Revolute;
+    J.Kind =
+        RJ.Prismatic ? ModelJointKind::Prismatic : ModelJointKind::Revolute;
     double T[3], R[3];
     if (!evalVec3(RJ.T, T) || !evalVec3(RJ.R, R))
       return false;
@@ -994,9 +996,8 @@ bool KinDSLParser::build(RobotModel &M) {
     if (ById[RL.Id] >= 0) {
       auto E = Err(RL.IdLoc);
       E << "link id " << RL.Id << " is used twice";
-      E.attachNote(Links[Order[ById[RL.Id]]].IdLoc) << "first used by '"
-                                                     << Links[Order[ById[RL.Id]]].Name
-                                                     << "'";
+      E.attachNote(Links[Order[ById[RL.Id]]].IdLoc)
+          << "first used by '" << Links[Order[ById[RL.Id]]].Name << "'";
       BadIds = true;
       continue;
     }

@@ -197,14 +197,15 @@ Value *FunctionBuilder::jacobian(int A, int B, int C) {
     O->Ints.push_back(S.Polarity);
     Cols.push_back({M.Joints[S.Joint].Coord, emit(std::move(O))});
   }
-  std::stable_sort(Cols.begin(), Cols.end(),
-                   [](const auto &X, const auto &Y) { return X.first < Y.first; });
+  std::stable_sort(Cols.begin(), Cols.end(), [](const auto &X, const auto &Y) {
+    return X.first < Y.first;
+  });
   std::vector<Value *> Merged;
   for (size_t I = 0; I < Cols.size(); ++I) {
     if (I && Cols[I].first == Cols[I - 1].first) {
       // Joints sharing a coordinate (mimic joints) add up in one column.
-      Merged.back() = emit(
-          makeOp(OpKind::TwistSum, ColTy, {Merged.back(), Cols[I].second}, Loc));
+      Merged.back() = emit(makeOp(OpKind::TwistSum, ColTy,
+                                  {Merged.back(), Cols[I].second}, Loc));
       continue;
     }
     Merged.push_back(Cols[I].second);
@@ -285,14 +286,14 @@ std::pair<Value *, Value *> FunctionBuilder::motion(int A, int B, int C,
   if (C == A)
     return Body;
   Value *R = pose(A, C);
-  Value *V = emit(makeOp(OpKind::TwistRotate,
-                         motionType(TypeKind::Twist, A, B, A, C), {R, Body.first},
-                         Loc));
+  Value *V =
+      emit(makeOp(OpKind::TwistRotate, motionType(TypeKind::Twist, A, B, A, C),
+                  {R, Body.first}, Loc));
   Value *Acc = nullptr;
   if (WithAccel)
     Acc = emit(makeOp(OpKind::AccelRotate,
-                      motionType(TypeKind::Accel, A, B, A, C),
-                      {R, Body.second}, Loc));
+                      motionType(TypeKind::Accel, A, B, A, C), {R, Body.second},
+                      Loc));
   return {V, Acc};
 }
 
@@ -330,7 +331,8 @@ void Lowering::buildFacts() {
   }
   // Frames depth-first from the base: link, its user frames, then for each
   // child joint the joint frame and the child's subtree.
-  std::vector<int> LinkFrame(RM.Links.size(), -1), JointFrame(RM.Joints.size(), -1);
+  std::vector<int> LinkFrame(RM.Links.size(), -1),
+      JointFrame(RM.Joints.size(), -1);
   std::vector<std::vector<int>> UserFrames(RM.Links.size());
   for (size_t I = 0; I < RM.Frames.size(); ++I) {
     const ModelFrame &MF = RM.Frames[I];
@@ -341,7 +343,8 @@ void Lowering::buildFacts() {
     else
       UserFrames[MF.Link].push_back(int(I));
   }
-  auto Add = [&](int MF, int Parent, int Joint, const RigidPose &P, Location L) {
+  auto Add = [&](int MF, int Parent, int Joint, const RigidPose &P,
+                 Location L) {
     Frame F;
     F.Name = Syms.intern(RM.Frames[MF].Name);
     F.Parent = Parent;
@@ -367,8 +370,8 @@ void Lowering::buildFacts() {
     for (int J : Kids) {
       const ModelJoint &MJ = RM.Joints[J];
       int JF = Add(JointFrame[J], LF, -1, MJ.Origin, MJ.Loc);
-      int CF = Add(LinkFrame[MJ.Child], JF, ModelJointToILK[J], RigidPose(),
-                   MJ.Loc);
+      int CF =
+          Add(LinkFrame[MJ.Child], JF, ModelJointToILK[J], RigidPose(), MJ.Loc);
       Next.push_back({MJ.Child, CF});
     }
     // Depth-first in declaration order.
@@ -387,8 +390,8 @@ static std::string describeFrame(const RobotModel &RM, int F) {
     return "the frame '" + MF.Name + "' of link '" + RM.Links[MF.Link].Name +
            "'";
   case ModelFrame::JointFrame:
-    return "the frame '" + MF.Name + "' of joint '" +
-           RM.Joints[MF.Joint].Name + "'";
+    return "the frame '" + MF.Name + "' of joint '" + RM.Joints[MF.Joint].Name +
+           "'";
   case ModelFrame::User:
     return "the user frame '" + MF.Name + "' of link '" +
            RM.Links[MF.Link].Name + "'";
@@ -407,8 +410,8 @@ bool Lowering::resolve(const FrameRef &R, int &Out) {
         << describeFrame(RM, Amb[I]);
     E << "; use a frame's full name, or rename one of them";
     for (int F : Amb)
-      E.attachNote(RM.Frames[F].Loc) << "'" << RM.Frames[F].Name
-                                     << "' is defined here";
+      E.attachNote(RM.Frames[F].Loc)
+          << "'" << RM.Frames[F].Name << "' is defined here";
     Ok = false;
     return false;
   }
@@ -467,7 +470,8 @@ void Lowering::lowerForward(const std::string &Name, Location Loc,
   F->Loc = Loc;
   bool NeedQd = false, NeedQdd = false;
   for (const SolverOutput &O : Outs) {
-    NeedQd |= O.K == SolverOutput::Velocity || O.K == SolverOutput::Acceleration;
+    NeedQd |=
+        O.K == SolverOutput::Velocity || O.K == SolverOutput::Acceleration;
     NeedQdd |= O.K == SolverOutput::Acceleration;
   }
   FunctionBuilder B(*IM, *G, Facts, *F);
@@ -576,8 +580,9 @@ void Lowering::lowerInverse(const SolverSpec &S, const Resolved &R,
       Rot = F->addArg(Syms.intern("desired_orientation"), Type::rot3());
     Q = F->addArg(Syms.intern("q_guess"), JS);
     if (S.IKSpace == SolverSpec::Full) {
-      Target = F->append(makeOp(OpKind::PoseMake, Type::pose(A, B), {Rot, P}, L))
-                   ->getResult();
+      Target =
+          F->append(makeOp(OpKind::PoseMake, Type::pose(A, B), {Rot, P}, L))
+              ->getResult();
       Target->Name = Syms.intern("desired_pose");
     } else {
       Target = P ? P : Rot;
@@ -587,9 +592,9 @@ void Lowering::lowerInverse(const SolverSpec &S, const Resolved &R,
                                           : OpKind::IKPosAng;
   } else {
     Q = F->addArg(Syms.intern("q"), JS);
-    Target = F->addArg(Syms.intern("vector"),
-                       S.IKSpace == SolverSpec::Full ? Type::twist(A, B, A, B)
-                                                     : Type::vec3());
+    Target = F->addArg(Syms.intern("vector"), S.IKSpace == SolverSpec::Full
+                                                  ? Type::twist(A, B, A, B)
+                                                  : Type::vec3());
     K = S.IKSpace == SolverSpec::Full     ? OpKind::IKVel
         : S.IKSpace == SolverSpec::Linear ? OpKind::IKVelLin
                                           : OpKind::IKVelAng;
@@ -667,7 +672,8 @@ std::unique_ptr<Module> Lowering::run() {
     FKSpec Spec{S.Name, {}};
     for (size_t I = 0; I < S.Outputs.size(); ++I) {
       Good &= resolvePair(S.Outputs[I].Frames, Frames[I]);
-      Spec.Key.push_back({S.Outputs[I].K, Frames[I].A, Frames[I].B, Frames[I].C});
+      Spec.Key.push_back(
+          {S.Outputs[I].K, Frames[I].A, Frames[I].B, Frames[I].C});
     }
     if (!Good)
       continue;

@@ -1,10 +1,12 @@
 //===- QueryDSL.cpp - The query language of the seed ----------------------===//
 //
-//   query    ::= ('Robot' | 'Model') ID ('Frames' '{' ID (',' ID)* '}')? solver*
-//   solver   ::= 'FK' ID '{' output* '}'
-//              | ('IKpos' | 'IKvel') ID '{' 'vect' ':' ('linear'|'angular'|'pose')
+//   query    ::= ('Robot' | 'Model') ID ('Frames' '{' ID (',' ID)* '}')?
+//   solver* solver   ::= 'FK' ID '{' output* '}'
+//              | ('IKpos' | 'IKvel') ID '{' 'vect' ':'
+//              ('linear'|'angular'|'pose')
 //                                          'frames' ':' pair '}'
-//   output   ::= ('pose' | 'velocity' | 'acceleration' | 'Jacobian' | 'jacobian')
+//   output   ::= ('pose' | 'velocity' | 'acceleration' | 'Jacobian' |
+//   'jacobian')
 //                ':' pair
 //   pair     ::= ID 'wrt' ID ('in' ID)?
 //
@@ -14,6 +16,7 @@
 //===----------------------------------------------------------------------===//
 #include "TextLexer.h"
 #include "ilk/Parse/Query.h"
+#include "ilk/Support/ErrorHandling.h"
 #include "ilk/Support/Format.h"
 
 using namespace ilk;
@@ -71,10 +74,10 @@ bool QueryParser::keyword(const std::vector<std::string> &Valid,
       }
   std::string List;
   for (size_t I = 0; I < Valid.size(); ++I)
-    List += (I ? (I + 1 == Valid.size() ? " or '" : ", '") : "'") + Valid[I] +
-            "'";
-  std::string Msg = "expected " + List + " " + Ctx + ", found " +
-                    Lex.describe(cur());
+    List +=
+        (I ? (I + 1 == Valid.size() ? " or '" : ", '") : "'") + Valid[I] + "'";
+  std::string Msg =
+      "expected " + List + " " + Ctx + ", found " + Lex.describe(cur());
   if (cur().K == TextToken::Ident) {
     std::string Near = closestMatch(cur().Text, Valid);
     if (!Near.empty())
@@ -217,7 +220,7 @@ const char *ilk::getOutputKindName(SolverOutput::Kind K) {
   case SolverOutput::Jacobian:
     return "Jacobian";
   }
-  return "?";
+  ilk_unreachable("a solver output kind without a name");
 }
 
 std::optional<Query> ilk::parseQuery(SourceMgr &SM, DiagEngine &Diags,

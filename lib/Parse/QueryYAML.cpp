@@ -20,8 +20,8 @@
 // reference's.
 //
 //===----------------------------------------------------------------------===//
-#include "ilk/Parse/Query.h"
 #include "YAMLText.h"
+#include "ilk/Parse/Query.h"
 #include "ilk/Support/Format.h"
 
 #include <yaml-cpp/yaml.h>
@@ -31,8 +31,8 @@ using namespace ilk;
 namespace {
 class YAMLQueryReader {
 public:
-  YAMLQueryReader(SourceMgr &SM, DiagEngine &Diags, uint32_t File,
-                  size_t Begin, size_t End)
+  YAMLQueryReader(SourceMgr &SM, DiagEngine &Diags, uint32_t File, size_t Begin,
+                  size_t End)
       : SM(SM), Diags(Diags), File(File), Begin(Begin), End(End) {
     // yaml-cpp sees only the chunk; its marks are shifted by the chunk's
     // first line.
@@ -107,8 +107,8 @@ bool YAMLQueryReader::scalar(const YAML::Node &Parent, const char *Key,
   return true;
 }
 
-bool YAMLQueryReader::pair(const YAML::Node &N, FramePair &P,
-                           bool AllowCFrame, bool AllowKind) {
+bool YAMLQueryReader::pair(const YAML::Node &N, FramePair &P, bool AllowCFrame,
+                           bool AllowKind) {
   std::vector<std::string> Allowed = {"target", "reference"};
   if (AllowCFrame)
     Allowed.push_back("cframe");
@@ -166,8 +166,8 @@ bool YAMLQueryReader::solver(const YAML::Node &N, Query &Q) {
       for (const YAML::Node &P : KV.second) {
         SolverOutput O;
         O.K = OK;
-        bool Motion = OK == SolverOutput::Velocity ||
-                      OK == SolverOutput::Acceleration;
+        bool Motion =
+            OK == SolverOutput::Velocity || OK == SolverOutput::Acceleration;
         if (!pair(P, O.Frames, OK != SolverOutput::Pose,
                   OK == SolverOutput::Velocity))
           return false;
@@ -180,7 +180,8 @@ bool YAMLQueryReader::solver(const YAML::Node &N, Query &Q) {
     return true;
   }
   if (Kind == "IK") {
-    if (!keys(N, {"name", "kind", "level", "cfgSpace", "frames"}, "an IK solver"))
+    if (!keys(N, {"name", "kind", "level", "cfgSpace", "frames"},
+              "an IK solver"))
       return false;
     S.K = SolverSpec::Inverse;
     std::string Level, Space;

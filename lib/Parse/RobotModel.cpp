@@ -101,8 +101,9 @@ bool RobotModel::computeFrames(DiagEngine *Diags) {
   // Frames vector keeps the order links, joints, user frames.
   std::vector<ModelFrame> LinkFs, JointFs, UserFs;
   for (size_t L = 0; L < Links.size(); ++L) {
-    ModelFrame F{ModelFrame::LinkFrame, Spelled(Links[L].Name), {}, int(L),
-                 -1, -1, Links[L].Loc};
+    ModelFrame F{
+        ModelFrame::LinkFrame, Spelled(Links[L].Name), {}, int(L), -1, -1,
+        Links[L].Loc};
     Taken.emplace(F.Name, int(LinkFs.size()));
     LinkFs.push_back(F);
   }
@@ -124,8 +125,8 @@ bool RobotModel::computeFrames(DiagEngine *Diags) {
         continue;
       }
       Taken.emplace(UF.Name, int(LinkFs.size() + UserFs.size()));
-      UserFs.push_back(
-          ModelFrame{ModelFrame::User, UF.Name, {}, int(L), -1, int(U), UF.Loc});
+      UserFs.push_back(ModelFrame{
+          ModelFrame::User, UF.Name, {}, int(L), -1, int(U), UF.Loc});
     }
   for (size_t J = 0; J < Joints.size(); ++J) {
     const std::string &Base = Joints[J].Name;
@@ -133,8 +134,8 @@ bool RobotModel::computeFrames(DiagEngine *Diags) {
     for (unsigned K = 1; Taken.count(Name); ++K)
       Name = Spelled("j_" + Base + (K > 1 ? "_" + std::to_string(K) : ""));
     Taken.emplace(Name, -1);
-    JointFs.push_back(
-        ModelFrame{ModelFrame::JointFrame, Name, {}, -1, int(J), -1, Joints[J].Loc});
+    JointFs.push_back(ModelFrame{
+        ModelFrame::JointFrame, Name, {}, -1, int(J), -1, Joints[J].Loc});
   }
   for (auto *V : {&LinkFs, &JointFs, &UserFs})
     Frames.insert(Frames.end(), V->begin(), V->end());
@@ -192,10 +193,9 @@ bool RobotModel::checkValues(DiagEngine &Diags) {
                             "'");
     if (J.MimicOf >= 0 &&
         !(InRange(J.MimicMultiplier) && InRange(J.MimicOffset)))
-      OutOfRange(J.Loc, "mimic multiplier " +
-                            formatNumber(J.MimicMultiplier) + " or offset " +
-                            formatNumber(J.MimicOffset) + " of joint '" +
-                            J.Name + "'");
+      OutOfRange(J.Loc, "mimic multiplier " + formatNumber(J.MimicMultiplier) +
+                            " or offset " + formatNumber(J.MimicOffset) +
+                            " of joint '" + J.Name + "'");
   }
   for (Link &L : Links) {
     for (const UserFrame &U : L.Frames)
@@ -217,8 +217,8 @@ bool RobotModel::checkValues(DiagEngine &Diags) {
     if (I.Mass < 0) {
       Ok = false;
       Diags.error(I.MassLoc.isKnown() ? I.MassLoc : I.Loc)
-          << "mass of link '" << L.Name
-                         << "' must not be negative, but is " << I.Mass;
+          << "mass of link '" << L.Name << "' must not be negative, but is "
+          << I.Mass;
       continue;
     }
     // The tensor about the centre of mass (parallel axes back from the
@@ -232,10 +232,11 @@ bool RobotModel::checkValues(DiagEngine &Diags) {
     Eigen::Matrix3d Ic =
         Io - I.Mass * (C.squaredNorm() * Eigen::Matrix3d::Identity() -
                        C * C.transpose());
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> ES(Ic, Eigen::EigenvaluesOnly);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> ES(Ic,
+                                                      Eigen::EigenvaluesOnly);
     Eigen::Vector3d P = ES.eigenvalues();
-    double Scale = std::max({1e-12, Io.cwiseAbs().maxCoeff(),
-                             I.Mass * C.squaredNorm()});
+    double Scale =
+        std::max({1e-12, Io.cwiseAbs().maxCoeff(), I.Mass * C.squaredNorm()});
     bool Valid = P.minCoeff() >= -1e-9 * Scale;
     if (!Valid) {
       Diags.warning(I.Loc)

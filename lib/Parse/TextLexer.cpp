@@ -63,7 +63,8 @@ TextToken TextLexer::lex() {
       ++Pos;
       continue;
     }
-    if (C == '/' && Pos + 1 < End && (Buf[Pos + 1] == '/' || Buf[Pos + 1] == '*')) {
+    if (C == '/' && Pos + 1 < End &&
+        (Buf[Pos + 1] == '/' || Buf[Pos + 1] == '*')) {
       bool Block = Buf[Pos + 1] == '*';
       size_t Start = Pos;
       Pos += 2;
@@ -94,7 +95,9 @@ TextToken TextLexer::lex() {
   }
   size_t Start = Pos;
   char C = Buf[Pos];
-  auto IsDigit = [&](size_t P) { return P < End && Buf[P] >= '0' && Buf[P] <= '9'; };
+  auto IsDigit = [&](size_t P) {
+    return P < End && Buf[P] >= '0' && Buf[P] <= '9';
+  };
   if (isIdentifierStart(C)) {
     while (Pos < End && isIdentifierChar(Buf[Pos]))
       ++Pos;
@@ -136,7 +139,8 @@ TextToken TextLexer::lex() {
     T.Offset = Start;
     Pos = P + 1;
     return T;
-  } else if (std::string_view("{}()[]<>,:=*/+-;").find(C) != std::string_view::npos) {
+  } else if (std::string_view("{}()[]<>,:=*/+-;").find(C) !=
+             std::string_view::npos) {
     ++Pos;
     T.K = TextToken::Punct;
   } else {

@@ -19,7 +19,9 @@ struct TextToken {
   enum Kind { Eof, Error, Ident, Number, Punct, String } K = Eof;
   std::string_view Text; ///< for String, the text between the quotes
   size_t Offset = 0;
-  bool is(char C) const { return K == Punct && Text.size() == 1 && Text[0] == C; }
+  bool is(char C) const {
+    return K == Punct && Text.size() == 1 && Text[0] == C;
+  }
   bool isIdent(std::string_view S) const { return K == Ident && Text == S; }
 };
 

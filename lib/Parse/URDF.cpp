@@ -148,8 +148,8 @@ bool URDFReader::numbers(const TiXmlElement *E, const char *A, unsigned N,
   for (unsigned I = 0; I < N; ++I) {
     std::optional<double> V = parseDouble(Parts[I]);
     if (!V || !std::isfinite(*V)) {
-      error(E) << "attribute '" << A << "' of <" << E->Value()
-               << ">: '" << Parts[I] << "' is not a finite number";
+      error(E) << "attribute '" << A << "' of <" << E->Value() << ">: '"
+               << Parts[I] << "' is not a finite number";
       return false;
     }
     Out[I] = *V;
@@ -228,8 +228,8 @@ void URDFReader::readJoint(const TiXmlElement *E) {
       numbers(J.AxisElem, "xyz", 3, J.Axis) && J.Type != "fixed") {
     // Scaled by the largest component first, so that neither 1e200 nor
     // 1e-160 components overflow or underflow the norm.
-    double Big = std::max({std::fabs(J.Axis[0]), std::fabs(J.Axis[1]),
-                           std::fabs(J.Axis[2])});
+    double Big = std::max(
+        {std::fabs(J.Axis[0]), std::fabs(J.Axis[1]), std::fabs(J.Axis[2])});
     if (Big == 0) {
       error(J.AxisElem) << "joint '" << J.Name << "' has a zero axis";
     } else {
@@ -359,7 +359,8 @@ bool URDFReader::checkTree() {
     while (!Joints[JointIndex[X]].Mimic.empty() && Steps++ <= Joints.size())
       X = Joints[JointIndex[X]].Mimic;
     if (Steps > Joints.size())
-      Bad(J.MimicElem) << "joint '" << J.Name << "' is on a cycle of mimic joints";
+      Bad(J.MimicElem) << "joint '" << J.Name
+                       << "' is on a cycle of mimic joints";
   }
   return Good;
 }
@@ -376,9 +377,10 @@ static InertiaSpec inertiaOf(const urdf::Inertial &In, const RigidPose &Frame,
   Ic << In.ixx, In.ixy, In.ixz, In.ixy, In.iyy, In.iyz, In.ixz, In.iyz, In.izz;
   const Eigen::Vector3d &C = Frame.P;
   // Rotated into the link frame, then moved to its origin (parallel axes).
-  Eigen::Matrix3d Io = Frame.R * Ic * Frame.R.transpose() +
-                       In.mass * (C.squaredNorm() * Eigen::Matrix3d::Identity() -
-                                  C * C.transpose());
+  Eigen::Matrix3d Io =
+      Frame.R * Ic * Frame.R.transpose() +
+      In.mass *
+          (C.squaredNorm() * Eigen::Matrix3d::Identity() - C * C.transpose());
   S.CoM = C;
   S.Ix = Io(0, 0);
   S.Iy = Io(1, 1);
@@ -459,7 +461,8 @@ bool URDFReader::build(const urdf::ModelInterface &U, RobotModel &M) {
       J.Velocity = UJ->limits->velocity;
       J.Effort = UJ->limits->effort;
     }
-    if (UJ->limits && XJ.PositionLimits && UJ->type != urdf::Joint::CONTINUOUS &&
+    if (UJ->limits && XJ.PositionLimits &&
+        UJ->type != urdf::Joint::CONTINUOUS &&
         J.Kind != ModelJointKind::Fixed) {
       J.HasLimits = true;
       J.Lower = UJ->limits->lower;
@@ -578,14 +581,16 @@ std::optional<RobotModel> URDFReader::run() {
     }
     unsigned Len = validUtf8Length(*Text, P, Text->size());
     if (!Len) {
-      Diags.error(SM.getLocation(File, Begin + P)) << "invalid UTF-8 in an XML file";
+      Diags.error(SM.getLocation(File, Begin + P))
+          << "invalid UTF-8 in an XML file";
       return std::nullopt;
     }
     P += Len;
   }
   // TinyXML recurses once per level of nesting (a file 40,000 levels deep
   // crashed it) and its time grows with the square of the depth.
-  if (size_t At = findTooDeepElement(*Text, MaxURDFDepth); At != std::string::npos) {
+  if (size_t At = findTooDeepElement(*Text, MaxURDFDepth);
+      At != std::string::npos) {
     Diags.error(SM.getLocation(File, Begin + At))
         << "elements nest more than " << unsigned(MaxURDFDepth)
         << " levels deep here; URDF files nest a few levels (robot, link, "

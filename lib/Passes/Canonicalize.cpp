@@ -107,8 +107,8 @@ static bool simplify(BodyRewriter &R, std::unique_ptr<Op> &O) {
     const Op *IA = defOf(A, OpKind::PoseInverse);
     const Op *IB = defOf(B, OpKind::PoseInverse);
     if ((IA && IA->Operands[0] == B) || (IB && IB->Operands[0] == A))
-      return Insert(makeConst(O->getType(), {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0},
-                              O->Loc));
+      return Insert(makeConst(O->getType(),
+                              {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0}, O->Loc));
     return false;
   }
   default:

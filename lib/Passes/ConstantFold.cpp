@@ -46,9 +46,8 @@ Value *ConstantFold::materialize(BodyRewriter &R, const Type &T,
   auto Rot = [&](const Eigen::Matrix3d &Rm) -> Value * {
     if (isRotationMatrix(Rm)) {
       RtValue X = Rm;
-      return R.insert(makeConst(Type::rot3(),
-                                Evaluator::valueToLiteral(Type::rot3(), X),
-                                Loc));
+      return R.insert(makeConst(
+          Type::rot3(), Evaluator::valueToLiteral(Type::rot3(), X), Loc));
     }
     std::vector<Value *> Elems;
     for (int I = 0; I < 9; ++I)

@@ -33,7 +33,8 @@ using Comps = std::vector<Value *>;
 
 class ScalarLowering {
 public:
-  ScalarLowering(Module &M, Function &F) : M(M), R(F) {}
+  ScalarLowering(Module &M, const FrameGraph &G, Function &F)
+      : M(M), G(G), R(F) {}
   bool run();
 
 private:
@@ -66,18 +67,13 @@ private:
   Value *build(const Type &T, const Comps &C);
 
   bool lower(Op &O, Comps &Out);
-  const Joint &joint(const Op &O) { return M.Joints[M.findJoint(O.Sym)]; }
-  bool forward(const Op &O) {
-    int J = M.findJoint(O.Sym);
-    for (const Frame &Fr : M.Frames)
-      if (Fr.Joint == J)
-        return Fr.Name == O.getType().Target;
-    return true;
-  }
+  const Joint &joint(const Op &O) { return M.getJointOf(O); }
+  bool forward(const Op &O) { return G.isForwardJointOp(O); }
   /// The joint's position s * q[c] + o, or rate s * qd[c].
   Value *jointScalar(const Joint &J, Value *State, bool WithOffset);
 
   Module &M;
+  const FrameGraph &G;
   BodyRewriter R;
   Location Loc;
   PtrMap<Value, Comps> Comp;
@@ -274,8 +270,8 @@ Comps ScalarLowering::components(Value *V) {
     break;
   case TypeKind::Jac:
     for (unsigned I = 0; I < T.N; ++I)
-      Six(Sub(OpKind::JacGet, Type::twist(T.Target, T.Ref, T.Point, T.Coord),
-              V, I),
+      Six(Sub(OpKind::JacGet, Type::twist(T.Target, T.Ref, T.Point, T.Coord), V,
+              I),
           true);
     break;
   }
@@ -608,8 +604,9 @@ public:
   const char *getName() const override { return "lower-to-scalar"; }
   bool run(Module &M, DiagEngine &) override {
     bool Changed = false;
+    const FrameGraph G(M); // the pass adds ops, never frames
     for (auto &F : M.Functions)
-      Changed |= ScalarLowering(M, *F).run();
+      Changed |= ScalarLowering(M, G, *F).run();
     return Changed;
   }
 };

@@ -113,8 +113,8 @@ void DiagEngine::printOne(std::ostream &OS, const Diagnostic &D) {
   if (!D.Loc.isKnown() || !D.Loc.Line)
     return;
   std::string_view Line = SM.getLineText(D.Loc.File, D.Loc.Line);
-  if (Line.empty() && SM.getLineOffset(D.Loc.File, D.Loc.Line) ==
-                          std::string::npos)
+  if (Line.empty() &&
+      SM.getLineOffset(D.Loc.File, D.Loc.Line) == std::string::npos)
     return;
   // A very long line is shown as a window around the column, cut at
   // character boundaries, marked with "...".
@@ -123,7 +123,8 @@ void DiagEngine::printOne(std::ostream &OS, const Diagnostic &D) {
   if (Line.size() > MaxShownLine) {
     size_t At = Col ? std::min<size_t>(Col - 1, Line.size()) : 0;
     size_t Begin = At > MaxShownLine / 2 ? At - MaxShownLine / 2 : 0;
-    while (Begin > 0 && (static_cast<unsigned char>(Line[Begin]) & 0xC0) == 0x80)
+    while (Begin > 0 &&
+           (static_cast<unsigned char>(Line[Begin]) & 0xC0) == 0x80)
       --Begin;
     size_t End = std::min(Line.size(), Begin + MaxShownLine);
     while (End < Line.size() &&
@@ -141,8 +142,11 @@ void DiagEngine::printOne(std::ostream &OS, const Diagnostic &D) {
   std::string Shown;
   for (size_t I = 0; I < Line.size();) {
     unsigned char C = Line[I];
-    unsigned Len = C < 0x80 ? 1 : (C & 0xE0) == 0xC0 ? 2 : (C & 0xF0) == 0xE0 ? 3
-                   : (C & 0xF8) == 0xF0 ? 4 : 0;
+    unsigned Len = C < 0x80             ? 1
+                   : (C & 0xE0) == 0xC0 ? 2
+                   : (C & 0xF0) == 0xE0 ? 3
+                   : (C & 0xF8) == 0xF0 ? 4
+                                        : 0;
     bool Valid = Len && I + Len <= Line.size();
     for (unsigned K = 1; Valid && K < Len; ++K)
       Valid = ((unsigned char)Line[I + K] & 0xC0) == 0x80;
@@ -233,17 +237,20 @@ void DiagVerifier::scanBuffer(uint32_t File, std::vector<Expected> &Out,
           ++Q;
         auto N = parseInt(std::string_view(*Text).substr(P, Q - P));
         if (!N) {
-          Engine.print(std::cerr, Diagnostic{Severity::Error, CommentLoc,
+          Engine.print(std::cerr, Diagnostic{Severity::Error,
+                                             CommentLoc,
                                              "invalid line offset in "
                                              "expected-* designator",
                                              {}});
           Bad = true;
           continue;
         }
-        Target.Line = Neg ? Target.Line - uint32_t(*N) : Target.Line + uint32_t(*N);
+        Target.Line =
+            Neg ? Target.Line - uint32_t(*N) : Target.Line + uint32_t(*N);
         P = Q;
       } else {
-        Engine.print(std::cerr, Diagnostic{Severity::Error, CommentLoc,
+        Engine.print(std::cerr, Diagnostic{Severity::Error,
+                                           CommentLoc,
                                            "unknown expected-* designator",
                                            {}});
         Bad = true;
@@ -253,7 +260,8 @@ void DiagVerifier::scanBuffer(uint32_t File, std::vector<Expected> &Out,
         ++P;
     }
     if (Text->compare(P, 2, "{{") != 0) {
-      Engine.print(std::cerr, Diagnostic{Severity::Error, CommentLoc,
+      Engine.print(std::cerr, Diagnostic{Severity::Error,
+                                         CommentLoc,
                                          "expected '{{' after expected-" +
                                              std::string(Kinds[K]),
                                          {}});
@@ -263,7 +271,8 @@ void DiagVerifier::scanBuffer(uint32_t File, std::vector<Expected> &Out,
     size_t End = Text->find("}}", P + 2);
     size_t Nl = Text->find('\n', P);
     if (End == std::string::npos || (Nl != std::string::npos && End > Nl)) {
-      Engine.print(std::cerr, Diagnostic{Severity::Error, CommentLoc,
+      Engine.print(std::cerr, Diagnostic{Severity::Error,
+                                         CommentLoc,
                                          "missing '}}' in expected-" +
                                              std::string(Kinds[K]),
                                          {}});
@@ -298,8 +307,8 @@ LogicalResult DiagVerifier::finish() {
     }
     Diagnostic U = D;
     U.Sev = Severity::Error;
-    U.Message = std::string("unexpected ") + getSeverityName(D.Sev) + ": " +
-                D.Message;
+    U.Message =
+        std::string("unexpected ") + getSeverityName(D.Sev) + ": " + D.Message;
     Engine.print(std::cerr, U);
     Bad = true;
   }

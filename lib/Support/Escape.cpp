@@ -74,8 +74,8 @@ std::string ilk::commentText(std::string_view S) {
 }
 
 std::string ilk::yamlScalar(std::string_view S) {
-  static const char *const Keywords[] = {
-      "true", "false", "yes", "no", "on", "off", "null", "y", "n", "~"};
+  static const char *const Keywords[] = {"true", "false", "yes", "no", "on",
+                                         "off",  "null",  "y",   "n",  "~"};
   bool Plain = !S.empty() && isIdentifierStart(S[0]);
   for (char C : S)
     Plain &= isIdentifierChar(C) || C == '-' || C == '.';
@@ -120,12 +120,23 @@ std::string ilk::xmlText(std::string_view S) {
   std::string Out;
   for (char C : S) {
     switch (C) {
-    case '&': Out += "&amp;"; break;
-    case '<': Out += "&lt;"; break;
-    case '>': Out += "&gt;"; break;
-    case '"': Out += "&quot;"; break;
-    case '\'': Out += "&apos;"; break;
-    default: Out += C;
+    case '&':
+      Out += "&amp;";
+      break;
+    case '<':
+      Out += "&lt;";
+      break;
+    case '>':
+      Out += "&gt;";
+      break;
+    case '"':
+      Out += "&quot;";
+      break;
+    case '\'':
+      Out += "&apos;";
+      break;
+    default:
+      Out += C;
     }
   }
   return Out;

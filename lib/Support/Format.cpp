@@ -185,4 +185,3 @@ unsigned ilk::validUtf8Length(const std::string &S, size_t P, size_t End) {
     return 0;
   return Len;
 }
-

@@ -111,14 +111,15 @@ bool PackageDirectory::checkReplaceable(const FileMap &Files,
     return true;
   if (!Marked && !Legacy) {
     Error = "'" + Given + "' exists and is not an ILK package (it has no " +
-            PackageMarkerName + " file); refusing to replace it: choose "
+            PackageMarkerName +
+            " file); refusing to replace it: choose "
             "another output directory or remove it";
     return false;
   }
   if (!Foreign.empty()) {
     std::sort(Foreign.begin(), Foreign.end());
-    Error = "'" + Given + "' is an ILK package but also holds '" +
-            Foreign[0] + "'" +
+    Error = "'" + Given + "' is an ILK package but also holds '" + Foreign[0] +
+            "'" +
             (Foreign.size() > 1
                  ? " and " + std::to_string(Foreign.size() - 1) + " more"
                  : std::string()) +
@@ -146,7 +147,8 @@ static void findLeftovers(const fs::path &T, std::vector<fs::path> &Tmps,
                           std::vector<fs::path> &Olds) {
   std::string Base = T.filename().string();
   std::error_code EC;
-  for (const fs::directory_entry &E : fs::directory_iterator(T.parent_path(), EC)) {
+  for (const fs::directory_entry &E :
+       fs::directory_iterator(T.parent_path(), EC)) {
     std::string N = E.path().filename().string();
     if (N.size() != Base.size() + 15 || !isOurLeftover(E.path()))
       continue;
@@ -208,8 +210,8 @@ bool PackageDirectory::stage(const FileMap &Files, std::string &Error) {
   if (!Parent.empty() && !fs::exists(Parent, EC)) {
     fs::create_directories(Parent, EC);
     if (EC) {
-      Error = "cannot create directory '" + Parent.string() +
-              "': " + EC.message();
+      Error =
+          "cannot create directory '" + Parent.string() + "': " + EC.message();
       return false;
     }
   }

@@ -23,8 +23,8 @@ sys::ProgramResult sys::runProgram(const std::vector<std::string> &Args,
   Argv.push_back(nullptr);
   int Log = -1;
   if (!LogFile.empty()) {
-    Log = ::open(LogFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC,
-                 0666);
+    Log =
+        ::open(LogFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
     if (Log < 0) {
       R.Error = "cannot write '" + LogFile + "': " + std::strerror(errno);
       return R;

@@ -108,4 +108,6 @@ sys::BlockSignals::BlockSignals() {
   sigprocmask(SIG_BLOCK, &Set, &Saved);
 }
 
-sys::BlockSignals::~BlockSignals() { sigprocmask(SIG_SETMASK, &Saved, nullptr); }
+sys::BlockSignals::~BlockSignals() {
+  sigprocmask(SIG_SETMASK, &Saved, nullptr);
+}

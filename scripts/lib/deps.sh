@@ -2,7 +2,7 @@
 # installed, installing missing ones when running as root.
 
 ILK_DEB_PACKAGES=(
-  cmake ninja-build g++ clang-14 libclang-rt-14-dev python3
+  cmake ninja-build g++ clang-14 clang-format-14 libclang-rt-14-dev python3
   llvm-14-tools libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev libyaml-cpp-dev liburdfdom-dev libtinyxml-dev libconsole-bridge-dev
   liborocos-kdl-dev libsleef-dev

@@ -35,15 +35,17 @@ bool ilk::buildKdlChain(const RobotModel &M, const std::string &Base,
   for (int J : Path) {
     const ModelJoint &MJ = M.Joints[J];
     KDL::Frame Origin = toKdl(MJ.Origin);
-    KDL::Vector Axis = Origin.M * KDL::Vector(MJ.Axis(0), MJ.Axis(1), MJ.Axis(2));
+    KDL::Vector Axis =
+        Origin.M * KDL::Vector(MJ.Axis(0), MJ.Axis(1), MJ.Axis(2));
     KDL::Joint KJ(MJ.Name, KDL::Joint::Fixed);
     if (MJ.Kind != ModelJointKind::Fixed) {
       KJ = KDL::Joint(MJ.Name, Origin.p, Axis,
-                      MJ.Kind == ModelJointKind::Revolute ? KDL::Joint::RotAxis
-                                                          : KDL::Joint::TransAxis);
+                      MJ.Kind == ModelJointKind::Revolute
+                          ? KDL::Joint::RotAxis
+                          : KDL::Joint::TransAxis);
       if (MJ.MimicOf >= 0)
-        Out.Joints.push_back({M.Joints[MJ.MimicOf].Coord, MJ.MimicMultiplier,
-                              MJ.MimicOffset});
+        Out.Joints.push_back(
+            {M.Joints[MJ.MimicOf].Coord, MJ.MimicMultiplier, MJ.MimicOffset});
       else
         Out.Joints.push_back({MJ.Coord, 1.0, 0.0});
     }

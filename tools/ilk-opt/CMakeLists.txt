@@ -1,2 +1,2 @@
 add_executable(ilk-opt ilk-opt.cpp)
-target_link_libraries(ilk-opt PRIVATE ILKPasses)
+target_link_libraries(ilk-opt PRIVATE ILKTools)

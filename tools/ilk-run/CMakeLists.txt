@@ -1,2 +1,2 @@
 add_executable(ilk-run ilk-run.cpp)
-target_link_libraries(ilk-run PRIVATE ILKPasses)
+target_link_libraries(ilk-run PRIVATE ILKTools)

@@ -1,2 +1,2 @@
 add_executable(ilk-translate ilk-translate.cpp)
-target_link_libraries(ilk-translate PRIVATE ILKCodeGen ILKExport ILKParse ILKPasses)
+target_link_libraries(ilk-translate PRIVATE ILKTools)

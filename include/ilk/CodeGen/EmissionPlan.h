@@ -123,10 +123,10 @@ struct BodyPlan {
 
   const SolverPlan &S;
   TrigStrategy Trig;
-  PtrSet<Op> Live;               ///< ops whose result or effect is needed
-  PtrMap<Value, unsigned> Uses;  ///< uses by live ops
-  PtrMap<Value, int> DirectOut;  ///< value computed into output slot K
-  PtrSet<Op> Inlined;            ///< make ops written element-wise
+  PtrSet<Op> Live;                     ///< ops whose result or effect is needed
+  PtrMap<Value, unsigned> Uses;        ///< uses by live ops
+  PtrMap<Value, int> DirectOut;        ///< value computed into output slot K
+  PtrSet<Op> Inlined;                  ///< make ops written element-wise
   std::vector<const Value *> TrigArgs; ///< arguments of the batch
   PtrMap<Op, unsigned> TrigSlot; ///< batched sin/cos op -> index in TrigArgs
   std::vector<Statement> Statements;

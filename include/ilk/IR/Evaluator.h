@@ -49,8 +49,7 @@ private:
               RtValue &Result, std::string &Error) const;
 
   const Module &M;
-  std::vector<int> JointSucc; ///< successor frame of each joint
-  mutable std::unique_ptr<FrameGraph> G; ///< built on the first ik op
+  std::unique_ptr<FrameGraph> G;
 };
 
 /// Evaluates one function repeatedly: operands are resolved to slots once,
@@ -69,8 +68,8 @@ private:
   const Evaluator &E;
   const Function &F;
   std::vector<std::vector<int>> OperandSlots; ///< per op; -1: undefined
-  std::vector<RtValue> Slots; ///< arguments, then one per op
-  std::vector<const Value *> SlotValue; ///< the value of each slot
+  std::vector<RtValue> Slots;                 ///< arguments, then one per op
+  std::vector<const Value *> SlotValue;       ///< the value of each slot
   std::vector<const RtValue *> In;
 };
 

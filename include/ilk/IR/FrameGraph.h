@@ -34,6 +34,10 @@ public:
   /// moves (the successor), or -1 when no frame names the joint.
   int getJointFrame(int J) const { return JointFrame[J]; }
   int getSuccessorFrame(int J) const { return JointSucc[J]; }
+  /// Whether joint op \p O (pose.joint, twist.joint, accel.joint, of a
+  /// verified module) is its joint's motion, the successor frame wrt the
+  /// joint frame, rather than the inverse one.
+  bool isForwardJointOp(const Op &O) const;
 
   /// Polarity of joint \p J in the relative motion of \p Target wrt \p Ref:
   /// +1 if walking from Ref to Target crosses it from its joint frame to its
@@ -58,12 +62,6 @@ private:
   const Module &M;
   std::vector<int> Body, Root, Depth, In, Out, JointFrame, JointSucc;
 };
-
-/// True if motion types \p X and \p Y mean the same quantity: same kind and
-/// size, target and reference on the same bodies, same point and coordinate
-/// frames. Non-motion types must be equal.
-bool isCompatibleType(const Module &M, const FrameGraph &G, const Type &X,
-                      const Type &Y);
 
 } // namespace ilk
 

@@ -16,8 +16,8 @@
 
 #include <memory>
 #include <optional>
-#include <unordered_map>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 namespace ilk {
@@ -109,8 +109,8 @@ enum class JointKind : uint8_t { Revolute, Prismatic };
 struct Joint {
   Symbol Name;
   JointKind Kind = JointKind::Revolute;
-  uint32_t Coord = 0;  ///< index in the joint-state vector
-  double Scale = 1.0;  ///< q_joint = Scale * q[Coord] + Offset
+  uint32_t Coord = 0; ///< index in the joint-state vector
+  double Scale = 1.0; ///< q_joint = Scale * q[Coord] + Offset
   double Offset = 0.0;
   double Axis[3] = {0, 0, 1}; ///< unit axis in the joint frame
   bool HasLimits = false;
@@ -140,6 +140,8 @@ public:
 
   int findFrame(Symbol S) const;
   int findJoint(Symbol S) const;
+  /// The joint op \p O (pose.joint, jac.col, ...) of a verified module names.
+  const Joint &getJointOf(const Op &O) const;
   Function *findFunction(Symbol S) const;
   /// Number of joint coordinates: one more than the largest coordinate
   /// (cached with the name index).

@@ -28,7 +28,8 @@ std::unique_ptr<Module> parseModule(SourceMgr &SM, DiagEngine &Diags,
 
 /// Byte ranges of the chunks of \p Text separated by lines `// -----`
 /// (--split-input-file).
-std::vector<std::pair<size_t, size_t>> splitInputChunks(const std::string &Text);
+std::vector<std::pair<size_t, size_t>>
+splitInputChunks(const std::string &Text);
 
 } // namespace ilk
 

@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <deque>
 #include <string>
-#include <string>
 #include <string_view>
 #include <unordered_map>
 

@@ -18,15 +18,24 @@
 
 namespace ilk {
 
-enum class TypeKind : uint8_t { F64, Vec3, Rot3, Pose, Twist, Accel, Jac, JState };
+enum class TypeKind : uint8_t {
+  F64,
+  Vec3,
+  Rot3,
+  Pose,
+  Twist,
+  Accel,
+  Jac,
+  JState
+};
 
 struct Type {
   TypeKind Kind = TypeKind::F64;
-  uint32_t N = 0;  ///< columns of jac, size of jstate
-  Symbol Target;   ///< A
-  Symbol Ref;      ///< B
-  Symbol Point;    ///< P (twist, accel, jac)
-  Symbol Coord;    ///< C (twist, accel, jac)
+  uint32_t N = 0; ///< columns of jac, size of jstate
+  Symbol Target;  ///< A
+  Symbol Ref;     ///< B
+  Symbol Point;   ///< P (twist, accel, jac)
+  Symbol Coord;   ///< C (twist, accel, jac)
 
   static Type f64() { return Type(); }
   static Type vec3() { return make(TypeKind::Vec3); }

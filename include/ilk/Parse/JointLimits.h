@@ -24,8 +24,8 @@ namespace ilk {
 
 /// Reads joint-limits file \p Path and applies it to \p Model. Reports every
 /// problem located in the file and returns false if there was one.
-bool applyJointLimits(const std::string &Path, RobotModel &Model,
-                      SourceMgr &SM, DiagEngine &Diags);
+bool applyJointLimits(const std::string &Path, RobotModel &Model, SourceMgr &SM,
+                      DiagEngine &Diags);
 
 } // namespace ilk
 

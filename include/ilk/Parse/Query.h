@@ -68,8 +68,8 @@ std::optional<Query> parseQueryYAML(SourceMgr &SM, DiagEngine &Diags,
                                     uint32_t File, size_t Begin = 0,
                                     size_t End = std::string::npos);
 /// Picks the syntax from the file name (.yaml/.yml) or the first word.
-std::optional<Query> parseQuery(SourceMgr &SM, DiagEngine &Diags,
-                                uint32_t File, size_t Begin = 0,
+std::optional<Query> parseQuery(SourceMgr &SM, DiagEngine &Diags, uint32_t File,
+                                size_t Begin = 0,
                                 size_t End = std::string::npos);
 
 const char *getOutputKindName(SolverOutput::Kind K);

@@ -119,7 +119,6 @@ private:
   std::vector<std::pair<std::string, int>> Shadowed;
 
 public:
-
   int findLink(const std::string &N) const;
   int findJoint(const std::string &N) const;
   /// Number of joint-state coordinates (computed by computeFrames, which

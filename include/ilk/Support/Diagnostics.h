@@ -52,7 +52,9 @@ public:
     Diag.Message += S;
     return *this;
   }
-  InFlightDiag &operator<<(const char *S) { return *this << std::string_view(S); }
+  InFlightDiag &operator<<(const char *S) {
+    return *this << std::string_view(S);
+  }
   InFlightDiag &operator<<(const std::string &S) {
     return *this << std::string_view(S);
   }
@@ -80,7 +82,9 @@ public:
     NoteBuilder &operator<<(const std::string &S) {
       return *this << std::string_view(S);
     }
-    NoteBuilder &operator<<(const char *S) { return *this << std::string_view(S); }
+    NoteBuilder &operator<<(const char *S) {
+      return *this << std::string_view(S);
+    }
   };
   NoteBuilder attachNote(Location Loc);
 

@@ -1,4 +1,4 @@
-//===- OutputFile.h - Writing outputs without destroying anything -*- C++ -*-===//
+//===- OutputFile.h - Writing outputs safely --------------------*- C++ -*-===//
 //
 // How every tool writes a file named by -o:
 //  - "-" is standard output;

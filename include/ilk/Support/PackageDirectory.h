@@ -1,4 +1,4 @@
-//===- PackageDirectory.h - Replacing a generated directory safely -*- C++ -*-===//
+//===- PackageDirectory.h - Replacing a generated directory -----*- C++ -*-===//
 //
 // A package directory (ilkc -o DIR, ilk-translate --emit-eigen -o DIR) is
 // replaced as a whole, in steps that can each be undone:

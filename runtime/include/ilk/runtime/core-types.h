@@ -57,8 +57,8 @@ template <typename D> inline auto linear(const Eigen::MatrixBase<D> &V) {
 
 /// Sets a pose from a rotation (row-major, 9 values) and a position.
 inline void set_pose(pose_t &H, double r00, double r01, double r02, double px,
-                     double r10, double r11, double r12, double py,
-                     double r20, double r21, double r22, double pz) {
+                     double r10, double r11, double r12, double py, double r20,
+                     double r21, double r22, double pz) {
   H << r00, r01, r02, px, r10, r11, r12, py, r20, r21, r22, pz, 0, 0, 0, 1;
 }
 

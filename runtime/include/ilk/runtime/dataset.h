@@ -1,4 +1,4 @@
-//===- dataset.h - Reading reference datasets --------------------*- C++ -*-===//
+//===- dataset.h - Reading reference datasets -------------------*- C++ -*-===//
 //
 // Part of the ILK runtime, for generated tests. A dataset is a sequence of
 // records of a fixed number of values: the joint state, then for each pose

@@ -1,4 +1,4 @@
-//===- ik.h - Inverse kinematics at velocity and position level --*- C++ -*-===//
+//===- ik.h - Velocity and position inverse kinematics ----------*- C++ -*-===//
 //
 // Part of the ILK runtime; docs/IK.md describes the algorithms. Generated IK
 // solvers instantiate these templates with their own forward kinematics
@@ -44,11 +44,16 @@ enum class ik_status {
 
 inline const char *ik_status_name(ik_status S) {
   switch (S) {
-  case ik_status::converged: return "converged";
-  case ik_status::iteration_budget: return "iteration budget";
-  case ik_status::time_budget: return "time budget";
-  case ik_status::singular: return "singular";
-  case ik_status::invalid_input: return "invalid input";
+  case ik_status::converged:
+    return "converged";
+  case ik_status::iteration_budget:
+    return "iteration budget";
+  case ik_status::time_budget:
+    return "time budget";
+  case ik_status::singular:
+    return "singular";
+  case ik_status::invalid_input:
+    return "invalid input";
   }
   return "?";
 }
@@ -60,31 +65,32 @@ struct ik_pos_cfg {
   double eps_or_err_norm = 1e-6;  ///< orientation tolerance, rad
   int max_iter = 500;             ///< iterations over all restarts together
   double ls_damping = 1e-3;       ///< initial Levenberg-Marquardt damping
-  double max_step = 1.0;          ///< largest change of a coordinate per iteration
-  int max_restarts = 50;          ///< random restarts after stalls
-  int stall_iter = 4;             ///< iterations without progress that make a stall
-  double max_time = 0;            ///< seconds, 0 = no time budget (when it is
-                                  ///< hit, the result depends on the machine)
-  std::uint64_t seed = 1;         ///< restarts are drawn from this seed
+  double max_step = 1.0;  ///< largest change of a coordinate per iteration
+  int max_restarts = 50;  ///< random restarts after stalls
+  int stall_iter = 4;     ///< iterations without progress that make a stall
+  double max_time = 0;    ///< seconds, 0 = no time budget (when it is
+                          ///< hit, the result depends on the machine)
+  std::uint64_t seed = 1; ///< restarts are drawn from this seed
 };
 
 /// Result of ik_pos_solve (kul::ik_pos_dbg's fields first).
 struct ik_pos_dbg {
-  int iter_count = 0;          ///< iterations used, over all restarts
+  int iter_count = 0; ///< iterations used, over all restarts
   vector3_t actual_pos = vector3_t::Zero(); ///< position reached
   rot_m_t actual_or = rot_m_t::Identity();  ///< orientation reached
   ik_status status = ik_status::invalid_input;
   int restarts = 0;
   double pos_error = 0; ///< |p_desired - p_reached|, m (0 if not asked)
-  double or_error = 0;  ///< angle between the orientations, rad (0 if not asked)
+  double or_error = 0; ///< angle between the orientations, rad (0 if not asked)
 };
 
 /// Diagnostics of ik_vel_solve.
 struct ik_vel_dbg {
-  vector6_t singular_values = vector6_t::Zero(); ///< of the task rows, largest first
-  int rank = 0;                 ///< singular values above 1e-6 x the largest
-  double manipulability = 0;    ///< product of the singular values
-  double damping = 0;           ///< the largest lambda used (0: none)
+  vector6_t singular_values =
+      vector6_t::Zero();     ///< of the task rows, largest first
+  int rank = 0;              ///< singular values above 1e-6 x the largest
+  double manipulability = 0; ///< product of the singular values
+  double damping = 0;        ///< the largest lambda used (0: none)
 };
 
 namespace detail {
@@ -93,7 +99,8 @@ inline bool finite3(const vector3_t &V) { return V.allFinite(); }
 
 inline bool isRotation(const rot_m_t &R) {
   return R.allFinite() &&
-         (R.transpose() * R - rot_m_t::Identity()).cwiseAbs().maxCoeff() < 1e-6 &&
+         (R.transpose() * R - rot_m_t::Identity()).cwiseAbs().maxCoeff() <
+             1e-6 &&
          R.determinant() > 0;
 }
 
@@ -109,7 +116,8 @@ int taskRows(ik_space Space, const pose_t &T, const Matrix<6, K> &J,
   PosErr = OrErr = 0;
   int R = 0;
   if (Space != ik_space::linear) {
-    const vector3_t Eo = orientation_error(RDes, T.template topLeftCorner<3, 3>());
+    const vector3_t Eo =
+        orientation_error(RDes, T.template topLeftCorner<3, 3>());
     OrErr = Eo.norm();
     E.template segment<3>(R) = Eo;
     A.template block<3, K>(R, 0, 3, Cols) = J.template topRows<3>();
@@ -199,7 +207,8 @@ inline void symmetricEigen(Small &A, SmallVec &Ev, Small *V) {
       for (int Q = P + 1; Q < N; ++Q)
         Off += A(P, Q) * A(P, Q);
     }
-    if (!(Off > 1e-34 * Diag)) // off-diagonal norm below 1e-17 of the diagonal's
+    if (!(Off >
+          1e-34 * Diag)) // off-diagonal norm below 1e-17 of the diagonal's
       break;
     for (int P = 0; P < N; ++P)
       for (int Q = P + 1; Q < N; ++Q) {
@@ -263,7 +272,8 @@ inline void symmetricEigen(Small &A, SmallVec &Ev, Small *V) {
 /// solved by LDL^T instead of being decomposed.
 template <int N, int K>
 void ik_vel_solve(const Matrix<6, K> &J, ik_space Space, const vector6_t &V,
-                  const int *Coords, Matrix<N, 1> &Qd, ik_vel_dbg *Dbg = nullptr) {
+                  const int *Coords, Matrix<N, 1> &Qd,
+                  ik_vel_dbg *Dbg = nullptr) {
   using detail::Small;
   using detail::SmallVec;
   const double Eps = 1e-2, LambdaMax = 5e-2;
@@ -314,7 +324,9 @@ void ik_vel_solve(const Matrix<6, K> &J, ik_space Space, const vector6_t &V,
       SmallVec W(S);
       for (int I = 0; I < S; ++I) {
         const double S2 = std::max(Ev(I), 0.0);
-        const double L2 = S2 < Eps * Eps ? (1 - S2 / (Eps * Eps)) * LambdaMax * LambdaMax : 0.0;
+        const double L2 = S2 < Eps * Eps
+                              ? (1 - S2 / (Eps * Eps)) * LambdaMax * LambdaMax
+                              : 0.0;
         W(I) = 1 / (S2 + L2);
       }
       Y.noalias() = U * W.cwiseProduct(U.transpose() * Rhs);
@@ -324,7 +336,8 @@ void ik_vel_solve(const Matrix<6, K> &J, ik_space Space, const vector6_t &V,
     Qd(Coords[C]) = Wide ? A.col(C).dot(Y) : Y(C);
   if (Dbg) {
     // Eigenvalues ascending: singular values descending.
-    double Manip = 1, Smax = std::sqrt(std::max(Ev(S - 1), 0.0)), MaxDamping = 0;
+    double Manip = 1, Smax = std::sqrt(std::max(Ev(S - 1), 0.0)),
+           MaxDamping = 0;
     for (int I = 0; I < S; ++I) {
       const double Si = std::sqrt(std::max(Ev(S - 1 - I), 0.0));
       Dbg->singular_values(I) = Si;
@@ -332,7 +345,8 @@ void ik_vel_solve(const Matrix<6, K> &J, ik_space Space, const vector6_t &V,
       if (Si > 1e-6 * Smax)
         ++Dbg->rank;
       if (Si < Eps)
-        MaxDamping = std::max(MaxDamping, std::sqrt(1 - (Si / Eps) * (Si / Eps)) * LambdaMax);
+        MaxDamping = std::max(
+            MaxDamping, std::sqrt(1 - (Si / Eps) * (Si / Eps)) * LambdaMax);
     }
     Dbg->manipulability = Manip;
     Dbg->damping = Damped ? MaxDamping : 0.0;
@@ -418,7 +432,8 @@ void ik_pos_solve(FkFn &&Fk, ik_space Space, const vector3_t &PDes,
     if (Dbg.iter_count >= Cfg.max_iter)
       break;
     if (Cfg.max_time > 0 &&
-        std::chrono::duration<double>(Clock::now() - Start).count() > Cfg.max_time) {
+        std::chrono::duration<double>(Clock::now() - Start).count() >
+            Cfg.max_time) {
       Stop = ik_status::time_budget;
       break;
     }
@@ -445,7 +460,8 @@ void ik_pos_solve(FkFn &&Fk, ik_space Space, const vector3_t &PDes,
       bool Blocked = false;
       for (int C = 0; C < Cols; ++C) {
         double X = Q(Coords[C]);
-        if (Free(C) != 0 && ((X <= Lo[C] && Dq(C) < 0) || (X >= Hi[C] && Dq(C) > 0))) {
+        if (Free(C) != 0 &&
+            ((X <= Lo[C] && Dq(C) < 0) || (X >= Hi[C] && Dq(C) > 0))) {
           Free(C) = 0;
           Blocked = true;
         }
@@ -465,7 +481,8 @@ void ik_pos_solve(FkFn &&Fk, ik_space Space, const vector3_t &PDes,
     Fk(Trial, TT, JT);
     double PT, OT;
     detail::taskRows<K>(Space, TT, JT, PDes, RDes, ET, AT, PT, OT);
-    const double CostT = TT.allFinite() ? Cost(ET) : std::numeric_limits<double>::infinity();
+    const double CostT =
+        TT.allFinite() ? Cost(ET) : std::numeric_limits<double>::infinity();
     if (CostT < CostQ) {
       Stalled = CostT > CostQ * (1 - 1e-3) ? Stalled + 1 : 0;
       Q = Trial;
@@ -488,7 +505,8 @@ void ik_pos_solve(FkFn &&Fk, ik_space Space, const vector3_t &PDes,
       ++Stalled;
       Lambda = std::min(Lambda * 4, 1e12);
     }
-    if ((Stalled >= Cfg.stall_iter || Lambda >= 1e12) && !Converged(PosErr, OrErr)) {
+    if ((Stalled >= Cfg.stall_iter || Lambda >= 1e12) &&
+        !Converged(PosErr, OrErr)) {
       if (Dbg.restarts >= Cfg.max_restarts)
         continue; // keep iterating from here until the budget ends
       // Restart from a seeded random configuration within the limits.
@@ -522,7 +540,8 @@ void ik_pos_solve(FkFn &&Fk, ik_space Space, const vector3_t &PDes,
   if (Stop == ik_status::iteration_budget) {
     // Singular: the task rows of the best configuration lose rank.
     Fk(Q, TT, JT);
-    const int R = detail::taskRows<K>(Space, TT, JT, PDes, RDes, ET, AT, PosErr, OrErr);
+    const int R =
+        detail::taskRows<K>(Space, TT, JT, PDes, RDes, ET, AT, PosErr, OrErr);
     detail::Small M;
     detail::normalMatrix(AT.topRows(R), M);
     detail::SmallVec Ev; // squared singular values, ascending
@@ -538,9 +557,10 @@ template <int N, int K, class FkFn>
 void ik_pos_solve(FkFn &&Fk, ik_space Space, const vector3_t &PDes,
                   const rot_m_t &RDes, const Matrix<N, 1> &Guess,
                   const int (&Coords)[K], const double (&Lo)[K],
-                  const double (&Hi)[K], const ik_pos_cfg &Cfg,
-                  Matrix<N, 1> &Q, ik_pos_dbg &Dbg) {
-  ik_pos_solve<N, K>(Fk, Space, PDes, RDes, Guess, Coords, Lo, Hi, K, Cfg, Q, Dbg);
+                  const double (&Hi)[K], const ik_pos_cfg &Cfg, Matrix<N, 1> &Q,
+                  ik_pos_dbg &Dbg) {
+  ik_pos_solve<N, K>(Fk, Space, PDes, RDes, Guess, Coords, Lo, Hi, K, Cfg, Q,
+                     Dbg);
 }
 
 } // namespace ilk

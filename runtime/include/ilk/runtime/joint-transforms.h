@@ -1,4 +1,4 @@
-//===- joint-transforms.h - Poses of joints and their compositions -*- C++ -*-===//
+//===- joint-transforms.h - Joint poses and compositions --------*- C++ -*-===//
 //
 // Part of the ILK runtime. A joint moves its successor frame relative to its
 // joint frame by a rotation about, or a translation along, a unit axis given
@@ -18,9 +18,9 @@ namespace ilk {
 /// Rotation by \p q about the unit axis (x, y, z) (Rodrigues' formula).
 inline void rot_axis(double x, double y, double z, double q, rot_m_t &R) {
   const double c = std::cos(q), s = std::sin(q), t = 1 - c;
-  R << t * x * x + c, t * x * y - s * z, t * x * z + s * y,
-      t * x * y + s * z, t * y * y + c, t * y * z - s * x,
-      t * x * z - s * y, t * y * z + s * x, t * z * z + c;
+  R << t * x * x + c, t * x * y - s * z, t * x * z + s * y, t * x * y + s * z,
+      t * y * y + c, t * y * z - s * x, t * x * z - s * y, t * y * z + s * x,
+      t * z * z + c;
 }
 
 /// Pose of the successor wrt the joint frame of a revolute joint.
@@ -49,8 +49,7 @@ inline void prismatic_b_x_a(double x, double y, double z, double q, pose_t &H) {
 inline void compose(const pose_t &a_wrt_b, const pose_t &b_wrt_c,
                     pose_t &a_wrt_c) {
   rotation(a_wrt_c) = rotation(b_wrt_c) * rotation(a_wrt_b);
-  position(a_wrt_c) =
-      rotation(b_wrt_c) * position(a_wrt_b) + position(b_wrt_c);
+  position(a_wrt_c) = rotation(b_wrt_c) * position(a_wrt_b) + position(b_wrt_c);
   a_wrt_c.row(3) << 0, 0, 0, 1;
 }
 

@@ -1,4 +1,4 @@
-//===- lsq.h - Least squares and damped least squares ------------*- C++ -*-===//
+//===- lsq.h - Least squares and damped least squares -----------*- C++ -*-===//
 //
 // Part of the ILK runtime. Fixed-size, allocation-free solvers for J x = b.
 //
@@ -17,9 +17,10 @@ namespace ilk {
 /// Minimum-norm least-squares solution of A x = b (singular values below
 /// rcond times the largest are treated as zero). Returns the rank.
 template <int R, int C>
-int least_squares(const Matrix<R, C> &A, const Matrix<R, 1> &b,
-                  Matrix<C, 1> &x, double rcond = 1e-10) {
-  Eigen::JacobiSVD<Matrix<R, C>> Svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
+int least_squares(const Matrix<R, C> &A, const Matrix<R, 1> &b, Matrix<C, 1> &x,
+                  double rcond = 1e-10) {
+  Eigen::JacobiSVD<Matrix<R, C>> Svd(A,
+                                     Eigen::ComputeFullU | Eigen::ComputeFullV);
   const auto &S = Svd.singularValues();
   const double Tol = rcond * (S.size() ? S(0) : 0.0);
   x.setZero();

@@ -1,4 +1,4 @@
-//===- rng.h - A deterministic random generator ------------------*- C++ -*-===//
+//===- rng.h - A deterministic random generator -----------------*- C++ -*-===//
 //
 // Part of the ILK runtime. IK restarts and generated tests draw from it, so
 // their results are the same on every platform and standard library.

@@ -1,4 +1,4 @@
-//===- rots.h - Rotation vectors and orientation errors ----------*- C++ -*-===//
+//===- rots.h - Rotation vectors and orientation errors ---------*- C++ -*-===//
 //
 // Part of the ILK runtime. Unlike the original `orientationDistance`, these
 // are exact for every angle, 180 degrees included.

@@ -1,4 +1,4 @@
-//===- sincos.h - Sines and cosines of many angles at once -------*- C++ -*-===//
+//===- sincos.h - Sines and cosines of many angles at once ------*- C++ -*-===//
 //
 // Part of the ILK runtime. Generated code evaluates the sines and cosines of
 // all joint angles with one call, in branch-free Eigen array code that Eigen
@@ -8,10 +8,10 @@
 //
 // Method: Cody-Waite reduction x = k pi/2 + r with pi/2 split in three parts
 // (exact products k * P1 for |k| < 2^20), then fdlibm's minimax polynomials
-// of degree 13 (sin) and 14 (cos) on |r| <= pi/4, and the quadrant k mod 4. Measured against glibc over 10^7 random angles
-// (unittests/RuntimeTest.cpp): at most 1 ulp apart on |x| <= 100, at most 2
-// ulp for |x| <= 1e5. Beyond 1e5, or for non-finite inputs, the batch falls
-// back to std::sin and std::cos.
+// of degree 13 (sin) and 14 (cos) on |r| <= pi/4, and the quadrant k mod 4.
+// Measured against glibc over 10^7 random angles (unittests/RuntimeTest.cpp):
+// at most 1 ulp apart on |x| <= 100, at most 2 ulp for |x| <= 1e5. Beyond 1e5,
+// or for non-finite inputs, the batch falls back to std::sin and std::cos.
 //
 //===----------------------------------------------------------------------===//
 #ifndef ILK_RUNTIME_SINCOS_H
@@ -35,7 +35,8 @@ constexpr double RoundMagic = 6755399441055744.0;
 /// s[i] = sin(x[i]), c[i] = cos(x[i]) for i < N, all lanes at once: every
 /// step is an Eigen array operation, which Eigen vectorizes explicitly.
 template <int N>
-inline void sincos_batch(const double (&Xs)[N], double (&Ss)[N], double (&Cs)[N]) {
+inline void sincos_batch(const double (&Xs)[N], double (&Ss)[N],
+                         double (&Cs)[N]) {
   using A = Eigen::Array<double, N, 1>;
   using namespace detail;
   const Eigen::Map<const A> X(Xs);
@@ -72,7 +73,8 @@ inline void sincos_batch(const double (&Xs)[N], double (&Ss)[N], double (&Cs)[N]
   // Selects rather than blends, and exact signs, keep tiny results exact.
   const auto Odd = (Q == 1.0) || (Q == 3.0);
   const A SignS = (Q >= 2.0).select(A::Constant(-1.0), A::Constant(1.0));
-  const A SignC = (Q == 1.0 || Q == 2.0).select(A::Constant(-1.0), A::Constant(1.0));
+  const A SignC =
+      (Q == 1.0 || Q == 2.0).select(A::Constant(-1.0), A::Constant(1.0));
   S = SignS * Odd.select(CosR, SinR);
   C = SignC * Odd.select(SinR, CosR);
 }

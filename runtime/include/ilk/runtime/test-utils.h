@@ -1,4 +1,4 @@
-//===- test-utils.h - Helpers for generated tests ----------------*- C++ -*-===//
+//===- test-utils.h - Helpers for generated tests ---------------*- C++ -*-===//
 //
 // Part of the ILK runtime: deterministic random joint states, pose errors,
 // timing statistics.

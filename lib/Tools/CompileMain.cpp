@@ -1,0 +1,220 @@
+//===- CompileMain.cpp - The body of ilkc ---------------------------------===//
+//
+//   ilkc MODEL QUERY -o DIR [-O0|-O2] [--target NAME] [--emit-ilk FILE]
+//   [--build]
+//
+// Imports, optimizes (-O2 by default) and emits the package of a back end
+// (Targets.def; Eigen C++ by default) in one process; --build then configures
+// and builds it in DIR/build and runs its generated tests.
+//
+//===----------------------------------------------------------------------===//
+#include "ilk/CodeGen/Targets.h"
+#include "ilk/IR/Printer.h"
+#include "ilk/IR/Verifier.h"
+#include "ilk/Parse/Frontend.h"
+#include "ilk/Passes/Pass.h"
+#include "ilk/Support/CommandLine.h"
+#include "ilk/Support/OutputFile.h"
+#include "ilk/Support/PackageDirectory.h"
+#include "ilk/Support/Process.h"
+#include "ilk/Tools/Drivers.h"
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+using namespace ilk;
+
+int ilk::compileMain(int Argc, char **Argv) {
+  std::vector<std::string> Pos, Params, CMakeArgs;
+  std::string Out, EmitILK, ParamFile, JointLimits, RuntimeDir,
+      Trig = "batch", Namespace, CMake = "cmake",
+      TargetName = getTargets().front().Name;
+  bool O0 = false, O2 = false, Build = false;
+  ArgParser P("ilkc", "Compile a robot model and a query into a C++ package");
+  P.addPositional(Pos, "<model> [<query>]",
+                  "A KinDSL model, and a query (.dtdsl or YAML); without a "
+                  "query, the pose of the last link wrt the base",
+                  2);
+  P.addOption("-o,--output", Out, "<dir>", "The package directory to write");
+  P.addFlag("-O0", O0, "Do not optimize");
+  P.addFlag("-O2", O2, "Optimize (default)");
+  P.addOption("--target", TargetName, "<name>",
+              "The back end: " + listTargetNames() +
+                  " (default: " + TargetName + ")");
+  P.addOption("--trig", Trig, "<libm|batch>", TrigOptionHelp);
+  P.addOption("--namespace", Namespace, "<name>", NamespaceOptionHelp);
+  P.addOption("--emit-ilk", EmitILK, "<file>",
+              "Also write the ILK the package is generated from");
+  P.addList("--param", Params, "<name=value>", "Value of a model parameter");
+  P.addOption("--params", ParamFile, "<file>",
+              "YAML or JSON file of parameter values");
+  P.addOption("--joint-limits", JointLimits, "<file>",
+              "YAML joint limits (robot-model-tools format) applied to the "
+              "model's joints, overriding its own; IK solvers respect them");
+  P.addFlag("--build", Build,
+            "Configure and build the package in <dir>/build and run its tests");
+  P.addList("--cmake-arg", CMakeArgs, "<arg>",
+            "Extra argument for configuring the package (with --build)");
+  P.addOption("--cmake", CMake, "<program>",
+              "The cmake used by --build (default: cmake on PATH); ctest "
+              "is taken from the same directory");
+  P.addOption("--runtime-dir", RuntimeDir, "<dir>",
+              "Directory of ilk-runtimeConfig.cmake (default: this ILK's "
+              "runtime)");
+  if (int RC = P.parse(Argc, Argv, std::cout, std::cerr))
+    return RC < 0 ? 0 : RC;
+  auto Fail = [](const std::string &Msg) {
+    std::cerr << "ilkc: error: " << Msg << "\n";
+    return 1;
+  };
+  if (Pos.empty())
+    return Fail("no robot model given (see --help)");
+  if (Out.empty())
+    return Fail("no output directory: give -o DIR");
+  if (Out == "-")
+    return Fail("a package is a directory and cannot go to standard output: "
+                "give -o DIR");
+  // The package directory is replaced as a whole: no input may live in it,
+  // and --emit-ilk must not land in it or on an input.
+  std::vector<std::string> Inputs = Pos;
+  for (const std::string *F : {&JointLimits, &ParamFile})
+    if (!F->empty())
+      Inputs.push_back(*F);
+  for (const std::string &In : Inputs)
+    if (In != "-" && isPathWithin(In, Out))
+      return Fail("input '" + In + "' is inside the output directory '" + Out +
+                  "', which ilkc replaces");
+  if (!EmitILK.empty() && EmitILK != "-") {
+    if (isPathWithin(EmitILK, Out))
+      return Fail("--emit-ilk '" + EmitILK +
+                  "' is inside the output directory '" + Out +
+                  "', which ilkc replaces; write it elsewhere");
+    for (const std::string &In : Inputs)
+      if (In != "-" && isSameFile(EmitILK, In))
+        return Fail("--emit-ilk '" + EmitILK + "' would overwrite the input '" +
+                    In + "'");
+  }
+  if (O0 && O2)
+    return Fail("-O0 and -O2 are exclusive");
+  const Target *Tgt = findTarget(TargetName);
+  if (!Tgt)
+    return Fail("unknown target '" + TargetName +
+                "' (targets: " + listTargetNames() + ")");
+  CodeGenOptions EO;
+  if (!parseTrigMode(Trig, EO))
+    return Fail("--trig must be 'libm' or 'batch', not '" + Trig + "'");
+  std::string NsErr;
+  if (!Namespace.empty() && !parseNamespace(Namespace, EO, NsErr))
+    return Fail(NsErr);
+
+  SourceMgr SM;
+  DiagEngine Diags(SM);
+  ImportOptions Opts;
+  Opts.ModelPath = Pos[0];
+  Opts.QueryPath = Pos.size() > 1 ? Pos[1] : "";
+  Opts.JointLimitsPath = JointLimits;
+  std::string Err;
+  for (const std::string &A : Params)
+    if (!addParamAssignment(A, Opts.Params, Err))
+      return Fail(Err);
+  if (!ParamFile.empty() && !loadParamFile(ParamFile, Opts.Params, SM, Diags))
+    return 1;
+  SymbolTable Syms;
+  auto M = importRobot(Opts, SM, Diags, Syms);
+  if (!M)
+    return 1;
+  if (!O0) {
+    // The imported module is verified; the pipeline's result is verified
+    // once (verifying after every pass costs more than the passes on large
+    // robots; ilk-opt --verify-each is there to hunt pass bugs).
+    PassManager PM;
+    PM.setVerifyEach(false);
+    PM.add("O2");
+    if (failed(PM.run(*M, Diags)) || failed(verifyModule(*M, Diags)))
+      return 1;
+  }
+  FileMap Files;
+  std::string PkgName;
+  EO.Origin = Opts.ModelPath +
+              (Opts.QueryPath.empty() ? "" : " and " + Opts.QueryPath) +
+              (O0 ? " at -O0" : " at -O2");
+  if (failed(Tgt->Emit(*M, Diags, EO, Files, &PkgName)))
+    return 1;
+
+  PackageDirectory Dir(Out);
+  if (!Dir.stage(Files, Err))
+    return Fail(Err);
+  for (const std::string &N : Dir.notes())
+    std::cerr << "ilkc: note: " << N << "\n";
+  if (!Dir.install(Err))
+    return Fail(Err);
+  std::cout << "ilkc: wrote " << Files.size() << " files to " << Out << "\n";
+  // Until commit() the previous package is kept aside; every failure from
+  // here on puts it back.
+  auto Abandon = [&](const std::string &Msg) {
+    Dir.rollback();
+    return Fail(Msg + "; the previous contents of '" + Out + "' are kept");
+  };
+  if (Build) {
+    if (RuntimeDir.empty())
+      RuntimeDir = ILK_RUNTIME_CMAKE_DIR;
+    std::string BuildDir =
+        (std::filesystem::path(Dir.path()) / "build").string();
+    std::string CTest = "ctest";
+    size_t Slash = CMake.rfind('/');
+    if (Slash != std::string::npos)
+      CTest = CMake.substr(0, Slash + 1) + "ctest";
+    std::vector<std::string> Cfg = {CMake,
+                                    "-S",
+                                    Dir.path(),
+                                    "-B",
+                                    BuildDir,
+                                    "-DCMAKE_BUILD_TYPE=Release",
+                                    "-D" + PkgName + "_BUILD_TESTS=ON"};
+    if (std::filesystem::exists(RuntimeDir))
+      Cfg.push_back("-Dilk-runtime_DIR=" + RuntimeDir);
+    Cfg.insert(Cfg.end(), CMakeArgs.begin(), CMakeArgs.end());
+    unsigned Jobs = std::max(1u, std::thread::hardware_concurrency());
+    struct Step {
+      std::vector<std::string> Args;
+      std::string Log, What;
+    } Steps[] = {{Cfg, BuildDir + "-configure.log", "configuring the package"},
+                 {{CMake, "--build", BuildDir, "-j", std::to_string(Jobs)},
+                  "",
+                  "building the package"},
+                 {{CTest, "--test-dir", BuildDir, "--output-on-failure"},
+                  "",
+                  "running the package's tests"}};
+    for (const Step &S : Steps) {
+      std::cout << "ilkc: " << sys::formatCommandLine(S.Args)
+                << (S.Log.empty() ? "" : " > " + S.Log) << std::endl;
+      sys::ProgramResult R = sys::runProgram(S.Args, S.Log);
+      if (int Sig = sys::interrupted()) {
+        Dir.rollback();
+        std::cerr << "ilkc: interrupted; the previous contents of '" << Out
+                  << "' are kept\n";
+        sys::exitForSignal(Sig);
+      }
+      if (R.succeeded())
+        continue;
+      if (!S.Log.empty()) {
+        std::ifstream In(S.Log);
+        if (In)
+          std::cout << In.rdbuf() << std::flush;
+      }
+      if (!R.Started)
+        return Abandon(S.What + " failed: " + R.Error);
+      return Abandon(S.What + " failed (" +
+                     (R.Signal ? "killed by signal " + std::to_string(R.Signal)
+                               : "exit code " + std::to_string(R.ExitCode)) +
+                     ")");
+    }
+  }
+  if (!EmitILK.empty() &&
+      !writeOutputFile(EmitILK, printModuleToString(*M, SM), Err))
+    return Abandon(Err);
+  Dir.commit();
+  return 0;
+}

@@ -1,0 +1,327 @@
+//===- TranslateMain.cpp - The body of ilk-translate ----------------------===//
+//
+//   ilk-translate --import-kindsl MODEL [--query QUERY] [-o OUT.ilk]
+//   ilk-translate --import-urdf MODEL.urdf [--query QUERY] [-o OUT.ilk]
+//   ilk-translate --emit-eigen MODULE.ilk -o DIR   (--emit-<target>, or
+//   ilk-translate --target NAME MODULE.ilk -o DIR   any row of Targets.def)
+//   ilk-translate --emit-urdf|--emit-kindsl|--emit-dot MODEL [-o OUT]
+//   ilk-translate --emit-dot MODULE.ilk [--function NAME] [-o OUT]
+//
+// With --split-input-file the query (or, without one, the model) is split at
+// lines `// -----` and each chunk is translated on its own; with
+// --verify-diagnostics the diagnostics are checked against expected-*
+// comments in the inputs instead of printed.
+//
+//===----------------------------------------------------------------------===//
+#include "ilk/CodeGen/Targets.h"
+#include "ilk/Export/ModelExport.h"
+#include "ilk/IR/Parser.h"
+#include "ilk/IR/Printer.h"
+#include "ilk/IR/Verifier.h"
+#include "ilk/Parse/Frontend.h"
+#include "ilk/Parse/JointLimits.h"
+#include "ilk/Parse/Lowering.h"
+#include "ilk/Parse/URDF.h"
+#include "ilk/Support/CommandLine.h"
+#include "ilk/Support/OutputFile.h"
+#include "ilk/Support/PackageDirectory.h"
+#include "ilk/Tools/Drivers.h"
+
+#include <iostream>
+
+using namespace ilk;
+
+namespace {
+struct Options {
+  std::vector<std::string> Positional, Params;
+  std::string Query, Output, ParamFile, JointLimits, Trig = "batch", Namespace,
+                                                     Function, Target;
+  /// The --target, or the --emit-<target> given (the flag's spelling).
+  const ilk::Target *Emit = nullptr;
+  std::string EmitFlag;
+  bool ImportKinDSL = false, ImportURDF = false, EmitURDF = false,
+       EmitKinDSL = false, EmitDot = false, Split = false, VerifyDiags = false;
+};
+} // namespace
+
+static bool endsWith(const std::string &S, const std::string &Suffix) {
+  return S.size() >= Suffix.size() &&
+         S.compare(S.size() - Suffix.size(), Suffix.size(), Suffix) == 0;
+}
+
+/// --emit-urdf, --emit-kindsl, --emit-dot: a robot model (KinDSL, or URDF
+/// by extension) to text; --emit-dot of an .ilk module draws a function.
+static int emitModel(const Options &O) {
+  auto Fail = [](const std::string &Msg) {
+    std::cerr << "ilk-translate: error: " << Msg << "\n";
+    return 1;
+  };
+  if (O.Positional.empty())
+    return Fail("no input model given (see --help)");
+  std::string In = O.Positional[0];
+  SourceMgr SM;
+  DiagEngine Diags(SM);
+  std::string Err, Text;
+  if (O.EmitDot && endsWith(In, ".ilk")) {
+    auto File = SM.addFile(In, Err);
+    if (!File)
+      return Fail(Err);
+    SymbolTable Syms;
+    auto M = parseModule(SM, Diags, Syms, *File);
+    if (!M || failed(verifyModule(*M, Diags)))
+      return 1;
+    const Function *F = nullptr;
+    for (const auto &Fn : M->Functions)
+      if (O.Function.empty() || M->str(Fn->Name) == O.Function) {
+        F = Fn.get();
+        break;
+      }
+    if (!F)
+      return Fail(O.Function.empty() ? "the module has no function"
+                                     : "no function '" + O.Function + "'");
+    Text = writeFunctionDot(*M, *F);
+  } else {
+    ImportOptions Opts;
+    Opts.ModelPath = In;
+    Opts.JointLimitsPath = O.JointLimits;
+    for (const std::string &A : O.Params)
+      if (!addParamAssignment(A, Opts.Params, Err))
+        return Fail(Err);
+    if (!O.ParamFile.empty() &&
+        !loadParamFile(O.ParamFile, Opts.Params, SM, Diags))
+      return 1;
+    auto Model = loadRobotModel(Opts, SM, Diags);
+    if (!Model)
+      return 1;
+    unsigned Errors = Diags.getNumErrors();
+    Text = O.EmitURDF     ? writeURDF(*Model)
+           : O.EmitKinDSL ? writeKinDSL(*Model, Diags)
+                          : writeModelDot(*Model);
+    if (Diags.getNumErrors() != Errors)
+      return 1;
+  }
+  if (!writeOutputFile(O.Output.empty() ? "-" : O.Output, Text, Err))
+    return Fail(Err);
+  return 0;
+}
+
+/// --emit-<target>: ILK module -> package directory.
+static int emitPackage(const Options &O) {
+  if (O.Output.empty() || O.Output == "-") {
+    std::cerr << "ilk-translate: error: " << O.EmitFlag
+              << " writes a directory: give -o DIR\n";
+    return 1;
+  }
+  SourceMgr SM;
+  DiagEngine Diags(SM);
+  std::string Err;
+  std::string In = O.Positional.empty() ? "-" : O.Positional[0];
+  if (In != "-" && isPathWithin(In, O.Output)) {
+    std::cerr << "ilk-translate: error: input '" << In
+              << "' is inside the output directory '" << O.Output << "', which "
+              << O.EmitFlag << " replaces\n";
+    return 1;
+  }
+  auto File = SM.addFile(In, Err);
+  if (!File) {
+    std::cerr << "ilk-translate: error: " << Err << "\n";
+    return 1;
+  }
+  SymbolTable Syms;
+  auto M = parseModule(SM, Diags, Syms, *File);
+  if (!M || failed(verifyModule(*M, Diags)))
+    return 1;
+  FileMap Files;
+  CodeGenOptions EO;
+  if (!parseTrigMode(O.Trig, EO)) {
+    std::cerr << "ilk-translate: error: --trig must be 'libm' or 'batch', not '"
+              << O.Trig << "'\n";
+    return 1;
+  }
+  if (!O.Namespace.empty() && !parseNamespace(O.Namespace, EO, Err)) {
+    std::cerr << "ilk-translate: error: " << Err << "\n";
+    return 1;
+  }
+  EO.Origin = SM.getFileName(*File);
+  if (failed(O.Emit->Emit(*M, Diags, EO, Files, nullptr)))
+    return 1;
+  std::vector<std::string> Notes;
+  bool Written = writePackageDirectory(O.Output, Files, Err, &Notes);
+  for (const std::string &N : Notes)
+    std::cerr << "ilk-translate: note: " << N << "\n";
+  if (!Written) {
+    std::cerr << "ilk-translate: error: " << Err << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+int ilk::translateMain(int Argc, char **Argv) {
+  Options O;
+  ArgParser P("ilk-translate",
+              "Translate robot models and queries to ILK, and ILK to code");
+  P.addPositional(O.Positional, "<input>",
+                  "The model to import or the ILK module to emit ('-' for "
+                  "stdin)",
+                  1);
+  P.addFlag("--import-kindsl", O.ImportKinDSL,
+            "Import a KinDSL robot model (and a query) into ILK");
+  P.addFlag("--import-urdf", O.ImportURDF,
+            "Import a URDF robot model (and a query) into ILK");
+  P.addFlag("--emit-urdf", O.EmitURDF,
+            "Write a robot model (KinDSL or .urdf) as URDF");
+  P.addFlag("--emit-kindsl", O.EmitKinDSL,
+            "Write a robot model (.urdf or KinDSL) as KinDSL: joint axes "
+            "re-aligned to Z, fixed joints pruned into user frames");
+  P.addFlag("--emit-dot", O.EmitDot,
+            "Draw a robot model's kinematic tree, or the dataflow of a "
+            "function of an .ilk module, as Graphviz DOT");
+  P.addOption("--function", O.Function, "<name>",
+              "With --emit-dot of an .ilk module: the function to draw "
+              "(default: the first)");
+  // One --emit-<target> per back end.
+  const std::vector<Target> &Targets = getTargets();
+  std::unique_ptr<bool[]> EmitTarget(new bool[Targets.size()]());
+  for (size_t I = 0; I < Targets.size(); ++I)
+    P.addFlag(std::string("--emit-") + Targets[I].Name, EmitTarget[I],
+              "Translate an ILK module into a package in directory -o: " +
+                  std::string(Targets[I].Description));
+  P.addOption("--target", O.Target, "<name>",
+              "Translate an ILK module into the package of back end <name> "
+              "in directory -o (" +
+                  listTargetNames() + ")");
+  P.addOption("--trig", O.Trig, "<libm|batch>", TrigOptionHelp);
+  P.addOption("--namespace", O.Namespace, "<name>", NamespaceOptionHelp);
+  P.addOption("--query", O.Query, "<query>",
+              "The query (.dtdsl language or YAML); without one, the pose of "
+              "the last link wrt the base");
+  P.addList("--param", O.Params, "<name=value>",
+            "Value of a model parameter (repeatable)");
+  P.addOption("--params", O.ParamFile, "<file>",
+              "YAML or JSON file of parameter values");
+  P.addOption("--joint-limits", O.JointLimits, "<file>",
+              "YAML joint limits (robot-model-tools format) applied to the "
+              "model's joints, overriding its own");
+  P.addOption("-o,--output", O.Output, "<file>",
+              "Output file, '-' for stdout (default); a directory for "
+              "--emit-<target>");
+  P.addFlag("--split-input-file", O.Split,
+            "Translate each '// -----' chunk of the query (or of the model "
+            "when there is no query) separately");
+  P.addFlag("--verify-diagnostics", O.VerifyDiags,
+            "Check diagnostics against expected-* comments in the inputs");
+  if (int RC = P.parse(Argc, Argv, std::cout, std::cerr))
+    return RC < 0 ? 0 : RC;
+  auto Fail = [](const std::string &Msg) {
+    std::cerr << "ilk-translate: error: " << Msg << "\n";
+    return 1;
+  };
+  unsigned Translations = O.ImportKinDSL + O.ImportURDF + O.EmitURDF +
+                          O.EmitKinDSL + O.EmitDot + !O.Target.empty();
+  for (size_t I = 0; I < Targets.size(); ++I)
+    if (EmitTarget[I]) {
+      ++Translations;
+      O.Emit = &Targets[I];
+      O.EmitFlag = std::string("--emit-") + Targets[I].Name;
+    }
+  if (!O.Target.empty()) {
+    O.Emit = findTarget(O.Target);
+    O.EmitFlag = "--target " + O.Target;
+    if (!O.Emit)
+      return Fail("unknown target '" + O.Target +
+                  "' (targets: " + listTargetNames() + ")");
+  }
+  if (Translations != 1)
+    return Fail("choose one translation: --import-kindsl, --import-urdf, "
+                "--emit-<target> or --target <name>, --emit-urdf, "
+                "--emit-kindsl or --emit-dot (see --help)");
+  if (O.Emit)
+    return emitPackage(O);
+  if (O.EmitURDF || O.EmitKinDSL || O.EmitDot)
+    return emitModel(O);
+  if (O.Positional.empty())
+    return Fail(
+        std::string(O.ImportURDF ? "--import-urdf" : "--import-kindsl") +
+        " needs a model file");
+  std::string ModelPath = O.Positional[0];
+  std::string Output = O.Output.empty() ? "-" : O.Output;
+
+  SourceMgr SM;
+  DiagEngine Diags(SM);
+  std::unique_ptr<DiagVerifier> Verifier;
+  if (O.VerifyDiags)
+    Verifier = std::make_unique<DiagVerifier>(Diags);
+  ParamSet Params;
+  std::string Err;
+  for (const std::string &A : O.Params)
+    if (!addParamAssignment(A, Params, Err))
+      return Fail(Err);
+  if (!O.ParamFile.empty() && !loadParamFile(O.ParamFile, Params, SM, Diags))
+    return 1;
+  auto ModelFile = SM.addFile(ModelPath, Err);
+  if (!ModelFile)
+    return Fail(Err);
+  std::optional<uint32_t> QueryFile;
+  if (!O.Query.empty()) {
+    QueryFile = SM.addFile(O.Query, Err);
+    if (!QueryFile)
+      return Fail(Err);
+  }
+  auto Whole = [&](uint32_t F) {
+    return std::vector<std::pair<size_t, size_t>>{{0, SM.getText(F)->size()}};
+  };
+  uint32_t SplitFile = QueryFile ? *QueryFile : *ModelFile;
+  auto Chunks =
+      O.Split ? splitInputChunks(*SM.getText(SplitFile)) : Whole(SplitFile);
+  SymbolTable Syms;
+  std::string Out;
+  bool Failed = false;
+  std::optional<RobotModel> SharedModel;
+  auto ParseModel = [&](size_t B, size_t E) {
+    std::optional<RobotModel> Model =
+        O.ImportURDF ? parseURDF(SM, Diags, *ModelFile, B, E)
+                     : parseKinDSL(SM, Diags, *ModelFile, Params, B, E);
+    if (Model && !O.JointLimits.empty() &&
+        !applyJointLimits(O.JointLimits, *Model, SM, Diags))
+      Model.reset();
+    return Model;
+  };
+  if (O.ImportURDF && !Params.Values.empty())
+    return Fail("URDF models have no parameters (--param, --params)");
+  if (QueryFile) {
+    SharedModel = ParseModel(0, std::string::npos);
+    if (!SharedModel)
+      Chunks.clear(); // nothing to translate the queries against
+    Failed = !SharedModel;
+  }
+  for (auto [B, E] : Chunks) {
+    std::optional<RobotModel> Model =
+        QueryFile ? SharedModel : ParseModel(B, E);
+    if (!Model) {
+      Failed = true;
+      continue;
+    }
+    std::optional<Query> Q =
+        QueryFile ? parseQuery(SM, Diags, *QueryFile, B, E)
+                  : std::optional<Query>(getDefaultQuery(*Model));
+    if (!Q) {
+      Failed = true;
+      continue;
+    }
+    auto M = lowerAndVerify(*Model, *Q, Syms, Diags);
+    if (!M) {
+      Failed = true;
+      continue;
+    }
+    if (!Out.empty())
+      Out += "// -----\n";
+    Out += printModuleToString(*M, SM);
+  }
+  if (Verifier)
+    Failed = failed(Verifier->finish());
+  if (Failed)
+    return 1;
+  if (!writeOutputFile(Output, Out, Err))
+    return Fail(Err);
+  return 0;
+}
