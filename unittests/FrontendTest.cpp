@@ -13,6 +13,7 @@
 #include "ilk/IR/Verifier.h"
 #include "ilk/Parse/KinDSL.h"
 #include "ilk/Parse/Lowering.h"
+#include "ilk/Parse/RobotModelBuilder.h"
 #include "ilk/Passes/Pass.h"
 
 #include <fstream>
@@ -220,4 +221,88 @@ TEST(Frontend, BranchedRobotMatchesFiniteDifferences) {
       std::string(ILK_SOURCE_DIR) + "/examples/branched/branched.kindsl";
   checkModel(P, Branched, false);
   checkModel(P, Branched, true);
+}
+
+namespace {
+Link namedLink(const char *N) {
+  Link L;
+  L.Name = N;
+  return L;
+}
+ModelJoint namedJoint(const char *N, ModelJointKind K) {
+  ModelJoint J;
+  J.Name = N;
+  J.Kind = K;
+  return J;
+}
+/// A builder of robot "r" whose diagnostics go to Errs.
+struct BuilderTest : ::testing::Test {
+  SourceMgr SM;
+  DiagEngine Diags{SM};
+  std::ostringstream Errs;
+  void SetUp() override { Diags.setOutput(&Errs); }
+  RobotModelBuilder make(RobotModel::Format F) {
+    return RobotModelBuilder(Diags, F, "r", Location());
+  }
+};
+} // namespace
+
+// The builder numbers coordinates, wires the tree and names frames for
+// every front end; the errors it owns are reported, not built around.
+TEST_F(BuilderTest, NumbersMovingJointsInOrder) {
+  RobotModelBuilder B = make(RobotModel::Format::URDF);
+  int Base = B.addLink(namedLink("base")), A = B.addLink(namedLink("a")),
+      C = B.addLink(namedLink("c")), D = B.addLink(namedLink("d"));
+  int J1 = B.addJoint(namedJoint("j1", ModelJointKind::Revolute));
+  int J2 = B.addJoint(namedJoint("j2", ModelJointKind::Fixed));
+  ModelJoint Mimic = namedJoint("j3", ModelJointKind::Prismatic);
+  Mimic.MimicOf = J1;
+  int J3 = B.addJoint(Mimic);
+  ASSERT_TRUE(B.connect(J1, Base, A, {}, {}));
+  ASSERT_TRUE(B.connect(J2, A, C, {}, {}));
+  ASSERT_TRUE(B.connect(J3, A, D, {}, {}));
+  ASSERT_TRUE(B.checkTree());
+  std::optional<RobotModel> M =
+      B.finish(RobotModelBuilder::Numbering::InJointOrder);
+  ASSERT_TRUE(M);
+  EXPECT_EQ(M->getNumDofs(), 1u);
+  EXPECT_EQ(M->Joints[J1].Coord, 0);
+  EXPECT_EQ(M->Joints[J2].Coord, -1);
+  EXPECT_EQ(M->Joints[J3].Coord, -1);
+  EXPECT_EQ(M->Links[A].ParentJoint, J1);
+  EXPECT_EQ(M->Links[A].ChildJoints, (std::vector<int>{J2, J3}));
+  EXPECT_GE(M->findFrame("d"), 0);
+}
+
+TEST_F(BuilderTest, ReportsSecondParentsAndCycles) {
+  RobotModelBuilder B = make(RobotModel::Format::KinDSL);
+  int Base = B.addLink(namedLink("base")), A = B.addLink(namedLink("a")),
+      C = B.addLink(namedLink("c"));
+  int J1 = B.addJoint(namedJoint("j1", ModelJointKind::Revolute));
+  int J2 = B.addJoint(namedJoint("j2", ModelJointKind::Revolute));
+  int J3 = B.addJoint(namedJoint("j3", ModelJointKind::Revolute));
+  EXPECT_FALSE(B.connect(J1, Base, Base, {}, {})); // the root as a child
+  EXPECT_TRUE(B.connect(J1, A, C, {}, {}));
+  EXPECT_TRUE(B.connect(J2, C, A, {}, {}));     // a and c: a cycle
+  EXPECT_FALSE(B.connect(J3, Base, A, {}, {})); // a second parent
+  EXPECT_FALSE(B.checkTree());
+  EXPECT_FALSE(B.finish(RobotModelBuilder::Numbering::ByLinkId));
+  EXPECT_NE(Errs.str().find("cannot be the child"), std::string::npos);
+  EXPECT_NE(Errs.str().find("has two parents"), std::string::npos);
+}
+
+TEST_F(BuilderTest, ReportsLinksTheRootDoesNotReach) {
+  RobotModelBuilder B = make(RobotModel::Format::KinDSL);
+  int Base = B.addLink(namedLink("base")), A = B.addLink(namedLink("a")),
+      C = B.addLink(namedLink("c")), D = B.addLink(namedLink("d"));
+  int J1 = B.addJoint(namedJoint("j1", ModelJointKind::Revolute));
+  int J2 = B.addJoint(namedJoint("j2", ModelJointKind::Revolute));
+  int J3 = B.addJoint(namedJoint("j3", ModelJointKind::Revolute));
+  ASSERT_TRUE(B.connect(J1, Base, A, {}, {}));
+  ASSERT_TRUE(B.connect(J2, C, D, {}, {})); // c hangs in the air
+  (void)J3;                                 // and j3 connects nothing
+  EXPECT_FALSE(B.checkTree());
+  EXPECT_NE(Errs.str().find("link 'c' is not connected to the base"),
+            std::string::npos);
+  EXPECT_NE(Errs.str().find("joint 'j3' connects no links"), std::string::npos);
 }

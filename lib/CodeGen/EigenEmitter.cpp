@@ -305,7 +305,7 @@ void FunctionEmitter::run() {
     const int *D = B.DirectOut.lookup(V);
     if (GivenTrig && (O->Kind == OpKind::Sin || O->Kind == OpKind::Cos))
       Names[V] = std::string(O->Kind == OpKind::Sin ? "sin_q(" : "cos_q(") +
-                 std::to_string(O->Operands[0]->Def->Ints[0]) + ")";
+                 std::to_string(O->Operands[0]->Def->getIndex()) + ")";
     else if (D)
       Names[V] = S.OutNames[*D];
     else if (O->Kind == OpKind::Const && O->getType().isF64())
@@ -419,10 +419,10 @@ void FunctionEmitter::emitOp(const Op &O) {
     return Assign("std::atan2(" + A(0) + ", " + A(1) + ")");
   case OpKind::JStateGet:
   case OpKind::Vec3Get:
-    return Assign(A(0) + "(" + std::to_string(O.Ints[0]) + ")");
+    return Assign(A(0) + "(" + std::to_string(O.getIndex()) + ")");
   case OpKind::Rot3Get:
-    return Assign(A(0) + "(" + std::to_string(O.Ints[0]) + ", " +
-                  std::to_string(O.Ints[1]) + ")");
+    return Assign(A(0) + "(" + std::to_string(O.getRow()) + ", " +
+                  std::to_string(O.getColumn()) + ")");
   case OpKind::JStateMake:
   case OpKind::Rot3Make:
     return CommaInit(Operands());
@@ -449,7 +449,7 @@ void FunctionEmitter::emitOp(const Op &O) {
       OS << "  " << R << ".col(" << I << ") = " << A(I) << ";\n";
     return;
   case OpKind::JacGet:
-    return Assign(A(0) + ".col(" + std::to_string(O.Ints[0]) + ")");
+    return Assign(A(0) + ".col(" + std::to_string(O.getIndex()) + ")");
   case OpKind::PoseJoint: {
     const Joint &J = joint(O);
     std::string Fn =
@@ -463,7 +463,7 @@ void FunctionEmitter::emitOp(const Op &O) {
     return Call("ilk::inverse", A(0));
   case OpKind::JacCol: {
     const Joint &J = joint(O);
-    std::string K = num(double(O.Ints[0]) * J.Scale);
+    std::string K = num(double(O.getPolarity()) * J.Scale);
     std::string Ax = "ilk::vector3_t(" + axis(J) + ")";
     if (J.Kind == JointKind::Revolute)
       return Call("ilk::jcol_revolute",

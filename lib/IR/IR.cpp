@@ -84,6 +84,33 @@ int Module::findJoint(Symbol S) const {
   return It == JointIndex.end() ? -1 : It->second;
 }
 
+unsigned Op::getIndex() const {
+  ILK_ASSERT((Kind == OpKind::JStateGet || Kind == OpKind::Vec3Get ||
+              Kind == OpKind::JacGet) &&
+                 Ints.size() == 1 && Ints[0] >= 0,
+             "getIndex of an op without a verified index");
+  return unsigned(Ints[0]);
+}
+
+unsigned Op::getRow() const {
+  ILK_ASSERT(Kind == OpKind::Rot3Get && Ints.size() == 2 && Ints[0] >= 0,
+             "getRow of an op without a verified row");
+  return unsigned(Ints[0]);
+}
+
+unsigned Op::getColumn() const {
+  ILK_ASSERT(Kind == OpKind::Rot3Get && Ints.size() == 2 && Ints[1] >= 0,
+             "getColumn of an op without a verified column");
+  return unsigned(Ints[1]);
+}
+
+int Op::getPolarity() const {
+  ILK_ASSERT(Kind == OpKind::JacCol && Ints.size() == 1 &&
+                 (Ints[0] == 1 || Ints[0] == -1),
+             "getPolarity of an op without a verified polarity");
+  return int(Ints[0]);
+}
+
 const Joint &Module::getJointOf(const Op &O) const {
   int J = findJoint(O.Sym);
   ILK_ASSERT(J >= 0, "joint op naming no joint (unverified module)");

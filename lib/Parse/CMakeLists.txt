@@ -9,6 +9,7 @@ add_library(ILKParse STATIC
   QueryDSL.cpp
   QueryYAML.cpp
   RobotModel.cpp
+  RobotModelBuilder.cpp
   TextLexer.cpp
   URDF.cpp
   YAMLText.cpp

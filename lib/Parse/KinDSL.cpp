@@ -26,6 +26,7 @@
 #include "ilk/Parse/KinDSL.h"
 #include "TextLexer.h"
 #include "YAMLText.h"
+#include "ilk/Parse/RobotModelBuilder.h"
 #include "ilk/Support/Format.h"
 
 #include <cmath>
@@ -740,10 +741,9 @@ std::optional<RobotModel> KinDSLParser::run() {
   return M;
 }
 
-bool KinDSLParser::build(RobotModel &M) {
-  M.Name = Name;
-  M.Loc = RobotLoc;
-  M.Source = RobotModel::Format::KinDSL;
+bool KinDSLParser::build(RobotModel &Out) {
+  RobotModelBuilder B(Diags, RobotModel::Format::KinDSL, Name, RobotLoc);
+  RobotModel &M = B.model();
   bool Ok = true;
   auto Err = [&](Location L) {
     Ok = false;
@@ -841,7 +841,7 @@ bool KinDSLParser::build(RobotModel &M) {
         I.RefFrame = RL.Inertia.RefFrame;
       }
     }
-    M.Links.push_back(L);
+    B.addLink(L);
   }
   M.FloatingBase = Links[Base].Floating;
 
@@ -856,9 +856,8 @@ bool KinDSLParser::build(RobotModel &M) {
     if (!evalVec3(RJ.T, T) || !evalVec3(RJ.R, R))
       return false;
     J.Origin = poseFromKinDSL(T, R);
-    M.Joints.push_back(J);
+    B.addJoint(J);
   }
-  std::vector<Location> ChildLoc(M.Links.size()), JointUse(M.Joints.size());
   for (size_t I = 0; I < Order.size(); ++I) {
     for (const RawChild &C : Links[Order[I]].Children) {
       auto LI = LinkIdx.find(C.Link);
@@ -887,92 +886,10 @@ bool KinDSLParser::build(RobotModel &M) {
           E << "; did you mean '" << Near << "'?";
         continue;
       }
-      int Child = LI->second, J = JI->second;
-      if (Child == 0) {
-        Err(C.LinkLoc) << "the robot base '" << C.Link
-                       << "' cannot be the child of a link";
-        continue;
-      }
-      if (Child == int(I)) {
-        Err(C.LinkLoc) << "link '" << C.Link << "' cannot be its own child";
-        continue;
-      }
-      if (M.Links[Child].ParentJoint >= 0) {
-        auto E = Err(C.LinkLoc);
-        E << "link '" << C.Link << "' has two parents (a kinematic tree "
-          << "gives each link one)";
-        E.attachNote(ChildLoc[Child]) << "first made a child here";
-        continue;
-      }
-      if (M.Joints[J].Parent >= 0) {
-        auto E = Err(C.JointLoc);
-        E << "joint '" << C.Joint << "' is used twice";
-        E.attachNote(JointUse[J]) << "first used here";
-        continue;
-      }
-      M.Links[Child].ParentJoint = J;
-      M.Links[I].ChildJoints.push_back(J);
-      M.Joints[J].Parent = int(I);
-      M.Joints[J].Child = Child;
-      ChildLoc[Child] = C.LinkLoc;
-      JointUse[J] = C.JointLoc;
+      Ok &= B.connect(JI->second, int(I), LI->second, C.LinkLoc, C.JointLoc);
     }
   }
-  if (!Ok)
-    return false;
-
-  // Every link reachable from the base, without cycles.
-  std::vector<bool> Reached(M.Links.size(), false);
-  std::vector<int> Stack = {0};
-  Reached[0] = true;
-  while (!Stack.empty()) {
-    int L = Stack.back();
-    Stack.pop_back();
-    for (int J : M.Links[L].ChildJoints) {
-      int C = M.Joints[J].Child;
-      if (!Reached[C]) {
-        Reached[C] = true;
-        Stack.push_back(C);
-      }
-    }
-  }
-  for (size_t L = 1; L < M.Links.size(); ++L) {
-    if (Reached[L])
-      continue;
-    // Walk up to the first link without a parent, or around a cycle.
-    std::vector<int> Chain;
-    int X = int(L);
-    while (X >= 0 && M.Links[X].ParentJoint >= 0 &&
-           std::find(Chain.begin(), Chain.end(), X) == Chain.end()) {
-      Chain.push_back(X);
-      X = M.Joints[M.Links[X].ParentJoint].Parent;
-    }
-    if (X >= 0 && M.Links[X].ParentJoint >= 0) {
-      auto E = Err(M.Links[X].Loc);
-      E << "links form a cycle:";
-      size_t Start = std::find(Chain.begin(), Chain.end(), X) - Chain.begin();
-      for (size_t K = Start; K < Chain.size(); ++K)
-        E << " '" << M.Links[Chain[K]].Name << "' ->";
-      E << " '" << M.Links[X].Name << "'";
-      return false;
-    }
-    auto E = Err(M.Links[X].Loc);
-    E << "link '" << M.Links[X].Name << "' is not connected to the base: no "
-      << "'children' entry names it";
-    for (size_t J = 0; J < M.Joints.size(); ++J)
-      if (M.Joints[J].Parent < 0)
-        E.attachNote(M.Joints[J].Loc)
-            << "joint '" << M.Joints[J].Name
-            << "' connects no links; is an entry '" << M.Links[X].Name
-            << " via " << M.Joints[J].Name << "' missing?";
-    return false;
-  }
-  for (size_t J = 0; J < M.Joints.size(); ++J)
-    if (M.Joints[J].Parent < 0)
-      Err(M.Joints[J].Loc) << "joint '" << M.Joints[J].Name
-                           << "' connects no links (it is in no 'children' "
-                           << "entry)";
-  if (!Ok)
+  if (!Ok || !B.checkTree())
     return false;
 
   // Numbering: ids 1..N, unique, increasing away from the base.
@@ -1016,9 +933,12 @@ bool KinDSLParser::build(RobotModel &M) {
   if (!Ok)
     return false;
   // The coordinate of a joint is the id of the link it moves, minus one.
-  for (ModelJoint &J : M.Joints)
-    J.Coord = M.Links[J.Child].Id - 1;
-  return M.checkValues(Diags) && M.computeFrames(&Diags) && Ok;
+  std::optional<RobotModel> Built =
+      B.finish(RobotModelBuilder::Numbering::ByLinkId);
+  if (!Built)
+    return false;
+  Out = std::move(*Built);
+  return true;
 }
 
 std::optional<RobotModel> ilk::parseKinDSL(SourceMgr &SM, DiagEngine &Diags,

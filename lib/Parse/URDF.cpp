@@ -12,6 +12,8 @@
 //===----------------------------------------------------------------------===//
 #include "ilk/Parse/URDF.h"
 #include "ilk/IR/Symbol.h"
+#include "ilk/Parse/RobotModelBuilder.h"
+#include "ilk/Support/ErrorHandling.h"
 #include "ilk/Support/Format.h"
 
 #include <console_bridge/console.h>
@@ -391,10 +393,11 @@ static InertiaSpec inertiaOf(const urdf::Inertial &In, const RigidPose &Frame,
   return S;
 }
 
-bool URDFReader::build(const urdf::ModelInterface &U, RobotModel &M) {
-  M.Name = RobotName;
-  M.Loc = loc(Robot);
-  M.Source = RobotModel::Format::URDF;
+bool URDFReader::build(const urdf::ModelInterface &U, RobotModel &Out) {
+  // validate() checked the tree by name: one root, one parent per link, no
+  // cycle; the builder numbers, checks the values and names the frames.
+  RobotModelBuilder B(Diags, RobotModel::Format::URDF, RobotName, loc(Robot));
+  RobotModel &M = B.model();
   // Links depth-first from the root, children in document order.
   std::unordered_map<std::string, std::vector<size_t>> Kids;
   for (size_t I = 0; I < Joints.size(); ++I)
@@ -424,14 +427,12 @@ bool URDFReader::build(const urdf::ModelInterface &U, RobotModel &M) {
       if (Mass)
         Lk.Inertia.MassLoc = loc(Mass);
     }
-    LinkIndex[L] = int(M.Links.size());
-    M.Links.push_back(Lk);
+    LinkIndex[L] = B.addLink(Lk);
     const auto &Ks = Kids[L];
     for (auto It = Ks.rbegin(); It != Ks.rend(); ++It)
       Stack.push_back(Joints[*It].Child);
   }
-  // Joints in document order; coordinates for the independent moving ones.
-  int NextCoord = 0;
+  // Joints in document order.
   for (const XmlJoint &XJ : Joints) {
     urdf::JointConstSharedPtr UJ = U.getJoint(XJ.Name);
     if (!UJ) {
@@ -441,8 +442,6 @@ bool URDFReader::build(const urdf::ModelInterface &U, RobotModel &M) {
     ModelJoint J;
     J.Name = XJ.Name;
     J.Loc = loc(XJ.Elem);
-    J.Parent = LinkIndex.at(XJ.Parent);
-    J.Child = LinkIndex.at(XJ.Child);
     J.Origin = poseFromURDF(XJ.Xyz, XJ.Rpy);
     J.Axis = Eigen::Vector3d(XJ.Axis[0], XJ.Axis[1], XJ.Axis[2]);
     switch (UJ->type) {
@@ -474,9 +473,7 @@ bool URDFReader::build(const urdf::ModelInterface &U, RobotModel &M) {
         return false;
       }
     }
-    if (J.Kind != ModelJointKind::Fixed && XJ.Mimic.empty())
-      J.Coord = NextCoord++;
-    M.Joints.push_back(J);
+    B.addJoint(J);
   }
   // Mimic couplings, resolved to an independent master:
   // q = m1 (m2 q0 + o2) + o1.
@@ -505,11 +502,20 @@ bool URDFReader::build(const urdf::ModelInterface &U, RobotModel &M) {
     M.Joints[I].MimicMultiplier = Mult;
     M.Joints[I].MimicOffset = Off;
   }
-  for (const ModelJoint &J : M.Joints) {
-    M.Links[J.Parent].ChildJoints.push_back(int(&J - M.Joints.data()));
-    M.Links[J.Child].ParentJoint = int(&J - M.Joints.data());
+  for (size_t I = 0; I < Joints.size(); ++I) {
+    bool Connected = B.connect(int(I), LinkIndex.at(Joints[I].Parent),
+                               LinkIndex.at(Joints[I].Child),
+                               loc(Joints[I].ChildElem), loc(Joints[I].Elem));
+    ILK_ASSERT(Connected, "validate() let a malformed tree through");
+    (void)Connected;
   }
-  return M.checkValues(Diags) && M.computeFrames(&Diags);
+  // Coordinates for the independent moving joints, in document order.
+  std::optional<RobotModel> Built =
+      B.finish(RobotModelBuilder::Numbering::InJointOrder);
+  if (!Built)
+    return false;
+  Out = std::move(*Built);
+  return true;
 }
 
 /// The offset of the first element nested deeper than \p Max in XML text,

@@ -41,7 +41,7 @@ static bool simplify(BodyRewriter &R, std::unique_ptr<Op> &O) {
   };
   Value *A = O->Operands.empty() ? nullptr : O->Operands[0];
   Value *B = O->Operands.size() > 1 ? O->Operands[1] : nullptr;
-  auto Index = [&]() { return O->Ints.empty() ? -1 : O->Ints[0]; };
+  auto Index = [&]() { return int64_t(O->getIndex()); };
   auto Forward = [&](OpKind MakeKind, int64_t I) {
     const Op *Mk = defOf(A, MakeKind);
     if (!Mk || I < 0 || I >= int64_t(Mk->Operands.size()))
@@ -79,7 +79,7 @@ static bool simplify(BodyRewriter &R, std::unique_ptr<Op> &O) {
   case OpKind::JStateGet:
     return Forward(OpKind::JStateMake, Index());
   case OpKind::Rot3Get:
-    return Forward(OpKind::Rot3Make, O->Ints[0] * 3 + O->Ints[1]);
+    return Forward(OpKind::Rot3Make, O->getRow() * 3 + O->getColumn());
   case OpKind::JacGet:
     return Forward(OpKind::JacMake, Index());
   case OpKind::PoseRot:

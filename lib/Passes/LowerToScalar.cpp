@@ -391,10 +391,10 @@ bool ScalarLowering::lower(Op &O, Comps &Out) {
     return true;
   case OpKind::JStateGet:
   case OpKind::Vec3Get:
-    Out.push_back(C(0)[O.Ints[0]]);
+    Out.push_back(C(0)[O.getIndex()]);
     return true;
   case OpKind::Rot3Get:
-    Out.push_back(C(0)[3 * O.Ints[0] + O.Ints[1]]);
+    Out.push_back(C(0)[3 * O.getRow() + O.getColumn()]);
     return true;
   case OpKind::PoseRot:
     Out = Rot(0);
@@ -411,7 +411,7 @@ bool ScalarLowering::lower(Op &O, Comps &Out) {
     Out = Lin(0);
     return true;
   case OpKind::JacGet:
-    Out = slice(C(0), 6 * O.Ints[0], 6);
+    Out = slice(C(0), 6 * O.getIndex(), 6);
     return true;
 
   case OpKind::PoseJoint: {
@@ -486,7 +486,7 @@ bool ScalarLowering::lower(Op &O, Comps &Out) {
   }
   case OpKind::JacCol: {
     const Joint &J = joint(O);
-    Value *K = cst(double(O.Ints[0]) * J.Scale);
+    Value *K = cst(double(O.getPolarity()) * J.Scale);
     Comps Axis = {cst(J.Axis[0]), cst(J.Axis[1]), cst(J.Axis[2])};
     Comps Z = scaleV(K, matVec(Rot(0), Axis));
     if (J.Kind == JointKind::Revolute) {

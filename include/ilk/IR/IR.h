@@ -79,6 +79,14 @@ public:
   Value *getResult() { return &Result; }
   const Type &getType() const { return Result.Ty; }
   const char *getName() const { return getOpInfo(Kind).Mnemonic; }
+
+  /// The meaning of the integer arguments (the verifier checks their
+  /// ranges): the component of jstate.get, vec3.get and jac.get (a column),
+  /// the row and column of rot3.get, the polarity (+1/-1) of jac.col.
+  unsigned getIndex() const;
+  unsigned getRow() const;
+  unsigned getColumn() const;
+  int getPolarity() const;
 };
 
 struct FuncOutput {
