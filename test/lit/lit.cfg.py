@@ -8,6 +8,10 @@ config.test_format = lit.formats.ShTest(execute_external=False)
 config.suffixes = [".ilk", ".test", ".kindsl", ".dtdsl", ".yaml", ".urdf"]
 config.test_source_root = os.path.dirname(__file__)
 config.test_exec_root = os.path.join(config.ilk_obj_root, "test", "lit")
+# test/lit/.lit_test_times.txt (committed; lit reads it from the source tree
+# when the build tree has none) makes a fresh run start the slowest tests
+# first, so the package builds overlap the rest. Refresh it from
+# build/<dir>/test/lit/.lit_test_times.txt after adding slow tests.
 config.excludes = ["Inputs", "tools", "CMakeLists.txt", "lit.cfg.py",
                    "lit.site.cfg.py.in"]
 
