@@ -33,3 +33,12 @@ int ilk::runTool(const char *Name, int Argc, char **Argv,
   }
   return RC;
 }
+
+int ilk::toolError(const std::string &Msg) {
+  std::cerr << DiagEngine::getToolName() << ": error: " << Msg << "\n";
+  return 1;
+}
+
+void ilk::toolNote(const std::string &Msg) {
+  std::cerr << DiagEngine::getToolName() << ": note: " << Msg << "\n";
+}

@@ -17,6 +17,7 @@
 #include "ilk/Support/OutputFile.h"
 #include "ilk/Support/PackageDirectory.h"
 #include "ilk/Support/Process.h"
+#include "ilk/Support/ToolMain.h"
 #include "ilk/Tools/Drivers.h"
 
 #include <filesystem>
@@ -65,17 +66,14 @@ int ilk::compileMain(int Argc, char **Argv) {
               "runtime)");
   if (int RC = P.parse(Argc, Argv, std::cout, std::cerr))
     return RC < 0 ? 0 : RC;
-  auto Fail = [](const std::string &Msg) {
-    std::cerr << "ilkc: error: " << Msg << "\n";
-    return 1;
-  };
   if (Pos.empty())
-    return Fail("no robot model given (see --help)");
+    return toolError("no robot model given (see --help)");
   if (Out.empty())
-    return Fail("no output directory: give -o DIR");
+    return toolError("no output directory: give -o DIR");
   if (Out == "-")
-    return Fail("a package is a directory and cannot go to standard output: "
-                "give -o DIR");
+    return toolError(
+        "a package is a directory and cannot go to standard output: "
+        "give -o DIR");
   // The package directory is replaced as a whole: no input may live in it,
   // and --emit-ilk must not land in it or on an input.
   std::vector<std::string> Inputs = Pos;
@@ -84,30 +82,30 @@ int ilk::compileMain(int Argc, char **Argv) {
       Inputs.push_back(*F);
   for (const std::string &In : Inputs)
     if (In != "-" && isPathWithin(In, Out))
-      return Fail("input '" + In + "' is inside the output directory '" + Out +
-                  "', which ilkc replaces");
+      return toolError("input '" + In + "' is inside the output directory '" +
+                       Out + "', which ilkc replaces");
   if (!EmitILK.empty() && EmitILK != "-") {
     if (isPathWithin(EmitILK, Out))
-      return Fail("--emit-ilk '" + EmitILK +
-                  "' is inside the output directory '" + Out +
-                  "', which ilkc replaces; write it elsewhere");
+      return toolError("--emit-ilk '" + EmitILK +
+                       "' is inside the output directory '" + Out +
+                       "', which ilkc replaces; write it elsewhere");
     for (const std::string &In : Inputs)
       if (In != "-" && isSameFile(EmitILK, In))
-        return Fail("--emit-ilk '" + EmitILK + "' would overwrite the input '" +
-                    In + "'");
+        return toolError("--emit-ilk '" + EmitILK +
+                         "' would overwrite the input '" + In + "'");
   }
   if (O0 && O2)
-    return Fail("-O0 and -O2 are exclusive");
+    return toolError("-O0 and -O2 are exclusive");
   const Target *Tgt = findTarget(TargetName);
   if (!Tgt)
-    return Fail("unknown target '" + TargetName +
-                "' (targets: " + listTargetNames() + ")");
+    return toolError("unknown target '" + TargetName +
+                     "' (targets: " + listTargetNames() + ")");
   CodeGenOptions EO;
   if (!parseTrigMode(Trig, EO))
-    return Fail("--trig must be 'libm' or 'batch', not '" + Trig + "'");
+    return toolError("--trig must be 'libm' or 'batch', not '" + Trig + "'");
   std::string NsErr;
   if (!Namespace.empty() && !parseNamespace(Namespace, EO, NsErr))
-    return Fail(NsErr);
+    return toolError(NsErr);
 
   SourceMgr SM;
   DiagEngine Diags(SM);
@@ -118,7 +116,7 @@ int ilk::compileMain(int Argc, char **Argv) {
   std::string Err;
   for (const std::string &A : Params)
     if (!addParamAssignment(A, Opts.Params, Err))
-      return Fail(Err);
+      return toolError(Err);
   if (!ParamFile.empty() && !loadParamFile(ParamFile, Opts.Params, SM, Diags))
     return 1;
   SymbolTable Syms;
@@ -145,17 +143,17 @@ int ilk::compileMain(int Argc, char **Argv) {
 
   PackageDirectory Dir(Out);
   if (!Dir.stage(Files, Err))
-    return Fail(Err);
+    return toolError(Err);
   for (const std::string &N : Dir.notes())
-    std::cerr << "ilkc: note: " << N << "\n";
+    toolNote(N);
   if (!Dir.install(Err))
-    return Fail(Err);
+    return toolError(Err);
   std::cout << "ilkc: wrote " << Files.size() << " files to " << Out << "\n";
   // Until commit() the previous package is kept aside; every failure from
   // here on puts it back.
   auto Abandon = [&](const std::string &Msg) {
     Dir.rollback();
-    return Fail(Msg + "; the previous contents of '" + Out + "' are kept");
+    return toolError(Msg + "; the previous contents of '" + Out + "' are kept");
   };
   if (Build) {
     if (RuntimeDir.empty())

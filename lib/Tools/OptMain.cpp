@@ -10,6 +10,7 @@
 #include "ilk/Passes/Pass.h"
 #include "ilk/Support/CommandLine.h"
 #include "ilk/Support/OutputFile.h"
+#include "ilk/Support/ToolMain.h"
 #include "ilk/Tools/Drivers.h"
 
 #include <iostream>
@@ -130,8 +131,7 @@ int ilk::optMain(int Argc, char **Argv) {
   std::string Err;
   auto File = SM.addFile(Input, Err);
   if (!File) {
-    std::cerr << "ilk-opt: error: " << Err << "\n";
-    return 1;
+    return toolError(Err);
   }
   PO.NativeFile = *File;
   std::unique_ptr<DiagVerifier> Verifier;
@@ -166,8 +166,7 @@ int ilk::optMain(int Argc, char **Argv) {
     if (Opt.O2)
       PM.add("O2");
     if (!Opt.Passes.empty() && !PM.addPipeline(Opt.Passes, Err)) {
-      std::cerr << "ilk-opt: error: " << Err << "\n";
-      return 1;
+      return toolError(Err);
     }
     if (failed(PM.run(*M, Diags)) || Diags.getNumErrors() != ErrorsBefore) {
       Failed = true;
@@ -190,8 +189,7 @@ int ilk::optMain(int Argc, char **Argv) {
   if (Failed)
     return 1;
   if (!writeOutputFile(Opt.Output, Out, Err)) {
-    std::cerr << "ilk-opt: error: " << Err << "\n";
-    return 1;
+    return toolError(Err);
   }
   return 0;
 }

@@ -15,6 +15,7 @@
 #include "ilk/Support/CommandLine.h"
 #include "ilk/Support/Format.h"
 #include "ilk/Support/OutputFile.h"
+#include "ilk/Support/ToolMain.h"
 #include "ilk/Tools/Drivers.h"
 
 #include <Eigen/Geometry>
@@ -285,8 +286,7 @@ static int compareDataset(const Module &M, const Function &F,
                           double MaxRot) {
   std::string Bytes, Err;
   if (!readFile(Path, Bytes, Err)) {
-    std::cerr << "ilk-run: error: " << Err << "\n";
-    return 1;
+    return toolError(Err);
   }
   if (F.Args.size() != 1 || !F.Args[0]->Ty.isJState()) {
     std::cerr << "ilk-run: error: --dataset needs a function of q only\n";
@@ -325,8 +325,7 @@ static int compareDataset(const Module &M, const Function &F,
     std::vector<RtValue> Out;
     Location L;
     if (!FE.run({Q}, Out, Err, L)) {
-      std::cerr << "ilk-run: error: " << Err << "\n";
-      return 1;
+      return toolError(Err);
     }
     size_t K = Dofs;
     bool EntryBad = false;
@@ -408,17 +407,13 @@ int ilk::runMain(int Argc, char **Argv) {
   if (int RC = P.parse(Argc, Argv, std::cout, std::cerr))
     return RC < 0 ? 0 : RC;
 
-  auto Fail = [](const std::string &Msg) {
-    std::cerr << "ilk-run: error: " << Msg << "\n";
-    return 1;
-  };
   std::string Input = Opt.Inputs.empty() ? "-" : Opt.Inputs[0];
   SourceMgr SM;
   DiagEngine Diags(SM);
   std::string Err;
   auto File = SM.addFile(Input, Err);
   if (!File)
-    return Fail(Err);
+    return toolError(Err);
   const std::string &Text = *SM.getText(*File);
   auto Chunks = Opt.Split
                     ? splitInputChunks(Text)
@@ -430,13 +425,13 @@ int ilk::runMain(int Argc, char **Argv) {
     auto Seed = parseInt(Opt.Seed);
     auto Tol = parseDouble(Opt.Tolerance);
     if (!Samples || *Samples <= 0 || *Samples > 100000000)
-      return Fail("--samples needs a count from 1 to 100000000, not '" +
-                  Opt.Samples + "'");
+      return toolError("--samples needs a count from 1 to 100000000, not '" +
+                       Opt.Samples + "'");
     if (!Seed)
-      return Fail("--seed needs an integer, not '" + Opt.Seed + "'");
+      return toolError("--seed needs an integer, not '" + Opt.Seed + "'");
     if (!Tol || *Tol < 0)
-      return Fail("--tolerance needs a number >= 0, not '" + Opt.Tolerance +
-                  "'");
+      return toolError("--tolerance needs a number >= 0, not '" +
+                       Opt.Tolerance + "'");
     bool Ok = true;
     for (auto [B, E] : Chunks) {
       auto Before = parseModule(SM, Diags, Syms, *File, B, E);
@@ -445,7 +440,7 @@ int ilk::runMain(int Argc, char **Argv) {
         return 1;
       PassManager PM;
       if (!PM.addPipeline(Opt.CheckPipeline, Err))
-        return Fail(Err);
+        return toolError(Err);
       if (failed(PM.run(*After, Diags)))
         return 1;
       Ok &= comparePipeline(*Before, *After, unsigned(*Samples),
@@ -455,7 +450,7 @@ int ilk::runMain(int Argc, char **Argv) {
   }
 
   if (Chunks.size() != 1)
-    return Fail("--split-input-file is only for --check-pipeline");
+    return toolError("--split-input-file is only for --check-pipeline");
   auto M = parseModule(SM, Diags, Syms, *File);
   if (!M || failed(verifyModule(*M, Diags)))
     return 1;
@@ -463,15 +458,15 @@ int ilk::runMain(int Argc, char **Argv) {
   if (Opt.O2)
     PM.add("O2");
   if (!Opt.Passes.empty() && !PM.addPipeline(Opt.Passes, Err))
-    return Fail(Err);
+    return toolError(Err);
   if (failed(PM.run(*M, Diags)))
     return 1;
 
   const Function *F = nullptr;
   if (Opt.Function.empty()) {
     if (M->Functions.size() != 1)
-      return Fail("the module has " + std::to_string(M->Functions.size()) +
-                  " functions; choose one with --function");
+      return toolError("the module has " + std::to_string(M->Functions.size()) +
+                       " functions; choose one with --function");
     F = M->Functions[0].get();
   } else {
     F = M->findFunction(Syms.lookup(Opt.Function));
@@ -483,15 +478,15 @@ int ilk::runMain(int Argc, char **Argv) {
       std::string Near = closestMatch(Opt.Function, Names);
       if (!Near.empty())
         Msg += "; did you mean '" + Near + "'?";
-      return Fail(Msg);
+      return toolError(Msg);
     }
   }
 
   if (!Opt.Dataset.empty()) {
     auto MP = parseDouble(Opt.MaxPosError), MR = parseDouble(Opt.MaxRotError);
     if (!MP || !MR || *MP < 0 || *MR < 0)
-      return Fail("--max-position-error and --max-orientation-error need "
-                  "numbers >= 0");
+      return toolError("--max-position-error and --max-orientation-error need "
+                       "numbers >= 0");
     return compareDataset(*M, *F, Opt.Dataset, *MP, *MR);
   }
 
@@ -505,7 +500,7 @@ int ilk::runMain(int Argc, char **Argv) {
   for (const std::string &A : Opt.Args) {
     size_t Eq = A.find('=');
     if (Eq == std::string::npos)
-      return Fail("--arg needs name=values, not '" + A + "'");
+      return toolError("--arg needs name=values, not '" + A + "'");
     Given[A.substr(0, Eq)] = A.substr(Eq + 1);
   }
   std::vector<RtValue> In;
@@ -514,19 +509,20 @@ int ilk::runMain(int Argc, char **Argv) {
     auto It = Given.find(Name);
     if (It == Given.end()) {
       bool Std = Name == "q" || Name == "qd" || Name == "qdd";
-      return Fail("function @" + M->str(F->Name) + " needs argument %" + Name +
-                  " (" + typeToString(A->Ty, Syms) + "); pass it with " +
-                  (Std ? "--" + Name : "--arg " + Name + "=..."));
+      return toolError("function @" + M->str(F->Name) + " needs argument %" +
+                       Name + " (" + typeToString(A->Ty, Syms) +
+                       "); pass it with " +
+                       (Std ? "--" + Name : "--arg " + Name + "=..."));
     }
     RtValue V;
     if (!parseValues(It->second, A->Ty, V, Err))
-      return Fail("argument %" + Name + " " + Err);
+      return toolError("argument %" + Name + " " + Err);
     In.push_back(V);
     Given.erase(It);
   }
   if (!Given.empty())
-    return Fail("function @" + M->str(F->Name) + " has no argument %" +
-                Given.begin()->first);
+    return toolError("function @" + M->str(F->Name) + " has no argument %" +
+                     Given.begin()->first);
   Evaluator E(*M);
   std::vector<RtValue> Out;
   Location L;

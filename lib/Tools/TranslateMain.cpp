@@ -25,6 +25,7 @@
 #include "ilk/Support/CommandLine.h"
 #include "ilk/Support/OutputFile.h"
 #include "ilk/Support/PackageDirectory.h"
+#include "ilk/Support/ToolMain.h"
 #include "ilk/Tools/Drivers.h"
 
 #include <iostream>
@@ -52,12 +53,8 @@ static bool endsWith(const std::string &S, const std::string &Suffix) {
 /// --emit-urdf, --emit-kindsl, --emit-dot: a robot model (KinDSL, or URDF
 /// by extension) to text; --emit-dot of an .ilk module draws a function.
 static int emitModel(const Options &O) {
-  auto Fail = [](const std::string &Msg) {
-    std::cerr << "ilk-translate: error: " << Msg << "\n";
-    return 1;
-  };
   if (O.Positional.empty())
-    return Fail("no input model given (see --help)");
+    return toolError("no input model given (see --help)");
   std::string In = O.Positional[0];
   SourceMgr SM;
   DiagEngine Diags(SM);
@@ -65,7 +62,7 @@ static int emitModel(const Options &O) {
   if (O.EmitDot && endsWith(In, ".ilk")) {
     auto File = SM.addFile(In, Err);
     if (!File)
-      return Fail(Err);
+      return toolError(Err);
     SymbolTable Syms;
     auto M = parseModule(SM, Diags, Syms, *File);
     if (!M || failed(verifyModule(*M, Diags)))
@@ -77,8 +74,8 @@ static int emitModel(const Options &O) {
         break;
       }
     if (!F)
-      return Fail(O.Function.empty() ? "the module has no function"
-                                     : "no function '" + O.Function + "'");
+      return toolError(O.Function.empty() ? "the module has no function"
+                                          : "no function '" + O.Function + "'");
     Text = writeFunctionDot(*M, *F);
   } else {
     ImportOptions Opts;
@@ -86,7 +83,7 @@ static int emitModel(const Options &O) {
     Opts.JointLimitsPath = O.JointLimits;
     for (const std::string &A : O.Params)
       if (!addParamAssignment(A, Opts.Params, Err))
-        return Fail(Err);
+        return toolError(Err);
     if (!O.ParamFile.empty() &&
         !loadParamFile(O.ParamFile, Opts.Params, SM, Diags))
       return 1;
@@ -101,17 +98,14 @@ static int emitModel(const Options &O) {
       return 1;
   }
   if (!writeOutputFile(O.Output.empty() ? "-" : O.Output, Text, Err))
-    return Fail(Err);
+    return toolError(Err);
   return 0;
 }
 
 /// --emit-<target>: ILK module -> package directory.
 static int emitPackage(const Options &O) {
-  if (O.Output.empty() || O.Output == "-") {
-    std::cerr << "ilk-translate: error: " << O.EmitFlag
-              << " writes a directory: give -o DIR\n";
-    return 1;
-  }
+  if (O.Output.empty() || O.Output == "-")
+    return toolError(O.EmitFlag + " writes a directory: give -o DIR");
   SourceMgr SM;
   DiagEngine Diags(SM);
   std::string Err;
@@ -124,8 +118,7 @@ static int emitPackage(const Options &O) {
   }
   auto File = SM.addFile(In, Err);
   if (!File) {
-    std::cerr << "ilk-translate: error: " << Err << "\n";
-    return 1;
+    return toolError(Err);
   }
   SymbolTable Syms;
   auto M = parseModule(SM, Diags, Syms, *File);
@@ -139,8 +132,7 @@ static int emitPackage(const Options &O) {
     return 1;
   }
   if (!O.Namespace.empty() && !parseNamespace(O.Namespace, EO, Err)) {
-    std::cerr << "ilk-translate: error: " << Err << "\n";
-    return 1;
+    return toolError(Err);
   }
   EO.Origin = SM.getFileName(*File);
   if (failed(O.Emit->Emit(*M, Diags, EO, Files, nullptr)))
@@ -148,10 +140,9 @@ static int emitPackage(const Options &O) {
   std::vector<std::string> Notes;
   bool Written = writePackageDirectory(O.Output, Files, Err, &Notes);
   for (const std::string &N : Notes)
-    std::cerr << "ilk-translate: note: " << N << "\n";
+    toolNote(N);
   if (!Written) {
-    std::cerr << "ilk-translate: error: " << Err << "\n";
-    return 1;
+    return toolError(Err);
   }
   return 0;
 }
@@ -212,10 +203,6 @@ int ilk::translateMain(int Argc, char **Argv) {
             "Check diagnostics against expected-* comments in the inputs");
   if (int RC = P.parse(Argc, Argv, std::cout, std::cerr))
     return RC < 0 ? 0 : RC;
-  auto Fail = [](const std::string &Msg) {
-    std::cerr << "ilk-translate: error: " << Msg << "\n";
-    return 1;
-  };
   unsigned Translations = O.ImportKinDSL + O.ImportURDF + O.EmitURDF +
                           O.EmitKinDSL + O.EmitDot + !O.Target.empty();
   for (size_t I = 0; I < Targets.size(); ++I)
@@ -228,19 +215,19 @@ int ilk::translateMain(int Argc, char **Argv) {
     O.Emit = findTarget(O.Target);
     O.EmitFlag = "--target " + O.Target;
     if (!O.Emit)
-      return Fail("unknown target '" + O.Target +
-                  "' (targets: " + listTargetNames() + ")");
+      return toolError("unknown target '" + O.Target +
+                       "' (targets: " + listTargetNames() + ")");
   }
   if (Translations != 1)
-    return Fail("choose one translation: --import-kindsl, --import-urdf, "
-                "--emit-<target> or --target <name>, --emit-urdf, "
-                "--emit-kindsl or --emit-dot (see --help)");
+    return toolError("choose one translation: --import-kindsl, --import-urdf, "
+                     "--emit-<target> or --target <name>, --emit-urdf, "
+                     "--emit-kindsl or --emit-dot (see --help)");
   if (O.Emit)
     return emitPackage(O);
   if (O.EmitURDF || O.EmitKinDSL || O.EmitDot)
     return emitModel(O);
   if (O.Positional.empty())
-    return Fail(
+    return toolError(
         std::string(O.ImportURDF ? "--import-urdf" : "--import-kindsl") +
         " needs a model file");
   std::string ModelPath = O.Positional[0];
@@ -255,17 +242,17 @@ int ilk::translateMain(int Argc, char **Argv) {
   std::string Err;
   for (const std::string &A : O.Params)
     if (!addParamAssignment(A, Params, Err))
-      return Fail(Err);
+      return toolError(Err);
   if (!O.ParamFile.empty() && !loadParamFile(O.ParamFile, Params, SM, Diags))
     return 1;
   auto ModelFile = SM.addFile(ModelPath, Err);
   if (!ModelFile)
-    return Fail(Err);
+    return toolError(Err);
   std::optional<uint32_t> QueryFile;
   if (!O.Query.empty()) {
     QueryFile = SM.addFile(O.Query, Err);
     if (!QueryFile)
-      return Fail(Err);
+      return toolError(Err);
   }
   auto Whole = [&](uint32_t F) {
     return std::vector<std::pair<size_t, size_t>>{{0, SM.getText(F)->size()}};
@@ -287,7 +274,7 @@ int ilk::translateMain(int Argc, char **Argv) {
     return Model;
   };
   if (O.ImportURDF && !Params.Values.empty())
-    return Fail("URDF models have no parameters (--param, --params)");
+    return toolError("URDF models have no parameters (--param, --params)");
   if (QueryFile) {
     SharedModel = ParseModel(0, std::string::npos);
     if (!SharedModel)
@@ -322,6 +309,6 @@ int ilk::translateMain(int Argc, char **Argv) {
   if (Failed)
     return 1;
   if (!writeOutputFile(Output, Out, Err))
-    return Fail(Err);
+    return toolError(Err);
   return 0;
 }

@@ -9,10 +9,17 @@
 #ifndef ILK_SUPPORT_TOOLMAIN_H
 #define ILK_SUPPORT_TOOLMAIN_H
 
+#include <string>
+
 namespace ilk {
 
 int runTool(const char *Name, int Argc, char **Argv,
             int (*Main)(int Argc, char **Argv));
+
+/// Prints "<tool>: error: <Msg>" (or note) to stderr, the tool being the
+/// one runTool runs; toolError returns 1, the exit code of a failed tool.
+int toolError(const std::string &Msg);
+void toolNote(const std::string &Msg);
 
 } // namespace ilk
 
