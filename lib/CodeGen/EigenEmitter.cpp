@@ -184,12 +184,11 @@ class FunctionEmitter {
 public:
   FunctionEmitter(const EigenModel &E, const EigenModel::Solver &S,
                   std::ostream &OS, bool GivenTrig)
-      : E(E), M(E.M), S(S), F(*S.F), OS(OS), GivenTrig(GivenTrig),
-        B(E.Plan, S,
-          GivenTrig ? TrigStrategy::Given
-          : E.Opts.TrigMode == CodeGenOptions::Trig::Batch
-              ? TrigStrategy::Batch
-              : TrigStrategy::Libm) {}
+      : E(E), M(E.M), S(S), F(*S.F), OS(OS),
+        B(S, GivenTrig ? TrigStrategy::Given
+             : E.Opts.TrigMode == CodeGenOptions::Trig::Batch
+                 ? TrigStrategy::Batch
+                 : TrigStrategy::Libm) {}
   void run();
 
 private:
@@ -224,7 +223,6 @@ private:
   const EigenModel::Solver &S;
   const Function &F;
   std::ostream &OS;
-  bool GivenTrig;
   BodyPlan B;
   PtrMap<Value, std::string> Names;
   std::string TrigX, TrigS, TrigC; ///< names of the batch's arrays
@@ -303,7 +301,7 @@ void FunctionEmitter::run() {
       continue;
     const Value *V = &O->Result;
     const int *D = B.DirectOut.lookup(V);
-    if (GivenTrig && (O->Kind == OpKind::Sin || O->Kind == OpKind::Cos))
+    if (B.Trig == TrigStrategy::Given && B.isPrecomputedTrig(*O))
       Names[V] = std::string(O->Kind == OpKind::Sin ? "sin_q(" : "cos_q(") +
                  std::to_string(O->Operands[0]->Def->getIndex()) + ")";
     else if (D)
@@ -325,7 +323,7 @@ void FunctionEmitter::run() {
                             std::to_string(*Slot) + "]";
   }
 
-  OS << E.signature(S, GivenTrig, &B) << " {\n";
+  OS << E.signature(S, B.Trig == TrigStrategy::Given, &B) << " {\n";
   for (const Statement &St : B.Statements)
     switch (St.K) {
     case Statement::Compute:

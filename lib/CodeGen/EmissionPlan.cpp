@@ -183,8 +183,7 @@ bool ModulePlan::matchIKForm(const Function &F, IKForm &Out) const {
 // BodyPlan
 //===----------------------------------------------------------------------===//
 
-BodyPlan::BodyPlan(const ModulePlan &P, const SolverPlan &S, TrigStrategy Trig)
-    : S(S), Trig(Trig) {
+BodyPlan::BodyPlan(const SolverPlan &S, TrigStrategy Trig) : S(S), Trig(Trig) {
   const Function &F = *S.F;
   const bool Given = Trig == TrigStrategy::Given;
   ILK_ASSERT(!Given || S.TrigGiven, "precomputed trig for a solver without");
@@ -227,7 +226,6 @@ BodyPlan::BodyPlan(const ModulePlan &P, const SolverPlan &S, TrigStrategy Trig)
     if (Live.count(O.get()) && O->Kind == OpKind::Const &&
         O->getType().isPose() && !DirectOut.count(&O->Result))
       ReadsConstants = true;
-  (void)P;
 
   // The batch: arguments of sin/cos that depend on no other sin/cos are
   // computed first and evaluated together.

@@ -119,7 +119,7 @@ struct Statement {
 
 /// The plan of one function body for one trig strategy.
 struct BodyPlan {
-  BodyPlan(const ModulePlan &P, const SolverPlan &S, TrigStrategy Trig);
+  BodyPlan(const SolverPlan &S, TrigStrategy Trig);
 
   const SolverPlan &S;
   TrigStrategy Trig;
