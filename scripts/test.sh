@@ -30,5 +30,8 @@ scripts/check-format.sh
 # against KDL, the benchmarks' agreement checks and the package builds in the
 # plain build; the unit and runtime tests under the sanitizers.
 run_suite build/test -DILK_BUILD_BENCH=ON -DILK_BUILD_UNIT_TESTS=OFF
-run_suite build/asan -DILK_SANITIZE=ON
+# The sanitizer build uses clang: it compiles the instrumented Eigen code in
+# half the time GCC takes, and a second compiler's warnings (-Werror) come
+# for free.
+run_suite build/asan -DILK_SANITIZE=ON -DCMAKE_CXX_COMPILER=clang++-14
 echo "== all tests passed in $(( $(date +%s) - start )) s"

@@ -119,16 +119,22 @@ TEST(Runtime, LeastSquaresMatchThePseudoInverse) {
     Matrix<6, 7> A;
     for (int K = 0; K < A.size(); ++K)
       A(K) = G.uniform(-1, 1);
-    if (I % 2) // rank deficient
+    if (I % 2) // dependent columns
       A.col(6) = A.col(0) + A.col(1);
     Matrix<6, 1> B;
     for (int K = 0; K < 6; ++K)
       B(K) = G.uniform(-1, 1);
     Matrix<7, 1> X;
     least_squares(A, B, X);
-    Eigen::MatrixXd Pinv =
-        Eigen::MatrixXd(A).completeOrthogonalDecomposition().pseudoInverse();
-    EXPECT_LT((X - Pinv * B).norm(), 1e-9);
+    // A has full row rank: the minimum-norm solution is Q R^-T b from the
+    // QR factorization A^T = Q R (fixed size: a dynamic-size decomposition
+    // here cost a minute of sanitizer compile time).
+    Eigen::HouseholderQR<Matrix<7, 6>> QR(A.transpose());
+    Matrix<6, 6> R = QR.matrixQR().topRows<6>().triangularView<Eigen::Upper>();
+    Matrix<7, 1> Y = Matrix<7, 1>::Zero();
+    Y.head<6>() = R.transpose().triangularView<Eigen::Lower>().solve(B);
+    Matrix<7, 1> Want = QR.householderQ() * Y;
+    EXPECT_LT((X - Want).norm(), 1e-9);
     // Damped: the normal equations (A^T A + l^2 I) x = A^T b.
     double L = 0.1;
     damped_least_squares(A, B, L, X);
@@ -222,6 +228,26 @@ TEST(Runtime, SinCosBatchIsAccurate) {
   for (int K = 1; K < 4; ++K) {
     EXPECT_LE(ulps(S[K], std::sin(X[K])), 1.0) << X[K];
     EXPECT_LE(ulps(C[K], std::cos(X[K])), 1.0) << X[K];
+  }
+  // Sizes that are not a multiple of the four lanes: the padded last group
+  // gives the same results as a full one.
+  for (int I = 0; I < 1000; ++I) {
+    double X7[7], S7[7], C7[7], X4[4], S4[4], C4[4];
+    for (double &V : X7)
+      V = G.uniform(-100, 100);
+    sincos_batch(X7, S7, C7);
+    for (int K = 0; K < 3; ++K)
+      X4[K] = X7[4 + K];
+    X4[3] = 0.5;
+    sincos_batch(X4, S4, C4);
+    for (int K = 0; K < 7; ++K) {
+      EXPECT_LE(ulps(S7[K], std::sin(X7[K])), 1.0) << X7[K];
+      EXPECT_LE(ulps(C7[K], std::cos(X7[K])), 1.0) << X7[K];
+    }
+    for (int K = 0; K < 3; ++K) {
+      EXPECT_EQ(S7[4 + K], S4[K]);
+      EXPECT_EQ(C7[4 + K], C4[K]);
+    }
   }
   // Large and non-finite angles fall back to libm.
   double Y[2] = {1e9, NAN}, Sy[2], Cy[2];
