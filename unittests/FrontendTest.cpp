@@ -103,11 +103,9 @@ void checkModel(const std::string &Path, const std::vector<Triple> &Ts,
     const Function &F = *L->M->Functions[FI];
     auto Eval = [&](const Eigen::VectorXd &Q, const Eigen::VectorXd &Qd,
                     const Eigen::VectorXd &Qdd) {
-      std::vector<RtValue> Out;
-      std::string Err;
-      Location Lc;
-      EXPECT_TRUE(E.evalFunction(F, {Q, Qd, Qdd}, Out, Err, Lc)) << Err;
-      return Out;
+      std::vector<RtValue> Args{Q, Qd, Qdd};
+      Args.resize(F.Args.size()); // functions take q [, qd [, qdd]]
+      return E.evalFunction(F, Args);
     };
     double Worst = 0;
     for (int S = 0; S < 100; ++S) {

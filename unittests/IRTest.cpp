@@ -11,6 +11,7 @@
 #include "ilk/IR/Verifier.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -154,8 +155,7 @@ TEST(Semantics, JointPoseMatchesAngleAxis) {
     if (O->Kind != OpKind::PoseJoint)
       continue;
     RtValue R;
-    std::string Err;
-    ASSERT_TRUE(E.evalOp(*O, In, R, Err)) << Err;
+    E.evalOp(*O, In, R);
     const Joint &J = K.T->M->Joints[K.T->M->findJoint(O->Sym)];
     Vector3d A(J.Axis[0], J.Axis[1], J.Axis[2]);
     double Qj = J.Scale * Q(J.Coord) + J.Offset;
@@ -319,7 +319,7 @@ TEST(Ops, EveryMnemonicIsDocumentedAndRoundTripped) {
     return false;
   };
   unsigned N = 0;
-#define ILK_OP(Enum, Mnemonic, Signature, Props)                               \
+#define ILK_OP(Enum, Mnemonic, Signature, Operands, Result, Props)             \
   ++N;                                                                         \
   EXPECT_TRUE(InText(LangRef, Mnemonic))                                       \
       << "'" << Mnemonic << "' is not described in docs/LangRef.md";           \
@@ -327,4 +327,24 @@ TEST(Ops, EveryMnemonicIsDocumentedAndRoundTripped) {
       << "'" << Mnemonic << "' has no case in test/lit/IR/roundtrip.ilk";
 #include "ilk/IR/Ops.def"
   EXPECT_GT(N, 30u);
+}
+
+// The typing columns of Ops.def agree with the signature: one kind letter per
+// value operand ('v'), one for all of them when variadic ('V'), and only
+// letters the verifier knows.
+TEST(Ops, TypingColumnsMatchTheSignature) {
+  for (unsigned K = 0; K < getNumOpKinds(); ++K) {
+    const OpInfo &Info = getOpInfo(OpKind(K));
+    std::string Sig = Info.Signature, Ops = Info.Operands;
+    size_t Values = std::count(Sig.begin(), Sig.end(), 'v');
+    bool Variadic = Sig.find('V') != std::string::npos;
+    EXPECT_EQ(Ops.size(), Variadic ? 1 : Values) << Info.Mnemonic;
+    for (char L : Ops)
+      EXPECT_TRUE(getKindOfLetter(L) || (L == '.' && Variadic))
+          << Info.Mnemonic << ": operand letter '" << L << "'";
+    bool Terminator = Info.Props & OpProp::Terminator;
+    EXPECT_TRUE(getKindOfLetter(Info.Result) ||
+                Info.Result == (Terminator ? '-' : '.'))
+        << Info.Mnemonic << ": result letter '" << Info.Result << "'";
+  }
 }

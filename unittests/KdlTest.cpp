@@ -69,9 +69,7 @@ void compareWithKdl(const std::string &Path, const std::string &Base,
     Eigen::VectorXd Qv(N);
     for (unsigned I = 0; I < N; ++I)
       Qv(I) = U(G);
-    std::vector<RtValue> Out;
-    Location L;
-    ASSERT_TRUE(E.evalFunction(*M->Functions[0], {Qv}, Out, Err, L)) << Err;
+    std::vector<RtValue> Out = E.evalFunction(*M->Functions[0], {Qv});
     KDL::JntArray Kq;
     K.toKdl(Qv, Kq);
     KDL::Frame F;

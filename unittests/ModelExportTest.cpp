@@ -72,9 +72,7 @@ poses(Ctx &C, const RobotModel &M, const std::vector<std::string> &Frames,
   FunctionEvaluator FE(E, *Mod->Functions[0]);
   for (const Eigen::VectorXd &Qv : Qs) {
     std::vector<RtValue> Res;
-    std::string Err;
-    Location L;
-    EXPECT_TRUE(FE.run({Qv}, Res, Err, L)) << Err;
+    FE.run({Qv}, Res);
     Out.push_back(Res);
   }
   return Out;

@@ -32,13 +32,10 @@ std::string ilk::printIR(TestModule &T) {
 
 std::vector<RtValue> ilk::evaluate(const Module &M, const Function &F,
                                    const std::vector<RtValue> &Args) {
-  Evaluator E(M);
-  std::vector<RtValue> Out;
-  std::string Err;
-  Location L;
-  if (!E.evalFunction(F, Args, Out, Err, L))
-    Out.clear();
-  return Out;
+  // Callers pass q, qd, qdd to functions of q or of q and qd too.
+  std::vector<RtValue> Used(
+      Args.begin(), Args.begin() + std::min(Args.size(), F.Args.size()));
+  return Evaluator(M).evalFunction(F, Used);
 }
 
 static double uni(std::mt19937_64 &G, double Lo, double Hi) {

@@ -61,14 +61,8 @@ ModulePlan::ModulePlan(const Module &M) : M(M), G(M), Dofs(M.getNumDofs()) {
       }
       S.HasIKPos |= isPositionIK(O->Kind);
       S.HasIKVel |= isIKOp(O->Kind) && !isPositionIK(O->Kind);
-      if (isIKOp(O->Kind)) {
-        IKInfo Info;
-        std::string Err;
-        bool Ok = getIKInfo(M, G, *O, &F, Info, Err);
-        ILK_ASSERT(Ok, "ik op of a verified module without a valid forward "
-                       "function");
-        IK[O.get()] = std::move(Info);
-      }
+      if (isIKOp(O->Kind))
+        IK[O.get()] = getVerifiedIKInfo(M, G, *O);
       if (O->Kind == OpKind::Const && O->getType().isPose()) {
         const Type &T = O->getType();
         unsigned Found = unsigned(Constants.size());

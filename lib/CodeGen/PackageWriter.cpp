@@ -12,6 +12,7 @@
 #include "ilk/IR/Evaluator.h"
 #include "ilk/IR/IK.h"
 #include "ilk/Support/CommandLine.h"
+#include "ilk/Support/ErrorHandling.h"
 #include "ilk/Support/Escape.h"
 #include "ilk/Support/Format.h"
 
@@ -196,76 +197,8 @@ std::string PackageWriter::robotDefs() {
 }
 
 std::string PackageWriter::cmake() {
-  std::ostringstream OS;
   const std::string &P = Pkg;
-  OS << banner("#") << "cmake_minimum_required(VERSION 3.16)\nproject(" << P
-     << " VERSION 1.0.0 LANGUAGES CXX)\n\n"
-     << "option(" << P << "_BUILD_TESTS \"Build the generated tests\" OFF)\n"
-     << "if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)\n"
-     << "  set(CMAKE_BUILD_TYPE Release CACHE STRING \"Build type\" FORCE)\n"
-     << "endif()\n\n"
-     << "set(" << P << "_FP_FLAGS\n"
-     << "  "
-        "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang,IntelLLVM>:-ffp-contract=off>"
-        ")\n\n"
-     << "find_package(Eigen3 3.3 REQUIRED NO_MODULE)\n"
-     << "find_package(ilk-runtime REQUIRED)\ninclude(GNUInstallDirs)\n\n"
-     << "# The solvers are compiled once, position-independent, for both\n"
-     << "# libraries. No fused multiply-add contraction: -mfma or -march "
-        "builds\n"
-     << "# give the same bits as baseline ones (IK restarts would amplify the\n"
-     << "# difference).\n"
-     << "add_library(" << P << "_objects OBJECT " << E.Robot << ".cpp)\n"
-     << "target_include_directories(" << P << "_objects PRIVATE\n"
-     << "  ${CMAKE_CURRENT_SOURCE_DIR})\n"
-     << "target_link_libraries(" << P
-     << "_objects PRIVATE Eigen3::Eigen ilk::runtime)\n"
-     << "target_compile_features(" << P << "_objects PRIVATE cxx_std_14)\n"
-     << "target_compile_definitions(" << P << "_objects PRIVATE\n"
-     << "  $<$<CONFIG:Release>:EIGEN_NO_DEBUG>)\n"
-     << "target_compile_options(" << P << "_objects PRIVATE ${" << P
-     << "_FP_FLAGS})\n"
-     << "set_target_properties(" << P
-     << "_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)\n"
-     << "add_library(" << P << " SHARED $<TARGET_OBJECTS:" << P
-     << "_objects>)\n"
-     << "add_library(" << P << "_static STATIC $<TARGET_OBJECTS:" << P
-     << "_objects>)\n"
-     << "foreach(lib " << P << " " << P << "_static)\n"
-     << "  target_include_directories(${lib} PUBLIC\n"
-     << "    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>\n"
-     << "    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>\n"
-     << "    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/" << P << ">)\n"
-     << "  target_link_libraries(${lib} PUBLIC Eigen3::Eigen ilk::runtime)\n"
-     << "  target_compile_features(${lib} PUBLIC cxx_std_14)\n"
-     << "endforeach()\n\n"
-     << "install(TARGETS " << P << " " << P << "_static EXPORT " << P
-     << "Targets\n  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}\n"
-     << "  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})\n"
-     << "install(FILES " << E.Robot << ".h robot-defs.h metadata.yml\n"
-     << "  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/" << P << ")\n"
-     << "install(EXPORT " << P << "Targets NAMESPACE " << P << "::\n"
-     << "  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/" << P << ")\n"
-     << "# The build tree is a package too: -D" << P << "_DIR=<build dir>.\n"
-     << "export(EXPORT " << P << "Targets NAMESPACE " << P << "::\n"
-     << "  FILE ${CMAKE_CURRENT_BINARY_DIR}/" << P << "Targets.cmake)\n"
-     << "include(CMakePackageConfigHelpers)\n"
-     << "configure_package_config_file(" << P << "Config.cmake.in\n"
-     << "  ${CMAKE_CURRENT_BINARY_DIR}/" << P << "Config.cmake\n"
-     << "  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/" << P << ")\n"
-     << "write_basic_package_version_file(\n"
-     << "  ${CMAKE_CURRENT_BINARY_DIR}/" << P << "ConfigVersion.cmake\n"
-     << "  VERSION 1.0.0 COMPATIBILITY SameMajorVersion)\n"
-     << "install(FILES ${CMAKE_CURRENT_BINARY_DIR}/" << P << "Config.cmake\n"
-     << "              ${CMAKE_CURRENT_BINARY_DIR}/" << P
-     << "ConfigVersion.cmake\n"
-     << "  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/" << P << ")\n";
-  OS << "\nif(" << P << "_BUILD_TESTS)\n  enable_testing()\n"
-     << "  function(" << P << "_test name)\n"
-     << "    add_executable(${name} test/${name}.cpp)\n"
-     << "    target_link_libraries(${name} PRIVATE " << P << "_static)\n"
-     << "    target_compile_options(${name} PRIVATE ${" << P << "_FP_FLAGS})\n"
-     << "  endfunction()\n";
+  std::ostringstream OS;
   bool Any = false;
   for (const auto &S : E.Solvers) {
     if (E.Dofs && S.HasIKForm) {
@@ -290,20 +223,12 @@ std::string PackageWriter::cmake() {
          << "-reference.txt --text --tolerance 1e-12)\n";
   }
   if (Any)
-    OS << "  # The solvers compiled with Eigen's allocation checks on.\n"
-       << "  add_executable(noalloc test/noalloc.cpp " << E.Robot << ".cpp)\n"
-       << "  target_include_directories(noalloc PRIVATE "
-          "${CMAKE_CURRENT_SOURCE_DIR})\n"
-       << "  target_link_libraries(noalloc PRIVATE Eigen3::Eigen "
-          "ilk::runtime)\n"
-       << "  target_compile_definitions(noalloc PRIVATE "
-          "EIGEN_RUNTIME_NO_MALLOC)\n"
-       << "  target_compile_options(noalloc PRIVATE ${" << P << "_FP_FLAGS})\n"
-       << "  target_compile_options(noalloc PRIVATE -UNDEBUG "
-          "-UEIGEN_NO_DEBUG)\n"
-       << "  add_test(NAME noalloc COMMAND noalloc)\n";
-  OS << "endif()\n";
-  return OS.str();
+    OS << renderTemplate("eigen/noalloc.cmake",
+                         {{"PACKAGE", P}, {"ROBOT", E.Robot}});
+  return renderTemplate("eigen/CMakeLists.txt", {{"BANNER", banner("#")},
+                                                 {"PACKAGE", P},
+                                                 {"ROBOT", E.Robot},
+                                                 {"TESTS", OS.str()}});
 }
 
 static const char *metatype(const std::string &ArgName, const Type &T) {
@@ -326,7 +251,7 @@ static const char *metatype(const std::string &ArgName, const Type &T) {
   case TypeKind::F64:
     return "scalar";
   }
-  return "scalar";
+  ilk_unreachable("covered type kinds");
 }
 
 std::string PackageWriter::metadata() {
@@ -496,29 +421,6 @@ std::string PackageWriter::timingTest(const EigenModel::Solver &S) {
 
 std::string PackageWriter::noallocTest() {
   std::ostringstream OS;
-  OS << banner()
-     << "// Calls every solver with heap allocation forbidden: Eigen's own\n"
-     << "// check (EIGEN_RUNTIME_NO_MALLOC) aborts on any Eigen allocation, "
-        "and\n"
-     << "// operator new counts every other one.\n"
-     << "#include \"" << E.Robot
-     << ".h\"\n\n#include <ilk/runtime/test-utils.h>\n\n"
-     << "#include <cstdio>\n#include <cstdlib>\n#include <new>\n\n"
-     << "static unsigned long Allocations = 0;\nstatic bool Counting = "
-        "false;\n\n"
-     << "void *operator new(std::size_t N) {\n  if (Counting)\n    "
-        "++Allocations;\n"
-     << "  void *P = std::malloc(N ? N : 1);\n  if (!P)\n    std::abort();\n  "
-        "return P;\n}\n"
-     << "void *operator new[](std::size_t N) { return operator new(N); }\n"
-     << "void operator delete(void *P) noexcept { std::free(P); }\n"
-     << "void operator delete[](void *P) noexcept { std::free(P); }\n"
-     << "void operator delete(void *P, std::size_t) noexcept { std::free(P); "
-        "}\n"
-     << "void operator delete[](void *P, std::size_t) noexcept { std::free(P); "
-        "}\n\n"
-     << "using namespace " << E.Robot << ";\n\nint main() {\n"
-     << "  const mc_config mc;\n  ilk::Rng G(7);\n  unsigned long Calls = 0;\n";
   for (const auto &S : E.Solvers) {
     if (S.HasIKForm) {
       const IKForm &F = S.Form;
@@ -558,12 +460,9 @@ std::string PackageWriter::noallocTest() {
        << "    Counting = false;\n    "
           "Eigen::internal::set_is_malloc_allowed(true);\n  }\n";
   }
-  OS << "  if (Allocations) {\n    std::fprintf(stderr, \"%lu heap allocations "
-        "in "
-        "%lu solver calls\\n\", Allocations, Calls);\n    return 1;\n  }\n"
-     << "  std::printf(\"no heap allocation in %lu solver calls\\n\", Calls);\n"
-     << "  return 0;\n}\n";
-  return OS.str();
+  return renderTemplate(
+      "eigen/noalloc.cpp",
+      {{"BANNER", banner()}, {"ROBOT", E.Robot}, {"CALLS", OS.str()}});
 }
 
 std::string PackageWriter::reference(const EigenModel::Solver &S) {
@@ -587,10 +486,7 @@ std::string PackageWriter::reference(const EigenModel::Solver &S) {
     for (size_t I = 1; I < F.Args.size(); ++I)
       In.push_back(RtValue::Zero(E.Dofs, 1));
     std::vector<RtValue> Out;
-    std::string Err;
-    Location L;
-    if (!FE.run(In, Out, Err, L))
-      return "";
+    FE.run(In, Out);
     std::string Line;
     for (unsigned I = 0; I < E.Dofs; ++I)
       Line += formatNumber(Q(I)) + " ";
@@ -666,7 +562,6 @@ std::string PackageWriter::ikTest(const EigenModel::Solver &S,
   const size_t K = F.Info.Coords.size();
   std::vector<double> Lo, Hi;
   getCoordLimits(M, F.Info.Coords, Lo, Hi);
-  std::ostringstream OS;
   std::string Coords, LoS, HiS, Bounded;
   for (size_t C = 0; C < K; ++C) {
     Bounded +=
@@ -690,121 +585,42 @@ std::string PackageWriter::ikTest(const EigenModel::Solver &S,
     C << Ind << "}\n";
     return C.str();
   };
-  OS << banner() << "// IK-FK consistency of " << S.Name << ": "
-     << (Pos ? "random reachable targets (the FK of random configurations "
-               "within\n// the joint limits), each solved from the middle of "
-               "the ranges; every\n// solution must lie within the limits, "
-               "reproduce itself bit for bit, and\n// (when converged) its FK "
-               "must match the target within the tolerances.\n// At least 98 % "
-               "of the targets must converge.\n"
-             : "random configurations within the joint limits and random\n"
-               "// velocities; the joint velocities must solve the normal "
-               "equations of the\n// requested rows of the Jacobian, away "
-               "from singularities.\n")
-     << "#include \"" << E.Robot
-     << ".h\"\n\n#include <ilk/runtime/test-utils.h>\n\n"
-     << "#include <Eigen/SVD>\n#include <cstdio>\n\nusing namespace " << E.Robot
-     << ";\n\n"
-     << "int main() {\n  const mc_config mc;\n  ilk::Rng G(2027);\n"
-     << "  const int coords[" << K << "] = {" << Coords << "};\n"
-     << "  const double lo[" << K << "] = {" << LoS << "};\n"
-     << "  const double hi[" << K << "] = {" << HiS << "};\n"
-     << (Pos ? "  const bool bounded[" + std::to_string(K) + "] = {" + Bounded +
-                   "};\n"
-             : "")
-     << "  const int Targets = " << (Pos ? 200 : 500) << ";\n"
-     << (Pos ? "  int Bad = 0, Converged = 0;\n  double WorstPos = 0, WorstRot "
-               "= 0;\n"
-               "  uint64_t Digest = ilk::digest_init;\n"
-             : "  int Bad = 0, Checked = 0;\n  double WorstRes = 0;\n")
-     << "  for (int T = 0; T < Targets; ++T) {\n"
-     << "    joint_state q = joint_state::Zero(), mid = joint_state::Zero();\n"
-     << "    for (int C = 0; C < " << K << "; ++C) {\n"
-     << "      q(coords[C]) = G.uniform(lo[C], hi[C]);\n"
-     << "      mid(coords[C]) = 0.5 * (lo[C] + hi[C]);\n    }\n"
-     << "    ilk::pose_t Want;\n"
-     << "    " << Fk.OutTypes[F.Info.JacOut] << " J;\n"
-     << FkCall("    ", "q", "Want", "J");
+  auto Args = [&](const std::string &Q, const std::string &T,
+                  const std::string &V) {
+    std::string Out;
+    for (const std::string &A : ikArgs(F, Q, T, V))
+      Out += ", " + A;
+    return Out;
+  };
+  TemplateVars Vars = {{"BANNER", banner()},
+                       {"SOLVER", S.Name},
+                       {"ROBOT", E.Robot},
+                       {"K", std::to_string(K)},
+                       {"COORDS", Coords},
+                       {"LO", LoS},
+                       {"HI", HiS},
+                       {"JAC_TYPE", Fk.OutTypes[F.Info.JacOut]},
+                       {"FK_TARGET", FkCall("    ", "q", "Want", "J")}};
   if (Pos) {
-    OS << "    ilk::ik_pos_cfg cfg;\n    ilk::ik_pos_dbg dbg, dbg2;\n"
-       << "    joint_state sol, sol2;\n"
-       << "    " << S.Name << "(mc, cfg";
-    for (const std::string &A : ikArgs(F, "mid", "Want", ""))
-      OS << ", " << A;
-    OS << ", sol, dbg);\n    " << S.Name << "(mc, cfg";
-    for (const std::string &A : ikArgs(F, "mid", "Want", ""))
-      OS << ", " << A;
-    OS << ", sol2, dbg2);\n"
-       << "    Digest = ilk::digest(Digest, sol.data(), dofs_count);\n"
-       << "    bool Ok = sol.allFinite() && dbg2.status == dbg.status;\n"
-       << "    for (unsigned I = 0; I < dofs_count; ++I)\n"
-       << "      Ok = Ok && sol(I) == sol2(I);\n"
-       << "    for (int C = 0; C < " << K << "; ++C)\n"
-       << "      Ok = Ok && (!bounded[C] || (sol(coords[C]) >= lo[C] - 1e-12 "
-          "&&\n"
-       << "                                  sol(coords[C]) <= hi[C] + "
-          "1e-12));\n"
-       << "    if (dbg.status == ilk::ik_status::converged) {\n"
-       << "      ++Converged;\n      ilk::pose_t Got;\n"
-       << FkCall("      ", "sol", "Got", "")
-       << "      double Ep, Er;\n      ilk::pose_error(Got, Want, Ep, Er);\n";
+    std::string Check;
     if (Space != IKSpace::Angular)
-      OS << "      WorstPos = std::max(WorstPos, Ep);\n"
-         << "      Ok = Ok && Ep <= cfg.eps_pos_err_norm * (1 + 1e-9);\n";
+      Check += "      WorstPos = std::max(WorstPos, Ep);\n"
+               "      Ok = Ok && Ep <= cfg.eps_pos_err_norm * (1 + 1e-9);\n";
     if (Space != IKSpace::Linear)
-      OS << "      WorstRot = std::max(WorstRot, Er);\n"
-         << "      Ok = Ok && Er <= cfg.eps_or_err_norm * (1 + 1e-9);\n";
-    OS << "    }\n"
-       << "    if (!Ok) {\n      ++Bad;\n"
-       << "      std::fprintf(stderr, \"target %d: status %s, %d "
-          "iterations\\n\", T,\n"
-       << "                   ilk::ik_status_name(dbg.status), "
-          "dbg.iter_count);\n    }\n"
-       << "  }\n"
-       << "  std::printf(\"" << S.Name << ": %d / %d targets converged, worst "
-       << "position error %.3g m, orientation error %.3g rad, solutions digest "
-       << "%016llx\\n\",\n              Converged, Targets, WorstPos, "
-          "WorstRot,\n"
-       << "              static_cast<unsigned long long>(Digest));\n"
-       << "  return Bad || Converged < Targets * 98 / 100;\n}\n";
-    return OS.str();
+      Check += "      WorstRot = std::max(WorstRot, Er);\n"
+               "      Ok = Ok && Er <= cfg.eps_or_err_norm * (1 + 1e-9);\n";
+    Vars.insert(Vars.end(),
+                {{"BOUNDED", Bounded},
+                 {"IK_ARGS", Args("mid", "Want", "")},
+                 {"FK_SOLUTION", FkCall("      ", "sol", "Got", "")},
+                 {"CHECK_ERRORS", Check}});
+    return renderTemplate("eigen/ik-pos.cpp", Vars);
   }
-  int R0 = Space == IKSpace::Linear ? 3 : 0;
-  int Rows = Space == IKSpace::Pose ? 6 : 3;
-  OS << "    ilk::twist_t V;\n    for (int I = 0; I < 6; ++I)\n"
-     << "      V(I) = G.uniform(-1, 1);\n    joint_state qd;\n"
-     << "    " << S.Name << "(mc";
-  for (const std::string &A : ikArgs(F, "q", "", "V"))
-    OS << ", " << A;
-  OS << ", qd);\n"
-     << "    Eigen::Matrix<double, " << Rows << ", " << K << "> A = J.block<"
-     << Rows << ", " << K << ">(" << R0 << ", 0);\n"
-     << "    Eigen::Matrix<double, " << Rows << ", 1> b = V.segment<" << Rows
-     << ">(" << R0 << ");\n"
-     << "    Eigen::Matrix<double, " << K << ", 1> x;\n"
-     << "    for (int C = 0; C < " << K
-     << "; ++C)\n      x(C) = qd(coords[C]);\n"
-     << "    bool Ok = qd.allFinite();\n"
-     << "    for (unsigned I = 0; I < dofs_count; ++I) {\n      bool In = "
-        "false;\n"
-     << "      for (int C = 0; C < " << K
-     << "; ++C)\n        In = In || coords[C] == int(I);\n"
-     << "      Ok = Ok && (In || qd(I) == 0);\n    }\n"
-     << "    Eigen::JacobiSVD<Eigen::MatrixXd> Svd(A);\n"
-     << "    const auto &Sv = Svd.singularValues();\n"
-     << "    if (Sv(Sv.size() - 1) > 0.05) {\n      ++Checked;\n"
-     << "      double Res = (A.transpose() * (A * x - b)).norm();\n"
-     << "      WorstRes = std::max(WorstRes, Res);\n"
-     << "      Ok = Ok && Res <= 1e-9;\n    }\n"
-     << "    if (!Ok) {\n      ++Bad;\n      std::fprintf(stderr, \"sample %d "
-        "fails\\n\", T);\n    }\n"
-     << "  }\n"
-     << "  std::printf(\"" << S.Name
-     << ": %d / %d samples away from singularities, "
-     << "worst normal-equation residual %.3g\\n\", Checked, Targets, "
-        "WorstRes);\n"
-     << "  return Bad || Checked == 0;\n}\n";
-  return OS.str();
+  Vars.insert(Vars.end(),
+              {{"IK_ARGS", Args("q", "", "V")},
+               {"ROWS", std::to_string(Space == IKSpace::Pose ? 6 : 3)},
+               {"ROW0", std::to_string(Space == IKSpace::Linear ? 3 : 0)}});
+  return renderTemplate("eigen/ik-vel.cpp", Vars);
 }
 
 void PackageWriter::run() {

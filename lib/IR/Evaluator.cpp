@@ -76,8 +76,8 @@ static Vector3d axisOf(const Joint &J) {
   return Vector3d(J.Axis[0], J.Axis[1], J.Axis[2]);
 }
 
-bool Evaluator::evalOp(const Op &O, const std::vector<const RtValue *> &Ops,
-                       RtValue &Res, std::string &Error) const {
+void Evaluator::evalOp(const Op &O, const std::vector<const RtValue *> &Ops,
+                       RtValue &Res) const {
   const Type &T = O.getType();
   auto S = [&](unsigned I) { return (*Ops[I])(0, 0); };
   auto V3 = [&](unsigned I) -> Vector3d { return Ops[I]->col(0).head<3>(); };
@@ -101,123 +101,98 @@ bool Evaluator::evalOp(const Op &O, const std::vector<const RtValue *> &Ops,
     Res.topLeftCorner<3, 3>() = R;
     Res.block<3, 1>(0, 3) = P;
   };
-  auto JointRef = [&](Symbol Name, const Joint *&J, int &Succ) {
-    int Idx = M.findJoint(Name);
-    if (Idx < 0) {
-      Error = "unknown joint '@" + M.str(Name) + "'";
-      return false;
-    }
-    J = &M.Joints[Idx];
-    Succ = G->getSuccessorFrame(Idx);
-    return true;
-  };
-  auto Coord = [&](const Joint &J, unsigned Operand, double &Out) {
-    if (J.Coord >= Ops[Operand]->rows()) {
-      Error = "joint coordinate out of range";
-      return false;
-    }
-    Out = (*Ops[Operand])(J.Coord, 0);
-    return true;
+  auto Coord = [&](const Joint &J, unsigned Operand) {
+    ILK_ASSERT(J.Coord < Ops[Operand]->rows(), "a jstate of the wrong size");
+    return (*Ops[Operand])(J.Coord, 0);
   };
 
   switch (O.Kind) {
   case OpKind::Const:
     Res = literalToValue(T, O.Nums);
-    return true;
+    return;
   case OpKind::Add:
     Scalar(S(0) + S(1));
-    return true;
+    return;
   case OpKind::Sub:
     Scalar(S(0) - S(1));
-    return true;
+    return;
   case OpKind::Mul:
     Scalar(S(0) * S(1));
-    return true;
+    return;
   case OpKind::Div:
     Scalar(S(0) / S(1));
-    return true;
+    return;
   case OpKind::Neg:
     Scalar(-S(0));
-    return true;
+    return;
   case OpKind::Sin:
     Scalar(exactSin(S(0)));
-    return true;
+    return;
   case OpKind::Cos:
     Scalar(exactCos(S(0)));
-    return true;
+    return;
   case OpKind::Sqrt:
     Scalar(std::sqrt(S(0)));
-    return true;
+    return;
   case OpKind::Atan2:
     Scalar(std::atan2(S(0), S(1)));
-    return true;
+    return;
   case OpKind::JStateGet:
   case OpKind::Vec3Get:
   case OpKind::JacGet: {
-    int64_t I = O.Ints[0];
-    if (I < 0 || I >= int64_t(O.Kind == OpKind::JacGet ? Ops[0]->cols()
-                                                       : Ops[0]->rows())) {
-      Error = "index out of range";
-      return false;
-    }
+    unsigned I = O.getIndex();
+    ILK_ASSERT(I < (O.Kind == OpKind::JacGet ? Ops[0]->cols() : Ops[0]->rows()),
+               "an index out of range (unverified)");
     if (O.Kind == OpKind::JacGet)
       Res = Ops[0]->col(I);
     else
       Scalar((*Ops[0])(I, 0));
-    return true;
+    return;
   }
   case OpKind::JStateMake:
   case OpKind::Vec3Make:
     Res.resize(Ops.size(), 1);
     for (size_t I = 0; I < Ops.size(); ++I)
       Res(I, 0) = S(I);
-    return true;
+    return;
   case OpKind::Rot3Make:
     Res.resize(3, 3);
     for (unsigned I = 0; I < 9; ++I)
       Res(I / 3, I % 3) = S(I);
-    return true;
+    return;
   case OpKind::Rot3Get:
-    if (O.Ints[0] < 0 || O.Ints[0] > 2 || O.Ints[1] < 0 || O.Ints[1] > 2) {
-      Error = "index out of range";
-      return false;
-    }
-    Scalar((*Ops[0])(O.Ints[0], O.Ints[1]));
-    return true;
+    Scalar((*Ops[0])(O.getRow(), O.getColumn()));
+    return;
   case OpKind::PoseMake:
     PoseOf(Rot(0), V3(1));
-    return true;
+    return;
   case OpKind::PoseRot:
     Res = Rot(0);
-    return true;
+    return;
   case OpKind::PosePos:
     Res = Pos(0);
-    return true;
+    return;
   case OpKind::TwistMake:
   case OpKind::AccelMake:
     Six(V3(0), V3(1));
-    return true;
+    return;
   case OpKind::TwistAng:
   case OpKind::AccelAng:
     Res = Ang(0);
-    return true;
+    return;
   case OpKind::TwistLin:
   case OpKind::AccelLin:
     Res = Lin(0);
-    return true;
+    return;
   case OpKind::JacMake:
     Res.resize(6, Ops.size());
     for (size_t I = 0; I < Ops.size(); ++I)
       Res.col(I) = Ops[I]->col(0);
-    return true;
+    return;
 
   case OpKind::PoseJoint: {
-    const Joint *J;
-    int Succ;
-    double Q;
-    if (!JointRef(O.Sym, J, Succ) || !Coord(*J, 0, Q))
-      return false;
-    Q = J->Scale * Q + J->Offset;
+    const Joint *J = &M.getJointOf(O);
+    double Q = J->Scale * Coord(*J, 0) + J->Offset;
     Matrix3d R = Matrix3d::Identity();
     Vector3d P = Vector3d::Zero();
     if (J->Kind == JointKind::Revolute) {
@@ -233,96 +208,89 @@ bool Evaluator::evalOp(const Op &O, const std::vector<const RtValue *> &Ops,
     } else {
       P = axisOf(*J) * Q;
     }
-    bool Forward = Succ >= 0 && M.Frames[Succ].Name == T.Target;
-    if (Forward)
+    if (G->isForwardJointOp(O))
       PoseOf(R, P);
     else
       PoseOf(R.transpose(), -(R.transpose() * P));
-    return true;
+    return;
   }
   case OpKind::PoseCompose:
     Res = (*Ops[1]) * (*Ops[0]);
-    return true;
+    return;
   case OpKind::PoseInverse: {
     Matrix3d R = Rot(0).transpose();
     PoseOf(R, -(R * Pos(0)));
-    return true;
+    return;
   }
   case OpKind::JacCol: {
-    const Joint *J;
-    int Succ;
-    if (!JointRef(O.Sym, J, Succ))
-      return false;
-    double K = double(O.Ints[0]) * J->Scale;
+    const Joint *J = &M.getJointOf(O);
+    double K = double(O.getPolarity()) * J->Scale;
     Vector3d Z = Rot(0) * axisOf(*J);
     if (J->Kind == JointKind::Revolute)
       Six(K * Z, K * Z.cross(Pos(1) - Pos(0)));
     else
       Six(Vector3d::Zero(), K * Z);
-    return true;
+    return;
   }
   case OpKind::TwistJoint:
   case OpKind::AccelJoint: {
-    const Joint *J;
-    int Succ;
-    double Rate;
-    if (!JointRef(O.Sym, J, Succ) || !Coord(*J, 0, Rate))
-      return false;
-    Rate *= J->Scale;
-    if (!(Succ >= 0 && M.Frames[Succ].Name == T.Target))
+    const Joint *J = &M.getJointOf(O);
+    double Rate = Coord(*J, 0) * J->Scale;
+    if (!G->isForwardJointOp(O))
       Rate = -Rate;
     Vector3d A = axisOf(*J) * Rate;
     if (J->Kind == JointKind::Revolute)
       Six(A, Vector3d::Zero());
     else
       Six(Vector3d::Zero(), A);
-    return true;
+    return;
   }
   case OpKind::TwistTransport: {
     Matrix3d R = Rot(0);
     Vector3d W = R * Ang(1);
     Six(W, R * Lin(1) + Pos(0).cross(W));
-    return true;
+    return;
   }
   case OpKind::TwistRotate:
   case OpKind::AccelRotate:
     Six(Rot(0) * Ang(1), Rot(0) * Lin(1));
-    return true;
+    return;
   case OpKind::TwistAdd:
   case OpKind::TwistSum:
     Res = *Ops[0] + *Ops[1];
-    return true;
+    return;
   case OpKind::TwistNeg:
     Res = -*Ops[0];
-    return true;
+    return;
   case OpKind::AccelTransport: {
     Matrix3d R = Rot(0);
     Vector3d Rv = -Pos(0); // from the old point to the new one, new coords
     Vector3d Alpha = R * Ang(1);
     Vector3d W = R * Ang(2);
     Six(Alpha, R * Lin(1) + Alpha.cross(Rv) + W.cross(W.cross(Rv)));
-    return true;
+    return;
   }
   case OpKind::AccelAdd: {
     Vector3d W1 = Ang(2), W2 = Ang(3);
     Six(Ang(0) + Ang(1) + W2.cross(W1),
         Lin(0) + Lin(1) + 2.0 * W2.cross(Lin(2)));
-    return true;
+    return;
   }
   ILK_IK_OP_CASES:
-    return evalIK(O, Ops, Res, Error);
+    evalIK(O, Ops, Res);
+    return;
   case OpKind::Return:
-    Error = "'return' has no value";
-    return false;
+    ilk_unreachable("'return' has no value; FunctionEvaluator takes it");
   }
   ilk_unreachable("an op kind the evaluator does not handle");
 }
 
-bool Evaluator::evalFunction(const Function &F,
-                             const std::vector<RtValue> &Args,
-                             std::vector<RtValue> &Outputs, std::string &Error,
-                             Location &ErrLoc) const {
-  return FunctionEvaluator(*this, F).run(Args, Outputs, Error, ErrLoc);
+std::vector<RtValue>
+Evaluator::evalFunction(const Function &F,
+                        const std::vector<RtValue> &Args) const {
+  std::vector<RtValue> Outputs;
+  FunctionEvaluator(*this, F).run(Args, Outputs);
+  return Outputs;
 }
 
 FunctionEvaluator::FunctionEvaluator(const Evaluator &E, const Function &F)
@@ -354,36 +322,31 @@ const RtValue *FunctionEvaluator::valueOf(const Value *V) const {
   return nullptr;
 }
 
-bool FunctionEvaluator::run(const std::vector<RtValue> &Args,
-                            std::vector<RtValue> &Outputs, std::string &Error,
-                            Location &ErrLoc) {
+void FunctionEvaluator::run(const std::vector<RtValue> &Args,
+                            std::vector<RtValue> &Outputs) {
   size_t NA = F.Args.size();
-  for (size_t I = 0; I < NA; ++I)
-    Slots[I] = I < Args.size() ? Args[I] : RtValue();
+  ILK_ASSERT(Args.size() == NA, "evaluated with the wrong number of arguments");
+  for (size_t I = 0; I < NA; ++I) {
+    ILK_ASSERT(Args[I].rows() == F.Args[I]->Ty.rows() &&
+                   Args[I].cols() == F.Args[I]->Ty.cols(),
+               "an argument value of the wrong shape");
+    Slots[I] = Args[I];
+  }
   for (size_t I = 0; I < F.Body.size(); ++I) {
     const Op &O = *F.Body[I];
     In.clear();
     for (int S : OperandSlots[I]) {
-      if (S < 0 || (size_t(S) < NA && size_t(S) >= Args.size())) {
-        Error = "use of a value that was not computed";
-        ErrLoc = O.Loc;
-        return false;
-      }
+      ILK_ASSERT(S >= 0, "use of a value that is not defined (unverified)");
       In.push_back(&Slots[S]);
     }
     if (O.Kind == OpKind::Return) {
       Outputs.clear();
       for (const RtValue *V : In)
         Outputs.push_back(*V);
-      return true;
+      return;
     }
     // Written in place: an op's slot is never one of its operands'.
-    if (!E.evalOp(O, In, Slots[NA + I], Error)) {
-      ErrLoc = O.Loc;
-      return false;
-    }
+    E.evalOp(O, In, Slots[NA + I]);
   }
-  Error = "function has no 'return'";
-  ErrLoc = F.Loc;
-  return false;
+  ilk_unreachable("a verified function ends with 'return'");
 }

@@ -18,30 +18,20 @@ void Evaluator::getIKPosTolerances(double &Pos, double &Rot) {
   Rot = Cfg.eps_or_err_norm;
 }
 
-bool Evaluator::evalIK(const Op &O, const std::vector<const RtValue *> &Ops,
-                       RtValue &Res, std::string &Error) const {
+void Evaluator::evalIK(const Op &O, const std::vector<const RtValue *> &Ops,
+                       RtValue &Res) const {
   // The runtime's solvers (ilk/runtime/ik.h) with dynamic sizes and the
   // default configuration, so ilk-run and generated code agree.
-  IKInfo Info;
-  if (!getIKInfo(M, *G, O, nullptr, Info, Error))
-    return false;
+  IKInfo Info = getVerifiedIKInfo(M, *G, O);
   const int K = int(Info.Coords.size());
   std::vector<int> Coords(Info.Coords.begin(), Info.Coords.end());
   std::vector<double> Lo, Hi;
   getCoordLimits(M, Info.Coords, Lo, Hi);
   FunctionEvaluator FK(*this, *Info.FK);
-  bool FkOk = true;
-  std::string FkErr;
   auto Fk = [&](const Eigen::VectorXd &Q, ilk::pose_t &T,
                 Eigen::Matrix<double, 6, Eigen::Dynamic> &J) {
     std::vector<RtValue> Out;
-    Location L;
-    if (!FK.run({Q}, Out, FkErr, L)) {
-      FkOk = false;
-      T.setConstant(NAN);
-      J.setConstant(6, K, NAN);
-      return;
-    }
+    FK.run({Q}, Out);
     T = Out[Info.PoseOut];
     J = Out[Info.JacOut];
   };
@@ -82,10 +72,5 @@ bool Evaluator::evalIK(const Op &O, const std::vector<const RtValue *> &Ops,
     ilk::ik_vel_solve<Eigen::Dynamic, Eigen::Dynamic>(J, Space, V,
                                                       Coords.data(), Out);
   }
-  if (!FkOk) {
-    Error = "the forward function failed: " + FkErr;
-    return false;
-  }
   Res = Out;
-  return true;
 }

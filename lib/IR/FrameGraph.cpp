@@ -115,5 +115,12 @@ bool FrameGraph::isForwardJointOp(const Op &O) const {
   ILK_ASSERT(J >= 0, "joint op naming no joint (unverified module)");
   int S = JointSucc[J];
   ILK_ASSERT(S >= 0, "joint op of a joint no frame names (unverified module)");
-  return M.Frames[S].Name == O.getType().Target;
+  // A pose names the joint's frames; a twist or acceleration relates the
+  // bodies, so its target may be any frame on the successor's body.
+  const Type &T = O.getType();
+  if (T.isPose())
+    return M.Frames[S].Name == T.Target;
+  int Target = M.findFrame(T.Target);
+  ILK_ASSERT(Target >= 0, "joint op of an unknown frame (unverified module)");
+  return sameBody(Target, S);
 }

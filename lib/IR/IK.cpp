@@ -1,7 +1,9 @@
 //===- IK.cpp - What an inverse-kinematics op refers to -------------------===//
 #include "ilk/IR/IK.h"
+#include "ilk/Support/ErrorHandling.h"
 
 #include <limits>
+#include <string>
 
 using namespace ilk;
 
@@ -35,8 +37,10 @@ void ilk::getCoordLimits(const Module &M, const std::vector<uint32_t> &Coords,
         Lo[C] = J.Lower, Hi[C] = J.Upper;
 }
 
-bool ilk::getIKInfo(const Module &M, const FrameGraph &G, const Op &O,
-                    const Function *Containing, IKInfo &Out, std::string &Err) {
+/// getIKInfo's checks; \p Err says why they fail.
+static bool resolveIK(const Module &M, const FrameGraph &G, const Op &O,
+                      const Function *Containing, IKInfo &Out,
+                      std::string &Err) {
   const Function *F = M.findFunction(O.Sym);
   std::string Name = formatSymbol(M.str(O.Sym));
   if (!F) {
@@ -93,4 +97,23 @@ bool ilk::getIKInfo(const Module &M, const FrameGraph &G, const Op &O,
     return false;
   }
   return true;
+}
+
+LogicalResult ilk::getIKInfo(const Module &M, const FrameGraph &G, const Op &O,
+                             const Function *Containing, IKInfo &Out,
+                             DiagEngine &Diags) {
+  std::string Err;
+  if (resolveIK(M, G, O, Containing, Out, Err))
+    return success();
+  Diags.error(O.Loc) << "'" << O.getName() << "' op " << Err;
+  return failure();
+}
+
+IKInfo ilk::getVerifiedIKInfo(const Module &M, const FrameGraph &G,
+                              const Op &O) {
+  IKInfo Info;
+  std::string Err;
+  bool Ok = resolveIK(M, G, O, nullptr, Info, Err);
+  ILK_ASSERT(Ok, "an ik op the verifier would reject");
+  return Info;
 }

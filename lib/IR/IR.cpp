@@ -7,13 +7,38 @@
 using namespace ilk;
 
 static const OpInfo OpTable[] = {
-#define ILK_OP(Enum, Mnemonic, Signature, Props) {Mnemonic, Signature, Props},
+#define ILK_OP(Enum, Mnemonic, Signature, Operands, Result, Props)             \
+  {Mnemonic, Signature, Operands, Result, Props},
 #include "ilk/IR/Ops.def"
 };
 
 const OpInfo &ilk::getOpInfo(OpKind K) { return OpTable[unsigned(K)]; }
 
 unsigned ilk::getNumOpKinds() { return sizeof(OpTable) / sizeof(OpTable[0]); }
+
+std::optional<TypeKind> ilk::getKindOfLetter(char Letter) {
+  switch (Letter) {
+  case 'f':
+    return TypeKind::F64;
+  case '3':
+    return TypeKind::Vec3;
+  case 'r':
+    return TypeKind::Rot3;
+  case 'p':
+    return TypeKind::Pose;
+  case 't':
+    return TypeKind::Twist;
+  case 'a':
+    return TypeKind::Accel;
+  case 'J':
+    return TypeKind::Jac;
+  case 'j':
+  case 'q':
+    return TypeKind::JState;
+  default:
+    return std::nullopt;
+  }
+}
 
 std::optional<OpKind> ilk::lookupOpKind(std::string_view Mnemonic) {
   for (unsigned I = 0, E = getNumOpKinds(); I != E; ++I)

@@ -78,12 +78,6 @@ public:
           << ", but got " << type(opTy(I));
     return false;
   }
-  bool operandsKind(TypeKind K) {
-    bool All = true;
-    for (unsigned I = 0; I < O.Operands.size(); ++I)
-      All &= operandKind(I, K);
-    return All;
-  }
   bool resultKind(TypeKind K) {
     if (O.getType().Kind == K)
       return true;
@@ -310,10 +304,10 @@ void Verifier::verifyOp(const Op &O) {
   const Type &T = O.getType();
   auto Ty = [&](unsigned I) -> const Type & { return O.Operands[I]->Ty; };
   // Structural arity for ops built in memory (the parser enforces it).
-  const char *Sig = getOpInfo(O.Kind).Signature;
+  const OpInfo &Info = getOpInfo(O.Kind);
   size_t WantOps = 0, WantInts = 0;
   bool Variadic = false, WantSym = false, WantNums = false;
-  for (const char *P = Sig; *P; ++P) {
+  for (const char *P = Info.Signature; *P; ++P) {
     WantOps += *P == 'v';
     WantInts += *P == 'i';
     Variadic |= *P == 'V';
@@ -327,6 +321,29 @@ void Verifier::verifyOp(const Op &O) {
     C.err() << "is missing attributes";
     return;
   }
+  // The kinds Ops.def gives the operands and the result; 'q' is the
+  // module's joint state.
+  auto IsModuleJState = [&](const Type &X, const char *What) {
+    if (X.N == M.getNumDofs())
+      return true;
+    C.err() << What << " must be jstate<" << M.getNumDofs()
+            << "> (the module's joint coordinates), but got " << C.type(X);
+    return false;
+  };
+  for (unsigned I = 0; I < O.Operands.size(); ++I) {
+    char L = Info.Operands[Variadic ? 0 : I];
+    std::optional<TypeKind> K = getKindOfLetter(L);
+    if (!K)
+      continue;
+    if (!C.operandKind(I, *K) ||
+        (L == 'q' &&
+         !IsModuleJState(Ty(I), ("operand #" + std::to_string(I)).c_str())))
+      return;
+  }
+  if (std::optional<TypeKind> K = getKindOfLetter(Info.Result))
+    if (!C.resultKind(*K) ||
+        (Info.Result == 'q' && !IsModuleJState(T, "result")))
+      return;
 
   auto JointOf = [&](int &J, int &Jf, int &Succ) {
     J = M.findJoint(O.Sym);
@@ -339,17 +356,6 @@ void Verifier::verifyOp(const Op &O) {
     return Jf >= 0 && Succ >= 0;
   };
   auto FrameIs = [&](Symbol S, int F) { return frame(S) == F; };
-  auto JStateOperand = [&](unsigned I) {
-    if (!C.operandKind(I, TypeKind::JState))
-      return false;
-    if (Ty(I).N != M.getNumDofs()) {
-      C.err() << "operand #" << I << " must be jstate<" << M.getNumDofs()
-              << "> (the module's joint coordinates), but got "
-              << C.type(Ty(I));
-      return false;
-    }
-    return true;
-  };
   auto ExpectResult = [&](const Type &Want, bool Motion) {
     if (Motion ? motionEqual(T, Want) : T == Want)
       return true;
@@ -357,6 +363,7 @@ void Verifier::verifyOp(const Op &O) {
     return false;
   };
 
+  // The op's own rules, after the kinds.
   switch (O.Kind) {
   case OpKind::Const: {
     if (O.Nums.size() != T.numLiteralValues()) {
@@ -403,12 +410,19 @@ void Verifier::verifyOp(const Op &O) {
   case OpKind::Sin:
   case OpKind::Cos:
   case OpKind::Sqrt:
-    if (C.operandsKind(TypeKind::F64))
-      C.resultKind(TypeKind::F64);
-    return;
+  case OpKind::Vec3Make:
+  case OpKind::PoseMake:
+  case OpKind::PoseRot:
+  case OpKind::PosePos:
+  case OpKind::TwistMake:
+  case OpKind::AccelMake:
+  case OpKind::TwistAng:
+  case OpKind::TwistLin:
+  case OpKind::AccelAng:
+  case OpKind::AccelLin:
+  case OpKind::Return:
+    return; // the kinds are the whole rule
   case OpKind::JStateGet:
-    if (!C.operandKind(0, TypeKind::JState) || !C.resultKind(TypeKind::F64))
-      return;
     if (O.Ints[0] < 0 || O.Ints[0] >= int64_t(Ty(0).N))
       C.err() << "index " << O.Ints[0] << " is out of range for "
               << C.type(Ty(0));
@@ -418,62 +432,22 @@ void Verifier::verifyOp(const Op &O) {
       C.err() << "needs at least one operand";
       return;
     }
-    if (C.operandsKind(TypeKind::F64))
-      ExpectResult(Type::jstate(O.Operands.size()), false);
-    return;
-  case OpKind::Vec3Make:
-    if (C.operandsKind(TypeKind::F64))
-      C.resultKind(TypeKind::Vec3);
+    ExpectResult(Type::jstate(O.Operands.size()), false);
     return;
   case OpKind::Vec3Get:
-    if (C.operandKind(0, TypeKind::Vec3) && C.resultKind(TypeKind::F64) &&
-        (O.Ints[0] < 0 || O.Ints[0] > 2))
+    if (O.Ints[0] < 0 || O.Ints[0] > 2)
       C.err() << "index " << O.Ints[0] << " is out of range 0..2";
     return;
   case OpKind::Rot3Make:
-    if (O.Operands.size() != 9) {
+    if (O.Operands.size() != 9)
       C.err() << "takes 9 operands (row-major), but has " << O.Operands.size();
-      return;
-    }
-    if (C.operandsKind(TypeKind::F64))
-      C.resultKind(TypeKind::Rot3);
     return;
   case OpKind::Rot3Get:
-    if (C.operandKind(0, TypeKind::Rot3) && C.resultKind(TypeKind::F64) &&
-        (O.Ints[0] < 0 || O.Ints[0] > 2 || O.Ints[1] < 0 || O.Ints[1] > 2))
+    if (O.Ints[0] < 0 || O.Ints[0] > 2 || O.Ints[1] < 0 || O.Ints[1] > 2)
       C.err() << "index (" << O.Ints[0] << ", " << O.Ints[1]
               << ") is out of range 0..2";
     return;
-  case OpKind::PoseMake:
-    if (C.operandKind(0, TypeKind::Rot3) && C.operandKind(1, TypeKind::Vec3))
-      C.resultKind(TypeKind::Pose);
-    return;
-  case OpKind::PoseRot:
-    if (C.operandKind(0, TypeKind::Pose))
-      C.resultKind(TypeKind::Rot3);
-    return;
-  case OpKind::PosePos:
-    if (C.operandKind(0, TypeKind::Pose))
-      C.resultKind(TypeKind::Vec3);
-    return;
-  case OpKind::TwistMake:
-  case OpKind::AccelMake:
-    if (C.operandKind(0, TypeKind::Vec3) && C.operandKind(1, TypeKind::Vec3))
-      C.resultKind(O.Kind == OpKind::TwistMake ? TypeKind::Twist
-                                               : TypeKind::Accel);
-    return;
-  case OpKind::TwistAng:
-  case OpKind::TwistLin:
-  case OpKind::AccelAng:
-  case OpKind::AccelLin: {
-    bool Tw = O.Kind == OpKind::TwistAng || O.Kind == OpKind::TwistLin;
-    if (C.operandKind(0, Tw ? TypeKind::Twist : TypeKind::Accel))
-      C.resultKind(TypeKind::Vec3);
-    return;
-  }
   case OpKind::JacMake: {
-    if (!C.resultKind(TypeKind::Jac))
-      return;
     if (O.Operands.size() != T.N) {
       C.err() << "result " << C.type(T) << " has " << T.N << " columns, but "
               << O.Operands.size() << " were given";
@@ -510,8 +484,6 @@ void Verifier::verifyOp(const Op &O) {
     return;
   }
   case OpKind::JacGet:
-    if (!C.operandKind(0, TypeKind::Jac))
-      return;
     if (O.Ints[0] < 0 || O.Ints[0] >= int64_t(Ty(0).N)) {
       C.err() << "column " << O.Ints[0] << " is out of range for "
               << C.type(Ty(0));
@@ -523,8 +495,7 @@ void Verifier::verifyOp(const Op &O) {
 
   case OpKind::PoseJoint: {
     int J, Jf, Succ;
-    if (!JointOf(J, Jf, Succ) || !JStateOperand(0) ||
-        !C.resultKind(TypeKind::Pose))
+    if (!JointOf(J, Jf, Succ))
       return;
     bool Fwd = FrameIs(T.Target, Succ) && FrameIs(T.Ref, Jf);
     bool Bwd = FrameIs(T.Target, Jf) && FrameIs(T.Ref, Succ);
@@ -535,8 +506,6 @@ void Verifier::verifyOp(const Op &O) {
     return;
   }
   case OpKind::PoseCompose:
-    if (!C.operandKind(0, TypeKind::Pose) || !C.operandKind(1, TypeKind::Pose))
-      return;
     if (Ty(0).Ref != Ty(1).Target) {
       C.err() << "cannot compose " << C.type(Ty(0)) << " with " << C.type(Ty(1))
               << ": reference frame " << str(Ty(0).Ref)
@@ -547,13 +516,11 @@ void Verifier::verifyOp(const Op &O) {
     ExpectResult(Type::pose(Ty(0).Target, Ty(1).Ref), false);
     return;
   case OpKind::PoseInverse:
-    if (C.operandKind(0, TypeKind::Pose))
-      ExpectResult(Type::pose(Ty(0).Ref, Ty(0).Target), false);
+    ExpectResult(Type::pose(Ty(0).Ref, Ty(0).Target), false);
     return;
   case OpKind::JacCol: {
     int J, Jf, Succ;
-    if (!JointOf(J, Jf, Succ) || !C.operandKind(0, TypeKind::Pose) ||
-        !C.operandKind(1, TypeKind::Pose) || !C.resultKind(TypeKind::Twist))
+    if (!JointOf(J, Jf, Succ))
       return;
     if (O.Ints[0] != 1 && O.Ints[0] != -1) {
       C.err() << "polarity must be 1 or -1, not " << O.Ints[0];
@@ -587,9 +554,7 @@ void Verifier::verifyOp(const Op &O) {
   case OpKind::TwistJoint:
   case OpKind::AccelJoint: {
     int J, Jf, Succ;
-    TypeKind K =
-        O.Kind == OpKind::TwistJoint ? TypeKind::Twist : TypeKind::Accel;
-    if (!JointOf(J, Jf, Succ) || !JStateOperand(0) || !C.resultKind(K))
+    if (!JointOf(J, Jf, Succ))
       return;
     int A = frame(T.Target), B = frame(T.Ref);
     bool Fwd = G->sameBody(A, Succ) && G->sameBody(B, Jf);
@@ -606,10 +571,6 @@ void Verifier::verifyOp(const Op &O) {
   case OpKind::TwistTransport:
   case OpKind::AccelTransport: {
     bool Tw = O.Kind == OpKind::TwistTransport;
-    if (!C.operandKind(0, TypeKind::Pose) ||
-        !C.operandKind(1, Tw ? TypeKind::Twist : TypeKind::Accel) ||
-        (!Tw && !C.operandKind(2, TypeKind::Twist)))
-      return;
     const Type &P = Ty(0), &V = Ty(1);
     if (V.Point != P.Target || V.Coord != P.Target) {
       C.err() << "transport by " << C.type(P) << " needs a motion at and in "
@@ -627,10 +588,6 @@ void Verifier::verifyOp(const Op &O) {
   }
   case OpKind::TwistRotate:
   case OpKind::AccelRotate: {
-    bool Tw = O.Kind == OpKind::TwistRotate;
-    if (!C.operandKind(0, TypeKind::Pose) ||
-        !C.operandKind(1, Tw ? TypeKind::Twist : TypeKind::Accel))
-      return;
     const Type &P = Ty(0), &V = Ty(1);
     if (V.Coord != P.Target) {
       C.err() << "rotation by " << C.type(P) << " needs a motion in "
@@ -644,10 +601,6 @@ void Verifier::verifyOp(const Op &O) {
   case OpKind::AccelAdd: {
     bool Tw = O.Kind == OpKind::TwistAdd;
     TypeKind K = Tw ? TypeKind::Twist : TypeKind::Accel;
-    if (!C.operandKind(0, K) || !C.operandKind(1, K) ||
-        (!Tw && (!C.operandKind(2, TypeKind::Twist) ||
-                 !C.operandKind(3, TypeKind::Twist))))
-      return;
     const Type &X = Ty(0), &Y = Ty(1);
     if (!sameBody(X.Ref, Y.Target) || X.Point != Y.Point ||
         X.Coord != Y.Coord) {
@@ -672,9 +625,6 @@ void Verifier::verifyOp(const Op &O) {
     return;
   }
   case OpKind::TwistSum:
-    if (!C.operandKind(0, TypeKind::Twist) ||
-        !C.operandKind(1, TypeKind::Twist))
-      return;
     if (!motionEqual(Ty(0), Ty(1))) {
       C.err() << "cannot sum contributions to different motions "
               << C.type(Ty(0)) << " and " << C.type(Ty(1));
@@ -683,20 +633,16 @@ void Verifier::verifyOp(const Op &O) {
     ExpectResult(Ty(0), true);
     return;
   case OpKind::TwistNeg:
-    if (C.operandKind(0, TypeKind::Twist))
-      ExpectResult(
-          Type::twist(Ty(0).Ref, Ty(0).Target, Ty(0).Point, Ty(0).Coord), true);
+    ExpectResult(Type::twist(Ty(0).Ref, Ty(0).Target, Ty(0).Point, Ty(0).Coord),
+                 true);
     return;
   ILK_IK_OP_CASES : {
-    IKInfo Info;
-    std::string Err;
-    if (!getIKInfo(M, *G, O, CurF, Info, Err)) {
-      C.err() << Err;
+    IKInfo IK;
+    if (failed(getIKInfo(M, *G, O, CurF, IK, Diags))) {
+      Failed = true;
       return;
     }
-    if (!JStateOperand(0))
-      return;
-    const Type &P = Info.FK->Outputs[Info.PoseOut].Ty;
+    const Type &P = IK.FK->Outputs[IK.PoseOut].Ty;
     IKSpace Space = getIKSpace(O.Kind);
     Type Want = Type::vec3();
     if (Space == IKSpace::Pose)
@@ -705,16 +651,11 @@ void Verifier::verifyOp(const Op &O) {
                  : Type::twist(P.Target, P.Ref, P.Target, P.Ref);
     else if (Space == IKSpace::Angular && isPositionIK(O.Kind))
       Want = Type::rot3();
-    if (!compatible(Ty(1), Want)) {
+    if (!compatible(Ty(1), Want))
       C.err() << "operand #1 must be " << C.type(Want) << " (the target of "
               << str(O.Sym) << "), but got " << C.type(Ty(1));
-      return;
-    }
-    ExpectResult(Type::jstate(M.getNumDofs()), false);
     return;
   }
-  case OpKind::Return:
-    return;
   }
 }
 

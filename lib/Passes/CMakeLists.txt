@@ -4,6 +4,7 @@ add_library(ILKPasses STATIC
   CSE.cpp
   DCE.cpp
   LowerToScalar.cpp
+  ScalarIdentities.cpp
   PassManager.cpp
 )
 target_link_libraries(ILKPasses PUBLIC ILKIR)

@@ -2,15 +2,17 @@
 //
 // Replaces an op whose operands are all constants by the constant it
 // computes (with the Evaluator, so folding and ilk-run agree), and applies
-// the algebraic identities x*0 = 0, x*1 = x, x*-1 = -x, x+0 = x, x-0 = x,
-// 0-x = -x, x-x = 0, x/1 = x, -(-x) = x, and composition with an identity
-// pose. Results that are not finite are left unfolded.
+// the scalar identities of ScalarIdentities.h (x*0 = 0, x*1 = x, x+0 = x,
+// x-x = 0, -(-x) = x, ...) and composition with an identity pose. Results that
+// are not finite are left unfolded.
 //
 //===----------------------------------------------------------------------===//
 #include "ilk/IR/Builder.h"
 #include "ilk/IR/Evaluator.h"
 #include "ilk/IR/FrameGraph.h"
 #include "ilk/Passes/Pass.h"
+#include "ilk/Passes/ScalarIdentities.h"
+#include "ilk/Support/ErrorHandling.h"
 
 #include <Eigen/Core>
 #include <cmath>
@@ -87,8 +89,8 @@ bool ConstantFold::foldConstant(BodyRewriter &R, std::unique_ptr<Op> &O) {
   for (const RtValue &V : Vals)
     Ptrs.push_back(&V);
   RtValue Res;
-  std::string Err;
-  if (!Eval->evalOp(*O, Ptrs, Res, Err) || !Res.allFinite())
+  Eval->evalOp(*O, Ptrs, Res);
+  if (!Res.allFinite())
     return false;
   // pose.make and rot3.make of constants that cannot become a `const` are
   // already in folded form; refolding them would never reach a fixpoint.
@@ -125,49 +127,23 @@ bool ConstantFold::foldIdentity(BodyRewriter &R, std::unique_ptr<Op> &O) {
     New->Result.Name = O->Result.Name;
     return Replace(R.insert(std::move(New)));
   };
-  auto Neg = [&](Value *X) {
-    return Insert(makeOp(OpKind::Neg, Type::f64(), {X}, O->Loc));
-  };
-  auto Zero = [&]() { return Insert(makeConst(0.0, O->Loc)); };
-  double C;
   Value *A = O->Operands.empty() ? nullptr : O->Operands[0];
   Value *B = O->Operands.size() > 1 ? O->Operands[1] : nullptr;
-  switch (O->Kind) {
-  case OpKind::Mul:
-    for (int I = 0; I < 2; ++I, std::swap(A, B)) {
-      if (!getConstF64(B, C))
-        continue;
-      if (C == 0.0)
-        return Zero();
-      if (C == 1.0)
-        return Replace(A);
-      if (C == -1.0)
-        return Neg(A);
+  if (O->getType().isF64() && O->Kind != OpKind::Const) {
+    ScalarSimplification S = simplifyScalarOp(O->Kind, A, B);
+    switch (S.K) {
+    case ScalarSimplification::None:
+      return false;
+    case ScalarSimplification::Constant:
+      return Insert(makeConst(S.Number, O->Loc));
+    case ScalarSimplification::Operand:
+      return Replace(S.V);
+    case ScalarSimplification::NegatedOperand:
+      return Insert(makeOp(OpKind::Neg, Type::f64(), {S.V}, O->Loc));
     }
-    return false;
-  case OpKind::Add:
-    for (int I = 0; I < 2; ++I, std::swap(A, B))
-      if (getConstF64(B, C) && C == 0.0)
-        return Replace(A);
-    return false;
-  case OpKind::Sub:
-    if (A == B)
-      return Zero();
-    if (getConstF64(B, C) && C == 0.0)
-      return Replace(A);
-    if (getConstF64(A, C) && C == 0.0)
-      return Neg(B);
-    return false;
-  case OpKind::Div:
-    if (getConstF64(B, C) && C == 1.0)
-      return Replace(A);
-    if (getConstF64(B, C) && C == -1.0)
-      return Neg(A);
-    return false;
-  case OpKind::Neg:
-    if (A->Def && A->Def->Kind == OpKind::Neg)
-      return Replace(A->Def->Operands[0]);
-    return false;
+    ilk_unreachable("covered simplification kinds");
+  }
+  switch (O->Kind) {
   case OpKind::PoseCompose:
     // compose(I, T) = T and compose(T, I) = T keep the result type exactly.
     if (isIdentityPose(A) && B->Ty == O->getType())

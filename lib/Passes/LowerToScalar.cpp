@@ -16,6 +16,7 @@
 #include "ilk/IR/Builder.h"
 #include "ilk/IR/IK.h"
 #include "ilk/Passes/Pass.h"
+#include "ilk/Passes/ScalarIdentities.h"
 #include "ilk/Support/PtrMap.h"
 
 #include <array>
@@ -38,11 +39,10 @@ public:
   bool run();
 
 private:
-  // Scalar builders. They fold constants (unless the result overflows,
-  // which constants may not) and x*0, x*1, x*-1, x+0, x-0, 0-x,
-  // -(-x) and reuse an identical earlier op right away (the rules of
-  // constant-fold and cse), so the naive expansion never materializes the
-  // many ops the cleanup would delete: that keeps large robots fast.
+  // Scalar builders. They apply the scalar identities (ScalarIdentities.h,
+  // shared with constant-fold) and reuse an identical earlier op right away
+  // (the rule of cse), so the naive expansion never materializes the many
+  // ops the cleanup would delete: that keeps large robots fast.
   Value *emit(OpKind K, std::vector<Value *> Ops);
   Value *cst(double V);
   Value *mul(Value *A, Value *B) { return emit(OpKind::Mul, {A, B}); }
@@ -91,14 +91,6 @@ private:
 
 } // namespace
 
-/// The value of an f64 constant, if \p V is one.
-static bool constValue(const Value *V, double &Out) {
-  if (!V->Def || V->Def->Kind != OpKind::Const || !V->Ty.isF64())
-    return false;
-  Out = V->Def->Nums[0];
-  return true;
-}
-
 Value *ScalarLowering::cst(double V) {
   uint64_t Bits;
   std::memcpy(&Bits, &V, sizeof Bits);
@@ -109,50 +101,17 @@ Value *ScalarLowering::cst(double V) {
 }
 
 Value *ScalarLowering::emit(OpKind K, std::vector<Value *> Ops) {
-  double A = 0, B = 0;
-  bool CA = !Ops.empty() && constValue(Ops[0], A);
-  bool CB = Ops.size() > 1 && constValue(Ops[1], B);
-  switch (K) {
-  case OpKind::Mul:
-    if (CA && CB && std::isfinite(A * B))
-      return cst(A * B);
-    if ((CA && A == 0) || (CB && B == 0))
-      return cst(0);
-    if (CA && A == 1)
-      return Ops[1];
-    if (CB && B == 1)
-      return Ops[0];
-    if (CA && A == -1)
-      return emit(OpKind::Neg, {Ops[1]});
-    if (CB && B == -1)
-      return emit(OpKind::Neg, {Ops[0]});
+  ScalarSimplification S =
+      simplifyScalarOp(K, Ops[0], Ops.size() > 1 ? Ops[1] : nullptr);
+  switch (S.K) {
+  case ScalarSimplification::None:
     break;
-  case OpKind::Add:
-    if (CA && CB && std::isfinite(A + B))
-      return cst(A + B);
-    if (CA && A == 0)
-      return Ops[1];
-    if (CB && B == 0)
-      return Ops[0];
-    break;
-  case OpKind::Sub:
-    if (CA && CB && std::isfinite(A - B))
-      return cst(A - B);
-    if (CB && B == 0)
-      return Ops[0];
-    if (CA && A == 0)
-      return emit(OpKind::Neg, {Ops[1]});
-    if (Ops[0] == Ops[1])
-      return cst(0);
-    break;
-  case OpKind::Neg:
-    if (CA)
-      return cst(-A);
-    if (Ops[0]->Def && Ops[0]->Def->Kind == OpKind::Neg)
-      return Ops[0]->Def->Operands[0];
-    break;
-  default:
-    break;
+  case ScalarSimplification::Constant:
+    return cst(S.Number);
+  case ScalarSimplification::Operand:
+    return S.V;
+  case ScalarSimplification::NegatedOperand:
+    return emit(OpKind::Neg, {S.V});
   }
   Value *X = Ops[0], *Y = Ops.size() > 1 ? Ops[1] : nullptr;
   if ((K == OpKind::Mul || K == OpKind::Add) && std::less<Value *>()(Y, X))

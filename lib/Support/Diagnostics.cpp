@@ -237,11 +237,11 @@ void DiagVerifier::scanBuffer(uint32_t File, std::vector<Expected> &Out,
           ++Q;
         auto N = parseInt(std::string_view(*Text).substr(P, Q - P));
         if (!N) {
-          Engine.print(std::cerr, Diagnostic{Severity::Error,
-                                             CommentLoc,
-                                             "invalid line offset in "
-                                             "expected-* designator",
-                                             {}});
+          Engine.print(Engine.getOutput(), Diagnostic{Severity::Error,
+                                                      CommentLoc,
+                                                      "invalid line offset in "
+                                                      "expected-* designator",
+                                                      {}});
           Bad = true;
           continue;
         }
@@ -249,10 +249,11 @@ void DiagVerifier::scanBuffer(uint32_t File, std::vector<Expected> &Out,
             Neg ? Target.Line - uint32_t(*N) : Target.Line + uint32_t(*N);
         P = Q;
       } else {
-        Engine.print(std::cerr, Diagnostic{Severity::Error,
-                                           CommentLoc,
-                                           "unknown expected-* designator",
-                                           {}});
+        Engine.print(Engine.getOutput(),
+                     Diagnostic{Severity::Error,
+                                CommentLoc,
+                                "unknown expected-* designator",
+                                {}});
         Bad = true;
         continue;
       }
@@ -260,22 +261,23 @@ void DiagVerifier::scanBuffer(uint32_t File, std::vector<Expected> &Out,
         ++P;
     }
     if (Text->compare(P, 2, "{{") != 0) {
-      Engine.print(std::cerr, Diagnostic{Severity::Error,
-                                         CommentLoc,
-                                         "expected '{{' after expected-" +
-                                             std::string(Kinds[K]),
-                                         {}});
+      Engine.print(
+          Engine.getOutput(),
+          Diagnostic{Severity::Error,
+                     CommentLoc,
+                     "expected '{{' after expected-" + std::string(Kinds[K]),
+                     {}});
       Bad = true;
       continue;
     }
     size_t End = Text->find("}}", P + 2);
     size_t Nl = Text->find('\n', P);
     if (End == std::string::npos || (Nl != std::string::npos && End > Nl)) {
-      Engine.print(std::cerr, Diagnostic{Severity::Error,
-                                         CommentLoc,
-                                         "missing '}}' in expected-" +
-                                             std::string(Kinds[K]),
-                                         {}});
+      Engine.print(Engine.getOutput(), Diagnostic{Severity::Error,
+                                                  CommentLoc,
+                                                  "missing '}}' in expected-" +
+                                                      std::string(Kinds[K]),
+                                                  {}});
       Bad = true;
       continue;
     }
@@ -309,7 +311,7 @@ LogicalResult DiagVerifier::finish() {
     U.Sev = Severity::Error;
     U.Message =
         std::string("unexpected ") + getSeverityName(D.Sev) + ": " + D.Message;
-    Engine.print(std::cerr, U);
+    Engine.print(Engine.getOutput(), U);
     Bad = true;
   }
   for (const Expected &E : Exp) {
@@ -320,7 +322,7 @@ LogicalResult DiagVerifier::finish() {
     M.Loc = E.CommentLoc;
     M.Message = std::string("expected ") + getSeverityName(E.Sev) + " \"" +
                 E.Text + "\" was not produced";
-    Engine.print(std::cerr, M);
+    Engine.print(Engine.getOutput(), M);
     Bad = true;
   }
   return Bad ? failure() : success();

@@ -13,6 +13,7 @@
 #include "ilk/IR/Verifier.h"
 #include "ilk/Passes/Pass.h"
 #include "ilk/Support/CommandLine.h"
+#include "ilk/Support/ErrorHandling.h"
 #include "ilk/Support/Format.h"
 #include "ilk/Support/OutputFile.h"
 #include "ilk/Support/ToolMain.h"
@@ -24,6 +25,7 @@
 #include <ilk/runtime/rng.h>
 #include <iostream>
 #include <map>
+#include <sstream>
 
 using namespace ilk;
 
@@ -114,17 +116,13 @@ static const Op *positionIKOutput(const Function &F, size_t K) {
 static bool reachesTarget(const Module &M, const Evaluator &E,
                           const FunctionEvaluator &FE, const Op &O) {
   FrameGraph G(M);
-  IKInfo Info;
-  std::string Err;
   const RtValue *Sol = FE.valueOf(&O.Result);
   const RtValue *Target = FE.valueOf(O.Operands[1]);
-  if (!Sol || !Target || !getIKInfo(M, G, O, nullptr, Info, Err))
-    return false;
+  ILK_ASSERT(Sol && Target, "an ik op the last run did not evaluate");
+  IKInfo Info = getVerifiedIKInfo(M, G, O);
   FunctionEvaluator FK(E, *Info.FK);
   std::vector<RtValue> Out;
-  Location L;
-  if (!FK.run({*Sol}, Out, Err, L))
-    return false;
+  FK.run({*Sol}, Out);
   const RtValue &T = Out[Info.PoseOut];
   double TolP, TolR;
   Evaluator::getIKPosTolerances(TolP, TolR);
@@ -152,10 +150,7 @@ static void makeReachable(const Module &M, const Evaluator &E,
                           const Function &F, const Op &O,
                           std::vector<RtValue> &In, Rng &R) {
   FrameGraph G(M);
-  IKInfo Info;
-  std::string Err;
-  if (!getIKInfo(M, G, O, nullptr, Info, Err))
-    return;
+  IKInfo Info = getVerifiedIKInfo(M, G, O);
   std::vector<double> Lo, Hi;
   getCoordLimits(M, Info.Coords, Lo, Hi);
   RtValue Q = RtValue::Zero(M.getNumDofs(), 1);
@@ -165,9 +160,7 @@ static void makeReachable(const Module &M, const Evaluator &E,
                             : R.uniform(-M_PI, M_PI);
   FunctionEvaluator FK(E, *Info.FK);
   std::vector<RtValue> Out;
-  Location L;
-  if (!FK.run({Q}, Out, Err, L))
-    return;
+  FK.run({Q}, Out);
   const RtValue &T = Out[Info.PoseOut];
   auto ArgIndex = [&](const Value *V) {
     for (size_t I = 0; I < F.Args.size(); ++I)
@@ -228,12 +221,8 @@ static bool comparePipeline(const Module &Before, const Module &After,
         if (O)
           makeReachable(Before, EB, FB, *O, In, R);
       std::vector<RtValue> OB, OA;
-      std::string Err;
-      Location L;
-      if (!RB.run(In, OB, Err, L) || !RA.run(In, OA, Err, L)) {
-        Diags.error(L) << "evaluation failed: " << Err;
-        return false;
-      }
+      RB.run(In, OB);
+      RA.run(In, OA);
       for (size_t K = 0; K < OB.size(); ++K) {
         if (IKB[K] && IKA[K]) {
           bool RBk = reachesTarget(Before, EB, RB, *IKB[K]);
@@ -289,18 +278,17 @@ static int compareDataset(const Module &M, const Function &F,
     return toolError(Err);
   }
   if (F.Args.size() != 1 || !F.Args[0]->Ty.isJState()) {
-    std::cerr << "ilk-run: error: --dataset needs a function of q only\n";
-    return 1;
+    return toolError("--dataset needs a function of q only");
   }
   unsigned Dofs = F.Args[0]->Ty.N, Poses = 0;
   for (const FuncOutput &O : F.Outputs)
     Poses += O.Ty.isPose();
   size_t Record = (Dofs + 12 * Poses) * sizeof(float);
   if (Poses == 0 || Bytes.empty() || Bytes.size() % Record) {
-    std::cerr << "ilk-run: error: '" << Path << "' is not a dataset of " << Dofs
-              << " joint values and " << Poses << " poses per entry ("
-              << Bytes.size() << " bytes)\n";
-    return 1;
+    return toolError("'" + Path + "' is not a dataset of " +
+                     std::to_string(Dofs) + " joint values and " +
+                     std::to_string(Poses) + " poses per entry (" +
+                     std::to_string(Bytes.size()) + " bytes)");
   }
   Evaluator E(M);
   FunctionEvaluator FE(E, F);
@@ -323,10 +311,7 @@ static int compareDataset(const Module &M, const Function &F,
     for (unsigned K = 0; K < Dofs; ++K)
       Q(K) = At(K);
     std::vector<RtValue> Out;
-    Location L;
-    if (!FE.run({Q}, Out, Err, L)) {
-      return toolError(Err);
-    }
+    FE.run({Q}, Out);
     size_t K = Dofs;
     bool EntryBad = false;
     for (size_t O = 0; O < Out.size(); ++O) {
@@ -360,11 +345,12 @@ static int compareDataset(const Module &M, const Function &F,
             << " m\norientation error: average " << formatNumber(SumR / Cmp)
             << " max " << formatNumber(WorstR) << " rad\n";
   if (Bad) {
-    std::cerr << "ilk-run: error: " << Bad << " of " << N
-              << " dataset entries are off by more than the allowed " << MaxPos
-              << " m / " << MaxRot << " rad or are not finite (the first is "
-              << "entry " << FirstBad << ")\n";
-    return 1;
+    std::ostringstream Msg;
+    Msg << Bad << " of " << N
+        << " dataset entries are off by more than the allowed " << MaxPos
+        << " m / " << MaxRot << " rad or are not finite (the first is entry "
+        << FirstBad << ")";
+    return toolError(Msg.str());
   }
   return 0;
 }
@@ -523,13 +509,7 @@ int ilk::runMain(int Argc, char **Argv) {
   if (!Given.empty())
     return toolError("function @" + M->str(F->Name) + " has no argument %" +
                      Given.begin()->first);
-  Evaluator E(*M);
-  std::vector<RtValue> Out;
-  Location L;
-  if (!E.evalFunction(*F, In, Out, Err, L)) {
-    Diags.error(L) << "evaluation failed: " << Err;
-    return 1;
-  }
+  std::vector<RtValue> Out = Evaluator(*M).evalFunction(*F, In);
   for (size_t I = 0; I < Out.size(); ++I) {
     std::cout << M->str(F->Outputs[I].Name) << ": "
               << typeToString(F->Outputs[I].Ty, Syms) << "\n";

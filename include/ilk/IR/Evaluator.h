@@ -15,7 +15,6 @@
 
 #include <Eigen/Core>
 #include <memory>
-#include <string>
 #include <vector>
 
 namespace ilk {
@@ -26,15 +25,16 @@ class Evaluator {
 public:
   explicit Evaluator(const Module &M);
 
-  /// Evaluates \p O on operand values (in operand order). Returns false and
-  /// sets \p Error when the op cannot be evaluated.
-  bool evalOp(const Op &O, const std::vector<const RtValue *> &Operands,
-              RtValue &Result, std::string &Error) const;
+  /// Evaluates \p O on operand values (in operand order) of its operand
+  /// types. Evaluation cannot fail: the module is verified (an op the
+  /// verifier would reject is an internal error), and what no input can
+  /// make finite is the caller's to check in the result.
+  void evalOp(const Op &O, const std::vector<const RtValue *> &Operands,
+              RtValue &Result) const;
 
-  /// Evaluates a whole function. On failure \p ErrLoc is the failing op.
-  bool evalFunction(const Function &F, const std::vector<RtValue> &Args,
-                    std::vector<RtValue> &Outputs, std::string &Error,
-                    Location &ErrLoc) const;
+  /// Evaluates a whole function on arguments of its argument types.
+  std::vector<RtValue> evalFunction(const Function &F,
+                                    const std::vector<RtValue> &Args) const;
 
   /// The tolerances ik.pos* ops solve to (the runtime's defaults).
   static void getIKPosTolerances(double &Pos, double &Rot);
@@ -45,8 +45,8 @@ public:
   static std::vector<double> valueToLiteral(const Type &T, const RtValue &V);
 
 private:
-  bool evalIK(const Op &O, const std::vector<const RtValue *> &Operands,
-              RtValue &Result, std::string &Error) const;
+  void evalIK(const Op &O, const std::vector<const RtValue *> &Operands,
+              RtValue &Result) const;
 
   const Module &M;
   std::unique_ptr<FrameGraph> G;
@@ -58,8 +58,8 @@ private:
 class FunctionEvaluator {
 public:
   FunctionEvaluator(const Evaluator &E, const Function &F);
-  bool run(const std::vector<RtValue> &Args, std::vector<RtValue> &Outputs,
-           std::string &Error, Location &ErrLoc);
+  /// Evaluates the function on arguments of its argument types.
+  void run(const std::vector<RtValue> &Args, std::vector<RtValue> &Outputs);
   /// After a successful run: the value computed for \p V (an argument or an
   /// op result of the function), or null.
   const RtValue *valueOf(const Value *V) const;

@@ -11,8 +11,9 @@
 
 #include "ilk/IR/FrameGraph.h"
 #include "ilk/IR/IR.h"
+#include "ilk/Support/Diagnostics.h"
+#include "ilk/Support/LogicalResult.h"
 
-#include <string>
 #include <vector>
 
 namespace ilk {
@@ -47,9 +48,13 @@ void getCoordLimits(const Module &M, const std::vector<uint32_t> &Coords,
 /// Resolves the forward function of ik.* op \p O of a function of \p M and
 /// checks it: a function other than the op's own, without ik.* ops, taking
 /// only jstate<dofs>, with one pose<@A wrt @B> output and a jac<k, @A wrt @B>
-/// output (at @A, in @B). On failure \p Err says why.
-bool getIKInfo(const Module &M, const FrameGraph &G, const Op &O,
-               const Function *Containing, IKInfo &Out, std::string &Err);
+/// output (at @A, in @B). On failure reports why, as an error at the op.
+LogicalResult getIKInfo(const Module &M, const FrameGraph &G, const Op &O,
+                        const Function *Containing, IKInfo &Out,
+                        DiagEngine &Diags);
+
+/// The same for an ik.* op of a verified module, where it cannot fail.
+IKInfo getVerifiedIKInfo(const Module &M, const FrameGraph &G, const Op &O);
 
 } // namespace ilk
 

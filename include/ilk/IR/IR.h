@@ -23,7 +23,7 @@
 namespace ilk {
 
 enum class OpKind : uint8_t {
-#define ILK_OP(Enum, Mnemonic, Signature, Props) Enum,
+#define ILK_OP(Enum, Mnemonic, Signature, Operands, Result, Props) Enum,
 #include "ilk/IR/Ops.def"
 };
 
@@ -40,8 +40,14 @@ enum OpProp : unsigned {
 struct OpInfo {
   const char *Mnemonic;
   const char *Signature;
+  const char *Operands; ///< kind letters of the value operands (Ops.def)
+  char Result;          ///< kind letter of the result
   unsigned Props;
 };
+
+/// The type kind an Ops.def kind letter stands for ('j' and 'q' are both
+/// JState); none for '.' and '-'.
+std::optional<TypeKind> getKindOfLetter(char Letter);
 
 const OpInfo &getOpInfo(OpKind K);
 std::optional<OpKind> lookupOpKind(std::string_view Mnemonic);

@@ -121,6 +121,7 @@ public:
 
   /// Where diagnostics are printed when no handler is set (default stderr).
   void setOutput(std::ostream *OS) { Out = OS; }
+  std::ostream &getOutput() { return *Out; }
 
   /// Printed errors stop after this many (0: no limit); the rest are
   /// counted, not shown. Diagnostics routed to a handler are never limited.
