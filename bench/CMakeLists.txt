@@ -2,6 +2,10 @@
 # binary, on the same precomputed configurations. scripts/bench.sh builds it
 # in Release and prints the table.
 find_package(benchmark REQUIRED)
+# The test suite builds the benchmarks only for their agreement checks with
+# KDL: one 6-joint and one 7-joint robot are enough there (every shared URDF
+# is checked against KDL by unittests/UrdfKdlTest.cpp).
+option(ILK_BENCH_SMOKE "Benchmark the UR5 and the Panda only" OFF)
 
 set(ILK_BENCH_GEN ${CMAKE_CURRENT_BINARY_DIR}/gen)
 set(ILK_BENCH_INCLUDES "")
@@ -39,6 +43,8 @@ set(urdfs ${PROJECT_SOURCE_DIR}/../shared/data/robots)
 if(EXISTS ${urdfs}/panda.urdf)
   ilk_bench_robot(panda ${urdfs}/panda.urdf ${q}/panda.dtdsl panda_link0
                   panda_link8)
+endif()
+if(EXISTS ${urdfs}/panda.urdf AND NOT ILK_BENCH_SMOKE)
   ilk_bench_robot(iiwa14 ${urdfs}/iiwa14_no_collision.urdf ${q}/iiwa14.dtdsl
                   base iiwa_link_7)
   ilk_bench_robot(solo12 ${urdfs}/solo12.urdf ${q}/solo12.dtdsl base_link
@@ -96,7 +102,10 @@ else()
 endif()
 if(EXISTS ${urdfs}/panda.urdf)
   ilk_ik_robot(panda_ik ${urdfs}/panda.urdf "" panda_link0 panda_link8)
-  ilk_ik_robot(iiwa14_ik ${urdfs}/iiwa14_no_collision.urdf "" base iiwa_link_7)
+  if(NOT ILK_BENCH_SMOKE)
+    ilk_ik_robot(iiwa14_ik ${urdfs}/iiwa14_no_collision.urdf "" base
+                 iiwa_link_7)
+  endif()
 endif()
 file(WRITE ${ILK_BENCH_GEN}/IKRobots.inc.tmp
      "${ILK_IK_INCLUDES}\n#ifdef ILK_IK_ROBOT\n${ILK_IK_ROBOTS}#endif\n")

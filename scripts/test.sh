@@ -29,7 +29,8 @@ scripts/check-format.sh
 # Each test runs once, where it checks most (CMakeLists.txt): generated code
 # against KDL, the benchmarks' agreement checks and the package builds in the
 # plain build; the unit and runtime tests under the sanitizers.
-run_suite build/test -DILK_BUILD_BENCH=ON -DILK_BUILD_UNIT_TESTS=OFF
+run_suite build/test -DILK_BUILD_BENCH=ON -DILK_BENCH_SMOKE=ON \
+          -DILK_BUILD_UNIT_TESTS=OFF
 # The sanitizer build uses clang: it compiles the instrumented Eigen code in
 # half the time GCC takes, and a second compiler's warnings (-Werror) come
 # for free.

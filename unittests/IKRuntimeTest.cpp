@@ -404,7 +404,7 @@ TEST(IKVel, LeastSquaresAndMinimumNorm) {
     pose_t T;
     Matrix<6, 6> J6;
     A6.fk(Q6, T, J6);
-    Eigen::JacobiSVD<Matrix<6, 6>> S6(J6);
+    Eigen::JacobiSVD<Eigen::MatrixXd> S6(J6);
     if (S6.singularValues()(5) > 0.05) {
       Matrix<6, 1> Qd;
       int C6[6] = {0, 1, 2, 3, 4, 5};
@@ -421,7 +421,7 @@ TEST(IKVel, LeastSquaresAndMinimumNorm) {
       Q7(I) = G.uniform(-2, 2);
     Matrix<6, 7> J7;
     A7.fk(Q7, T, J7);
-    Eigen::JacobiSVD<Matrix<6, 7>> S7(J7);
+    Eigen::JacobiSVD<Eigen::MatrixXd> S7(J7);
     if (S7.singularValues()(5) > 0.05) {
       int C7[7] = {0, 1, 2, 3, 4, 5, 6};
       ik_vel_solve<7, 7>(J7, ik_space::pose, V, C7, Qd7);
@@ -434,7 +434,7 @@ TEST(IKVel, LeastSquaresAndMinimumNorm) {
     int C6[6] = {0, 1, 2, 3, 4, 5};
     ik_vel_solve<6, 6>(J6, ik_space::linear, V, C6, QdL);
     Matrix<3, 6> JL = J6.bottomRows<3>();
-    Eigen::JacobiSVD<Matrix<3, 6>> SL(JL);
+    Eigen::JacobiSVD<Eigen::MatrixXd> SL(JL);
     if (SL.singularValues()(2) > 0.05) {
       EXPECT_LE((JL * QdL - V.tail<3>()).norm(), 1e-10);
     }

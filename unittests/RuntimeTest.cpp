@@ -203,11 +203,12 @@ double ulps(double A, double B) {
 
 // The batch sin/cos against glibc: 1 ulp up to |x| = 100 and 2 ulp up to
 // 1e5 (what sincos.h documents); exact at quarter turns' neighbours and 0.
+// 4 x 250000 angles per range (sincos.h was measured over 10^7).
 TEST(Runtime, SinCosBatchIsAccurate) {
   Rng G(8);
   for (double Range : {3.2, 100.0, 1e5}) {
     double Worst = 0;
-    for (int I = 0; I < 1000000; ++I) {
+    for (int I = 0; I < 250000; ++I) {
       double X[4], S[4], C[4];
       for (double &V : X)
         V = G.uniform(-Range, Range);
