@@ -4,6 +4,7 @@ add_library(ILKCodeGen STATIC
   EigenEmitter.cpp
   EmissionPlan.cpp
   PackageWriter.cpp
+  ReferenceData.cpp
   Targets.cpp
   Templates.cpp
 )

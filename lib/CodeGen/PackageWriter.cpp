@@ -8,8 +8,8 @@
 //===----------------------------------------------------------------------===//
 #include "EigenEmitterImpl.h"
 #include "ilk/CodeGen/CppNames.h"
+#include "ilk/CodeGen/ReferenceData.h"
 #include "ilk/CodeGen/Templates.h"
-#include "ilk/IR/Evaluator.h"
 #include "ilk/IR/IK.h"
 #include "ilk/Support/CommandLine.h"
 #include "ilk/Support/ErrorHandling.h"
@@ -20,7 +20,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <sstream>
 
 using namespace ilk;
@@ -68,7 +67,6 @@ private:
   std::vector<std::string> ikArgs(const IKForm &F, const std::string &Q,
                                   const std::string &T,
                                   const std::string &V) const;
-  std::string reference(const EigenModel::Solver &S);
   /// Declarations of the output variables of a call, and the call.
   std::string callSolver(const EigenModel::Solver &S, const std::string &Ind,
                          const std::vector<std::string> &Inputs,
@@ -465,45 +463,6 @@ std::string PackageWriter::noallocTest() {
       {{"BANNER", banner()}, {"ROBOT", E.Robot}, {"CALLS", OS.str()}});
 }
 
-std::string PackageWriter::reference(const EigenModel::Solver &S) {
-  // 20 deterministic configurations, the poses computed by the evaluator:
-  // the reference semantics of ILK, independent of the emitted C++.
-  Evaluator Ev(M);
-  FunctionEvaluator FE(Ev, *S.F);
-  std::mt19937_64 G(20260101);
-  std::ostringstream OS;
-  OS << "# Reference poses of " << S.Name
-     << " computed by ILK's evaluator: per "
-     << "line the joint positions, then\n# per pose output its position and "
-        "row-major rotation.\n";
-  const Function &F = *S.F;
-  for (int R = 0; R < 20; ++R) {
-    std::vector<RtValue> In;
-    RtValue Q(E.Dofs, 1);
-    for (unsigned I = 0; I < E.Dofs; ++I)
-      Q(I) = double(int64_t(G() % 2000001) - 1000000) * 3e-6;
-    In.push_back(Q);
-    for (size_t I = 1; I < F.Args.size(); ++I)
-      In.push_back(RtValue::Zero(E.Dofs, 1));
-    std::vector<RtValue> Out;
-    FE.run(In, Out);
-    std::string Line;
-    for (unsigned I = 0; I < E.Dofs; ++I)
-      Line += formatNumber(Q(I)) + " ";
-    for (size_t K = 0; K < Out.size(); ++K) {
-      if (!F.Outputs[K].Ty.isPose())
-        continue;
-      for (int I = 0; I < 3; ++I)
-        Line += formatNumber(Out[K](I, 3)) + " ";
-      for (int I = 0; I < 9; ++I)
-        Line += formatNumber(Out[K](I / 3, I % 3)) + " ";
-    }
-    Line.pop_back();
-    OS << Line << "\n";
-  }
-  return OS.str();
-}
-
 std::string PackageWriter::ikMeaning(const IKForm &F) const {
   const Type &P = F.Info.FK->Outputs[F.Info.PoseOut].Ty;
   const IKSpace S = getIKSpace(F.IK->Kind);
@@ -644,7 +603,8 @@ void PackageWriter::run() {
     Files["test/" + S.Name + "-timing.cpp"] = timingTest(S);
     if (S.HasPose) {
       Files["test/" + S.Name + "-cmp.cpp"] = cmpTest(S);
-      Files["test/" + S.Name + "-reference.txt"] = reference(S);
+      Files["test/" + S.Name + "-reference.txt"] =
+          writeReferencePoses(M, *S.F, S.Name);
     }
   }
   if (Any)
