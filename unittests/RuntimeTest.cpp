@@ -230,8 +230,8 @@ TEST(Runtime, SinCosBatchIsAccurate) {
     EXPECT_LE(ulps(S[K], std::sin(X[K])), 1.0) << X[K];
     EXPECT_LE(ulps(C[K], std::cos(X[K])), 1.0) << X[K];
   }
-  // Sizes that are not a multiple of the four lanes: the padded last group
-  // gives the same results as a full one.
+  // An angle's result does not depend on its lane or on the batch size
+  // (packets and the scalar tail compute the same operations).
   for (int I = 0; I < 1000; ++I) {
     double X7[7], S7[7], C7[7], X4[4], S4[4], C4[4];
     for (double &V : X7)

@@ -1,10 +1,10 @@
 //===- sincos.h - Sines and cosines of many angles at once ------*- C++ -*-===//
 //
 // Part of the ILK runtime. Generated code evaluates the sines and cosines of
-// all joint angles with one call, in branch-free Eigen array code on groups
-// of four angles that Eigen vectorizes for whatever target it is compiled for
-// (two SSE2 registers on the x86-64 baseline, one with AVX, NEON on ARM): no
-// CPU dispatch and no dependency beyond Eigen.
+// all joint angles with one call, in branch-free Eigen array code that Eigen
+// vectorizes for whatever target it is compiled for (2 lanes with the x86-64
+// baseline SSE2, 4 with AVX, NEON on ARM): no CPU dispatch and no dependency
+// beyond Eigen.
 //
 // Method: Cody-Waite reduction x = k pi/2 + r with pi/2 split in three parts
 // (exact products k * P1 for |k| < 2^20), then fdlibm's minimax polynomials
@@ -30,17 +30,24 @@ constexpr double PiOver2Lo = 2.02226624879595063154e-21;
 constexpr double TwoOverPi = 6.36619772367581382433e-01;
 // 2^52 + 2^51: adding and subtracting it rounds to the nearest integer.
 constexpr double RoundMagic = 6755399441055744.0;
+} // namespace detail
 
-/// Four lanes at a time: one instantiation of the array code whatever the
-/// number of angles (an Eigen array of N lanes instantiated it anew for
-/// every N, a third of the compile time of a generated solver). Four fill
-/// an AVX register or two SSE2 / NEON ones.
-using SinCosLanes = Eigen::Array<double, 4, 1>;
-
-inline void sincos_lanes(const double *Xs, double *Ss, double *Cs) {
-  using A = SinCosLanes;
+/// s[i] = sin(x[i]), c[i] = cos(x[i]) for i < N, all lanes at once: every
+/// step is an Eigen array operation, which Eigen vectorizes explicitly.
+template <int N>
+inline void sincos_batch(const double (&Xs)[N], double (&Ss)[N],
+                         double (&Cs)[N]) {
+  using A = Eigen::Array<double, N, 1>;
+  using namespace detail;
   const Eigen::Map<const A> X(Xs);
   Eigen::Map<A> S(Ss), C(Cs);
+  if (!(X.abs().maxCoeff() <= 1e5)) {
+    for (int I = 0; I < N; ++I) {
+      Ss[I] = std::sin(Xs[I]);
+      Cs[I] = std::cos(Xs[I]);
+    }
+    return;
+  }
   const A K = (X * TwoOverPi + RoundMagic) - RoundMagic;
   const A R = ((X - K * PiOver2Hi) - K * PiOver2Mid) - K * PiOver2Lo;
   const A R2 = R * R;
@@ -70,39 +77,6 @@ inline void sincos_lanes(const double *Xs, double *Ss, double *Cs) {
       (Q == 1.0 || Q == 2.0).select(A::Constant(-1.0), A::Constant(1.0));
   S = SignS * Odd.select(CosR, SinR);
   C = SignC * Odd.select(SinR, CosR);
-}
-} // namespace detail
-
-/// s[i] = sin(x[i]), c[i] = cos(x[i]) for i < N, four lanes at a time; the
-/// last group is padded with zeros. Every step is elementwise, so a result
-/// does not depend on its lane or on N.
-template <int N>
-inline void sincos_batch(const double (&Xs)[N], double (&Ss)[N],
-                         double (&Cs)[N]) {
-  constexpr int L = detail::SinCosLanes::SizeAtCompileTime;
-  bool InRange = true;
-  for (int I = 0; I < N; ++I)
-    InRange = InRange && std::fabs(Xs[I]) <= 1e5; // false for NaN too
-  if (!InRange) {
-    for (int I = 0; I < N; ++I) {
-      Ss[I] = std::sin(Xs[I]);
-      Cs[I] = std::cos(Xs[I]);
-    }
-    return;
-  }
-  int I = 0;
-  for (; I + L <= N; I += L)
-    detail::sincos_lanes(Xs + I, Ss + I, Cs + I);
-  if (I < N) {
-    double X[L] = {}, S[L], C[L];
-    for (int K = I; K < N; ++K)
-      X[K - I] = Xs[K];
-    detail::sincos_lanes(X, S, C);
-    for (int K = I; K < N; ++K) {
-      Ss[K] = S[K - I];
-      Cs[K] = C[K - I];
-    }
-  }
 }
 
 } // namespace ilk
