@@ -322,27 +322,28 @@ void Verifier::verifyOp(const Op &O) {
     return;
   }
   // The kinds Ops.def gives the operands and the result; 'q' is the
-  // module's joint state.
-  auto IsModuleJState = [&](const Type &X, const char *What) {
+  // module's joint state (\p Operand is -1 for the result).
+  auto IsModuleJState = [&](const Type &X, int Operand) {
     if (X.N == M.getNumDofs())
       return true;
-    C.err() << What << " must be jstate<" << M.getNumDofs()
-            << "> (the module's joint coordinates), but got " << C.type(X);
+    InFlightDiag E = C.err();
+    if (Operand < 0)
+      E << "result";
+    else
+      E << "operand #" << Operand;
+    E << " must be jstate<" << M.getNumDofs()
+      << "> (the module's joint coordinates), but got " << C.type(X);
     return false;
   };
   for (unsigned I = 0; I < O.Operands.size(); ++I) {
     char L = Info.Operands[Variadic ? 0 : I];
     std::optional<TypeKind> K = getKindOfLetter(L);
-    if (!K)
-      continue;
-    if (!C.operandKind(I, *K) ||
-        (L == 'q' &&
-         !IsModuleJState(Ty(I), ("operand #" + std::to_string(I)).c_str())))
+    if (K &&
+        (!C.operandKind(I, *K) || (L == 'q' && !IsModuleJState(Ty(I), int(I)))))
       return;
   }
   if (std::optional<TypeKind> K = getKindOfLetter(Info.Result))
-    if (!C.resultKind(*K) ||
-        (Info.Result == 'q' && !IsModuleJState(T, "result")))
+    if (!C.resultKind(*K) || (Info.Result == 'q' && !IsModuleJState(T, -1)))
       return;
 
   auto JointOf = [&](int &J, int &Jf, int &Succ) {
