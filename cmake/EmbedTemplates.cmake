@@ -1,7 +1,8 @@
 # Embeds template files into C++: cmake -DOUT=<file.inc> -DROOT=<dir>
 # -DFILES="a;b" -P EmbedTemplates.cmake writes one {"a", R"(...)"} entry per
-# file, named by its path relative to ROOT without the ".in" suffix.
-set(text "// Generated from lib/CodeGen/Templates by cmake/EmbedTemplates.cmake.\n")
+# file, named by its path relative to ROOT without the ".in" suffix (the
+# package templates of lib/CodeGen/Templates, the C99 runtime files).
+set(text "// Generated from ${ROOT} by cmake/EmbedTemplates.cmake.\n")
 foreach(f ${FILES})
   file(READ ${ROOT}/${f} content)
   string(FIND "${content}" ")ilk_template\"" bad)

@@ -1,4 +1,7 @@
 add_library(ILKCodeGen STATIC
+  C99Emitter.cpp
+  C99PackageWriter.cpp
+  C99Runtime.cpp
   CodeGenOptions.cpp
   CppNames.cpp
   EigenEmitter.cpp
@@ -29,3 +32,22 @@ add_custom_command(
   VERBATIM)
 target_sources(ILKCodeGen PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/Templates.inc)
 target_include_directories(ILKCodeGen PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+
+# The C99 runtime, written into every C99 package (C99Runtime.h).
+set(ilk_c99_rt ${PROJECT_SOURCE_DIR}/runtime/c99/ilk)
+file(GLOB ilk_c99_rt_files RELATIVE ${ilk_c99_rt} CONFIGURE_DEPENDS
+     ${ilk_c99_rt}/*.h ${ilk_c99_rt}/*.c)
+list(SORT ilk_c99_rt_files)
+set(ilk_c99_rt_paths "")
+foreach(t ${ilk_c99_rt_files})
+  list(APPEND ilk_c99_rt_paths ${ilk_c99_rt}/${t})
+endforeach()
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/C99Runtime.inc
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/C99Runtime.inc
+          -DROOT=${ilk_c99_rt} "-DFILES=${ilk_c99_rt_files}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedTemplates.cmake
+  DEPENDS ${ilk_c99_rt_paths} ${PROJECT_SOURCE_DIR}/cmake/EmbedTemplates.cmake
+  COMMENT "Embedding the C99 runtime"
+  VERBATIM)
+target_sources(ILKCodeGen PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/C99Runtime.inc)

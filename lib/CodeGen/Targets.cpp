@@ -1,5 +1,6 @@
 //===- Targets.cpp - The registry of back ends ----------------------------===//
 #include "ilk/CodeGen/Targets.h"
+#include "ilk/CodeGen/C99Emitter.h"
 #include "ilk/CodeGen/EigenEmitter.h"
 
 using namespace ilk;

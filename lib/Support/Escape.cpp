@@ -142,6 +142,18 @@ std::string ilk::xmlText(std::string_view S) {
   return Out;
 }
 
+std::string ilk::cBlockCommentText(std::string_view S) {
+  std::string T = commentText(S), Out;
+  for (char C : T) {
+    if (!Out.empty() && (C == '/' || C == '*') && Out.back() == '/')
+      Out += ' ';
+    else if (!Out.empty() && C == '/' && Out.back() == '*')
+      Out += ' ';
+    Out += C;
+  }
+  return Out;
+}
+
 std::string ilk::xmlCommentText(std::string_view S) {
   std::string Out;
   for (char C : S) {

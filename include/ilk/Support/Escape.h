@@ -25,6 +25,11 @@ std::string cppStringLiteral(std::string_view S);
 /// as `?\?` (no trigraphs), invalid UTF-8 as `\xNN`.
 std::string commentText(std::string_view S);
 
+/// Text that may stand anywhere in a C block comment: commentText, and
+/// neither `*/` (it would end the comment) nor `/*` or `//` (MISRA C:2012
+/// rule 3.1) survive: a space separates their characters.
+std::string cBlockCommentText(std::string_view S);
+
 /// A YAML scalar: \p S itself when it reads back as the same string (an
 /// identifier-like word that is no YAML keyword), otherwise double-quoted
 /// with escapes.

@@ -239,16 +239,18 @@ static inline void ilk_accel_add(const ilk_twist_t *a1, const ilk_twist_t *a2,
   }
 }
 
-/* jac.col of a revolute joint: k [z; z x (p - o)], z = R_joint axis. */
-static inline void ilk_jcol_revolute(double k, const ilk_vec3_t *axis,
-                                     const ilk_pose_t *joint_wrt_c,
+/* jac.col of a revolute joint about the unit axis (ax, ay, az) of the joint
+ * frame: k [z; z x (p - o)], z = R_joint axis. */
+static inline void ilk_jcol_revolute(double k, double ax, double ay,
+                                     double az, const ilk_pose_t *joint_wrt_c,
                                      const ilk_pose_t *point_wrt_c,
                                      ilk_twist_t *col) {
+  const double axis[3] = {ax, ay, az};
   double z[3];
   double d[3];
   double l[3];
   int i;
-  ilk_rotate3(joint_wrt_c, axis->data, z);
+  ilk_rotate3(joint_wrt_c, axis, z);
   for (i = 0; i < 3; i++) {
     z[i] = k * z[i];
     d[i] = point_wrt_c->data[(4 * i) + 3] - joint_wrt_c->data[(4 * i) + 3];
@@ -260,13 +262,14 @@ static inline void ilk_jcol_revolute(double k, const ilk_vec3_t *axis,
   }
 }
 
-/* jac.col of a prismatic joint: k [0; R_joint axis]. */
-static inline void ilk_jcol_prismatic(double k, const ilk_vec3_t *axis,
-                                      const ilk_pose_t *joint_wrt_c,
+/* jac.col of a prismatic joint along (ax, ay, az): k [0; R_joint axis]. */
+static inline void ilk_jcol_prismatic(double k, double ax, double ay,
+                                      double az, const ilk_pose_t *joint_wrt_c,
                                       ilk_twist_t *col) {
+  const double axis[3] = {ax, ay, az};
   double z[3];
   int i;
-  ilk_rotate3(joint_wrt_c, axis->data, z);
+  ilk_rotate3(joint_wrt_c, axis, z);
   for (i = 0; i < 3; i++) {
     col->data[i] = 0.0;
     col->data[3 + i] = k * z[i];

@@ -1,0 +1,73 @@
+//===- C99EmitterImpl.h - Shared state of the C99 emitter -------*- C++ -*-===//
+#ifndef ILK_LIB_CODEGEN_C99EMITTERIMPL_H
+#define ILK_LIB_CODEGEN_C99EMITTERIMPL_H
+
+#include "ilk/CodeGen/C99Emitter.h"
+#include "ilk/CodeGen/CppNames.h"
+#include "ilk/CodeGen/EmissionPlan.h"
+
+#include <iosfwd>
+#include <set>
+#include <vector>
+
+namespace ilk {
+
+/// The C99 back end's view of a module: the emission plan and the C names
+/// of everything (solvers, parameters, types), with the checks of what the
+/// C99 code cannot hold.
+struct C99Model {
+  /// A solver of the plan with its C names.
+  struct Solver : SolverPlan {
+    std::string Name; ///< <robot>_<solver>
+    std::vector<std::string> ArgNames, OutNames;
+  };
+
+  C99Model(const Module &M, DiagEngine &D, const CodeGenOptions &O)
+      : M(M), Diags(D), Opts(O), Plan(M), Dofs(Plan.getNumDofs()) {}
+  LogicalResult collect();
+  /// Reports values too large for the stack of the generated code.
+  LogicalResult checkSizes(const Function &F) const;
+
+  /// The C type of a value of type \p T.
+  std::string cType(const Type &T) const;
+  /// The joint-state struct of \p N coordinates, the Jacobian struct of \p N
+  /// columns.
+  std::string jstateType(unsigned N) const;
+  std::string jacType(unsigned N) const;
+  /// Whether a value of type \p T is a struct (passed by pointer).
+  static bool isStruct(const Type &T) { return !T.isF64(); }
+  /// The declaration of \p S (without ';' or body).
+  std::string signature(const Solver &S) const;
+  /// Prints the definitions of every solver, and before them the constant
+  /// poses and the IK callbacks they read, into \p OS.
+  void emitSolvers(std::ostream &OS) const;
+
+  /// A scope for parameter and local names: it avoids every file-level
+  /// name, C keywords and the names of <math.h>, and the prefixes of the
+  /// generator's own names (ik_, ilk_) and reserved ones (_).
+  NameScope localScope() const;
+
+  const Solver &solverOf(const Function *F) const {
+    return Solvers[Plan.indexOf(F)];
+  }
+  bool anyIK() const { return Plan.anyIK(); }
+
+  const Module &M;
+  DiagEngine &Diags;
+  const CodeGenOptions &Opts;
+  ModulePlan Plan;
+  unsigned Dofs;
+  std::string Robot;                   ///< the prefix of every global name
+  std::vector<Solver> Solvers;
+  std::vector<std::string> ConstNames; ///< per Plan.constants()
+  std::set<unsigned> JStateSizes;      ///< sizes other than Dofs in use
+  std::set<unsigned> JacSizes;         ///< Jacobian column counts in use
+  std::set<std::string> Globals;       ///< names of file scope
+};
+
+/// A double as a C literal that reads back exactly.
+std::string cDouble(double V);
+
+} // namespace ilk
+
+#endif // ILK_LIB_CODEGEN_C99EMITTERIMPL_H
