@@ -13,6 +13,7 @@
 #include "C99EmitterImpl.h"
 #include "ilk/IR/IK.h"
 #include "ilk/Support/ErrorHandling.h"
+#include "ilk/Support/Escape.h"
 #include "ilk/Support/Format.h"
 #include "ilk/Support/PtrMap.h"
 
@@ -225,10 +226,10 @@ struct CName {
 class FunctionEmitter {
 public:
   FunctionEmitter(const C99Model &E, const C99Model::Solver &S,
-                  std::ostream &OS, std::set<unsigned> &UsedConsts,
-                  std::ostream &Callbacks, std::set<std::string> &CallbackNames)
-      : E(E), M(E.M), S(S), F(*S.F), OS(OS), UsedConsts(UsedConsts),
-        Callbacks(Callbacks), CallbackNames(CallbackNames),
+                  std::ostream &OS, std::ostream &Callbacks,
+                  std::set<std::string> &CallbackNames)
+      : E(E), M(E.M), S(S), F(*S.F), OS(OS), Callbacks(Callbacks),
+        CallbackNames(CallbackNames),
         B(S, E.Opts.TrigMode == CodeGenOptions::Trig::Batch
                  ? TrigStrategy::Batch
                  : TrigStrategy::Libm) {}
@@ -285,7 +286,7 @@ private:
   const C99Model::Solver &S;
   const Function &F;
   std::ostream &OS;
-  std::set<unsigned> &UsedConsts;
+  std::set<unsigned> UsedConsts; ///< constant poses the body reads
   std::ostream &Callbacks;
   std::set<std::string> &CallbackNames;
   BodyPlan B;
@@ -389,6 +390,17 @@ void FunctionEmitter::run() {
   }
 
   OS << E.signature(S) << " {\n";
+  // Constant poses are objects of the function that reads them (MISRA
+  // C:2012 rule 8.9): a body shares none with another.
+  for (unsigned I : UsedConsts) {
+    const ConstantPose &C = E.Plan.constants()[I];
+    OS << "  /* The pose of " << cBlockCommentText(M.str(C.Target)) << " wrt "
+       << cBlockCommentText(M.str(C.Ref)) << ". */\n  static const ilk_pose_t "
+       << E.ConstNames[I] << " = {{";
+    for (double V : C.Nums)
+      OS << cDouble(V) << ", ";
+    OS << "0.0, 0.0, 0.0, 1.0}};\n";
+  }
   // Arguments nothing reads (a pose of fixed frames ignores q): used, for
   // -Wunused-parameter and MISRA rule 2.7.
   for (size_t I = 0; I < F.Args.size(); ++I)
@@ -724,20 +736,10 @@ void FunctionEmitter::emitIK(const Op &O) {
 
 void C99Model::emitSolvers(std::ostream &OS) const {
   std::ostringstream Bodies, Callbacks;
-  std::set<unsigned> UsedConsts;
   std::set<std::string> CallbackNames;
   for (const Solver &S : Solvers) {
     Bodies << "\n";
-    FunctionEmitter(*this, S, Bodies, UsedConsts, Callbacks, CallbackNames)
-        .run();
-  }
-  for (unsigned I : UsedConsts) {
-    const ConstantPose &C = Plan.constants()[I];
-    OS << "\n/* The pose of " << M.str(C.Target) << " wrt " << M.str(C.Ref)
-       << ". */\nstatic const ilk_pose_t " << ConstNames[I] << " = {{";
-    for (double V : C.Nums)
-      OS << cDouble(V) << ", ";
-    OS << "0.0, 0.0, 0.0, 1.0}};\n";
+    FunctionEmitter(*this, S, Bodies, Callbacks, CallbackNames).run();
   }
   OS << Callbacks.str() << Bodies.str();
 }

@@ -38,8 +38,8 @@ struct C99Model {
   static bool isStruct(const Type &T) { return !T.isF64(); }
   /// The declaration of \p S (without ';' or body).
   std::string signature(const Solver &S) const;
-  /// Prints the definitions of every solver, and before them the constant
-  /// poses and the IK callbacks they read, into \p OS.
+  /// Prints the definitions of every solver, and before them the IK
+  /// callbacks they call, into \p OS.
   void emitSolvers(std::ostream &OS) const;
 
   /// A scope for parameter and local names: it avoids every file-level

@@ -166,9 +166,8 @@ std::string C99PackageWriter::robotDefs() {
   for (unsigned N : E.JStateSizes)
     OS << "\ntypedef struct {\n  double data[" << Size(N) << "];\n} "
        << E.jstateType(N) << ";\n";
-  std::set<unsigned> Jacs = E.JacSizes;
-  Jacs.insert(D);
-  for (unsigned N : Jacs)
+  // Only the types the code uses (MISRA C:2012 rule 2.3).
+  for (unsigned N : E.JacSizes)
     OS << "\n/* A 6x" << N << " Jacobian, row-major: data[" << N
        << " * r + c], rows [wx wy wz vx vy vz]. */\ntypedef struct {\n"
        << "  double data[" << Size(6 * N) << "];\n} " << E.jacType(N)

@@ -6,7 +6,7 @@
  * in fixed arrays of 36 with the row stride of their size.
  *
  *===---------------------------------------------------------------------===*/
-#include "ilk/ilk_ik.h"
+#include "ilk_ik.h"
 
 #include <math.h>
 #include <stddef.h>
@@ -51,8 +51,9 @@ const char *ilk_ik_status_name(ilk_ik_status status) {
   return name;
 }
 
-static double ilk_max(double a, double b) { return (a > b) ? a : b; }
-static double ilk_min(double a, double b) { return (a < b) ? a : b; }
+/* std::max and std::min, ties and all. */
+static double ilk_max(double a, double b) { return (a < b) ? b : a; }
+static double ilk_min(double a, double b) { return (b < a) ? b : a; }
 
 static int ilk_all_finite(const double x[], int n) {
   int ok = 1;
@@ -171,7 +172,10 @@ static int ilk_is_rotation(const double r[9]) {
     det = ((r[0] * ((r[4] * r[8]) - (r[5] * r[7]))) -
            (r[1] * ((r[3] * r[8]) - (r[5] * r[6])))) +
           (r[2] * ((r[3] * r[7]) - (r[4] * r[6])));
-    ok = ((worst < 1e-6) && (det > 0.0)) ? 1 : 0;
+    ok = 0;
+    if ((worst < 1e-6) && (det > 0.0)) {
+      ok = 1;
+    }
   }
   return ok;
 }
@@ -227,10 +231,13 @@ static int ilk_task_rows(ilk_ik_space space, const double t[16],
  * least as wide as tall, else A^T A (then k <= 6); returns 1 for A A^T. */
 static int ilk_normal_matrix(const double a[], int rows, int k, double m[36],
                              int *size) {
-  const int wide = (k >= rows) ? 1 : 0;
+  int wide = 0;
   int i;
   int j;
   int l;
+  if (k >= rows) {
+    wide = 1;
+  }
   if (wide != 0) {
     *size = rows;
     for (i = 0; i < rows; i++) {
@@ -342,8 +349,13 @@ static void ilk_symmetric_eigen(double a[36], int n, double ev[6], double *v) {
           const double apq = a[(p * n) + q];
           if (apq != 0.0) {
             const double theta = (a[(q * n) + q] - a[(p * n) + p]) / (2.0 * apq);
-            const double t = ((theta >= 0.0) ? 1.0 : -1.0) /
-                             (fabs(theta) + sqrt((theta * theta) + 1.0));
+            /* Beyond 1e150, theta^2 would overflow (raising FE_OVERFLOW)
+             * to give t = 0 in the C++ runtime: t = 0 directly. */
+            double t = 0.0;
+            if (fabs(theta) <= 1e150) {
+              t = ((theta >= 0.0) ? 1.0 : -1.0) /
+                  (fabs(theta) + sqrt((theta * theta) + 1.0));
+            }
             const double c = 1.0 / sqrt((t * t) + 1.0);
             const double s = t * c;
             for (l = 0; l < n; l++) { /* columns p, q */
@@ -403,12 +415,18 @@ void ilk_ik_vel_solve(const double jac[], int k, ilk_ik_space space,
                       double qd[], ilk_ik_vel_dbg *dbg) {
   const double eps = 1e-2;
   const double lambda_max = 5e-2;
-  const int r0 = (space == ILK_IK_SPACE_LINEAR) ? 3 : 0;
-  const int rows = (space == ILK_IK_SPACE_POSE) ? 6 : 3;
+  int r0 = 0;
+  int rows = 3;
   int i;
   int c;
   int l;
   int finite = 1;
+  if (space == ILK_IK_SPACE_LINEAR) {
+    r0 = 3;
+  }
+  if (space == ILK_IK_SPACE_POSE) {
+    rows = 6;
+  }
   for (i = 0; i < n; i++) {
     qd[i] = 0.0;
   }
@@ -486,10 +504,10 @@ void ilk_ik_vel_solve(const double jac[], int k, ilk_ik_space space,
         double utb[6];
         for (i = 0; i < s; i++) {
           const double s2 = ilk_max(ev[i], 0.0);
-          const double l2 = (s2 < (eps * eps))
-                                ? ((1.0 - (s2 / (eps * eps))) * lambda_max) *
-                                      lambda_max
-                                : 0.0;
+          double l2 = 0.0;
+          if (s2 < (eps * eps)) {
+            l2 = ((1.0 - (s2 / (eps * eps))) * lambda_max) * lambda_max;
+          }
           w[i] = 1.0 / (s2 + l2);
         }
         for (i = 0; i < s; i++) {
@@ -663,12 +681,31 @@ static void ilk_lm_step(const ilk_ik_pos_state *st, const double q[],
   }
 }
 
+/* Whether the task has a position part, an orientation part. */
+static int ilk_wants_pos(ilk_ik_space space) {
+  int want = 0;
+  if (space != ILK_IK_SPACE_ANGULAR) {
+    want = 1;
+  }
+  return want;
+}
+
+static int ilk_wants_or(ilk_ik_space space) {
+  int want = 0;
+  if (space != ILK_IK_SPACE_LINEAR) {
+    want = 1;
+  }
+  return want;
+}
+
 static int ilk_converged(const ilk_ik_pos_cfg *cfg, int want_pos, int want_or,
                          double p, double o) {
-  return (((want_pos == 0) || (p <= cfg->eps_pos_err_norm)) &&
-          ((want_or == 0) || (o <= cfg->eps_or_err_norm)))
-             ? 1
-             : 0;
+  int yes = 0;
+  if (((want_pos == 0) || (p <= cfg->eps_pos_err_norm)) &&
+      ((want_or == 0) || (o <= cfg->eps_or_err_norm))) {
+    yes = 1;
+  }
+  return yes;
 }
 
 static void ilk_copy(double dst[], const double src[], int n) {
@@ -681,19 +718,20 @@ static void ilk_copy(double dst[], const double src[], int n) {
 static int ilk_valid_input(const ilk_ik_pos_problem *prob,
                            const double p_des[3], const double r_des[9],
                            const double guess[], const ilk_ik_pos_cfg *cfg) {
-  const int want_pos = (prob->space != ILK_IK_SPACE_ANGULAR) ? 1 : 0;
-  const int want_or = (prob->space != ILK_IK_SPACE_LINEAR) ? 1 : 0;
-  int valid = ((ilk_all_finite(guess, prob->n) != 0) &&
+  const int want_pos = ilk_wants_pos(prob->space);
+  const int want_or = ilk_wants_or(prob->space);
+  int valid = 0;
+  int c;
+  if ((ilk_all_finite(guess, prob->n) != 0) &&
                (cfg->eps_pos_err_norm >= 0.0) &&
                (cfg->eps_or_err_norm >= 0.0) && (cfg->max_iter >= 0) &&
                (cfg->max_restarts >= 0) && (cfg->max_step > 0.0) &&
                (cfg->ls_damping >= 0.0) && (cfg->max_time >= 0.0) &&
                ((cfg->max_time == 0.0) || (cfg->clock != NULL)) &&
                ((want_pos == 0) || (ilk_all_finite(p_des, 3) != 0)) &&
-               ((want_or == 0) || (ilk_is_rotation(r_des) != 0)))
-                  ? 1
-                  : 0;
-  int c;
+      ((want_or == 0) || (ilk_is_rotation(r_des) != 0))) {
+    valid = 1;
+  }
   for (c = 0; c < prob->k; c++) {
     if (prob->lo[c] > prob->hi[c]) {
       valid = 0;
@@ -719,14 +757,16 @@ static void ilk_finish(ilk_ik_pos_dbg *dbg, ilk_ik_status status,
 static ilk_ik_status ilk_ik_pos_iterate(const ilk_ik_pos_state *st,
                                         const ilk_ik_pos_cfg *cfg, double q[],
                                         double t[16], double e[6],
-                                        double pos_err, double or_err,
+                                        double pos_err0, double or_err0,
                                         ilk_ik_pos_dbg *dbg) {
   const ilk_ik_pos_problem *prob = st->prob;
   const int n = prob->n;
   const int k = prob->k;
-  const int want_pos = (prob->space != ILK_IK_SPACE_ANGULAR) ? 1 : 0;
-  const int want_or = (prob->space != ILK_IK_SPACE_LINEAR) ? 1 : 0;
+  const int want_pos = ilk_wants_pos(prob->space);
+  const int want_or = ilk_wants_or(prob->space);
   const double start = (cfg->max_time > 0.0) ? cfg->clock() : 0.0;
+  double pos_err = pos_err0;
+  double or_err = or_err0;
   double cost_q = ilk_cost(e);
   double best_cost = cost_q;
   double best_pos = pos_err;
@@ -765,7 +805,11 @@ static ilk_ik_status ilk_ik_pos_iterate(const ilk_ik_pos_state *st,
       (void)ilk_eval(st, st->trial, tt, st->jt, et, st->at, &pt, &ot);
       cost_t = (ilk_all_finite(tt, 16) != 0) ? ilk_cost(et) : HUGE_VAL;
       if (cost_t < cost_q) {
-        stalled = (cost_t > (cost_q * (1.0 - 1e-3))) ? (stalled + 1) : 0;
+        if (cost_t > (cost_q * (1.0 - 1e-3))) {
+          stalled += 1;
+        } else {
+          stalled = 0;
+        }
         ilk_copy(q, st->trial, n);
         ilk_copy(t, tt, 16);
         ilk_copy(st->jac, st->jt, 6 * k);

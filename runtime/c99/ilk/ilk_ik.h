@@ -11,7 +11,7 @@
 #ifndef ILK_C99_IK_H
 #define ILK_C99_IK_H
 
-#include "ilk/ilk_types.h"
+#include "ilk_types.h"
 
 #include <stdint.h>
 

@@ -12,7 +12,7 @@
 #ifndef ILK_C99_TRANSFORMS_H
 #define ILK_C99_TRANSFORMS_H
 
-#include "ilk/ilk_types.h"
+#include "ilk_types.h"
 
 #include <math.h>
 

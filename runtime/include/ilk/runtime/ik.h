@@ -98,10 +98,19 @@ namespace detail {
 inline bool finite3(const vector3_t &V) { return V.allFinite(); }
 
 inline bool isRotation(const rot_m_t &R) {
-  return R.allFinite() &&
-         (R.transpose() * R - rot_m_t::Identity()).cwiseAbs().maxCoeff() <
-             1e-6 &&
-         R.determinant() > 0;
+  if (!R.allFinite())
+    return false;
+  double Worst = 0;
+  for (int I = 0; I < 3; ++I)
+    for (int J = 0; J < 3; ++J) {
+      const double D =
+          (R(0, I) * R(0, J) + R(1, I) * R(1, J)) + R(2, I) * R(2, J);
+      Worst = std::max(Worst, std::abs(D - (I == J ? 1.0 : 0.0)));
+    }
+  const double Det = (R(0, 0) * (R(1, 1) * R(2, 2) - R(1, 2) * R(2, 1)) -
+                      R(0, 1) * (R(1, 0) * R(2, 2) - R(1, 2) * R(2, 0))) +
+                     R(0, 2) * (R(1, 0) * R(2, 1) - R(1, 1) * R(2, 0));
+  return Worst < 1e-6 && Det > 0;
 }
 
 /// The task error [orientation; position] (pose), or one half of it, with
@@ -118,14 +127,14 @@ int taskRows(ik_space Space, const pose_t &T, const Matrix<6, K> &J,
   if (Space != ik_space::linear) {
     const vector3_t Eo =
         orientation_error(RDes, T.template topLeftCorner<3, 3>());
-    OrErr = Eo.norm();
+    OrErr = norm3(Eo);
     E.template segment<3>(R) = Eo;
     A.template block<3, K>(R, 0, 3, Cols) = J.template topRows<3>();
     R += 3;
   }
   if (Space != ik_space::angular) {
     const vector3_t Ep = PDes - T.template block<3, 1>(0, 3);
-    PosErr = Ep.norm();
+    PosErr = norm3(Ep);
     E.template segment<3>(R) = Ep;
     A.template block<3, K>(R, 0, 3, Cols) = J.template bottomRows<3>();
     R += 3;
@@ -143,11 +152,17 @@ using SmallVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
 /// instead of A keeps one small instantiation for every K and compiles and
 /// runs several times faster than an SVD of A.
 template <class D> bool normalMatrix(const Eigen::MatrixBase<D> &A, Small &M) {
-  const bool Wide = A.cols() >= A.rows();
-  if (Wide)
-    M.noalias() = A * A.transpose();
-  else
-    M.noalias() = A.transpose() * A;
+  const int Rows = int(A.rows()), Cols = int(A.cols());
+  const bool Wide = Cols >= Rows;
+  const int N = Wide ? Rows : Cols, Inner = Wide ? Cols : Rows;
+  M.resize(N, N);
+  for (int I = 0; I < N; ++I)
+    for (int J = 0; J < N; ++J) {
+      double Sum = 0;
+      for (int L = 0; L < Inner; ++L)
+        Sum += Wide ? A(I, L) * A(J, L) : A(L, I) * A(L, J);
+      M(I, J) = Sum;
+    }
   return Wide;
 }
 
@@ -216,8 +231,12 @@ inline void symmetricEigen(Small &A, SmallVec &Ev, Small *V) {
         if (Apq == 0)
           continue;
         const double Theta = (A(Q, Q) - A(P, P)) / (2 * Apq);
-        const double T = (Theta >= 0 ? 1.0 : -1.0) /
-                         (std::abs(Theta) + std::sqrt(Theta * Theta + 1));
+        // Beyond 1e150, Theta^2 overflows (raising FE_OVERFLOW) and T is 0.
+        const double T =
+            std::abs(Theta) <= 1e150
+                ? (Theta >= 0 ? 1.0 : -1.0) /
+                      (std::abs(Theta) + std::sqrt(Theta * Theta + 1))
+                : 0.0;
         const double C = 1 / std::sqrt(T * T + 1), S = T * C;
         for (int K = 0; K < N; ++K) { // columns p, q
           const double Akp = A(K, P), Akq = A(K, Q);
@@ -295,7 +314,12 @@ void ik_vel_solve(const Matrix<6, K> &J, ik_space Space, const vector6_t &V,
   if (Wide)
     Rhs = B;
   else
-    Rhs.noalias() = A.transpose() * B;
+    for (int I = 0; I < S; ++I) {
+      double Sum = 0;
+      for (int L = 0; L < Rows; ++L)
+        Sum += A(L, I) * B(L);
+      Rhs(I) = Sum;
+    }
   SmallVec Y(S);
   bool Damped = true;
   {
@@ -307,7 +331,10 @@ void ik_vel_solve(const Matrix<6, K> &J, ik_space Space, const vector6_t &V,
         SmallVec E = SmallVec::Zero(S);
         E(I) = 1;
         detail::choleskySolve(L, E);
-        Bound = std::max(Bound, E.cwiseAbs().sum()); // M^-1 is symmetric
+        double Sum = 0; // M^-1 is symmetric
+        for (int L2 = 0; L2 < S; ++L2)
+          Sum += std::abs(E(L2));
+        Bound = std::max(Bound, Sum);
       }
       if (std::isfinite(Bound) && Bound * Eps * Eps <= 1) {
         Y = Rhs;
@@ -329,11 +356,30 @@ void ik_vel_solve(const Matrix<6, K> &J, ik_space Space, const vector6_t &V,
                               : 0.0;
         W(I) = 1 / (S2 + L2);
       }
-      Y.noalias() = U * W.cwiseProduct(U.transpose() * Rhs);
+      SmallVec UtB(S);
+      for (int I = 0; I < S; ++I) {
+        double Sum = 0;
+        for (int L = 0; L < S; ++L)
+          Sum += U(L, I) * Rhs(L);
+        UtB(I) = W(I) * Sum;
+      }
+      for (int I = 0; I < S; ++I) {
+        double Sum = 0;
+        for (int L = 0; L < S; ++L)
+          Sum += U(I, L) * UtB(L);
+        Y(I) = Sum;
+      }
     }
   }
-  for (int C = 0; C < Cols; ++C)
-    Qd(Coords[C]) = Wide ? A.col(C).dot(Y) : Y(C);
+  for (int C = 0; C < Cols; ++C) {
+    double X = 0;
+    if (Wide)
+      for (int L = 0; L < Rows; ++L)
+        X += A(L, C) * Y(L);
+    else
+      X = Y(C);
+    Qd(Coords[C]) = X;
+  }
   if (Dbg) {
     // Eigenvalues ascending: singular values descending.
     double Manip = 1, Smax = std::sqrt(std::max(Ev(S - 1), 0.0)),
@@ -413,7 +459,12 @@ void ik_pos_solve(FkFn &&Fk, ik_space Space, const vector3_t &PDes,
     return (!WantPos || P <= Cfg.eps_pos_err_norm) &&
            (!WantOr || O <= Cfg.eps_or_err_norm);
   };
-  auto Cost = [&](const Matrix<6, 1> &Err) { return 0.5 * Err.squaredNorm(); };
+  auto Cost = [&](const Matrix<6, 1> &Err) {
+    double Sum = 0;
+    for (int I = 0; I < 6; ++I)
+      Sum += Err(I) * Err(I);
+    return 0.5 * Sum;
+  };
   double CostQ = Cost(E);
   Matrix<N, 1> Best = Q;
   double BestCost = CostQ, BestPos = PosErr, BestOr = OrErr;
@@ -448,8 +499,22 @@ void ik_pos_solve(FkFn &&Fk, ik_space Space, const vector3_t &PDes,
       for (int C = 0; C < Cols; ++C)
         if (Free(C) == 0)
           Af.col(C).setZero();
-      Matrix<K, K> H = Af.transpose() * Af;
-      Matrix<K, 1> G = Af.transpose() * E;
+      Matrix<K, K> H;
+      Matrix<K, 1> G;
+      H.setZero(Cols, Cols);
+      G.setZero(Cols);
+      for (int C = 0; C < Cols; ++C) {
+        for (int D = 0; D < Cols; ++D) {
+          double Hs = 0;
+          for (int R = 0; R < 6; ++R)
+            Hs += Af(R, C) * Af(R, D);
+          H(C, D) = Hs;
+        }
+        double Gs = 0;
+        for (int R = 0; R < 6; ++R)
+          Gs += Af(R, C) * E(R);
+        G(C) = Gs;
+      }
       for (int C = 0; C < Cols; ++C)
         H(C, C) += Lambda * (H(C, C) + 1e-6);
       Dq = G;

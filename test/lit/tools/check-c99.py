@@ -1,0 +1,370 @@
+#!/usr/bin/env python3
+"""Checks the C99 back end's package of a model against the Eigen back end's.
+
+    check-c99.py --work DIR --model MODEL [--query QUERY] [--opt O0|O2]
+                 --runtime-include DIR --eigen-include DIR [--samples N]
+                 [--ik-targets N] [--misra] [--strict] [--cc CC]
+
+1. ilkc writes the Eigen package (DIR/eigen) and the module (DIR/m.ilk);
+   ilk-translate --emit-c99 writes the C99 package of the same module
+   (DIR/c99). A URDF without --query gets one: the pose, Jacobian, twist
+   and acceleration of its deepest leaf wrt its root (and of a second leaf
+   wrt the first), position and velocity IK of the first leaf.
+2. --strict: the library sources compile warning-free with gcc and
+   clang-14, as C99 and as C11, at -pedantic -Wall -Wextra -Wconversion
+   -Wshadow -Wcast-qual -Wstrict-prototypes -Wvla -Werror; the objects
+   reference no heap or setjmp function; every loop of the generated
+   source has a literal bound, and there is no while, do or goto.
+3. --misra: cppcheck's MISRA C:2012 addon reports no violation in the
+   generated source or the runtime but the deviations of docs/C99.md.
+4. A C++ program calls every solver of joint states of both packages at N
+   random inputs: every output must agree to 1e-13 relative to max(1, |x|),
+   and the C calls must raise no FE_INVALID, FE_DIVBYZERO or FE_OVERFLOW.
+   Every position IK solver gets --ik-targets reachable targets (the FK of
+   random configurations within the limits) from random guesses: the two
+   must report the same status and solutions within 1e-9; velocity IK
+   solvers the same random inputs, results within 1e-9.
+"""
+import argparse
+import os
+import random
+import re
+import shutil
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+STRICT = ['-pedantic', '-Wall', '-Wextra', '-Wconversion', '-Wshadow',
+          '-Wcast-qual', '-Wstrict-prototypes', '-Wvla', '-Werror']
+FORBIDDEN = {'malloc', 'calloc', 'realloc', 'free', 'aligned_alloc', 'alloca',
+             'setjmp', '_setjmp', 'longjmp', 'sigsetjmp', 'siglongjmp'}
+
+
+def run(cmd, **kw):
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       universal_newlines=True, **kw)
+    if r.returncode != 0:
+        sys.stdout.write(r.stdout)
+        sys.exit('check-c99: command failed (%d): %s' % (r.returncode, ' '.join(cmd)))
+    return r.stdout
+
+
+def urdf_query(path):
+    """A query of the deepest leaves of a URDF's tree."""
+    root = ET.parse(path).getroot()
+    parent = {}
+    for j in root.findall('joint'):
+        parent[j.find('child').get('link')] = j.find('parent').get('link')
+    links = [l.get('name') for l in root.findall('link')]
+    base = [l for l in links if l not in parent][0]
+    children = set(parent.values())
+
+    def depth(l):
+        d = 0
+        while l in parent:
+            l, d = parent[l], d + 1
+        return d
+    leaves = sorted((l for l in links if l not in children), key=lambda l: (-depth(l), l))
+    tip = leaves[0]
+    lines = ['Robot %s' % root.get('name'), 'FK fk {',
+             '  pose : %s wrt %s' % (tip, base),
+             '  Jacobian : %s wrt %s' % (tip, base),
+             '  velocity : %s wrt %s' % (tip, base),
+             '  acceleration : %s wrt %s' % (tip, base)]
+    if len(leaves) > 1:
+        lines += ['  pose : %s wrt %s' % (leaves[1], tip),
+                  '  Jacobian : %s wrt %s in %s' % (leaves[1], tip, base)]
+    lines += ['}', 'IKpos ik { vect : pose frames : %s wrt %s }' % (tip, base),
+              'IKvel ikvel { vect : pose frames : %s wrt %s }' % (tip, base)]
+    return '\n'.join(lines) + '\n'
+
+
+def params(decl):
+    """(type, name) of each parameter of a one-line declaration."""
+    inner = decl[decl.index('(') + 1:decl.rindex(')')]
+    out = []
+    for p in inner.split(','):
+        p = p.strip().replace(' = nullptr', '')
+        m = re.match(r'(.*?)\s*([&*])\s*(\w+)$', p)
+        if m:
+            out.append((m.group(1).strip(), m.group(2), m.group(3)))
+        elif p != 'void':
+            t, n = p.rsplit(' ', 1)
+            out.append((t, '', n))
+    return out
+
+
+def check_strict(work, c99, sources):
+    objs = []
+    for cc in ('gcc', 'clang-14'):
+        for std in ('c99', 'c11'):
+            for src in sources:
+                obj = os.path.join(work, 'strict', cc, std, src.replace('/', '_') + '.o')
+                os.makedirs(os.path.dirname(obj), exist_ok=True)
+                run([cc, '-std=' + std, '-O2'] + STRICT +
+                    ['-I' + c99, '-c', os.path.join(c99, src), '-o', obj])
+                objs.append(obj)
+    for obj in objs:
+        undefined = set(l.split()[-1] for l in run(['nm', '-u', obj]).splitlines() if l.strip())
+        bad = undefined & FORBIDDEN
+        if bad:
+            sys.exit('check-c99: %s references %s' % (obj, ', '.join(sorted(bad))))
+    print('strict: %d sources compile with gcc and clang as C99 and C11, no heap or setjmp'
+          % len(sources))
+
+
+def check_loops(path):
+    text = open(path).read()
+    loops = 0
+    for line in text.splitlines():
+        s = line.strip()
+        if re.match(r'(while|do)\b', s) or re.search(r'\bgoto\b', s):
+            sys.exit('check-c99: %s: a loop without a literal bound: %s' % (path, s))
+        if s.startswith('for'):
+            if not re.match(r'for \((\w+) = 0; \1 < \d+; \1\+\+\) \{$', s):
+                sys.exit('check-c99: %s: a loop without a literal bound: %s' % (path, s))
+            loops += 1
+    print('loops: %d in the generated source, each with a literal bound' % loops)
+
+
+def deviations(src_root):
+    """Rule -> files it is allowed in, from docs/C99.md's deviation table."""
+    allowed = {}
+    doc = open(os.path.join(src_root, 'docs', 'C99.md')).read()
+    for m in re.finditer(r'^\| (\d+\.\d+) \| `([^`]+)` \|', doc, re.M):
+        allowed.setdefault(m.group(1), set()).add(m.group(2))
+    return allowed
+
+
+def check_misra(c99, robot, sources, src_root):
+    out = run(['cppcheck', '--addon=misra', '--std=c99', '-q', '-I' + c99] +
+              [os.path.join(c99, s) for s in sources])
+    allowed = deviations(src_root)
+    found, deviated = [], 0
+    for m in re.finditer(r'^(\S+?):(\d+):\d+: .*\[misra-c2012-(\d+\.\d+)\]', out, re.M):
+        f, rule = os.path.relpath(m.group(1), c99), m.group(3)
+        key = '<robot>' + f[len(robot):] if f.startswith(robot + '.') else f
+        if key in allowed.get(rule, ()):
+            deviated += 1
+            continue
+        found.append('%s:%s: rule %s' % (f, m.group(2), rule))
+    if re.search(r'\b(error|warning):', out) or found:
+        sys.stdout.write(out)
+        sys.exit('check-c99: MISRA C:2012 violations: ' + '; '.join(found))
+    print('misra: no violation in %d sources and the runtime headers (%d documented deviations)'
+          % (len(sources), deviated))
+
+
+HARNESS_HEAD = r'''
+#include "eigen/%(robot)s.h"
+#include "c99/%(robot)s.h"
+#include <cfenv>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+static int Failed = 0, FpFlags = 0;
+static std::mt19937_64 G(20261215);
+static double uni(double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(G);
+}
+template <class E, class C> static double diff(const E &e, const C &c) {
+  double w = 0;
+  for (int r = 0; r < int(e.rows()); ++r)
+    for (int k = 0; k < int(e.cols()); ++k) {
+      const double a = e(r, k), b = c.data[r * e.cols() + k];
+      const double d = std::fabs(a - b) / std::fmax(1.0, std::fmax(std::fabs(a), std::fabs(b)));
+      w = d > w || d != d ? d : w;
+    }
+  return w;
+}
+static double diff(double a, double b) {
+  return std::fabs(a - b) / std::fmax(1.0, std::fmax(std::fabs(a), std::fabs(b)));
+}
+static void c_begin() { std::feclearexcept(FE_ALL_EXCEPT); }
+static void c_end() { FpFlags |= std::fetestexcept(FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW); }
+static void lim(int i, double &lo, double &hi) {
+  lo = -3.1; hi = 3.1;
+%(limits)s}
+int main() {
+  const %(robot)s::mc_config mc;
+'''
+
+
+def harness(robot, eigen_h, c_h, defs, samples, ik_targets, ilk):
+    edecl, cdecl = {}, {}
+    for line in eigen_h.splitlines():
+        m = re.match(r'void (\w+)\(const mc_config &', line)
+        if m and m.group(1) not in edecl:
+            edecl[m.group(1)] = params(line)
+    for line in c_h.splitlines():
+        m = re.match(r'(?:void|ilk_ik_status) %s_(\w+)\(' % robot, line)
+        if m:
+            cdecl[m.group(1)] = params(line)
+    limits = ''
+    if '_joint_lower' in defs:
+        limits = ('  if (%s_joint_has_limits[i]) { lo = %s_joint_lower[i]; hi = %s_joint_upper[i]; }\n'
+                  % (robot, robot, robot))
+    ns = robot + '::'
+
+    def etype(t):
+        t = t.replace('const ', '')
+        return t if t.startswith('ilk::') or t == 'double' else ns + t
+    code = [HARNESS_HEAD % {'robot': robot, 'limits': limits}]
+    dofs = '%s::dofs_count' % robot
+    checked = 0
+    for name, ep in edecl.items():
+        cp = cdecl.get(name)
+        if cp is None:
+            sys.exit('check-c99: no C99 solver %s_%s' % (robot, name))
+        ins = [p for p in ep[1:] if p[0].startswith('const ')]
+        outs = [p for p in ep[1:] if not p[0].startswith('const ')]
+        ik_pos = any(t == 'ilk::ik_pos_cfg' for t, _, _ in [(p[0].replace('const ', ''), 0, 0) for p in ins])
+        ik_vel = any('ik_vel_dbg' in p[0] for p in outs)
+        plain = all(p[0] == 'const joint_state' for p in ins) and not ik_vel
+        if plain and ins:
+            code.append('  { // %s\n    double W = 0;\n    for (int S = 0; S < %d; ++S) {' % (name, samples))
+            for k, (_, _, n) in enumerate(ins):
+                code.append('      %s::joint_state e%d; %s_joint_state c%d;' % (robot, k, robot, k))
+                code.append('      for (unsigned I = 0; I < %s; ++I) c%d.data[I] = e%d(I) = uni(-3.1, 3.1);'
+                            % (dofs, k, k))
+            for k, (t, _, n) in enumerate(outs):
+                code.append('      %s eo%d; %s co%d;' % (etype(t), k, cp[len(ins) + k][0], k))
+            code.append('      %s::%s(mc, %s);' % (robot, name, ', '.join(
+                ['e%d' % k for k in range(len(ins))] + ['eo%d' % k for k in range(len(outs))])))
+            code.append('      c_begin();\n      %s_%s(%s);\n      c_end();' % (robot, name, ', '.join(
+                ['&c%d' % k for k in range(len(ins))] + ['&co%d' % k for k in range(len(outs))])))
+            for k in range(len(outs)):
+                code.append('      W = std::fmax(W, diff(eo%d, co%d));' % (k, k))
+            code.append('    }\n    std::printf("%s: %d inputs, max relative difference %%.3g\\n", W);\n'
+                        '    if (!(W <= 1e-13)) Failed = 1;\n  }' % (name, samples))
+            checked += 1
+        elif ik_pos:
+            m = re.search(r'func @%s\(.*?\n(.*?)\n\}' % re.escape(name), ilk, re.S)
+            fk = re.search(r'ik\.pos(?:\.lin|\.ang)? @([\w.]+)', m.group(1) if m else '')
+            if not fk:
+                continue
+            fkname = fk.group(1).replace('.', '_')
+            fkp = edecl[fkname]
+            fkouts = [p for p in fkp[1:] if not p[0].startswith('const ')]
+            pose = [k for k, p in enumerate(fkouts) if p[0] == 'ilk::pose_t'][0]
+            code.append('  { // %s\n    double W = 0; int Same = 0, Conv = 0;\n'
+                        '    for (int S = 0; S < %d; ++S) {' % (name, ik_targets))
+            code.append('      %s::joint_state q, g; %s_joint_state cg, cq;' % (robot, robot))
+            code.append('      for (unsigned I = 0; I < %s; ++I) { double lo, hi; lim(int(I), lo, hi);'
+                        ' q(I) = uni(lo, hi); cg.data[I] = g(I) = uni(lo, hi); }' % dofs)
+            decls = ['      %s f%d;' % (etype(t), k) for k, (t, _, _) in enumerate(fkouts)]
+            code += decls
+            code.append('      %s::%s(mc, q, %s);' % (robot, fkname, ', '.join('f%d' % k for k in range(len(fkouts)))))
+            code.append('      const ilk::pose_t &T = f%d;' % pose)
+            code.append('      ilk_pose_t cT; ilk_vec3_t cp; ilk_rot_t cr;\n'
+                        '      for (int I = 0; I < 16; ++I) cT.data[I] = T(I / 4, I % 4);\n'
+                        '      for (int I = 0; I < 3; ++I) cp.data[I] = T(I, 3);\n'
+                        '      for (int I = 0; I < 9; ++I) cr.data[I] = T(I / 3, I % 3);\n'
+                        '      ilk::vector3_t ep = ilk::position(T); ilk::rot_m_t er = ilk::rotation(T);')
+            eargs, cargs = [], []
+            for t, _, n in ins[1:]:
+                t = t.replace('const ', '')
+                eargs.append({'ilk::vector3_t': 'ep', 'ilk::rot_m_t': 'er', 'ilk::pose_t': 'T'}.get(t, 'g'))
+                cargs.append({'ilk::vector3_t': '&cp', 'ilk::rot_m_t': '&cr', 'ilk::pose_t': '&cT'}.get(t, '&cg'))
+            code.append('      ilk::ik_pos_cfg cfg; ilk::ik_pos_dbg dbg; ilk_ik_pos_cfg ccfg; ilk_ik_pos_dbg cdbg;\n'
+                        '      ilk_ik_pos_cfg_init(&ccfg);\n      %s::joint_state sol;' % robot)
+            code.append('      %s::%s(mc, cfg, %s, sol, dbg);' % (robot, name, ', '.join(eargs)))
+            code.append('      c_begin();\n      const ilk_ik_status St = %s_%s(&ccfg, %s, &cq, &cdbg);\n      c_end();'
+                        % (robot, name, ', '.join(cargs)))
+            code.append('      Same += int(St) == int(dbg.status) && int(cdbg.status) == int(dbg.status);\n'
+                        '      Conv += St == ILK_IK_CONVERGED;\n'
+                        '      for (unsigned I = 0; I < %s; ++I) W = std::fmax(W, std::fabs(sol(I) - cq.data[I]));'
+                        % dofs)
+            code.append('    }\n    std::printf("%s: %d targets, %%d converged, same status %%d, max solution difference %%.3g\\n", Conv, Same, W);\n'
+                        '    if (!(W <= 1e-9) || Same != %d) Failed = 1;\n  }' % (name, ik_targets, ik_targets))
+            checked += 1
+        elif ik_vel:
+            code.append('  { // %s\n    double W = 0;\n    for (int S = 0; S < %d; ++S) {' % (name, ik_targets))
+            eargs, cargs = [], []
+            for k, (t, _, n) in enumerate(ins):
+                t = t.replace('const ', '')
+                if t == 'joint_state':
+                    code.append('      %s::joint_state a%d; %s_joint_state b%d;\n'
+                                '      for (unsigned I = 0; I < %s; ++I) b%d.data[I] = a%d(I) = uni(-3.1, 3.1);'
+                                % (robot, k, robot, k, dofs, k, k))
+                else:
+                    code.append('      %s a%d; %s b%d;\n      for (int I = 0; I < int(a%d.size()); ++I) b%d.data[I] = a%d(I) = uni(-1, 1);'
+                                % (etype(t), k, cp[k][0].replace('const ', ''), k, k, k, k))
+                eargs.append('a%d' % k)
+                cargs.append('&b%d' % k)
+            code.append('      %s::joint_state e; %s_joint_state c; ilk::ik_vel_dbg ed; ilk_ik_vel_dbg cd;' % (robot, robot))
+            code.append('      %s::%s(mc, %s, e, &ed);' % (robot, name, ', '.join(eargs)))
+            code.append('      c_begin();\n      %s_%s(%s, &c, &cd);\n      c_end();' % (robot, name, ', '.join(cargs)))
+            code.append('      for (unsigned I = 0; I < %s; ++I) W = std::fmax(W, diff(e(I), c.data[I]));' % dofs)
+            code.append('    }\n    std::printf("%s: %d inputs, max relative difference %%.3g\\n", W);\n'
+                        '    if (!(W <= 1e-9)) Failed = 1;\n  }' % (name, ik_targets))
+            checked += 1
+    code.append('  if (FpFlags) { std::printf("floating-point exceptions raised: %#x\\n", FpFlags); Failed = 1; }\n'
+                '  std::printf("%s\\n", Failed ? "FAILED" : "agreement: all solvers agree");\n'
+                '  return Failed;\n}\n')
+    return '\n'.join(code), checked
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument('--work', required=True)
+    ap.add_argument('--model', required=True)
+    ap.add_argument('--query')
+    ap.add_argument('--opt', default='O2')
+    ap.add_argument('--samples', type=int, default=1000)
+    ap.add_argument('--ik-targets', type=int, default=1000)
+    ap.add_argument('--runtime-include', required=True)
+    ap.add_argument('--eigen-include', required=True)
+    ap.add_argument('--src', required=True)
+    ap.add_argument('--misra', action='store_true')
+    ap.add_argument('--strict', action='store_true')
+    ap.add_argument('--cxx', default='c++')
+    ap.add_argument('--cc', default='cc')
+    args = ap.parse_args()
+
+    work = os.path.abspath(args.work)
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    query = args.query
+    if not query and args.model.endswith('.urdf'):
+        query = os.path.join(work, 'query.dtdsl')
+        with open(query, 'w') as f:
+            f.write(urdf_query(args.model))
+    eigen, c99, ilk = (os.path.join(work, n) for n in ('eigen', 'c99', 'm.ilk'))
+    run(['ilkc', args.model] + ([query] if query else []) +
+        ['-' + args.opt, '-o', eigen, '--emit-ilk', ilk])
+    run(['ilk-translate', '--emit-c99', ilk, '-o', c99])
+    robot = re.search(r'^const unsigned int (\w+)_dofs_count', open(
+        [os.path.join(c99, f) for f in os.listdir(c99) if f.endswith('.c')][0]).read(), re.M).group(1)
+    sources = [robot + '.c'] + (['ilk/ilk_ik.c'] if os.path.exists(os.path.join(c99, 'ilk', 'ilk_ik.c')) else [])
+    if args.strict:
+        check_strict(work, c99, sources)
+        check_loops(os.path.join(c99, robot + '.c'))
+    if args.misra:
+        check_misra(c99, robot, sources, args.src)
+
+    text, checked = harness(robot, open(os.path.join(eigen, robot + '.h')).read(),
+                            open(os.path.join(c99, robot + '.h')).read(),
+                            open(os.path.join(c99, 'robot-defs.h')).read(),
+                            args.samples, args.ik_targets, open(ilk).read())
+    if checked == 0:
+        sys.exit('check-c99: no solver to compare')
+    h = os.path.join(work, 'agree.cpp')
+    with open(h, 'w') as f:
+        f.write(text)
+    objs = []
+    for src in sources:
+        obj = os.path.join(work, 'c_' + src.replace('/', '_') + '.o')
+        run([args.cc, '-std=c99', '-O2', '-ffp-contract=off', '-I' + c99, '-c',
+             os.path.join(c99, src), '-o', obj])
+        objs.append(obj)
+    exe = os.path.join(work, 'agree')
+    run([args.cxx, '-std=c++14', '-O2', '-ffp-contract=off', '-I' + work,
+         '-I' + args.runtime_include, '-I' + args.eigen_include, '-DEIGEN_NO_DEBUG',
+         h, os.path.join(eigen, robot + '.cpp')] + objs + ['-o', exe, '-lm'])
+    print(run([exe]).strip())
+
+
+if __name__ == '__main__':
+    main()
