@@ -618,10 +618,12 @@ void FunctionEmitter::emitOp(const Op &O) {
       if (const int *D = B.DirectOut.lookup(O.Operands[K]); D && *D == int(K))
         continue;
       const Value *V = O.Operands[K];
-      if (V->Ty.isF64())
-        OS << "  *" << S.OutNames[K] << " = " << scalar(V) << ";\n";
-      else
-        OS << "  *" << S.OutNames[K] << " = *" << ptr(V) << ";\n";
+      const CName &N = name(V);
+      OS << "  *" << S.OutNames[K] << " = "
+         << (V->Ty.isF64()             ? scalar(V)
+             : N.K == CName::Pointer ? "*" + N.S
+                                     : N.S)
+         << ";\n";
     }
     return;
   }

@@ -33,7 +33,7 @@ int ilk::compileMain(int Argc, char **Argv) {
       Trig = "batch", Namespace, CMake = "cmake",
       TargetName = getTargets().front().Name;
   bool O0 = false, O2 = false, Build = false;
-  ArgParser P("ilkc", "Compile a robot model and a query into a C++ package");
+  ArgParser P("ilkc", "Compile a robot model and a query into a package (C++ on Eigen, or C99)");
   P.addPositional(Pos, "<model> [<query>]",
                   "A KinDSL model, and a query (.dtdsl or YAML); without a "
                   "query, the pose of the last link wrt the base",
@@ -171,7 +171,7 @@ int ilk::compileMain(int Argc, char **Argv) {
                                     BuildDir,
                                     "-DCMAKE_BUILD_TYPE=Release",
                                     "-D" + PkgName + "_BUILD_TESTS=ON"};
-    if (std::filesystem::exists(RuntimeDir))
+    if (Tgt->UsesRuntimePackage && std::filesystem::exists(RuntimeDir))
       Cfg.push_back("-Dilk-runtime_DIR=" + RuntimeDir);
     Cfg.insert(Cfg.end(), CMakeArgs.begin(), CMakeArgs.end());
     unsigned Jobs = std::max(1u, std::thread::hardware_concurrency());

@@ -39,6 +39,19 @@ gen_flags = ("-std=c++14 -Wall -Wextra -pedantic -Werror -I%s -I%s" %
               config.eigen_include))
 config.substitutions.append(("%cxxgen", config.cxx_compiler + " " + gen_flags))
 config.substitutions.append(("%clangxxgen", "clang++-14 " + gen_flags))
+# Compiling generated C99 (docs/C99.md): %ccgen (gcc) and %clanggen with
+# the strict warnings, -std left to the test; %misra is cppcheck's MISRA
+# C:2012 addon; %checkc99 compares a C99 package with the Eigen one.
+c_strict = ("-pedantic -Wall -Wextra -Wconversion -Wshadow -Wcast-qual "
+            "-Wstrict-prototypes -Wvla -Werror")
+config.substitutions.append(("%ccgen", "gcc " + c_strict))
+config.substitutions.append(("%clanggen", "clang-14 " + c_strict))
+config.substitutions.append(("%misra", "cppcheck --addon=misra --std=c99 -q"))
+config.substitutions.append(
+    ("%checkc99", "python3 %s --runtime-include %s --eigen-include %s --src %s"
+     % (os.path.join(config.ilk_src_root, "test", "lit", "tools", "check-c99.py"),
+        os.path.join(config.ilk_src_root, "runtime", "include"),
+        config.eigen_include, config.ilk_src_root)))
 # After the longer names it is a prefix of.
 config.substitutions.append(("%cxx", config.cxx_compiler))
 config.substitutions.append(("%cmake", config.cmake))

@@ -29,6 +29,8 @@ struct Target {
   const char *Name;
   const char *Description;
   EmitPackageFn Emit;
+  /// The package finds the installed ILK runtime (ilk-runtimeConfig.cmake).
+  bool UsesRuntimePackage;
 };
 
 /// The back ends, in table order; the first is the default.

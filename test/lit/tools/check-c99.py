@@ -52,30 +52,37 @@ def run(cmd, **kw):
 def urdf_query(path):
     """A query of the deepest leaves of a URDF's tree."""
     root = ET.parse(path).getroot()
-    parent = {}
+    parent, moving = {}, {}
     for j in root.findall('joint'):
-        parent[j.find('child').get('link')] = j.find('parent').get('link')
+        child = j.find('child').get('link')
+        parent[child] = j.find('parent').get('link')
+        moving[child] = j.get('type') != 'fixed'
     links = [l.get('name') for l in root.findall('link')]
     base = [l for l in links if l not in parent][0]
     children = set(parent.values())
 
-    def depth(l):
-        d = 0
+    def joints(l):  # the moving joints from the root to l, by child link
+        out = set()
         while l in parent:
-            l, d = parent[l], d + 1
-        return d
-    leaves = sorted((l for l in links if l not in children), key=lambda l: (-depth(l), l))
+            if moving[l]:
+                out.add(l)
+            l = parent[l]
+        return out
+    leaves = sorted((l for l in links if l not in children), key=lambda l: (-len(joints(l)), l))
     tip = leaves[0]
-    lines = ['Robot %s' % root.get('name'), 'FK fk {',
-             '  pose : %s wrt %s' % (tip, base),
-             '  Jacobian : %s wrt %s' % (tip, base),
-             '  velocity : %s wrt %s' % (tip, base),
-             '  acceleration : %s wrt %s' % (tip, base)]
-    if len(leaves) > 1:
-        lines += ['  pose : %s wrt %s' % (leaves[1], tip),
-                  '  Jacobian : %s wrt %s in %s' % (leaves[1], tip, base)]
-    lines += ['}', 'IKpos ik { vect : pose frames : %s wrt %s }' % (tip, base),
-              'IKvel ikvel { vect : pose frames : %s wrt %s }' % (tip, base)]
+    q = lambda n: '"%s"' % n
+    lines = ['Robot %s' % q(root.get('name')), 'FK fk {',
+             '  pose : %s wrt %s' % (q(tip), q(base)),
+             '  Jacobian : %s wrt %s' % (q(tip), q(base)),
+             '  velocity : %s wrt %s' % (q(tip), q(base)),
+             '  acceleration : %s wrt %s' % (q(tip), q(base))]
+    # A second leaf, on the branch that differs most from the tip's.
+    other = sorted(leaves[1:], key=lambda l: (-len(joints(l) ^ joints(tip)), l))
+    if other and joints(other[0]) ^ joints(tip):
+        lines += ['  pose : %s wrt %s' % (q(other[0]), q(tip)),
+                  '  Jacobian : %s wrt %s in %s' % (q(other[0]), q(tip), q(base))]
+    lines += ['}', 'IKpos ik { vect : pose frames : %s wrt %s }' % (q(tip), q(base)),
+              'IKvel ikvel { vect : pose frames : %s wrt %s }' % (q(tip), q(base))]
     return '\n'.join(lines) + '\n'
 
 

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.16)
+project(consumer C)
+find_package(ilk_ur5_c99 REQUIRED)
+add_executable(consumer main.c)
+target_link_libraries(consumer PRIVATE ilk_ur5_c99::ilk_ur5_c99_static)
