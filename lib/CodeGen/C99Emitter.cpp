@@ -89,14 +89,17 @@ LogicalResult C99Model::checkSizes(const Function &F) const {
     if (!Ok || !isIKOp(O->Kind) || !isPositionIK(O->Kind))
       continue;
     size_t K = Plan.ikInfo(*O).Coords.size();
-    if (3 * size_t(Dofs) + 33 * K + K * K > C99MaxStackDoubles) {
+    size_t Work = 3 * size_t(Dofs) + 33 * K + K * K;
+    if (Work > C99MaxStackDoubles) {
       Ok = false;
       Diags.error(O->Loc)
-          << "position IK over " << unsigned(K)
-          << " coordinates needs a work array of more than "
+          << "position IK over " << unsigned(K) << " of " << Dofs
+          << " coordinates needs a work array of " << unsigned(Work)
+          << " doubles (3 per joint coordinate, 33 per IK coordinate and its "
+             "square), more than the "
           << unsigned(C99MaxStackDoubles)
-          << " doubles on the stack: the C99 back end solves position IK "
-             "over up to 240 coordinates";
+          << " the C99 back end keeps on the stack: position IK over up to "
+             "238 coordinates of a robot fits";
     }
   }
   return Ok ? success() : failure();
