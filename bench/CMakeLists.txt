@@ -14,8 +14,20 @@ set(ILK_BENCH_SOURCES "")
 
 # ilk_bench_robot(<name> <model> <query> <base link> <tip link>): generates
 # namespaces <name>_O0 and <name>_O2 from the query, whose solvers must be
-# `pose` (tip wrt base) and `pose_jac` (the same and its Jacobian).
+# `pose` (tip wrt base) and `pose_jac` (the same and its Jacobian), and the
+# C99 package <name>_c99 (-O2).
+enable_language(C)
 function(ilk_bench_robot name model query base tip)
+  set(ns ${name}_c99)
+  set(dir ${ILK_BENCH_GEN}/${ns})
+  add_custom_command(
+    OUTPUT ${dir}/${ns}.c ${dir}/${ns}.h
+    COMMAND ilkc ${model} ${query} -o ${dir} -O2 --target c99 --namespace ${ns}
+            > /dev/null
+    DEPENDS ilkc ${model} ${query}
+    COMMENT "Generating ${ns}")
+  list(APPEND ILK_BENCH_SOURCES ${dir}/${ns}.c)
+  string(APPEND ILK_BENCH_INCLUDES "#include \"${ns}/${ns}.h\"\n")
   foreach(level O0 O2)
     set(ns ${name}_${level})
     set(dir ${ILK_BENCH_GEN}/${ns})
@@ -62,8 +74,9 @@ add_executable(ilk-bench KinematicsBench.cpp ${ILK_BENCH_SOURCES})
 target_include_directories(ilk-bench PRIVATE ${ILK_BENCH_GEN}
                            ${PROJECT_SOURCE_DIR}/runtime/include)
 target_link_libraries(ilk-bench PRIVATE ILKKdlModel benchmark::benchmark)
-# As a user would build generated code for speed.
+# As a user would build generated code for speed; C99 as the package does.
 target_compile_options(ilk-bench PRIVATE -O3)
+set_target_properties(ilk-bench PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 
 # IK: ilk_ik_robot(<ns> <model> <limits or ""> <base link> <tip link>)
 # generates namespace <ns> from bench/robots/<ns>.dtdsl, whose solvers must be

@@ -2,11 +2,12 @@
 //
 // For every robot of BenchRobots.inc (bench/CMakeLists.txt): FK pose and FK
 // pose + Jacobian of the tip wrt the base, by the code ILK generates at -O0
-// and -O2 and by KDL (ChainFkSolverPos_recursive, ChainJntToJacSolver) on the
-// chain built from the same model, cycling over the same 1000 precomputed
-// random configurations. Before timing, every contender is checked against
-// KDL on all configurations; the largest differences go into the output's
-// context ("agreement/...") and the run fails above 1e-12.
+// and -O2 (Eigen C++), by the C99 back end's code (-O2), and by KDL
+// (ChainFkSolverPos_recursive, ChainJntToJacSolver) on the chain built from the
+// same model, cycling over the same 1000 precomputed random configurations.
+// Before timing, every contender is checked against KDL on all configurations;
+// the largest differences go into the output's context ("agreement/...") and
+// the run fails above 1e-12.
 //
 //===----------------------------------------------------------------------===//
 #include "BenchRobots.inc"
@@ -91,6 +92,31 @@ J jacobianOf(void (*)(const Mc &, const Js &, ilk::pose_t &, J &));
     }                                                                          \
   };
 
+/// The Jacobian type of a generated C99 `<ns>_pose_jac`.
+template <class Js, class J>
+J c99JacobianOf(void (*)(const Js *, ilk_pose_t *, J *));
+
+/// The C99 package's functions in the same form.
+#define ILK_BENCH_C99(NS)                                                      \
+  struct NS##_api {                                                            \
+    using js = NS##_joint_state;                                               \
+    using jac = decltype(c99JacobianOf(&NS##_pose_jac));                       \
+    static constexpr unsigned Cols = sizeof(jac) / sizeof(double) / 6;         \
+    static void pose(const js &Q, ilk_pose_t &T) { NS##_pose(&Q, &T); }        \
+    static void poseJac(const js &Q, ilk_pose_t &T, jac &J) {                  \
+      NS##_pose_jac(&Q, &T, &J);                                               \
+    }                                                                          \
+  };
+
+template <class Api>
+std::vector<typename Api::js> toC99JointStates(const RobotData &R) {
+  std::vector<typename Api::js> Out(R.Q.size());
+  for (size_t I = 0; I < R.Q.size(); ++I)
+    for (Eigen::Index C = 0; C < R.Q[I].size(); ++C)
+      Out[I].data[C] = R.Q[I](C);
+  return Out;
+}
+
 template <class Api>
 std::vector<typename Api::js> toJointStates(const RobotData &R) {
   std::vector<typename Api::js> Out(R.Q.size());
@@ -128,6 +154,70 @@ template <class Api> void checkAgainstKdl(RobotData &R, const char *Level) {
                R.Name.c_str(), Level, Pose, Jac);
   if (!(Pose <= Tolerance && Jac <= Tolerance))
     R.Ok = false;
+}
+
+/// The same for the C99 package (row-major poses and Jacobians).
+template <class Api> void checkC99AgainstKdl(RobotData &R) {
+  KDL::ChainFkSolverPos_recursive Fk(R.Kdl.Chain);
+  KDL::ChainJntToJacSolver JacS(R.Kdl.Chain);
+  auto Qs = toC99JointStates<Api>(R);
+  using RowMajor =
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  double Pose = 0, Jac = 0;
+  for (size_t I = 0; I < Qs.size(); ++I) {
+    ilk_pose_t T, T2;
+    typename Api::jac J;
+    Api::pose(Qs[I], T);
+    Api::poseJac(Qs[I], T2, J);
+    KDL::Frame F;
+    KDL::Jacobian KJ(R.KdlQ[I].rows());
+    Fk.JntToCart(R.KdlQ[I], F);
+    JacS.JntToJac(R.KdlQ[I], KJ);
+    Eigen::Matrix4d Want = toMatrix(F);
+    Pose = std::max(
+        {Pose,
+         (Eigen::Map<RowMajor>(T.data, 4, 4) - Want).cwiseAbs().maxCoeff(),
+         (Eigen::Map<RowMajor>(T2.data, 4, 4) - Want).cwiseAbs().maxCoeff()});
+    Jac = std::max(
+        Jac, (Eigen::Map<RowMajor>(J.data, 6, Api::Cols) - R.Kdl.fromKdl(KJ))
+                 .cwiseAbs()
+                 .maxCoeff());
+  }
+  char Buf[64];
+  std::snprintf(Buf, sizeof Buf, "%.3g %.3g", Pose, Jac);
+  benchmark::AddCustomContext("agreement/" + R.Name + "/ilk-c99", Buf);
+  std::fprintf(stderr, "%s ilk-c99 vs KDL: pose %.3g, Jacobian %.3g\n",
+               R.Name.c_str(), Pose, Jac);
+  if (!(Pose <= Tolerance && Jac <= Tolerance))
+    R.Ok = false;
+}
+
+template <class Api>
+void benchC99Pose(benchmark::State &St, const RobotData *R) {
+  auto Qs = toC99JointStates<Api>(*R);
+  ilk_pose_t T;
+  size_t I = 0;
+  for (auto _ : St) {
+    Api::pose(Qs[I], T);
+    benchmark::DoNotOptimize(T.data);
+    benchmark::ClobberMemory();
+    I = I + 1 == Qs.size() ? 0 : I + 1;
+  }
+}
+
+template <class Api>
+void benchC99PoseJac(benchmark::State &St, const RobotData *R) {
+  auto Qs = toC99JointStates<Api>(*R);
+  ilk_pose_t T;
+  typename Api::jac J;
+  size_t I = 0;
+  for (auto _ : St) {
+    Api::poseJac(Qs[I], T, J);
+    benchmark::DoNotOptimize(T.data);
+    benchmark::DoNotOptimize(J.data);
+    benchmark::ClobberMemory();
+    I = I + 1 == Qs.size() ? 0 : I + 1;
+  }
 }
 
 template <class Api>
@@ -190,7 +280,7 @@ void benchKdlPoseJac(benchmark::State &St, const RobotData *R) {
 
 std::vector<std::unique_ptr<RobotData>> Robots;
 
-template <class O0, class O2>
+template <class O0, class O2, class C99>
 void registerRobot(const char *Name, const char *Model, const char *Base,
                    const char *Tip) {
   Robots.push_back(loadRobot(Name, Model, Base, Tip));
@@ -199,20 +289,26 @@ void registerRobot(const char *Name, const char *Model, const char *Base,
     return;
   checkAgainstKdl<O0>(*R, "O0");
   checkAgainstKdl<O2>(*R, "O2");
+  checkC99AgainstKdl<C99>(*R);
   std::string N = Name;
   benchmark::RegisterBenchmark((N + "/fk/kdl").c_str(), benchKdlPose, R);
   benchmark::RegisterBenchmark((N + "/fk/ilk-O0").c_str(), benchIlkPose<O0>, R);
   benchmark::RegisterBenchmark((N + "/fk/ilk-O2").c_str(), benchIlkPose<O2>, R);
+  benchmark::RegisterBenchmark((N + "/fk/ilk-c99").c_str(), benchC99Pose<C99>,
+                               R);
   benchmark::RegisterBenchmark((N + "/fk+jac/kdl").c_str(), benchKdlPoseJac, R);
   benchmark::RegisterBenchmark((N + "/fk+jac/ilk-O0").c_str(),
                                benchIlkPoseJac<O0>, R);
   benchmark::RegisterBenchmark((N + "/fk+jac/ilk-O2").c_str(),
                                benchIlkPoseJac<O2>, R);
+  benchmark::RegisterBenchmark((N + "/fk+jac/ilk-c99").c_str(),
+                               benchC99PoseJac<C99>, R);
 }
 
 #define ILK_BENCH_ROBOT(Name, Model, Base, Tip)                                \
   ILK_BENCH_VARIANT(Name##_O0)                                                 \
-  ILK_BENCH_VARIANT(Name##_O2)
+  ILK_BENCH_VARIANT(Name##_O2)                                                 \
+  ILK_BENCH_C99(Name##_c99)
 #include "BenchRobots.inc"
 #undef ILK_BENCH_ROBOT
 
@@ -223,7 +319,8 @@ int main(int Argc, char **Argv) {
   if (benchmark::ReportUnrecognizedArguments(Argc, Argv))
     return 1;
 #define ILK_BENCH_ROBOT(Name, Model, Base, Tip)                                \
-  registerRobot<Name##_O0_api, Name##_O2_api>(#Name, Model, Base, Tip);
+  registerRobot<Name##_O0_api, Name##_O2_api, Name##_c99_api>(#Name, Model,    \
+                                                              Base, Tip);
 #include "BenchRobots.inc"
 #undef ILK_BENCH_ROBOT
   bool Ok = true;

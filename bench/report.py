@@ -2,9 +2,10 @@
 """Turns ilk-bench's JSON output into the Markdown table of the README.
 
 Usage: report.py RESULTS.json [CPU-NAME]
-Rows: robot and operation; columns: ns/call of KDL, ILK -O0 and ILK -O2 (the
-median of the repetitions when there are several), then the speed-ups
-KDL/ILK and the largest difference from KDL.
+Rows: robot and operation; columns: ns/call of KDL, ILK -O0, ILK -O2 and the
+C99 back end's code (the median of the repetitions when there are several),
+then the speed-ups KDL/ILK, the C99 code's time relative to ILK -O2 and the
+largest difference from KDL.
 """
 import json
 import statistics
@@ -29,18 +30,20 @@ def main():
     print(f"ILK vs Orocos KDL, ns per call (median of repetitions), {cpu}, "
           f"{ctx.get('num_cpus', '?')} cores, generated code built with "
           "-O3 for the x86-64 baseline.\n")
-    print("| robot | operation | KDL | ILK -O0 | ILK -O2 | KDL/ILK -O0 "
-          "| KDL/ILK -O2 | max diff vs KDL (-O2) |")
-    print("|---|---|---:|---:|---:|---:|---:|---:|")
+    print("| robot | operation | KDL | ILK -O0 | ILK -O2 | ILK C99 | KDL/ILK -O0 "
+          "| KDL/ILK -O2 | C99/-O2 | max diff vs KDL (-O2) |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|")
     for (robot, op), who in times.items():
         med = {k: statistics.median(v) for k, v in who.items()}
         agree = ctx.get(f"agreement/{robot}/ilk-O2", "? ?").split()
         diff = agree[0] if op == "fk" else max(agree, key=float)
         kdl = med.get("kdl")
         cells = [f"{med[k]:.1f}" if k in med else "-"
-                 for k in ("kdl", "ilk-O0", "ilk-O2")]
+                 for k in ("kdl", "ilk-O0", "ilk-O2", "ilk-c99")]
         ratios = [f"{kdl / med[k]:.1f}×" if kdl and k in med else "-"
                   for k in ("ilk-O0", "ilk-O2")]
+        ratios.append(f"{med['ilk-c99'] / med['ilk-O2']:.2f}"
+                      if "ilk-c99" in med and "ilk-O2" in med else "-")
         print(f"| {robot} | {op} | " + " | ".join(cells + ratios) +
               f" | {diff} |")
 
