@@ -33,7 +33,14 @@ def main():
     print("| robot | operation | KDL | ILK -O0 | ILK -O2 | ILK C99 | KDL/ILK -O0 "
           "| KDL/ILK -O2 | C99/-O2 | max diff vs KDL (-O2) |")
     print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|")
-    for (robot, op), who in times.items():
+    # Rows in the order of bench/CMakeLists.txt (the runs come shuffled by
+    # --benchmark_enable_random_interleaving), other robots after them.
+    order = ["ur5", "panda", "iiwa14", "solo12", "talos"]
+    order += sorted({r for r, _ in times} - set(order))
+    rows = sorted(times.items(), key=lambda kv: (
+        order.index(kv[0][0]) if kv[0][0] in order else len(order),
+        kv[0][1] != "fk"))
+    for (robot, op), who in rows:
         med = {k: statistics.median(v) for k, v in who.items()}
         agree = ctx.get(f"agreement/{robot}/ilk-O2", "? ?").split()
         diff = agree[0] if op == "fk" else max(agree, key=float)

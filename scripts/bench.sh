@@ -15,6 +15,7 @@ cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DILK_BUILD_BENCH=ON \
 cmake --build "$dir" --target ilk-bench ilk-ik-bench -j "$(nproc)"
 cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
 "$dir/bin/ilk-bench" --benchmark_repetitions=5 \
+  --benchmark_enable_random_interleaving=true \
   --benchmark_out="$dir/bench-results.json" --benchmark_out_format=json \
   --benchmark_report_aggregates_only=true "$@" >/dev/null
 python3 bench/report.py "$dir/bench-results.json" "${cpu:-unknown CPU}" \

@@ -22,13 +22,6 @@
 
 using namespace ilk;
 
-std::string ilk::cDouble(double V) {
-  std::string S = formatDouble(V);
-  if (S.find_first_of(".e") == std::string::npos)
-    S += ".0";
-  return S;
-}
-
 std::string C99Model::jstateType(unsigned N) const {
   return N == Dofs ? Robot + "_joint_state"
                    : Robot + "_jstate" + std::to_string(N) + "_t";
@@ -109,11 +102,12 @@ LogicalResult C99Model::checkSizes(const Function &F) const {
 /// C++ has not, and what <math.h>, <stdint.h> and <stddef.h> declare that
 /// the code may use.
 static const char *const CReserved[] = {
-    "restrict", "inline", "_Bool", "_Complex", "_Imaginary", "sin", "cos",
-    "tan", "sqrt", "atan2", "fabs", "isfinite", "isnan", "isinf", "HUGE_VAL",
-    "INFINITY", "NAN", "NULL", "size_t", "uint64_t", "int64_t", "exp", "log",
-    "pow", "floor", "ceil", "fmin", "fmax", "signbit", "fpclassify", "math",
-    "errno", "assert", "main", "ilk"};
+    "restrict", "inline",   "_Bool",    "_Complex", "_Imaginary", "sin",
+    "cos",      "tan",      "sqrt",     "atan2",    "fabs",       "isfinite",
+    "isnan",    "isinf",    "HUGE_VAL", "INFINITY", "NAN",        "NULL",
+    "size_t",   "uint64_t", "int64_t",  "exp",      "log",        "pow",
+    "floor",    "ceil",     "fmin",     "fmax",     "signbit",    "fpclassify",
+    "math",     "errno",    "assert",   "main",     "ilk"};
 
 NameScope C99Model::localScope() const {
   NameScope S(Globals);
@@ -217,9 +211,9 @@ namespace {
 /// How the code refers to a value.
 struct CName {
   enum Kind {
-    Scalar,  ///< a double expression (local, argument, literal, trig entry)
-    Object,  ///< a struct object (local or static constant)
-    Pointer, ///< a pointer to a struct (argument, output)
+    Scalar,   ///< a double expression (local, argument, literal, trig entry)
+    Object,   ///< a struct object (local or static constant)
+    Pointer,  ///< a pointer to a struct (argument, output)
     ScalarOut ///< a pointer to a double output
   } K = Scalar;
   std::string S;
@@ -262,7 +256,7 @@ private:
   static unsigned index(const Type &T, unsigned R, unsigned C) {
     return R * T.cols() + C;
   }
-  std::string num(double V) { return cDouble(V); }
+  std::string num(double V) { return cppDouble(V); }
   std::string jointRate(const Joint &J, const Value *Q) {
     std::string X = elem(Q, J.Coord);
     return J.Scale != 1.0 ? "(" + num(J.Scale) + " * " + X + ")" : X;
@@ -303,8 +297,8 @@ void FunctionEmitter::assignInto(const CName &Out, const Value *V, unsigned R0,
                                  unsigned C0) {
   const Op *D = V->Def;
   auto At = [&](unsigned R, unsigned C) {
-    return Out.S + "->data[" +
-           std::to_string(index(*OutTy, R0 + R, C0 + C)) + "]";
+    return Out.S + "->data[" + std::to_string(index(*OutTy, R0 + R, C0 + C)) +
+           "]";
   };
   if (!D || !B.Inlined.count(D)) { // a computed part, element by element
     if (V->Ty.isF64()) {
@@ -313,8 +307,7 @@ void FunctionEmitter::assignInto(const CName &Out, const Value *V, unsigned R0,
     }
     for (unsigned R = 0; R < V->Ty.rows(); ++R)
       for (unsigned C = 0; C < V->Ty.cols(); ++C)
-        OS << "  " << At(R, C) << " = "
-           << elem(V, index(V->Ty, R, C)) << ";\n";
+        OS << "  " << At(R, C) << " = " << elem(V, index(V->Ty, R, C)) << ";\n";
     return;
   }
   switch (D->Kind) {
@@ -401,7 +394,7 @@ void FunctionEmitter::run() {
        << cBlockCommentText(M.str(C.Ref)) << ". */\n  static const ilk_pose_t "
        << E.ConstNames[I] << " = {{";
     for (double V : C.Nums)
-      OS << cDouble(V) << ", ";
+      OS << cppDouble(V) << ", ";
     OS << "0.0, 0.0, 0.0, 1.0}};\n";
   }
   // Arguments nothing reads (a pose of fixed frames ignores q): used, for
@@ -558,8 +551,8 @@ void FunctionEmitter::emitOp(const Op &O) {
   }
   case OpKind::PoseJoint: {
     const Joint &J = E.Plan.joint(O);
-    std::string Fn = J.Kind == JointKind::Revolute ? "ilk_revolute_"
-                                                   : "ilk_prismatic_";
+    std::string Fn =
+        J.Kind == JointKind::Revolute ? "ilk_revolute_" : "ilk_prismatic_";
     Fn += E.Plan.isForward(O) ? "a_x_b" : "b_x_a";
     return Call(Fn, axis(J) + ", " + jointValue(J, O.Operands[0]));
   }
@@ -588,8 +581,8 @@ void FunctionEmitter::emitOp(const Op &O) {
         const bool Moving = (Half == 0) == Rev;
         Set(3 * Half + I,
             Moving && J.Axis[I] != 0.0
-                ? (J.Axis[I] == 1.0 ? Rate : "(" + num(J.Axis[I]) + " * " +
-                                                 Rate + ")")
+                ? (J.Axis[I] == 1.0 ? Rate
+                                    : "(" + num(J.Axis[I]) + " * " + Rate + ")")
                 : "0.0");
       }
     return;
@@ -623,7 +616,7 @@ void FunctionEmitter::emitOp(const Op &O) {
       const Value *V = O.Operands[K];
       const CName &N = name(V);
       OS << "  *" << S.OutNames[K] << " = "
-         << (V->Ty.isF64()             ? scalar(V)
+         << (V->Ty.isF64()           ? scalar(V)
              : N.K == CName::Pointer ? "*" + N.S
                                      : N.S)
          << ";\n";
@@ -654,8 +647,7 @@ std::string FunctionEmitter::callback(const IKInfo &Info) {
     C << ", &out" << O;
   C << ");\n  for (i = 0; i < 16; i++) {\n    pose[i] = out" << Info.PoseOut
     << ".data[i];\n  }\n  for (i = 0; i < " << 6 * K
-    << "; i++) {\n    jac[i] = out" << Info.JacOut
-    << ".data[i];\n  }\n}\n";
+    << "; i++) {\n    jac[i] = out" << Info.JacOut << ".data[i];\n  }\n}\n";
   return Name;
 }
 
@@ -722,8 +714,8 @@ void FunctionEmitter::emitIK(const Op &O) {
   OS << "    double ik_v[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};\n";
   for (size_t O2 = 0; O2 < FF.Outputs.size(); ++O2)
     OS << "    " << E.cType(FF.Outputs[O2].Ty) << " ik_out" << O2 << ";\n";
-  OS << "    int ik_i;\n    " << (Fk.HasIKPos ? "(void)" : "") << Fk.Name
-     << "(" << ptr(Q);
+  OS << "    int ik_i;\n    " << (Fk.HasIKPos ? "(void)" : "") << Fk.Name << "("
+     << ptr(Q);
   for (size_t O2 = 0; O2 < FF.Outputs.size(); ++O2)
     OS << ", &ik_out" << O2;
   OS << ");\n";
@@ -735,8 +727,8 @@ void FunctionEmitter::emitIK(const Op &O) {
        << (Space == IKSpace::Linear ? "3 + ik_i" : "ik_i")
        << "] = " << data(Target) << "[ik_i];\n    }\n";
   OS << "    ilk_ik_vel_solve(ik_out" << Info.JacOut << ".data, " << K << ", "
-     << SpaceName << ", ik_v, ik_coords, " << E.Dofs << ", " << data(R)
-     << ", " << (S.HasIKPos ? "vel_dbg" : "dbg") << ");\n  }\n";
+     << SpaceName << ", ik_v, ik_coords, " << E.Dofs << ", " << data(R) << ", "
+     << (S.HasIKPos ? "vel_dbg" : "dbg") << ");\n  }\n";
 }
 
 void C99Model::emitSolvers(std::ostream &OS) const {

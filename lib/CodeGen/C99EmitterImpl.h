@@ -57,16 +57,13 @@ struct C99Model {
   const CodeGenOptions &Opts;
   ModulePlan Plan;
   unsigned Dofs;
-  std::string Robot;                   ///< the prefix of every global name
+  std::string Robot; ///< the prefix of every global name
   std::vector<Solver> Solvers;
   std::vector<std::string> ConstNames; ///< per Plan.constants()
   std::set<unsigned> JStateSizes;      ///< sizes other than Dofs in use
   std::set<unsigned> JacSizes;         ///< Jacobian column counts in use
   std::set<std::string> Globals;       ///< names of file scope
 };
-
-/// A double as a C literal that reads back exactly.
-std::string cDouble(double V);
 
 } // namespace ilk
 

@@ -45,8 +45,8 @@ private:
                 : "/* " + cBlockCommentText(T) + " */\n";
   }
   std::string guard(const std::string &What) const {
-    std::string G = "ILK_C99_" + E.Robot + (What.empty() ? "" : "_" + What) +
-                    "_H";
+    std::string G =
+        "ILK_C99_" + E.Robot + (What.empty() ? "" : "_" + What) + "_H";
     for (char &C : G)
       C = char(std::toupper((unsigned char)C));
     return G;
@@ -60,7 +60,6 @@ private:
   std::string cmpTest(const C99Model::Solver &S);
   std::string ikTest(const C99Model::Solver &S);
   std::string describe(const Type &T) const;
-  std::string ikMeaning(const IKForm &F) const;
   /// Declarations of the outputs of a call of \p S and the call with
   /// \p Inputs (pointers or doubles).
   std::string callSolver(const C99Model::Solver &S, const std::string &Ind,
@@ -84,44 +83,9 @@ private:
 } // namespace
 
 std::string C99PackageWriter::describe(const Type &T) const {
-  auto S = [&](Symbol X) { return M.str(X); };
-  switch (T.Kind) {
-  case TypeKind::Pose:
-    return "pose of " + S(T.Target) + " wrt " + S(T.Ref) +
-           " (4x4, row-major)";
-  case TypeKind::Twist:
-  case TypeKind::Accel:
-  case TypeKind::Jac: {
-    std::string K = T.isJac() ? "Jacobian (6x" + std::to_string(T.N) +
-                                    ", row-major, rows [wx wy wz vx vy vz])"
-                    : T.isTwist() ? "twist [wx wy wz vx vy vz]"
-                                  : "acceleration [wx wy wz vx vy vz]";
-    std::string D = K + " of " + S(T.Target) + " wrt " + S(T.Ref);
-    if (T.Point != T.Target)
-      D += " at the origin of " + S(T.Point);
-    return D + ", in " + S(T.Coord) + " coordinates";
-  }
-  default:
-    return typeToString(T, M.getSymbols());
-  }
-}
-
-std::string C99PackageWriter::ikMeaning(const IKForm &F) const {
-  const Type &P = F.Info.FK->Outputs[F.Info.PoseOut].Ty;
-  const IKSpace S = getIKSpace(F.IK->Kind);
-  const std::string Of =
-      " of " + M.str(P.Target) + " wrt " + M.str(P.Ref) + " (docs/IK.md)";
-  if (isPositionIK(F.IK->Kind))
-    return std::string("joint positions within the limits reaching the ") +
-           (S == IKSpace::Linear    ? "position"
-            : S == IKSpace::Angular ? "orientation"
-                                    : "pose") +
-           Of;
-  return std::string("joint velocities realizing the ") +
-         (S == IKSpace::Linear    ? "linear velocity"
-          : S == IKSpace::Angular ? "angular velocity"
-                                  : "twist") +
-         Of;
+  return describeValue(M, T,
+                       {" (4x4, row-major)", " [wx wy wz vx vy vz]",
+                        ", row-major, rows [wx wy wz vx vy vz])"});
 }
 
 std::string C99PackageWriter::header() {
@@ -135,7 +99,7 @@ std::string C99PackageWriter::header() {
     OS << "\n/* " << S.Name << ": computes\n";
     for (size_t K = 0; K < F.Outputs.size(); ++K)
       OS << " *  - " << S.OutNames[K] << ": "
-         << cBlockCommentText(S.HasIKForm ? ikMeaning(S.Form)
+         << cBlockCommentText(S.HasIKForm ? describeIKResult(M, S.Form)
                                           : describe(F.Outputs[K].Ty))
          << "\n";
     if (S.HasIKPos)
@@ -145,8 +109,7 @@ std::string C99PackageWriter::header() {
          << " may be NULL (docs/IK.md).\n";
     OS << " */\n" << E.signature(S) << ";\n";
   }
-  OS << "\n#ifdef __cplusplus\n}\n#endif\n\n#endif /* " << guard("")
-     << " */\n";
+  OS << "\n#ifdef __cplusplus\n}\n#endif\n\n#endif /* " << guard("") << " */\n";
   return OS.str();
 }
 
@@ -170,8 +133,7 @@ std::string C99PackageWriter::robotDefs() {
   for (unsigned N : E.JacSizes)
     OS << "\n/* A 6x" << N << " Jacobian, row-major: data[" << N
        << " * r + c], rows [wx wy wz vx vy vz]. */\ntypedef struct {\n"
-       << "  double data[" << Size(6 * N) << "];\n} " << E.jacType(N)
-       << ";\n";
+       << "  double data[" << Size(6 * N) << "];\n} " << E.jacType(N) << ";\n";
   OS << "\nextern const unsigned int " << E.Robot << "_dofs_count;\n";
   if (D) {
     OS << "/* The joints in coordinate order. */\nextern const char *const "
@@ -181,13 +143,13 @@ std::string C99PackageWriter::robotDefs() {
       Limits |= E.Plan.getCoordJoint(C).HasLimits;
     if (Limits)
       OS << "/* Position limits, meaningful where has_limits is 1. */\n"
-         << "extern const int " << E.Robot << "_joint_has_limits["
+         << "extern const int " << E.Robot << "_joint_has_limits[" << DofsMacro
+         << "];\nextern const double " << E.Robot << "_joint_lower["
          << DofsMacro << "];\nextern const double " << E.Robot
-         << "_joint_lower[" << DofsMacro << "];\nextern const double "
-         << E.Robot << "_joint_upper[" << DofsMacro << "];\n";
+         << "_joint_upper[" << DofsMacro << "];\n";
   }
-  OS << "\n#ifdef __cplusplus\n}\n#endif\n\n#endif /* "
-     << guard("ROBOT_DEFS") << " */\n";
+  OS << "\n#ifdef __cplusplus\n}\n#endif\n\n#endif /* " << guard("ROBOT_DEFS")
+     << " */\n";
   return OS.str();
 }
 
@@ -216,8 +178,8 @@ std::string C99PackageWriter::source() {
       for (unsigned C = 0; C < D; ++C) {
         const Joint &J = E.Plan.getCoordJoint(C);
         Has += std::string(C ? ", " : "") + (J.HasLimits ? "1" : "0");
-        Lo += std::string(C ? ", " : "") + cDouble(J.HasLimits ? J.Lower : 0.0);
-        Hi += std::string(C ? ", " : "") + cDouble(J.HasLimits ? J.Upper : 0.0);
+        Lo += std::string(C ? ", " : "") + cppDouble(J.HasLimits ? J.Lower : 0.0);
+        Hi += std::string(C ? ", " : "") + cppDouble(J.HasLimits ? J.Upper : 0.0);
       }
       OS << "const int " << E.Robot << "_joint_has_limits[" << DofsMacro
          << "] = {" << Has << "};\nconst double " << E.Robot << "_joint_lower["
@@ -347,15 +309,15 @@ std::string C99PackageWriter::ikTest(const C99Model::Solver &S) {
     // Targets of unbounded coordinates are drawn from one turn.
     Coords += (C ? ", " : "") + std::to_string(F.Info.Coords[C]);
     LoS += (C ? ", " : "") +
-           cDouble(std::isfinite(Lo[C]) ? Lo[C] : -3.141592653589793);
+           cppDouble(std::isfinite(Lo[C]) ? Lo[C] : -3.141592653589793);
     HiS += (C ? ", " : "") +
-           cDouble(std::isfinite(Hi[C]) ? Hi[C] : 3.141592653589793);
+           cppDouble(std::isfinite(Hi[C]) ? Hi[C] : 3.141592653589793);
   }
   // The forward function at Q, its pose copied to T, its Jacobian to J.
   auto FkCall = [&](const std::string &Ind, const std::string &Q,
                     const std::string &T, const std::string &J) {
-    std::string C = Ind + "{\n" + callSolver(Fk, Ind + "  ", {Q}, "fk_") +
-                    Ind + "  " + T + " = fk_" + PoseOut + ";\n";
+    std::string C = Ind + "{\n" + callSolver(Fk, Ind + "  ", {Q}, "fk_") + Ind +
+                    "  " + T + " = fk_" + PoseOut + ";\n";
     if (!J.empty())
       C += Ind + "  " + J + " = fk_" + JacOut + ";\n";
     return C + Ind + "}\n";
@@ -388,14 +350,11 @@ std::string C99PackageWriter::ikTest(const C99Model::Solver &S) {
     }
   if (!Pos && !Args.empty() && Args[0] == ',')
     Args = Args.substr(2);
-  TemplateVars Vars = {{"BANNER", banner()},
-                       {"SOLVER", S.Name},
-                       {"ROBOT", E.Robot},
-                       {"JSTATE", E.jstateType(E.Dofs)},
-                       {"DOFS_MACRO", DofsMacro},
-                       {"K", std::to_string(K)},
-                       {"COORDS", Coords},
-                       {"IK_ARGS", Args}};
+  TemplateVars Vars = {
+      {"BANNER", banner()},      {"SOLVER", S.Name},
+      {"ROBOT", E.Robot},        {"JSTATE", E.jstateType(E.Dofs)},
+      {"DOFS_MACRO", DofsMacro}, {"K", std::to_string(K)},
+      {"COORDS", Coords},        {"IK_ARGS", Args}};
   if (Pos) {
     std::string Target = FkCall("    ", "&q", "want", "");
     if (Setup.find("target_p") != std::string::npos)
@@ -412,16 +371,17 @@ std::string C99PackageWriter::ikTest(const C99Model::Solver &S) {
     if (Space != IKSpace::Linear)
       Check += "      worst_rot = er > worst_rot ? er : worst_rot;\n"
                "      ok = ok && er <= cfg.eps_or_err_norm * (1 + 1e-9);\n";
-    Vars.insert(Vars.end(), {{"LO", LoS},
-                             {"HI", HiS},
-                             {"BOUNDED", Bounded},
-                             {"FK_TARGET", Target},
-                             {"FK_SOLUTION", FkCall("      ", "&sol", "got", "")},
-                             {"CHECK_ERRORS", Check}});
+    Vars.insert(Vars.end(),
+                {{"LO", LoS},
+                 {"HI", HiS},
+                 {"BOUNDED", Bounded},
+                 {"FK_TARGET", Target},
+                 {"FK_SOLUTION", FkCall("      ", "&sol", "got", "")},
+                 {"CHECK_ERRORS", Check}});
     return renderTemplate("c99/ik-pos.c", Vars);
   }
-  std::string Jac = "    {\n" + callSolver(Fk, "      ", {"&q"}, "fk_") + "      jac = fk_" +
-        JacOut + ";\n    }\n";
+  std::string Jac = "    {\n" + callSolver(Fk, "      ", {"&q"}, "fk_") +
+                    "      jac = fk_" + JacOut + ";\n    }\n";
   if (Setup.find("target_v") != std::string::npos)
     Jac += std::string("    ilk_vec3_t target_v;\n    for (c = 0; c < 3; ++c) "
                        "{\n      target_v.data[c] = v.data[") +
@@ -460,14 +420,13 @@ std::string C99PackageWriter::cmake() {
       OS << " ${CMAKE_CURRENT_SOURCE_DIR}/" << Args;
     OS << ")\n";
   }
-  return renderTemplate(
-      "c99/CMakeLists.txt",
-      {{"BANNER", banner(true)},
-       {"PACKAGE", Pkg},
-       {"SOURCES", joinWords(sources())},
-       {"HEADERS", E.Robot + ".h robot-defs.h"},
-       {"RUNTIME_HEADERS", joinWords(runtimeHeaders())},
-       {"TESTS", OS.str()}});
+  return renderTemplate("c99/CMakeLists.txt",
+                        {{"BANNER", banner(true)},
+                         {"PACKAGE", Pkg},
+                         {"SOURCES", joinWords(sources())},
+                         {"HEADERS", E.Robot + ".h robot-defs.h"},
+                         {"RUNTIME_HEADERS", joinWords(runtimeHeaders())},
+                         {"TESTS", OS.str()}});
 }
 
 std::string C99PackageWriter::makefile() {

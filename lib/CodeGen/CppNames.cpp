@@ -1,5 +1,6 @@
 //===- CppNames.cpp - Turning ILK names into C++ identifiers --------------===//
 #include "ilk/CodeGen/CppNames.h"
+#include "ilk/Support/Format.h"
 
 #include <cctype>
 #include <unordered_set>
@@ -59,4 +60,11 @@ std::string NameScope::unique(const std::string &Name) {
     N = Base + "_" + std::to_string(I++);
   Used.insert(N);
   return N;
+}
+
+std::string ilk::cppDouble(double V) {
+  std::string S = formatDouble(V);
+  if (S.find_first_of(".e") == std::string::npos)
+    S += ".0";
+  return S;
 }

@@ -23,13 +23,6 @@
 
 using namespace ilk;
 
-std::string ilk::cppDouble(double V) {
-  std::string S = formatDouble(V);
-  if (S.find_first_of(".e") == std::string::npos)
-    S += ".0";
-  return S;
-}
-
 std::string EigenModel::cppType(const Type &T) const {
   switch (T.Kind) {
   case TypeKind::F64:
@@ -53,24 +46,7 @@ std::string EigenModel::cppType(const Type &T) const {
 }
 
 std::string EigenModel::describe(const Type &T) const {
-  auto S = [&](Symbol X) { return M.str(X); };
-  switch (T.Kind) {
-  case TypeKind::Pose:
-    return "pose of " + S(T.Target) + " wrt " + S(T.Ref);
-  case TypeKind::Twist:
-  case TypeKind::Accel:
-  case TypeKind::Jac: {
-    std::string K = T.isJac()     ? "Jacobian (6x" + std::to_string(T.N) + ")"
-                    : T.isTwist() ? "twist [angular; linear]"
-                                  : "acceleration [angular; linear]";
-    std::string D = K + " of " + S(T.Target) + " wrt " + S(T.Ref);
-    if (T.Point != T.Target)
-      D += " at the origin of " + S(T.Point);
-    return D + ", in " + S(T.Coord) + " coordinates";
-  }
-  default:
-    return typeToString(T, M.getSymbols());
-  }
+  return describeValue(M, T, {"", " [angular; linear]", ")"});
 }
 
 /// Eigen refuses fixed-size objects above EIGEN_STACK_ALLOCATION_LIMIT

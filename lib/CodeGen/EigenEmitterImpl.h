@@ -14,9 +14,6 @@
 
 namespace ilk {
 
-/// A double as a C++ literal that reads back exactly ("1.0", "0.13585").
-std::string cppDouble(double V);
-
 /// The Eigen back end's view of a module: the emission plan, and the C++
 /// names of everything (solvers, parameters, mc_config members, Jacobian
 /// typedefs) with the checks of what Eigen cannot hold.

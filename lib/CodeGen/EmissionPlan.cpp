@@ -22,6 +22,47 @@ bool ilk::isMakeOp(OpKind K) {
   }
 }
 
+std::string ilk::describeValue(const Module &M, const Type &T,
+                               const LayoutWords &L) {
+  auto S = [&](Symbol X) { return M.str(X); };
+  switch (T.Kind) {
+  case TypeKind::Pose:
+    return "pose of " + S(T.Target) + " wrt " + S(T.Ref) + L.Pose;
+  case TypeKind::Twist:
+  case TypeKind::Accel:
+  case TypeKind::Jac: {
+    std::string K = T.isJac() ? "Jacobian (6x" + std::to_string(T.N) +
+                                    L.JacobianEnd
+                    : T.isTwist() ? std::string("twist") + L.Motion
+                                  : std::string("acceleration") + L.Motion;
+    std::string D = K + " of " + S(T.Target) + " wrt " + S(T.Ref);
+    if (T.Point != T.Target)
+      D += " at the origin of " + S(T.Point);
+    return D + ", in " + S(T.Coord) + " coordinates";
+  }
+  default:
+    return typeToString(T, M.getSymbols());
+  }
+}
+
+std::string ilk::describeIKResult(const Module &M, const IKForm &F) {
+  const Type &P = F.Info.FK->Outputs[F.Info.PoseOut].Ty;
+  const IKSpace S = getIKSpace(F.IK->Kind);
+  const std::string Of =
+      " of " + M.str(P.Target) + " wrt " + M.str(P.Ref) + " (docs/IK.md)";
+  if (isPositionIK(F.IK->Kind))
+    return std::string("joint positions within the limits reaching the ") +
+           (S == IKSpace::Linear    ? "position"
+            : S == IKSpace::Angular ? "orientation"
+                                    : "pose") +
+           Of;
+  return std::string("joint velocities realizing the ") +
+         (S == IKSpace::Linear    ? "linear velocity"
+          : S == IKSpace::Angular ? "angular velocity"
+                                  : "twist") +
+         Of;
+}
+
 static bool isTrig(const Op &O) {
   return O.Kind == OpKind::Sin || O.Kind == OpKind::Cos;
 }

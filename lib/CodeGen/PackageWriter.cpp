@@ -60,8 +60,6 @@ private:
   std::string noallocTest();
   /// The IK-FK consistency test of IK solver \p S of form \p F.
   std::string ikTest(const EigenModel::Solver &S, const IKForm &F);
-  /// What the result of an IK solver of form \p F is, for the header.
-  std::string ikMeaning(const IKForm &F) const;
   /// The arguments of a call to an IK solver of form \p F: the joint
   /// state \p Q, the target pose \p T or twist \p V.
   std::vector<std::string> ikArgs(const IKForm &F, const std::string &Q,
@@ -107,7 +105,7 @@ std::string PackageWriter::header() {
     const IKForm &IF = S.Form;
     for (size_t K = 0; K < F.Outputs.size(); ++K)
       OS << "///  - " << S.OutNames[K] << ": "
-         << commentText(IsIK ? ikMeaning(IF) : E.describe(F.Outputs[K].Ty))
+         << commentText(IsIK ? describeIKResult(M, IF) : E.describe(F.Outputs[K].Ty))
          << "\n";
     OS << E.signature(S, false, nullptr) << ";\n";
     if (S.TrigGiven)
@@ -461,24 +459,6 @@ std::string PackageWriter::noallocTest() {
   return renderTemplate(
       "eigen/noalloc.cpp",
       {{"BANNER", banner()}, {"ROBOT", E.Robot}, {"CALLS", OS.str()}});
-}
-
-std::string PackageWriter::ikMeaning(const IKForm &F) const {
-  const Type &P = F.Info.FK->Outputs[F.Info.PoseOut].Ty;
-  const IKSpace S = getIKSpace(F.IK->Kind);
-  const std::string Of =
-      " of " + M.str(P.Target) + " wrt " + M.str(P.Ref) + " (docs/IK.md)";
-  if (isPositionIK(F.IK->Kind))
-    return std::string("joint positions within the limits reaching the ") +
-           (S == IKSpace::Linear    ? "position"
-            : S == IKSpace::Angular ? "orientation"
-                                    : "pose") +
-           Of;
-  return std::string("joint velocities realizing the ") +
-         (S == IKSpace::Linear    ? "linear velocity"
-          : S == IKSpace::Angular ? "angular velocity"
-                                  : "twist") +
-         Of;
 }
 
 std::vector<std::string> PackageWriter::ikArgs(const IKForm &F,

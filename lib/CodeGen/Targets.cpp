@@ -7,7 +7,7 @@ using namespace ilk;
 
 const std::vector<Target> &ilk::getTargets() {
   static const std::vector<Target> Table = {
-#define ILK_TARGET(Name, Description, Emit, UsesRuntime)                     \
+#define ILK_TARGET(Name, Description, Emit, UsesRuntime)                       \
   {#Name, Description, Emit, UsesRuntime},
 #include "ilk/CodeGen/Targets.def"
   };

@@ -33,7 +33,8 @@ int ilk::compileMain(int Argc, char **Argv) {
       Trig = "batch", Namespace, CMake = "cmake",
       TargetName = getTargets().front().Name;
   bool O0 = false, O2 = false, Build = false;
-  ArgParser P("ilkc", "Compile a robot model and a query into a package (C++ on Eigen, or C99)");
+  ArgParser P("ilkc", "Compile a robot model and a query into a package (C++ "
+                      "on Eigen, or C99)");
   P.addPositional(Pos, "<model> [<query>]",
                   "A KinDSL model, and a query (.dtdsl or YAML); without a "
                   "query, the pose of the last link wrt the base",

@@ -16,6 +16,10 @@ std::string cppIdentifier(const std::string &Name);
 
 bool isCppKeyword(const std::string &S);
 
+/// A double as a C or C++ literal that reads back exactly ("1.0",
+/// "0.13585"), for every back end of the C family.
+std::string cppDouble(double V);
+
 /// Hands out identifiers unique within a scope: the first request for a name
 /// gets it (sanitized), later ones get a numeric suffix.
 class NameScope {

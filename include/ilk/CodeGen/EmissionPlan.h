@@ -143,6 +143,25 @@ struct BodyPlan {
 /// Whether \p K builds an aggregate from its operands (pose.make, ...).
 bool isMakeOp(OpKind K);
 
+/// How a back end spells the layout of aggregates in the descriptions of
+/// describeValue.
+struct LayoutWords {
+  const char *Pose;   ///< after "pose", e.g. "" or " (4x4, row-major)"
+  const char *Motion; ///< after "twist"/"acceleration": " [angular; linear]"
+  /// After "Jacobian (6xN": e.g. ")" or ", row-major, rows [...])"
+  const char *JacobianEnd;
+};
+
+/// A one-line description of what a value of type \p T is ("pose of tool
+/// wrt base", "Jacobian (6x2) of tool wrt base, in base coordinates"), for
+/// the comments and metadata of generated code.
+std::string describeValue(const Module &M, const Type &T,
+                          const LayoutWords &L);
+
+/// What the result of an IK solver of form \p F is ("joint positions
+/// within the limits reaching the pose of tool wrt base (docs/IK.md)").
+std::string describeIKResult(const Module &M, const IKForm &F);
+
 } // namespace ilk
 
 #endif // ILK_CODEGEN_EMISSIONPLAN_H

@@ -143,9 +143,9 @@ static void ilk_orientation_error(const double r_des[9], const double t[16],
   int j;
   for (i = 0; i < 3; i++) {
     for (j = 0; j < 3; j++) {
-      m[(3 * i) + j] = ((r_des[3 * i] * t[4 * j]) +
-                        (r_des[(3 * i) + 1] * t[(4 * j) + 1])) +
-                       (r_des[(3 * i) + 2] * t[(4 * j) + 2]);
+      m[(3 * i) + j] =
+          ((r_des[3 * i] * t[4 * j]) + (r_des[(3 * i) + 1] * t[(4 * j) + 1])) +
+          (r_des[(3 * i) + 2] * t[(4 * j) + 2]);
     }
   }
   ilk_rotation_vector(m, out);
@@ -164,8 +164,8 @@ static int ilk_is_rotation(const double r[9]) {
     int j;
     for (i = 0; i < 3; i++) {
       for (j = 0; j < 3; j++) {
-        const double d = ((r[i] * r[j]) + (r[3 + i] * r[3 + j])) +
-                         (r[6 + i] * r[6 + j]);
+        const double d =
+            ((r[i] * r[j]) + (r[3 + i] * r[3 + j])) + (r[6 + i] * r[6 + j]);
         worst = ilk_max(worst, fabs(d - ((i == j) ? 1.0 : 0.0)));
       }
     }
@@ -348,7 +348,8 @@ static void ilk_symmetric_eigen(double a[36], int n, double ev[6], double *v) {
         for (q = p + 1; q < n; q++) {
           const double apq = a[(p * n) + q];
           if (apq != 0.0) {
-            const double theta = (a[(q * n) + q] - a[(p * n) + p]) / (2.0 * apq);
+            const double theta =
+                (a[(q * n) + q] - a[(p * n) + p]) / (2.0 * apq);
             /* Beyond 1e150, theta^2 would overflow (raising FE_OVERFLOW)
              * to give t = 0 in the C++ runtime: t = 0 directly. */
             double t = 0.0;
@@ -411,8 +412,8 @@ static void ilk_symmetric_eigen(double a[36], int n, double ev[6], double *v) {
 }
 
 void ilk_ik_vel_solve(const double jac[], int k, ilk_ik_space space,
-                      const double v[6], const int coords[], int n,
-                      double qd[], ilk_ik_vel_dbg *dbg) {
+                      const double v[6], const int coords[], int n, double qd[],
+                      ilk_ik_vel_dbg *dbg) {
   const double eps = 1e-2;
   const double lambda_max = 5e-2;
   int r0 = 0;
@@ -552,8 +553,7 @@ void ilk_ik_vel_solve(const double jac[], int k, ilk_ik_space space,
         }
         if (si < eps) {
           max_damping = ilk_max(
-              max_damping,
-              sqrt(1.0 - ((si / eps) * (si / eps))) * lambda_max);
+              max_damping, sqrt(1.0 - ((si / eps) * (si / eps))) * lambda_max);
         }
       }
       dbg->manipulability = manip;
@@ -590,13 +590,13 @@ static void ilk_clamp(const ilk_ik_pos_problem *prob, double x[]) {
 }
 
 /* Evaluates the FK at x and the task rows. */
-static int ilk_eval(const ilk_ik_pos_state *st, const double x[],
-                    double t[16], double jac[], double e[6], double a[],
-                    double *pos_err, double *or_err) {
+static int ilk_eval(const ilk_ik_pos_state *st, const double x[], double t[16],
+                    double jac[], double e[6], double a[], double *pos_err,
+                    double *or_err) {
   const ilk_ik_pos_problem *prob = st->prob;
   prob->fk(x, t, jac);
-  return ilk_task_rows(prob->space, t, jac, prob->k, st->p_des, st->r_des, e,
-                       a, pos_err, or_err);
+  return ilk_task_rows(prob->space, t, jac, prob->k, st->p_des, st->r_des, e, a,
+                       pos_err, or_err);
 }
 
 static double ilk_cost(const double e[6]) {
@@ -658,9 +658,8 @@ static void ilk_lm_step(const ilk_ik_pos_state *st, const double q[],
     blocked = 0;
     for (c = 0; c < k; c++) {
       const double x = q[prob->coords[c]];
-      if ((st->free[c] != 0.0) &&
-          (((x <= prob->lo[c]) && (st->dq[c] < 0.0)) ||
-           ((x >= prob->hi[c]) && (st->dq[c] > 0.0)))) {
+      if ((st->free[c] != 0.0) && (((x <= prob->lo[c]) && (st->dq[c] < 0.0)) ||
+                                   ((x >= prob->hi[c]) && (st->dq[c] > 0.0)))) {
         st->free[c] = 0.0;
         blocked = 1;
       }
@@ -722,13 +721,12 @@ static int ilk_valid_input(const ilk_ik_pos_problem *prob,
   const int want_or = ilk_wants_or(prob->space);
   int valid = 0;
   int c;
-  if ((ilk_all_finite(guess, prob->n) != 0) &&
-               (cfg->eps_pos_err_norm >= 0.0) &&
-               (cfg->eps_or_err_norm >= 0.0) && (cfg->max_iter >= 0) &&
-               (cfg->max_restarts >= 0) && (cfg->max_step > 0.0) &&
-               (cfg->ls_damping >= 0.0) && (cfg->max_time >= 0.0) &&
-               ((cfg->max_time == 0.0) || (cfg->clock != NULL)) &&
-               ((want_pos == 0) || (ilk_all_finite(p_des, 3) != 0)) &&
+  if ((ilk_all_finite(guess, prob->n) != 0) && (cfg->eps_pos_err_norm >= 0.0) &&
+      (cfg->eps_or_err_norm >= 0.0) && (cfg->max_iter >= 0) &&
+      (cfg->max_restarts >= 0) && (cfg->max_step > 0.0) &&
+      (cfg->ls_damping >= 0.0) && (cfg->max_time >= 0.0) &&
+      ((cfg->max_time == 0.0) || (cfg->clock != NULL)) &&
+      ((want_pos == 0) || (ilk_all_finite(p_des, 3) != 0)) &&
       ((want_or == 0) || (ilk_is_rotation(r_des) != 0))) {
     valid = 1;
   }
@@ -838,10 +836,10 @@ static ilk_ik_status ilk_ik_pos_iterate(const ilk_ik_pos_state *st,
         dbg->restarts += 1;
         for (c = 0; c < k; c++) {
           const double g = st->q0[prob->coords[c]];
-          const double lo = (isfinite(prob->lo[c]) != 0) ? prob->lo[c]
-                                                          : (g - ILK_PI);
-          const double hi = (isfinite(prob->hi[c]) != 0) ? prob->hi[c]
-                                                          : (g + ILK_PI);
+          const double lo =
+              (isfinite(prob->lo[c]) != 0) ? prob->lo[c] : (g - ILK_PI);
+          const double hi =
+              (isfinite(prob->hi[c]) != 0) ? prob->hi[c] : (g + ILK_PI);
           q[prob->coords[c]] = ilk_rng_uniform(&rng, lo, hi);
         }
         ilk_clamp(prob, q);
@@ -868,8 +866,7 @@ static ilk_ik_status ilk_ik_pos_iterate(const ilk_ik_pos_state *st,
     double m[36];
     double ev[6];
     int s;
-    const int rows =
-        ilk_eval(st, q, tt, st->jt, et, st->at, &pos_err, &or_err);
+    const int rows = ilk_eval(st, q, tt, st->jt, et, st->at, &pos_err, &or_err);
     (void)ilk_normal_matrix(st->at, rows, k, m, &s);
     ilk_symmetric_eigen(m, s, ev, NULL);
     if ((s > 0) && (ev[0] < (1e-12 * ev[s - 1]))) {

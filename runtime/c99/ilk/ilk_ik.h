@@ -86,7 +86,7 @@ typedef struct {
   const int *coords; /* their indices in q, k of them */
   const double *lo;  /* their limits (+-HUGE_VAL: none), k of them */
   const double *hi;
-  double *work;      /* work_size doubles, at least 3 n + 33 k + k^2 */
+  double *work; /* work_size doubles, at least 3 n + 33 k + k^2 */
   int work_size;
 } ilk_ik_pos_problem;
 
@@ -97,8 +97,8 @@ void ilk_ik_pos_cfg_init(ilk_ik_pos_cfg *cfg);
  * singularities. jac is the 6 x k Jacobian (row-major) of coordinates coords
  * of qd (n values); the others get 0. dbg may be NULL. */
 void ilk_ik_vel_solve(const double jac[], int k, ilk_ik_space space,
-                      const double v[6], const int coords[], int n,
-                      double qd[], ilk_ik_vel_dbg *dbg);
+                      const double v[6], const int coords[], int n, double qd[],
+                      ilk_ik_vel_dbg *dbg);
 
 /* Joint positions reaching the target pose (p_des, r_des row-major; only
  * the requested part is read) from guess (n values) into q, which may be

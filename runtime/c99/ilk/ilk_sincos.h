@@ -47,8 +47,10 @@ static inline void ilk_sincos_batch(const double x[], double s[], double c[],
       const double k = ((x[i] * two_over_pi) + round_magic) - round_magic;
       const double r = ((x[i] - (k * p1)) - (k * p2)) - (k * p3);
       const double r2 = r * r;
-      double sn = (r2 * 1.58969099521155010221e-10) - 2.50507602534068634195e-08;
-      double co = (r2 * -1.13596475577881948265e-11) + 2.08757232129817482790e-09;
+      double sn =
+          (r2 * 1.58969099521155010221e-10) - 2.50507602534068634195e-08;
+      double co =
+          (r2 * -1.13596475577881948265e-11) + 2.08757232129817482790e-09;
       double sinr;
       double cosr;
       double hz;

@@ -241,8 +241,8 @@ static inline void ilk_accel_add(const ilk_twist_t *a1, const ilk_twist_t *a2,
 
 /* jac.col of a revolute joint about the unit axis (ax, ay, az) of the joint
  * frame: k [z; z x (p - o)], z = R_joint axis. */
-static inline void ilk_jcol_revolute(double k, double ax, double ay,
-                                     double az, const ilk_pose_t *joint_wrt_c,
+static inline void ilk_jcol_revolute(double k, double ax, double ay, double az,
+                                     const ilk_pose_t *joint_wrt_c,
                                      const ilk_pose_t *point_wrt_c,
                                      ilk_twist_t *col) {
   const double axis[3] = {ax, ay, az};
@@ -263,8 +263,8 @@ static inline void ilk_jcol_revolute(double k, double ax, double ay,
 }
 
 /* jac.col of a prismatic joint along (ax, ay, az): k [0; R_joint axis]. */
-static inline void ilk_jcol_prismatic(double k, double ax, double ay,
-                                      double az, const ilk_pose_t *joint_wrt_c,
+static inline void ilk_jcol_prismatic(double k, double ax, double ay, double az,
+                                      const ilk_pose_t *joint_wrt_c,
                                       ilk_twist_t *col) {
   const double axis[3] = {ax, ay, az};
   double z[3];
