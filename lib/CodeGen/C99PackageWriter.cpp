@@ -178,8 +178,10 @@ std::string C99PackageWriter::source() {
       for (unsigned C = 0; C < D; ++C) {
         const Joint &J = E.Plan.getCoordJoint(C);
         Has += std::string(C ? ", " : "") + (J.HasLimits ? "1" : "0");
-        Lo += std::string(C ? ", " : "") + cppDouble(J.HasLimits ? J.Lower : 0.0);
-        Hi += std::string(C ? ", " : "") + cppDouble(J.HasLimits ? J.Upper : 0.0);
+        Lo +=
+            std::string(C ? ", " : "") + cppDouble(J.HasLimits ? J.Lower : 0.0);
+        Hi +=
+            std::string(C ? ", " : "") + cppDouble(J.HasLimits ? J.Upper : 0.0);
       }
       OS << "const int " << E.Robot << "_joint_has_limits[" << DofsMacro
          << "] = {" << Has << "};\nconst double " << E.Robot << "_joint_lower["

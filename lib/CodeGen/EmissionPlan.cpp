@@ -31,8 +31,8 @@ std::string ilk::describeValue(const Module &M, const Type &T,
   case TypeKind::Twist:
   case TypeKind::Accel:
   case TypeKind::Jac: {
-    std::string K = T.isJac() ? "Jacobian (6x" + std::to_string(T.N) +
-                                    L.JacobianEnd
+    std::string K = T.isJac()
+                        ? "Jacobian (6x" + std::to_string(T.N) + L.JacobianEnd
                     : T.isTwist() ? std::string("twist") + L.Motion
                                   : std::string("acceleration") + L.Motion;
     std::string D = K + " of " + S(T.Target) + " wrt " + S(T.Ref);

@@ -105,7 +105,8 @@ std::string PackageWriter::header() {
     const IKForm &IF = S.Form;
     for (size_t K = 0; K < F.Outputs.size(); ++K)
       OS << "///  - " << S.OutNames[K] << ": "
-         << commentText(IsIK ? describeIKResult(M, IF) : E.describe(F.Outputs[K].Ty))
+         << commentText(IsIK ? describeIKResult(M, IF)
+                             : E.describe(F.Outputs[K].Ty))
          << "\n";
     OS << E.signature(S, false, nullptr) << ";\n";
     if (S.TrigGiven)

@@ -155,8 +155,7 @@ struct LayoutWords {
 /// A one-line description of what a value of type \p T is ("pose of tool
 /// wrt base", "Jacobian (6x2) of tool wrt base, in base coordinates"), for
 /// the comments and metadata of generated code.
-std::string describeValue(const Module &M, const Type &T,
-                          const LayoutWords &L);
+std::string describeValue(const Module &M, const Type &T, const LayoutWords &L);
 
 /// What the result of an IK solver of form \p F is ("joint positions
 /// within the limits reaching the pose of tool wrt base (docs/IK.md)").
