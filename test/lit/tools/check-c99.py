@@ -10,13 +10,16 @@
    (DIR/c99). A URDF without --query gets one: the pose, Jacobian, twist
    and acceleration of its deepest leaf wrt its root (and of a second leaf
    wrt the first), position and velocity IK of the first leaf.
-2. --strict: the library sources compile warning-free with gcc and
-   clang-14, as C99 and as C11, at -pedantic -Wall -Wextra -Wconversion
-   -Wshadow -Wcast-qual -Wstrict-prototypes -Wvla -Werror; the objects
-   reference no heap or setjmp function; every loop of the generated
-   source has a literal bound, and there is no while, do or goto.
+2. --strict: the generated source (with the runtime headers it includes)
+   compiles warning-free with gcc and clang-14, as C99 and as C11, at
+   -pedantic -Wall -Wextra -Wconversion -Wshadow -Wcast-qual
+   -Wstrict-prototypes -Wvla -Werror; the objects reference no heap or
+   setjmp function; every loop of the generated source has a literal
+   bound, and there is no while, do or goto.
 3. --misra: cppcheck's MISRA C:2012 addon reports no violation in the
-   generated source or the runtime but the deviations of docs/C99.md.
+   generated source and the headers it includes but the deviations of
+   docs/C99.md. (The runtime's one source, the same in every package, is
+   checked once: test/lit/CodeGen/c99-runtime.test.)
 4. A C++ program calls every solver of joint states of both packages at N
    random inputs: every output must agree to 1e-13 relative to max(1, |x|),
    and the C calls must raise no FE_INVALID, FE_DIVBYZERO or FE_OVERFLOW.
@@ -116,8 +119,8 @@ def check_strict(work, c99, sources):
         bad = undefined & FORBIDDEN
         if bad:
             sys.exit('check-c99: %s references %s' % (obj, ', '.join(sorted(bad))))
-    print('strict: %d sources compile with gcc and clang as C99 and C11, no heap or setjmp'
-          % len(sources))
+    print('strict: %s compiles with gcc and clang as C99 and C11, no heap or setjmp'
+          % ', '.join(sources))
 
 
 def check_loops(path):
@@ -158,8 +161,8 @@ def check_misra(c99, robot, sources, src_root):
     if re.search(r'\b(error|warning):', out) or found:
         sys.stdout.write(out)
         sys.exit('check-c99: MISRA C:2012 violations: ' + '; '.join(found))
-    print('misra: no violation in %d sources and the runtime headers (%d documented deviations)'
-          % (len(sources), deviated))
+    print('misra: no violation in %s and the runtime headers (%d documented deviations)'
+          % (', '.join(sources), deviated))
 
 
 HARNESS_HEAD = r'''
@@ -346,10 +349,10 @@ def main():
         [os.path.join(c99, f) for f in os.listdir(c99) if f.endswith('.c')][0]).read(), re.M).group(1)
     sources = [robot + '.c'] + (['ilk/ilk_ik.c'] if os.path.exists(os.path.join(c99, 'ilk', 'ilk_ik.c')) else [])
     if args.strict:
-        check_strict(work, c99, sources)
+        check_strict(work, c99, sources[:1])
         check_loops(os.path.join(c99, robot + '.c'))
     if args.misra:
-        check_misra(c99, robot, sources, args.src)
+        check_misra(c99, robot, sources[:1], args.src)
 
     text, checked = harness(robot, open(os.path.join(eigen, robot + '.h')).read(),
                             open(os.path.join(c99, robot + '.h')).read(),
