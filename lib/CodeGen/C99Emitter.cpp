@@ -17,10 +17,18 @@
 #include "ilk/Support/Format.h"
 #include "ilk/Support/PtrMap.h"
 
+#include <cctype>
 #include <cmath>
 #include <sstream>
 
 using namespace ilk;
+
+std::string C99Model::dofsMacro() const {
+  std::string S;
+  for (char C : Robot)
+    S += char(std::toupper((unsigned char)C));
+  return S + "_DOFS_COUNT";
+}
 
 std::string C99Model::jstateType(unsigned N) const {
   return N == Dofs ? Robot + "_joint_state"
@@ -98,16 +106,16 @@ LogicalResult C99Model::checkSizes(const Function &F) const {
   return Ok ? success() : failure();
 }
 
-/// Names a C translation unit must not redefine: the keywords C has and
-/// C++ has not, and what <math.h>, <stdint.h> and <stddef.h> declare that
-/// the code may use.
+/// Names a C translation unit must not redefine beyond the C library's
+/// macros (reserveCLibraryMacros): the keywords C has and C++ has not, and
+/// the functions and types of <math.h>, <stdint.h> and <stddef.h>.
 static const char *const CReserved[] = {
-    "restrict", "inline",   "_Bool",    "_Complex", "_Imaginary", "sin",
-    "cos",      "tan",      "sqrt",     "atan2",    "fabs",       "isfinite",
-    "isnan",    "isinf",    "HUGE_VAL", "INFINITY", "NAN",        "NULL",
-    "size_t",   "uint64_t", "int64_t",  "exp",      "log",        "pow",
-    "floor",    "ceil",     "fmin",     "fmax",     "signbit",    "fpclassify",
-    "math",     "errno",    "assert",   "main",     "ilk"};
+    "restrict", "inline",     "_Bool",  "_Complex", "_Imaginary", "sin",
+    "cos",      "tan",        "sqrt",   "atan2",    "fabs",       "isfinite",
+    "isnan",    "isinf",      "size_t", "uint64_t", "int64_t",    "exp",
+    "log",      "pow",        "floor",  "ceil",     "fmin",       "fmax",
+    "signbit",  "fpclassify", "math",   "main",     "ilk",        "ptrdiff_t",
+    "wchar_t"};
 
 NameScope C99Model::localScope() const {
   NameScope S(Globals);
@@ -115,18 +123,35 @@ NameScope C99Model::localScope() const {
     S.reserve(N);
   for (const char *N : {"cfg", "dbg", "vel_dbg"})
     S.reserve(N);
-  for (const char *P : {"ik_", "ilk_", "_"})
+  // The runtime's names, the generator's and C's reserved ones.
+  for (const char *P : {"ik_", "ilk_", "ILK_", "_"})
     S.reservePrefix(P);
+  reserveCLibraryMacros(S);
   return S;
 }
 
 LogicalResult C99Model::collect() {
   Robot =
       Opts.Namespace.empty() ? cppIdentifier(M.str(M.Name)) : Opts.Namespace;
-  if (!Robot.empty() && Robot[0] == '_')
-    Robot = "x" + Robot;
-  // File-scope names: the types and constants of the robot, then the
-  // solvers (a solver called joint_state becomes <robot>_joint_state_2).
+  // The runtime's names begin with ilk_ (and ILK_ for macros), reserved
+  // names with _.
+  std::string Upper;
+  for (char C : Robot)
+    Upper += char(std::toupper((unsigned char)C));
+  if (Robot.empty() || Robot[0] == '_' || Upper.rfind("ILK_", 0) == 0 ||
+      Upper == "ILK") {
+    if (!Opts.Namespace.empty()) {
+      Diags.error(Location())
+          << "the C99 back end cannot use the prefix '" << Robot
+          << "': names beginning with 'ilk_' or '_' are its runtime's or "
+             "reserved; choose another --namespace";
+      return failure();
+    }
+    Robot = "x_" + Robot;
+  }
+  // File-scope names: the types, constants and macros of the robot, then
+  // the solvers (a solver called joint_state becomes
+  // <robot>_joint_state_2).
   NameScope G;
   for (const char *N :
        {"_joint_state", "_jacobian_t", "_dofs_count", "_joint_names",
@@ -134,13 +159,7 @@ LogicalResult C99Model::collect() {
     G.reserve(Robot + N);
   for (const char *N : CReserved)
     G.reserve(N);
-  bool Ok = true;
-  for (const SolverPlan &SP : Plan.solvers()) {
-    Solver S;
-    static_cast<SolverPlan &>(S) = SP;
-    S.Name = G.unique(Robot + "_" + cppIdentifier(M.str(SP.F->Name)));
-    Solvers.push_back(S);
-  }
+  G.reserve(dofsMacro());
   auto NoteType = [&](const Type &T) {
     if (T.isJState() && T.N != Dofs)
       JStateSizes.insert(T.N);
@@ -160,6 +179,13 @@ LogicalResult C99Model::collect() {
     G.reserve(jstateType(N));
   for (unsigned N : JacSizes)
     G.reserve(jacType(N));
+  bool Ok = true;
+  for (const SolverPlan &SP : Plan.solvers()) {
+    Solver S;
+    static_cast<SolverPlan &>(S) = SP;
+    S.Name = G.unique(Robot + "_" + cppIdentifier(M.str(SP.F->Name)));
+    Solvers.push_back(S);
+  }
   // Constant poses: static objects of the source file, named after their
   // frame pair.
   NameScope Consts;
@@ -402,6 +428,14 @@ void FunctionEmitter::run() {
   for (size_t I = 0; I < F.Args.size(); ++I)
     if (!B.usesArg(I))
       OS << "  (void)" << S.ArgNames[I] << ";\n";
+  // The settings and diagnostics of IK ops nothing needs (ILK without dce):
+  // read, and the status says nothing was left to solve.
+  if (S.HasIKPos && !B.LivePosIK)
+    OS << "  static const ilk_ik_pos_dbg ik_none = {0, {{0.0, 0.0, 0.0}}, "
+          "{{1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0}}, ILK_IK_CONVERGED, "
+          "0, 0.0, 0.0};\n  (void)cfg;\n  *dbg = ik_none;\n";
+  if (S.HasIKVel && !B.LiveVelIK)
+    OS << "  (void)" << (S.HasIKPos ? "vel_dbg" : "dbg") << ";\n";
   for (const Statement &St : B.Statements)
     switch (St.K) {
     case Statement::Compute:
@@ -486,8 +520,8 @@ void FunctionEmitter::emitOp(const Op &O) {
     return Binary("*");
   case OpKind::Div:
     return Binary("/");
-  case OpKind::Neg:
-    return Assign("-" + A(0));
+  case OpKind::Neg: // of a literal -2.5: -(-2.5), not --2.5
+    return Assign(A(0)[0] == '-' ? "-(" + A(0) + ")" : "-" + A(0));
   case OpKind::Sin:
     return Assign("sin(" + A(0) + ")");
   case OpKind::Cos:

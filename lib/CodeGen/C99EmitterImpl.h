@@ -28,6 +28,8 @@ struct C99Model {
   /// Reports values too large for the stack of the generated code.
   LogicalResult checkSizes(const Function &F) const;
 
+  /// <ROBOT>_DOFS_COUNT, the macro of the number of joint coordinates.
+  std::string dofsMacro() const;
   /// The C type of a value of type \p T.
   std::string cType(const Type &T) const;
   /// The joint-state struct of \p N coordinates, the Jacobian struct of \p N

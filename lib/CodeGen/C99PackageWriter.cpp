@@ -25,11 +25,8 @@ namespace {
 class C99PackageWriter {
 public:
   C99PackageWriter(const C99Model &E, const CodeGenOptions &O, FileMap &Files)
-      : E(E), M(E.M), O(O), Files(Files), Pkg("ilk_" + E.Robot + "_c99") {
-    for (char C : E.Robot)
-      DofsMacro += char(std::toupper((unsigned char)C));
-    DofsMacro += "_DOFS_COUNT";
-  }
+      : E(E), M(E.M), O(O), Files(Files), Pkg("ilk_" + E.Robot + "_c99"),
+        DofsMacro(E.dofsMacro()) {}
   void run();
   const std::string &package() const { return Pkg; }
 
@@ -65,8 +62,10 @@ private:
   std::string callSolver(const C99Model::Solver &S, const std::string &Ind,
                          const std::vector<std::string> &Inputs,
                          const std::string &Prefix = "");
+  /// Solvers of joint states get a printing and a comparison test (IK
+  /// solvers their own).
   bool testable(const C99Model::Solver &S) const {
-    return S.AllJState && E.Dofs > 0;
+    return S.AllJState && E.Dofs > 0 && !S.HasIKPos && !S.HasIKVel;
   }
   /// The tests of the package, by name (without .c), in order.
   std::vector<std::pair<std::string, std::string>> tests();
@@ -244,14 +243,16 @@ static std::vector<std::string> inputArray(size_t N) {
 std::string C99PackageWriter::mainTest(const C99Model::Solver &S) {
   const Function &F = *S.F;
   std::string Prints;
+  // Outputs are o_<name>: no name of the template's.
   for (size_t K = 0; K < F.Outputs.size(); ++K) {
     const Type &T = F.Outputs[K].Ty;
-    const std::string &N = S.OutNames[K];
-    Prints += "  print(\"" + N + "\", " + (T.isF64() ? "&" + N : N + ".data") +
-              ", " + std::to_string(T.rows()) + ", " +
-              std::to_string(T.cols()) + ");\n";
+    const std::string N = "o_" + S.OutNames[K];
+    Prints += "  print(\"" + S.OutNames[K] + "\", " +
+              (T.isF64() ? "&" + N : N + ".data") + ", " +
+              std::to_string(T.rows()) + ", " + std::to_string(T.cols()) +
+              ");\n";
   }
-  std::string Call = callSolver(S, "  ", inputArray(F.Args.size()));
+  std::string Call = callSolver(S, "  ", inputArray(F.Args.size()), "o_");
   // Declarations first (C90-style, as the rest of the file).
   std::string Decls, Stmt;
   std::istringstream Lines(Call);
@@ -271,7 +272,7 @@ std::string C99PackageWriter::mainTest(const C99Model::Solver &S) {
 
 std::string C99PackageWriter::cmpTest(const C99Model::Solver &S) {
   const Function &F = *S.F;
-  std::string Call = callSolver(S, "    ", inputArray(F.Args.size()));
+  std::string Call = callSolver(S, "    ", inputArray(F.Args.size()), "o_");
   std::string Decls, Stmt, Compare;
   std::istringstream Lines(Call);
   for (std::string L; std::getline(Lines, L);)
@@ -279,7 +280,7 @@ std::string C99PackageWriter::cmpTest(const C99Model::Solver &S) {
   unsigned P = 0;
   for (size_t K = 0; K < F.Outputs.size(); ++K)
     if (F.Outputs[K].Ty.isPose())
-      Compare += "    check_pose(&" + S.OutNames[K] + ", want + " +
+      Compare += "    check_pose(&o_" + S.OutNames[K] + ", want + " +
                  std::to_string(12 * P++) + ");\n";
   return renderTemplate("c99/cmp.c",
                         {{"BANNER", banner()},
@@ -330,7 +331,7 @@ std::string C99PackageWriter::ikTest(const C99Model::Solver &S) {
   for (char R : F.Roles)
     switch (R) {
     case 'g':
-      Args += Pos ? ", &mid" : "&q";
+      Args += Pos ? ", &mid" : ", &q";
       break;
     case 'p':
       Setup += "    ilk_vec3_t target_p;\n";

@@ -68,3 +68,12 @@ std::string ilk::cppDouble(double V) {
     S += ".0";
   return S;
 }
+
+void ilk::reserveCLibraryMacros(NameScope &S) {
+  for (const char *N : {"HUGE_VAL", "INFINITY", "NAN", "NULL", "errno",
+                        "assert", "math_errhandling", "offsetof"})
+    S.reserve(N);
+  for (const char *P : {"FP_", "HUGE_VAL", "MATH_", "M_", "INT", "UINT",
+                        "SIZE_", "PTRDIFF_", "WCHAR_", "WINT_", "SIG_ATOMIC_"})
+    S.reservePrefix(P);
+}

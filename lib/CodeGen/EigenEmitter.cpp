@@ -381,8 +381,8 @@ void FunctionEmitter::emitOp(const Op &O) {
     return Binary("*");
   case OpKind::Div:
     return Binary("/");
-  case OpKind::Neg:
-    return Assign("-" + A(0));
+  case OpKind::Neg: // of a literal -2.5: -(-2.5), not --2.5
+    return Assign(A(0)[0] == '-' ? "-(" + A(0) + ")" : "-" + A(0));
   case OpKind::Sin:
     return Assign("std::sin(" + A(0) + ")");
   case OpKind::Cos:
@@ -568,7 +568,8 @@ std::string EigenModel::signature(const Solver &S, bool GivenTrig,
   std::string Out = "void " + S.Name + "(const mc_config &" +
                     (!Body || Body->ReadsConstants ? "mc" : "/*mc*/");
   if (S.HasIKPos)
-    Out += ", const ilk::ik_pos_cfg &cfg";
+    Out += std::string(", const ilk::ik_pos_cfg &") +
+           (!Body || Body->LivePosIK ? "cfg" : "/*cfg*/");
   for (size_t I = 0; I < F.Args.size(); ++I) {
     const Type &T = F.Args[I]->Ty;
     bool Used = !Body || Body->usesArg(I);
@@ -582,10 +583,14 @@ std::string EigenModel::signature(const Solver &S, bool GivenTrig,
   for (size_t K = 0; K < F.Outputs.size(); ++K)
     Out += ", " + S.OutTypes[K] + " &" + S.OutNames[K];
   if (S.HasIKPos)
-    Out += ", ilk::ik_pos_dbg &dbg";
-  if (S.HasIKVel)
-    Out += std::string(", ilk::ik_vel_dbg *") +
-           (S.HasIKPos ? "vel_dbg" : "dbg") + (Body ? "" : " = nullptr");
+    Out += std::string(", ilk::ik_pos_dbg &") +
+           (!Body || Body->LivePosIK ? "dbg" : "/*dbg*/");
+  if (S.HasIKVel) {
+    std::string N = S.HasIKPos ? "vel_dbg" : "dbg";
+    Out += ", ilk::ik_vel_dbg *" +
+           (!Body || Body->LiveVelIK ? N : "/*" + N + "*/") +
+           (Body ? "" : " = nullptr");
+  }
   return Out + ")";
 }
 

@@ -46,11 +46,12 @@ struct EigenModel {
                         const BodyPlan *Body) const;
 
   /// A scope for parameter and local names: it avoids every namespace-level
-  /// name, the fixed parameter names (mc, cfg, dbg, sin_q, ...) and the ik_
-  /// prefix of the names IK code uses.
+  /// name, the fixed parameter names (mc, cfg, dbg, sin_q, ...), the ik_
+  /// prefix of the names IK code uses and the C library's macros.
   NameScope localScope() const {
     NameScope S(LocalReserved);
     S.reservePrefix("ik_");
+    reserveCLibraryMacros(S);
     return S;
   }
 

@@ -236,32 +236,6 @@ BodyPlan::BodyPlan(const SolverPlan &S, TrigStrategy Trig) : S(S), Trig(Trig) {
       for (const Value *V : O.Operands)
         ++Uses[V];
   }
-  // Results that go straight into an output parameter; aggregates built only
-  // for an output are written into it element by element.
-  if (const Op *Ret = F.getReturn())
-    for (size_t K = 0; K < Ret->Operands.size(); ++K) {
-      const Value *V = Ret->Operands[K];
-      if (!V->Def || V->Def->Kind == OpKind::Const || Uses[V] != 1)
-        continue;
-      DirectOut[V] = int(K);
-      std::vector<const Op *> Work = {V->Def};
-      while (!Work.empty()) {
-        const Op *D = Work.back();
-        Work.pop_back();
-        if (!isMakeOp(D->Kind))
-          continue;
-        Inlined.insert(D);
-        for (const Value *X : D->Operands)
-          if (X->Def && !X->Ty.isF64() && Uses[X] == 1)
-            Work.push_back(X->Def);
-      }
-    }
-  ReadsConstants = S.HasIKPos || S.HasIKVel; // the forward function takes mc
-  for (const auto &O : F.Body)
-    if (Live.count(O.get()) && O->Kind == OpKind::Const &&
-        O->getType().isPose() && !DirectOut.count(&O->Result))
-      ReadsConstants = true;
-
   // The batch: arguments of sin/cos that depend on no other sin/cos are
   // computed first and evaluated together.
   PtrSet<Op> Before; // ops not emitted in the main sequence
@@ -309,6 +283,40 @@ BodyPlan::BodyPlan(const SolverPlan &S, TrigStrategy Trig) : S(S), Trig(Trig) {
       Statements.push_back({Statement::TrigBatch, nullptr});
     }
   }
+  // Results that go straight into an output parameter; aggregates built only
+  // for an output are written into it element by element.
+  if (const Op *Ret = F.getReturn())
+    for (size_t K = 0; K < Ret->Operands.size(); ++K) {
+      const Value *V = Ret->Operands[K];
+      // A precomputed sine or cosine is read, not computed: the return
+      // copies it.
+      if (!V->Def || V->Def->Kind == OpKind::Const || Uses[V] != 1 ||
+          isPrecomputedTrig(*V->Def))
+        continue;
+      DirectOut[V] = int(K);
+      std::vector<const Op *> Work = {V->Def};
+      while (!Work.empty()) {
+        const Op *D = Work.back();
+        Work.pop_back();
+        if (!isMakeOp(D->Kind))
+          continue;
+        Inlined.insert(D);
+        for (const Value *X : D->Operands)
+          if (X->Def && !X->Ty.isF64() && Uses[X] == 1)
+            Work.push_back(X->Def);
+      }
+    }
+  for (const auto &O : F.Body) {
+    if (!Live.count(O.get()))
+      continue;
+    if (isIKOp(O->Kind))
+      (isPositionIK(O->Kind) ? LivePosIK : LiveVelIK) = true;
+    if (O->Kind == OpKind::Const && O->getType().isPose() &&
+        !DirectOut.count(&O->Result))
+      ReadsConstants = true;
+  }
+  ReadsConstants |= LivePosIK || LiveVelIK; // the forward function takes mc
+
   for (const auto &O : F.Body) {
     if (!Live.count(O.get()) || Before.count(O.get()) || (Given && isTrig(*O)))
       continue;

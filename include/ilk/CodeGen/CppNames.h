@@ -16,6 +16,12 @@ std::string cppIdentifier(const std::string &Name);
 
 bool isCppKeyword(const std::string &S);
 
+class NameScope;
+/// Reserves in \p S the macros of the C library headers generated code of
+/// the C family includes (<math.h>/<cmath>, <stdint.h>, <stddef.h>): a
+/// value named FP_NAN or INT_MAX would not compile. Names and prefixes.
+void reserveCLibraryMacros(NameScope &S);
+
 /// A double as a C or C++ literal that reads back exactly ("1.0",
 /// "0.13585"), for every back end of the C family.
 std::string cppDouble(double V);

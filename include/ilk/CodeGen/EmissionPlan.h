@@ -132,6 +132,9 @@ struct BodyPlan {
   std::vector<Statement> Statements;
   /// The body reads the constant poses (or calls a function that does).
   bool ReadsConstants = false;
+  /// Some live op is position IK, velocity IK (the solver's settings and
+  /// diagnostics are read; ILK without dce may hold dead ones).
+  bool LivePosIK = false, LiveVelIK = false;
 
   /// Whether sin/cos op \p O reads a precomputed value (given or batched)
   /// instead of being computed by a statement.

@@ -756,13 +756,12 @@ static ilk_ik_status ilk_ik_pos_iterate(const ilk_ik_pos_state *st,
                                         const ilk_ik_pos_cfg *cfg, double q[],
                                         double t[16], double e[6],
                                         double pos_err0, double or_err0,
-                                        ilk_ik_pos_dbg *dbg) {
+                                        double start, ilk_ik_pos_dbg *dbg) {
   const ilk_ik_pos_problem *prob = st->prob;
   const int n = prob->n;
   const int k = prob->k;
   const int want_pos = ilk_wants_pos(prob->space);
   const int want_or = ilk_wants_or(prob->space);
-  const double start = (cfg->max_time > 0.0) ? cfg->clock() : 0.0;
   double pos_err = pos_err0;
   double or_err = or_err0;
   double cost_q = ilk_cost(e);
@@ -884,6 +883,9 @@ ilk_ik_status ilk_ik_pos_solve(const ilk_ik_pos_problem *prob,
   const int k = prob->k;
   ilk_ik_pos_state st;
   ilk_ik_status status = ILK_IK_INVALID_INPUT;
+  /* The time budget starts here, as in the C++ runtime. */
+  const double start =
+      ((cfg->max_time > 0.0) && (cfg->clock != NULL)) ? cfg->clock() : 0.0;
   double t[16];
   double e[6];
   double pos_err = 0.0;
@@ -931,7 +933,8 @@ ilk_ik_status ilk_ik_pos_solve(const ilk_ik_pos_problem *prob,
     dbg->pos_error = pos_err;
     dbg->or_error = or_err;
     if ((valid != 0) && (ilk_all_finite(t, 16) != 0)) {
-      status = ilk_ik_pos_iterate(&st, cfg, q, t, e, pos_err, or_err, dbg);
+      status =
+          ilk_ik_pos_iterate(&st, cfg, q, t, e, pos_err, or_err, start, dbg);
     }
   }
   ilk_finish(dbg, status, t);
