@@ -36,8 +36,6 @@ struct C99Model {
   /// columns.
   std::string jstateType(unsigned N) const;
   std::string jacType(unsigned N) const;
-  /// Whether a value of type \p T is a struct (passed by pointer).
-  static bool isStruct(const Type &T) { return !T.isF64(); }
   /// The declaration of \p S (without ';' or body).
   std::string signature(const Solver &S) const;
   /// Prints the definitions of every solver, and before them the IK

@@ -57,11 +57,14 @@ private:
   std::string cmpTest(const C99Model::Solver &S);
   std::string ikTest(const C99Model::Solver &S);
   std::string describe(const Type &T) const;
-  /// Declarations of the outputs of a call of \p S and the call with
-  /// \p Inputs (pointers or doubles).
+  /// Declarations of the outputs \p Prefix<name> of a call of \p S.
+  std::string outputDecls(const C99Model::Solver &S, const std::string &Ind,
+                          const std::string &Prefix) const;
+  /// The declarations and the call with \p Inputs (pointers or doubles);
+  /// only the call without \p Declare.
   std::string callSolver(const C99Model::Solver &S, const std::string &Ind,
                          const std::vector<std::string> &Inputs,
-                         const std::string &Prefix = "");
+                         const std::string &Prefix = "", bool Declare = true);
   /// Solvers of joint states get a printing and a comparison test (IK
   /// solvers their own).
   bool testable(const C99Model::Solver &S) const {
@@ -215,15 +218,25 @@ static std::string joinWords(const std::vector<std::string> &W) {
   return S;
 }
 
+std::string C99PackageWriter::outputDecls(const C99Model::Solver &S,
+                                          const std::string &Ind,
+                                          const std::string &Prefix) const {
+  std::string D;
+  const Function &F = *S.F;
+  for (size_t K = 0; K < F.Outputs.size(); ++K)
+    D += Ind + E.cType(F.Outputs[K].Ty) + " " + Prefix + S.OutNames[K] + ";\n";
+  return D;
+}
+
 std::string C99PackageWriter::callSolver(const C99Model::Solver &S,
                                          const std::string &Ind,
                                          const std::vector<std::string> &In,
-                                         const std::string &Prefix) {
+                                         const std::string &Prefix,
+                                         bool Declare) {
   std::ostringstream OS;
   const Function &F = *S.F;
-  for (size_t K = 0; K < F.Outputs.size(); ++K)
-    OS << Ind << E.cType(F.Outputs[K].Ty) << " " << Prefix << S.OutNames[K]
-       << ";\n";
+  if (Declare)
+    OS << outputDecls(S, Ind, Prefix);
   OS << Ind << S.Name << "(";
   for (size_t I = 0; I < In.size(); ++I)
     OS << (I ? ", " : "") << In[I];
@@ -252,12 +265,10 @@ std::string C99PackageWriter::mainTest(const C99Model::Solver &S) {
               std::to_string(T.rows()) + ", " + std::to_string(T.cols()) +
               ");\n";
   }
-  std::string Call = callSolver(S, "  ", inputArray(F.Args.size()), "o_");
   // Declarations first (C90-style, as the rest of the file).
-  std::string Decls, Stmt;
-  std::istringstream Lines(Call);
-  for (std::string L; std::getline(Lines, L);)
-    (L.find('(') == std::string::npos ? Decls : Stmt) += L + "\n";
+  std::string Decls = outputDecls(S, "  ", "o_");
+  std::string Stmt =
+      callSolver(S, "  ", inputArray(F.Args.size()), "o_", false);
   return renderTemplate("c99/main.c",
                         {{"BANNER", banner()},
                          {"SOLVER", S.Name},
@@ -272,11 +283,10 @@ std::string C99PackageWriter::mainTest(const C99Model::Solver &S) {
 
 std::string C99PackageWriter::cmpTest(const C99Model::Solver &S) {
   const Function &F = *S.F;
-  std::string Call = callSolver(S, "    ", inputArray(F.Args.size()), "o_");
-  std::string Decls, Stmt, Compare;
-  std::istringstream Lines(Call);
-  for (std::string L; std::getline(Lines, L);)
-    (L.find('(') == std::string::npos ? Decls : Stmt) += L + "\n";
+  std::string Decls = outputDecls(S, "    ", "o_");
+  std::string Stmt =
+      callSolver(S, "    ", inputArray(F.Args.size()), "o_", false);
+  std::string Compare;
   unsigned P = 0;
   for (size_t K = 0; K < F.Outputs.size(); ++K)
     if (F.Outputs[K].Ty.isPose())
