@@ -108,4 +108,94 @@ target_include_directories(ILKUrdfKdlTests PRIVATE ${gen}
 target_link_libraries(ILKUrdfKdlTests PRIVATE ILKKdlModel GTest::gtest
                       GTest::gtest_main)
 gtest_discover_tests(ILKUrdfKdlTests DISCOVERY_TIMEOUT 60)
+
+# Generated code for MJCF models against MuJoCo itself (MjcfMujocoTest.cpp):
+# one solver per named body and site (pose and Jacobian wrt REF: the world,
+# or the base body of a floating base), names read from the files.
+# Not find_package(mujoco): Debian's mujocoConfig.cmake names the include
+# folder of libqhull-r-dev, which libmujoco-dev does not depend on.
+find_path(ILK_MUJOCO_INCLUDE mujoco/mujoco.h)
+find_library(ILK_MUJOCO_LIBRARY mujoco)
+if(ILK_MUJOCO_INCLUDE AND ILK_MUJOCO_LIBRARY)
+set(mgen ${CMAKE_CURRENT_BINARY_DIR}/mjcf-gen)
+set(mincludes "")
+set(mtests "")
+set(msources "")
+# ilk_mjcf_test(name REF frame [FIXED frames...] FILES model.xml [included...]):
+# FIXED frames do not move relative to REF (their Jacobian would have no
+# columns), so only their pose is compared.
+function(ilk_mjcf_test name)
+  cmake_parse_arguments(A "" "REF" "FIXED;FILES" ${ARGN})
+  list(GET A_FILES 0 xml)
+  set(names "")
+  foreach(f ${A_FILES})
+    file(READ ${f} text)
+    string(REGEX REPLACE "<!--([^-]|-[^-])*-->" "" text "${text}")
+    string(REGEX MATCHALL "<(body|site)[ \t\r\n][^>]*name=\"[^\"]+\"" tags "${text}")
+    foreach(t ${tags})
+      string(REGEX REPLACE ".*name=\"([^\"]+)\".*" "\\1" n "${t}")
+      list(APPEND names ${n})
+    endforeach()
+  endforeach()
+  file(READ ${xml} text)
+  if(text MATCHES "<mujoco[^>]*model=\"([^\"]+)\"")
+    set(robot ${CMAKE_MATCH_1})
+  else()
+    get_filename_component(robot ${xml} NAME_WE)
+  endif()
+  set(query "Robot \"${robot}\"\n")
+  set(frames "")
+  set(i 0)
+  foreach(n ${names})
+    if(n STREQUAL A_REF)
+      continue()
+    endif()
+    if(n IN_LIST A_FIXED)
+      string(APPEND query "FK f${i} {\n  pose : \"${n}\" wrt \"${A_REF}\"\n}\n")
+      string(APPEND frames " ILK_MJCF_POSE(${name}, f${i}, \"${n}\")")
+    else()
+      string(APPEND query "FK f${i} {\n  pose : \"${n}\" wrt \"${A_REF}\"\n  Jacobian : \"${n}\" wrt \"${A_REF}\"\n}\n")
+      string(APPEND frames " ILK_MJCF_FRAME(${name}, f${i}, \"${n}\")")
+    endif()
+    math(EXPR i "${i} + 1")
+  endforeach()
+  file(WRITE ${mgen}/${name}.dtdsl.tmp "${query}")
+  configure_file(${mgen}/${name}.dtdsl.tmp ${mgen}/${name}.dtdsl COPYONLY)
+  set(dir ${mgen}/${name})
+  add_custom_command(
+    OUTPUT ${dir}/${name}.cpp ${dir}/${name}.h
+    COMMAND ilkc ${xml} ${mgen}/${name}.dtdsl -o ${dir} --namespace ${name} > /dev/null
+    DEPENDS ilkc ${A_FILES} ${mgen}/${name}.dtdsl
+    COMMENT "Generating ${name} from ${xml}")
+  set(msources ${msources} ${dir}/${name}.cpp PARENT_SCOPE)
+  set(mincludes "${mincludes}#include \"${name}/${name}.h\"\n" PARENT_SCOPE)
+  set(mtests "${mtests}ILK_MJCF_TEST(${name}, \"${xml}\",${frames})\n" PARENT_SCOPE)
+endfunction()
+
+set(ex ${PROJECT_SOURCE_DIR}/examples/mjcf)
+ilk_mjcf_test(features REF world FIXED world_marker base
+              FILES ${ex}/features.xml ${ex}/features-wrist.xml)
+set(m ${ILK_URDF_DATA}/mjcf)
+if(EXISTS ${m}/go2.xml)
+  ilk_mjcf_test(panda_mj REF world FIXED link0 FILES ${m}/panda_nohand.xml)
+  ilk_mjcf_test(ur5e_mj REF world FIXED base FILES ${m}/ur5e.xml)
+  ilk_mjcf_test(iiwa14_mj REF world FIXED base FILES ${m}/iiwa14.xml)
+  ilk_mjcf_test(go2_mj REF base FIXED imu FILES ${m}/go2.xml)
+  ilk_mjcf_test(anymal_c_mj REF base FILES ${m}/anymal_c.xml)
+endif()
+file(WRITE ${mgen}/MjcfRobots.inc.tmp "${mincludes}")
+configure_file(${mgen}/MjcfRobots.inc.tmp ${mgen}/MjcfRobots.inc COPYONLY)
+file(WRITE ${mgen}/MjcfTests.inc.tmp "${mtests}")
+configure_file(${mgen}/MjcfTests.inc.tmp ${mgen}/MjcfTests.inc COPYONLY)
+add_executable(ILKMjcfMujocoTests MjcfMujocoTest.cpp ${msources})
+target_include_directories(ILKMjcfMujocoTests PRIVATE ${mgen}
+                           ${PROJECT_SOURCE_DIR}/runtime/include)
+target_include_directories(ILKMjcfMujocoTests SYSTEM PRIVATE ${ILK_MUJOCO_INCLUDE})
+target_link_libraries(ILKMjcfMujocoTests PRIVATE ${ILK_MUJOCO_LIBRARY} Eigen3::Eigen
+                      ${ILK_TINYXML_LIBRARY} GTest::gtest GTest::gtest_main)
+gtest_discover_tests(ILKMjcfMujocoTests DISCOVERY_TIMEOUT 60)
+else()
+  message(WARNING "MuJoCo (libmujoco-dev) not found: the MJCF tests against "
+                  "MuJoCo are not built; scripts/lib/deps.sh installs it")
+endif()
 endif()

@@ -247,7 +247,10 @@ std::string KinDSLWriter::run() {
 
   std::ostringstream OS;
   OS << "// Written by ILK from robot '" << M.Name << "'"
-     << (M.Source == RobotModel::Format::URDF ? " (URDF)" : "") << ".\n"
+     << (M.Source == RobotModel::Format::URDF   ? " (URDF)"
+         : M.Source == RobotModel::Format::MJCF ? " (MJCF)"
+                                                : "")
+     << ".\n"
      << "Robot " << ident(M.Name) << "\n{\n";
   for (size_t K = 0; K < Kept.size(); ++K) {
     int L = Kept[K];

@@ -12,6 +12,8 @@ add_library(ILKParse STATIC
   RobotModelBuilder.cpp
   TextLexer.cpp
   URDF.cpp
+  XMLFile.cpp
+  MJCF.cpp
   YAMLText.cpp
 )
 target_link_libraries(ILKParse PUBLIC ILKIR

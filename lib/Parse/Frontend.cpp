@@ -1,8 +1,10 @@
 //===- Frontend.cpp - Robot model + query -> ILK in one call --------------===//
 #include "ilk/Parse/Frontend.h"
+#include "XMLFile.h"
 #include "ilk/IR/Verifier.h"
 #include "ilk/Parse/JointLimits.h"
 #include "ilk/Parse/Lowering.h"
+#include "ilk/Parse/MJCF.h"
 #include "ilk/Parse/URDF.h"
 
 using namespace ilk;
@@ -16,18 +18,30 @@ std::optional<RobotModel> ilk::loadRobotModel(const ImportOptions &Opts,
     Diags.error(Location()) << Err;
     return std::nullopt;
   }
-  bool URDF = Opts.ModelFormat == ImportOptions::Format::URDF;
-  if (Opts.ModelFormat == ImportOptions::Format::Auto) {
+  using Format = ImportOptions::Format;
+  Format F = Opts.ModelFormat;
+  if (F == Format::Auto) {
     const std::string &P = Opts.ModelPath;
-    URDF = P.size() >= 5 && P.compare(P.size() - 5, 5, ".urdf") == 0;
+    auto Ends = [&](const char *X) {
+      size_t N = std::char_traits<char>::length(X);
+      return P.size() >= N && P.compare(P.size() - N, N, X) == 0;
+    };
+    F = Ends(".urdf") ? Format::URDF : Format::KinDSL;
+    // MuJoCo and ROS both write .xml files: the root element tells.
+    if (Ends(".xml"))
+      F = getXMLRootName(*SM.getText(*File)) == "robot" ? Format::URDF
+                                                        : Format::MJCF;
   }
   std::optional<RobotModel> Model;
-  if (URDF) {
+  if (F != Format::KinDSL) {
     for (const auto &[Name, Value] : Opts.Params.Values)
       Diags.warning(Location())
           << "parameter '" << Name
-          << "' is ignored: URDF models have no parameters";
-    Model = parseURDF(SM, Diags, *File);
+          << "' is ignored: " << (F == Format::URDF ? "URDF" : "MJCF")
+          << " models have no "
+          << "parameters";
+    Model = F == Format::URDF ? parseURDF(SM, Diags, *File)
+                              : parseMJCF(SM, Diags, *File);
   } else {
     Model = parseKinDSL(SM, Diags, *File, Opts.Params);
   }

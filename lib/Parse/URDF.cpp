@@ -11,6 +11,7 @@
 //
 //===----------------------------------------------------------------------===//
 #include "ilk/Parse/URDF.h"
+#include "XMLFile.h"
 #include "ilk/IR/Symbol.h"
 #include "ilk/Parse/RobotModelBuilder.h"
 #include "ilk/Support/ErrorHandling.h"
@@ -518,99 +519,15 @@ bool URDFReader::build(const urdf::ModelInterface &U, RobotModel &Out) {
   return true;
 }
 
-/// The offset of the first element nested deeper than \p Max in XML text,
-/// or npos. Comments, CDATA, processing instructions, declarations and
-/// quoted attribute values are skipped; malformed text is left to the
-/// parser.
-static size_t findTooDeepElement(const std::string &T, size_t Max) {
-  size_t Depth = 0;
-  auto Skip = [&](size_t P, const char *End) {
-    size_t E = T.find(End, P);
-    return E == std::string::npos ? T.size() : E + std::strlen(End);
-  };
-  for (size_t P = T.find('<'); P < T.size(); P = T.find('<', P)) {
-    if (T.compare(P, 4, "<!--") == 0) {
-      P = Skip(P + 4, "-->");
-    } else if (T.compare(P, 9, "<![CDATA[") == 0) {
-      P = Skip(P + 9, "]]>");
-    } else if (T.compare(P, 2, "<?") == 0) {
-      P = Skip(P + 2, "?>");
-    } else if (T.compare(P, 2, "<!") == 0) {
-      P = Skip(P + 2, ">");
-    } else if (T.compare(P, 2, "</") == 0) {
-      Depth -= Depth > 0;
-      P = Skip(P + 2, ">");
-    } else {
-      size_t Start = P++;
-      char Quote = 0;
-      for (; P < T.size(); ++P) {
-        char C = T[P];
-        if (Quote) {
-          Quote = C == Quote ? 0 : Quote;
-        } else if (C == '"' || C == '\'') {
-          Quote = C;
-        } else if (C == '>') {
-          break;
-        }
-      }
-      bool SelfClosing = P < T.size() && T[P - 1] == '/';
-      if (!SelfClosing && ++Depth > Max)
-        return Start;
-      ++P;
-    }
-  }
-  return std::string::npos;
-}
-
 std::optional<RobotModel> URDFReader::run() {
-  const std::string *Whole = SM.getText(File);
-  if (!Whole) {
-    Diags.error(Location{File, 0, 0}) << "cannot read the file";
-    return std::nullopt;
-  }
-  End = std::min(End, Whole->size());
-  Begin = std::min(Begin, End);
-  FirstLine = SM.getLocation(File, Begin).Line;
-  const std::string Chunk = Whole->substr(Begin, End - Begin);
-  const std::string *Text = &Chunk;
-  size_t Nul = Text->find('\0');
-  if (Nul != std::string::npos) {
-    Diags.error(SM.getLocation(File, Begin + Nul)) << "NUL byte in an XML file";
-    return std::nullopt;
-  }
-  // TinyXML 2.6 steps over a UTF-8 sequence by its lead byte, so a sequence
-  // cut short at the end reads past the terminator: reject invalid UTF-8.
-  for (size_t P = 0; P < Text->size();) {
-    if (static_cast<unsigned char>((*Text)[P]) < 0x80) {
-      ++P;
-      continue;
-    }
-    unsigned Len = validUtf8Length(*Text, P, Text->size());
-    if (!Len) {
-      Diags.error(SM.getLocation(File, Begin + P))
-          << "invalid UTF-8 in an XML file";
-      return std::nullopt;
-    }
-    P += Len;
-  }
-  // TinyXML recurses once per level of nesting (a file 40,000 levels deep
-  // crashed it) and its time grows with the square of the depth.
-  if (size_t At = findTooDeepElement(*Text, MaxURDFDepth);
-      At != std::string::npos) {
-    Diags.error(SM.getLocation(File, Begin + At))
-        << "elements nest more than " << unsigned(MaxURDFDepth)
-        << " levels deep here; URDF files nest a few levels (robot, link, "
-           "visual, geometry, ...)";
-    return std::nullopt;
-  }
   TiXmlDocument Doc;
-  Doc.SetTabSize(1);
-  Doc.Parse(Text->c_str(), nullptr, TIXML_ENCODING_UTF8);
-  if (Doc.Error()) {
-    Diags.error(loc(Doc.ErrorRow(), Doc.ErrorCol()))
-        << "malformed XML: " << Doc.ErrorDesc();
+  XMLChunk Chunk;
+  if (!parseXMLChecked(SM, Diags, File, Begin, End, MaxURDFDepth,
+                       "URDF files nest a few levels (robot, link, visual, "
+                       "geometry, ...)",
+                       Doc, Chunk))
     return std::nullopt;
-  }
+  FirstLine = Chunk.FirstLine;
   Robot = Doc.RootElement();
   if (!Robot || std::string(Robot->Value()) != "robot") {
     Diags.error(loc(Robot)) << "a URDF file has one <robot> element at the top";
@@ -644,7 +561,7 @@ std::optional<RobotModel> URDFReader::run() {
   {
     CapturedLog Log;
     try {
-      U = urdf::parseURDF(*Text);
+      U = urdf::parseURDF(Chunk.Text);
     } catch (const std::exception &E) {
       Log.Errors.push_back(E.what());
     }

@@ -2,6 +2,7 @@
 //
 //   ilk-translate --import-kindsl MODEL [--query QUERY] [-o OUT.ilk]
 //   ilk-translate --import-urdf MODEL.urdf [--query QUERY] [-o OUT.ilk]
+//   ilk-translate --import-mjcf MODEL.xml [--query QUERY] [-o OUT.ilk]
 //   ilk-translate --emit-eigen MODULE.ilk -o DIR   (--emit-<target>, or
 //   ilk-translate --target NAME MODULE.ilk -o DIR   any row of Targets.def)
 //   ilk-translate --emit-urdf|--emit-kindsl|--emit-dot MODEL [-o OUT]
@@ -21,6 +22,7 @@
 #include "ilk/Parse/Frontend.h"
 #include "ilk/Parse/JointLimits.h"
 #include "ilk/Parse/Lowering.h"
+#include "ilk/Parse/MJCF.h"
 #include "ilk/Parse/URDF.h"
 #include "ilk/Support/CommandLine.h"
 #include "ilk/Support/OutputFile.h"
@@ -40,8 +42,9 @@ struct Options {
   /// The --target, or the --emit-<target> given (the flag's spelling).
   const ilk::Target *Emit = nullptr;
   std::string EmitFlag;
-  bool ImportKinDSL = false, ImportURDF = false, EmitURDF = false,
-       EmitKinDSL = false, EmitDot = false, Split = false, VerifyDiags = false;
+  bool ImportKinDSL = false, ImportURDF = false, ImportMJCF = false,
+       EmitURDF = false, EmitKinDSL = false, EmitDot = false, Split = false,
+       VerifyDiags = false;
 };
 } // namespace
 
@@ -159,6 +162,8 @@ int ilk::translateMain(int Argc, char **Argv) {
             "Import a KinDSL robot model (and a query) into ILK");
   P.addFlag("--import-urdf", O.ImportURDF,
             "Import a URDF robot model (and a query) into ILK");
+  P.addFlag("--import-mjcf", O.ImportMJCF,
+            "Import a MuJoCo MJCF robot model (and a query) into ILK");
   P.addFlag("--emit-urdf", O.EmitURDF,
             "Write a robot model (KinDSL or .urdf) as URDF");
   P.addFlag("--emit-kindsl", O.EmitKinDSL,
@@ -203,8 +208,9 @@ int ilk::translateMain(int Argc, char **Argv) {
             "Check diagnostics against expected-* comments in the inputs");
   if (int RC = P.parse(Argc, Argv, std::cout, std::cerr))
     return RC < 0 ? 0 : RC;
-  unsigned Translations = O.ImportKinDSL + O.ImportURDF + O.EmitURDF +
-                          O.EmitKinDSL + O.EmitDot + !O.Target.empty();
+  unsigned Translations = O.ImportKinDSL + O.ImportURDF + O.ImportMJCF +
+                          O.EmitURDF + O.EmitKinDSL + O.EmitDot +
+                          !O.Target.empty();
   for (size_t I = 0; I < Targets.size(); ++I)
     if (EmitTarget[I]) {
       ++Translations;
@@ -220,6 +226,7 @@ int ilk::translateMain(int Argc, char **Argv) {
   }
   if (Translations != 1)
     return toolError("choose one translation: --import-kindsl, --import-urdf, "
+                     "--import-mjcf, "
                      "--emit-<target> or --target <name>, --emit-urdf, "
                      "--emit-kindsl or --emit-dot (see --help)");
   if (O.Emit)
@@ -227,9 +234,10 @@ int ilk::translateMain(int Argc, char **Argv) {
   if (O.EmitURDF || O.EmitKinDSL || O.EmitDot)
     return emitModel(O);
   if (O.Positional.empty())
-    return toolError(
-        std::string(O.ImportURDF ? "--import-urdf" : "--import-kindsl") +
-        " needs a model file");
+    return toolError(std::string(O.ImportURDF   ? "--import-urdf"
+                                 : O.ImportMJCF ? "--import-mjcf"
+                                                : "--import-kindsl") +
+                     " needs a model file");
   std::string ModelPath = O.Positional[0];
   std::string Output = O.Output.empty() ? "-" : O.Output;
 
@@ -266,15 +274,17 @@ int ilk::translateMain(int Argc, char **Argv) {
   std::optional<RobotModel> SharedModel;
   auto ParseModel = [&](size_t B, size_t E) {
     std::optional<RobotModel> Model =
-        O.ImportURDF ? parseURDF(SM, Diags, *ModelFile, B, E)
-                     : parseKinDSL(SM, Diags, *ModelFile, Params, B, E);
+        O.ImportURDF   ? parseURDF(SM, Diags, *ModelFile, B, E)
+        : O.ImportMJCF ? parseMJCF(SM, Diags, *ModelFile, B, E)
+                       : parseKinDSL(SM, Diags, *ModelFile, Params, B, E);
     if (Model && !O.JointLimits.empty() &&
         !applyJointLimits(O.JointLimits, *Model, SM, Diags))
       Model.reset();
     return Model;
   };
-  if (O.ImportURDF && !Params.Values.empty())
-    return toolError("URDF models have no parameters (--param, --params)");
+  if ((O.ImportURDF || O.ImportMJCF) && !Params.Values.empty())
+    return toolError(std::string(O.ImportURDF ? "URDF" : "MJCF") +
+                     " models have no parameters (--param, --params)");
   if (QueryFile) {
     SharedModel = ParseModel(0, std::string::npos);
     if (!SharedModel)

@@ -13,14 +13,15 @@ namespace ilk {
 
 struct ImportOptions {
   std::string ModelPath;
-  enum class Format { Auto, KinDSL, URDF } ModelFormat = Format::Auto;
+  enum class Format { Auto, KinDSL, URDF, MJCF } ModelFormat = Format::Auto;
   std::string QueryPath; ///< empty: the default query
   ParamSet Params;
   std::string JointLimitsPath; ///< empty: the model's own limits
 };
 
 /// Reads a robot model; the format comes from the option or the extension
-/// (.urdf, else KinDSL). Applies the joint-limits file if there is one.
+/// (.urdf; .xml: MJCF or URDF by the root element; else KinDSL). Applies the
+/// joint-limits file if there is one.
 std::optional<RobotModel> loadRobotModel(const ImportOptions &Opts,
                                          SourceMgr &SM, DiagEngine &Diags);
 

@@ -103,7 +103,7 @@ struct ModelFrame {
 constexpr double MaxModelValue = 1e12;
 
 struct RobotModel {
-  enum class Format { KinDSL, URDF };
+  enum class Format { KinDSL, URDF, MJCF };
   std::string Name;
   Location Loc;
   Format Source = Format::KinDSL;

@@ -1,0 +1,33 @@
+//===- MJCF.h - Reading MuJoCo MJCF robot models ----------------*- C++ -*-===//
+//
+// MJCF is MuJoCo's XML model format (the MuJoCo Menagerie's). ILK reads its
+// kinematic part: the <worldbody> tree of bodies, their joints and sites,
+// <default> classes, <include>d files and the <compiler> options that change
+// what numbers mean. docs/Frontend.md ("MJCF models") lists what is read,
+// what is ignored and how MJCF maps onto the robot model; the generated code
+// is checked against MuJoCo 2.2.2 itself (unittests/MjcfMujocoTest.cpp).
+//
+//===----------------------------------------------------------------------===//
+#ifndef ILK_PARSE_MJCF_H
+#define ILK_PARSE_MJCF_H
+
+#include "ilk/Parse/RobotModel.h"
+
+#include <optional>
+
+namespace ilk {
+
+/// The deepest nesting of XML elements an MJCF file may have: every body
+/// nests in its parent, so a long chain nests deep.
+constexpr size_t MaxMJCFDepth = 1000;
+
+/// Parses and checks the MJCF model in bytes [Begin, End) of \p File
+/// (--split-input-file); <include> files are read relative to its
+/// directory. Returns nullopt after reporting errors.
+std::optional<RobotModel> parseMJCF(SourceMgr &SM, DiagEngine &Diags,
+                                    uint32_t File, size_t Begin = 0,
+                                    size_t End = std::string::npos);
+
+} // namespace ilk
+
+#endif // ILK_PARSE_MJCF_H

@@ -1,0 +1,907 @@
+//===- MJCF.cpp - Reading MuJoCo MJCF robot models ------------------------===//
+//
+// Three steps. The XML of the model and of every <include>d file is read
+// (TinyXML, checked like URDF) into one element tree with includes spliced
+// in, each element keeping its file, line and column. Then the <compiler>
+// options and the <default> classes are read, and the <worldbody> tree is
+// walked into body records whose numbers mean what MuJoCo 2.2.2 makes of
+// them (angles in the compiler's unit, orientations as rotation matrices,
+// joint limits after autolimits). Last the records become a robot model: a
+// body's joints become a chain of joints (MuJoCo applies them one after the
+// other, each about its anchor in the body frame), so that the body's link
+// frame is MuJoCo's body frame.
+//
+//===----------------------------------------------------------------------===//
+#include "ilk/Parse/MJCF.h"
+#include "XMLFile.h"
+#include "ilk/IR/Evaluator.h"
+#include "ilk/IR/Symbol.h"
+#include "ilk/Parse/RobotModelBuilder.h"
+#include "ilk/Support/ErrorHandling.h"
+#include "ilk/Support/Format.h"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <deque>
+#include <map>
+#include <memory>
+#include <set>
+#include <unordered_map>
+
+using namespace ilk;
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+namespace {
+
+/// An element of the model with <include>s expanded.
+struct XElem {
+  std::string Tag;
+  std::vector<std::pair<std::string, std::string>> Attrs;
+  std::vector<const XElem *> Kids;
+  Location Loc;
+
+  const std::string *attr(const std::string &N) const {
+    for (const auto &[K, V] : Attrs)
+      if (K == N)
+        return &V;
+    return nullptr;
+  }
+};
+
+using AttrMap = std::map<std::string, std::string>;
+
+/// A <default> class: the attributes it gives each kind of element.
+struct DefaultClass {
+  std::map<std::string, AttrMap> ByTag;
+  Location Loc;
+};
+
+enum class JointType { Hinge, Slide, Ball, Free };
+
+struct JointRec {
+  std::string Name; ///< empty: unnamed
+  JointType Type = JointType::Hinge;
+  Vector3d Pos = Vector3d::Zero();
+  Vector3d Axis = Vector3d::UnitZ();
+  bool Limited = false;
+  double Lower = 0, Upper = 0;
+  Location Loc;
+};
+
+struct BodyRec {
+  std::string Name;
+  int Parent = -1; ///< body index; -1 for the world
+  RigidPose Pose;  ///< relative to the parent body
+  std::vector<JointRec> Joints;
+  std::vector<UserFrame> Sites;
+  Location Loc;
+};
+
+class MJCFReader {
+public:
+  MJCFReader(SourceMgr &SM, DiagEngine &Diags) : SM(SM), Diags(Diags) {}
+  std::optional<RobotModel> run(uint32_t File, size_t Begin, size_t End);
+
+private:
+  InFlightDiag error(const XElem &E) {
+    Ok = false;
+    return Diags.error(E.Loc);
+  }
+  /// Reads a file (or a chunk of the main file) into the element tree.
+  const XElem *load(uint32_t File, size_t Begin, size_t End, unsigned Depth);
+  /// Converts \p E and its children, splicing in <include>d files.
+  void convert(const TiXmlElement *E, const XMLChunk &C, XElem &Out,
+               unsigned IncludeDepth);
+  void include(const TiXmlElement *E, const XMLChunk &C, XElem &Parent,
+               unsigned IncludeDepth);
+
+  /// \p N numbers from attribute text \p Text of \p E.
+  bool numbers(const XElem &E, const char *A, const std::string &Text,
+               unsigned N, double *Out);
+  /// Attribute \p A of \p E, else of its default class \p Cls.
+  const std::string *get(const XElem &E, const DefaultClass *Cls,
+                         const char *A) const;
+  bool getNumbers(const XElem &E, const DefaultClass *Cls, const char *A,
+                  unsigned N, double *Out);
+  std::optional<bool> getBool(const XElem &E, const DefaultClass *Cls,
+                              const char *A, const char *Extra = nullptr);
+  /// The class an element uses: its own 'class', else \p Inherited.
+  const DefaultClass *classOf(const XElem &E, const DefaultClass *Inherited);
+  const DefaultClass *findClass(const XElem &E, const std::string &Name);
+  /// pos and orientation of a body or site.
+  RigidPose frame(const XElem &E, const DefaultClass *Cls);
+  bool orientation(const XElem &E, const std::string &A,
+                   const std::string &Text, Matrix3d &R);
+
+  void readCompiler(const XElem &E);
+  void readDefault(const XElem &E, const std::string &Parent);
+  void readBody(const XElem &E, int Parent, const DefaultClass *Cls,
+                unsigned Depth);
+  void readJoint(const XElem &E, const DefaultClass *Cls, BodyRec &B);
+  void readSite(const XElem &E, const DefaultClass *Cls, BodyRec &B);
+  std::optional<RobotModel> build();
+
+  SourceMgr &SM;
+  DiagEngine &Diags;
+  bool Ok = true;
+  std::deque<XElem> Pool;
+  std::string BaseDir;
+  std::set<std::string> Included;
+  std::string ModelName;
+
+  bool Degrees = true; ///< <compiler angle="degree">, MuJoCo's default
+  std::string EulerSeq = "xyz";
+  bool AutoLimits = false; ///< MuJoCo 2.2.2's default
+  std::map<std::string, DefaultClass> Classes;
+  std::vector<std::string> ClassNames;
+
+  std::vector<BodyRec> Bodies; ///< Bodies[0] is the world
+  std::unordered_map<std::string, size_t> BodyIndex;
+  std::unordered_map<std::string, Location> JointNames, SiteNames;
+};
+
+} // namespace
+
+/// MuJoCo's include files are found relative to the main file's folder.
+static std::string directoryOf(const std::string &Path) {
+  size_t Slash = Path.rfind('/');
+  return Slash == std::string::npos ? "" : Path.substr(0, Slash + 1);
+}
+
+static std::string stemOf(const std::string &Path) {
+  std::string Base = Path.substr(Path.rfind('/') + 1);
+  size_t Dot = Base.rfind('.');
+  return Dot == std::string::npos || Dot == 0 ? Base : Base.substr(0, Dot);
+}
+
+const XElem *MJCFReader::load(uint32_t File, size_t Begin, size_t End,
+                              unsigned Depth) {
+  TiXmlDocument Doc;
+  XMLChunk Chunk;
+  if (!parseXMLChecked(SM, Diags, File, Begin, End, MaxMJCFDepth,
+                       "every body nests in its parent, but no robot has "
+                       "that many links in a chain",
+                       Doc, Chunk)) {
+    Ok = false;
+    return nullptr;
+  }
+  const TiXmlElement *Root = Doc.RootElement();
+  if (!Root || std::string(Root->Value()) != "mujoco") {
+    Ok = false;
+    Diags.error(Chunk.loc(Root))
+        << "an MJCF file has one <mujoco> element at the top"
+        << (Root ? std::string(", not <") + Root->Value() + ">" : "");
+    return nullptr;
+  }
+  XElem &Out = Pool.emplace_back();
+  convert(Root, Chunk, Out, Depth);
+  return &Out;
+}
+
+void MJCFReader::convert(const TiXmlElement *E, const XMLChunk &C, XElem &Out,
+                         unsigned IncludeDepth) {
+  Out.Tag = E->Value();
+  Out.Loc = C.loc(E);
+  for (const TiXmlAttribute *A = E->FirstAttribute(); A; A = A->Next())
+    Out.Attrs.emplace_back(A->Name(), A->Value());
+  for (const TiXmlElement *K = E->FirstChildElement(); K;
+       K = K->NextSiblingElement()) {
+    if (std::string(K->Value()) == "include") {
+      include(K, C, Out, IncludeDepth);
+      continue;
+    }
+    XElem &Kid = Pool.emplace_back();
+    convert(K, C, Kid, IncludeDepth);
+    Out.Kids.push_back(&Kid);
+  }
+}
+
+void MJCFReader::include(const TiXmlElement *E, const XMLChunk &C,
+                         XElem &Parent, unsigned IncludeDepth) {
+  const char *F = E->Attribute("file");
+  Location L = C.loc(E);
+  if (!F || !*F) {
+    Ok = false;
+    Diags.error(L) << "<include> needs attribute 'file'";
+    return;
+  }
+  std::string Path = F[0] == '/' ? std::string(F) : BaseDir + F;
+  if (!Included.insert(Path).second) {
+    Ok = false;
+    Diags.error(L) << "file '" << Path
+                   << "' is included twice (MuJoCo includes a file once)";
+    return;
+  }
+  // Nesting is bounded by the include-once rule; this bounds the recursion.
+  if (IncludeDepth >= 64) {
+    Ok = false;
+    Diags.error(L) << "<include>s nest more than 64 files deep";
+    return;
+  }
+  std::string Err;
+  std::optional<uint32_t> File = SM.addFile(Path, Err);
+  if (!File) {
+    Ok = false;
+    Diags.error(L) << "cannot include '" << F << "': " << Err;
+    return;
+  }
+  const XElem *Root = load(*File, 0, std::string::npos, IncludeDepth + 1);
+  if (!Root)
+    return;
+  // The included <mujoco>'s children take the <include>'s place.
+  Parent.Kids.insert(Parent.Kids.end(), Root->Kids.begin(), Root->Kids.end());
+}
+
+bool MJCFReader::numbers(const XElem &E, const char *A, const std::string &Text,
+                         unsigned N, double *Out) {
+  std::vector<std::string> Parts;
+  std::string Cur;
+  for (char Ch : Text) {
+    if (Ch == ' ' || Ch == '\t' || Ch == '\n' || Ch == '\r') {
+      if (!Cur.empty())
+        Parts.push_back(Cur);
+      Cur.clear();
+    } else {
+      Cur += Ch;
+    }
+  }
+  if (!Cur.empty())
+    Parts.push_back(Cur);
+  if (Parts.size() != N) {
+    error(E) << "attribute '" << A << "' of <" << E.Tag << "> needs " << N
+             << (N == 1 ? " number" : " numbers") << ", found '" << Text << "'";
+    return false;
+  }
+  for (unsigned I = 0; I < N; ++I) {
+    std::optional<double> V = parseDouble(Parts[I]);
+    if (!V || !std::isfinite(*V)) {
+      error(E) << "attribute '" << A << "' of <" << E.Tag << ">: '" << Parts[I]
+               << "' is not a finite number";
+      return false;
+    }
+    Out[I] = *V;
+  }
+  return true;
+}
+
+const std::string *MJCFReader::get(const XElem &E, const DefaultClass *Cls,
+                                   const char *A) const {
+  if (const std::string *V = E.attr(A))
+    return V;
+  if (!Cls)
+    return nullptr;
+  auto T = Cls->ByTag.find(E.Tag);
+  if (T == Cls->ByTag.end())
+    return nullptr;
+  auto V = T->second.find(A);
+  return V == T->second.end() ? nullptr : &V->second;
+}
+
+bool MJCFReader::getNumbers(const XElem &E, const DefaultClass *Cls,
+                            const char *A, unsigned N, double *Out) {
+  const std::string *V = get(E, Cls, A);
+  return !V || numbers(E, A, *V, N, Out);
+}
+
+std::optional<bool> MJCFReader::getBool(const XElem &E, const DefaultClass *Cls,
+                                        const char *A, const char *Extra) {
+  const std::string *V = get(E, Cls, A);
+  if (!V || (Extra && *V == Extra))
+    return std::nullopt;
+  if (*V == "true")
+    return true;
+  if (*V == "false")
+    return false;
+  error(E) << "attribute '" << A << "' of <" << E.Tag << "> is '" << *V
+           << "'; expected 'true' or 'false'"
+           << (Extra ? std::string(" or '") + Extra + "'" : "");
+  return std::nullopt;
+}
+
+const DefaultClass *MJCFReader::findClass(const XElem &E,
+                                          const std::string &Name) {
+  auto It = Classes.find(Name);
+  if (It != Classes.end())
+    return &It->second;
+  auto D = error(E);
+  D << "unknown default class '" << Name << "'";
+  std::string Near = closestMatch(Name, ClassNames);
+  if (!Near.empty())
+    D << "; did you mean '" << Near << "'?";
+  return nullptr;
+}
+
+const DefaultClass *MJCFReader::classOf(const XElem &E,
+                                        const DefaultClass *Inherited) {
+  const std::string *C = E.attr("class");
+  return C ? findClass(E, *C) : Inherited;
+}
+
+/// Rounds rotation-matrix entries within a few ulps of 0 and +-1 to those
+/// values, so that quaternions such as "1 1 0 0" give exact zeros (which
+/// constant folding removes), as URDF and KinDSL angles of pi/2 do.
+static void snap(Matrix3d &R) {
+  for (int I = 0; I < 9; ++I) {
+    double &X = R.data()[I];
+    if (std::fabs(X) < 1e-15)
+      X = 0;
+    else if (std::fabs(std::fabs(X) - 1) < 1e-15)
+      X = X > 0 ? 1 : -1;
+  }
+}
+
+static Matrix3d rotAbout(int Axis, double A) {
+  double C = exactCos(A), S = exactSin(A);
+  Matrix3d R = Matrix3d::Identity();
+  int I = (Axis + 1) % 3, J = (Axis + 2) % 3;
+  R(I, I) = C;
+  R(I, J) = -S;
+  R(J, I) = S;
+  R(J, J) = C;
+  return R;
+}
+
+/// Rodrigues' formula about a unit axis.
+static Matrix3d axisAngle(const Vector3d &U, double A) {
+  double C = exactCos(A), S = exactSin(A);
+  Matrix3d K;
+  K << 0, -U.z(), U.y(), U.z(), 0, -U.x(), -U.y(), U.x(), 0;
+  return Matrix3d::Identity() + S * K + (1 - C) * K * K;
+}
+
+/// Normalizes \p V by its largest component first (no overflow); false when
+/// it is zero.
+static bool normalized(Vector3d &V) {
+  double Big = V.cwiseAbs().maxCoeff();
+  if (Big == 0)
+    return false;
+  V /= Big;
+  V /= V.norm();
+  return true;
+}
+
+bool MJCFReader::orientation(const XElem &E, const std::string &A,
+                             const std::string &Text, Matrix3d &R) {
+  const double Unit = Degrees ? M_PI / 180 : 1;
+  double V[6];
+  if (A == "quat") {
+    if (!numbers(E, "quat", Text, 4, V))
+      return false;
+    double Big = std::max(
+        {std::fabs(V[0]), std::fabs(V[1]), std::fabs(V[2]), std::fabs(V[3])});
+    if (Big == 0) {
+      error(E) << "attribute 'quat' of <" << E.Tag << "> is zero";
+      return false;
+    }
+    // MuJoCo normalizes quaternions (w x y z).
+    Eigen::Quaterniond Q(V[0] / Big, V[1] / Big, V[2] / Big, V[3] / Big);
+    Q.normalize();
+    R = Q.toRotationMatrix();
+  } else if (A == "axisangle") {
+    if (!numbers(E, "axisangle", Text, 4, V))
+      return false;
+    Vector3d U(V[0], V[1], V[2]);
+    if (!normalized(U)) {
+      error(E) << "attribute 'axisangle' of <" << E.Tag << "> has a zero axis";
+      return false;
+    }
+    R = axisAngle(U, V[3] * Unit);
+  } else if (A == "euler") {
+    if (!numbers(E, "euler", Text, 3, V))
+      return false;
+    // Lower case: about the rotated axes (intrinsic, multiplied on the
+    // right); upper case: about the fixed axes (extrinsic, on the left).
+    R = Matrix3d::Identity();
+    for (int I = 0; I < 3; ++I) {
+      char C = EulerSeq[I];
+      bool Intrinsic = C >= 'a';
+      Matrix3d Ri = rotAbout((Intrinsic ? C - 'x' : C - 'X'), V[I] * Unit);
+      R = Intrinsic ? Matrix3d(R * Ri) : Matrix3d(Ri * R);
+    }
+  } else if (A == "xyaxes") {
+    if (!numbers(E, "xyaxes", Text, 6, V))
+      return false;
+    Vector3d X(V[0], V[1], V[2]), Y(V[3], V[4], V[5]);
+    bool Good = normalized(X);
+    if (Good) {
+      Y -= X * X.dot(Y); // MuJoCo makes y orthogonal to x
+      Good = normalized(Y) && Y.norm() > 0.5;
+    }
+    if (!Good) {
+      error(E) << "attribute 'xyaxes' of <" << E.Tag
+               << "> needs two non-zero, non-parallel axes";
+      return false;
+    }
+    R.col(0) = X;
+    R.col(1) = Y;
+    R.col(2) = X.cross(Y);
+  } else {
+    if (!numbers(E, "zaxis", Text, 3, V))
+      return false;
+    Vector3d Z(V[0], V[1], V[2]);
+    if (!normalized(Z)) {
+      error(E) << "attribute 'zaxis' of <" << E.Tag << "> is zero";
+      return false;
+    }
+    // The shortest rotation taking (0, 0, 1) to Z, about x when opposite.
+    Vector3d Axis = Vector3d::UnitZ().cross(Z);
+    double S = Axis.norm();
+    if (S < 1e-10)
+      Axis = Vector3d::UnitX();
+    else
+      Axis /= S;
+    R = axisAngle(Axis, std::atan2(S, Z.z()));
+  }
+  snap(R);
+  return true;
+}
+
+RigidPose MJCFReader::frame(const XElem &E, const DefaultClass *Cls) {
+  RigidPose P;
+  double Pos[3] = {0, 0, 0};
+  if (getNumbers(E, Cls, "pos", 3, Pos))
+    P.P = Vector3d(Pos[0], Pos[1], Pos[2]);
+  static const char *const Kinds[] = {"quat", "axisangle", "xyaxes", "zaxis",
+                                      "euler"};
+  const char *Own = nullptr;
+  for (const char *K : Kinds) {
+    if (!E.attr(K))
+      continue;
+    if (Own) {
+      error(E) << "<" << E.Tag << "> has both '" << Own << "' and '" << K
+               << "'; give one orientation";
+      return P;
+    }
+    Own = K;
+  }
+  // Each attribute comes from the element, else from its class. MuJoCo then
+  // applies them in the order above, so the last one given wins: a class's
+  // 'euler' overrides an element's 'quat'.
+  const char *Found = nullptr;
+  for (const char *K : Kinds)
+    if (get(E, Cls, K))
+      Found = K;
+  if (Found)
+    orientation(E, Found, *get(E, Cls, Found), P.R);
+  return P;
+}
+
+void MJCFReader::readCompiler(const XElem &E) {
+  if (const std::string *A = E.attr("angle")) {
+    if (*A == "degree" || *A == "radian")
+      Degrees = *A == "degree";
+    else
+      error(E) << "<compiler angle=\"" << *A
+               << "\">: expected 'degree' or 'radian'";
+  }
+  if (const std::string *S = E.attr("eulerseq")) {
+    bool Good = S->size() == 3;
+    for (char C : *S)
+      Good = Good && std::string("xyzXYZ").find(C) != std::string::npos;
+    if (Good)
+      EulerSeq = *S;
+    else
+      error(E) << "<compiler eulerseq=\"" << *S
+               << "\">: expected three of the letters x, y, z, X, Y, Z";
+  }
+  if (std::optional<bool> B = getBool(E, nullptr, "autolimits"))
+    AutoLimits = *B;
+  if (const std::string *C = E.attr("coordinate"); C && *C != "local")
+    error(E) << "<compiler coordinate=\"" << *C
+             << "\">: ILK reads local coordinates only (MuJoCo's default)";
+}
+
+void MJCFReader::readDefault(const XElem &E, const std::string &Parent) {
+  std::string Name = "main";
+  if (const std::string *C = E.attr("class"))
+    Name = *C;
+  else if (!Parent.empty()) {
+    error(E) << "a nested <default> needs a 'class'";
+    return;
+  }
+  DefaultClass Cls;
+  if (!Parent.empty())
+    Cls = Classes.at(Parent);
+  else if (Classes.count("main"))
+    Cls = Classes.at("main"); // a second top-level <default> adds to main
+  Cls.Loc = E.Loc;
+  if (!Parent.empty() && Classes.count(Name)) {
+    auto D = error(E);
+    D << "default class '" << Name << "' is defined twice";
+    D.attachNote(Classes.at(Name).Loc) << "first defined here";
+    return;
+  }
+  for (const XElem *K : E.Kids)
+    if (K->Tag != "default")
+      for (const auto &[A, V] : K->Attrs)
+        if (A != "name" && A != "class")
+          Cls.ByTag[K->Tag][A] = V;
+  if (!Classes.count(Name))
+    ClassNames.push_back(Name);
+  Classes[Name] = std::move(Cls);
+  // Children inherit everything of this class, whatever the order.
+  for (const XElem *K : E.Kids)
+    if (K->Tag == "default")
+      readDefault(*K, Name);
+}
+
+void MJCFReader::readJoint(const XElem &E, const DefaultClass *Cls,
+                           BodyRec &B) {
+  JointRec J;
+  J.Loc = E.Loc;
+  if (const std::string *N = E.attr("name"))
+    J.Name = *N;
+  std::string Shown =
+      J.Name.empty() ? "of body '" + B.Name + "'" : "'" + J.Name + "'";
+  if (E.Tag == "freejoint") {
+    J.Type = JointType::Free;
+  } else {
+    const std::string *T = get(E, Cls, "type");
+    std::string Type = T ? *T : "hinge";
+    if (Type == "hinge")
+      J.Type = JointType::Hinge;
+    else if (Type == "slide")
+      J.Type = JointType::Slide;
+    else if (Type == "ball")
+      J.Type = JointType::Ball;
+    else if (Type == "free")
+      J.Type = JointType::Free;
+    else {
+      error(E) << "joint " << Shown << " has type '" << Type
+               << "'; expected hinge, slide, ball or free";
+      return;
+    }
+  }
+  if (J.Type == JointType::Ball) {
+    error(E) << "joint " << Shown
+             << " is a ball joint: ILK has no ball joints yet (model it as "
+                "three hinges with orthogonal axes)";
+    return;
+  }
+  if (!J.Name.empty()) {
+    auto [It, New] = JointNames.emplace(J.Name, E.Loc);
+    if (!New) {
+      auto D = error(E);
+      D << "duplicate joint name '" << J.Name << "'";
+      D.attachNote(It->second) << "first defined here";
+      return;
+    }
+    if (!isValidSymbolName(J.Name)) {
+      error(E) << "joint name '" << J.Name
+               << "' must be printable ASCII without '\"' and '\\'";
+      return;
+    }
+  }
+  if (J.Type != JointType::Free) {
+    double V[3] = {0, 0, 0};
+    if (getNumbers(E, Cls, "pos", 3, V))
+      J.Pos = Vector3d(V[0], V[1], V[2]);
+    double A[3] = {0, 0, 1};
+    if (getNumbers(E, Cls, "axis", 3, A)) {
+      J.Axis = Vector3d(A[0], A[1], A[2]);
+      if (!normalized(J.Axis)) {
+        error(E) << "joint " << Shown << " has a zero axis";
+        return;
+      }
+    }
+    double Ref = 0;
+    if (getNumbers(E, Cls, "ref", 1, &Ref) && Ref != 0) {
+      error(E) << "joint " << Shown << " has ref=\"" << *get(E, Cls, "ref")
+               << "\": ILK's joint positions are MuJoCo's qpos, so a "
+                  "non-zero reference position is not supported";
+      return;
+    }
+    const std::string *Range = get(E, Cls, "range");
+    double Rg[2] = {0, 0};
+    if (Range && !numbers(E, "range", *Range, 2, Rg))
+      return;
+    std::optional<bool> Limited = getBool(E, Cls, "limited", "auto");
+    if (!Ok)
+      return;
+    if (Limited)
+      J.Limited = *Limited;
+    else if (AutoLimits || get(E, Cls, "limited"))
+      J.Limited = Range != nullptr;
+    else if (Range) {
+      error(E) << "joint " << Shown
+               << " has 'range' but not 'limited'; set <compiler "
+                  "autolimits=\"true\"> or give 'limited' (MuJoCo 2.2.2 "
+                  "requires one of them)";
+      return;
+    }
+    if (J.Limited) {
+      double Unit = J.Type == JointType::Hinge && Degrees ? M_PI / 180 : 1;
+      J.Lower = Rg[0] * Unit;
+      J.Upper = Rg[1] * Unit;
+      if (J.Lower > J.Upper) {
+        error(E) << "joint " << Shown << " has range " << Rg[0] << " " << Rg[1]
+                 << ": the lower limit is above the upper";
+        return;
+      }
+    }
+  }
+  B.Joints.push_back(J);
+}
+
+void MJCFReader::readSite(const XElem &E, const DefaultClass *Cls, BodyRec &B) {
+  UserFrame F;
+  F.Pose = frame(E, Cls);
+  F.Loc = E.Loc;
+  const std::string *N = E.attr("name");
+  if (!N)
+    return; // an unnamed site cannot be queried
+  if (!isValidSymbolName(*N)) {
+    error(E) << "site name '" << *N
+             << "' must be non-empty printable ASCII without '\"' and '\\'";
+    return;
+  }
+  auto [It, New] = SiteNames.emplace(*N, E.Loc);
+  if (!New) {
+    auto D = error(E);
+    D << "duplicate site name '" << *N << "'";
+    D.attachNote(It->second) << "first defined here";
+    return;
+  }
+  F.Name = *N;
+  B.Sites.push_back(F);
+}
+
+void MJCFReader::readBody(const XElem &E, int Parent, const DefaultClass *Cls,
+                          unsigned Depth) {
+  size_t Index = Bodies.size();
+  BodyRec B;
+  B.Parent = Parent;
+  B.Loc = E.Loc;
+  const std::string *N = E.attr("name");
+  B.Name = N ? *N : "body" + std::to_string(Index);
+  if (!isValidSymbolName(B.Name)) {
+    error(E) << "body name '" << B.Name
+             << "' must be non-empty printable ASCII without '\"' and '\\'";
+    return;
+  }
+  auto [It, New] = BodyIndex.emplace(B.Name, Index);
+  if (!New) {
+    auto D = error(E);
+    D << "duplicate body name '" << B.Name << "'";
+    D.attachNote(Bodies[It->second].Loc)
+        << (It->second == 0 ? "the world body is named 'world'"
+                            : "first defined here");
+    return;
+  }
+  // Includes splice files in, so the depth of the XML of each file does not
+  // bound the depth of the body tree.
+  if (Depth > MaxMJCFDepth) {
+    error(E) << "bodies nest more than " << unsigned(MaxMJCFDepth)
+             << " levels deep here";
+    return;
+  }
+  if (const std::string *C = E.attr("childclass")) {
+    Cls = findClass(E, *C);
+    if (!Cls)
+      return;
+  }
+  B.Pose = frame(E, nullptr); // bodies have no defaults
+  Bodies.push_back(B);
+  for (const XElem *K : E.Kids) {
+    const std::string &T = K->Tag;
+    if (T == "joint") {
+      if (const DefaultClass *KC = classOf(*K, Cls))
+        readJoint(*K, KC, Bodies[Index]);
+    } else if (T == "freejoint") {
+      readJoint(*K, nullptr, Bodies[Index]);
+    } else if (T == "site") {
+      if (const DefaultClass *KC = classOf(*K, Cls))
+        readSite(*K, KC, Bodies[Index]);
+    } else if (T == "body") {
+      readBody(*K, int(Index), Cls, Depth + 1);
+    } else if (T == "frame" || T == "replicate" || T == "attach") {
+      error(*K) << "<" << T
+                << "> is not MJCF of MuJoCo 2.2.2, which ILK reads; place "
+                   "its bodies directly";
+    }
+  }
+}
+
+std::optional<RobotModel> MJCFReader::build() {
+  // The floating base: a top-level body with a free joint, its only joint.
+  int Free = -1;
+  for (size_t I = 1; I < Bodies.size(); ++I)
+    for (const JointRec &J : Bodies[I].Joints) {
+      if (J.Type != JointType::Free)
+        continue;
+      if (Bodies[I].Parent != 0) {
+        Ok = false;
+        Diags.error(J.Loc) << "body '" << Bodies[I].Name
+                           << "' has a free joint but is not a child of the "
+                              "world (MuJoCo allows free joints only there)";
+      } else if (Bodies[I].Joints.size() > 1) {
+        Ok = false;
+        Diags.error(J.Loc) << "body '" << Bodies[I].Name
+                           << "' has a free joint and other joints; the free "
+                              "joint must be its body's only joint";
+      } else if (Free >= 0) {
+        Ok = false;
+        auto D = Diags.error(J.Loc);
+        D << "bodies '" << Bodies[Free].Name << "' and '" << Bodies[I].Name
+          << "' both have free joints; ILK models one floating base";
+        D.attachNote(Bodies[Free].Loc) << "the first floating base";
+      } else {
+        Free = int(I);
+      }
+    }
+  if (!Ok)
+    return std::nullopt;
+  if (Free >= 0) {
+    for (size_t I = 1; I < Bodies.size(); ++I)
+      if (Bodies[I].Parent == 0 && int(I) != Free) {
+        auto D = Diags.error(Bodies[I].Loc);
+        D << "body '" << Bodies[I].Name
+          << "' is a child of the world beside the floating base '"
+          << Bodies[Free].Name
+          << "'; ILK computes a floating-base robot's kinematics relative "
+             "to its base, without the world";
+        return std::nullopt;
+      }
+    if (!Bodies[0].Sites.empty())
+      Diags.warning(Bodies[0].Sites[0].Loc)
+          << "sites of the world body are ignored: ILK computes a "
+             "floating-base robot's kinematics relative to its base";
+  }
+  int Root = Free >= 0 ? Free : 0;
+  RobotModelBuilder B(Diags, RobotModel::Format::MJCF, ModelName,
+                      Bodies[Root].Loc);
+  B.model().FloatingBase = Free >= 0;
+  std::set<std::string> LinkNames, JointTaken;
+  for (const BodyRec &Bd : Bodies)
+    LinkNames.insert(Bd.Name);
+  for (const auto &[N, L] : JointNames)
+    JointTaken.insert(N);
+  auto Unique = [](std::set<std::string> &Taken, std::string N) {
+    std::string U = N;
+    for (int K = 2; Taken.count(U); ++K)
+      U = N + "_" + std::to_string(K);
+    Taken.insert(U);
+    return U;
+  };
+  auto AddLink = [&](const std::string &Name, Location Loc,
+                     std::vector<UserFrame> Sites) {
+    Link L;
+    L.Name = Name;
+    L.Id = int(B.model().Links.size());
+    L.Loc = Loc;
+    L.Frames = std::move(Sites);
+    return B.addLink(L);
+  };
+  std::vector<int> LinkOf(Bodies.size(), -1);
+  LinkOf[Root] =
+      AddLink(Bodies[Root].Name, Bodies[Root].Loc, Bodies[Root].Sites);
+  for (size_t I = 1; I < Bodies.size(); ++I) {
+    if (int(I) == Root)
+      continue;
+    const BodyRec &Bd = Bodies[I];
+    int Body = AddLink(Bd.Name, Bd.Loc, Bd.Sites);
+    LinkOf[I] = Body;
+    int Prev = LinkOf[Bd.Parent];
+    RigidPose Offset = Bd.Pose;
+    auto Connect = [&](ModelJoint J, int Child) {
+      int JI = B.addJoint(J);
+      bool Done = B.connect(JI, Prev, Child, Bd.Loc, J.Loc);
+      ILK_ASSERT(Done, "an MJCF body tree that is not a tree");
+      (void)Done;
+      Prev = Child;
+    };
+    // MuJoCo moves the body by each joint in turn, a hinge about its anchor
+    // `pos` in the body frame: body = offset * T(p) R(q) T(-p) * ...; a
+    // slide's anchor does not change the motion.
+    size_t K = 0, Count = Bd.Joints.size();
+    for (const JointRec &JR : Bd.Joints) {
+      ModelJoint J;
+      J.Name = JR.Name;
+      if (J.Name.empty())
+        J.Name = Unique(JointTaken,
+                        Bd.Name + "_joint" +
+                            (Count > 1 ? std::to_string(K) : std::string()));
+      J.Kind = JR.Type == JointType::Hinge ? ModelJointKind::Revolute
+                                           : ModelJointKind::Prismatic;
+      J.Loc = JR.Loc;
+      J.Axis = JR.Axis;
+      J.HasLimits = JR.Limited;
+      J.Lower = JR.Lower;
+      J.Upper = JR.Upper;
+      Vector3d Anchor = JR.Type == JointType::Hinge ? JR.Pos : Vector3d::Zero();
+      J.Origin = Offset;
+      J.Origin.P += Offset.R * Anchor;
+      bool Last = ++K == Count;
+      int Child =
+          Last && Anchor.isZero(0)
+              ? Body
+              : AddLink(Unique(LinkNames, Bd.Name + "/" + J.Name), JR.Loc, {});
+      Connect(J, Child);
+      Offset = RigidPose();
+      Offset.P = -Anchor;
+    }
+    if (Prev != Body) {
+      ModelJoint J;
+      J.Name = Unique(JointTaken, Bd.Name + "_weld");
+      J.Kind = ModelJointKind::Fixed;
+      J.Loc = Bd.Loc;
+      J.Origin = Offset;
+      Connect(J, Body);
+    }
+  }
+  if (!B.checkTree())
+    return std::nullopt;
+  return B.finish(RobotModelBuilder::Numbering::InJointOrder);
+}
+
+std::optional<RobotModel> MJCFReader::run(uint32_t File, size_t Begin,
+                                          size_t End) {
+  const std::string &Path = SM.getFileName(File);
+  BaseDir = Path == "<stdin>" ? "" : directoryOf(Path);
+  const XElem *Root = load(File, Begin, End, 0);
+  if (!Root)
+    return std::nullopt;
+  const std::string *Model = Root->attr("model");
+  ModelName = Model ? *Model : stemOf(Path == "<stdin>" ? "mujoco" : Path);
+  if (!isValidSymbolName(ModelName)) {
+    Diags.error(Root->Loc) << "model name '" << ModelName
+                           << "' must be non-empty printable ASCII without "
+                              "'\"' and '\\'";
+    return std::nullopt;
+  }
+  // MuJoCo reads the compiler options and the defaults before the bodies,
+  // wherever they are in the file.
+  for (const XElem *K : Root->Kids)
+    if (K->Tag == "compiler")
+      readCompiler(*K);
+  Classes["main"].Loc = Root->Loc;
+  ClassNames.push_back("main");
+  for (const XElem *K : Root->Kids)
+    if (K->Tag == "default")
+      readDefault(*K, "");
+  if (!Ok)
+    return std::nullopt;
+  BodyRec World;
+  World.Name = "world";
+  World.Loc = Root->Loc;
+  Bodies.push_back(World);
+  BodyIndex.emplace("world", 0);
+  const DefaultClass *Main = &Classes.at("main");
+  bool Seen = false;
+  for (const XElem *W : Root->Kids) {
+    if (W->Tag != "worldbody")
+      continue;
+    if (!Seen)
+      Bodies[0].Loc = W->Loc;
+    Seen = true;
+    for (const XElem *K : W->Kids) {
+      if (K->Tag == "body")
+        readBody(*K, 0, Main, 1);
+      else if (K->Tag == "site") {
+        if (const DefaultClass *KC = classOf(*K, Main))
+          readSite(*K, KC, Bodies[0]);
+      } else if (K->Tag == "joint" || K->Tag == "freejoint")
+        error(*K) << "the world body cannot have joints";
+      else if (K->Tag == "frame" || K->Tag == "replicate" || K->Tag == "attach")
+        error(*K) << "<" << K->Tag
+                  << "> is not MJCF of MuJoCo 2.2.2, which ILK reads; place "
+                     "its bodies directly";
+    }
+  }
+  if (!Ok)
+    return std::nullopt;
+  if (Bodies.size() == 1) {
+    Diags.error(Root->Loc) << "model '" << ModelName
+                           << "' has no bodies in a <worldbody>";
+    return std::nullopt;
+  }
+  return build();
+}
+
+std::optional<RobotModel> ilk::parseMJCF(SourceMgr &SM, DiagEngine &Diags,
+                                         uint32_t File, size_t Begin,
+                                         size_t End) {
+  return MJCFReader(SM, Diags).run(File, Begin, End);
+}

@@ -1,0 +1,296 @@
+//===- MjcfMujocoTest.cpp - Generated code for MJCF robots vs MuJoCo ------===//
+//
+// For every MJCF model (ours under examples/mjcf, the Menagerie ones of
+// ../shared/data/mjcf; unittests/CMakeLists.txt lists them), ilkc generates
+// a package at build time with the pose and Jacobian of every named body
+// and site wrt the world (wrt the base body for a floating base). This test
+// loads the same file in MuJoCo 2.2.2 (mesh geoms and assets stripped, see
+// stripForMuJoCo) and, at 1000 random configurations within the joint
+// ranges, compares the generated code with mj_kinematics (xpos, xmat,
+// site_xpos, site_xmat) and with mj_jacBody / mj_jacSite: max error 1e-12.
+//
+// MuJoCo's Jacobians are world-aligned, about the body or site origin, with
+// a column per degree of freedom; ILK's "A wrt B" Jacobian has rows
+// [angular; linear] in B coordinates and a column per coordinate on the
+// path. With a floating base the free joint's own columns are left out (ILK
+// computes relative to the base) and MuJoCo's world-aligned columns are
+// rotated into the base frame.
+//
+//===----------------------------------------------------------------------===//
+#include <mujoco/mujoco.h>
+#include <tinyxml.h>
+
+#include <Eigen/Core>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <sstream>
+
+#include "MjcfRobots.inc"
+
+namespace {
+
+/// Removes what the Menagerie files need their asset files for (see
+/// ../shared/data/mjcf/README.md): assets, mesh and material references; each
+/// geom becomes a small sphere, which changes no pose. MuJoCo 2.2.2 does not
+/// know integrator="implicitfast".
+void strip(TiXmlElement *E, bool InDefault) {
+  for (TiXmlElement *K = E->FirstChildElement(); K;) {
+    TiXmlElement *Next = K->NextSiblingElement();
+    std::string Tag = K->Value();
+    if (Tag == "asset") {
+      E->RemoveChild(K);
+      K = Next;
+      continue;
+    }
+    K->RemoveAttribute("material");
+    if (Tag == "geom") {
+      K->RemoveAttribute("mesh");
+      K->RemoveAttribute("hfield");
+      if (!InDefault) {
+        std::string Name = K->Attribute("name") ? K->Attribute("name") : "";
+        TiXmlElement G("geom");
+        if (!Name.empty())
+          G.SetAttribute("name", Name);
+        G.SetAttribute("type", "sphere");
+        G.SetAttribute("size", "0.01");
+        E->ReplaceChild(K, G);
+        K = Next;
+        continue;
+      }
+    }
+    if (Tag == "option" && K->Attribute("integrator") &&
+        std::string(K->Attribute("integrator")) == "implicitfast")
+      K->SetAttribute("integrator", "implicit");
+    strip(K, InDefault || Tag == "default");
+    K = Next;
+  }
+}
+
+/// The model at \p Path as MuJoCo loads it after stripping, through a
+/// virtual file system: includes are resolved from the same folder.
+mjModel *loadStripped(const std::string &Path, std::string &Err) {
+  std::string Dir = Path.substr(0, Path.rfind('/') + 1);
+  auto VFS = std::make_unique<mjVFS>();
+  mj_defaultVFS(VFS.get());
+  std::vector<std::string> Pending = {Path.substr(Dir.size())};
+  std::string Main = Pending[0];
+  while (!Pending.empty()) {
+    std::string Name = Pending.back();
+    Pending.pop_back();
+    TiXmlDocument Doc;
+    if (!Doc.LoadFile((Dir + Name).c_str())) {
+      Err = "cannot read " + Dir + Name;
+      return nullptr;
+    }
+    strip(Doc.RootElement(), false);
+    // Included files go into the file system too.
+    std::vector<TiXmlElement *> Stack = {Doc.RootElement()};
+    while (!Stack.empty()) {
+      TiXmlElement *E = Stack.back();
+      Stack.pop_back();
+      for (TiXmlElement *K = E->FirstChildElement(); K;
+           K = K->NextSiblingElement()) {
+        if (std::string(K->Value()) == "include")
+          Pending.push_back(K->Attribute("file"));
+        Stack.push_back(K);
+      }
+    }
+    TiXmlPrinter P;
+    Doc.Accept(&P);
+    std::string Text = P.CStr();
+    if (mj_makeEmptyFileVFS(VFS.get(), Name.c_str(), int(Text.size())) != 0) {
+      Err = "MuJoCo's VFS refused " + Name;
+      return nullptr;
+    }
+    int I = mj_findFileVFS(VFS.get(), Name.c_str());
+    std::memcpy(VFS->filedata[I], Text.data(), Text.size());
+  }
+  char Buf[1000] = "";
+  mjModel *M = mj_loadXML(Main.c_str(), VFS.get(), Buf, sizeof Buf);
+  mj_deleteVFS(VFS.get());
+  if (!M)
+    Err = std::string("MuJoCo cannot load ") + Path + ": " + Buf;
+  return M;
+}
+
+struct Reference {
+  explicit Reference(const std::string &Path) : M(loadStripped(Path, Err)) {
+    if (M)
+      D = mj_makeData(M);
+    Floating = M && M->njnt > 0 && M->jnt_type[0] == mjJNT_FREE;
+  }
+  ~Reference() {
+    if (D)
+      mj_deleteData(D);
+    if (M)
+      mj_deleteModel(M);
+  }
+
+  /// MuJoCo's non-free joints, which ILK numbers in the same order.
+  std::vector<int> coordJoints() const {
+    std::vector<int> Out;
+    for (int J = 0; J < M->njnt; ++J)
+      if (M->jnt_type[J] != mjJNT_FREE)
+        Out.push_back(J);
+    return Out;
+  }
+
+  /// Compares solver \p Fn (pose and Jacobian of frame \p Name wrt world or
+  /// base) with MuJoCo.
+  template <class Mc, class Js, class Jac>
+  void check(void (*Fn)(const Mc &, const Js &, ilk::pose_t &, Jac &),
+             const char *const *JointNames, unsigned Dofs, const char *Name) {
+    compare<Js>(
+        [Fn](const Js &Q, ilk::pose_t &T, Eigen::MatrixXd &J) {
+          const Mc C;
+          Jac Jg;
+          Fn(C, Q, T, Jg);
+          J = Jg;
+        },
+        true, JointNames, Dofs, Name);
+  }
+  /// The same for a frame fixed to the world or base: its pose only.
+  template <class Mc, class Js>
+  void checkPose(void (*Fn)(const Mc &, const Js &, ilk::pose_t &),
+                 const char *const *JointNames, unsigned Dofs,
+                 const char *Name) {
+    compare<Js>(
+        [Fn](const Js &Q, ilk::pose_t &T, Eigen::MatrixXd &) {
+          const Mc C;
+          Fn(C, Q, T);
+        },
+        false, JointNames, Dofs, Name);
+  }
+
+  template <class Js, class Solver>
+  void compare(Solver Call, bool WithJac, const char *const *JointNames,
+               unsigned Dofs, const char *Name) {
+    SCOPED_TRACE(Name);
+    int Body = mj_name2id(M, mjOBJ_BODY, Name);
+    int Site = Body < 0 ? mj_name2id(M, mjOBJ_SITE, Name) : -1;
+    ASSERT_TRUE(Body >= 0 || Site >= 0) << "MuJoCo has no body or site";
+    std::vector<int> Coords = coordJoints();
+    ASSERT_EQ(Coords.size(), Dofs);
+    for (unsigned I = 0; I < Dofs; ++I) {
+      const char *N = mj_id2name(M, mjOBJ_JOINT, Coords[I]);
+      if (N) { // ILK names MuJoCo's unnamed joints
+        ASSERT_STREQ(N, JointNames[I]) << "coordinate " << I;
+      }
+    }
+    // The coordinates on the path from the world, ascending: ILK's columns.
+    std::vector<unsigned> Cols;
+    for (int B = Body >= 0 ? Body : M->site_bodyid[Site]; B > 0;
+         B = M->body_parentid[B])
+      for (int J = M->body_jntadr[B];
+           J >= 0 && J < M->body_jntadr[B] + M->body_jntnum[B]; ++J)
+        if (M->jnt_type[J] != mjJNT_FREE)
+          Cols.push_back(unsigned(std::find(Coords.begin(), Coords.end(), J) -
+                                  Coords.begin()));
+    std::sort(Cols.begin(), Cols.end());
+    ASSERT_EQ(WithJac, !Cols.empty()) << "FIXED in unittests/CMakeLists.txt";
+    std::mt19937_64 G(2022);
+    std::uniform_real_distribution<double> U(-1, 1);
+    double WorstPose = 0, WorstJac = 0;
+    std::vector<double> Jp(3 * M->nv), Jr(3 * M->nv);
+    for (int S = 0; S < 1000; ++S) {
+      Js Q;
+      for (unsigned I = 0; I < Dofs; ++I) {
+        int J = Coords[I];
+        double Lo = -M_PI, Hi = M_PI;
+        if (M->jnt_type[J] == mjJNT_SLIDE)
+          Lo = -0.5, Hi = 0.5;
+        if (M->jnt_limited[J])
+          Lo = M->jnt_range[2 * J], Hi = M->jnt_range[2 * J + 1];
+        Q(I) = Lo + (Hi - Lo) * (U(G) + 1) / 2;
+        D->qpos[M->jnt_qposadr[J]] = Q(I);
+      }
+      if (Floating) {
+        double *Free = D->qpos + M->jnt_qposadr[0];
+        for (int K = 0; K < 7; ++K)
+          Free[K] = U(G);
+        mju_normalize4(Free + 3);
+      }
+      mj_kinematics(M, D);
+      mj_comPos(M, D);
+      ilk::pose_t T;
+      Eigen::MatrixXd Jg;
+      Call(Q, T, Jg);
+      const double *P =
+          Body >= 0 ? D->xpos + 3 * Body : D->site_xpos + 3 * Site;
+      const double *X =
+          Body >= 0 ? D->xmat + 9 * Body : D->site_xmat + 9 * Site;
+      if (Body >= 0)
+        mj_jacBody(M, D, Jp.data(), Jr.data(), Body);
+      else
+        mj_jacSite(M, D, Jp.data(), Jr.data(), Site);
+      // World to reference: the base body's pose for a floating base.
+      Eigen::Matrix3d Rb = Eigen::Matrix3d::Identity();
+      Eigen::Vector3d Pb = Eigen::Vector3d::Zero();
+      if (Floating) {
+        int Base = M->jnt_bodyid[0];
+        for (int R = 0; R < 3; ++R) {
+          Pb(R) = D->xpos[3 * Base + R];
+          for (int C = 0; C < 3; ++C)
+            Rb(R, C) = D->xmat[9 * Base + 3 * R + C];
+        }
+      }
+      Eigen::Matrix3d Xw;
+      for (int R = 0; R < 3; ++R)
+        for (int C = 0; C < 3; ++C)
+          Xw(R, C) = X[3 * R + C];
+      Eigen::Matrix3d Xr = Rb.transpose() * Xw;
+      Eigen::Vector3d Pr =
+          Rb.transpose() * (Eigen::Vector3d(P[0], P[1], P[2]) - Pb);
+      for (int R = 0; R < 3; ++R) {
+        for (int C = 0; C < 3; ++C)
+          WorstPose = std::max(WorstPose, std::abs(T(R, C) - Xr(R, C)));
+        WorstPose = std::max(WorstPose, std::abs(T(R, 3) - Pr(R)));
+      }
+      if (!WithJac)
+        continue;
+      ASSERT_EQ(size_t(Jg.cols()), Cols.size());
+      for (size_t K = 0; K < Cols.size(); ++K) {
+        int Dof = M->jnt_dofadr[Coords[Cols[K]]];
+        Eigen::Vector3d W, V;
+        for (int R = 0; R < 3; ++R) {
+          W(R) = Jr[size_t(R * M->nv + Dof)];
+          V(R) = Jp[size_t(R * M->nv + Dof)];
+        }
+        W = Rb.transpose() * W;
+        V = Rb.transpose() * V;
+        for (int R = 0; R < 3; ++R) {
+          WorstJac =
+              std::max(WorstJac, std::abs(Jg(R, Eigen::Index(K)) - W(R)));
+          WorstJac =
+              std::max(WorstJac, std::abs(Jg(R + 3, Eigen::Index(K)) - V(R)));
+        }
+      }
+    }
+    EXPECT_LT(WorstPose, 1e-12);
+    EXPECT_LT(WorstJac, 1e-12);
+  }
+
+  std::string Err;
+  mjModel *M = nullptr;
+  mjData *D = nullptr;
+  bool Floating = false;
+};
+
+} // namespace
+
+#define ILK_MJCF_TEST(Name, Path, Frames)                                      \
+  TEST(MjcfMujoco, Name) {                                                     \
+    Reference R(Path);                                                         \
+    ASSERT_TRUE(R.M) << R.Err;                                                 \
+    Frames                                                                     \
+  }
+#define ILK_MJCF_FRAME(NS, Fn, A)                                              \
+  R.check(&NS::Fn, NS::joint_names, NS::dofs_count, A);
+#define ILK_MJCF_POSE(NS, Fn, A)                                               \
+  R.checkPose(&NS::Fn, NS::joint_names, NS::dofs_count, A);
+#include "MjcfTests.inc"
