@@ -23,6 +23,7 @@ case $target in
   ilk-kindsl-fuzzer) seeds=$(find test/lit examples $shared -name '*.kindsl' 2>/dev/null) ;;
   ilk-query-fuzzer) seeds=$(find test/lit examples $shared -name '*.dtdsl' 2>/dev/null) ;;
   ilk-urdf-fuzzer) seeds=$(find test/lit examples $shared -name '*.urdf' 2>/dev/null) ;;
+  ilk-mjcf-fuzzer) seeds=$(find test/lit examples $shared/mjcf -name '*.xml' 2>/dev/null) ;;
   ilk-yaml-query-fuzzer) seeds=$(find test/lit $shared/kin-gen -name '*.yaml' 2>/dev/null) ;;
   ilk-export-fuzzer) seeds=$(find test/lit examples $shared -name '*.kindsl' -o -name '*.urdf' 2>/dev/null) ;;
   ilk-output-fuzzer) seeds="" ;; # bytes pick file-system set-ups; none needed

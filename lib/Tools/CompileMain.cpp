@@ -36,7 +36,7 @@ int ilk::compileMain(int Argc, char **Argv) {
   ArgParser P("ilkc", "Compile a robot model and a query into a package (C++ "
                       "on Eigen, or C99)");
   P.addPositional(Pos, "<model> [<query>]",
-                  "A KinDSL model, and a query (.dtdsl or YAML); without a "
+                  "A robot model (KinDSL; .urdf; .xml: MJCF or URDF), and a query (.dtdsl or YAML); without a "
                   "query, the pose of the last link wrt the base",
                   2);
   P.addOption("-o,--output", Out, "<dir>", "The package directory to write");

@@ -1,0 +1,427 @@
+<!-- Malformed and unsupported MJCF: every error names file, line and column,
+     and the element and attribute.
+RUN: ilk-translate --import-mjcf %s --split-input-file --verify-diagnostics -o %t.discard
+-->
+
+<!-- Malformed XML is reported where the XML parser stops. -->
+<mujoco>
+  <worldbody>
+<!-- expected-error @+1 {{malformed XML: Error reading end tag.}} -->
+</mujoco>
+
+// -----
+
+<!-- A URDF file is not MJCF. -->
+<!-- expected-error @+1 {{an MJCF file has one <mujoco> element at the top, not <robot>}} -->
+<robot name="r"/>
+
+// -----
+
+<!-- expected-error @+1 {{model 'empty' has no bodies in a <worldbody>}} -->
+<mujoco model="empty">
+  <worldbody/>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <!-- expected-error @+1 {{<compiler angle="grad">: expected 'degree' or 'radian'}} -->
+  <compiler angle="grad"/>
+  <worldbody><body><joint/></body></worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <!-- expected-error @+1 {{<compiler eulerseq="xyw">: expected three of the letters x, y, z, X, Y, Z}} -->
+  <compiler eulerseq="xyw"/>
+  <worldbody><body><joint/></body></worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <!-- expected-error @+1 {{attribute 'autolimits' of <compiler> is 'yes'; expected 'true' or 'false'}} -->
+  <compiler autolimits="yes"/>
+  <worldbody><body><joint/></body></worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <!-- expected-error @+1 {{<compiler coordinate="global">: ILK reads local coordinates only (MuJoCo's default)}} -->
+  <compiler coordinate="global"/>
+  <worldbody><body><joint/></body></worldbody>
+</mujoco>
+
+// -----
+
+<!-- MuJoCo 2.2.2 does not guess limits from a range. -->
+<mujoco>
+  <worldbody>
+    <body name="a">
+      <!-- expected-error @+1 {{joint 'j' has 'range' but not 'limited'; set <compiler autolimits="true"> or give 'limited' (MuJoCo 2.2.2 requires one of them)}} -->
+      <joint name="j" range="-1 1"/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <compiler autolimits="true"/>
+  <worldbody>
+    <body name="a">
+      <!-- expected-error @+1 {{joint 'j' has range 1 -1: the lower limit is above the upper}} -->
+      <joint name="j" range="1 -1"/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <body name="a">
+      <!-- expected-error @+1 {{attribute 'limited' of <joint> is 'maybe'; expected 'true' or 'false' or 'auto'}} -->
+      <joint name="j" limited="maybe"/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <body name="a">
+      <!-- expected-error @+1 {{joint 'j' is a ball joint: ILK has no ball joints yet (model it as three hinges with orthogonal axes)}} -->
+      <joint name="j" type="ball"/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <body name="a">
+      <!-- expected-error @+1 {{joint of body 'a' has type 'planar'; expected hinge, slide, ball or free}} -->
+      <joint type="planar"/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <body name="a">
+      <!-- expected-error @+1 {{joint 'j' has a zero axis}} -->
+      <joint name="j" axis="0 0 0"/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <body name="a">
+      <!-- expected-error @+1 {{joint 'j' has ref="0.5": ILK's joint positions are MuJoCo's qpos, so a non-zero reference position is not supported}} -->
+      <joint name="j" ref="0.5"/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <!-- expected-error @+1 {{attribute 'pos' of <body> needs 3 numbers, found '0 1'}} -->
+    <body name="a" pos="0 1">
+      <joint/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <!-- expected-error @+1 {{attribute 'quat' of <body>: 'nan' is not a finite number}} -->
+    <body name="a" quat="nan 0 0 1">
+      <joint/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <!-- expected-error @+1 {{attribute 'quat' of <body> is zero}} -->
+    <body name="a" quat="0 0 0 0">
+      <joint/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <!-- expected-error @+1 {{<body> has both 'quat' and 'euler'; give one orientation}} -->
+    <body name="a" quat="1 0 0 0" euler="0 0 0">
+      <joint/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <!-- expected-error @+1 {{attribute 'xyaxes' of <body> needs two non-zero, non-parallel axes}} -->
+    <body name="a" xyaxes="1 0 0 2 0 0">
+      <joint/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <!-- expected-error @+1 {{attribute 'axisangle' of <body> has a zero axis}} -->
+    <body name="a" axisangle="0 0 0 1">
+      <joint/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <!-- expected-error @+1 {{attribute 'zaxis' of <site> is zero}} -->
+    <site name="s" zaxis="0 0 0"/>
+    <body name="a"><joint/></body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <!-- expected-note @+1 {{first defined here}} -->
+    <body name="a"><joint/></body>
+    <!-- expected-error @+1 {{duplicate body name 'a'}} -->
+    <body name="a"><joint/></body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <!-- expected-note @+1 {{the world body is named 'world'}} -->
+  <worldbody>
+    <!-- expected-error @+1 {{duplicate body name 'world'}} -->
+    <body name="world"><joint/></body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <body name="a">
+      <!-- expected-note @+1 {{first defined here}} -->
+      <joint name="j"/>
+      <!-- expected-error @+1 {{duplicate joint name 'j'}} -->
+      <joint name="j"/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <body name="a">
+      <joint/>
+      <!-- expected-note @+1 {{first defined here}} -->
+      <site name="s"/>
+      <!-- expected-error @+1 {{duplicate site name 's'}} -->
+      <site name="s"/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <default>
+    <default class="arm"/>
+  </default>
+  <worldbody>
+    <body name="a">
+      <!-- expected-error @+1 {{unknown default class 'armm'; did you mean 'arm'?}} -->
+      <joint class="armm"/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <default>
+    <!-- expected-note @+1 {{first defined here}} -->
+    <default class="arm"/>
+    <!-- expected-error @+1 {{default class 'arm' is defined twice}} -->
+    <default class="arm"/>
+  </default>
+  <worldbody><body><joint/></body></worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <default>
+    <!-- expected-error @+1 {{a nested <default> needs a 'class'}} -->
+    <default/>
+  </default>
+  <worldbody><body><joint/></body></worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <!-- expected-error @+1 {{unknown default class 'nope'}} -->
+    <body name="a" childclass="nope"><joint/></body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <body name="a">
+      <body name="b">
+        <!-- expected-error @+1 {{body 'b' has a free joint but is not a child of the world (MuJoCo allows free joints only there)}} -->
+        <freejoint/>
+      </body>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <body name="a">
+      <!-- expected-error @+1 {{body 'a' has a free joint and other joints; the free joint must be its body's only joint}} -->
+      <freejoint/>
+      <joint/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <!-- expected-note @+1 {{the first floating base}} -->
+    <body name="a"><freejoint/><body><joint/></body></body>
+    <body name="b">
+      <!-- expected-error @+1 {{bodies 'a' and 'b' both have free joints; ILK models one floating base}} -->
+      <joint type="free"/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <body name="a"><freejoint/><body><joint/></body></body>
+    <!-- expected-error @+1 {{body 'table' is a child of the world beside the floating base 'a'; ILK computes a floating-base robot's kinematics relative to its base, without the world}} -->
+    <body name="table"/>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <!-- expected-warning @+1 {{sites of the world body are ignored: ILK computes a floating-base robot's kinematics relative to its base}} -->
+    <site name="origin"/>
+    <body name="a"><freejoint/><body><joint/></body></body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <!-- expected-error @+1 {{the world body cannot have joints}} -->
+    <joint/>
+    <body name="a"><joint/></body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <!-- expected-error @+1 {{<frame> is not MJCF of MuJoCo 2.2.2, which ILK reads; place its bodies directly}} -->
+    <frame><body name="a"><joint/></body></frame>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <!-- expected-error @+1 {{<include> needs attribute 'file'}} -->
+    <include/>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <!-- expected-error @+1 {{cannot include 'Inputs/mjcf/missing.xml': cannot open}} -->
+    <include file="Inputs/mjcf/missing.xml"/>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<!-- Each file is included once (the files include each other). -->
+<mujoco>
+  <worldbody>
+    <include file="Inputs/mjcf/include-a.xml"/>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<!-- Errors in an included file are located in it. -->
+<mujoco>
+  <worldbody>
+    <include file="Inputs/mjcf/include-bad.xml"/>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<!-- A body without joints is welded to its parent: a robot with nothing
+     that moves has nothing to compute. -->
+<mujoco model="statue">
+  <!-- expected-error @+1 {{robot 'statue' has no moving joints: its poses are constants, there is no solver to generate}} -->
+  <worldbody>
+    <body name="a"/>
+  </worldbody>
+</mujoco>
