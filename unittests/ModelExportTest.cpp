@@ -9,11 +9,15 @@
 //
 //===----------------------------------------------------------------------===//
 #include "ilk/Export/ModelExport.h"
+#include "KdlUrdf.h"
 #include "TestUtils.h"
 #include "ilk/IR/Evaluator.h"
 #include "ilk/Parse/Frontend.h"
 #include "ilk/Parse/KinDSL.h"
 #include "ilk/Parse/URDF.h"
+
+#include <kdl/treefksolverpos_recursive.hpp>
+#include <urdf_parser/urdf_parser.h>
 
 #include <fstream>
 #include <gtest/gtest.h>
@@ -273,4 +277,68 @@ TEST(ModelExport, AngleDecompositionsReconstructRotations) {
         std::max(Worst, (poseFromURDF(T, RAd).R - R.R).cwiseAbs().maxCoeff());
   }
   EXPECT_LE(Worst, 1e-14);
+}
+
+// The exported URDF read by urdfdom and KDL, not ILK: every moving joint
+// moves (a prismatic <limit> without lower/upper reads as locked at 0) and
+// every link's pose wrt the base is ILK's, for models with limited and
+// unlimited prismatic joints (the gripper's lift, the MJCF arm's slides).
+TEST(ModelExport, ExportedURDFMovesInUrdfdomAndKdl) {
+  for (const char *Path :
+       {"examples/urdf/gripper-arm.urdf", "examples/mjcf/features.xml",
+        "examples/branched/branched.kindsl"}) {
+    SCOPED_TRACE(Path);
+    Ctx C;
+    ImportOptions Opts;
+    Opts.ModelPath = source(Path);
+    auto A = loadRobotModel(Opts, C.SM, C.Diags);
+    ASSERT_TRUE(A) << C.Errs.str();
+    std::string Text = writeURDF(*A);
+    urdf::ModelInterfaceSharedPtr U = urdf::parseURDF(Text);
+    ASSERT_TRUE(U) << Text;
+    unsigned Prismatic = 0;
+    for (const auto &[Name, J] : U->joints_) {
+      if (J->type != urdf::Joint::PRISMATIC && J->type != urdf::Joint::REVOLUTE)
+        continue;
+      Prismatic += J->type == urdf::Joint::PRISMATIC;
+      ASSERT_TRUE(J->limits) << Name;
+      EXPECT_LT(J->limits->lower, J->limits->upper) << Name;
+    }
+    KDL::Tree T;
+    std::string Err;
+    ASSERT_TRUE(buildKdlTree(*U, T, Err)) << Err;
+    KDL::TreeFkSolverPos_recursive Fk(T);
+    std::vector<std::string> Frames = linkNames(*A);
+    std::vector<Eigen::VectorXd> Qs = configs(*A);
+    auto Want = poses(C, *A, Frames, Qs);
+    ASSERT_EQ(Want.size(), Qs.size());
+    double Worst = 0;
+    for (size_t S = 0; S < Qs.size(); ++S) {
+      KDL::JntArray Kq(T.getNrOfJoints());
+      for (const auto &[Seg, El] : T.getSegments()) {
+        const KDL::Joint &KJ = GetTreeElementSegment(El).getJoint();
+        if (KJ.getType() == KDL::Joint::Fixed)
+          continue;
+        const ModelJoint &J = A->Joints[A->findJoint(KJ.getName())];
+        Kq(GetTreeElementQNr(El)) =
+            J.MimicOf >= 0
+                ? J.MimicMultiplier * Qs[S](A->Joints[J.MimicOf].Coord) +
+                      J.MimicOffset
+                : Qs[S](J.Coord);
+      }
+      for (size_t F = 0; F < Frames.size(); ++F) {
+        KDL::Frame P;
+        ASSERT_GE(Fk.JntToCart(Kq, P, Frames[F]), 0) << Frames[F];
+        for (int R = 0; R < 3; ++R) {
+          for (int Cl = 0; Cl < 3; ++Cl)
+            Worst = std::max(Worst, std::abs(Want[S][F](R, Cl) - P.M(R, Cl)));
+          Worst = std::max(Worst, std::abs(Want[S][F](R, 3) - P.p(R)));
+        }
+      }
+    }
+    EXPECT_LT(Worst, 1e-9);
+    if (std::string(Path).find("branched") == std::string::npos) {
+      EXPECT_GT(Prismatic, 0u);
+    }
+  }
 }

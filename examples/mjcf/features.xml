@@ -46,6 +46,11 @@
       <joint name="camera_pan" axis="0 1 0" limited="true" range="-90 90"/>
       <geom/>
       <site name="camera" class="tool"/>
+      <body name="slider" pos="0.1 0 0">
+        <!-- A slide without range: no limits. -->
+        <joint name="slide_free" type="slide" axis="0 1 1"/>
+        <geom/>
+      </body>
     </body>
   </worldbody>
 </mujoco>

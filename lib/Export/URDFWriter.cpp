@@ -135,11 +135,13 @@ std::string ilk::writeURDF(const RobotModel &M) {
       OS << "    <axis xyz=\"" << three(J.Axis) << "\"/>\n";
     if (J.Kind == ModelJointKind::Prismatic ||
         (J.Kind == ModelJointKind::Revolute && J.HasLimits)) {
-      // Without lower/upper, ILK reads a prismatic joint back as unlimited.
-      OS << "    <limit";
-      if (J.HasLimits)
-        OS << " lower=\"" << num(J.Lower) << "\" upper=\"" << num(J.Upper)
-           << "\"";
+      // urdfdom reads a prismatic joint without lower/upper as locked at 0
+      // (lower = upper = 0), so an unlimited one gets ILK's widest range,
+      // which ILK's reader takes back as "no limits".
+      double Lo = J.HasLimits ? J.Lower : -MaxModelValue;
+      double Hi = J.HasLimits ? J.Upper : MaxModelValue;
+      OS << "    <limit lower=\"" << num(Lo) << "\" upper=\"" << num(Hi)
+         << "\"";
       OS << " effort=\"" << num(J.Effort) << "\" velocity=\"" << num(J.Velocity)
          << "\"/>\n";
     }

@@ -467,6 +467,9 @@ bool URDFReader::build(const urdf::ModelInterface &U, RobotModel &Out) {
       J.HasLimits = true;
       J.Lower = UJ->limits->lower;
       J.Upper = UJ->limits->upper;
+      // What --emit-urdf writes for a prismatic joint without limits.
+      if (J.Lower == -MaxModelValue && J.Upper == MaxModelValue)
+        J.HasLimits = false;
       if (J.Lower > J.Upper) {
         error(XJ.Elem->FirstChildElement("limit"))
             << "joint '" << XJ.Name << "' has lower limit " << J.Lower
