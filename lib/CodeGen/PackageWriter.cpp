@@ -261,9 +261,24 @@ std::string PackageWriter::metadata() {
        << "\n  robot_name: " << yamlScalar(M.str(M.Name))
        << "\n  type: " << (IK ? "inverse" : "forward") << "\n";
     // Settings and diagnostics are extra arguments of IK solvers (the
-    // velocity solver's diagnostics pointer is optional).
-    if (IK)
-      OS << "  ik: {kind: " << (S.HasIKPos ? "pos" : "vel") << "}\n";
+    // velocity solver's diagnostics pointer is optional). The ik fields are
+    // the ones the original TASTE generator reads: what the target vector
+    // is, the frame pair and the forward function.
+    const Op *IKOp = nullptr;
+    for (const auto &O : F.Body)
+      if (isIKOp(O->Kind) && !IKOp)
+        IKOp = O.get();
+    if (IKOp) {
+      const IKInfo &I = E.Plan.ikInfo(*IKOp);
+      IKSpace Sp = getIKSpace(IKOp->Kind);
+      OS << "  ik: {kind: " << (S.HasIKPos ? "pos" : "vel") << ", vectors: "
+         << (Sp == IKSpace::Linear    ? "linear"
+             : Sp == IKSpace::Angular ? "angular"
+                                      : "pose")
+         << ", target: " << yamlScalar(M.str(M.Frames[I.Target].Name))
+         << ", reference: " << yamlScalar(M.str(M.Frames[I.Ref].Name))
+         << ", fk: " << yamlScalar(M.str(I.FK->Name)) << "}\n";
+    }
     OS << "  outputs:\n";
     for (size_t K = 0; K < F.Outputs.size(); ++K)
       OS << "  - {target: " << yamlScalar(S.OutNames[K])
@@ -276,9 +291,17 @@ std::string PackageWriter::metadata() {
     OS << "  inputs:\n  - {target: mc, otype: ModelConstants}\n";
     if (S.HasIKPos)
       OS << "  - {target: cfg, otype: ikCfg}\n";
-    for (size_t I = 0; I < F.Args.size(); ++I)
-      OS << "  - {target: " << yamlScalar(S.ArgNames[I])
-         << ", otype: " << metatype(S.ArgNames[I], F.Args[I]->Ty) << "}\n";
+    for (size_t I = 0; I < F.Args.size(); ++I) {
+      const char *Ty = metatype(S.ArgNames[I], F.Args[I]->Ty);
+      // A velocity IK's target is a velocity: the twist, or its linear or
+      // angular part.
+      if (IKOp && !S.HasIKPos && IKOp->Operands[1] == F.Args[I].get())
+        Ty = getIKSpace(IKOp->Kind) == IKSpace::Linear    ? "linearVelocity"
+             : getIKSpace(IKOp->Kind) == IKSpace::Angular ? "angularVelocity"
+                                                          : "twist";
+      OS << "  - {target: " << yamlScalar(S.ArgNames[I]) << ", otype: " << Ty
+         << "}\n";
+    }
     OS << "  olist:\n";
     for (size_t K = 0; K < F.Outputs.size(); ++K) {
       std::string Ty = S.OutTypes[K];
