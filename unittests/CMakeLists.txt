@@ -15,7 +15,11 @@ add_executable(ILKUnitTests
   TestUtils.cpp
 )
 target_link_libraries(ILKUnitTests PRIVATE ILKCodeGen ILKExport ILKParse ILKPasses ILKKdlModel GTest::gtest GTest::gtest_main)
+# Tests write only below the build tree, never to /tmp.
+set(ILK_TEST_TMPDIR ${CMAKE_CURRENT_BINARY_DIR}/test-tmp)
+file(MAKE_DIRECTORY ${ILK_TEST_TMPDIR})
 target_compile_definitions(ILKUnitTests PRIVATE
+  ILK_TEST_TMPDIR="${ILK_TEST_TMPDIR}"
   ILK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ILK_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 gtest_discover_tests(ILKUnitTests DISCOVERY_TIMEOUT 60)
@@ -24,6 +28,7 @@ gtest_discover_tests(ILKUnitTests DISCOVERY_TIMEOUT 60)
 add_executable(ILKRuntimeTests RuntimeTest.cpp IKRuntimeTest.cpp)
 target_include_directories(ILKRuntimeTests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include)
 target_link_libraries(ILKRuntimeTests PRIVATE Eigen3::Eigen GTest::gtest GTest::gtest_main)
+target_compile_definitions(ILKRuntimeTests PRIVATE ILK_TEST_TMPDIR="${ILK_TEST_TMPDIR}")
 # The runtime tests check numbers, not speed: under the sanitizers they are
 # built at -O0, where nothing is optimized out of reach of the checks and the
 # instrumented Eigen code compiles in half the time of -O1.

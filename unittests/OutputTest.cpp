@@ -19,7 +19,7 @@ namespace {
 class OutputTest : public ::testing::Test {
 protected:
   void SetUp() override {
-    std::string T = ::testing::TempDir() + "ilk-output-XXXXXX";
+    std::string T = ILK_TEST_TMPDIR "/ilk-output-XXXXXX";
     std::vector<char> B(T.begin(), T.end());
     B.push_back('\0');
     ASSERT_NE(mkdtemp(B.data()), nullptr);

@@ -167,8 +167,8 @@ TEST(Runtime, OrientationErrorIsExactAtEveryAngle) {
 }
 
 TEST(Runtime, DatasetsReadBothEncodings) {
-  std::string Bin = testing::TempDir() + "/ds.bin",
-              Txt = testing::TempDir() + "/ds.txt";
+  std::string Bin = ILK_TEST_TMPDIR "/ds.bin", Txt = ILK_TEST_TMPDIR "/ds.txt",
+              Csv = ILK_TEST_TMPDIR "/ds.csv", Bad = ILK_TEST_TMPDIR "/ds.bad";
   {
     std::ofstream B(Bin, std::ios::binary);
     for (int I = 0; I < 6; ++I) {
@@ -177,6 +177,11 @@ TEST(Runtime, DatasetsReadBothEncodings) {
     }
     std::ofstream T(Txt);
     T << "# comment\n0 0.25 0.5\n0.75 1 1.25\n";
+    // The original's TextDataset also read comma-separated values.
+    std::ofstream C(Csv);
+    C << "# comment\n0, 0.25,0.5\n0.75 ,1,\t1.25,\n";
+    std::ofstream X(Bad);
+    X << "0,,0.25 0.5\n";
   }
   Dataset D;
   ASSERT_TRUE(D.load(Bin, false, 3)) << D.Error;
@@ -184,6 +189,13 @@ TEST(Runtime, DatasetsReadBothEncodings) {
   EXPECT_EQ(D.record(1)[2], 1.25);
   ASSERT_TRUE(D.load(Txt, true, 3)) << D.Error;
   EXPECT_EQ(D.record(1)[0], 0.75);
+  ASSERT_TRUE(D.load(Csv, true, 3)) << D.Error;
+  EXPECT_EQ(D.size(), 2u);
+  EXPECT_EQ(D.record(0)[1], 0.25);
+  EXPECT_EQ(D.record(1)[2], 1.25);
+  EXPECT_FALSE(D.load(Bad, true, 3));
+  EXPECT_NE(D.Error.find("line 1: an empty field"), std::string::npos)
+      << D.Error;
   EXPECT_FALSE(D.load(Txt, true, 4));
   EXPECT_NE(D.Error.find("does not hold records of 4 values"),
             std::string::npos);

@@ -4,7 +4,9 @@
 // records of a fixed number of values: the joint state, then for each pose
 // output its position (3) and row-major rotation (9). Two encodings:
 //  - binary: little-endian float32, the original tool chain's format;
-//  - text: whitespace-separated numbers ('#' starts a comment line).
+//  - text: numbers separated by blanks or by a comma (with blanks around it
+//    or not; one trailing comma per line is allowed, two commas in a row
+//    are an empty field, an error); '#' starts a comment line.
 //
 //===----------------------------------------------------------------------===//
 #ifndef ILK_RUNTIME_DATASET_H
@@ -32,9 +34,24 @@ public:
     }
     if (Text) {
       std::string Line;
-      while (std::getline(In, Line)) {
+      for (size_t No = 1; std::getline(In, Line); ++No) {
         if (!Line.empty() && Line[0] == '#')
           continue;
+        // Commas become blanks, after checking that no field is empty.
+        bool Field = false; // a number since the last comma
+        for (char &C : Line) {
+          if (C == ',') {
+            if (!Field) {
+              Error = "'" + Path + "' line " + std::to_string(No) +
+                      ": an empty field between commas";
+              return false;
+            }
+            Field = false;
+            C = ' ';
+          } else if (C != ' ' && C != '\t' && C != '\r') {
+            Field = true;
+          }
+        }
         std::istringstream LS(Line);
         double V;
         while (LS >> V)
