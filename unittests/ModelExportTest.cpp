@@ -13,6 +13,7 @@
 #include "TestUtils.h"
 #include "ilk/IR/Evaluator.h"
 #include "ilk/Parse/Frontend.h"
+#include "ilk/Parse/JointLimits.h"
 #include "ilk/Parse/KinDSL.h"
 #include "ilk/Parse/URDF.h"
 
@@ -341,4 +342,56 @@ TEST(ModelExport, ExportedURDFMovesInUrdfdomAndKdl) {
       EXPECT_GT(Prismatic, 0u);
     }
   }
+}
+
+// URDF -> KinDSL + --emit-limits file -> KinDSL with --joint-limits: every
+// moving joint keeps its limits, velocity and effort (mimic joints become
+// coordinates with their own), and a floating base stays floating.
+TEST(ModelExport, KinDSLWithLimitsFileLosesNoLimits) {
+  std::vector<std::string> Paths = {source("examples/urdf/gripper-arm.urdf"),
+                                    source("examples/mjcf/features.xml")};
+  if (haveShared())
+    Paths.push_back(shared("robots/panda.urdf"));
+  for (const std::string &Path : Paths) {
+    SCOPED_TRACE(Path);
+    Ctx C;
+    ImportOptions Opts;
+    Opts.ModelPath = Path;
+    auto A = loadRobotModel(Opts, C.SM, C.Diags);
+    ASSERT_TRUE(A) << C.Errs.str();
+    std::string Limits;
+    std::string Text = writeKinDSL(*A, C.Diags, &Limits);
+    EXPECT_EQ(C.Errs.str().find("no joint limits"), std::string::npos);
+    std::string File = ILK_TEST_TMPDIR "/limits-" + A->Name + ".yaml";
+    std::ofstream(File) << Limits;
+    auto K = readText(C, A->Name + ".kindsl", Text);
+    ASSERT_TRUE(K) << C.Errs.str() << Text;
+    ASSERT_TRUE(applyJointLimits(File, *K, C.SM, C.Diags))
+        << C.Errs.str() << Limits;
+    unsigned Limited = 0;
+    for (const ModelJoint &J : A->Joints) {
+      if (J.Kind == ModelJointKind::Fixed)
+        continue;
+      int KJ = K->findJoint(kindslName(J.Name));
+      ASSERT_GE(KJ, 0) << J.Name;
+      const ModelJoint &Back = K->Joints[KJ];
+      EXPECT_EQ(Back.HasLimits, J.HasLimits) << J.Name;
+      Limited += J.HasLimits;
+      if (J.HasLimits) {
+        EXPECT_EQ(Back.Lower, J.Lower) << J.Name;
+        EXPECT_EQ(Back.Upper, J.Upper) << J.Name;
+      }
+      EXPECT_EQ(Back.Velocity, J.Velocity) << J.Name;
+      EXPECT_EQ(Back.Effort, J.Effort) << J.Name;
+    }
+    EXPECT_GT(Limited, 0u);
+  }
+  Ctx C;
+  ImportOptions Opts;
+  Opts.ModelPath = source("test/lit/Frontend/Inputs/mjcf/floating.xml");
+  auto F = loadRobotModel(Opts, C.SM, C.Diags);
+  ASSERT_TRUE(F && F->FloatingBase) << C.Errs.str();
+  auto K = readText(C, "floating.kindsl", writeKinDSL(*F, C.Diags));
+  ASSERT_TRUE(K) << C.Errs.str();
+  EXPECT_TRUE(K->FloatingBase);
 }

@@ -127,7 +127,8 @@ std::string angle(double X) {
 
 class KinDSLWriter {
 public:
-  KinDSLWriter(const RobotModel &M, DiagEngine &Diags) : M(M), Diags(Diags) {}
+  KinDSLWriter(const RobotModel &M, DiagEngine &Diags, std::string *Limits)
+      : M(M), Diags(Diags), Limits(Limits) {}
   std::string run();
 
 private:
@@ -136,8 +137,12 @@ private:
   void frameBlock(std::ostream &OS, const std::string &Name, const RigidPose &P,
                   const char *Ind);
 
+  /// The joints' limits in the format of --joint-limits, or null.
+  std::string limitsYAML();
+
   const RobotModel &M;
   DiagEngine &Diags;
+  std::string *Limits;
   std::map<std::string, std::string> Idents;
   std::set<std::string> Used = {"fr", "PI"};
 };
@@ -229,6 +234,19 @@ std::string KinDSLWriter::run() {
   for (const ModelJoint &J : M.Joints)
     if (J.Kind != ModelJointKind::Fixed)
       ident(J.Name);
+  if (Limits) {
+    *Limits = limitsYAML();
+  } else {
+    for (const ModelJoint &J : M.Joints)
+      if (J.Kind != ModelJointKind::Fixed &&
+          (J.HasLimits || J.Velocity != 0 || J.Effort != 0)) {
+        Diags.warning(J.Loc)
+            << "KinDSL has no joint limits: those of joint '" << J.Name
+            << "' (and any others) are dropped; --emit-limits FILE writes "
+               "them for --joint-limits";
+        break;
+      }
+  }
   // User frames of each kept link, and the bodies lumped into it.
   std::map<int, std::vector<std::pair<std::string, RigidPose>>> Frames;
   std::map<int, std::vector<Body>> Bodies;
@@ -255,7 +273,8 @@ std::string KinDSLWriter::run() {
   for (size_t K = 0; K < Kept.size(); ++K) {
     int L = Kept[K];
     if (K == 0)
-      OS << "RobotBase " << ident(M.Links[L].Name) << " {\n";
+      OS << "RobotBase " << ident(M.Links[L].Name)
+         << (M.FloatingBase ? " floating" : "") << " {\n";
     else
       OS << "link " << ident(M.Links[L].Name) << " {\n    id = " << K << "\n";
     if (Bodies.count(L)) {
@@ -302,6 +321,37 @@ std::string KinDSLWriter::run() {
   return OS.str();
 }
 
-std::string ilk::writeKinDSL(const RobotModel &M, DiagEngine &Diags) {
-  return KinDSLWriter(M, Diags).run();
+std::string KinDSLWriter::limitsYAML() {
+  std::ostringstream OS;
+  OS << "# Joint limits of robot '" << M.Name
+     << "', written by ILK beside its KinDSL model (--joint-limits format).\n"
+     << "robot: " << ident(M.Name) << "\nlimits:";
+  bool Any = false;
+  // Mimic joints too: they are coordinates of the KinDSL model.
+  for (const ModelJoint &J : M.Joints) {
+    if (J.Kind == ModelJointKind::Fixed ||
+        (!J.HasLimits && J.Velocity == 0 && J.Effort == 0))
+      continue;
+    OS << "\n  " << ident(J.Name) << ": {";
+    const char *Sep = " ";
+    if (J.HasLimits) {
+      OS << " lower_pos: " << num(J.Lower) << ", upper_pos: " << num(J.Upper);
+      Sep = ", ";
+    }
+    if (J.Velocity != 0) {
+      OS << Sep << "velocity: " << num(J.Velocity);
+      Sep = ", ";
+    }
+    if (J.Effort != 0)
+      OS << Sep << "effort: " << num(J.Effort);
+    OS << " }";
+    Any = true;
+  }
+  OS << (Any ? "\n" : " {}\n");
+  return OS.str();
+}
+
+std::string ilk::writeKinDSL(const RobotModel &M, DiagEngine &Diags,
+                             std::string *Limits) {
+  return KinDSLWriter(M, Diags, Limits).run();
 }

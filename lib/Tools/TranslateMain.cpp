@@ -37,8 +37,8 @@ using namespace ilk;
 namespace {
 struct Options {
   std::vector<std::string> Positional, Params;
-  std::string Query, Output, ParamFile, JointLimits, Trig = "batch", Namespace,
-                                                     Function, Target;
+  std::string Query, Output, ParamFile, JointLimits, EmitLimits,
+      Trig = "batch", Namespace, Function, Target;
   /// The --target, or the --emit-<target> given (the flag's spelling).
   const ilk::Target *Emit = nullptr;
   std::string EmitFlag;
@@ -94,11 +94,16 @@ static int emitModel(const Options &O) {
     if (!Model)
       return 1;
     unsigned Errors = Diags.getNumErrors();
-    Text = O.EmitURDF     ? writeURDF(*Model)
-           : O.EmitKinDSL ? writeKinDSL(*Model, Diags)
-                          : writeModelDot(*Model);
+    std::string Limits;
+    Text = O.EmitURDF ? writeURDF(*Model)
+           : O.EmitKinDSL
+               ? writeKinDSL(*Model, Diags,
+                             O.EmitLimits.empty() ? nullptr : &Limits)
+               : writeModelDot(*Model);
     if (Diags.getNumErrors() != Errors)
       return 1;
+    if (!O.EmitLimits.empty() && !writeOutputFile(O.EmitLimits, Limits, Err))
+      return toolError(Err);
   }
   if (!writeOutputFile(O.Output.empty() ? "-" : O.Output, Text, Err))
     return toolError(Err);
@@ -195,6 +200,9 @@ int ilk::translateMain(int Argc, char **Argv) {
             "Value of a model parameter (repeatable)");
   P.addOption("--params", O.ParamFile, "<file>",
               "YAML or JSON file of parameter values");
+  P.addOption("--emit-limits", O.EmitLimits, "<file>",
+              "With --emit-kindsl: write the joint limits, which KinDSL "
+              "cannot hold, to <file> (the --joint-limits format)");
   P.addOption("--joint-limits", O.JointLimits, "<file>",
               "YAML joint limits (robot-model-tools format) applied to the "
               "model's joints, overriding its own");
@@ -229,6 +237,10 @@ int ilk::translateMain(int Argc, char **Argv) {
                      "--import-mjcf, "
                      "--emit-<target> or --target <name>, --emit-urdf, "
                      "--emit-kindsl or --emit-dot (see --help)");
+  if (!O.EmitLimits.empty() && !O.EmitKinDSL)
+    return toolError("--emit-limits goes with --emit-kindsl");
+  if (!O.EmitLimits.empty() && O.EmitLimits == O.Output)
+    return toolError("--emit-limits and -o name the same file");
   if (O.Emit)
     return emitPackage(O);
   if (O.EmitURDF || O.EmitKinDSL || O.EmitDot)

@@ -27,7 +27,12 @@ std::string writeURDF(const RobotModel &M);
 /// Mimic couplings cannot be written; they are reported to \p Diags as
 /// warnings and the joints become independent. A robot without moving
 /// joints cannot be written either: an error, and the result is empty.
-std::string writeKinDSL(const RobotModel &M, DiagEngine &Diags);
+/// KinDSL has no joint limits: with \p Limits they are written there in the
+/// format of --joint-limits (docs/Frontend.md), under the KinDSL names of
+/// the joints, so that the model and the file read back lose nothing;
+/// without, a warning says they are dropped.
+std::string writeKinDSL(const RobotModel &M, DiagEngine &Diags,
+                        std::string *Limits = nullptr);
 
 /// The kinematic tree as Graphviz DOT: links, joints with kind and axis,
 /// user frames.
