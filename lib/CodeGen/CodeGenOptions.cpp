@@ -16,6 +16,16 @@ bool ilk::parseTrigMode(const std::string &Name, CodeGenOptions &Opts) {
   return true;
 }
 
+bool ilk::parseAPI(const std::string &Name, CodeGenOptions &Opts) {
+  if (Name == "ilk")
+    Opts.Api = CodeGenOptions::API::ILK;
+  else if (Name == "kingen")
+    Opts.Api = CodeGenOptions::API::KinGen;
+  else
+    return false;
+  return true;
+}
+
 bool ilk::parseNamespace(const std::string &Name, CodeGenOptions &Opts,
                          std::string &Err) {
   if (Name.empty() || cppIdentifier(Name) != Name ||
@@ -38,3 +48,8 @@ const char *const ilk::TrigOptionHelp =
 const char *const ilk::NamespaceOptionHelp =
     "C++ namespace, file names and package name (ilk_<name>) of the "
     "generated code (default: the robot name)";
+
+const char *const ilk::APIOptionHelp =
+    "The shape of the generated C++ API: 'ilk' (default) or 'kingen', the "
+    "original tool chain's (<ilk/eigen/...> includes, kul:: types, the "
+    "constant poses as mc_config members at every -O level; eigen target)";

@@ -146,8 +146,17 @@ LogicalResult EigenModel::collect() {
   for (const ConstantPose &C : Plan.constants())
     ConstantNames.push_back(
         Members.unique(cppIdentifier(M.str(C.Target) + "__" + M.str(C.Ref))));
-  for (size_t I = 0; I < ConstantNames.size(); ++I)
-    McMembers.push_back({ConstantNames[I], &Plan.constants()[I]});
+  std::set<std::pair<std::string, std::string>> Pairs;
+  for (size_t I = 0; I < ConstantNames.size(); ++I) {
+    const ConstantPose &C = Plan.constants()[I];
+    McMembers.push_back({ConstantNames[I], &C.Nums});
+    Pairs.insert({M.str(C.Target), M.str(C.Ref)});
+  }
+  // --api kingen: the unoptimized module's constants are members too.
+  for (const CodeGenOptions::ConstantPoseText &C : Opts.KinGenConstants)
+    if (Pairs.insert({C.Target, C.Ref}).second)
+      McMembers.push_back(
+          {Members.unique(cppIdentifier(C.Target + "__" + C.Ref)), &C.Nums});
   std::sort(
       McMembers.begin(), McMembers.end(),
       [](const McMember &A, const McMember &B) { return A.Name < B.Name; });

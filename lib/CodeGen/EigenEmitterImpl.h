@@ -26,7 +26,7 @@ struct EigenModel {
   };
   struct McMember {
     std::string Name;
-    const ConstantPose *C;
+    const std::vector<double> *Nums; ///< the literal, top three rows
   };
 
   EigenModel(const Module &M, DiagEngine &D, const CodeGenOptions &O)

@@ -330,3 +330,9 @@ BodyPlan::BodyPlan(const SolverPlan &S, TrigStrategy Trig) : S(S), Trig(Trig) {
 bool BodyPlan::isPrecomputedTrig(const Op &O) const {
   return isTrig(O) && (Trig == TrigStrategy::Given || TrigSlot.count(&O));
 }
+
+void ilk::keepConstantPoses(const Module &M, CodeGenOptions &O) {
+  ModulePlan P(M);
+  for (const ConstantPose &C : P.constants())
+    O.KinGenConstants.push_back({M.str(C.Target), M.str(C.Ref), C.Nums});
+}

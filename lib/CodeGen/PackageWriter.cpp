@@ -82,11 +82,28 @@ private:
 
 } // namespace
 
+/// \p Text with the runtime's types spelled kul:: (names of the generated
+/// code are identifiers, so "ilk::" occurs only as the namespace).
+static std::string kulSpelling(std::string Text) {
+  for (size_t P = Text.find("ilk::"); P != std::string::npos;
+       P = Text.find("ilk::", P + 5))
+    if (P == 0 || !isIdentifierChar(Text[P - 1]))
+      Text.replace(P, 3, "kul");
+  return Text;
+}
+
 std::string PackageWriter::header() {
   std::ostringstream OS;
+  // The original tool chain's header includes the runtime as ilk/eigen/ and
+  // spells its types kul:: (an alias of ilk).
+  const bool KinGen = O.Api == CodeGenOptions::API::KinGen;
   OS << banner() << "#ifndef " << guard("") << "\n#define " << guard("")
-     << "\n\n#include <ilk/runtime/core-types.h>\n"
-     << (E.anyIK() ? "#include <ilk/runtime/ik.h>\n" : "")
+     << "\n\n"
+     << (KinGen ? "#include <ilk/eigen/core-types.h>\n"
+                  "#include <ilk/eigen/joint-transforms.h>\n"
+                  "#include <ilk/eigen/ik.h>\n"
+                : "#include <ilk/runtime/core-types.h>\n")
+     << (E.anyIK() && !KinGen ? "#include <ilk/runtime/ik.h>\n" : "")
      << "\n#include \"robot-defs.h\"\n\n"
      << "namespace " << E.Robot << " {\n\n"
      << "/// The constant geometry of the robot: poses of joint and user "
@@ -118,7 +135,7 @@ std::string PackageWriter::header() {
          << E.signature(S, true, nullptr) << ";\n";
   }
   OS << "\n} // namespace " << E.Robot << "\n\n#endif // " << guard("") << "\n";
-  return OS.str();
+  return KinGen ? kulSpelling(OS.str()) : OS.str();
 }
 
 std::string PackageWriter::source() {
@@ -134,7 +151,7 @@ std::string PackageWriter::source() {
      << "namespace " << E.Robot << " {\n\nmc_config::mc_config() {\n";
   for (const auto &Mm : E.McMembers) {
     OS << "  ilk::set_pose(" << Mm.Name;
-    for (double V : Mm.C->Nums)
+    for (double V : *Mm.Nums)
       OS << ", " << cppDouble(V);
     OS << ");\n";
   }

@@ -8,6 +8,7 @@
 // and builds it in DIR/build and runs its generated tests.
 //
 //===----------------------------------------------------------------------===//
+#include "ilk/CodeGen/EmissionPlan.h"
 #include "ilk/CodeGen/Targets.h"
 #include "ilk/IR/Printer.h"
 #include "ilk/IR/Verifier.h"
@@ -30,7 +31,7 @@ using namespace ilk;
 int ilk::compileMain(int Argc, char **Argv) {
   std::vector<std::string> Pos, Params, CMakeArgs;
   std::string Out, EmitILK, ParamFile, JointLimits, RuntimeDir,
-      Trig = "batch", Namespace, CMake = "cmake",
+      Trig = "batch", Namespace, Api = "ilk", CMake = "cmake",
       TargetName = getTargets().front().Name;
   bool O0 = false, O2 = false, Build = false;
   ArgParser P("ilkc", "Compile a robot model and a query into a package (C++ "
@@ -47,6 +48,7 @@ int ilk::compileMain(int Argc, char **Argv) {
                   " (default: " + TargetName + ")");
   P.addOption("--trig", Trig, "<libm|batch>", TrigOptionHelp);
   P.addOption("--namespace", Namespace, "<name>", NamespaceOptionHelp);
+  P.addOption("--api", Api, "<ilk|kingen>", APIOptionHelp);
   P.addOption("--emit-ilk", EmitILK, "<file>",
               "Also write the ILK the package is generated from");
   P.addList("--param", Params, "<name=value>", "Value of a model parameter");
@@ -107,6 +109,11 @@ int ilk::compileMain(int Argc, char **Argv) {
   std::string NsErr;
   if (!Namespace.empty() && !parseNamespace(Namespace, EO, NsErr))
     return toolError(NsErr);
+  if (!parseAPI(Api, EO))
+    return toolError("--api must be 'ilk' or 'kingen', not '" + Api + "'");
+  if (EO.Api == CodeGenOptions::API::KinGen && std::string(Tgt->Name) != "eigen")
+    return toolError("--api kingen is the original tool chain's C++ API: it "
+                     "goes with --target eigen");
 
   SourceMgr SM;
   DiagEngine Diags(SM);
@@ -124,6 +131,8 @@ int ilk::compileMain(int Argc, char **Argv) {
   auto M = importRobot(Opts, SM, Diags, Syms);
   if (!M)
     return 1;
+  if (EO.Api == CodeGenOptions::API::KinGen)
+    keepConstantPoses(*M, EO); // before -O2 folds them into the code
   if (!O0) {
     // The imported module is verified; the pipeline's result is verified
     // once (verifying after every pass costs more than the passes on large

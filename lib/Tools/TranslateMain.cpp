@@ -38,7 +38,7 @@ namespace {
 struct Options {
   std::vector<std::string> Positional, Params;
   std::string Query, Output, ParamFile, JointLimits, EmitLimits,
-      Trig = "batch", Namespace, Function, Target;
+      Trig = "batch", Namespace, Function, Target, Api = "ilk";
   /// The --target, or the --emit-<target> given (the flag's spelling).
   const ilk::Target *Emit = nullptr;
   std::string EmitFlag;
@@ -142,6 +142,13 @@ static int emitPackage(const Options &O) {
   if (!O.Namespace.empty() && !parseNamespace(O.Namespace, EO, Err)) {
     return toolError(Err);
   }
+  if (!parseAPI(O.Api, EO))
+    return toolError("--api must be 'ilk' or 'kingen', not '" + O.Api + "'");
+  // An .ilk module's mc_config members are the constant poses it still has
+  // (ilkc --api kingen keeps those of the unoptimized module).
+  if (EO.Api == CodeGenOptions::API::KinGen && std::string(O.Emit->Name) != "eigen")
+    return toolError("--api kingen is the original tool chain's C++ API: it "
+                     "goes with the eigen target");
   EO.Origin = SM.getFileName(*File);
   if (failed(O.Emit->Emit(*M, Diags, EO, Files, nullptr)))
     return 1;
@@ -193,6 +200,7 @@ int ilk::translateMain(int Argc, char **Argv) {
                   listTargetNames() + ")");
   P.addOption("--trig", O.Trig, "<libm|batch>", TrigOptionHelp);
   P.addOption("--namespace", O.Namespace, "<name>", NamespaceOptionHelp);
+  P.addOption("--api", O.Api, "<ilk|kingen>", APIOptionHelp);
   P.addOption("--query", O.Query, "<query>",
               "The query (.dtdsl language or YAML); without one, the pose of "
               "the last link wrt the base");

@@ -3,6 +3,7 @@
 #define ILK_CODEGEN_CODEGENOPTIONS_H
 
 #include <string>
+#include <vector>
 
 namespace ilk {
 
@@ -17,7 +18,21 @@ struct CodeGenOptions {
   /// the robot name made an identifier. Lets one program link several
   /// variants of a robot.
   std::string Namespace;
+  /// The API's shape: ILK's, or the original tool chain's (--api kingen,
+  /// Eigen target only: <ilk/eigen/...> includes, kul:: spellings, every
+  /// constant pose a member of mc_config; docs/CodeGen.md).
+  enum class API { ILK, KinGen } Api = API::ILK;
+  /// A constant pose as the module spells it, with its literal.
+  struct ConstantPoseText {
+    std::string Target, Ref;
+    std::vector<double> Nums; ///< the top three rows, row-major
+  };
+  /// With --api kingen: the constant poses of the unoptimized module, which
+  /// stay mc_config members when optimized code has folded them in.
+  std::vector<ConstantPoseText> KinGenConstants;
 };
+
+bool parseAPI(const std::string &Name, CodeGenOptions &Opts);
 
 /// Reads the value of a --namespace option into \p Opts; false with \p Err
 /// set when it is not a usable identifier.
@@ -31,6 +46,7 @@ bool parseTrigMode(const std::string &Name, CodeGenOptions &Opts);
 extern const char *const TrigOptionHelp;
 /// The help text of the --namespace option.
 extern const char *const NamespaceOptionHelp;
+extern const char *const APIOptionHelp;
 
 } // namespace ilk
 

@@ -14,6 +14,7 @@
 #ifndef ILK_CODEGEN_EMISSIONPLAN_H
 #define ILK_CODEGEN_EMISSIONPLAN_H
 
+#include "ilk/CodeGen/CodeGenOptions.h"
 #include "ilk/IR/FrameGraph.h"
 #include "ilk/IR/IK.h"
 #include "ilk/IR/IR.h"
@@ -163,6 +164,10 @@ std::string describeValue(const Module &M, const Type &T, const LayoutWords &L);
 /// What the result of an IK solver of form \p F is ("joint positions
 /// within the limits reaching the pose of tool wrt base (docs/IK.md)").
 std::string describeIKResult(const Module &M, const IKForm &F);
+
+/// Records the constant poses of \p M in \p O.KinGenConstants (--api
+/// kingen keeps them as mc_config members through optimization).
+void keepConstantPoses(const Module &M, CodeGenOptions &O);
 
 } // namespace ilk
 

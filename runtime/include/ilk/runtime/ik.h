@@ -71,6 +71,10 @@ struct ik_pos_cfg {
   double max_time = 0;    ///< seconds, 0 = no time budget (when it is
                           ///< hit, the result depends on the machine)
   std::uint64_t seed = 1; ///< restarts are drawn from this seed
+  /// The original's time step (kul::ik_pos_cfg::dt), kept so that code
+  /// written for it compiles. It had no effect there (q += J⁺ e dt with the
+  /// error divided by dt) and has none here.
+  double dt = 0.004;
 };
 
 /// Result of ik_pos_solve (kul::ik_pos_dbg's fields first).
