@@ -1,7 +1,8 @@
 //===- MJCFFuzzer.cpp - libFuzzer target for the MJCF importer ------------===//
 //
-// Reads arbitrary bytes as an MJCF model (its <include>s name files of a
-// folder that does not exist, so they fail the same way every run); ILK
+// Reads arbitrary bytes as an MJCF model (relative <include>s name files of
+// a folder that does not exist, absolute ones existing files, which must be
+// regular: not /dev/zero); ILK
 // lowered from a model that imports (with the default query) must verify.
 //
 //===----------------------------------------------------------------------===//

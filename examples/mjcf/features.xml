@@ -47,8 +47,8 @@
       <geom/>
       <site name="camera" class="tool"/>
       <body name="slider" pos="0.1 0 0">
-        <!-- A slide without range: no limits. -->
-        <joint name="slide_free" type="slide" axis="0 1 1"/>
+        <!-- A slide without limits (the main class gives joints a range). -->
+        <joint name="slide_free" type="slide" axis="0 1 1" limited="false"/>
         <geom/>
       </body>
     </body>

@@ -24,6 +24,7 @@
 
 #include <cmath>
 #include <deque>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <set>
@@ -89,13 +90,16 @@ private:
     Ok = false;
     return Diags.error(E.Loc);
   }
-  /// Reads a file (or a chunk of the main file) into the element tree.
-  const XElem *load(uint32_t File, size_t Begin, size_t End, unsigned Depth);
+  /// Reads a file (the main one, or an included one, whose root element
+  /// MuJoCo ignores) into the element tree; \p Depth is the nesting of the
+  /// <include> that reads it.
+  const XElem *load(uint32_t File, size_t Begin, size_t End,
+                    unsigned IncludeDepth, unsigned Depth, bool Main);
   /// Converts \p E and its children, splicing in <include>d files.
   void convert(const TiXmlElement *E, const XMLChunk &C, XElem &Out,
-               unsigned IncludeDepth);
+               unsigned IncludeDepth, unsigned Depth);
   void include(const TiXmlElement *E, const XMLChunk &C, XElem &Parent,
-               unsigned IncludeDepth);
+               unsigned IncludeDepth, unsigned Depth);
 
   /// \p N numbers from attribute text \p Text of \p E.
   bool numbers(const XElem &E, const char *A, const std::string &Text,
@@ -117,8 +121,7 @@ private:
 
   void readCompiler(const XElem &E);
   void readDefault(const XElem &E, const std::string &Parent);
-  void readBody(const XElem &E, int Parent, const DefaultClass *Cls,
-                unsigned Depth);
+  void readBody(const XElem &E, int Parent, const DefaultClass *Cls);
   void readJoint(const XElem &E, const DefaultClass *Cls, BodyRec &B);
   void readSite(const XElem &E, const DefaultClass *Cls, BodyRec &B);
   std::optional<RobotModel> build();
@@ -135,6 +138,7 @@ private:
   std::string EulerSeq = "xyz";
   bool AutoLimits = false; ///< MuJoCo 2.2.2's default
   std::map<std::string, DefaultClass> Classes;
+  std::map<std::string, std::string> Aliases; ///< top-level class -> main
   std::vector<std::string> ClassNames;
 
   std::vector<BodyRec> Bodies; ///< Bodies[0] is the world
@@ -157,7 +161,8 @@ static std::string stemOf(const std::string &Path) {
 }
 
 const XElem *MJCFReader::load(uint32_t File, size_t Begin, size_t End,
-                              unsigned Depth) {
+                              unsigned IncludeDepth, unsigned Depth,
+                              bool Main) {
   TiXmlDocument Doc;
   XMLChunk Chunk;
   if (!parseXMLChecked(SM, Diags, File, Begin, End, MaxMJCFDepth,
@@ -168,43 +173,58 @@ const XElem *MJCFReader::load(uint32_t File, size_t Begin, size_t End,
     return nullptr;
   }
   const TiXmlElement *Root = Doc.RootElement();
-  if (!Root || std::string(Root->Value()) != "mujoco") {
+  if (!Root || (Main && std::string(Root->Value()) != "mujoco")) {
     Ok = false;
     Diags.error(Chunk.loc(Root))
-        << "an MJCF file has one <mujoco> element at the top"
+        << (Main ? "an MJCF file has one <mujoco> element at the top"
+                 : "an included file needs a root element (<mujoco> or "
+                   "<mujocoinclude>)")
         << (Root ? std::string(", not <") + Root->Value() + ">" : "");
     return nullptr;
   }
   XElem &Out = Pool.emplace_back();
-  convert(Root, Chunk, Out, Depth);
+  convert(Root, Chunk, Out, IncludeDepth, Depth);
   return &Out;
 }
 
 void MJCFReader::convert(const TiXmlElement *E, const XMLChunk &C, XElem &Out,
-                         unsigned IncludeDepth) {
+                         unsigned IncludeDepth, unsigned Depth) {
   Out.Tag = E->Value();
   Out.Loc = C.loc(E);
+  // Each file is checked for depth, but included files add up: this bounds
+  // the recursion here and in every walk of the tree.
+  if (Depth > MaxMJCFDepth) {
+    Ok = false;
+    Diags.error(Out.Loc) << "elements nest more than " << unsigned(MaxMJCFDepth)
+                         << " levels deep here, counting included files";
+    return;
+  }
   for (const TiXmlAttribute *A = E->FirstAttribute(); A; A = A->Next())
     Out.Attrs.emplace_back(A->Name(), A->Value());
   for (const TiXmlElement *K = E->FirstChildElement(); K;
        K = K->NextSiblingElement()) {
     if (std::string(K->Value()) == "include") {
-      include(K, C, Out, IncludeDepth);
+      include(K, C, Out, IncludeDepth, Depth + 1);
       continue;
     }
     XElem &Kid = Pool.emplace_back();
-    convert(K, C, Kid, IncludeDepth);
+    convert(K, C, Kid, IncludeDepth, Depth + 1);
     Out.Kids.push_back(&Kid);
   }
 }
 
 void MJCFReader::include(const TiXmlElement *E, const XMLChunk &C,
-                         XElem &Parent, unsigned IncludeDepth) {
+                         XElem &Parent, unsigned IncludeDepth, unsigned Depth) {
   const char *F = E->Attribute("file");
   Location L = C.loc(E);
   if (!F || !*F) {
     Ok = false;
     Diags.error(L) << "<include> needs attribute 'file'";
+    return;
+  }
+  if (E->FirstChild()) {
+    Ok = false;
+    Diags.error(L) << "<include> cannot have children";
     return;
   }
   std::string Path = F[0] == '/' ? std::string(F) : BaseDir + F;
@@ -220,6 +240,14 @@ void MJCFReader::include(const TiXmlElement *E, const XMLChunk &C,
     Diags.error(L) << "<include>s nest more than 64 files deep";
     return;
   }
+  // A model is made of files: not of devices or pipes (/dev/zero).
+  std::error_code EC;
+  if (std::filesystem::exists(Path, EC) &&
+      !std::filesystem::is_regular_file(Path, EC)) {
+    Ok = false;
+    Diags.error(L) << "cannot include '" << F << "': not a regular file";
+    return;
+  }
   std::string Err;
   std::optional<uint32_t> File = SM.addFile(Path, Err);
   if (!File) {
@@ -227,10 +255,11 @@ void MJCFReader::include(const TiXmlElement *E, const XMLChunk &C,
     Diags.error(L) << "cannot include '" << F << "': " << Err;
     return;
   }
-  const XElem *Root = load(*File, 0, std::string::npos, IncludeDepth + 1);
+  const XElem *Root =
+      load(*File, 0, std::string::npos, IncludeDepth + 1, Depth, false);
   if (!Root)
     return;
-  // The included <mujoco>'s children take the <include>'s place.
+  // The included root's children take the <include>'s place.
   Parent.Kids.insert(Parent.Kids.end(), Root->Kids.begin(), Root->Kids.end());
 }
 
@@ -302,7 +331,8 @@ std::optional<bool> MJCFReader::getBool(const XElem &E, const DefaultClass *Cls,
 
 const DefaultClass *MJCFReader::findClass(const XElem &E,
                                           const std::string &Name) {
-  auto It = Classes.find(Name);
+  auto A = Aliases.find(Name);
+  auto It = Classes.find(A == Aliases.end() ? Name : A->second);
   if (It != Classes.end())
     return &It->second;
   auto D = error(E);
@@ -351,14 +381,20 @@ static Matrix3d axisAngle(const Vector3d &U, double A) {
   return Matrix3d::Identity() + S * K + (1 - C) * K * K;
 }
 
+/// MuJoCo's mjEPS: axes and quaternions shorter than this are errors.
+constexpr double MinNorm = 1e-14;
+
 /// Normalizes \p V by its largest component first (no overflow); false when
-/// it is zero.
+/// it is shorter than MinNorm.
 static bool normalized(Vector3d &V) {
   double Big = V.cwiseAbs().maxCoeff();
   if (Big == 0)
     return false;
   V /= Big;
-  V /= V.norm();
+  double N = V.norm();
+  if (Big * N < MinNorm)
+    return false;
+  V /= N;
   return true;
 }
 
@@ -371,7 +407,7 @@ bool MJCFReader::orientation(const XElem &E, const std::string &A,
       return false;
     double Big = std::max(
         {std::fabs(V[0]), std::fabs(V[1]), std::fabs(V[2]), std::fabs(V[3])});
-    if (Big == 0) {
+    if (Big * 2 < MinNorm) {
       error(E) << "attribute 'quat' of <" << E.Tag << "> is zero";
       return false;
     }
@@ -406,8 +442,11 @@ bool MJCFReader::orientation(const XElem &E, const std::string &A,
     Vector3d X(V[0], V[1], V[2]), Y(V[3], V[4], V[5]);
     bool Good = normalized(X);
     if (Good) {
-      Y -= X * X.dot(Y); // MuJoCo makes y orthogonal to x
-      Good = normalized(Y) && Y.norm() > 0.5;
+      // MuJoCo makes y orthogonal to x; what is left must not vanish.
+      double Big = Y.cwiseAbs().maxCoeff();
+      Y -= X * X.dot(Y);
+      Good =
+          Big > 0 && Y.norm() >= MinNorm * std::max(1.0, Big) && normalized(Y);
     }
     if (!Good) {
       error(E) << "attribute 'xyaxes' of <" << E.Tag
@@ -495,11 +534,16 @@ void MJCFReader::readCompiler(const XElem &E) {
 
 void MJCFReader::readDefault(const XElem &E, const std::string &Parent) {
   std::string Name = "main";
-  if (const std::string *C = E.attr("class"))
+  const std::string *C = E.attr("class");
+  if (C && !Parent.empty()) {
     Name = *C;
-  else if (!Parent.empty()) {
+  } else if (!Parent.empty()) {
     error(E) << "a nested <default> needs a 'class'";
     return;
+  } else if (C && *C != "main" && !Aliases.count(*C)) {
+    // MuJoCo renames the top-level class: X is another name of main.
+    Aliases[*C] = "main";
+    ClassNames.push_back(*C);
   }
   DefaultClass Cls;
   if (!Parent.empty())
@@ -513,10 +557,16 @@ void MJCFReader::readDefault(const XElem &E, const std::string &Parent) {
     D.attachNote(Classes.at(Name).Loc) << "first defined here";
     return;
   }
+  // Only what ILK reads of joints and sites: a class copies its parent's,
+  // so keeping every attribute of every element would grow with the square
+  // of the nesting.
+  static const std::set<std::string> Read = {
+      "type", "pos",   "axis",      "range",  "limited", "ref",
+      "quat", "euler", "axisangle", "xyaxes", "zaxis",   "fromto"};
   for (const XElem *K : E.Kids)
-    if (K->Tag != "default")
+    if (K->Tag == "joint" || K->Tag == "site")
       for (const auto &[A, V] : K->Attrs)
-        if (A != "name" && A != "class")
+        if (Read.count(A))
           Cls.ByTag[K->Tag][A] = V;
   if (!Classes.count(Name))
     ClassNames.push_back(Name);
@@ -533,8 +583,9 @@ void MJCFReader::readJoint(const XElem &E, const DefaultClass *Cls,
   J.Loc = E.Loc;
   if (const std::string *N = E.attr("name"))
     J.Name = *N;
-  std::string Shown =
-      J.Name.empty() ? "of body '" + B.Name + "'" : "'" + J.Name + "'";
+  std::string Shown = !J.Name.empty()  ? "'" + J.Name + "'"
+                      : B.Name.empty() ? std::string("of an unnamed body")
+                                       : "of body '" + B.Name + "'";
   if (E.Tag == "freejoint") {
     J.Type = JointType::Free;
   } else {
@@ -597,14 +648,17 @@ void MJCFReader::readJoint(const XElem &E, const DefaultClass *Cls,
     double Rg[2] = {0, 0};
     if (Range && !numbers(E, "range", *Range, 2, Rg))
       return;
+    unsigned Errors = Diags.getNumErrors();
     std::optional<bool> Limited = getBool(E, Cls, "limited", "auto");
-    if (!Ok)
+    if (Diags.getNumErrors() != Errors)
       return;
+    // MuJoCo 2.2.2: a range of 0 0 is no range, and 'auto' is no 'limited'.
+    const bool HasRange = Rg[0] != 0 || Rg[1] != 0;
     if (Limited)
       J.Limited = *Limited;
-    else if (AutoLimits || get(E, Cls, "limited"))
-      J.Limited = Range != nullptr;
-    else if (Range) {
+    else if (AutoLimits)
+      J.Limited = HasRange;
+    else if (HasRange) {
       error(E) << "joint " << Shown
                << " has 'range' but not 'limited'; set <compiler "
                   "autolimits=\"true\"> or give 'limited' (MuJoCo 2.2.2 "
@@ -615,9 +669,10 @@ void MJCFReader::readJoint(const XElem &E, const DefaultClass *Cls,
       double Unit = J.Type == JointType::Hinge && Degrees ? M_PI / 180 : 1;
       J.Lower = Rg[0] * Unit;
       J.Upper = Rg[1] * Unit;
-      if (J.Lower > J.Upper) {
-        error(E) << "joint " << Shown << " has range " << Rg[0] << " " << Rg[1]
-                 << ": the lower limit is above the upper";
+      if (J.Lower >= J.Upper) {
+        error(E) << "joint " << Shown << " is limited to the range "
+                 << formatDouble(Rg[0]) << " " << formatDouble(Rg[1])
+                 << "; MuJoCo needs the lower limit below the upper";
         return;
       }
     }
@@ -626,6 +681,12 @@ void MJCFReader::readJoint(const XElem &E, const DefaultClass *Cls,
 }
 
 void MJCFReader::readSite(const XElem &E, const DefaultClass *Cls, BodyRec &B) {
+  if (get(E, Cls, "fromto")) {
+    error(E) << "site " << (E.attr("name") ? "'" + *E.attr("name") + "' " : "")
+             << "has 'fromto' (its own or its class's): ILK does not place "
+                "sites from 'fromto'; give 'pos' and an orientation";
+    return;
+  }
   UserFrame F;
   F.Pose = frame(E, Cls);
   F.Loc = E.Loc;
@@ -648,34 +709,29 @@ void MJCFReader::readSite(const XElem &E, const DefaultClass *Cls, BodyRec &B) {
   B.Sites.push_back(F);
 }
 
-void MJCFReader::readBody(const XElem &E, int Parent, const DefaultClass *Cls,
-                          unsigned Depth) {
+void MJCFReader::readBody(const XElem &E, int Parent, const DefaultClass *Cls) {
+  // Every check that can fail comes before the body is recorded. Unnamed
+  // bodies are named in build(), after every user name is known.
   size_t Index = Bodies.size();
   BodyRec B;
   B.Parent = Parent;
   B.Loc = E.Loc;
-  const std::string *N = E.attr("name");
-  B.Name = N ? *N : "body" + std::to_string(Index);
-  if (!isValidSymbolName(B.Name)) {
-    error(E) << "body name '" << B.Name
-             << "' must be non-empty printable ASCII without '\"' and '\\'";
-    return;
-  }
-  auto [It, New] = BodyIndex.emplace(B.Name, Index);
-  if (!New) {
-    auto D = error(E);
-    D << "duplicate body name '" << B.Name << "'";
-    D.attachNote(Bodies[It->second].Loc)
-        << (It->second == 0 ? "the world body is named 'world'"
-                            : "first defined here");
-    return;
-  }
-  // Includes splice files in, so the depth of the XML of each file does not
-  // bound the depth of the body tree.
-  if (Depth > MaxMJCFDepth) {
-    error(E) << "bodies nest more than " << unsigned(MaxMJCFDepth)
-             << " levels deep here";
-    return;
+  if (const std::string *N = E.attr("name")) {
+    if (!isValidSymbolName(*N)) {
+      error(E) << "body name '" << *N
+               << "' must be non-empty printable ASCII without '\"' and '\\'";
+      return;
+    }
+    auto It = BodyIndex.find(*N);
+    if (It != BodyIndex.end()) {
+      auto D = error(E);
+      D << "duplicate body name '" << *N << "'";
+      D.attachNote(Bodies[It->second].Loc)
+          << (It->second == 0 ? "the world body is named 'world'"
+                              : "first defined here");
+      return;
+    }
+    B.Name = *N;
   }
   if (const std::string *C = E.attr("childclass")) {
     Cls = findClass(E, *C);
@@ -683,6 +739,8 @@ void MJCFReader::readBody(const XElem &E, int Parent, const DefaultClass *Cls,
       return;
   }
   B.Pose = frame(E, nullptr); // bodies have no defaults
+  if (!B.Name.empty())
+    BodyIndex.emplace(B.Name, Index);
   Bodies.push_back(B);
   for (const XElem *K : E.Kids) {
     const std::string &T = K->Tag;
@@ -695,16 +753,36 @@ void MJCFReader::readBody(const XElem &E, int Parent, const DefaultClass *Cls,
       if (const DefaultClass *KC = classOf(*K, Cls))
         readSite(*K, KC, Bodies[Index]);
     } else if (T == "body") {
-      readBody(*K, int(Index), Cls, Depth + 1);
+      readBody(*K, int(Index), Cls);
     } else if (T == "frame" || T == "replicate" || T == "attach") {
       error(*K) << "<" << T
                 << "> is not MJCF of MuJoCo 2.2.2, which ILK reads; place "
                    "its bodies directly";
+    } else if (T == "composite") {
+      error(*K) << "<composite> makes bodies and joints that ILK does not "
+                   "generate; write them out";
     }
   }
 }
 
+/// \p N, or N_2, N_3, ... whichever \p Taken does not have yet; taken then.
+static std::string uniqueName(std::set<std::string> &Taken,
+                              const std::string &N) {
+  std::string U = N;
+  for (int K = 2; Taken.count(U); ++K)
+    U = N + "_" + std::to_string(K);
+  Taken.insert(U);
+  return U;
+}
+
 std::optional<RobotModel> MJCFReader::build() {
+  std::set<std::string> LinkNames;
+  for (const BodyRec &Bd : Bodies)
+    LinkNames.insert(Bd.Name);
+  // Unnamed bodies: body<id>, MuJoCo's body number, unless a name has it.
+  for (size_t I = 1; I < Bodies.size(); ++I)
+    if (Bodies[I].Name.empty())
+      Bodies[I].Name = uniqueName(LinkNames, "body" + std::to_string(I));
   // The floating base: a top-level body with a free joint, its only joint.
   int Free = -1;
   for (size_t I = 1; I < Bodies.size(); ++I)
@@ -753,18 +831,9 @@ std::optional<RobotModel> MJCFReader::build() {
   RobotModelBuilder B(Diags, RobotModel::Format::MJCF, ModelName,
                       Bodies[Root].Loc);
   B.model().FloatingBase = Free >= 0;
-  std::set<std::string> LinkNames, JointTaken;
-  for (const BodyRec &Bd : Bodies)
-    LinkNames.insert(Bd.Name);
+  std::set<std::string> JointTaken;
   for (const auto &[N, L] : JointNames)
     JointTaken.insert(N);
-  auto Unique = [](std::set<std::string> &Taken, std::string N) {
-    std::string U = N;
-    for (int K = 2; Taken.count(U); ++K)
-      U = N + "_" + std::to_string(K);
-    Taken.insert(U);
-    return U;
-  };
   auto AddLink = [&](const std::string &Name, Location Loc,
                      std::vector<UserFrame> Sites) {
     Link L;
@@ -800,8 +869,8 @@ std::optional<RobotModel> MJCFReader::build() {
       ModelJoint J;
       J.Name = JR.Name;
       if (J.Name.empty())
-        J.Name = Unique(JointTaken,
-                        Bd.Name + "_joint" +
+        J.Name = uniqueName(
+            JointTaken, Bd.Name + "_joint" +
                             (Count > 1 ? std::to_string(K) : std::string()));
       J.Kind = JR.Type == JointType::Hinge ? ModelJointKind::Revolute
                                            : ModelJointKind::Prismatic;
@@ -814,17 +883,17 @@ std::optional<RobotModel> MJCFReader::build() {
       J.Origin = Offset;
       J.Origin.P += Offset.R * Anchor;
       bool Last = ++K == Count;
-      int Child =
-          Last && Anchor.isZero(0)
-              ? Body
-              : AddLink(Unique(LinkNames, Bd.Name + "/" + J.Name), JR.Loc, {});
+      int Child = Last && Anchor.isZero(0)
+                      ? Body
+                      : AddLink(uniqueName(LinkNames, Bd.Name + "/" + J.Name),
+                                JR.Loc, {});
       Connect(J, Child);
       Offset = RigidPose();
       Offset.P = -Anchor;
     }
     if (Prev != Body) {
       ModelJoint J;
-      J.Name = Unique(JointTaken, Bd.Name + "_weld");
+      J.Name = uniqueName(JointTaken, Bd.Name + "_weld");
       J.Kind = ModelJointKind::Fixed;
       J.Loc = Bd.Loc;
       J.Origin = Offset;
@@ -840,7 +909,8 @@ std::optional<RobotModel> MJCFReader::run(uint32_t File, size_t Begin,
                                           size_t End) {
   const std::string &Path = SM.getFileName(File);
   BaseDir = Path == "<stdin>" ? "" : directoryOf(Path);
-  const XElem *Root = load(File, Begin, End, 0);
+  Included.insert(Path); // including the main file is a repetition too
+  const XElem *Root = load(File, Begin, End, 0, 0, true);
   if (!Root)
     return std::nullopt;
   const std::string *Model = Root->attr("model");
@@ -878,7 +948,7 @@ std::optional<RobotModel> MJCFReader::run(uint32_t File, size_t Begin,
     Seen = true;
     for (const XElem *K : W->Kids) {
       if (K->Tag == "body")
-        readBody(*K, 0, Main, 1);
+        readBody(*K, 0, Main);
       else if (K->Tag == "site") {
         if (const DefaultClass *KC = classOf(*K, Main))
           readSite(*K, KC, Bodies[0]);

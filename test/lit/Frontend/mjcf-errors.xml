@@ -72,7 +72,7 @@ RUN: ilk-translate --import-mjcf %s --split-input-file --verify-diagnostics -o %
   <compiler autolimits="true"/>
   <worldbody>
     <body name="a">
-      <!-- expected-error @+1 {{joint 'j' has range 1 -1: the lower limit is above the upper}} -->
+      <!-- expected-error @+1 {{joint 'j' is limited to the range 1 -1; MuJoCo needs the lower limit below the upper}} -->
       <joint name="j" range="1 -1"/>
     </body>
   </worldbody>
@@ -423,5 +423,126 @@ RUN: ilk-translate --import-mjcf %s --split-input-file --verify-diagnostics -o %
   <!-- expected-error @+1 {{robot 'statue' has no moving joints: its poses are constants, there is no solver to generate}} -->
   <worldbody>
     <body name="a"/>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<!-- limited="true" without a range is the range 0 0: empty. -->
+<mujoco>
+  <worldbody>
+    <body name="a">
+      <!-- expected-error @+1 {{joint 'j' is limited to the range 0 0; MuJoCo needs the lower limit below the upper}} -->
+      <joint name="j" limited="true"/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<!-- An explicit limited="auto" is no 'limited': without autolimits a range
+     is an error. -->
+<mujoco>
+  <worldbody>
+    <body name="a">
+      <!-- expected-error @+1 {{joint 'j' has 'range' but not 'limited'}} -->
+      <joint name="j" range="-1 1" limited="auto"/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<!-- One bad joint does not hide the next one's error. -->
+<mujoco>
+  <compiler autolimits="true"/>
+  <worldbody>
+    <body name="a">
+      <!-- expected-error @+1 {{joint 'j' is limited to the range 2 1}} -->
+      <joint name="j" range="2 1"/>
+      <!-- expected-error @+1 {{joint 'k' is limited to the range 3 1}} -->
+      <joint name="k" range="3 1"/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<!-- y nearly along x leaves no axis (MuJoCo: "yaxis too small"). -->
+<mujoco>
+  <worldbody>
+    <!-- expected-error @+1 {{attribute 'xyaxes' of <body> needs two non-zero, non-parallel axes}} -->
+    <body name="a" xyaxes="1 1 0 1 1 0">
+      <joint/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<!-- A failing body is not recorded: the next one is not a duplicate of it
+     (this read out of bounds). -->
+<mujoco>
+  <worldbody>
+    <!-- expected-error @+1 {{unknown default class 'nope'}} -->
+    <body childclass="nope"/>
+    <body><joint/></body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <default>
+    <site type="capsule" fromto="0 0 0 0 0 1"/>
+  </default>
+  <worldbody>
+    <body name="a">
+      <joint/>
+      <!-- expected-error @+1 {{site 's' has 'fromto' (its own or its class's): ILK does not place sites from 'fromto'; give 'pos' and an orientation}} -->
+      <site name="s"/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <body name="a">
+      <joint/>
+      <!-- expected-error @+1 {{<composite> makes bodies and joints that ILK does not generate; write them out}} -->
+      <composite type="rope" count="3 1 1"/>
+    </body>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <!-- expected-error @+1 {{<include> cannot have children}} -->
+    <include file="Inputs/mjcf/include-root.xml"><body/></include>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody>
+    <!-- expected-error @+1 {{cannot include 'Inputs/mjcf': not a regular file}} -->
+    <include file="Inputs/mjcf"/>
+  </worldbody>
+</mujoco>
+
+// -----
+
+<!-- An included file may have any root element (MuJoCo ignores it), and an
+     unnamed body is named body<id> unless a body has that name. -->
+<mujoco>
+  <compiler autolimits="true"/>
+  <worldbody>
+    <body name="body2"><joint/></body>
+    <include file="Inputs/mjcf/include-root.xml"/>
   </worldbody>
 </mujoco>
