@@ -37,7 +37,8 @@ int ilk::compileMain(int Argc, char **Argv) {
   ArgParser P("ilkc", "Compile a robot model and a query into a package (C++ "
                       "on Eigen, or C99)");
   P.addPositional(Pos, "<model> [<query>]",
-                  "A robot model (KinDSL; .urdf; .xml: MJCF or URDF), and a query (.dtdsl or YAML); without a "
+                  "A robot model (KinDSL; .urdf; .xml: MJCF or URDF), and a "
+                  "query (.dtdsl or YAML); without a "
                   "query, the pose of the last link wrt the base",
                   2);
   P.addOption("-o,--output", Out, "<dir>", "The package directory to write");
@@ -111,7 +112,8 @@ int ilk::compileMain(int Argc, char **Argv) {
     return toolError(NsErr);
   if (!parseAPI(Api, EO))
     return toolError("--api must be 'ilk' or 'kingen', not '" + Api + "'");
-  if (EO.Api == CodeGenOptions::API::KinGen && std::string(Tgt->Name) != "eigen")
+  if (EO.Api == CodeGenOptions::API::KinGen &&
+      std::string(Tgt->Name) != "eigen")
     return toolError("--api kingen is the original tool chain's C++ API: it "
                      "goes with --target eigen");
 

@@ -146,7 +146,8 @@ static int emitPackage(const Options &O) {
     return toolError("--api must be 'ilk' or 'kingen', not '" + O.Api + "'");
   // An .ilk module's mc_config members are the constant poses it still has
   // (ilkc --api kingen keeps those of the unoptimized module).
-  if (EO.Api == CodeGenOptions::API::KinGen && std::string(O.Emit->Name) != "eigen")
+  if (EO.Api == CodeGenOptions::API::KinGen &&
+      std::string(O.Emit->Name) != "eigen")
     return toolError("--api kingen is the original tool chain's C++ API: it "
                      "goes with the eigen target");
   EO.Origin = SM.getFileName(*File);

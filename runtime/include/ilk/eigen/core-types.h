@@ -1,4 +1,4 @@
-//===- core-types.h - Forwarding header for kin-gen code -------------*- C++
+//===- core-types.h - Forwarding header for kin-gen code ------ -*- C++ -*-===//
 //-*-===//
 //
 // Part of the ILK runtime: the original tool chain's <ilk/eigen/core-types.h>,

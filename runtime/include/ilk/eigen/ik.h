@@ -1,4 +1,4 @@
-//===- ik.h - Forwarding header for kin-gen code -------------*- C++ -*-===//
+//===- ik.h - Forwarding header for kin-gen code -------------- -*- C++ -*-===//
 //
 // Part of the ILK runtime: the original tool chain's <ilk/eigen/ik.h>,
 // which code written for it includes; it is <ilk/runtime/ik.h> with the

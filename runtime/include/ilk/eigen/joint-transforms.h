@@ -1,5 +1,4 @@
-//===- joint-transforms.h - Forwarding header for kin-gen code -------------*-
-// C++ -*-===//
+//===- joint-transforms.h - Forwarding header for kin-gen code  -*- C++ -*-===//
 //
 // Part of the ILK runtime: the original tool chain's
 // <ilk/eigen/joint-transforms.h>, which code written for it includes; it is
