@@ -265,32 +265,10 @@ void MJCFReader::include(const TiXmlElement *E, const XMLChunk &C,
 
 bool MJCFReader::numbers(const XElem &E, const char *A, const std::string &Text,
                          unsigned N, double *Out) {
-  std::vector<std::string> Parts;
-  std::string Cur;
-  for (char Ch : Text) {
-    if (Ch == ' ' || Ch == '\t' || Ch == '\n' || Ch == '\r') {
-      if (!Cur.empty())
-        Parts.push_back(Cur);
-      Cur.clear();
-    } else {
-      Cur += Ch;
-    }
-  }
-  if (!Cur.empty())
-    Parts.push_back(Cur);
-  if (Parts.size() != N) {
-    error(E) << "attribute '" << A << "' of <" << E.Tag << "> needs " << N
-             << (N == 1 ? " number" : " numbers") << ", found '" << Text << "'";
+  std::string Why;
+  if (!parseXMLNumbers(Text, N, Out, Why)) {
+    error(E) << "attribute '" << A << "' of <" << E.Tag << ">" << Why;
     return false;
-  }
-  for (unsigned I = 0; I < N; ++I) {
-    std::optional<double> V = parseDouble(Parts[I]);
-    if (!V || !std::isfinite(*V)) {
-      error(E) << "attribute '" << A << "' of <" << E.Tag << ">: '" << Parts[I]
-               << "' is not a finite number";
-      return false;
-    }
-    Out[I] = *V;
   }
   return true;
 }

@@ -130,32 +130,10 @@ bool URDFReader::numbers(const TiXmlElement *E, const char *A, unsigned N,
       error(E) << "<" << E->Value() << "> needs attribute '" << A << "'";
     return !Required;
   }
-  std::vector<std::string> Parts;
-  std::string Cur;
-  for (const char *P = Text; *P; ++P) {
-    if (*P == ' ' || *P == '\t' || *P == '\n' || *P == '\r') {
-      if (!Cur.empty())
-        Parts.push_back(Cur);
-      Cur.clear();
-    } else {
-      Cur += *P;
-    }
-  }
-  if (!Cur.empty())
-    Parts.push_back(Cur);
-  if (Parts.size() != N) {
-    error(E) << "attribute '" << A << "' of <" << E->Value() << "> needs " << N
-             << (N == 1 ? " number" : " numbers") << ", found '" << Text << "'";
+  std::string Why;
+  if (!parseXMLNumbers(Text, N, Out, Why)) {
+    error(E) << "attribute '" << A << "' of <" << E->Value() << ">" << Why;
     return false;
-  }
-  for (unsigned I = 0; I < N; ++I) {
-    std::optional<double> V = parseDouble(Parts[I]);
-    if (!V || !std::isfinite(*V)) {
-      error(E) << "attribute '" << A << "' of <" << E->Value() << ">: '"
-               << Parts[I] << "' is not a finite number";
-      return false;
-    }
-    Out[I] = *V;
   }
   return true;
 }

@@ -2,7 +2,10 @@
 #include "XMLFile.h"
 #include "ilk/Support/Format.h"
 
+#include <cmath>
 #include <cstring>
+#include <optional>
+#include <vector>
 
 using namespace ilk;
 
@@ -123,4 +126,35 @@ std::string ilk::getXMLRootName(const std::string &T) {
     if (P == std::string::npos)
       return "";
   }
+}
+
+bool ilk::parseXMLNumbers(const std::string &Text, unsigned N, double *Out,
+                          std::string &Why) {
+  std::vector<std::string> Parts;
+  std::string Cur;
+  for (char C : Text) {
+    if (C == ' ' || C == '\t' || C == '\n' || C == '\r') {
+      if (!Cur.empty())
+        Parts.push_back(Cur);
+      Cur.clear();
+    } else {
+      Cur += C;
+    }
+  }
+  if (!Cur.empty())
+    Parts.push_back(Cur);
+  if (Parts.size() != N) {
+    Why = " needs " + std::to_string(N) + (N == 1 ? " number" : " numbers") +
+          ", found '" + Text + "'";
+    return false;
+  }
+  for (unsigned I = 0; I < N; ++I) {
+    std::optional<double> V = parseDouble(Parts[I]);
+    if (!V || !std::isfinite(*V)) {
+      Why = ": '" + Parts[I] + "' is not a finite number";
+      return false;
+    }
+    Out[I] = *V;
+  }
+  return true;
 }

@@ -40,6 +40,13 @@ bool parseXMLChecked(SourceMgr &SM, DiagEngine &Diags, uint32_t File,
                      const char *DepthHint, TiXmlDocument &Doc,
                      XMLChunk &Chunk);
 
+/// Reads exactly \p N finite numbers separated by XML blanks from \p Text.
+/// On failure returns false and sets \p Why to the end of a message that
+/// begins "attribute 'a' of <e>": " needs 3 numbers, found '...'" or
+/// ": 'x' is not a finite number".
+bool parseXMLNumbers(const std::string &Text, unsigned N, double *Out,
+                     std::string &Why);
+
 /// The name of the first element of XML text \p T (after declarations,
 /// comments and processing instructions), or empty.
 std::string getXMLRootName(const std::string &T);
