@@ -13,6 +13,7 @@
 #include "ilk/IR/IK.h"
 #include "ilk/Support/CommandLine.h"
 #include "ilk/Support/Escape.h"
+#include "ilk/Support/Format.h"
 
 #include <cctype>
 #include <cmath>
@@ -198,7 +199,7 @@ std::string C99PackageWriter::source() {
 std::vector<std::string> C99PackageWriter::sources() const {
   std::vector<std::string> S = {E.Robot + ".c"};
   for (const auto &[Name, Text] : getC99RuntimeFiles(E.anyIK()))
-    if (Name.size() > 2 && Name.compare(Name.size() - 2, 2, ".c") == 0)
+    if (Name.size() > 2 && endsWith(Name, ".c"))
       S.push_back(Name);
   return S;
 }
@@ -206,7 +207,7 @@ std::vector<std::string> C99PackageWriter::sources() const {
 std::vector<std::string> C99PackageWriter::runtimeHeaders() const {
   std::vector<std::string> S;
   for (const auto &[Name, Text] : getC99RuntimeFiles(E.anyIK()))
-    if (Name.size() > 2 && Name.compare(Name.size() - 2, 2, ".h") == 0)
+    if (Name.size() > 2 && endsWith(Name, ".h"))
       S.push_back(Name);
   return S;
 }

@@ -6,6 +6,7 @@
 #include "ilk/Parse/Lowering.h"
 #include "ilk/Parse/MJCF.h"
 #include "ilk/Parse/URDF.h"
+#include "ilk/Support/Format.h"
 
 using namespace ilk;
 
@@ -22,13 +23,9 @@ std::optional<RobotModel> ilk::loadRobotModel(const ImportOptions &Opts,
   Format F = Opts.ModelFormat;
   if (F == Format::Auto) {
     const std::string &P = Opts.ModelPath;
-    auto Ends = [&](const char *X) {
-      size_t N = std::char_traits<char>::length(X);
-      return P.size() >= N && P.compare(P.size() - N, N, X) == 0;
-    };
-    F = Ends(".urdf") ? Format::URDF : Format::KinDSL;
+    F = endsWith(P, ".urdf") ? Format::URDF : Format::KinDSL;
     // MuJoCo and ROS both write .xml files: the root element tells.
-    if (Ends(".xml"))
+    if (endsWith(P, ".xml"))
       F = getXMLRootName(*SM.getText(*File)) == "robot" ? Format::URDF
                                                         : Format::MJCF;
   }

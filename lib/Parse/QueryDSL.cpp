@@ -226,10 +226,7 @@ const char *ilk::getOutputKindName(SolverOutput::Kind K) {
 std::optional<Query> ilk::parseQuery(SourceMgr &SM, DiagEngine &Diags,
                                      uint32_t File, size_t Begin, size_t End) {
   const std::string &Name = SM.getFileName(File);
-  auto EndsWith = [&](const char *S) {
-    size_t L = std::char_traits<char>::length(S);
-    return Name.size() >= L && Name.compare(Name.size() - L, L, S) == 0;
-  };
+  auto EndsWith = [&](const char *S) { return endsWith(Name, S); };
   if (EndsWith(".yaml") || EndsWith(".yml"))
     return parseQueryYAML(SM, Diags, File, Begin, End);
   if (EndsWith(".dtdsl") || EndsWith(".query"))

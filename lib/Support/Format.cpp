@@ -185,3 +185,8 @@ unsigned ilk::validUtf8Length(const std::string &S, size_t P, size_t End) {
     return 0;
   return Len;
 }
+
+bool ilk::endsWith(std::string_view S, std::string_view Suffix) {
+  return S.size() >= Suffix.size() &&
+         S.compare(S.size() - Suffix.size(), Suffix.size(), Suffix) == 0;
+}

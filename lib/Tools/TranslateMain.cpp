@@ -25,6 +25,7 @@
 #include "ilk/Parse/MJCF.h"
 #include "ilk/Parse/URDF.h"
 #include "ilk/Support/CommandLine.h"
+#include "ilk/Support/Format.h"
 #include "ilk/Support/OutputFile.h"
 #include "ilk/Support/PackageDirectory.h"
 #include "ilk/Support/ToolMain.h"
@@ -47,11 +48,6 @@ struct Options {
        VerifyDiags = false;
 };
 } // namespace
-
-static bool endsWith(const std::string &S, const std::string &Suffix) {
-  return S.size() >= Suffix.size() &&
-         S.compare(S.size() - Suffix.size(), Suffix.size(), Suffix) == 0;
-}
 
 /// --emit-urdf, --emit-kindsl, --emit-dot: a robot model (KinDSL, or URDF
 /// by extension) to text; --emit-dot of an .ilk module draws a function.

@@ -46,6 +46,9 @@ constexpr size_t MaxSuggestedNameLength = 256;
 std::string closestMatch(std::string_view Name,
                          const std::vector<std::string> &Candidates);
 
+/// Whether \p S ends with \p Suffix (file extensions).
+bool endsWith(std::string_view S, std::string_view Suffix);
+
 /// Splits on \p Sep, keeping empty fields.
 std::vector<std::string> splitString(std::string_view S, char Sep);
 
