@@ -2,16 +2,21 @@
 //
 // What every fuzz target starts with: the input as a named buffer of a
 // source manager, and a diagnostics engine whose output goes nowhere (the
-// harnesses judge results, not messages).
+// harnesses judge results, not messages); and what the model importers'
+// targets end with: a model that imports lowers to ILK that verifies.
 //
 //===----------------------------------------------------------------------===//
 #ifndef ILK_FUZZ_FUZZINPUT_H
 #define ILK_FUZZ_FUZZINPUT_H
 
+#include "ilk/IR/Verifier.h"
+#include "ilk/Parse/Lowering.h"
 #include "ilk/Support/Diagnostics.h"
 #include "ilk/Support/SourceMgr.h"
 
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 
@@ -28,6 +33,18 @@ struct FuzzInput {
   std::ostringstream Sink; ///< the diagnostics, for abort messages
   uint32_t File = 0;
 };
+
+/// Lowers \p Model with the default query; aborts when the result does not
+/// verify (the front end let through a model lowering cannot handle).
+inline void checkDefaultLowering(const RobotModel &Model, FuzzInput &In) {
+  SymbolTable Syms;
+  auto M = lowerToILK(Model, getDefaultQuery(Model), Syms, In.Diags);
+  if (M && failed(verifyModule(*M, In.Diags))) {
+    std::fprintf(stderr, "lowered ILK does not verify:\n%s\n",
+                 In.Sink.str().c_str());
+    std::abort();
+  }
+}
 
 } // namespace ilk
 

@@ -6,13 +6,7 @@
 //
 //===----------------------------------------------------------------------===//
 #include "FuzzInput.h"
-#include "ilk/IR/Verifier.h"
 #include "ilk/Parse/Frontend.h"
-#include "ilk/Parse/Lowering.h"
-
-#include <cstdio>
-#include <cstdlib>
-#include <sstream>
 
 using namespace ilk;
 
@@ -20,19 +14,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *Data, size_t Size) {
   if (Size > 20000)
     return 0;
   FuzzInput In("fuzz.kindsl", Data, Size);
-  SourceMgr &SM = In.SM;
-  DiagEngine &Diags = In.Diags;
-  std::ostringstream &Sink = In.Sink;
-  const uint32_t F = In.File;
-  auto Model = parseKinDSL(SM, Diags, F, ParamSet());
-  if (!Model)
-    return 0;
-  SymbolTable Syms;
-  auto M = lowerToILK(*Model, getDefaultQuery(*Model), Syms, Diags);
-  if (M && failed(verifyModule(*M, Diags))) {
-    std::fprintf(stderr, "lowered ILK does not verify:\n%s\n",
-                 Sink.str().c_str());
-    std::abort();
-  }
+  auto Model = parseKinDSL(In.SM, In.Diags, In.File, ParamSet());
+  if (Model)
+    checkDefaultLowering(*Model, In);
   return 0;
 }
