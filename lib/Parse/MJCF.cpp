@@ -90,6 +90,16 @@ private:
     Ok = false;
     return Diags.error(E.Loc);
   }
+  /// Reports, at \p L, a name that cannot be a frame or joint symbol.
+  bool checkName(Location L, const char *What, const std::string &N) {
+    if (isValidSymbolName(N))
+      return true;
+    Ok = false;
+    Diags.error(L) << What << " name '" << N
+                   << "' must be non-empty printable ASCII without '\"' and "
+                      "'\\'";
+    return false;
+  }
   /// Reads a file (the main one, or an included one, whose root element
   /// MuJoCo ignores) into the element tree; \p Depth is the nesting of the
   /// <include> that reads it.
@@ -597,11 +607,8 @@ void MJCFReader::readJoint(const XElem &E, const DefaultClass *Cls,
       D.attachNote(It->second) << "first defined here";
       return;
     }
-    if (!isValidSymbolName(J.Name)) {
-      error(E) << "joint name '" << J.Name
-               << "' must be printable ASCII without '\"' and '\\'";
+    if (!checkName(E.Loc, "joint", J.Name))
       return;
-    }
   }
   if (J.Type != JointType::Free) {
     double V[3] = {0, 0, 0};
@@ -671,11 +678,8 @@ void MJCFReader::readSite(const XElem &E, const DefaultClass *Cls, BodyRec &B) {
   const std::string *N = E.attr("name");
   if (!N)
     return; // an unnamed site cannot be queried
-  if (!isValidSymbolName(*N)) {
-    error(E) << "site name '" << *N
-             << "' must be non-empty printable ASCII without '\"' and '\\'";
+  if (!checkName(E.Loc, "site", *N))
     return;
-  }
   auto [It, New] = SiteNames.emplace(*N, E.Loc);
   if (!New) {
     auto D = error(E);
@@ -695,11 +699,8 @@ void MJCFReader::readBody(const XElem &E, int Parent, const DefaultClass *Cls) {
   B.Parent = Parent;
   B.Loc = E.Loc;
   if (const std::string *N = E.attr("name")) {
-    if (!isValidSymbolName(*N)) {
-      error(E) << "body name '" << *N
-               << "' must be non-empty printable ASCII without '\"' and '\\'";
+    if (!checkName(E.Loc, "body", *N))
       return;
-    }
     auto It = BodyIndex.find(*N);
     if (It != BodyIndex.end()) {
       auto D = error(E);
@@ -893,12 +894,8 @@ std::optional<RobotModel> MJCFReader::run(uint32_t File, size_t Begin,
     return std::nullopt;
   const std::string *Model = Root->attr("model");
   ModelName = Model ? *Model : stemOf(Path == "<stdin>" ? "mujoco" : Path);
-  if (!isValidSymbolName(ModelName)) {
-    Diags.error(Root->Loc) << "model name '" << ModelName
-                           << "' must be non-empty printable ASCII without "
-                              "'\"' and '\\'";
+  if (!checkName(Root->Loc, "model", ModelName))
     return std::nullopt;
-  }
   // MuJoCo reads the compiler options and the defaults before the bodies,
   // wherever they are in the file.
   for (const XElem *K : Root->Kids)

@@ -546,3 +546,19 @@ RUN: ilk-translate --import-mjcf %s --split-input-file --verify-diagnostics -o %
     <include file="Inputs/mjcf/include-root.xml"/>
   </worldbody>
 </mujoco>
+
+// -----
+
+<!-- Names must be writable as ILK symbols. -->
+<mujoco>
+  <worldbody>
+    <!-- expected-error @+1 {{body name '' must be non-empty printable ASCII without '"' and '\'}} -->
+    <body name=""/>
+    <body name="b">
+      <!-- expected-error @+1 {{joint name 'a\b' must be non-empty printable ASCII without '"' and '\'}} -->
+      <joint name="a\b"/>
+      <!-- expected-error @+1 {{site name 's"' must be non-empty printable ASCII without '"' and '\'}} -->
+      <site name="s&quot;"/>
+    </body>
+  </worldbody>
+</mujoco>
