@@ -44,6 +44,13 @@ std::optional<RobotModel> readText(Ctx &C, const std::string &Name,
   return parseKinDSL(C.SM, C.Diags, F, ParamSet());
 }
 
+/// The model at \p Path, read as ilkc reads it (format by extension).
+std::optional<RobotModel> loadModel(Ctx &C, const std::string &Path) {
+  ImportOptions Opts;
+  Opts.ModelPath = Path;
+  return loadRobotModel(Opts, C.SM, C.Diags);
+}
+
 /// The frames to compare: every link, and every user frame.
 std::vector<std::string> linkNames(const RobotModel &M) {
   std::vector<std::string> Out;
@@ -151,9 +158,7 @@ std::vector<Eigen::VectorXd> configs(const RobotModel &M) {
 void urdfRoundTrips(const std::string &Path) {
   SCOPED_TRACE(Path);
   Ctx C;
-  ImportOptions Opts;
-  Opts.ModelPath = Path;
-  auto A = loadRobotModel(Opts, C.SM, C.Diags);
+  auto A = loadModel(C, Path);
   ASSERT_TRUE(A) << C.Errs.str();
   auto Qs = configs(*A);
   std::vector<std::string> Frames = linkNames(*A);
@@ -190,9 +195,7 @@ void urdfRoundTrips(const std::string &Path) {
 void kindslRoundTrip(const std::string &Path) {
   SCOPED_TRACE(Path);
   Ctx C;
-  ImportOptions Opts;
-  Opts.ModelPath = Path;
-  auto A = loadRobotModel(Opts, C.SM, C.Diags);
+  auto A = loadModel(C, Path);
   ASSERT_TRUE(A) << C.Errs.str();
   auto Qs = configs(*A);
   std::vector<std::string> Frames;
@@ -248,9 +251,7 @@ TEST(ModelExport, SharedURDFsRoundTrip) {
 
 TEST(ModelExport, WritersAreDeterministic) {
   Ctx C;
-  ImportOptions Opts;
-  Opts.ModelPath = source("examples/urdf/gripper-arm.urdf");
-  auto A = loadRobotModel(Opts, C.SM, C.Diags);
+  auto A = loadModel(C, source("examples/urdf/gripper-arm.urdf"));
   ASSERT_TRUE(A);
   EXPECT_EQ(writeURDF(*A), writeURDF(*A));
   EXPECT_EQ(writeKinDSL(*A, C.Diags), writeKinDSL(*A, C.Diags));
@@ -290,9 +291,7 @@ TEST(ModelExport, ExportedURDFMovesInUrdfdomAndKdl) {
         "examples/branched/branched.kindsl"}) {
     SCOPED_TRACE(Path);
     Ctx C;
-    ImportOptions Opts;
-    Opts.ModelPath = source(Path);
-    auto A = loadRobotModel(Opts, C.SM, C.Diags);
+    auto A = loadModel(C, source(Path));
     ASSERT_TRUE(A) << C.Errs.str();
     std::string Text = writeURDF(*A);
     urdf::ModelInterfaceSharedPtr U = urdf::parseURDF(Text);
@@ -355,9 +354,7 @@ TEST(ModelExport, KinDSLWithLimitsFileLosesNoLimits) {
   for (const std::string &Path : Paths) {
     SCOPED_TRACE(Path);
     Ctx C;
-    ImportOptions Opts;
-    Opts.ModelPath = Path;
-    auto A = loadRobotModel(Opts, C.SM, C.Diags);
+    auto A = loadModel(C, Path);
     ASSERT_TRUE(A) << C.Errs.str();
     std::string Limits;
     std::string Text = writeKinDSL(*A, C.Diags, &Limits);
@@ -387,9 +384,7 @@ TEST(ModelExport, KinDSLWithLimitsFileLosesNoLimits) {
     EXPECT_GT(Limited, 0u);
   }
   Ctx C;
-  ImportOptions Opts;
-  Opts.ModelPath = source("test/lit/Frontend/Inputs/mjcf/floating.xml");
-  auto F = loadRobotModel(Opts, C.SM, C.Diags);
+  auto F = loadModel(C, source("test/lit/Frontend/Inputs/mjcf/floating.xml"));
   ASSERT_TRUE(F && F->FloatingBase) << C.Errs.str();
   auto K = readText(C, "floating.kindsl", writeKinDSL(*F, C.Diags));
   ASSERT_TRUE(K) << C.Errs.str();
