@@ -149,7 +149,6 @@ private:
   bool AutoLimits = false; ///< MuJoCo 2.2.2's default
   std::map<std::string, DefaultClass> Classes;
   std::map<std::string, std::string> Aliases; ///< top-level class -> main
-  std::vector<std::string> ClassNames;
 
   std::vector<BodyRec> Bodies; ///< Bodies[0] is the world
   std::unordered_map<std::string, size_t> BodyIndex;
@@ -325,7 +324,12 @@ const DefaultClass *MJCFReader::findClass(const XElem &E,
     return &It->second;
   auto D = error(E);
   D << "unknown default class '" << Name << "'";
-  std::string Near = closestMatch(Name, ClassNames);
+  std::vector<std::string> Known;
+  for (const auto &[N, C] : Classes)
+    Known.push_back(N);
+  for (const auto &[N, To] : Aliases)
+    Known.push_back(N);
+  std::string Near = closestMatch(Name, Known);
   if (!Near.empty())
     D << "; did you mean '" << Near << "'?";
   return nullptr;
@@ -531,7 +535,6 @@ void MJCFReader::readDefault(const XElem &E, const std::string &Parent) {
   } else if (C && *C != "main" && !Aliases.count(*C)) {
     // MuJoCo renames the top-level class: X is another name of main.
     Aliases[*C] = "main";
-    ClassNames.push_back(*C);
   }
   DefaultClass Cls;
   if (!Parent.empty())
@@ -556,8 +559,6 @@ void MJCFReader::readDefault(const XElem &E, const std::string &Parent) {
       for (const auto &[A, V] : K->Attrs)
         if (Read.count(A))
           Cls.ByTag[K->Tag][A] = V;
-  if (!Classes.count(Name))
-    ClassNames.push_back(Name);
   Classes[Name] = std::move(Cls);
   // Children inherit everything of this class, whatever the order.
   for (const XElem *K : E.Kids)
@@ -902,7 +903,6 @@ std::optional<RobotModel> MJCFReader::run(uint32_t File, size_t Begin,
     if (K->Tag == "compiler")
       readCompiler(*K);
   Classes["main"].Loc = Root->Loc;
-  ClassNames.push_back("main");
   for (const XElem *K : Root->Kids)
     if (K->Tag == "default")
       readDefault(*K, "");
