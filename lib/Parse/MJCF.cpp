@@ -100,6 +100,20 @@ private:
                       "'\\'";
     return false;
   }
+  /// checkName, and that no other element of the kind has the name (MuJoCo
+  /// keeps one name space per kind); then \p Taken has it.
+  bool claimName(std::unordered_map<std::string, Location> &Taken,
+                 const XElem &E, const char *What, const std::string &N) {
+    if (!checkName(E.Loc, What, N))
+      return false;
+    auto [It, New] = Taken.emplace(N, E.Loc);
+    if (!New) {
+      auto D = error(E);
+      D << "duplicate " << What << " name '" << N << "'";
+      D.attachNote(It->second) << "first defined here";
+    }
+    return New;
+  }
   /// Reads a file (the main one, or an included one, whose root element
   /// MuJoCo ignores) into the element tree; \p Depth is the nesting of the
   /// <include> that reads it.
@@ -600,17 +614,8 @@ void MJCFReader::readJoint(const XElem &E, const DefaultClass *Cls,
                 "three hinges with orthogonal axes)";
     return;
   }
-  if (!J.Name.empty()) {
-    auto [It, New] = JointNames.emplace(J.Name, E.Loc);
-    if (!New) {
-      auto D = error(E);
-      D << "duplicate joint name '" << J.Name << "'";
-      D.attachNote(It->second) << "first defined here";
-      return;
-    }
-    if (!checkName(E.Loc, "joint", J.Name))
-      return;
-  }
+  if (!J.Name.empty() && !claimName(JointNames, E, "joint", J.Name))
+    return;
   if (J.Type != JointType::Free) {
     double V[3] = {0, 0, 0};
     if (getNumbers(E, Cls, "pos", 3, V))
@@ -679,15 +684,8 @@ void MJCFReader::readSite(const XElem &E, const DefaultClass *Cls, BodyRec &B) {
   const std::string *N = E.attr("name");
   if (!N)
     return; // an unnamed site cannot be queried
-  if (!checkName(E.Loc, "site", *N))
+  if (!claimName(SiteNames, E, "site", *N))
     return;
-  auto [It, New] = SiteNames.emplace(*N, E.Loc);
-  if (!New) {
-    auto D = error(E);
-    D << "duplicate site name '" << *N << "'";
-    D.attachNote(It->second) << "first defined here";
-    return;
-  }
   F.Name = *N;
   B.Sites.push_back(F);
 }
