@@ -79,6 +79,8 @@ ModulePlan::ModulePlan(const Module &M) : M(M), G(M), Dofs(M.getNumDofs()) {
     return M.Joints[J].Scale == 1.0 && M.Joints[J].Offset == 0.0;
   };
   for (size_t J = 0; J < M.Joints.size(); ++J) {
+    if (M.Joints[J].isFree())
+      continue;
     int &C = CoordJoint[M.Joints[J].Coord];
     if (C < 0 || (Plain(int(J)) && !Plain(C)))
       C = int(J);

@@ -104,10 +104,18 @@ std::vector<uint32_t> FrameGraph::getPathCoords(const Module &Mod, int Target,
                                                 int Ref) const {
   std::vector<uint32_t> C;
   for (const Step &S : getJointSteps(Target, Ref))
-    C.push_back(Mod.Joints[S.Joint].Coord);
+    if (!Mod.Joints[S.Joint].isFree())
+      C.push_back(Mod.Joints[S.Joint].Coord);
   std::sort(C.begin(), C.end());
   C.erase(std::unique(C.begin(), C.end()), C.end());
   return C;
+}
+
+bool FrameGraph::crossesFreeJoint(int Target, int Ref) const {
+  for (const Step &S : getJointSteps(Target, Ref))
+    if (M.Joints[S.Joint].isFree())
+      return true;
+  return false;
 }
 
 bool FrameGraph::isForwardJointOp(const Op &O) const {

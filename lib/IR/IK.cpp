@@ -32,8 +32,8 @@ void ilk::getCoordLimits(const Module &M, const std::vector<uint32_t> &Coords,
   Hi.assign(Coords.size(), std::numeric_limits<double>::infinity());
   for (size_t C = 0; C < Coords.size(); ++C)
     for (const Joint &J : M.Joints)
-      if (J.Coord == Coords[C] && J.Scale == 1.0 && J.Offset == 0.0 &&
-          J.HasLimits)
+      if (!J.isFree() && J.Coord == Coords[C] && J.Scale == 1.0 &&
+          J.Offset == 0.0 && J.HasLimits)
         Lo[C] = J.Lower, Hi[C] = J.Upper;
 }
 

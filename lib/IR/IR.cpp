@@ -86,7 +86,8 @@ void Module::ensureIndex() const {
     NumDofs = 0;
     for (size_t I = 0; I < Joints.size(); ++I) {
       JointIndex.emplace(Joints[I].Name, int(I));
-      NumDofs = std::max(NumDofs, Joints[I].Coord + 1);
+      if (!Joints[I].isFree())
+        NumDofs = std::max(NumDofs, Joints[I].Coord + 1);
     }
     IndexedJoints = Joints.size();
   }

@@ -302,12 +302,21 @@ LogicalResult Parser::parseJoint(Module &M) {
   consume(); // 'joint'
   if (failed(parseSymbol(J.Name, "a joint name '@name'")))
     return failure();
+  if (isKeyword("free")) {
+    // A floating base: no coordinate, axis, scale or limits.
+    consume();
+    J.Kind = JointKind::Free;
+    if (failed(parseOptionalLoc(J.Loc)))
+      return failure();
+    M.Joints.push_back(J);
+    return success();
+  }
   if (isKeyword("revolute"))
     J.Kind = JointKind::Revolute;
   else if (isKeyword("prismatic"))
     J.Kind = JointKind::Prismatic;
   else
-    return expected("'revolute' or 'prismatic'");
+    return expected("'revolute', 'prismatic' or 'free'");
   consume();
   int64_t Coord;
   if (failed(expectKeyword("coord")) || failed(parseInteger(Coord)))

@@ -55,6 +55,12 @@ void Printer::print() {
   printLoc(M.Loc);
   OS << " {\n";
   for (const Joint &J : M.Joints) {
+    if (J.isFree()) {
+      OS << "  joint " << sym(J.Name) << " free";
+      printLoc(J.Loc);
+      OS << '\n';
+      continue;
+    }
     OS << "  joint " << sym(J.Name) << ' '
        << (J.Kind == JointKind::Revolute ? "revolute" : "prismatic")
        << " coord " << J.Coord;

@@ -110,6 +110,7 @@ bool Verifier::verifyFacts() {
   };
   std::unordered_map<Symbol, size_t> Seen;
   std::vector<bool> Duplicate(M.Joints.size(), false);
+  int Free = -1;
   for (size_t I = 0; I < M.Joints.size(); ++I) {
     const Joint &J = M.Joints[I];
     auto [It, New] = Seen.emplace(J.Name, I);
@@ -118,6 +119,16 @@ bool Verifier::verifyFacts() {
       auto E = Err(J.Loc);
       E << "redefinition of joint " << str(J.Name);
       E.attachNote(M.Joints[It->second].Loc) << "previous definition is here";
+    }
+    if (J.isFree()) {
+      if (Free >= 0) {
+        auto E = Err(J.Loc);
+        E << "joint " << str(J.Name) << " is a second free joint; a module "
+          << "has at most one floating base";
+        E.attachNote(M.Joints[size_t(Free)].Loc) << "the first free joint";
+      }
+      Free = int(I);
+      continue;
     }
     double N = std::sqrt(J.Axis[0] * J.Axis[0] + J.Axis[1] * J.Axis[1] +
                          J.Axis[2] * J.Axis[2]);
@@ -135,7 +146,8 @@ bool Verifier::verifyFacts() {
   uint32_t Dofs = M.getNumDofs();
   std::vector<bool> Driven(Dofs, false);
   for (const Joint &J : M.Joints)
-    Driven[J.Coord] = true;
+    if (!J.isFree())
+      Driven[J.Coord] = true;
   for (uint32_t C = 0; C < Dofs; ++C)
     if (!Driven[C]) {
       Err(M.Loc) << "joint coordinate " << C
@@ -172,6 +184,12 @@ bool Verifier::verifyFacts() {
       if (++Moves[F.Joint] == 2)
         Err(F.Loc) << "joint " << str(M.Joints[F.Joint].Name)
                    << " moves more than one frame";
+      // The floating base moves the robot relative to a root (the world).
+      if (M.Joints[F.Joint].isFree() && M.Frames[F.Parent].Parent >= 0)
+        Err(F.Loc) << "free joint " << str(M.Joints[F.Joint].Name)
+                   << " must move frame " << str(F.Name)
+                   << " relative to a root frame (the world), not "
+                   << str(M.Frames[F.Parent].Name);
     }
   }
   for (size_t J = 0; J < M.Joints.size(); ++J)
@@ -352,6 +370,12 @@ void Verifier::verifyOp(const Op &O) {
       C.err() << "names unknown joint " << str(O.Sym);
       return false;
     }
+    if (M.Joints[J].isFree()) {
+      C.err() << "free joint " << str(O.Sym) << " has no joint coordinate: "
+              << "the floating base's pose, twist and acceleration are "
+                 "function arguments";
+      return false;
+    }
     Jf = G->getJointFrame(J);
     Succ = G->getSuccessorFrame(J);
     return Jf >= 0 && Succ >= 0;
@@ -463,22 +487,25 @@ void Verifier::verifyOp(const Op &O) {
       }
     std::vector<uint32_t> Coords =
         G->getPathCoords(M, frame(T.Target), frame(T.Ref));
-    if (Coords.size() != T.N) {
+    // A floating base on the path contributes its six columns first.
+    unsigned Base = G->crossesFreeJoint(frame(T.Target), frame(T.Ref)) ? 6 : 0;
+    if (Base + Coords.size() != T.N) {
       C.err() << "the motion of " << str(T.Target) << " wrt " << str(T.Ref)
-              << " depends on " << Coords.size() << " joint coordinates, so "
-              << "its Jacobian has " << Coords.size() << " columns, not "
+              << " depends on " << Coords.size() << " joint coordinates"
+              << (Base ? " and the floating base's 6" : "") << ", so its "
+              << "Jacobian has " << Base + Coords.size() << " columns, not "
               << T.N;
       return;
     }
-    for (unsigned I = 0; I < O.Operands.size(); ++I) {
+    for (unsigned I = Base; I < O.Operands.size(); ++I) {
       const Op *D = O.Operands[I]->Def;
       if (!D || D->Kind != OpKind::JacCol)
         continue;
       int J = M.findJoint(D->Sym);
-      if (J >= 0 && M.Joints[J].Coord != Coords[I]) {
-        C.err() << "column #" << I << " is for joint coordinate " << Coords[I]
-                << ", but joint " << str(D->Sym) << " drives coordinate "
-                << M.Joints[J].Coord;
+      if (J >= 0 && M.Joints[J].Coord != Coords[I - Base]) {
+        C.err() << "column #" << I << " is for joint coordinate "
+                << Coords[I - Base] << ", but joint " << str(D->Sym)
+                << " drives coordinate " << M.Joints[J].Coord;
         return;
       }
     }

@@ -10,6 +10,11 @@
 
 using namespace ilk;
 
+const char *const ilk::FloatingBaseOptionHelp =
+    "Add a free joint between a 'world' frame and the model's base, as URDF "
+    "loaders do for legged robots: frames wrt 'world' take the base pose "
+    "(docs/Frontend.md, \"Floating bases\")";
+
 std::optional<RobotModel> ilk::loadRobotModel(const ImportOptions &Opts,
                                               SourceMgr &SM,
                                               DiagEngine &Diags) {
@@ -42,6 +47,8 @@ std::optional<RobotModel> ilk::loadRobotModel(const ImportOptions &Opts,
   } else {
     Model = parseKinDSL(SM, Diags, *File, Opts.Params);
   }
+  if (Model && Opts.FloatingBase)
+    Model->setFloatingBase();
   if (Model && !Opts.JointLimitsPath.empty() &&
       !applyJointLimits(Opts.JointLimitsPath, *Model, SM, Diags))
     return std::nullopt;

@@ -154,6 +154,7 @@ struct RawLink {
   std::string Name;
   Location Loc;
   bool IsBase = false, Floating = false;
+  Location FloatingLoc;
   bool HasId = false;
   int64_t Id = 0;
   Location IdLoc;
@@ -590,6 +591,7 @@ bool KinDSLParser::parseRobot() {
         return false;
       if (L.IsBase && cur().isIdent("floating")) {
         L.Floating = true;
+        L.FloatingLoc = loc();
         Lex.consume();
       }
       if (!parseLinkBody(L))
@@ -844,6 +846,7 @@ bool KinDSLParser::build(RobotModel &Out) {
     B.addLink(L);
   }
   M.FloatingBase = Links[Base].Floating;
+  M.FloatingLoc = Links[Base].FloatingLoc;
 
   // Joints and the tree they make.
   for (const RawJoint &RJ : Joints) {

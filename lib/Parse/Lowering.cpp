@@ -2,6 +2,7 @@
 #include "ilk/Parse/Lowering.h"
 #include "ilk/IR/Builder.h"
 #include "ilk/IR/FrameGraph.h"
+#include "ilk/Support/ErrorHandling.h"
 #include "ilk/Support/Format.h"
 
 #include <algorithm>
@@ -67,6 +68,7 @@ private:
   std::vector<FrameFact> Facts;
   std::vector<int> ModelToILK; ///< model frame -> ILK frame
   std::vector<int> ModelJointToILK;
+  int World = -1, FreeJoint = -1; ///< ILK frame and joint of a floating base
   std::unique_ptr<FrameGraph> G;
   bool Ok = true;
 };
@@ -79,7 +81,12 @@ public:
       : M(M), G(G), Facts(Facts), F(F) {}
 
   Value *Q = nullptr, *Qd = nullptr, *Qdd = nullptr;
-  Location Loc; ///< where ops built now come from
+  Location Loc;              ///< where ops built now come from
+  int World = -1, Base = -1; ///< ILK frames of a floating base
+
+  /// Puts the floating base's arguments, added when first used, after the
+  /// joint states in a fixed order.
+  void orderArgs();
 
   Value *pose(int A, int B);
   Value *jacobian(int A, int B, int C);
@@ -95,6 +102,9 @@ private:
     return F.append(std::move(O))->getResult();
   }
   Value *constPose(int A, int B, const RigidPose &P, Location L);
+  /// The floating base's pose, twist and acceleration arguments (body twist
+  /// and acceleration: at the base, in base coordinates).
+  Value *baseArg(TypeKind K);
   Value *prim(int From, int To);
   Type poseType(int A, int B) const { return Type::pose(sym(A), sym(B)); }
   Type motionType(TypeKind K, int A, int B, int P, int C) const {
@@ -107,6 +117,7 @@ private:
   Function &F;
   std::map<std::pair<int, int>, Value *> Poses;
   std::map<std::tuple<int, int, bool>, std::pair<Value *, Value *>> Bodies;
+  Value *BaseArgs[3] = {nullptr, nullptr, nullptr}; ///< pose, twist, accel
 };
 
 } // namespace
@@ -122,6 +133,38 @@ Value *FunctionBuilder::constPose(int A, int B, const RigidPose &P,
   return emit(makeConst(poseType(A, B), N, L), name(A) + "__" + name(B));
 }
 
+Value *FunctionBuilder::baseArg(TypeKind K) {
+  static const char *const Names[] = {"base_pose", "base_twist", "base_accel"};
+  int I = K == TypeKind::Pose ? 0 : K == TypeKind::Twist ? 1 : 2;
+  if (!BaseArgs[I]) {
+    Type T = K == TypeKind::Pose ? poseType(Base, World)
+                                 : motionType(K, Base, World, Base, Base);
+    BaseArgs[I] = F.addArg(M.getSymbols().intern(Names[I]), T);
+  }
+  return BaseArgs[I];
+}
+
+void FunctionBuilder::orderArgs() {
+  std::vector<std::unique_ptr<Value>> Joints, Bases;
+  for (auto &A : F.Args)
+    (A.get() == BaseArgs[0] || A.get() == BaseArgs[1] || A.get() == BaseArgs[2]
+         ? Bases
+         : Joints)
+        .push_back(std::move(A));
+  std::sort(Bases.begin(), Bases.end(), [&](const auto &X, const auto &Y) {
+    auto Rank = [&](const Value *V) {
+      return std::find(std::begin(BaseArgs), std::end(BaseArgs), V) -
+             std::begin(BaseArgs);
+    };
+    return Rank(X.get()) < Rank(Y.get());
+  });
+  F.Args = std::move(Joints);
+  for (auto &A : Bases)
+    F.Args.push_back(std::move(A));
+  for (size_t I = 0; I < F.Args.size(); ++I)
+    F.Args[I]->ArgNo = int(I);
+}
+
 Value *FunctionBuilder::prim(int From, int To) {
   auto Key = std::make_pair(From, To);
   auto It = Poses.find(Key);
@@ -132,7 +175,12 @@ Value *FunctionBuilder::prim(int From, int To) {
   const Frame &CF = M.Frames[Child];
   Location L = Facts[Child].Loc;
   Value *V;
-  if (CF.Joint >= 0) {
+  if (CF.Joint >= 0 && M.Joints[CF.Joint].isFree()) {
+    V = baseArg(TypeKind::Pose);
+    if (!Up)
+      V = emit(makeOp(OpKind::PoseInverse, poseType(From, To), {V}, L),
+               name(From) + "__" + name(To));
+  } else if (CF.Joint >= 0) {
     auto O = makeOp(OpKind::PoseJoint, poseType(From, To), {Q}, L);
     O->Sym = M.Joints[CF.Joint].Name;
     V = emit(std::move(O), name(From) + "__" + name(To));
@@ -187,8 +235,28 @@ Value *FunctionBuilder::pose(int A, int B) {
 
 Value *FunctionBuilder::jacobian(int A, int B, int C) {
   Type ColTy = motionType(TypeKind::Twist, A, B, A, C);
-  std::vector<std::pair<uint32_t, Value *>> Cols;
+  std::vector<std::pair<int64_t, Value *>> Cols;
   for (const FrameGraph::Step &S : G.getJointSteps(A, B)) {
+    if (M.Joints[S.Joint].isFree()) {
+      // The floating base's columns, first: the motion of A per unit
+      // component of the base's body twist, moved from the base to A.
+      Value *X = emit(
+          makeOp(OpKind::PoseInverse, poseType(Base, A), {pose(A, Base)}, Loc));
+      for (int K = 0; K < 6; ++K) {
+        std::vector<double> E(6, 0.0);
+        E[size_t(K)] = 1.0;
+        Value *Ek = emit(
+            makeConst(motionType(TypeKind::Twist, A, B, Base, Base), E, Loc));
+        Value *Col =
+            emit(makeOp(OpKind::TwistTransport,
+                        motionType(TypeKind::Twist, A, B, A, A), {X, Ek}, Loc));
+        if (C != A)
+          Col =
+              emit(makeOp(OpKind::TwistRotate, ColTy, {pose(A, C), Col}, Loc));
+        Cols.push_back({K - 6, Col});
+      }
+      continue;
+    }
     int Jf = G.getJointFrame(S.Joint);
     Value *Tj = pose(Jf, C);
     Value *Tp = pose(A, C);
@@ -245,19 +313,28 @@ std::pair<Value *, Value *> FunctionBuilder::motion(int A, int B, int C,
           Target = S.To;
         continue;
       }
-      Symbol J = M.Joints[S.Joint].Name;
-      auto JO = makeOp(OpKind::TwistJoint,
-                       motionType(TypeKind::Twist, S.To, S.From, S.To, S.To),
-                       {Qd}, Loc);
-      JO->Sym = J;
-      Value *Vj = emit(std::move(JO));
-      Value *Aj = nullptr;
-      if (WithAccel) {
-        auto AO = makeOp(OpKind::AccelJoint,
-                         motionType(TypeKind::Accel, S.To, S.From, S.To, S.To),
-                         {Qdd}, Loc);
-        AO->Sym = J;
-        Aj = emit(std::move(AO));
+      Value *Vj, *Aj = nullptr;
+      if (M.Joints[S.Joint].isFree()) {
+        // Lowering::lowerForward rejects motions of the world wrt the robot.
+        ILK_ASSERT(S.Polarity == 1, "floating base crossed backwards");
+        Vj = baseArg(TypeKind::Twist);
+        if (WithAccel)
+          Aj = baseArg(TypeKind::Accel);
+      } else {
+        Symbol J = M.Joints[S.Joint].Name;
+        auto JO = makeOp(OpKind::TwistJoint,
+                         motionType(TypeKind::Twist, S.To, S.From, S.To, S.To),
+                         {Qd}, Loc);
+        JO->Sym = J;
+        Vj = emit(std::move(JO));
+        if (WithAccel) {
+          auto AO =
+              makeOp(OpKind::AccelJoint,
+                     motionType(TypeKind::Accel, S.To, S.From, S.To, S.To),
+                     {Qdd}, Loc);
+          AO->Sym = J;
+          Aj = emit(std::move(AO));
+        }
       }
       if (!V) {
         V = Vj, Acc = Aj;
@@ -302,6 +379,20 @@ void Lowering::buildFacts() {
   IM->Loc = RM.Loc;
   ModelToILK.assign(RM.Frames.size(), -1);
   ModelJointToILK.assign(RM.Joints.size(), -1);
+  if (RM.FloatingBase) {
+    // The floating base's free joint first, named apart from the model's.
+    std::string Name = RM.FloatingJointName.empty()
+                           ? RM.Links[0].Name + "_floating"
+                           : RM.FloatingJointName;
+    while (RM.findJoint(Name) >= 0 && RM.FloatingJointName.empty())
+      Name += "_";
+    Joint FJ;
+    FJ.Name = Syms.intern(Name);
+    FJ.Kind = JointKind::Free;
+    FJ.Loc = RM.FloatingLoc;
+    FreeJoint = int(IM->Joints.size());
+    IM->Joints.push_back(FJ);
+  }
   // Movable joints, in coordinate order, mimic joints after their master.
   std::vector<int> Order = RM.getCoordJoints();
   for (size_t J = 0; J < RM.Joints.size(); ++J)
@@ -355,8 +446,19 @@ void Lowering::buildFacts() {
     Facts.push_back({MF, P, L});
     return int(IM->Frames.size()) - 1;
   };
+  int BaseParent = -1;
+  if (RM.FloatingBase) {
+    // The world: a root frame of no model frame.
+    Frame W;
+    W.Name = Syms.intern(RM.WorldName);
+    W.Loc = RM.FloatingLoc;
+    World = BaseParent = int(IM->Frames.size());
+    IM->Frames.push_back(W);
+    Facts.push_back({-1, RigidPose(), W.Loc});
+  }
   std::vector<std::pair<int, int>> Stack; // (link, its ILK frame)
-  Stack.push_back({0, Add(LinkFrame[0], -1, -1, RigidPose(), RM.Links[0].Loc)});
+  Stack.push_back({0, Add(LinkFrame[0], BaseParent, FreeJoint, RigidPose(),
+                          RM.Links[0].Loc)});
   while (!Stack.empty()) {
     auto [L, LF] = Stack.back();
     Stack.pop_back();
@@ -400,6 +502,10 @@ static std::string describeFrame(const RobotModel &RM, int F) {
 }
 
 bool Lowering::resolve(const FrameRef &R, int &Out) {
+  if (World >= 0 && R.Name == RM.WorldName) {
+    Out = World;
+    return true;
+  }
   std::vector<int> Amb = RM.findAmbiguous(R.Name);
   if (!Amb.empty()) {
     auto E = Diags.error(R.Loc);
@@ -475,6 +581,10 @@ void Lowering::lowerForward(const std::string &Name, Location Loc,
     NeedQdd |= O.K == SolverOutput::Acceleration;
   }
   FunctionBuilder B(*IM, *G, Facts, *F);
+  if (World >= 0) {
+    B.World = World;
+    B.Base = G->getSuccessorFrame(FreeJoint);
+  }
   Type JS = Type::jstate(IM->getNumDofs());
   B.Q = F->addArg(Syms.intern("q"), JS);
   if (NeedQd)
@@ -495,6 +605,19 @@ void Lowering::lowerForward(const std::string &Name, Location Loc,
     FO.Loc = O.Frames.Loc;
     Symbol SA = IM->Frames[R.A].Name, SB = IM->Frames[R.B].Name,
            SC = IM->Frames[R.C].Name;
+    bool Floats = FreeJoint >= 0 && G->crossesFreeJoint(R.A, R.B);
+    if (Floats && O.K != SolverOutput::Pose &&
+        G->getPolarity(FreeJoint, R.A, R.B) < 0) {
+      Diags.error(O.Frames.Loc)
+          << "the " << getOutputKindName(O.K) << " of '" << O.Frames.Target.Name
+          << "' wrt '" << O.Frames.Ref.Name
+          << "' is the world's motion relative to the floating robot, which "
+             "ILK does not compute; ask for '"
+          << O.Frames.Ref.Name << "' wrt '" << O.Frames.Target.Name
+          << "' instead";
+      Ok = false;
+      continue;
+    }
     Value *V = nullptr;
     switch (O.K) {
     case SolverOutput::Pose:
@@ -505,14 +628,14 @@ void Lowering::lowerForward(const std::string &Name, Location Loc,
     case SolverOutput::Jacobian: {
       Out = "J_" + T + "_" + Ref;
       auto Coords = G->getPathCoords(*IM, R.A, R.B);
-      if (Coords.empty()) {
+      if (Coords.empty() && !Floats) {
         Diags.error(O.Frames.Loc)
             << "no joint moves '" << O.Frames.Target.Name << "' relative to '"
             << O.Frames.Ref.Name << "', so their Jacobian has no columns";
         Ok = false;
         continue;
       }
-      FO.Ty = Type::jac(Coords.size(), SA, SB, SA, SC);
+      FO.Ty = Type::jac(Coords.size() + (Floats ? 6 : 0), SA, SB, SA, SC);
       V = B.jacobian(R.A, R.B, R.C);
       break;
     }
@@ -555,6 +678,7 @@ void Lowering::lowerForward(const std::string &Name, Location Loc,
     Rets.push_back(V);
   }
   F->append(makeOp(OpKind::Return, Type(), Rets, Loc));
+  B.orderArgs();
   IM->Functions.push_back(std::move(F));
 }
 
@@ -625,9 +749,17 @@ std::unique_ptr<Module> Lowering::run() {
                            "there is no solver to generate";
     return nullptr;
   }
+  if (RM.FloatingBase && RM.findFrame(RM.WorldName) >= 0) {
+    auto E = Diags.error(RM.FloatingLoc);
+    E << "robot '" << RM.Name << "' has a frame named '" << RM.WorldName
+      << "', the name of the world frame its floating base moves in";
+    E.attachNote(RM.Frames[size_t(RM.findFrame(RM.WorldName))].Loc)
+        << "'" << RM.WorldName << "' is defined here";
+    return nullptr;
+  }
   buildFacts();
   for (const FrameRef &D : Q.DeclaredFrames)
-    if (RM.findFrame(D.Name) < 0) {
+    if (RM.findFrame(D.Name) < 0 && !(World >= 0 && D.Name == RM.WorldName)) {
       auto E = Diags.error(D.Loc);
       E << "unknown frame '" << D.Name << "' in robot '" << RM.Name << "'";
       std::string Near = closestMatch(D.Name, RM.getFrameSpellings());
@@ -687,6 +819,16 @@ std::unique_ptr<Module> Lowering::run() {
     Resolved R;
     if (!resolvePair(S.IKFrames, R))
       continue;
+    if (FreeJoint >= 0 && G->crossesFreeJoint(R.A, R.B)) {
+      Diags.error(S.IKFrames.Loc)
+          << "IK solver '" << S.Name << "': '" << S.IKFrames.Target.Name
+          << "' wrt '" << S.IKFrames.Ref.Name
+          << "' crosses the floating base; ILK solves IK relative to the base "
+             "('"
+          << RM.Links[0].Name << "' or a frame on the robot)";
+      Ok = false;
+      continue;
+    }
     if (G->getPathCoords(*IM, R.A, R.B).empty()) {
       Diags.error(S.IKFrames.Loc)
           << "IK solver '" << S.Name << "': no joint moves '"

@@ -65,6 +65,13 @@ Eigen::Vector3d ilk::urdfRpyOf(const Eigen::Matrix3d &R) {
   return Eigen::Vector3d(std::atan2(Rx(2, 1), Rx(1, 1)), P, Y);
 }
 
+void RobotModel::setFloatingBase() {
+  if (FloatingBase)
+    return;
+  FloatingBase = true;
+  FloatingLoc = Loc;
+}
+
 int RobotModel::findLink(const std::string &N) const {
   for (size_t I = 0; I < Links.size(); ++I)
     if (Links[I].Name == N)

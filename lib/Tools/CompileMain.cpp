@@ -33,7 +33,7 @@ int ilk::compileMain(int Argc, char **Argv) {
   std::string Out, EmitILK, ParamFile, JointLimits, RuntimeDir,
       Trig = "batch", Namespace, Api = "ilk", CMake = "cmake",
       TargetName = getTargets().front().Name;
-  bool O0 = false, O2 = false, Build = false;
+  bool O0 = false, O2 = false, Build = false, FloatingBase = false;
   ArgParser P("ilkc", "Compile a robot model and a query into a package (C++ "
                       "on Eigen, or C99)");
   P.addPositional(Pos, "<model> [<query>]",
@@ -58,6 +58,7 @@ int ilk::compileMain(int Argc, char **Argv) {
   P.addOption("--joint-limits", JointLimits, "<file>",
               "YAML joint limits (robot-model-tools format) applied to the "
               "model's joints, overriding its own; IK solvers respect them");
+  P.addFlag("--floating-base", FloatingBase, FloatingBaseOptionHelp);
   P.addFlag("--build", Build,
             "Configure and build the package in <dir>/build and run its tests");
   P.addList("--cmake-arg", CMakeArgs, "<arg>",
@@ -123,6 +124,7 @@ int ilk::compileMain(int Argc, char **Argv) {
   Opts.ModelPath = Pos[0];
   Opts.QueryPath = Pos.size() > 1 ? Pos[1] : "";
   Opts.JointLimitsPath = JointLimits;
+  Opts.FloatingBase = FloatingBase;
   std::string Err;
   for (const std::string &A : Params)
     if (!addParamAssignment(A, Opts.Params, Err))

@@ -80,8 +80,21 @@ static bool parseValues(const std::string &Text, const Type &T, RtValue &Out,
     }
     Nums.push_back(*V);
   }
+  if (T.isPose() && Nums.size() == 7) {
+    // A base pose as position and quaternion: x, y, z, qw, qx, qy, qz.
+    Eigen::Quaterniond Qt(Nums[3], Nums[4], Nums[5], Nums[6]);
+    if (!(Qt.norm() > 1e-9)) {
+      Err = "needs a non-zero quaternion (x,y,z,qw,qx,qy,qz)";
+      return false;
+    }
+    Out = RtValue::Identity(4, 4);
+    Out.block<3, 3>(0, 0) = Qt.normalized().toRotationMatrix();
+    Out.block<3, 1>(0, 3) = Eigen::Vector3d(Nums[0], Nums[1], Nums[2]);
+    return true;
+  }
   if (Nums.size() != T.numLiteralValues()) {
-    Err = "needs " + std::to_string(T.numLiteralValues()) + " values, not " +
+    Err = "needs " + std::to_string(T.numLiteralValues()) + " values" +
+          (T.isPose() ? " (or 7: x,y,z,qw,qx,qy,qz)" : "") + ", not " +
           std::to_string(Nums.size());
     return false;
   }

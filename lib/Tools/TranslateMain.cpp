@@ -45,7 +45,7 @@ struct Options {
   std::string EmitFlag;
   bool ImportKinDSL = false, ImportURDF = false, ImportMJCF = false,
        EmitURDF = false, EmitKinDSL = false, EmitDot = false, Split = false,
-       VerifyDiags = false;
+       VerifyDiags = false, FloatingBase = false;
 };
 } // namespace
 
@@ -80,6 +80,7 @@ static int emitModel(const Options &O) {
     ImportOptions Opts;
     Opts.ModelPath = In;
     Opts.JointLimitsPath = O.JointLimits;
+    Opts.FloatingBase = O.FloatingBase;
     for (const std::string &A : O.Params)
       if (!addParamAssignment(A, Opts.Params, Err))
         return toolError(Err);
@@ -211,6 +212,7 @@ int ilk::translateMain(int Argc, char **Argv) {
   P.addOption("--joint-limits", O.JointLimits, "<file>",
               "YAML joint limits (robot-model-tools format) applied to the "
               "model's joints, overriding its own");
+  P.addFlag("--floating-base", O.FloatingBase, FloatingBaseOptionHelp);
   P.addOption("-o,--output", O.Output, "<file>",
               "Output file, '-' for stdout (default); a directory for "
               "--emit-<target>");
@@ -294,6 +296,8 @@ int ilk::translateMain(int Argc, char **Argv) {
         O.ImportURDF   ? parseURDF(SM, Diags, *ModelFile, B, E)
         : O.ImportMJCF ? parseMJCF(SM, Diags, *ModelFile, B, E)
                        : parseKinDSL(SM, Diags, *ModelFile, Params, B, E);
+    if (Model && O.FloatingBase)
+      Model->setFloatingBase();
     if (Model && !O.JointLimits.empty() &&
         !applyJointLimits(O.JointLimits, *Model, SM, Diags))
       Model.reset();

@@ -53,8 +53,12 @@ public:
   std::vector<Step> getPath(int From, int To) const;
   /// Joints crossed between Ref and Target, in path order from Ref.
   std::vector<Step> getJointSteps(int Target, int Ref) const;
+  /// Whether the path between \p Target and \p Ref crosses a free joint
+  /// (the floating base), whose six columns precede the coordinates' in
+  /// their Jacobian.
+  bool crossesFreeJoint(int Target, int Ref) const;
   /// Distinct joint coordinates on the path, ascending: the columns of a
-  /// Jacobian of Target wrt Ref.
+  /// Jacobian of Target wrt Ref after the floating base's.
   std::vector<uint32_t> getPathCoords(const Module &M, int Target,
                                       int Ref) const;
 

@@ -118,11 +118,16 @@ public:
   Value *getArg(std::string_view Name, const SymbolTable &Syms) const;
 };
 
-enum class JointKind : uint8_t { Revolute, Prismatic };
+/// A free joint is a floating base: any rigid motion of its successor
+/// relative to its joint frame (the world). It has no joint coordinate; its
+/// pose, twist and acceleration are function arguments, and a Jacobian across
+/// it has six columns for it before the coordinates' (LangRef section 3).
+enum class JointKind : uint8_t { Revolute, Prismatic, Free };
 
 struct Joint {
   Symbol Name;
   JointKind Kind = JointKind::Revolute;
+  bool isFree() const { return Kind == JointKind::Free; }
   uint32_t Coord = 0; ///< index in the joint-state vector
   double Scale = 1.0; ///< q_joint = Scale * q[Coord] + Offset
   double Offset = 0.0;

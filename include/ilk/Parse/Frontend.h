@@ -17,7 +17,13 @@ struct ImportOptions {
   std::string QueryPath; ///< empty: the default query
   ParamSet Params;
   std::string JointLimitsPath; ///< empty: the model's own limits
+  /// --floating-base: a free joint between the world and the base, as
+  /// URDF loaders add it (Pinocchio's JointModelFreeFlyer).
+  bool FloatingBase = false;
 };
+
+/// The --floating-base help text both ilkc and ilk-translate show.
+extern const char *const FloatingBaseOptionHelp;
 
 /// Reads a robot model; the format comes from the option or the extension
 /// (.urdf; .xml: MJCF or URDF by the root element; else KinDSL). Applies the

@@ -107,7 +107,15 @@ struct RobotModel {
   std::string Name;
   Location Loc;
   Format Source = Format::KinDSL;
+  /// A floating base: a free joint moves the base (Links[0]) relative to a
+  /// fixed world frame, named WorldName (URDF: the root link the floating
+  /// joint hangs from; else "world"). The free joint is FloatingJointName
+  /// (URDF: that joint; else "<base>_floating"), written at FloatingLoc.
   bool FloatingBase = false;
+  std::string WorldName = "world", FloatingJointName;
+  Location FloatingLoc;
+  /// Makes the base float (--floating-base): a no-op if it already does.
+  void setFloatingBase();
   std::vector<Link> Links; ///< Links[0] is the base (root)
   std::vector<ModelJoint> Joints;
   std::vector<ModelFrame> Frames; ///< filled by computeFrames()
