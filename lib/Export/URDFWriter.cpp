@@ -96,10 +96,24 @@ std::string ilk::writeURDF(const RobotModel &M) {
       std::string LN = Unique(LinkNames, F.Name);
       FrameNames[&F] = {LN, Unique(JointNames, LN + "_fixed")};
     }
+  // A floating base: the world link and a floating joint to the base, the
+  // form URDF readers (ILK's, Pinocchio's) take as a free flyer.
+  std::string World, Free;
+  if (M.FloatingBase) {
+    World = Unique(LinkNames, M.WorldName);
+    Free = Unique(JointNames, M.FloatingJointName.empty()
+                                  ? M.Links[0].Name + "_floating"
+                                  : M.FloatingJointName);
+  }
   std::ostringstream OS;
   OS << "<?xml version=\"1.0\"?>\n<!-- Written by ILK from robot '"
      << xmlCommentText(M.Name) << "'. -->\n<robot name=\"" << xmlText(M.Name)
      << "\">\n";
+  if (M.FloatingBase)
+    OS << "  <link name=\"" << xmlText(World) << "\"/>\n  <joint name=\""
+       << xmlText(Free) << "\" type=\"floating\">\n    <parent link=\""
+       << xmlText(World) << "\"/>\n    <child link=\""
+       << xmlText(M.Links[0].Name) << "\"/>\n  </joint>\n";
   for (const Link &L : M.Links) {
     OS << "  <link name=\"" << xmlText(L.Name) << "\"";
     if (!L.Inertia.Present) {

@@ -796,19 +796,24 @@ std::optional<RobotModel> MJCFReader::build() {
         D << "body '" << Bodies[I].Name
           << "' is a child of the world beside the floating base '"
           << Bodies[Free].Name
-          << "'; ILK computes a floating-base robot's kinematics relative "
-             "to its base, without the world";
+          << "'; ILK computes one floating robot (make it a child of the "
+             "floating base)";
         return std::nullopt;
       }
     if (!Bodies[0].Sites.empty())
       Diags.warning(Bodies[0].Sites[0].Loc)
-          << "sites of the world body are ignored: ILK computes a "
-             "floating-base robot's kinematics relative to its base";
+          << "sites of the world body are ignored beside a floating base: "
+             "ILK's world frame holds no other frames";
   }
   int Root = Free >= 0 ? Free : 0;
   RobotModelBuilder B(Diags, RobotModel::Format::MJCF, ModelName,
                       Bodies[Root].Loc);
-  B.model().FloatingBase = Free >= 0;
+  if (Free >= 0) {
+    const JointRec &FJ = Bodies[Free].Joints[0];
+    B.model().FloatingBase = true;
+    B.model().FloatingJointName = FJ.Name;
+    B.model().FloatingLoc = FJ.Loc;
+  }
   std::set<std::string> JointTaken;
   for (const auto &[N, L] : JointNames)
     JointTaken.insert(N);

@@ -101,6 +101,9 @@ private:
   std::unordered_map<std::string, size_t> JointIndex;
   std::unordered_map<std::string, size_t> ParentJointOf; ///< link -> joint
   std::string Root;
+  /// A floating joint from the root link, taken out of Joints: the root is
+  /// then the world and the joint's child the floating base.
+  std::optional<XmlJoint> FloatingJoint;
   std::vector<const TiXmlElement *> FixedMimics; ///< <mimic> of fixed joints
 };
 
@@ -178,16 +181,16 @@ void URDFReader::readJoint(const TiXmlElement *E) {
   }
   const char *T = E->Attribute("type");
   J.Type = T ? T : "";
-  if (J.Type == "floating" || J.Type == "planar") {
-    error(E) << "joint '" << J.Name << "' is " << J.Type
-             << ": ILK models fixed-base robots (give the pose of the base "
-                "as a separate input; see docs/Frontend.md)";
+  if (J.Type == "planar") {
+    error(E) << "joint '" << J.Name << "' is planar: ILK models revolute, "
+             << "prismatic, fixed and (from the root link) floating joints";
   } else if (J.Type != "revolute" && J.Type != "continuous" &&
-             J.Type != "prismatic" && J.Type != "fixed") {
+             J.Type != "prismatic" && J.Type != "fixed" &&
+             J.Type != "floating") {
     auto D = error(E);
     D << "joint '" << J.Name << "' has "
       << (T ? "unknown type '" + J.Type + "'" : std::string("no 'type'"))
-      << "; expected revolute, continuous, prismatic or fixed";
+      << "; expected revolute, continuous, prismatic, fixed or floating";
   }
   auto Link = [&](const char *Tag, std::string &Out, const TiXmlElement *&El) {
     El = E->FirstChildElement(Tag);
@@ -320,6 +323,51 @@ bool URDFReader::checkTree() {
       return false;
     }
   }
+  // A floating joint is the floating base: the only joint of the root link,
+  // which is then the world frame.
+  int Floating = -1;
+  for (size_t I = 0; I < Joints.size(); ++I) {
+    const XmlJoint &J = Joints[I];
+    if (J.Type != "floating")
+      continue;
+    if (Floating >= 0) {
+      auto D = Bad(J.Elem);
+      D << "joint '" << J.Name << "' is a second floating joint; ILK models "
+        << "one floating base";
+      D.attachNote(loc(Joints[size_t(Floating)].Elem)) << "the first one";
+      return false;
+    }
+    if (J.Parent != Root) {
+      Bad(J.Elem) << "floating joint '" << J.Name << "' hangs from link '"
+                  << J.Parent << "'; a floating base hangs from the root link "
+                  << "(the world, here '" << Root << "')";
+      return false;
+    }
+    Floating = int(I);
+  }
+  if (Floating >= 0) {
+    for (const XmlJoint &J : Joints)
+      if (J.Parent == Root && &J != &Joints[size_t(Floating)]) {
+        auto D = Bad(J.Elem);
+        D << "joint '" << J.Name << "' attaches link '" << J.Child
+          << "' to the world '" << Root << "' beside the floating joint '"
+          << Joints[size_t(Floating)].Name << "'; ILK computes one floating "
+          << "robot (attach it to the floating base '"
+          << Joints[size_t(Floating)].Child << "')";
+        return false;
+      }
+    for (const XmlJoint &J : Joints)
+      if (J.Mimic == Joints[size_t(Floating)].Name) {
+        Bad(J.MimicElem) << "joint '" << J.Name << "' mimics the floating "
+                         << "joint '" << J.Mimic << "'";
+        return false;
+      }
+    FloatingJoint = Joints[size_t(Floating)];
+    Joints.erase(Joints.begin() + Floating);
+    JointIndex.clear();
+    for (size_t I = 0; I < Joints.size(); ++I)
+      JointIndex[Joints[I].Name] = I;
+  }
   // Mimic joints: the master exists, moves, and the chain ends.
   for (const XmlJoint &J : Joints) {
     if (J.Mimic.empty())
@@ -382,7 +430,16 @@ bool URDFReader::build(const urdf::ModelInterface &U, RobotModel &Out) {
   for (size_t I = 0; I < Joints.size(); ++I)
     Kids[Joints[I].Parent].push_back(I);
   std::unordered_map<std::string, int> LinkIndex;
-  std::vector<std::string> Stack = {Root};
+  std::string Base = Root;
+  if (FloatingJoint) {
+    const XmlJoint &FJ = *FloatingJoint;
+    M.FloatingBase = true;
+    M.WorldName = Root;
+    M.FloatingJointName = FJ.Name;
+    M.FloatingLoc = loc(FJ.Elem);
+    Base = FJ.Child;
+  }
+  std::vector<std::string> Stack = {Base};
   while (!Stack.empty()) {
     std::string L = Stack.back();
     Stack.pop_back();

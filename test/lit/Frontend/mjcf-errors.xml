@@ -345,7 +345,7 @@ RUN: ilk-translate --import-mjcf %s --split-input-file --verify-diagnostics -o %
 <mujoco>
   <worldbody>
     <body name="a"><freejoint/><body><joint/></body></body>
-    <!-- expected-error @+1 {{body 'table' is a child of the world beside the floating base 'a'; ILK computes a floating-base robot's kinematics relative to its base, without the world}} -->
+    <!-- expected-error @+1 {{body 'table' is a child of the world beside the floating base 'a'; ILK computes one floating robot (make it a child of the floating base)}} -->
     <body name="table"/>
   </worldbody>
 </mujoco>
@@ -354,7 +354,7 @@ RUN: ilk-translate --import-mjcf %s --split-input-file --verify-diagnostics -o %
 
 <mujoco>
   <worldbody>
-    <!-- expected-warning @+1 {{sites of the world body are ignored: ILK computes a floating-base robot's kinematics relative to its base}} -->
+    <!-- expected-warning @+1 {{sites of the world body are ignored beside a floating base: ILK's world frame holds no other frames}} -->
     <site name="origin"/>
     <body name="a"><freejoint/><body><joint/></body></body>
   </worldbody>

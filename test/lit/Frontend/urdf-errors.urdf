@@ -73,17 +73,42 @@ RUN: ilk-translate --import-urdf %s --split-input-file --verify-diagnostics -o %
 <robot name="r">
   <link name="base"/>
   <link name="a"/>
-  <!-- expected-error @+1 {{joint 'j' has unknown type 'revolut'; expected revolute, continuous, prismatic or fixed}} -->
+  <!-- expected-error @+1 {{joint 'j' has unknown type 'revolut'; expected revolute, continuous, prismatic, fixed or floating}} -->
   <joint name="j" type="revolut"><parent link="base"/><child link="a"/></joint>
 </robot>
 
 // -----
 
+<!-- A floating joint must hang from the root link (the world). -->
 <robot name="r">
   <link name="world"/>
   <link name="base"/>
-  <!-- expected-error @+1 {{joint 'free' is floating: ILK models fixed-base robots}} -->
+  <link name="a"/>
+  <joint name="j" type="revolute"><parent link="world"/><child link="base"/><limit lower="-1" upper="1"/></joint>
+  <!-- expected-error @+1 {{floating joint 'free' hangs from link 'base'; a floating base hangs from the root link (the world, here 'world')}} -->
+  <joint name="free" type="floating"><parent link="base"/><child link="a"/></joint>
+</robot>
+
+// -----
+
+<!-- One floating robot: nothing else is attached to the world. -->
+<robot name="r">
+  <link name="world"/>
+  <link name="base"/>
+  <link name="table"/>
   <joint name="free" type="floating"><parent link="world"/><child link="base"/></joint>
+  <!-- expected-error @+1 {{joint 'fix' attaches link 'table' to the world 'world' beside the floating joint 'free'; ILK computes one floating robot (attach it to the floating base 'base')}} -->
+  <joint name="fix" type="fixed"><parent link="world"/><child link="table"/></joint>
+</robot>
+
+// -----
+
+<!-- Planar joints are not modelled. -->
+<robot name="r">
+  <link name="world"/>
+  <link name="base"/>
+  <!-- expected-error @+1 {{joint 'p' is planar: ILK models revolute, prismatic, fixed and (from the root link) floating joints}} -->
+  <joint name="p" type="planar"><parent link="world"/><child link="base"/></joint>
 </robot>
 
 // -----
