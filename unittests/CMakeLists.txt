@@ -4,6 +4,7 @@ include(GoogleTest)
 if(ILK_BUILD_UNIT_TESTS)
 add_executable(ILKUnitTests
   CodeGenTest.cpp
+  FloatingBaseTest.cpp
   FrontendTest.cpp
   IRTest.cpp
   KdlTest.cpp
@@ -126,11 +127,12 @@ set(mgen ${CMAKE_CURRENT_BINARY_DIR}/mjcf-gen)
 set(mincludes "")
 set(mtests "")
 set(msources "")
-# ilk_mjcf_test(name REF frame [FIXED frames...] FILES model.xml [included...]):
-# FIXED frames do not move relative to REF (their Jacobian would have no
-# columns), so only their pose is compared.
+# ilk_mjcf_test(name REF frame [FIXED frames...] [FLOATING] FILES model.xml
+# [included...]): FIXED frames do not move relative to REF (their Jacobian
+# would have no columns), so only their pose is compared. FLOATING (a free
+# joint) compares every frame wrt the world as well.
 function(ilk_mjcf_test name)
-  cmake_parse_arguments(A "" "REF" "FIXED;FILES" ${ARGN})
+  cmake_parse_arguments(A "FLOATING" "REF" "FIXED;FILES" ${ARGN})
   list(GET A_FILES 0 xml)
   set(names "")
   foreach(f ${A_FILES})
@@ -164,6 +166,13 @@ function(ilk_mjcf_test name)
     endif()
     math(EXPR i "${i} + 1")
   endforeach()
+  if(A_FLOATING)
+    foreach(n ${names})
+      string(APPEND query "FK w${i} {\n  pose : \"${n}\" wrt world\n  Jacobian : \"${n}\" wrt world\n}\n")
+      string(APPEND frames " ILK_MJCF_WORLD(${name}, w${i}, \"${n}\")")
+      math(EXPR i "${i} + 1")
+    endforeach()
+  endif()
   file(WRITE ${mgen}/${name}.dtdsl.tmp "${query}")
   configure_file(${mgen}/${name}.dtdsl.tmp ${mgen}/${name}.dtdsl COPYONLY)
   set(dir ${mgen}/${name})
@@ -185,8 +194,8 @@ if(EXISTS ${m}/go2.xml)
   ilk_mjcf_test(panda_mj REF world FIXED link0 FILES ${m}/panda_nohand.xml)
   ilk_mjcf_test(ur5e_mj REF world FIXED base FILES ${m}/ur5e.xml)
   ilk_mjcf_test(iiwa14_mj REF world FIXED base FILES ${m}/iiwa14.xml)
-  ilk_mjcf_test(go2_mj REF base FIXED imu FILES ${m}/go2.xml)
-  ilk_mjcf_test(anymal_c_mj REF base FILES ${m}/anymal_c.xml)
+  ilk_mjcf_test(go2_mj REF base FIXED imu FLOATING FILES ${m}/go2.xml)
+  ilk_mjcf_test(anymal_c_mj REF base FLOATING FILES ${m}/anymal_c.xml)
 endif()
 file(WRITE ${mgen}/MjcfRobots.inc.tmp "${mincludes}")
 configure_file(${mgen}/MjcfRobots.inc.tmp ${mgen}/MjcfRobots.inc COPYONLY)

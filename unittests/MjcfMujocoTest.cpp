@@ -12,15 +12,21 @@
 // MuJoCo's Jacobians are world-aligned, about the body or site origin, with
 // a column per degree of freedom; ILK's "A wrt B" Jacobian has rows
 // [angular; linear] in B coordinates and a column per coordinate on the
-// path. With a floating base the free joint's own columns are left out (ILK
-// computes relative to the base) and MuJoCo's world-aligned columns are
-// rotated into the base frame.
+// path. With a floating base, frames are compared twice: wrt the base (the
+// free joint's columns left out, MuJoCo's world-aligned columns rotated into
+// the base frame) and wrt the world, where the generated code takes the base
+// pose (MuJoCo's free-joint qpos) and its Jacobian has the base's six columns
+// first, per component of the base's body twist [w_b; v_b]. MuJoCo's free
+// joint velocity is [v_w; w_b], v_w = R_b v_b: ILK's w_b columns are MuJoCo's
+// last three free-joint columns and its v_b columns MuJoCo's first three
+// times R_b.
 //
 //===----------------------------------------------------------------------===//
 #include <mujoco/mujoco.h>
 #include <tinyxml.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -146,13 +152,32 @@ struct Reference {
   void check(void (*Fn)(const Mc &, const Js &, ilk::pose_t &, Jac &),
              const char *const *JointNames, unsigned Dofs, const char *Name) {
     compare<Js>(
-        [Fn](const Js &Q, ilk::pose_t &T, Eigen::MatrixXd &J) {
+        [Fn](const Js &Q, const ilk::pose_t &, ilk::pose_t &T,
+             Eigen::MatrixXd &J) {
           const Mc C;
           Jac Jg;
           Fn(C, Q, T, Jg);
           J = Jg;
         },
-        true, JointNames, Dofs, Name);
+        true, false, JointNames, Dofs, Name);
+  }
+  /// The same wrt the world with a floating base: the solver takes the
+  /// base pose.
+  template <class Mc, class Js, class Jac>
+  void checkWorld(void (*Fn)(const Mc &, const Js &, const ilk::pose_t &,
+                             ilk::pose_t &, Jac &),
+                  const char *const *JointNames, unsigned Dofs,
+                  const char *Name) {
+    ASSERT_TRUE(Floating);
+    compare<Js>(
+        [Fn](const Js &Q, const ilk::pose_t &Base, ilk::pose_t &T,
+             Eigen::MatrixXd &J) {
+          const Mc C;
+          Jac Jg;
+          Fn(C, Q, Base, T, Jg);
+          J = Jg;
+        },
+        true, true, JointNames, Dofs, Name);
   }
   /// The same for a frame fixed to the world or base: its pose only.
   template <class Mc, class Js>
@@ -160,16 +185,17 @@ struct Reference {
                  const char *const *JointNames, unsigned Dofs,
                  const char *Name) {
     compare<Js>(
-        [Fn](const Js &Q, ilk::pose_t &T, Eigen::MatrixXd &) {
+        [Fn](const Js &Q, const ilk::pose_t &, ilk::pose_t &T,
+             Eigen::MatrixXd &) {
           const Mc C;
           Fn(C, Q, T);
         },
-        false, JointNames, Dofs, Name);
+        false, false, JointNames, Dofs, Name);
   }
 
   template <class Js, class Solver>
-  void compare(Solver Call, bool WithJac, const char *const *JointNames,
-               unsigned Dofs, const char *Name) {
+  void compare(Solver Call, bool WithJac, bool WrtWorld,
+               const char *const *JointNames, unsigned Dofs, const char *Name) {
     SCOPED_TRACE(Name);
     int Body = mj_name2id(M, mjOBJ_BODY, Name);
     int Site = Body < 0 ? mj_name2id(M, mjOBJ_SITE, Name) : -1;
@@ -192,7 +218,8 @@ struct Reference {
           Cols.push_back(unsigned(std::find(Coords.begin(), Coords.end(), J) -
                                   Coords.begin()));
     std::sort(Cols.begin(), Cols.end());
-    ASSERT_EQ(WithJac, !Cols.empty()) << "FIXED in unittests/CMakeLists.txt";
+    ASSERT_EQ(WithJac, WrtWorld || !Cols.empty())
+        << "FIXED in unittests/CMakeLists.txt";
     std::mt19937_64 G(2022);
     std::uniform_real_distribution<double> U(-1, 1);
     double WorstPose = 0, WorstJac = 0;
@@ -217,9 +244,17 @@ struct Reference {
       }
       mj_kinematics(M, D);
       mj_comPos(M, D);
+      // The base pose from the free joint's qpos [x y z qw qx qy qz].
+      ilk::pose_t BasePose = ilk::pose_t::Identity();
+      if (Floating) {
+        const double *Free = D->qpos + M->jnt_qposadr[0];
+        Eigen::Quaterniond Qb(Free[3], Free[4], Free[5], Free[6]);
+        BasePose.block<3, 3>(0, 0) = Qb.toRotationMatrix();
+        BasePose.block<3, 1>(0, 3) = Eigen::Vector3d(Free[0], Free[1], Free[2]);
+      }
       ilk::pose_t T;
       Eigen::MatrixXd Jg;
-      Call(Q, T, Jg);
+      Call(Q, BasePose, T, Jg);
       const double *P =
           Body >= 0 ? D->xpos + 3 * Body : D->site_xpos + 3 * Site;
       const double *X =
@@ -231,7 +266,7 @@ struct Reference {
       // World to reference: the base body's pose for a floating base.
       Eigen::Matrix3d Rb = Eigen::Matrix3d::Identity();
       Eigen::Vector3d Pb = Eigen::Vector3d::Zero();
-      if (Floating) {
+      if (Floating && !WrtWorld) {
         int Base = M->jnt_bodyid[0];
         for (int R = 0; R < 3; ++R) {
           Pb(R) = D->xpos[3 * Base + R];
@@ -253,23 +288,33 @@ struct Reference {
       }
       if (!WithJac)
         continue;
-      ASSERT_EQ(size_t(Jg.cols()), Cols.size());
-      for (size_t K = 0; K < Cols.size(); ++K) {
-        int Dof = M->jnt_dofadr[Coords[Cols[K]]];
-        Eigen::Vector3d W, V;
+      size_t First = WrtWorld ? 6 : 0;
+      ASSERT_EQ(size_t(Jg.cols()), First + Cols.size());
+      // MuJoCo's column Dof as [angular; linear] in reference axes.
+      auto Column = [&](int Dof) {
+        Eigen::Matrix<double, 6, 1> C;
         for (int R = 0; R < 3; ++R) {
-          W(R) = Jr[size_t(R * M->nv + Dof)];
-          V(R) = Jp[size_t(R * M->nv + Dof)];
+          C(R) = Jr[size_t(R * M->nv + Dof)];
+          C(R + 3) = Jp[size_t(R * M->nv + Dof)];
         }
-        W = Rb.transpose() * W;
-        V = Rb.transpose() * V;
-        for (int R = 0; R < 3; ++R) {
-          WorstJac =
-              std::max(WorstJac, std::abs(Jg(R, Eigen::Index(K)) - W(R)));
-          WorstJac =
-              std::max(WorstJac, std::abs(Jg(R + 3, Eigen::Index(K)) - V(R)));
-        }
+        C.head<3>() = Rb.transpose() * C.head<3>();
+        C.tail<3>() = Rb.transpose() * C.tail<3>();
+        return C;
+      };
+      Eigen::MatrixXd Want(6, Eigen::Index(First + Cols.size()));
+      if (WrtWorld) {
+        int Free = M->jnt_dofadr[0];
+        for (int K = 0; K < 3; ++K)
+          Want.col(K) = Column(Free + 3 + K);
+        Eigen::MatrixXd Lin(6, 3);
+        for (int K = 0; K < 3; ++K)
+          Lin.col(K) = Column(Free + K);
+        Want.middleCols(3, 3) = Lin * BasePose.block<3, 3>(0, 0);
       }
+      for (size_t K = 0; K < Cols.size(); ++K)
+        Want.col(Eigen::Index(First + K)) =
+            Column(M->jnt_dofadr[Coords[Cols[K]]]);
+      WorstJac = std::max(WorstJac, (Jg - Want).cwiseAbs().maxCoeff());
     }
     EXPECT_LT(WorstPose, 1e-12);
     EXPECT_LT(WorstJac, 1e-12);
@@ -291,6 +336,8 @@ struct Reference {
   }
 #define ILK_MJCF_FRAME(NS, Fn, A)                                              \
   R.check(&NS::Fn, NS::joint_names, NS::dofs_count, A);
+#define ILK_MJCF_WORLD(NS, Fn, A)                                              \
+  R.checkWorld(&NS::Fn, NS::joint_names, NS::dofs_count, A);
 #define ILK_MJCF_POSE(NS, Fn, A)                                               \
   R.checkPose(&NS::Fn, NS::joint_names, NS::dofs_count, A);
 #include "MjcfTests.inc"
