@@ -105,6 +105,10 @@ std::string C99PackageWriter::header() {
          << cBlockCommentText(S.HasIKForm ? describeIKResult(M, S.Form)
                                           : describe(F.Outputs[K].Ty))
          << "\n";
+    for (size_t I = 0; I < F.Args.size() && !S.HasIKForm; ++I)
+      if (isBaseInput(*F.Args[I]))
+        OS << " * given " << S.ArgNames[I] << ": "
+           << cBlockCommentText(describe(F.Args[I]->Ty)) << "\n";
     if (S.HasIKPos)
       OS << " * Returns dbg->status; cfg is read, dbg written (docs/IK.md).\n";
     if (S.HasIKVel)

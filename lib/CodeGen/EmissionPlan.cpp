@@ -38,11 +38,22 @@ std::string ilk::describeValue(const Module &M, const Type &T,
     std::string D = K + " of " + S(T.Target) + " wrt " + S(T.Ref);
     if (T.Point != T.Target)
       D += " at the origin of " + S(T.Point);
-    return D + ", in " + S(T.Coord) + " coordinates";
+    D += ", in " + S(T.Coord) + " coordinates";
+    if (T.isJac()) {
+      FrameGraph G(M);
+      if (G.crossesFreeJoint(M.findFrame(T.Target), M.findFrame(T.Ref)))
+        D += "; its first 6 columns are per component of the floating "
+             "base's body twist";
+    }
+    return D;
   }
   default:
     return typeToString(T, M.getSymbols());
   }
+}
+
+bool ilk::isBaseInput(const Value &Arg) {
+  return Arg.Ty.isPose() || Arg.Ty.isTwist() || Arg.Ty.isAccel();
 }
 
 std::string ilk::describeIKResult(const Module &M, const IKForm &F) {

@@ -125,6 +125,10 @@ std::string PackageWriter::header() {
          << commentText(IsIK ? describeIKResult(M, IF)
                              : E.describe(F.Outputs[K].Ty))
          << "\n";
+    for (size_t I = 0; I < F.Args.size() && !IsIK; ++I)
+      if (isBaseInput(*F.Args[I]))
+        OS << "/// given " << S.ArgNames[I] << ": "
+           << commentText(E.describe(F.Args[I]->Ty)) << "\n";
     OS << E.signature(S, false, nullptr) << ";\n";
     if (S.TrigGiven)
       OS << "/// The same, with sin_q(i) and cos_q(i) the sine and cosine of "

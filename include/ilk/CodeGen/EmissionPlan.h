@@ -161,6 +161,10 @@ struct LayoutWords {
 /// the comments and metadata of generated code.
 std::string describeValue(const Module &M, const Type &T, const LayoutWords &L);
 
+/// Whether argument \p Arg of a forward solver is a floating base's pose,
+/// twist or acceleration (the only such arguments the front ends make).
+bool isBaseInput(const Value &Arg);
+
 /// What the result of an IK solver of form \p F is ("joint positions
 /// within the limits reaching the pose of tool wrt base (docs/IK.md)").
 std::string describeIKResult(const Module &M, const IKForm &F);
