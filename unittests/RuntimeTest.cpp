@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <random>
 
 using namespace ilk;
 
@@ -37,6 +38,25 @@ Matrix<3, 3> skew(const vector3_t &V) {
   return S;
 }
 } // namespace
+
+TEST(Runtime, BasePoseMatchesEigenQuaternions) {
+  std::mt19937_64 G(3);
+  std::uniform_real_distribution<double> U(-2, 2);
+  for (int I = 0; I < 100; ++I) {
+    double P[3] = {U(G), U(G), U(G)}, Q[4] = {U(G), U(G), U(G), U(G)};
+    ilk::pose_t H;
+    ilk::base_pose(H, P[0], P[1], P[2], Q[0], Q[1], Q[2], Q[3]);
+    Eigen::Matrix3d Want = Eigen::Quaterniond(Q[0], Q[1], Q[2], Q[3])
+                               .normalized()
+                               .toRotationMatrix();
+    EXPECT_LT((ilk::rotation(H) - Want).cwiseAbs().maxCoeff(), 1e-14);
+    EXPECT_EQ(ilk::position(H), Eigen::Vector3d(P[0], P[1], P[2]));
+    EXPECT_EQ(H.row(3), Eigen::RowVector4d(0, 0, 0, 1));
+  }
+  ilk::pose_t H;
+  ilk::base_pose(H, 0, 0, 0, 0, 0, 0, 0);
+  EXPECT_EQ(ilk::rotation(H), Eigen::Matrix3d::Identity());
+}
 
 TEST(Runtime, JointTransformsMatchAngleAxis) {
   Rng G(1);

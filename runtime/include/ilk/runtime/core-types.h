@@ -62,6 +62,21 @@ inline void set_pose(pose_t &H, double r00, double r01, double r02, double px,
   H << r00, r01, r02, px, r10, r11, r12, py, r20, r21, r22, pz, 0, 0, 0, 1;
 }
 
+/// Sets a floating base's pose from its position and orientation quaternion
+/// [x y z qw qx qy qz] (MuJoCo's free-joint qpos; Pinocchio orders the
+/// quaternion x y z w). The quaternion is normalized; a zero one gives the
+/// identity rotation.
+inline void base_pose(pose_t &H, double x, double y, double z, double qw,
+                      double qx, double qy, double qz) {
+  double N = qw * qw + qx * qx + qy * qy + qz * qz;
+  double S = N > 0 ? 2 / N : 0;
+  set_pose(H, 1 - S * (qy * qy + qz * qz), S * (qx * qy - qw * qz),
+           S * (qx * qz + qw * qy), x, S * (qx * qy + qw * qz),
+           1 - S * (qx * qx + qz * qz), S * (qy * qz - qw * qx), y,
+           S * (qx * qz - qw * qy), S * (qy * qz + qw * qx),
+           1 - S * (qx * qx + qy * qy), z);
+}
+
 } // namespace ilk
 
 #endif // ILK_RUNTIME_CORE_TYPES_H
