@@ -115,6 +115,19 @@ LogicalResult EigenModel::collect() {
     for (size_t K = 0; K < S.F->Outputs.size(); ++K) {
       const FuncOutput &O = S.F->Outputs[K];
       std::string Ty = cppType(O.Ty);
+      S.WideCols.emplace_back();
+      if (O.Ty.isJac() && Opts.Api == CodeGenOptions::API::KinGen) {
+        // The seed's API: a column per coordinate, zero off the path.
+        const FrameGraph &G = Plan.getFrameGraph();
+        int A = M.findFrame(O.Ty.Target), B = M.findFrame(O.Ty.Ref);
+        unsigned Base = G.crossesFreeJoint(A, B) ? 6 : 0;
+        for (unsigned C = 0; C < Base; ++C)
+          S.WideCols.back().push_back(C);
+        for (uint32_t C : G.getPathCoords(M, A, B))
+          S.WideCols.back().push_back(Base + C);
+        Ty = Base ? "ilk::jacobian_t<" + std::to_string(Base + Dofs) + ">"
+                  : "Jacobian_t";
+      }
       if (O.Ty.isJac()) {
         // A named Jacobian type per output, as the seed's API has them.
         std::string TD = "t_" + cppIdentifier(M.str(O.Name));
@@ -170,13 +183,21 @@ public:
   FunctionEmitter(const EigenModel &E, const EigenModel::Solver &S,
                   std::ostream &OS, bool GivenTrig)
       : E(E), M(E.M), S(S), F(*S.F), OS(OS),
-        B(S, GivenTrig ? TrigStrategy::Given
-             : E.Opts.TrigMode == CodeGenOptions::Trig::Batch
-                 ? TrigStrategy::Batch
-                 : TrigStrategy::Libm) {}
+        B(S,
+          GivenTrig                                        ? TrigStrategy::Given
+          : E.Opts.TrigMode == CodeGenOptions::Trig::Batch ? TrigStrategy::Batch
+                                                           : TrigStrategy::Libm,
+          widened(S)) {}
   void run();
 
 private:
+  /// The outputs --api kingen widens, which the body copies.
+  static std::vector<bool> widened(const EigenModel::Solver &S) {
+    std::vector<bool> W;
+    for (const auto &C : S.WideCols)
+      W.push_back(!C.empty());
+    return W;
+  }
   const std::string &name(const Value *V) { return Names[V]; }
   std::string num(double V) { return cppDouble(V); }
   /// The joint's rate of motion given the coordinate rates \p Q: s * q(c).
@@ -492,7 +513,15 @@ void FunctionEmitter::emitOp(const Op &O) {
     for (size_t K = 0; K < O.Operands.size(); ++K) {
       if (const int *D = B.DirectOut.lookup(O.Operands[K]); D && *D == int(K))
         continue;
-      OS << "  " << S.OutNames[K] << " = " << A(K) << ";\n";
+      const std::vector<unsigned> &Wide = S.WideCols[K];
+      if (Wide.empty()) {
+        OS << "  " << S.OutNames[K] << " = " << A(K) << ";\n";
+        continue;
+      }
+      OS << "  " << S.OutNames[K] << ".setZero();\n";
+      for (size_t C = 0; C < Wide.size(); ++C)
+        OS << "  " << S.OutNames[K] << ".col(" << Wide[C] << ") = " << A(K)
+           << ".col(" << C << ");\n";
     }
     return;
   }
@@ -516,20 +545,27 @@ void FunctionEmitter::emitIK(const Op &O) {
   OS << "};\n";
   // The forward function's outputs: the pose and Jacobian used, and any
   // others it computes.
+  // A widened (--api kingen) Jacobian is narrowed to the path's columns,
+  // which the runtime's solvers take.
+  const std::vector<unsigned> &Wide = Fk->WideCols[Info.JacOut];
   auto FkCall = [&](const std::string &In, const std::string &T,
                     const std::string &J, const std::string &Ind) {
     for (size_t K2 = 0; K2 < Fk->OutNames.size(); ++K2)
-      if (K2 != Info.PoseOut && K2 != Info.JacOut)
+      if (K2 != Info.PoseOut && (K2 != Info.JacOut || !Wide.empty()))
         OS << Ind << Fk->OutTypes[K2] << " ik_unused" << K2 << ";\n";
     OS << Ind << Fk->Name << "(mc, " << In;
     for (size_t K2 = 0; K2 < Fk->OutNames.size(); ++K2)
       OS << ", "
-         << (K2 == Info.PoseOut  ? T
-             : K2 == Info.JacOut ? J
-                                 : "ik_unused" + std::to_string(K2));
+         << (K2 == Info.PoseOut ? T
+             : K2 == Info.JacOut && Wide.empty()
+                 ? J
+                 : "ik_unused" + std::to_string(K2));
     OS << ");\n";
+    for (size_t C = 0; C < Wide.size(); ++C)
+      OS << Ind << J << ".col(" << C << ") = ik_unused" << Info.JacOut
+         << ".col(" << Wide[C] << ");\n";
   };
-  const std::string &JacType = Fk->OutTypes[Info.JacOut];
+  const std::string JacType = E.cppType(Fk->F->Outputs[Info.JacOut].Ty);
   if (isPositionIK(O.Kind)) {
     std::vector<double> Lo, Hi;
     getCoordLimits(M, Info.Coords, Lo, Hi);

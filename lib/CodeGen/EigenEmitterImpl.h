@@ -23,6 +23,10 @@ struct EigenModel {
   struct Solver : SolverPlan {
     std::string Name;
     std::vector<std::string> ArgNames, OutNames, OutTypes;
+    /// --api kingen: per Jacobian output, the column of the 6 x dofs (6 x
+    /// (6 + dofs) across a floating base) output each of the IR's columns
+    /// goes to; empty for outputs of the IR's own shape.
+    std::vector<std::vector<unsigned>> WideCols;
   };
   struct McMember {
     std::string Name;

@@ -231,7 +231,9 @@ bool ModulePlan::matchIKForm(const Function &F, IKForm &Out) const {
 // BodyPlan
 //===----------------------------------------------------------------------===//
 
-BodyPlan::BodyPlan(const SolverPlan &S, TrigStrategy Trig) : S(S), Trig(Trig) {
+BodyPlan::BodyPlan(const SolverPlan &S, TrigStrategy Trig,
+                   const std::vector<bool> &Copied)
+    : S(S), Trig(Trig) {
   const Function &F = *S.F;
   const bool Given = Trig == TrigStrategy::Given;
   ILK_ASSERT(!Given || S.TrigGiven, "precomputed trig for a solver without");
@@ -304,7 +306,7 @@ BodyPlan::BodyPlan(const SolverPlan &S, TrigStrategy Trig) : S(S), Trig(Trig) {
       // A precomputed sine or cosine is read, not computed: the return
       // copies it.
       if (!V->Def || V->Def->Kind == OpKind::Const || Uses[V] != 1 ||
-          isPrecomputedTrig(*V->Def))
+          isPrecomputedTrig(*V->Def) || (K < Copied.size() && Copied[K]))
         continue;
       DirectOut[V] = int(K);
       std::vector<const Op *> Work = {V->Def};

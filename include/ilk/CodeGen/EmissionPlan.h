@@ -120,7 +120,10 @@ struct Statement {
 
 /// The plan of one function body for one trig strategy.
 struct BodyPlan {
-  BodyPlan(const SolverPlan &S, TrigStrategy Trig);
+  /// Outputs K with \p Copied[K] are not computed in place (a back end
+  /// writes them in another shape).
+  BodyPlan(const SolverPlan &S, TrigStrategy Trig,
+           const std::vector<bool> &Copied = {});
 
   const SolverPlan &S;
   TrigStrategy Trig;
