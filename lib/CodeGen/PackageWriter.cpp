@@ -564,8 +564,13 @@ std::string PackageWriter::ikTest(const EigenModel::Solver &S,
     C << Ind << "{\n"
       << callSolver(Fk, Ind + "  ", {Q}) << Ind << "  " << T << " = " << PoseOut
       << ";\n";
-    if (!J.empty())
+    // A widened (--api kingen) Jacobian: the path's columns, as IK uses.
+    const std::vector<unsigned> &Wide = Fk.WideCols[F.Info.JacOut];
+    if (!J.empty() && Wide.empty())
       C << Ind << "  " << J << " = " << JacOut << ";\n";
+    for (size_t Col = 0; Col < Wide.size() && !J.empty(); ++Col)
+      C << Ind << "  " << J << ".col(" << Col << ") = " << JacOut << ".col("
+        << Wide[Col] << ");\n";
     C << Ind << "}\n";
     return C.str();
   };
@@ -583,7 +588,8 @@ std::string PackageWriter::ikTest(const EigenModel::Solver &S,
                        {"COORDS", Coords},
                        {"LO", LoS},
                        {"HI", HiS},
-                       {"JAC_TYPE", Fk.OutTypes[F.Info.JacOut]},
+                       {"JAC_TYPE",
+                        E.cppType(Fk.F->Outputs[F.Info.JacOut].Ty)},
                        {"FK_TARGET", FkCall("    ", "q", "Want", "J")}};
   if (Pos) {
     std::string Check;

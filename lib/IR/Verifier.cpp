@@ -497,10 +497,15 @@ void Verifier::verifyOp(const Op &O) {
               << T.N;
       return;
     }
-    for (unsigned I = Base; I < O.Operands.size(); ++I) {
+    for (unsigned I = 0; I < O.Operands.size(); ++I) {
       const Op *D = O.Operands[I]->Def;
       if (!D || D->Kind != OpKind::JacCol)
         continue;
+      if (I < Base) {
+        C.err() << "column #" << I << " is one of the floating base's six, "
+                << "but it is the column of joint " << str(D->Sym);
+        return;
+      }
       int J = M.findJoint(D->Sym);
       if (J >= 0 && M.Joints[J].Coord != Coords[I - Base]) {
         C.err() << "column #" << I << " is for joint coordinate "

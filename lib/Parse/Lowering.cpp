@@ -554,7 +554,8 @@ bool Lowering::resolvePair(const FramePair &P, Resolved &Out) {
     return false;
   Out.C = P.DefaultCoordIsTarget ? Out.A : Out.B;
   if (!P.Coord.Name.empty()) {
-    if (P.DefaultCoordIsTarget && RM.findFrame(P.Coord.Name) < 0) {
+    if (P.DefaultCoordIsTarget && RM.findFrame(P.Coord.Name) < 0 &&
+        !(World >= 0 && P.Coord.Name == RM.WorldName)) {
       // The original generator required `cframe` but ignored it.
       Diags.warning(P.Coord.Loc)
           << "cframe '" << P.Coord.Name << "' is not a frame of robot '"
@@ -744,15 +745,21 @@ std::unique_ptr<Module> Lowering::run() {
     return nullptr;
   }
   if (RM.getNumDofs() == 0) {
-    Diags.error(RM.Loc) << "robot '" << RM.Name
-                        << "' has no moving joints: its poses are constants, "
-                           "there is no solver to generate";
+    Diags.error(RM.Loc) << "robot '" << RM.Name << "' has no moving joints"
+                        << (RM.FloatingBase
+                                ? " besides its floating base: ILK needs at "
+                                  "least one joint coordinate"
+                                : ": its poses are constants, there is no "
+                                  "solver to generate");
     return nullptr;
   }
   if (RM.FloatingBase && RM.findFrame(RM.WorldName) >= 0) {
     auto E = Diags.error(RM.FloatingLoc);
     E << "robot '" << RM.Name << "' has a frame named '" << RM.WorldName
       << "', the name of the world frame its floating base moves in";
+    if (RM.findFrame(RM.WorldName) == RM.findFrame(RM.Links[0].Name))
+      E << " (here its root link: a model fixed to a world link floats by a "
+           "free or floating joint from it, not by --floating-base)";
     E.attachNote(RM.Frames[size_t(RM.findFrame(RM.WorldName))].Loc)
         << "'" << RM.WorldName << "' is defined here";
     return nullptr;

@@ -343,6 +343,16 @@ bool URDFReader::checkTree() {
                   << "(the world, here '" << Root << "')";
       return false;
     }
+    // ILK's base pose is the base's pose in the world; an origin would
+    // offset it (Pinocchio: world_H_base = origin * M(q)).
+    for (int K = 0; K < 3; ++K)
+      if (J.Xyz[K] != 0 || J.Rpy[K] != 0) {
+        Bad(J.Elem->FirstChildElement("origin"))
+            << "floating joint '" << J.Name << "' has a non-zero <origin>; "
+            << "ILK's base pose is the pose of '" << J.Child
+            << "' in the world, so the floating joint's origin must be zero";
+        return false;
+      }
     Floating = int(I);
   }
   if (Floating >= 0) {

@@ -355,3 +355,16 @@ RUN: ilk-translate --import-urdf %s --split-input-file --verify-diagnostics -o %
     <parent link="base"/><child link="a"/>
   </joint>
 </robot>
+
+// -----
+
+<!-- The floating joint's origin would offset the base pose. -->
+<robot name="r">
+  <link name="world"/>
+  <link name="base"/>
+  <joint name="free" type="floating">
+    <parent link="world"/><child link="base"/>
+    <!-- expected-error @+1 {{floating joint 'free' has a non-zero <origin>; ILK's base pose is the pose of 'base' in the world, so the floating joint's origin must be zero}} -->
+    <origin xyz="0 0 1" rpy="0 0 0"/>
+  </joint>
+</robot>
