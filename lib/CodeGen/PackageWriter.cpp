@@ -588,8 +588,7 @@ std::string PackageWriter::ikTest(const EigenModel::Solver &S,
                        {"COORDS", Coords},
                        {"LO", LoS},
                        {"HI", HiS},
-                       {"JAC_TYPE",
-                        E.cppType(Fk.F->Outputs[F.Info.JacOut].Ty)},
+                       {"JAC_TYPE", E.cppType(Fk.F->Outputs[F.Info.JacOut].Ty)},
                        {"FK_TARGET", FkCall("    ", "q", "Want", "J")}};
   if (Pos) {
     std::string Check;
