@@ -235,12 +235,13 @@ double ulps(double A, double B) {
 
 // The batch sin/cos against glibc: 1 ulp up to |x| = 100 and 2 ulp up to
 // 1e5 (what sincos.h documents); exact at quarter turns' neighbours and 0.
-// 4 x 250000 angles per range (sincos.h was measured over 10^7).
+// 4 x 100000 angles per range (sincos.h was measured over 10^7): the test
+// runs at -O0 under the sanitizers, where 250000 took 84 s, the longest test.
 TEST(Runtime, SinCosBatchIsAccurate) {
   Rng G(8);
   for (double Range : {3.2, 100.0, 1e5}) {
     double Worst = 0;
-    for (int I = 0; I < 250000; ++I) {
+    for (int I = 0; I < 100000; ++I) {
       double X[4], S[4], C[4];
       for (double &V : X)
         V = G.uniform(-Range, Range);
