@@ -86,7 +86,7 @@ private:
 } // namespace
 
 std::string C99PackageWriter::describe(const Type &T) const {
-  return describeValue(M, T,
+  return describeValue(M, E.Plan.getFrameGraph(), T,
                        {" (4x4, row-major)", " [wx wy wz vx vy vz]",
                         ", row-major, rows [wx wy wz vx vy vz])"});
 }

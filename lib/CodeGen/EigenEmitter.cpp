@@ -45,8 +45,23 @@ std::string EigenModel::cppType(const Type &T) const {
   ilk_unreachable("a type kind without a C++ type");
 }
 
+std::string EigenModel::narrowOutput(const Solver &S, size_t K,
+                                     const std::string &Dst,
+                                     const std::string &Src,
+                                     const std::string &Ind) const {
+  const std::vector<unsigned> &Wide = S.WideCols[K];
+  if (Wide.empty())
+    return Ind + Dst + " = " + Src + ";\n";
+  std::string Out;
+  for (size_t C = 0; C < Wide.size(); ++C)
+    Out += Ind + Dst + ".col(" + std::to_string(C) + ") = " + Src + ".col(" +
+           std::to_string(Wide[C]) + ");\n";
+  return Out;
+}
+
 std::string EigenModel::describe(const Type &T) const {
-  return describeValue(M, T, {"", " [angular; linear]", ")"});
+  return describeValue(M, Plan.getFrameGraph(), T,
+                       {"", " [angular; linear]", ")"});
 }
 
 /// Eigen refuses fixed-size objects above EIGEN_STACK_ALLOCATION_LIMIT
@@ -561,9 +576,9 @@ void FunctionEmitter::emitIK(const Op &O) {
                  ? J
                  : "ik_unused" + std::to_string(K2));
     OS << ");\n";
-    for (size_t C = 0; C < Wide.size(); ++C)
-      OS << Ind << J << ".col(" << C << ") = ik_unused" << Info.JacOut
-         << ".col(" << Wide[C] << ");\n";
+    if (!Wide.empty())
+      OS << E.narrowOutput(*Fk, Info.JacOut, J,
+                           "ik_unused" + std::to_string(Info.JacOut), Ind);
   };
   const std::string JacType = E.cppType(Fk->F->Outputs[Info.JacOut].Ty);
   if (isPositionIK(O.Kind)) {

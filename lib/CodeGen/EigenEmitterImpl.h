@@ -39,6 +39,12 @@ struct EigenModel {
   /// Reports values too large for Eigen's fixed-size matrices.
   LogicalResult checkSizes(const Function &F) const;
   std::string cppType(const Type &T) const;
+  /// Statements (each indented by \p Ind) setting \p Dst, of output \p K's
+  /// IR type, from \p Src, of its C++ type: the path's columns of a widened
+  /// (--api kingen) Jacobian, else a copy. IK takes the path's columns.
+  std::string narrowOutput(const Solver &S, size_t K, const std::string &Dst,
+                           const std::string &Src,
+                           const std::string &Ind) const;
   /// A one-line description of what a value of type \p T is.
   std::string describe(const Type &T) const;
   /// Emits the function; with \p GivenTrig, the overload whose sines and

@@ -22,8 +22,8 @@ bool ilk::isMakeOp(OpKind K) {
   }
 }
 
-std::string ilk::describeValue(const Module &M, const Type &T,
-                               const LayoutWords &L) {
+std::string ilk::describeValue(const Module &M, const FrameGraph &G,
+                               const Type &T, const LayoutWords &L) {
   auto S = [&](Symbol X) { return M.str(X); };
   switch (T.Kind) {
   case TypeKind::Pose:
@@ -39,12 +39,10 @@ std::string ilk::describeValue(const Module &M, const Type &T,
     if (T.Point != T.Target)
       D += " at the origin of " + S(T.Point);
     D += ", in " + S(T.Coord) + " coordinates";
-    if (T.isJac()) {
-      FrameGraph G(M);
-      if (G.crossesFreeJoint(M.findFrame(T.Target), M.findFrame(T.Ref)))
-        D += "; its first 6 columns are per component of the floating "
-             "base's body twist";
-    }
+    if (T.isJac() &&
+        G.crossesFreeJoint(M.findFrame(T.Target), M.findFrame(T.Ref)))
+      D += "; its first 6 columns are per component of the floating base's "
+           "body twist";
     return D;
   }
   default:

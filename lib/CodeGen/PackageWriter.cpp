@@ -564,13 +564,8 @@ std::string PackageWriter::ikTest(const EigenModel::Solver &S,
     C << Ind << "{\n"
       << callSolver(Fk, Ind + "  ", {Q}) << Ind << "  " << T << " = " << PoseOut
       << ";\n";
-    // A widened (--api kingen) Jacobian: the path's columns, as IK uses.
-    const std::vector<unsigned> &Wide = Fk.WideCols[F.Info.JacOut];
-    if (!J.empty() && Wide.empty())
-      C << Ind << "  " << J << " = " << JacOut << ";\n";
-    for (size_t Col = 0; Col < Wide.size() && !J.empty(); ++Col)
-      C << Ind << "  " << J << ".col(" << Col << ") = " << JacOut << ".col("
-        << Wide[Col] << ");\n";
+    if (!J.empty())
+      C << E.narrowOutput(Fk, F.Info.JacOut, J, JacOut, Ind + "  ");
     C << Ind << "}\n";
     return C.str();
   };

@@ -101,9 +101,7 @@ std::string ilk::writeURDF(const RobotModel &M) {
   std::string World, Free;
   if (M.FloatingBase) {
     World = Unique(LinkNames, M.WorldName);
-    Free = Unique(JointNames, M.FloatingJointName.empty()
-                                  ? M.Links[0].Name + "_floating"
-                                  : M.FloatingJointName);
+    Free = Unique(JointNames, M.getFloatingJointName());
   }
   std::ostringstream OS;
   OS << "<?xml version=\"1.0\"?>\n<!-- Written by ILK from robot '"

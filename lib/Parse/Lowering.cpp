@@ -69,6 +69,10 @@ private:
   std::vector<int> ModelToILK; ///< model frame -> ILK frame
   std::vector<int> ModelJointToILK;
   int World = -1, FreeJoint = -1; ///< ILK frame and joint of a floating base
+  /// Whether a query's frame name \p N is the floating base's world.
+  bool isWorld(const std::string &N) const {
+    return World >= 0 && N == RM.WorldName;
+  }
   std::unique_ptr<FrameGraph> G;
   bool Ok = true;
 };
@@ -145,22 +149,19 @@ Value *FunctionBuilder::baseArg(TypeKind K) {
 }
 
 void FunctionBuilder::orderArgs() {
-  std::vector<std::unique_ptr<Value>> Joints, Bases;
-  for (auto &A : F.Args)
-    (A.get() == BaseArgs[0] || A.get() == BaseArgs[1] || A.get() == BaseArgs[2]
-         ? Bases
-         : Joints)
-        .push_back(std::move(A));
-  std::sort(Bases.begin(), Bases.end(), [&](const auto &X, const auto &Y) {
-    auto Rank = [&](const Value *V) {
-      return std::find(std::begin(BaseArgs), std::end(BaseArgs), V) -
-             std::begin(BaseArgs);
-    };
-    return Rank(X.get()) < Rank(Y.get());
-  });
-  F.Args = std::move(Joints);
-  for (auto &A : Bases)
-    F.Args.push_back(std::move(A));
+  std::unique_ptr<Value> Bases[3];
+  std::vector<std::unique_ptr<Value>> Args;
+  for (auto &A : F.Args) {
+    auto *It = std::find(std::begin(BaseArgs), std::end(BaseArgs), A.get());
+    if (It == std::end(BaseArgs))
+      Args.push_back(std::move(A));
+    else
+      Bases[It - std::begin(BaseArgs)] = std::move(A);
+  }
+  for (auto &B : Bases)
+    if (B)
+      Args.push_back(std::move(B));
+  F.Args = std::move(Args);
   for (size_t I = 0; I < F.Args.size(); ++I)
     F.Args[I]->ArgNo = int(I);
 }
@@ -381,9 +382,7 @@ void Lowering::buildFacts() {
   ModelJointToILK.assign(RM.Joints.size(), -1);
   if (RM.FloatingBase) {
     // The floating base's free joint first, named apart from the model's.
-    std::string Name = RM.FloatingJointName.empty()
-                           ? RM.Links[0].Name + "_floating"
-                           : RM.FloatingJointName;
+    std::string Name = RM.getFloatingJointName();
     while (RM.findJoint(Name) >= 0 && RM.FloatingJointName.empty())
       Name += "_";
     Joint FJ;
@@ -502,7 +501,7 @@ static std::string describeFrame(const RobotModel &RM, int F) {
 }
 
 bool Lowering::resolve(const FrameRef &R, int &Out) {
-  if (World >= 0 && R.Name == RM.WorldName) {
+  if (isWorld(R.Name)) {
     Out = World;
     return true;
   }
@@ -555,7 +554,7 @@ bool Lowering::resolvePair(const FramePair &P, Resolved &Out) {
   Out.C = P.DefaultCoordIsTarget ? Out.A : Out.B;
   if (!P.Coord.Name.empty()) {
     if (P.DefaultCoordIsTarget && RM.findFrame(P.Coord.Name) < 0 &&
-        !(World >= 0 && P.Coord.Name == RM.WorldName)) {
+        !isWorld(P.Coord.Name)) {
       // The original generator required `cframe` but ignored it.
       Diags.warning(P.Coord.Loc)
           << "cframe '" << P.Coord.Name << "' is not a frame of robot '"
@@ -766,7 +765,7 @@ std::unique_ptr<Module> Lowering::run() {
   }
   buildFacts();
   for (const FrameRef &D : Q.DeclaredFrames)
-    if (RM.findFrame(D.Name) < 0 && !(World >= 0 && D.Name == RM.WorldName)) {
+    if (RM.findFrame(D.Name) < 0 && !isWorld(D.Name)) {
       auto E = Diags.error(D.Loc);
       E << "unknown frame '" << D.Name << "' in robot '" << RM.Name << "'";
       std::string Near = closestMatch(D.Name, RM.getFrameSpellings());

@@ -72,6 +72,11 @@ void RobotModel::setFloatingBase() {
   FloatingLoc = Loc;
 }
 
+std::string RobotModel::getFloatingJointName() const {
+  return FloatingJointName.empty() ? Links[0].Name + "_floating"
+                                   : FloatingJointName;
+}
+
 int RobotModel::findLink(const std::string &N) const {
   for (size_t I = 0; I < Links.size(); ++I)
     if (Links[I].Name == N)

@@ -22,6 +22,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstring>
+#include <ilk/runtime/core-types.h>
 #include <ilk/runtime/rng.h>
 #include <iostream>
 #include <map>
@@ -82,14 +83,14 @@ static bool parseValues(const std::string &Text, const Type &T, RtValue &Out,
   }
   if (T.isPose() && Nums.size() == 7) {
     // A base pose as position and quaternion: x, y, z, qw, qx, qy, qz.
-    Eigen::Quaterniond Qt(Nums[3], Nums[4], Nums[5], Nums[6]);
-    if (!(Qt.norm() > 1e-9)) {
+    if (!(Eigen::Vector4d(Nums[3], Nums[4], Nums[5], Nums[6]).norm() > 1e-9)) {
       Err = "needs a non-zero quaternion (x,y,z,qw,qx,qy,qz)";
       return false;
     }
-    Out = RtValue::Identity(4, 4);
-    Out.block<3, 3>(0, 0) = Qt.normalized().toRotationMatrix();
-    Out.block<3, 1>(0, 3) = Eigen::Vector3d(Nums[0], Nums[1], Nums[2]);
+    ilk::pose_t H;
+    ilk::base_pose(H, Nums[0], Nums[1], Nums[2], Nums[3], Nums[4], Nums[5],
+                   Nums[6]);
+    Out = H;
     return true;
   }
   if (Nums.size() != T.numLiteralValues()) {

@@ -162,7 +162,8 @@ struct LayoutWords {
 /// A one-line description of what a value of type \p T is ("pose of tool
 /// wrt base", "Jacobian (6x2) of tool wrt base, in base coordinates"), for
 /// the comments and metadata of generated code.
-std::string describeValue(const Module &M, const Type &T, const LayoutWords &L);
+std::string describeValue(const Module &M, const FrameGraph &G, const Type &T,
+                          const LayoutWords &L);
 
 /// Whether argument \p Arg of a forward solver is a floating base's pose,
 /// twist or acceleration (the only such arguments the front ends make).

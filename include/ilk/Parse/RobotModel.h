@@ -116,6 +116,8 @@ struct RobotModel {
   Location FloatingLoc;
   /// Makes the base float (--floating-base): a no-op if it already does.
   void setFloatingBase();
+  /// FloatingJointName, or "<base>_floating" when the source names none.
+  std::string getFloatingJointName() const;
   std::vector<Link> Links; ///< Links[0] is the base (root)
   std::vector<ModelJoint> Joints;
   std::vector<ModelFrame> Frames; ///< filled by computeFrames()
