@@ -26,6 +26,8 @@ case $target in
   ilk-mjcf-fuzzer) seeds=$(find test/lit examples $shared/mjcf -name '*.xml' 2>/dev/null) ;;
   ilk-yaml-query-fuzzer) seeds=$(find test/lit $shared/kin-gen -name '*.yaml' 2>/dev/null) ;;
   ilk-export-fuzzer) seeds=$(find test/lit examples $shared -name '*.kindsl' -o -name '*.urdf' 2>/dev/null) ;;
+  ilk-dproto-fuzzer) seeds=$(find test/lit $shared/dconv $shared/taste -name '*.dproto' 2>/dev/null) ;;
+  ilk-asn1-fuzzer) seeds=$(find test/lit $shared/dconv $shared/taste -name '*.asn' 2>/dev/null) ;;
   ilk-output-fuzzer) seeds="" ;; # bytes pick file-system set-ups; none needed
   *) seeds=$(find test/lit examples -type f) ;;
 esac

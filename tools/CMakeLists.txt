@@ -1,3 +1,4 @@
+add_subdirectory(ilk-dconv)
 add_subdirectory(ilk-opt)
 add_subdirectory(ilk-run)
 add_subdirectory(ilk-translate)

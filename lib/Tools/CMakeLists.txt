@@ -1,10 +1,11 @@
 add_library(ILKTools STATIC
   CompileMain.cpp
+  DConvMain.cpp
   OptMain.cpp
   RunMain.cpp
   TranslateMain.cpp
 )
-target_link_libraries(ILKTools PUBLIC ILKCodeGen ILKExport ILKParse ILKPasses)
+target_link_libraries(ILKTools PUBLIC ILKCodeGen ILKDConv ILKExport ILKParse ILKPasses)
 # ilk-run draws samples with the runtime's generator (ilk/runtime/rng.h).
 target_include_directories(ILKTools PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include)
 # Where generated packages find the runtime when none is installed.

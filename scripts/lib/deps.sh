@@ -5,7 +5,7 @@ ILK_DEB_PACKAGES=(
   cmake ninja-build g++ clang-14 clang-format-14 libclang-rt-14-dev python3
   llvm-14-tools libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev libyaml-cpp-dev liburdfdom-dev libtinyxml-dev libconsole-bridge-dev
-  liborocos-kdl-dev libsleef-dev make cppcheck libmujoco-dev
+  liborocos-kdl-dev libsleef-dev make cppcheck libmujoco-dev asn1c
 )
 
 ilk_missing_packages() {

@@ -5,7 +5,7 @@ import lit.formats
 
 config.name = "ILK"
 config.test_format = lit.formats.ShTest(execute_external=False)
-config.suffixes = [".ilk", ".test", ".kindsl", ".dtdsl", ".yaml", ".urdf", ".xml"]
+config.suffixes = [".dproto", ".ilk", ".test", ".kindsl", ".dtdsl", ".yaml", ".urdf", ".xml"]
 config.test_source_root = os.path.dirname(__file__)
 config.test_exec_root = os.path.join(config.ilk_obj_root, "test", "lit")
 # test/lit/.lit_test_times.txt (committed; lit reads it from the source tree

@@ -18,6 +18,8 @@ int translateMain(int Argc, char **Argv);
 int runMain(int Argc, char **Argv);
 /// ilkc: model and query to a (built) package.
 int compileMain(int Argc, char **Argv);
+/// ilk-dconv: conversion code between data representations (dproto).
+int dconvMain(int Argc, char **Argv);
 
 } // namespace ilk
 
