@@ -57,8 +57,8 @@ struct Fixture {
   std::string errors() const {
     std::string E;
     for (const Diagnostic &D : Got)
-      E += std::to_string(D.Loc.Line) + ":" + std::to_string(D.Loc.Col) +
-           ": " + D.Message + "\n";
+      E += std::to_string(D.Loc.Line) + ":" + std::to_string(D.Loc.Col) + ": " +
+           D.Message + "\n";
     return E;
   }
 };
@@ -150,8 +150,7 @@ TEST(DConvASN1, CheckReportsTheUndefinedQuaterniondOfMyBase) {
   ASSERT_EQ(F.Got.size(), 1u) << F.errors();
   const Diagnostic &D = F.Got[0];
   EXPECT_EQ(D.Message, "unknown type 'Wrappers-Quaterniond'");
-  EXPECT_NE(F.SM.getFileName(D.Loc.File).find("mybase.asn"),
-            std::string::npos);
+  EXPECT_NE(F.SM.getFileName(D.Loc.File).find("mybase.asn"), std::string::npos);
   EXPECT_EQ(D.Loc.Line, 25u);
   EXPECT_EQ(D.Loc.Col, 18u);
   // The rest of the module is usable.
@@ -202,9 +201,10 @@ TEST(DConvASN1, ImportsNeedTheirModulesAndNames) {
   EXPECT_EQ(Where, F.S.findModule("N"));
   EXPECT_FALSE(F.S.lookup(*M, "X"));
   EXPECT_FALSE(F.resolve("M.A"));
-  EXPECT_EQ(F.errors(), "3:20: type 'X' is imported from unknown module 'Nope'\n"
-                        "3:30: type 'W' is not defined in module 'N'\n"
-                        "3:35: unknown module 'Nope'\n");
+  EXPECT_EQ(F.errors(),
+            "3:20: type 'X' is imported from unknown module 'Nope'\n"
+            "3:30: type 'W' is not defined in module 'N'\n"
+            "3:35: unknown module 'Nope'\n");
 }
 
 TEST(DConvASN1, SyntaxErrorsAreLocated) {
@@ -387,15 +387,15 @@ TEST(DConvASN1, DataViewOfTheTasteFilesCompiles) {
   }
   std::string Flags = " -Wall -Wextra -pedantic -Werror -fsyntax-only ";
   EXPECT_EQ(std::system(("cc -std=c99" + Flags + Dir + "/use.c").c_str()), 0);
-  EXPECT_EQ(std::system(("c++ -x c++ -std=c++17" + Flags + Dir + "/use.c")
-                            .c_str()),
-            0);
+  EXPECT_EQ(
+      std::system(("c++ -x c++ -std=c++17" + Flags + Dir + "/use.c").c_str()),
+      0);
 
   // One root and what it uses.
   F.Got.clear();
   std::string One;
-  EXPECT_TRUE(succeeded(
-      writeDataView(F.S, {"Base-Types.Quaterniond"}, F.Diags, One)));
+  EXPECT_TRUE(
+      succeeded(writeDataView(F.S, {"Base-Types.Quaterniond"}, F.Diags, One)));
   EXPECT_NE(One.find("} asn1SccQuaterniond;"), std::string::npos);
   EXPECT_NE(One.find("typedef asn1Real asn1SccT_Double;"), std::string::npos);
   EXPECT_EQ(One.find("asn1SccT_Time"), std::string::npos);
@@ -408,16 +408,15 @@ TEST(DConvASN1, DataViewOfTheTasteFilesCompiles) {
 
 TEST(DConvASN1, DataViewLayoutsFollowAsn1scc) {
   Fixture F;
-  ASSERT_TRUE(F.parse(
-      "v.asn",
-      "V DEFINITIONS ::= BEGIN\n"
-      "Color ::= ENUMERATED { red, green }\n"
-      "Light ::= ENUMERATED { red, off }\n"
-      "C ::= CHOICE { x INTEGER, y Color }\n"
-      "S ::= SEQUENCE { int REAL, o BOOLEAN OPTIONAL,\n"
-      "  l SEQUENCE (SIZE(2)) OF SEQUENCE { k REAL } }\n"
-      "U ::= SEQUENCE OF REAL\n"
-      "END\n"));
+  ASSERT_TRUE(F.parse("v.asn",
+                      "V DEFINITIONS ::= BEGIN\n"
+                      "Color ::= ENUMERATED { red, green }\n"
+                      "Light ::= ENUMERATED { red, off }\n"
+                      "C ::= CHOICE { x INTEGER, y Color }\n"
+                      "S ::= SEQUENCE { int REAL, o BOOLEAN OPTIONAL,\n"
+                      "  l SEQUENCE (SIZE(2)) OF SEQUENCE { k REAL } }\n"
+                      "U ::= SEQUENCE OF REAL\n"
+                      "END\n"));
   std::string H;
   EXPECT_TRUE(succeeded(writeDataView(F.S, {}, F.Diags, H)));
   for (const char *Decl :

@@ -917,8 +917,14 @@ LogicalResult Generator::generate(const std::string &From,
     Out += "#include \"" + H + "\"\n";
   if (I.UsesEigen)
     Out += "#include <Eigen/Core>\n";
-  Out += "\nvoid conv_" + cName(A->Name) + "_to_" + cName(B->Name) + "(const " +
-         TA + (SA.empty() ? " *src" : " src" + SA) + ", " + TB +
+  // C before C2X cannot pass a double[R][C] to a const double[R][C]
+  // parameter without a diagnostic under -pedantic: such sources are not
+  // const there.
+  bool ConstSrc =
+      !(L == Lang::C99 && std::count(SA.begin(), SA.end(), '[') > 1);
+  Out += "\nvoid conv_" + cName(A->Name) + "_to_" + cName(B->Name) + "(" +
+         (ConstSrc ? "const " : "") + TA +
+         (SA.empty() ? " *src" : " src" + SA) + ", " + TB +
          (SB.empty() ? " *dst" : " dst" + SB) + ") {\n" + Decls + I.Body +
          "}\n";
   return success();
