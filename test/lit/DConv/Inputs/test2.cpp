@@ -1,4 +1,5 @@
-// The original's test2 (direct and composite conversions, both ways):
+// The original's test2 (direct and composite conversions, both ways), and
+// with -DTEST1 its test1 (the same dprotos without the aliases):
 // values written into the source through its own fields, converted by the
 // generated code, read back from the destination's fields and compared
 // with what the dproto model says each field holds. Copies are exact.
@@ -64,6 +65,7 @@ int main() {
   for (int I = 0; I < 3; ++I)
     EXPECT_EQ(BP2.data.arr[I], BP.data.arr[I]);
 
+#ifndef TEST1
   // Same coord, algebraics paired by an alias (position3_named <->
   // position3: x=0 y=1 z=2), both directions.
   conv_kul_position_to_kul_position2(&KP, &KP2);
@@ -76,6 +78,7 @@ int main() {
   EXPECT_EQ(KP3(2, 0), 9);
   conv_Base_Position_to_kul_position2(&BP, &KP2);
   EXPECT_EQ(KP2(1, 0), -1.5);
+#endif
 
   // Quaternions: ASN.1 {re=w, im.0=x, ...} <-> Eigen {0=x, ..., 3=w}, and
   // through the alias quat_named <-> quat (x=0 y=1 z=2 w=3).
@@ -88,9 +91,13 @@ int main() {
   EXPECT_EQ(KQ(1), 0.2);
   EXPECT_EQ(KQ(2), 0.3);
   EXPECT_EQ(KQ(3), 0.9);
+#ifndef TEST1
   conv_kul_quaternion_to_kul_quaternion2(&KQ, &KQ2);
   EXPECT_EQ(KQ2(3), 0.9);
   conv_kul_quaternion2_to_Base_Quaternion(&KQ2, &BQ2);
+#else
+  conv_kul_quaternion_to_Base_Quaternion(&KQ, &BQ2);
+#endif
   EXPECT_EQ(BQ2.im.nCount, 3);
   EXPECT_EQ(BQ2.im.arr[1], 0.2);
   EXPECT_EQ(BQ2.re, 0.9);
@@ -134,5 +141,9 @@ int main() {
   conv_kul_superpose_to_SuperPose(&KS, &SP2);
   expectBasePose(SP2.bar, 100.0);
   expectBasePose(SP2.foo, 200.0);
+#ifdef TEST1
+  return report("test1");
+#else
   return report("test2");
+#endif
 }
