@@ -11,6 +11,7 @@
 //
 //===----------------------------------------------------------------------===//
 #include "ilk/DConv/Conversion.h"
+#include "ilk/DConv/DataView.h"
 #include "ilk/Support/CommandLine.h"
 
 #include <algorithm>
@@ -50,6 +51,8 @@ static std::string cName(const std::string &N) {
   return S;
 }
 
+static bool isDigitChar(char C) { return C >= '0' && C <= '9'; }
+
 static std::string trim(std::string S) {
   std::string Out;
   for (char C : S)
@@ -66,7 +69,8 @@ struct Store {
   std::vector<std::string> Access;        // per algebraic element
   std::vector<std::string> ElemScalar;    // per algebraic element
   std::map<std::string, unsigned> Counts; // ".im" -> the nCount writes set
-  unsigned Rows = 0, Cols = 0;            // Eigen, Ilk, Array shapes
+  std::set<std::string> Present; // ".exist.f" of OPTIONAL fields written
+  unsigned Rows = 0, Cols = 0;   // Eigen, Ilk, Array shapes
 };
 
 /// Where a value lives: an object expression or a pointer to one. Arrays
@@ -121,7 +125,8 @@ struct Generator::Impl {
   const ConvOptions &Opts;
   std::vector<std::string> Decls;
   std::string Body;
-  unsigned NextTmp = 0;
+  unsigned NextTmp = 0, Work = 0, Depth = 0;
+  static constexpr unsigned MaxWork = 4096, MaxDepth = 64;
   bool UsesStd = false, UsesASN1 = false, UsesEigen = false, UsesIlk = false;
   std::map<const DProto *, Store> Stores;
 
@@ -187,6 +192,19 @@ LogicalResult Generator::Impl::getStore(const DProto &D, const Store *&Out) {
                           << "' (ASN1, Eigen, c99, ilk)";
   if (failed(OK))
     return failure();
+  // Two accessors spelled differently may still name one element.
+  std::map<std::string, unsigned> Seen;
+  for (const MapEntry &E : D.Dr) {
+    unsigned El = *A->findElement(E.Right);
+    auto [It, New] = Seen.emplace(St.Access[El], El);
+    if (!New && It->second != El) {
+      diags().error(E.Left.Loc)
+          << "accessor '" << E.Left.str() << "' of dproto '" << D.Name
+          << "' names the same storage as the accessor of element '"
+          << A->getElementText(It->second) << "'";
+      return failure();
+    }
+  }
   if (St.K == Store::Eigen && G.L == Lang::C99) {
     diags().error(R->Loc) << "dproto '" << D.Name
                           << "' is an Eigen type, which C99 code cannot use "
@@ -212,23 +230,13 @@ LogicalResult Generator::Impl::buildASN1(const DProto &D, const DDR &R,
     Name = Id.substr(Dot + 1);
   }
   const asn1::Module *From = nullptr;
-  const asn1::TypeAssignment *TA = nullptr;
-  for (const asn1::Module &Mo : G.S->getModules()) {
-    if (!Mod.empty() && Mo.Name != Mod)
-      continue;
-    for (const asn1::TypeAssignment &T : Mo.Types)
-      if (T.Name == Name && T.Params.empty()) {
-        From = &Mo;
-        TA = &T;
-      }
-    if (TA)
-      break;
-  }
-  if (!TA) {
-    auto E = diags().error(R.IdLoc);
-    E << "dproto '" << D.Name << "': no ASN.1 type '" << Id << "'";
-    if (!Mod.empty() && !G.S->findModule(Mod))
-      E << " (no module '" << Mod << "' in the --asn1 files)";
+  const asn1::TypeAssignment *TA =
+      G.S->findQualified(Id, R.IdLoc, diags(), &From);
+  if (!TA)
+    return failure();
+  if (!TA->Params.empty()) {
+    diags().error(R.IdLoc) << "dproto '" << D.Name << "': ASN.1 type '" << Id
+                           << "' is parameterized";
     return failure();
   }
   auto T = G.S->resolve(*From, *TA->Ty, diags());
@@ -258,6 +266,13 @@ LogicalResult Generator::Impl::buildASN1(const DProto &D, const DDR &R,
             F = &X;
         if (!F)
           return Fail("no field '" + P.Text + "'");
+        if (asn1::isRenamedDataViewMember(cName(F->Name)) ||
+            cName(F->Name) == "exist")
+          return Fail("field '" + F->Name +
+                      "' has a C keyword or reserved name, which the data "
+                      "view renames; ILK does not convert it");
+        if (F->Optional)
+          St.Present.insert(Suffix + ".exist." + cName(F->Name));
         Suffix += "." + cName(F->Name);
         Cur = F->Ty.get();
         continue;
@@ -265,19 +280,26 @@ LogicalResult Generator::Impl::buildASN1(const DProto &D, const DDR &R,
       // An index into a SEQUENCE OF, or into the one SEQUENCE OF field of a
       // wrapper SEQUENCE (Wrappers-Vector3d's `data`), as the original did.
       if (Cur->K == asn1::Type::Sequence && Cur->Fields.size() == 1 &&
-          Cur->Fields[0].Ty->K == asn1::Type::SequenceOf) {
+          Cur->Fields[0].Ty->K == asn1::Type::SequenceOf &&
+          !asn1::isRenamedDataViewMember(cName(Cur->Fields[0].Name))) {
+        if (Cur->Fields[0].Optional)
+          St.Present.insert(Suffix + ".exist." + cName(Cur->Fields[0].Name));
         Suffix += "." + cName(Cur->Fields[0].Name);
         Cur = Cur->Fields[0].Ty.get();
       }
       if (Cur->K != asn1::Type::SequenceOf)
         return Fail("index " + std::to_string(P.I) +
                     " into something that is not a SEQUENCE OF");
-      unsigned Max = Cur->SizeMax && Cur->SizeMax->Number
-                         ? unsigned(*Cur->SizeMax->Number)
-                         : 0;
-      unsigned Min = Cur->SizeMin && Cur->SizeMin->Number
-                         ? unsigned(*Cur->SizeMin->Number)
-                         : 0;
+      // Sizes are whole numbers after resolution; anything else (or beyond
+      // any C array) has no layout.
+      auto Size = [](const std::optional<asn1::Bound> &B) -> double {
+        return B && B->Number ? *B->Number : 0.0;
+      };
+      double MaxD = Size(Cur->SizeMax), MinD = Size(Cur->SizeMin);
+      if (!(MaxD >= 0 && MaxD <= 1e7 && MinD >= 0 && MinD <= MaxD) ||
+          MaxD != double(unsigned(MaxD)) || MinD != double(unsigned(MinD)))
+        return Fail("its SEQUENCE OF has no usable SIZE");
+      unsigned Max = unsigned(MaxD), Min = unsigned(MinD);
       if (P.I >= Max)
         return Fail("index " + std::to_string(P.I) +
                     " is beyond the SEQUENCE OF's size " + std::to_string(Max));
@@ -310,7 +332,7 @@ static bool parseEigenId(std::string Id, std::string &Scalar, unsigned &R,
   Scalar = "double";
   auto Num = [](const std::string &S, unsigned &V) {
     if (S.empty() || S.size() > 3 ||
-        !std::all_of(S.begin(), S.end(), ::isdigit))
+        !std::all_of(S.begin(), S.end(), isDigitChar))
       return false;
     V = unsigned(std::stoul(S));
     return V > 0;
@@ -397,7 +419,7 @@ LogicalResult Generator::Impl::buildArray(const DProto &D, const DDR &R,
       size_t E = Id.find(']', B);
       std::string N = E == std::string::npos ? "" : Id.substr(B + 1, E - B - 1);
       if (N.empty() || N.size() > 6 ||
-          !std::all_of(N.begin(), N.end(), ::isdigit) || std::stoul(N) == 0) {
+          !std::all_of(N.begin(), N.end(), isDigitChar) || std::stoul(N) == 0) {
         Dims.clear();
         break;
       }
@@ -516,8 +538,22 @@ bool Generator::Impl::connected(const DProto &X, const DProto &Y) {
          model().findAlias(X.AlgebraicName, Y.AlgebraicName, Rev);
 }
 
-std::vector<const DProto *> Generator::findPath(const DProto &From,
-                                                const DProto &To) {
+std::vector<const DProto *> Generator::getReachable(const DProto &From) {
+  std::vector<const DProto *> Out;
+  if (From.Composite)
+    return Out;
+  // A path to a dproto that is not in the graph visits everything reachable.
+  DProto Nowhere;
+  Nowhere.Semantic = From.Semantic;
+  findPath(From, Nowhere, &Out);
+  std::sort(Out.begin(), Out.end(),
+            [](const DProto *A, const DProto *B) { return A->Name < B->Name; });
+  return Out;
+}
+
+std::vector<const DProto *>
+Generator::findPath(const DProto &From, const DProto &To,
+                    std::vector<const DProto *> *Seen) {
   if (&From == &To)
     return {&From};
   // Nodes whose DDR this language can hold, in name order so that the
@@ -528,24 +564,30 @@ std::vector<const DProto *> Generator::findPath(const DProto &From,
   Generator Q(M, S, Quiet, L);
   ConvOptions O;
   Impl I(Q, O);
-  std::vector<const DProto *> Nodes;
-  for (const DProto &D : M.getDProtos()) {
-    const Store *St;
-    if (!D.Composite && D.Semantic == From.Semantic &&
-        succeeded(I.getStore(D, St)))
-      Nodes.push_back(&D);
+  auto [It, New] = Nodes->emplace(From.Semantic, std::vector<const DProto *>());
+  std::vector<const DProto *> &Ns = It->second;
+  if (New) {
+    for (const DProto &D : M.getDProtos()) {
+      const Store *St;
+      if (!D.Composite && D.Semantic == From.Semantic &&
+          succeeded(I.getStore(D, St)))
+        Ns.push_back(&D);
+    }
+    std::sort(Ns.begin(), Ns.end(), [](const DProto *A, const DProto *B) {
+      return A->Name < B->Name;
+    });
   }
-  std::sort(Nodes.begin(), Nodes.end(),
-            [](const DProto *A, const DProto *B) { return A->Name < B->Name; });
   std::map<const DProto *, const DProto *> Prev{{&From, nullptr}};
   std::deque<const DProto *> Queue{&From};
   while (!Queue.empty()) {
     const DProto *X = Queue.front();
     Queue.pop_front();
-    for (const DProto *Y : Nodes) {
+    for (const DProto *Y : Ns) {
       if (Prev.count(Y) || !I.connected(*X, *Y))
         continue;
       Prev[Y] = X;
+      if (Seen)
+        Seen->push_back(Y);
       if (Y == &To) {
         std::vector<const DProto *> P;
         for (const DProto *Z = Y; Z; Z = Prev[Z])
@@ -577,6 +619,8 @@ void Generator::Impl::setCounts(const Store &St, const Base &B) {
   for (const auto &[Field, N] : St.Counts)
     Body += "  " + access(B, St, Field + ".nCount") + " = " +
             std::to_string(N) + ";\n";
+  for (const std::string &Bit : St.Present)
+    Body += "  " + access(B, St, Bit) + " = 1;\n";
 }
 
 std::string Generator::Impl::member(const Base &B, const Path &Field) {
@@ -628,20 +672,21 @@ LogicalResult Generator::Impl::canonicalElements(const DProto &D,
     return success();
   // Through an alias to an algebraic in the canonical form.
   std::vector<unsigned> Via;
-  for (const DProto &Y : model().getDProtos()) {
-    if (Y.Composite || Y.AlgebraicName == A->Name)
+  for (const Alias &X : model().getAliases()) {
+    bool Rev = X.To == A->Name;
+    if (X.From != A->Name && !Rev)
       continue;
-    const Algebraic *B = model().findAlgebraic(Y.AlgebraicName);
-    bool Rev;
-    const Alias *X = B ? model().findAlias(A->Name, B->Name, Rev) : nullptr;
-    if (!X || !Direct(*B, Via))
+    const Algebraic *B = model().findAlgebraic(Rev ? X.From : X.To);
+    if (!B || B == A || !Direct(*B, Via))
       continue;
     Elems.clear();
     for (unsigned K : Via)
-      for (const MapEntry &E : X->Pairs) {
+      for (const MapEntry &E : X.Pairs) {
         const Algebraic *FromAlg = Rev ? B : A, *ToAlg = Rev ? A : B;
         auto EF = FromAlg->findElement(E.Left),
              ET = ToAlg->findElement(E.Right);
+        if (!EF || !ET)
+          continue;
         unsigned InB = Rev ? *EF : *ET, InA = Rev ? *ET : *EF;
         if (InB == K)
           Elems.push_back(InA);
@@ -779,6 +824,15 @@ LogicalResult Generator::Impl::convertSimple(const DProto &A, const Base &SA,
 
 LogicalResult Generator::Impl::convert(const DProto &A, const Base &SA,
                                        const DProto &B, const Base &SB) {
+  // Composites of composites can share roles: bound the work and the depth
+  // (a role graph of 2^26 leaves is 2 KB of dproto).
+  if (++Work > MaxWork || Depth > MaxDepth) {
+    diags().error(B.Loc) << "converting '" << A.Name << "' to '" << B.Name
+                         << "' needs more than " << MaxWork
+                         << " role conversions or nests composites more than "
+                         << MaxDepth << " deep";
+    return failure();
+  }
   if (A.Semantic != B.Semantic) {
     diags().error(B.Loc) << "dprotos '" << A.Name << "' and '" << B.Name
                          << "' have different semantics (" << A.Semantic << ", "
@@ -822,9 +876,16 @@ LogicalResult Generator::Impl::convert(const DProto &A, const Base &SA,
     if (!CA || !CB || !FA || !FB) // check() reported it
       return failure();
     Body += "  /* " + Role + " */\n";
-    if (failed(convert(*CA, Base{member(SA, *FA), false}, *CB,
-                       Base{member(SB, *FB), false})))
+    ++Depth;
+    LogicalResult R = convert(*CA, Base{member(SA, *FA), false}, *CB,
+                              Base{member(SB, *FB), false});
+    --Depth;
+    if (failed(R)) {
+      if (Work <= MaxWork)
+        diags().note(B.Loc) << "converting role '" << Role << "' of '" << A.Name
+                            << "' to '" << B.Name << "'";
       return failure();
+    }
   }
   return success();
 }
@@ -865,6 +926,7 @@ bool Generator::canConvert(const DProto &From, const DProto &To) {
   DiagEngine Quiet(Diags.getSourceMgr());
   Quiet.setHandler([](const Diagnostic &) {});
   Generator Q(M, S, Quiet, L);
+  Q.Nodes = Nodes;
   ConvOptions O;
   Impl I(Q, O);
   return succeeded(I.convert(From, Base{"src", true}, To, Base{"dst", true}));
@@ -882,8 +944,17 @@ LogicalResult Generator::generate(const std::string &From,
   std::string TA, SA, TB, SB;
   if (failed(getCType(*A, TA, SA)) || failed(getCType(*B, TB, SB)))
     return failure();
-  Base BA{Opts.SrcExpr, !Opts.Statements && SA.empty()};
-  Base BB{Opts.DstExpr, !Opts.Statements && SB.empty()};
+  // Accessors are appended to the expressions: anything but a name or a
+  // member path is parenthesized (`*p` -> `(*p).x`).
+  auto Operand = [](const std::string &E) {
+    bool Simple = !E.empty() && !std::isdigit(static_cast<unsigned char>(E[0]));
+    for (char C : E)
+      Simple = Simple && (std::isalnum(static_cast<unsigned char>(C)) ||
+                          C == '_' || C == '.');
+    return Simple ? E : "(" + E + ")";
+  };
+  Base BA{Operand(Opts.SrcExpr), !Opts.Statements && SA.empty()};
+  Base BB{Operand(Opts.DstExpr), !Opts.Statements && SB.empty()};
   if (failed(I.convert(*A, BA, *B, BB)))
     return failure();
   std::string Decls;

@@ -263,6 +263,8 @@ void DProtoParser::skipSpace() {
   }
 }
 
+static constexpr uint64_t MaxElements = 65536;
+
 static bool isIdentStart(char C) {
   return (C >= 'a' && C <= 'z') || (C >= 'A' && C <= 'Z') || C == '_';
 }
@@ -485,6 +487,15 @@ LogicalResult DProtoParser::parseAlgebraic() {
                          << "' (Scalar, Vector or Matrix)";
     return failure();
   }
+  // Far beyond any kinematic quantity; keeps element indices in range.
+  uint64_t N = A.K == Algebraic::Matrix   ? uint64_t(A.Rows) * A.Cols
+               : A.K == Algebraic::Vector ? A.Size
+                                          : A.Names.size();
+  if (N > MaxElements) {
+    Diags.error(KindLoc) << "algebraic '" << A.Name << "' has " << N
+                         << " elements (at most " << MaxElements << ")";
+    return failure();
+  }
   M.Algebraics.push_back(std::move(A));
   return success();
 }
@@ -525,9 +536,9 @@ LogicalResult DProtoParser::parseUnits() {
 LogicalResult DProtoParser::parseAlias() {
   Alias A;
   A.Loc = loc();
-  if (failed(expectIdent(A.From, nullptr, "an algebraic name")) ||
+  if (failed(expectIdent(A.From, &A.FromLoc, "an algebraic name")) ||
       failed(expectPunct("<->", "between the two algebraics of an alias")) ||
-      failed(expectIdent(A.To, nullptr, "an algebraic name")) ||
+      failed(expectIdent(A.To, &A.ToLoc, "an algebraic name")) ||
       failed(parseMap(A.Pairs)))
     return failure();
   M.Aliases.push_back(std::move(A));
@@ -694,6 +705,7 @@ LogicalResult DProtoParser::parseDProto() {
           return failure();
         }
         D.Composes.emplace_back(E.Left.Parts[0].Text, E.Right.Parts[0].Text);
+        D.ComposesLocs.push_back(E.Left.Loc);
       }
     } else if (Key == "usingddr") {
       if (failed(expectPunct("{", "to start usingddr")))
@@ -788,6 +800,33 @@ LogicalResult Model::parseFile(SourceMgr &SM, DiagEngine &Diags, uint32_t File,
 // Schema checks
 //===----------------------------------------------------------------------===//
 
+/// ILK's conversion functions and their coords (Conversion.cpp has the
+/// runtime names).
+static const std::tuple<const char *, const char *, const char *>
+    StandardFunctions[] = {{"quat2rot", "quaternion", "rot_matrix"},
+                           {"rot2quat", "rot_matrix", "quaternion"},
+                           {"rpy2rot", "rpy", "rot_matrix"},
+                           {"rot2rpy", "rot_matrix", "rpy"}};
+
+/// A C identifier, `struct T`, or a C++ qualified name (ns::T).
+static bool isCTypeName(std::string N) {
+  if (N.rfind("struct ", 0) == 0)
+    N = N.substr(7);
+  size_t B = 0;
+  while (true) {
+    size_t E = N.find("::", B);
+    std::string Part = N.substr(B, E == std::string::npos ? E : E - B);
+    if (Part.empty() || !isIdentStart(Part[0]))
+      return false;
+    for (char C : Part)
+      if (!isIdentStart(C) && !isDigit(C))
+        return false;
+    if (E == std::string::npos)
+      return true;
+    B = E + 2;
+  }
+}
+
 template <typename T, typename NameOf>
 static void checkUnique(const std::vector<T> &Items, NameOf Name,
                         const char *What, DiagEngine &Diags, bool &OK) {
@@ -836,11 +875,15 @@ LogicalResult Model::check(DiagEngine &Diags) const {
   // Aliases pair every element of one algebraic with one of the other.
   for (const Alias &X : Aliases) {
     const Algebraic *A = findAlgebraic(X.From), *B = findAlgebraic(X.To);
-    for (auto [Alg, Name] : {std::make_pair(A, &X.From), {B, &X.To}})
-      if (!Alg) {
-        Diags.error(X.Loc) << "alias names unknown algebraic '" << *Name << "'";
-        OK = false;
-      }
+    if (!A) {
+      Diags.error(X.FromLoc)
+          << "alias names unknown algebraic '" << X.From << "'";
+      OK = false;
+    }
+    if (!B && X.To != X.From) {
+      Diags.error(X.ToLoc) << "alias names unknown algebraic '" << X.To << "'";
+      OK = false;
+    }
     if (!A || !B)
       continue;
     if (A->getNumElements() != B->getNumElements()) {
@@ -906,16 +949,27 @@ LogicalResult Model::check(DiagEngine &Diags) const {
       Forbid(!D.AlgebraicName.empty(), "algebraic", D.AlgebraicLoc);
       Forbid(D.Repr != nullptr, "ddr", D.Repr ? D.Repr->Loc : Location());
       std::set<std::string> Roles;
-      for (const auto &[Role, Name] : D.Composes) {
+      if (D.Composes.empty()) {
+        Diags.error(D.ComposesLoc)
+            << "composite dproto '" << D.Name << "' has no roles";
+        OK = false;
+      }
+      if (!D.UsingMid.empty() && !isCTypeName(D.UsingMid)) {
+        Diags.error(D.Loc) << "usingddr mid '" << D.UsingMid << "' of dproto '"
+                           << D.Name << "' is not a C or C++ type name";
+        OK = false;
+      }
+      for (size_t I = 0; I < D.Composes.size(); ++I) {
+        const auto &[Role, Name] = D.Composes[I];
+        Location L = D.ComposesLocs[I];
         if (!Roles.insert(Role).second) {
-          Diags.error(D.ComposesLoc) << "role '" << Role << "' of dproto '"
-                                     << D.Name << "' is given twice";
+          Diags.error(L) << "role '" << Role << "' of dproto '" << D.Name
+                         << "' is given twice";
           OK = false;
         }
         if (!ByName.count(Name)) {
-          Diags.error(D.ComposesLoc)
-              << "role '" << Role << "' of dproto '" << D.Name
-              << "' names unknown dproto '" << Name << "'";
+          Diags.error(L) << "role '" << Role << "' of dproto '" << D.Name
+                         << "' names unknown dproto '" << Name << "'";
           OK = false;
         }
       }
@@ -951,6 +1005,11 @@ LogicalResult Model::check(DiagEngine &Diags) const {
           OK = false;
         }
       continue;
+    }
+    if (!D.UsingMid.empty() || !D.UsingMmid.empty()) {
+      Diags.error(D.Loc) << "usingddr is for composite dprotos; '" << D.Name
+                         << "' has a ddr";
+      OK = false;
     }
     Need(!D.Coord.empty(), "coord");
     Need(!D.AlgebraicName.empty(), "algebraic");
@@ -1006,34 +1065,59 @@ LogicalResult Model::check(DiagEngine &Diags) const {
       }
   }
 
-  // Composites may not contain themselves.
-  for (const DProto &D : DProtos) {
-    std::set<const DProto *> OnPath{&D};
-    bool Cycle = false;
-    std::function<void(const DProto *)> Visit = [&](const DProto *X) {
-      for (const auto &[Role, Name] : X->Composes) {
-        auto It = ByName.find(Name);
-        if (It == ByName.end() || Cycle)
+  // Composites may not contain themselves: one depth-first search with
+  // colours (grey: on the path), iterative, so that deep or shared role
+  // graphs cost linear time and no stack.
+  {
+    std::map<const DProto *, int> Colour; // 0 white, 1 grey, 2 black
+    std::set<const DProto *> Reported;
+    for (const DProto &Root : DProtos) {
+      if (Colour[&Root])
+        continue;
+      std::vector<std::pair<const DProto *, size_t>> Stack{{&Root, 0}};
+      Colour[&Root] = 1;
+      while (!Stack.empty()) {
+        const DProto *X = Stack.back().first;
+        size_t &Next = Stack.back().second;
+        if (Next == X->Composes.size()) {
+          Colour[X] = 2;
+          Stack.pop_back();
           continue;
-        if (It->second == &D) {
-          Cycle = true;
-          return;
         }
-        if (OnPath.insert(It->second).second) {
-          Visit(It->second);
-          OnPath.erase(It->second);
+        auto It = ByName.find(X->Composes[Next++].second);
+        if (It == ByName.end())
+          continue;
+        const DProto *Y = It->second;
+        if (Colour[Y] == 1) {
+          if (Reported.insert(Y).second) {
+            Diags.error(Y->ComposesLoc.isKnown() ? Y->ComposesLoc : Y->Loc)
+                << "dproto '" << Y->Name
+                << "' contains itself through its roles";
+            OK = false;
+          }
+        } else if (Colour[Y] == 0) {
+          Colour[Y] = 1;
+          Stack.push_back({Y, 0});
         }
       }
-    };
-    Visit(&D);
-    if (Cycle) {
-      Diags.error(D.ComposesLoc.isKnown() ? D.ComposesLoc : D.Loc)
-          << "dproto '" << D.Name << "' contains itself through its roles";
-      OK = false;
     }
   }
 
+  std::map<std::pair<std::string, std::string>, const Conversion *> Declared;
   for (const Conversion &C : Conversions) {
+    auto [It, New] = Declared.emplace(std::make_pair(C.From, C.To), &C);
+    if (!New) {
+      Diags.error(C.Loc) << "conversion " << C.From << " -> " << C.To
+                         << " is declared twice";
+      Diags.note(It->second->Loc) << "first declared here";
+      OK = false;
+    }
+    if (!isCTypeName(C.Function) || C.Function.find(':') != std::string::npos ||
+        C.Function.rfind("struct ", 0) == 0) {
+      Diags.error(C.Loc) << "conversion function '" << C.Function
+                         << "' is not a C identifier";
+      OK = false;
+    }
     const DProto *F = findDProto(C.From), *T = findDProto(C.To);
     if (!F)
       Diags.error(C.FromLoc)
@@ -1054,6 +1138,14 @@ LogicalResult Model::check(DiagEngine &Diags) const {
                          << " between different semantics (" << F->Semantic
                          << ", " << T->Semantic << ")";
       OK = false;
+    } else {
+      for (const auto &[Name, From, To] : StandardFunctions)
+        if (C.Function == Name && (F->Coord != From || T->Coord != To)) {
+          Diags.error(C.Loc) << C.Function << " converts " << From << " to "
+                             << To << ", not " << F->Coord << " (" << F->Name
+                             << ") to " << T->Coord << " (" << T->Name << ")";
+          OK = false;
+        }
     }
   }
   for (const FProto &F : FProtos)

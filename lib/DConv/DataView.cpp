@@ -59,6 +59,10 @@ static bool isCKeyword(const std::string &N) {
 
 /// Names a struct member cannot have in a header that compiles as C and
 /// C++ and defines asn1scc's basic types.
+static bool isReservedMember(const std::string &N);
+bool ilk::asn1::isRenamedDataViewMember(const std::string &CName) {
+  return isReservedMember(CName);
+}
 static bool isReservedMember(const std::string &N) {
   static const std::set<std::string> Words = {"alignas",
                                               "alignof",

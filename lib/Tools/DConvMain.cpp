@@ -43,9 +43,15 @@ static std::string listModel(const Model &M, Generator &G) {
       Out += ", coord " + D.Coord + ", algebraic " + D.AlgebraicName;
     Out += ", " + G.describeDDR(D) + "\n  converts to:";
     std::vector<std::string> To;
-    for (const DProto &E : M.getDProtos())
-      if (&E != &D && E.Semantic == D.Semantic && G.canConvert(D, E))
-        To.push_back(E.Name);
+    if (D.Composite) {
+      for (const DProto &E : M.getDProtos())
+        if (&E != &D && E.Composite && E.Semantic == D.Semantic &&
+            G.canConvert(D, E))
+          To.push_back(E.Name);
+    } else if (G.canConvert(D, D)) {
+      for (const DProto *E : G.getReachable(D))
+        To.push_back(E->Name);
+    }
     std::sort(To.begin(), To.end());
     for (const std::string &N : To)
       Out += " " + N;
@@ -117,6 +123,8 @@ int ilk::dconvMain(int Argc, char **Argv) {
   if ((!Opt.From.empty() || !Opt.To.empty()) &&
       (Opt.From.empty() || Opt.To.empty()))
     return toolError("a conversion needs both --from and --to");
+  if (!Opt.Statements && (Opt.SrcExpr != "src" || Opt.DstExpr != "dst"))
+    return toolError("--src-expr and --dst-expr are for --statements");
   if ((Opt.List || !Opt.From.empty()) && Opt.DProtos.empty())
     return toolError("no dproto model given (--dproto)");
   if ((Opt.EmitDataView || Opt.PrintASN1) && Opt.ASN1s.empty())

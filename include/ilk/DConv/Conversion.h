@@ -15,6 +15,8 @@
 #include "ilk/DConv/ASN1.h"
 #include "ilk/DConv/DProto.h"
 
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -50,7 +52,14 @@ public:
 
   /// The fewest-hop chain of simple dprotos from \p From to \p To (both
   /// included; ties go to the chain whose names sort first), empty if none.
-  std::vector<const DProto *> findPath(const DProto &From, const DProto &To);
+  /// \p Seen, if given, collects every dproto the search reached.
+  std::vector<const DProto *>
+  findPath(const DProto &From, const DProto &To,
+           std::vector<const DProto *> *Seen = nullptr);
+
+  /// Every simple dproto a chain of hops reaches from simple dproto \p From
+  /// (not \p From itself), in name order.
+  std::vector<const DProto *> getReachable(const DProto &From);
 
   /// "ASN1{Base-Types.Quaterniond}" and the like.
   std::string describeDDR(const DProto &D) const;
@@ -61,6 +70,10 @@ public:
 
 private:
   struct Impl;
+  /// The simple dprotos of each semantic whose DDR this language holds, in
+  /// name order: the path search's nodes, shared with quiet copies.
+  std::shared_ptr<std::map<std::string, std::vector<const DProto *>>> Nodes =
+      std::make_shared<std::map<std::string, std::vector<const DProto *>>>();
   const Model &M;
   const asn1::Schema *S;
   DiagEngine &Diags;

@@ -74,7 +74,7 @@ struct DDR {
 struct Alias {
   std::string From, To; // algebraic names
   std::vector<MapEntry> Pairs;
-  Location Loc;
+  Location Loc, FromLoc, ToLoc;
 };
 
 struct Conversion {
@@ -97,6 +97,7 @@ struct DProto {
   std::vector<MapEntry>
       Dr; // simple: accessor = element; composite: field = role
   std::vector<std::pair<std::string, std::string>> Composes; // role, dproto
+  std::vector<Location> ComposesLocs;                        // of each role
   std::string UsingMid, UsingMmid;                           // usingddr
   Location SemanticLoc, CoordLoc, AlgebraicLoc, DrLoc, ComposesLoc;
 
@@ -132,6 +133,7 @@ public:
 
   const std::vector<DProto> &getDProtos() const { return DProtos; }
   const std::vector<Conversion> &getConversions() const { return Conversions; }
+  const std::vector<Alias> &getAliases() const { return Aliases; }
   const std::vector<std::string> &getLoads() const { return Loads; }
 
 private:

@@ -22,6 +22,10 @@ namespace asn1 {
 /// name with '-' as '_' ("Wrappers-Vector3d" -> "asn1SccWrappers_Vector3d").
 std::string getDataViewTypeName(const std::string &TypeName);
 
+/// Whether the data view renames a SEQUENCE/CHOICE member of this C name
+/// (C and C++ keywords, the basic type names).
+bool isRenamedDataViewMember(const std::string &CName);
+
 /// Writes to \p Out the header declaring \p Roots (`Module.Type`, or a
 /// `Type` only one module defines) and every type they use, referenced types
 /// first, each once. With no roots, every non-parameterized type assignment
