@@ -993,10 +993,12 @@ LogicalResult Generator::generate(const std::string &From,
   // const there.
   bool ConstSrc =
       !(L == Lang::C99 && std::count(SA.begin(), SA.end(), '[') > 1);
-  Out += "\nvoid conv_" + cName(A->Name) + "_to_" + cName(B->Name) + "(" +
-         (ConstSrc ? "const " : "") + TA +
-         (SA.empty() ? " *src" : " src" + SA) + ", " + TB +
-         (SB.empty() ? " *dst" : " dst" + SB) + ") {\n" + Decls + I.Body +
-         "}\n";
+  // The declaration first: MISRA C:2012 rule 8.4 wants one visible at an
+  // external definition.
+  std::string Head = "void conv_" + cName(A->Name) + "_to_" + cName(B->Name) +
+                     "(" + (ConstSrc ? "const " : "") + TA +
+                     (SA.empty() ? " *src" : " src" + SA) + ", " + TB +
+                     (SB.empty() ? " *dst" : " dst" + SB) + ")";
+  Out += "\n" + Head + ";\n" + Head + " {\n" + Decls + I.Body + "}\n";
   return success();
 }
