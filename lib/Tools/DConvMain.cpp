@@ -123,6 +123,18 @@ int ilk::dconvMain(int Argc, char **Argv) {
   if ((!Opt.From.empty() || !Opt.To.empty()) &&
       (Opt.From.empty() || Opt.To.empty()))
     return toolError("a conversion needs both --from and --to");
+  // These strings are written into the code: no line breaks, and header
+  // names that stay inside their quotes.
+  for (const std::string *V : {&Opt.SrcExpr, &Opt.DstExpr})
+    if (V->empty() || V->find_first_of("\n\r") != std::string::npos)
+      return toolError("--src-expr and --dst-expr need a one-line C "
+                       "expression");
+  std::vector<std::string> Headers = Opt.Includes;
+  Headers.push_back(Opt.DataViewHeader);
+  for (const std::string &H : Headers)
+    if (H.empty() || H.find_first_of("\"\n\r\\") != std::string::npos)
+      return toolError("header name '" + H +
+                       "' cannot be written in #include \"...\"");
   if (!Opt.Statements && (Opt.SrcExpr != "src" || Opt.DstExpr != "dst"))
     return toolError("--src-expr and --dst-expr are for --statements");
   if ((Opt.List || !Opt.From.empty()) && Opt.DProtos.empty())
