@@ -5,6 +5,14 @@
 #include "check.h"
 #include "ilk/ilk_types.h"
 
+/* The user's function of `conversion ilk_rot -> rot_transposed`. */
+static void user_transpose(const ilk_rot_t *R, double T[9]) {
+  int I;
+  for (I = 0; I < 9; I++) {
+    T[I] = R->data[3 * (I % 3) + I / 3];
+  }
+}
+
 #include "conv.inc"
 
 /* Not const: C99 cannot pass double[3][3] to const double[3][3]. */
@@ -28,7 +36,7 @@ int main(void) {
     double Rx[3][3] = {{1, 0, 0}, {0, cos(r), -sin(r)}, {0, sin(r), cos(r)}};
     double Ry[3][3] = {{cos(p), 0, sin(p)}, {0, 1, 0}, {-sin(p), 0, cos(p)}};
     double Rz[3][3] = {{cos(y), -sin(y), 0}, {sin(y), cos(y), 0}, {0, 0, 1}};
-    double T[3][3], R[3][3], R2[3][3], rpy[3], rpy2[3];
+    double T[3][3], R[3][3], R2[3][3], rpy[3], rpy2[3], Tr[9];
     float F[9];
     ilk_rot_t IR;
     mul(Ry, Rx, T);
@@ -54,6 +62,13 @@ int main(void) {
     for (I = 0; I < 3; I++) {
       for (J = 0; J < 3; J++) {
         EXPECT_EQ(F[3 * J + I], (float)R[I][J]);
+      }
+    }
+    /* rot2d -> ilk_rot -> rot_transposed, through the user's function. */
+    conv_rot2d_to_rot_transposed(R, Tr);
+    for (I = 0; I < 3; I++) {
+      for (J = 0; J < 3; J++) {
+        EXPECT_EQ(Tr[3 * I + J], R[J][I]);
       }
     }
     conv_rot_named_flat_to_ilk_rot(F, &IR);
