@@ -15,6 +15,7 @@
 #include "ilk/Support/CommandLine.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cctype>
 #include <deque>
 #include <map>
@@ -22,16 +23,6 @@
 
 using namespace ilk;
 using namespace ilk::dconv;
-
-const std::vector<StandardConversion> &dconv::getStandardConversions() {
-  static const std::vector<StandardConversion> Table = {
-      {"quat2rot", "quaternion", "rot_matrix", "ilk_dconv_quat2rot"},
-      {"rot2quat", "rot_matrix", "quaternion", "ilk_dconv_rot2quat"},
-      {"rpy2rot", "rpy", "rot_matrix", "ilk_dconv_rpy2rot"},
-      {"rot2rpy", "rot_matrix", "rpy", "ilk_dconv_rot2rpy"},
-  };
-  return Table;
-}
 
 static const StandardConversion *findStandard(const std::string &Name) {
   for (const StandardConversion &S : getStandardConversions())
@@ -516,6 +507,21 @@ LogicalResult Generator::Impl::buildIlk(const DProto &D, const DDR &R,
 // Path search
 //===----------------------------------------------------------------------===//
 
+/// The element of \p From that alias \p X (declared either way round)
+/// pairs with element \p E of \p To.
+static std::optional<unsigned> pairedElement(const Alias &X,
+                                             const Algebraic &From,
+                                             const Algebraic &To, unsigned E) {
+  bool Rev = X.From != From.Name; // declared `To <-> From`
+  for (const MapEntry &P : X.Pairs) {
+    auto L = (Rev ? To : From).findElement(P.Left);
+    auto R = (Rev ? From : To).findElement(P.Right);
+    if (L && R && (Rev ? *L : *R) == E)
+      return Rev ? *R : *L;
+  }
+  return std::nullopt;
+}
+
 static const Conversion *findDeclared(const Model &M, const DProto &A,
                                       const DProto &B) {
   for (const Conversion &C : M.getConversions())
@@ -681,16 +687,8 @@ LogicalResult Generator::Impl::canonicalElements(const DProto &D,
       continue;
     Elems.clear();
     for (unsigned K : Via)
-      for (const MapEntry &E : X.Pairs) {
-        const Algebraic *FromAlg = Rev ? B : A, *ToAlg = Rev ? A : B;
-        auto EF = FromAlg->findElement(E.Left),
-             ET = ToAlg->findElement(E.Right);
-        if (!EF || !ET)
-          continue;
-        unsigned InB = Rev ? *EF : *ET, InA = Rev ? *ET : *EF;
-        if (InB == K)
-          Elems.push_back(InA);
-      }
+      if (auto InA = pairedElement(X, *A, *B, K))
+        Elems.push_back(*InA);
     if (Elems.size() == Via.size())
       return success();
   }
@@ -725,13 +723,8 @@ LogicalResult Generator::Impl::hop(const DProto &A, const Base &SA,
               addressOf(SB, TB) + ");\n";
       return success();
     }
-    if (A.Coord != Std->From || B.Coord != Std->To) {
-      diags().error(C->Loc)
-          << C->Function << " converts " << Std->From << " to " << Std->To
-          << ", not " << A.Coord << " (" << A.Name << ") to " << B.Coord << " ("
-          << B.Name << ")";
-      return failure();
-    }
+    assert(A.Coord == Std->From && B.Coord == Std->To &&
+           "Model::check() rejects ILK's functions between other coords");
     std::vector<unsigned> In, Out;
     if (failed(canonicalElements(A, Std->From, C->Loc, In)) ||
         failed(canonicalElements(B, Std->To, C->Loc, Out)))
@@ -764,15 +757,8 @@ LogicalResult Generator::Impl::hop(const DProto &A, const Base &SA,
   const Alias *X =
       AA == AB ? nullptr : model().findAlias(AA->Name, AB->Name, Rev);
   for (unsigned E = 0; E < AB->getNumElements(); ++E) {
-    unsigned From = E;
-    if (X) {
-      for (const MapEntry &P : X->Pairs) {
-        auto L = (Rev ? AB : AA)->findElement(P.Left);
-        auto R = (Rev ? AA : AB)->findElement(P.Right);
-        if ((Rev ? *L : *R) == E)
-          From = Rev ? *R : *L;
-      }
-    }
+    // check() made the alias pair every element.
+    unsigned From = X ? pairedElement(*X, *AA, *AB, E).value_or(E) : E;
     assign(access(SB, *TB, TB->Access[E]), TB->ElemScalar[E],
            access(SA, *TA, TA->Access[From]), TA->ElemScalar[From]);
   }

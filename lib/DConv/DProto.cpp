@@ -800,13 +800,15 @@ LogicalResult Model::parseFile(SourceMgr &SM, DiagEngine &Diags, uint32_t File,
 // Schema checks
 //===----------------------------------------------------------------------===//
 
-/// ILK's conversion functions and their coords (Conversion.cpp has the
-/// runtime names).
-static const std::tuple<const char *, const char *, const char *>
-    StandardFunctions[] = {{"quat2rot", "quaternion", "rot_matrix"},
-                           {"rot2quat", "rot_matrix", "quaternion"},
-                           {"rpy2rot", "rpy", "rot_matrix"},
-                           {"rot2rpy", "rot_matrix", "rpy"}};
+const std::vector<StandardConversion> &dconv::getStandardConversions() {
+  static const std::vector<StandardConversion> Table = {
+      {"quat2rot", "quaternion", "rot_matrix", "ilk_dconv_quat2rot"},
+      {"rot2quat", "rot_matrix", "quaternion", "ilk_dconv_rot2quat"},
+      {"rpy2rot", "rpy", "rot_matrix", "ilk_dconv_rpy2rot"},
+      {"rot2rpy", "rot_matrix", "rpy", "ilk_dconv_rot2rpy"},
+  };
+  return Table;
+}
 
 /// A C identifier, `struct T`, or a C++ qualified name (ns::T).
 static bool isCTypeName(std::string N) {
@@ -1139,10 +1141,10 @@ LogicalResult Model::check(DiagEngine &Diags) const {
                          << ", " << T->Semantic << ")";
       OK = false;
     } else {
-      for (const auto &[Name, From, To] : StandardFunctions)
-        if (C.Function == Name && (F->Coord != From || T->Coord != To)) {
-          Diags.error(C.Loc) << C.Function << " converts " << From << " to "
-                             << To << ", not " << F->Coord << " (" << F->Name
+      for (const StandardConversion &S : getStandardConversions())
+        if (C.Function == S.Name && (F->Coord != S.From || T->Coord != S.To)) {
+          Diags.error(C.Loc) << C.Function << " converts " << S.From << " to "
+                             << S.To << ", not " << F->Coord << " (" << F->Name
                              << ") to " << T->Coord << " (" << T->Name << ")";
           OK = false;
         }

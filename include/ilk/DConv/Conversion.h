@@ -80,13 +80,6 @@ private:
   Lang L;
 };
 
-/// The standard conversion functions of ILK's runtime
-/// (runtime/c99/ilk/ilk_dconv.h): name, input coord, output coord.
-struct StandardConversion {
-  const char *Name, *From, *To, *RuntimeName;
-};
-const std::vector<StandardConversion> &getStandardConversions();
-
 } // namespace dconv
 } // namespace ilk
 

@@ -105,6 +105,14 @@ struct DProto {
   const Path *getFieldOf(const std::string &Role) const;
 };
 
+/// The conversion functions of ILK's runtime (runtime/c99/ilk/ilk_dconv.h)
+/// that a `conversion` may name: name, input coord, output coord, the
+/// runtime's function.
+struct StandardConversion {
+  const char *Name, *From, *To, *RuntimeName;
+};
+const std::vector<StandardConversion> &getStandardConversions();
+
 /// Statements stored for completeness; ILK generates nothing from them.
 struct OtherStatement {
   std::string Kind, Text;
