@@ -7,6 +7,7 @@
  *
  *===---------------------------------------------------------------------===*/
 #include "ilk_ik.h"
+#include "ilk_dconv.h"
 
 #include <math.h>
 #include <stddef.h>
@@ -83,55 +84,23 @@ static double ilk_rng_uniform(uint64_t *state, double lo, double hi) {
 }
 
 /* The rotation vector (axis times angle in [0, pi]) of rotation r: through
- * its quaternion, computed as Eigen computes it from a matrix. */
+ * its quaternion with w >= 0, computed as Eigen computes it from a matrix
+ * (ilk_dconv_rot2quat). */
 static void ilk_rotation_vector(const double r[9], double out[3]) {
-  double q[4]; /* x, y, z, w */
+  double q[4]; /* w, x, y, z */
   double s;
-  const double trace = (r[0] + r[4]) + r[8];
-  if (trace > 0.0) {
-    double t = sqrt(trace + 1.0);
-    q[3] = 0.5 * t;
-    t = 0.5 / t;
-    q[0] = (r[7] - r[5]) * t;
-    q[1] = (r[2] - r[6]) * t;
-    q[2] = (r[3] - r[1]) * t;
-  } else {
-    int i = 0;
-    int j;
-    int k;
-    double t;
-    if (r[4] > r[0]) {
-      i = 1;
-    }
-    if (r[8] > r[(3 * i) + i]) {
-      i = 2;
-    }
-    j = (i + 1) % 3;
-    k = (j + 1) % 3;
-    t = sqrt(((r[(3 * i) + i] - r[(3 * j) + j]) - r[(3 * k) + k]) + 1.0);
-    q[i] = 0.5 * t;
-    t = 0.5 / t;
-    q[3] = (r[(3 * k) + j] - r[(3 * j) + k]) * t;
-    q[j] = (r[(3 * j) + i] + r[(3 * i) + j]) * t;
-    q[k] = (r[(3 * k) + i] + r[(3 * i) + k]) * t;
-  }
-  if (q[3] < 0.0) {
-    q[0] = -q[0];
-    q[1] = -q[1];
-    q[2] = -q[2];
-    q[3] = -q[3];
-  }
-  s = sqrt(((q[0] * q[0]) + (q[1] * q[1])) + (q[2] * q[2]));
+  ilk_dconv_rot2quat(r, q);
+  s = sqrt(((q[1] * q[1]) + (q[2] * q[2])) + (q[3] * q[3]));
   if (s < 1e-300) {
     out[0] = 0.0;
     out[1] = 0.0;
     out[2] = 0.0;
   } else {
-    const double angle = 2.0 * atan2(s, q[3]);
+    const double angle = 2.0 * atan2(s, q[0]);
     const double f = angle / s;
-    out[0] = q[0] * f;
-    out[1] = q[1] * f;
-    out[2] = q[2] * f;
+    out[0] = q[1] * f;
+    out[1] = q[2] * f;
+    out[2] = q[3] * f;
   }
 }
 
