@@ -8,10 +8,11 @@ add_library(ILKCodeGen STATIC
   EmissionPlan.cpp
   PackageWriter.cpp
   ReferenceData.cpp
+  TasteBridge.cpp
   Targets.cpp
   Templates.cpp
 )
-target_link_libraries(ILKCodeGen PUBLIC ILKIR)
+target_link_libraries(ILKCodeGen PUBLIC ILKIR ILKDConv)
 
 # Template files of generated packages, embedded as C++ raw strings.
 file(GLOB_RECURSE ilk_templates RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/Templates

@@ -1,14 +1,16 @@
 //===- CompileMain.cpp - The body of ilkc ---------------------------------===//
 //
 //   ilkc MODEL QUERY -o DIR [-O0|-O2] [--target NAME] [--emit-ilk FILE]
-//   [--build]
+//   [--build] [--taste CONFIG.yml]
 //
 // Imports, optimizes (-O2 by default) and emits the package of a back end
 // (Targets.def; Eigen C++ by default) in one process; --build then configures
-// and builds it in DIR/build and runs its generated tests.
+// and builds it in DIR/build and runs its generated tests; --taste adds the
+// TASTE function block of a config.yml in DIR/taste (docs/TASTE.md).
 //
 //===----------------------------------------------------------------------===//
 #include "ilk/CodeGen/EmissionPlan.h"
+#include "ilk/CodeGen/Taste.h"
 #include "ilk/CodeGen/Targets.h"
 #include "ilk/IR/Printer.h"
 #include "ilk/IR/Verifier.h"
@@ -30,7 +32,7 @@ using namespace ilk;
 
 int ilk::compileMain(int Argc, char **Argv) {
   std::vector<std::string> Pos, Params, CMakeArgs;
-  std::string Out, EmitILK, ParamFile, JointLimits, RuntimeDir,
+  std::string Out, EmitILK, ParamFile, JointLimits, RuntimeDir, TasteFile,
       Trig = "batch", Namespace, Api = "ilk", CMake = "cmake",
       TargetName = getTargets().front().Name;
   bool O0 = false, O2 = false, Build = false, FloatingBase = false;
@@ -59,6 +61,9 @@ int ilk::compileMain(int Argc, char **Argv) {
               "YAML joint limits (robot-model-tools format) applied to the "
               "model's joints, overriding its own; IK solvers respect them");
   P.addFlag("--floating-base", FloatingBase, FloatingBaseOptionHelp);
+  P.addOption("--taste", TasteFile, "<config.yml>",
+              "Also write the TASTE function block of this config (the "
+              "seed's format) into <dir>/taste (docs/TASTE.md)");
   P.addFlag("--build", Build,
             "Configure and build the package in <dir>/build and run its tests");
   P.addList("--cmake-arg", CMakeArgs, "<arg>",
@@ -82,7 +87,7 @@ int ilk::compileMain(int Argc, char **Argv) {
   // The package directory is replaced as a whole: no input may live in it,
   // and --emit-ilk must not land in it or on an input.
   std::vector<std::string> Inputs = Pos;
-  for (const std::string *F : {&JointLimits, &ParamFile})
+  for (const std::string *F : {&JointLimits, &ParamFile, &TasteFile})
     if (!F->empty())
       Inputs.push_back(*F);
   for (const std::string &In : Inputs)
@@ -118,8 +123,26 @@ int ilk::compileMain(int Argc, char **Argv) {
     return toolError("--api kingen is the original tool chain's C++ API: it "
                      "goes with --target eigen");
 
+  if (!TasteFile.empty()) {
+    if (!targetSupportsTaste(Tgt->Name))
+      return toolError("--taste needs --target eigen or c99");
+    if (EO.Api != CodeGenOptions::API::ILK)
+      return toolError("--taste bridges ILK's API: it cannot go with --api "
+                       "kingen");
+  }
+
   SourceMgr SM;
   DiagEngine Diags(SM);
+  // The TASTE config is read first: its mistakes cost no compilation.
+  TasteConfig Taste;
+  if (!TasteFile.empty()) {
+    if (!readTasteConfig(TasteFile, SM, Diags, Taste))
+      return 1;
+    if (Taste.OutputDirectory.Given)
+      Diags.note(Taste.OutputDirectory.Loc)
+          << "output_directory is not used: the block goes to '" << Out
+          << "/" << TasteDirName << "'";
+  }
   ImportOptions Opts;
   Opts.ModelPath = Pos[0];
   Opts.QueryPath = Pos.size() > 1 ? Pos[1] : "";
@@ -153,6 +176,9 @@ int ilk::compileMain(int Argc, char **Argv) {
               (Opts.QueryPath.empty() ? "" : " and " + Opts.QueryPath) +
               (O0 ? " at -O0" : " at -O2");
   if (failed(Tgt->Emit(*M, Diags, EO, Files, &PkgName)))
+    return 1;
+  if (!TasteFile.empty() &&
+      failed(emitTasteBlock(*M, Tgt->Name, Taste, SM, Diags, EO, Files)))
     return 1;
 
   PackageDirectory Dir(Out);
