@@ -52,6 +52,12 @@ config.substitutions.append(
      % (os.path.join(config.ilk_src_root, "test", "lit", "tools", "check-c99.py"),
         os.path.join(config.ilk_src_root, "runtime", "include"),
         config.eigen_include, config.ilk_src_root)))
+# %checktaste builds and checks the TASTE block of ilkc --taste.
+config.substitutions.append(
+    ("%checktaste", "python3 %s --src %s --runtime-cmake %s --cmake %s --ilkc ilkc"
+     % (os.path.join(config.ilk_src_root, "test", "lit", "tools", "check-taste.py"),
+        config.ilk_src_root, os.path.join(config.ilk_src_root, "runtime", "cmake"),
+        config.cmake)))
 # After the longer names it is a prefix of.
 config.substitutions.append(("%cxx", config.cxx_compiler))
 config.substitutions.append(("%cmake", config.cmake))
