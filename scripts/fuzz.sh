@@ -28,6 +28,7 @@ case $target in
   ilk-export-fuzzer) seeds=$(find test/lit examples $shared -name '*.kindsl' -o -name '*.urdf' 2>/dev/null) ;;
   ilk-dproto-fuzzer) seeds=$(find test/lit $shared/dconv $shared/taste -name '*.dproto' 2>/dev/null) ;;
   ilk-asn1-fuzzer) seeds=$(find test/lit $shared/dconv $shared/taste -name '*.asn' 2>/dev/null) ;;
+  ilk-taste-config-fuzzer) seeds=$(find test/lit/Taste $shared/taste -name '*.yml' 2>/dev/null) ;;
   ilk-output-fuzzer) seeds="" ;; # bytes pick file-system set-ups; none needed
   *) seeds=$(find test/lit examples -type f) ;;
 esac

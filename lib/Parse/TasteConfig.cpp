@@ -64,8 +64,9 @@ bool ConfigReader::identifier(const YAML::Node &N, const std::string &Key,
   if (!string(N, Key, Out))
     return false;
   if (!isCIdentifier(Out.Value))
-    return fail(N, "'" + Key + "' must be a C identifier (letters, digits "
-                               "and '_', not starting with a digit), not '" +
+    return fail(N, "'" + Key +
+                       "' must be a C identifier (letters, digits "
+                       "and '_', not starting with a digit), not '" +
                        Out.Value + "'");
   return true;
 }
@@ -90,8 +91,8 @@ bool ConfigReader::functions(const YAML::Node &N) {
       }
       std::string Msg = "unknown key '" + K + "' in a solver_functions entry";
       std::string Near = closestMatch(K, {"function_name"});
-      Ok = fail(KV.first, Near.empty() ? Msg
-                                       : Msg + "; did you mean '" + Near + "'?");
+      Ok = fail(KV.first,
+                Near.empty() ? Msg : Msg + "; did you mean '" + Near + "'?");
     }
     if (!Name) {
       Ok = fail(E, "missing 'function_name' in a solver_functions entry");
@@ -133,9 +134,8 @@ bool ConfigReader::run(const YAML::Node &Root) {
     if (std::find(Keys.begin(), Keys.end(), K) == Keys.end()) {
       std::string Msg = "unknown key '" + K + "' in a TASTE config";
       std::string Near = closestMatch(K, Keys);
-      Ok = fail(KV.first, Near.empty()
-                              ? Msg
-                              : Msg + "; did you mean '" + Near + "'?");
+      Ok = fail(KV.first,
+                Near.empty() ? Msg : Msg + "; did you mean '" + Near + "'?");
       continue;
     }
     if (std::find(Seen.begin(), Seen.end(), K) != Seen.end()) {
@@ -201,15 +201,20 @@ bool ilk::readTasteConfig(const std::string &Path, SourceMgr &SM,
     Diags.error(Location()) << Err;
     return false;
   }
+  return readTasteConfig(*File, SM, Diags, Out);
+}
+
+bool ilk::readTasteConfig(uint32_t File, SourceMgr &SM, DiagEngine &Diags,
+                          TasteConfig &Out) {
   YAML::Node Root;
-  if (!parseYAML(*SM.getText(*File), *File, 0, "invalid TASTE config", Diags,
+  if (!parseYAML(*SM.getText(File), File, 0, "invalid TASTE config", Diags,
                  Root))
     return false;
   if (!Root || Root.IsNull()) {
-    Diags.error(Location{*File, 1, 1})
+    Diags.error(Location{File, 1, 1})
         << "empty TASTE config: expected block_name, robot_name, "
            "solver_functions and interface_type";
     return false;
   }
-  return ConfigReader(*File, Diags, Out).run(Root);
+  return ConfigReader(File, Diags, Out).run(Root);
 }

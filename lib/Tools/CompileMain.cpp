@@ -10,8 +10,8 @@
 //
 //===----------------------------------------------------------------------===//
 #include "ilk/CodeGen/EmissionPlan.h"
-#include "ilk/CodeGen/Taste.h"
 #include "ilk/CodeGen/Targets.h"
+#include "ilk/CodeGen/Taste.h"
 #include "ilk/IR/Printer.h"
 #include "ilk/IR/Verifier.h"
 #include "ilk/Parse/Frontend.h"
@@ -140,8 +140,8 @@ int ilk::compileMain(int Argc, char **Argv) {
       return 1;
     if (Taste.OutputDirectory.Given)
       Diags.note(Taste.OutputDirectory.Loc)
-          << "output_directory is not used: the block goes to '" << Out
-          << "/" << TasteDirName << "'";
+          << "output_directory is not used: the block goes to '" << Out << "/"
+          << TasteDirName << "'";
   }
   ImportOptions Opts;
   Opts.ModelPath = Pos[0];

@@ -48,6 +48,9 @@ struct TasteConfig {
 /// in the file and returns false if there was one.
 bool readTasteConfig(const std::string &Path, SourceMgr &SM, DiagEngine &Diags,
                      TasteConfig &Out);
+/// The same for file \p File of \p SM.
+bool readTasteConfig(uint32_t File, SourceMgr &SM, DiagEngine &Diags,
+                     TasteConfig &Out);
 
 /// The interface types a block's provided interfaces may have: TASTE's
 /// protected and unprotected ones (the seed's "nonsporadic"). Sporadic
