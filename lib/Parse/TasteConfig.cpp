@@ -51,6 +51,8 @@ static bool isCIdentifier(const std::string &S) {
 
 bool ConfigReader::string(const YAML::Node &N, const std::string &Key,
                           TasteConfig::Field &Out) {
+  if (N.IsNull())
+    return fail(N, "'" + Key + "' has no value");
   if (!N.IsScalar())
     return fail(N, "'" + Key + "' must be a string");
   Out.Value = N.Scalar();
@@ -68,6 +70,18 @@ bool ConfigReader::identifier(const YAML::Node &N, const std::string &Key,
                        "' must be a C identifier (letters, digits "
                        "and '_', not starting with a digit), not '" +
                        Out.Value + "'");
+  if (Key == "block_name") {
+    // Its names go into file scope and the macro namespace: not the
+    // reserved ones, nor ILK's or asn1scc's.
+    std::string Lower;
+    for (char Ch : Out.Value)
+      Lower += char(std::tolower((unsigned char)Ch));
+    if (Out.Value[0] == '_' || Lower.rfind("ilk_", 0) == 0 ||
+        Lower.rfind("asn1scc", 0) == 0)
+      return fail(N, "'block_name' must not start with '_', 'ilk_' or "
+                     "'asn1Scc' (names of C, ILK and asn1scc), not '" +
+                         Out.Value + "'");
+  }
   return true;
 }
 
@@ -82,11 +96,20 @@ bool ConfigReader::functions(const YAML::Node &N) {
                    "'function_name: <solver>'");
       continue;
     }
+    // (A default YAML::Node is defined: presence needs its own flag.)
     YAML::Node Name;
+    bool Found = false;
     for (const auto &KV : E) {
       std::string K = KV.first.IsScalar() ? KV.first.Scalar() : "";
       if (K == "function_name") {
-        Name = KV.second;
+        if (Found) {
+          Ok = fail(KV.first, "'function_name' is given twice in one entry");
+          continue;
+        }
+        Name.reset(KV.second);
+        Found = true;
+        if (Name.IsNull())
+          Ok = fail(KV.first, "'function_name' has no value");
         continue;
       }
       std::string Msg = "unknown key '" + K + "' in a solver_functions entry";
@@ -94,10 +117,12 @@ bool ConfigReader::functions(const YAML::Node &N) {
       Ok = fail(KV.first,
                 Near.empty() ? Msg : Msg + "; did you mean '" + Near + "'?");
     }
-    if (!Name) {
+    if (!Found) {
       Ok = fail(E, "missing 'function_name' in a solver_functions entry");
       continue;
     }
+    if (Name.IsNull())
+      continue;
     TasteConfig::Field F;
     if (!identifier(Name, "function_name", F)) {
       Ok = false;
@@ -130,7 +155,11 @@ bool ConfigReader::run(const YAML::Node &Root) {
   bool Ok = true;
   std::vector<std::string> Seen;
   for (const auto &KV : Root) {
-    std::string K = KV.first.IsScalar() ? KV.first.Scalar() : "";
+    if (!KV.first.IsScalar()) {
+      Ok = fail(KV.first, "a key of a TASTE config must be a name");
+      continue;
+    }
+    std::string K = KV.first.Scalar();
     if (std::find(Keys.begin(), Keys.end(), K) == Keys.end()) {
       std::string Msg = "unknown key '" + K + "' in a TASTE config";
       std::string Near = closestMatch(K, Keys);
@@ -144,6 +173,12 @@ bool ConfigReader::run(const YAML::Node &Root) {
     }
     Seen.push_back(K);
     const YAML::Node &V = KV.second;
+    // An empty value has no position of its own (yaml-cpp marks it where
+    // the next token starts): report it at its key.
+    if (V.IsNull()) {
+      Ok = fail(KV.first, "'" + K + "' has no value");
+      continue;
+    }
     if (K == "block_name")
       Ok &= identifier(V, K, C.BlockName);
     else if (K == "robot_name")
