@@ -27,6 +27,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 using namespace ilk;
 
@@ -80,6 +81,7 @@ public:
       Ch = char(std::toupper((unsigned char)Ch));
   }
   LogicalResult run();
+  void setProjectASN1(const std::vector<std::string> &F) { ProjectASN1 = F; }
 
 private:
   LogicalResult describeSolvers();
@@ -149,6 +151,16 @@ private:
   dconv::Model Model;
   std::unique_ptr<dconv::Generator> Gen;
   std::string DProtoText, ILKTypesText;
+  /// The TASTE types' layouts: which arrays are of variable size (have an
+  /// nCount) in the data view the bridge is written for.
+  struct {
+    bool Vec = true, Quat = true, PosePos = true, PoseOri = true;
+  } Counts;
+  /// The project's ASN.1 files (--taste-asn1), replacing the stand-ins.
+  std::vector<std::string> ProjectASN1;
+  /// Whether the array at \p Fields of type \p Qualified has an nCount.
+  bool hasCount(const std::string &Qualified,
+                const std::vector<std::string> &Fields);
 };
 
 } // namespace
@@ -568,26 +580,97 @@ std::string TasteWriter::ilkTypesASN1() const {
   return OS.str();
 }
 
+bool TasteWriter::hasCount(const std::string &Qualified,
+                           const std::vector<std::string> &Fields) {
+  // Reported at the ASN1 DDR of the model that names the type.
+  // (Base-Pose, which no DDR names, at the first ASN1 DDR.)
+  Location Use, First;
+  for (const dconv::DProto &D : Model.getDProtos())
+    if (const dconv::DDR *R = Model.getDDROf(D); R && R->MMID == "ASN1") {
+      if (!First.File)
+        First = R->IdLoc;
+      if (R->Id == Qualified) {
+        Use = R->IdLoc;
+        break;
+      }
+    }
+  if (!Use.File)
+    Use = First;
+  const asn1::Module *Mod = nullptr;
+  const asn1::TypeAssignment *TA =
+      Schema.findQualified(Qualified, Use, Diags, &Mod);
+  if (!TA)
+    return true; // reported; the conversions fail too
+  std::shared_ptr<const asn1::Type> T =
+      Schema.resolveAssignment(*Mod, *TA, Diags);
+  for (const std::string &F : Fields) {
+    if (!T)
+      return true;
+    auto It = std::find_if(T->Fields.begin(), T->Fields.end(),
+                           [&](const asn1::Field &X) { return X.Name == F; });
+    if (It == T->Fields.end())
+      return true; // the conversions report it
+    T = It->Ty;
+  }
+  if (!T || T->K != asn1::Type::SequenceOf)
+    return true;
+  auto Num = [](const std::optional<asn1::Bound> &B) {
+    return B && B->Number ? *B->Number : 0.0;
+  };
+  return Num(T->SizeMin) != Num(T->SizeMax);
+}
+
 LogicalResult TasteWriter::loadConversions() {
   DProtoText = dprotoModel();
   ILKTypesText = ilkTypesASN1();
-  std::string TasteTypes =
-      renderTemplate("taste/TASTE-Types.asn", {{"BANNER", banner("--")}});
-  std::string BaseTypes =
-      renderTemplate("taste/Base-Types.asn", {{"BANNER", banner("--")}});
-  for (auto &[Name, Text] : std::vector<std::pair<std::string, std::string *>>{
-           {"dataview/TASTE-Types.asn", &TasteTypes},
-           {"dataview/Base-Types.asn", &BaseTypes},
-           {"ILK-Types.asn", &ILKTypesText}}) {
-    uint32_t Id = SM.addBuffer("<ilk " + path(Name) + ">", *Text);
+  const bool Own = ProjectASN1.empty();
+  std::vector<std::pair<std::string, std::string>> Texts;
+  if (Own) {
+    Texts.push_back(
+        {"dataview/TASTE-Types.asn",
+         renderTemplate("taste/TASTE-Types.asn", {{"BANNER", banner("--")}})});
+    Texts.push_back(
+        {"dataview/Base-Types.asn",
+         renderTemplate("taste/Base-Types.asn", {{"BANNER", banner("--")}})});
+  }
+  Texts.push_back({"ILK-Types.asn", ILKTypesText});
+  for (const auto &[Name, Text] : Texts) {
+    uint32_t Id = SM.addBuffer("<ilk " + path(Name) + ">", Text);
     if (failed(Schema.parseFile(SM, Diags, Id)))
       ilk_unreachable("ILK's own ASN.1 modules parse");
-    Files[path(Name)] = *Text;
+    Files[path(Name)] = Text;
   }
+  // The project's data view: TASTE's types and the Base-Types as the
+  // project has them.
+  bool Ok = true;
+  for (const std::string &F : ProjectASN1) {
+    std::string Err;
+    auto File = SM.addFile(F, Err);
+    if (!File) {
+      Diags.error(Location()) << Err;
+      return failure();
+    }
+    Ok &= succeeded(Schema.parseFile(SM, Diags, *File));
+  }
+  if (!Ok)
+    return failure();
   uint32_t Id = SM.addBuffer("<ilk taste/ilk-taste.dproto>", DProtoText);
   if (failed(Model.parseFile(SM, Diags, Id)) || failed(Model.check(Diags)) ||
-      failed(Schema.check(Diags)))
+      (Own && failed(Schema.check(Diags))))
     ilk_unreachable("ILK's own dproto model checks");
+  unsigned Errors = Diags.getNumErrors();
+  // Each type once: the first error stops (a type resolved twice would be
+  // reported twice).
+  for (auto [Flag, Type, Fields] :
+       std::vector<std::tuple<bool *, const char *, std::vector<std::string>>>{
+           {&Counts.Vec, "Base-Types.Wrappers-Vector3d", {"data"}},
+           {&Counts.Quat, "Base-Types.Wrappers-Quaterniond", {"im"}},
+           {&Counts.PosePos, "Base-Types.Base-Pose", {"position", "data"}},
+           {&Counts.PoseOri, "Base-Types.Base-Pose", {"orientation", "im"}}}) {
+    *Flag = hasCount(Type, Fields);
+    if (Diags.getNumErrors() != Errors)
+      return failure();
+  }
   Files[path("ilk-taste.dproto")] = DProtoText;
   Gen = std::make_unique<dconv::Generator>(
       Model, &Schema, Diags, Cxx ? dconv::Lang::Cxx : dconv::Lang::C99);
@@ -601,8 +684,10 @@ LogicalResult TasteWriter::loadConversions() {
                                     "ILK-Types.ILK-Acceleration",
                                     "ILK-Types.ILK-IK-Debug",
                                     "TASTE-BasicTypes.T-Int32"};
-  if (failed(asn1::writeDataView(Schema, Roots, Diags, DataView)))
-    ilk_unreachable("ILK's own ASN.1 types have a data view");
+  if (failed(asn1::writeDataView(Schema, Roots, Diags, DataView))) {
+    assert(!Own && "ILK's own ASN.1 types have a data view");
+    return failure();
+  }
   Files[path("dataview/dataview-uniq.h")] = DataView;
   return success();
 }
@@ -617,8 +702,12 @@ LogicalResult TasteWriter::convert(const std::string &From,
   CO.SrcExpr = Src;
   CO.DstExpr = Dst;
   std::string Code;
-  if (failed(Gen->generate(From, To, CO, Code)))
-    ilk_unreachable("every bridge conversion has a path");
+  // With ILK's stand-ins every conversion has a path; a project's types
+  // may lack a field (reported at the dproto model's accessor).
+  if (failed(Gen->generate(From, To, CO, Code))) {
+    assert(!ProjectASN1.empty() && "every bridge conversion has a path");
+    return failure();
+  }
   std::istringstream In(Code);
   for (std::string Line; std::getline(In, Line);)
     Out += (Line.empty() ? "" : "    ") + Line + "\n";
@@ -773,38 +862,45 @@ LogicalResult TasteWriter::bridgeSource(std::string &Out) {
        << "_BRIDGE_NOT_INITIALIZED;\n  }\n";
     for (size_t K = 0; K < S->Ins.size(); ++K) {
       const Param &P = S->Ins[K];
-      std::string In = "IN_" + P.Name + "->", Cond, Quat;
+      std::string In = "IN_" + P.Name + "->", Quat;
+      std::vector<std::string> Conds;
+      // Only variable-size arrays have an nCount (docs/DConv.md).
       switch (P.K) {
       case TypeKind::JState:
-        Cond = In + "nCount != " + std::to_string(P.N);
+        Conds.push_back("(" + In + "nCount != " + std::to_string(P.N) + ")");
         break;
       case TypeKind::Vec3:
-        Cond = In + "data.nCount != 3";
+        if (Counts.Vec)
+          Conds.push_back("(" + In + "data.nCount != 3)");
         break;
       case TypeKind::Rot3:
         Quat = "IN_" + P.Name;
-        Cond = "(" + In + "im.nCount != 3)";
+        if (Counts.Quat)
+          Conds.push_back("(" + In + "im.nCount != 3)");
         break;
       case TypeKind::Pose:
         Quat = "&IN_" + P.Name + "->orientation";
-        Cond = "(" + In + "position.data.nCount != 3) || (" + In +
-               "orientation.im.nCount != 3)";
+        if (Counts.PosePos)
+          Conds.push_back("(" + In + "position.data.nCount != 3)");
+        if (Counts.PoseOri)
+          Conds.push_back("(" + In + "orientation.im.nCount != 3)");
         break;
       default:
         break;
       }
-      if (Cond.empty())
+      if (Conds.empty() && Quat.empty())
         continue;
+      std::string Cond = join(Conds, " || ");
       // A quaternion must also be a unit one (a zero one, TASTE's default
       // value, would pass as the identity).
       if (Quat.empty()) {
-        OS << "  if ((rc == " << Upper << "_BRIDGE_OK) && (" << Cond
-           << ")) {\n    rc = -" << (K + 1) << ";\n  }\n";
+        OS << "  if ((rc == " << Upper << "_BRIDGE_OK) && " << Cond
+           << ") {\n    rc = -" << (K + 1) << ";\n  }\n";
       } else {
         OS << "  if (rc == " << Upper
            << "_BRIDGE_OK) {\n    const double n2 = " << Block << "_norm2("
-           << Quat << ");\n    if (" << Cond
-           << " || (n2 < (1.0 - 1e-6)) || (n2 > (1.0 + 1e-6))) {\n      rc = -"
+           << Quat << ");\n    if (" << Cond << (Cond.empty() ? "" : " || ")
+           << "(n2 < (1.0 - 1e-6)) || (n2 > (1.0 + 1e-6))) {\n      rc = -"
            << (K + 1) << ";\n    }\n  }\n";
         NeedNorm = true;
       }
@@ -826,8 +922,9 @@ LogicalResult TasteWriter::bridgeSource(std::string &Out) {
       for (const Part &Pt : parts(P)) {
         OS << "    /* IN_" << P.Name << Pt.AsnMember << " */\n";
         std::string Code;
-        (void)convert(Pt.Asn, Pt.Sol, asnExpr("IN_" + P.Name, Pt), solExpr(P),
-                      Code);
+        if (failed(convert(Pt.Asn, Pt.Sol, asnExpr("IN_" + P.Name, Pt),
+                           solExpr(P), Code)))
+          return failure();
         OS << Code;
       }
       // The bottom row of a pose is no role of the model.
@@ -846,8 +943,9 @@ LogicalResult TasteWriter::bridgeSource(std::string &Out) {
       for (const Part &Pt : parts(P)) {
         OS << "    /* OUT_" << P.Name << Pt.AsnMember << " */\n";
         std::string Code;
-        (void)convert(Pt.Sol, Pt.Asn, solExpr(P), asnExpr("OUT_" + P.Name, Pt),
-                      Code);
+        if (failed(convert(Pt.Sol, Pt.Asn, solExpr(P),
+                           asnExpr("OUT_" + P.Name, Pt), Code)))
+          return failure();
         OS << Code;
       }
     for (const Param &P : S->Outs)
@@ -1007,7 +1105,7 @@ std::string TasteWriter::testInputs(const BSolver &S) const {
          << " = uniform(-3.14159, 3.14159);\n";
       break;
     case TypeKind::Vec3:
-      OS << "      " << A << ".data.nCount = 3;\n"
+      OS << (Counts.Vec ? "      " + A + ".data.nCount = 3;\n" : "")
          << "      for (int i = 0; i < 3; ++i)\n        " << A
          << ".data.arr[i] = " << elem(P, D, "i", "0")
          << " = uniform(-0.6, 0.6);\n";
@@ -1025,14 +1123,18 @@ std::string TasteWriter::testInputs(const BSolver &S) const {
       OS << "      {\n        const Eigen::Quaterniond q = "
             "randomQuaternion();\n"
          << "        const Eigen::Matrix3d r = q.toRotationMatrix();\n"
-         << "        " << Q << ".re = q.w();\n        " << Q
-         << ".im.nCount = 3;\n        " << Q << ".im.arr[0] = q.x();\n        "
-         << Q << ".im.arr[1] = q.y();\n        " << Q << ".im.arr[2] = q.z();\n"
+         << "        " << Q << ".re = q.w();\n"
+         << ((P.K == TypeKind::Pose ? Counts.PoseOri : Counts.Quat)
+                 ? "        " + Q + ".im.nCount = 3;\n"
+                 : "")
+         << "        " << Q << ".im.arr[0] = q.x();\n        " << Q
+         << ".im.arr[1] = q.y();\n        " << Q << ".im.arr[2] = q.z();\n"
          << "        for (int i = 0; i < 3; ++i)\n"
          << "          for (int j = 0; j < 3; ++j)\n            "
          << elem(P, D, "i", "j") << " = r(i, j);\n";
       if (P.K == TypeKind::Pose)
-        OS << "        " << A << ".position.data.nCount = 3;\n"
+        OS << (Counts.PosePos ? "        " + A + ".position.data.nCount = 3;\n"
+                              : "")
            << "        for (int i = 0; i < 3; ++i) {\n          " << A
            << ".position.data.arr[i] = " << elem(P, D, "i", "3")
            << " = uniform(-0.6, 0.6);\n          " << elem(P, D, "3", "i")
@@ -1064,8 +1166,9 @@ std::string TasteWriter::testCompare(const BSolver &S) const {
          << ", Tol);\n";
       break;
     case TypeKind::Vec3:
-      OS << "      checkCount(" << What << ", " << A
-         << ".data.nCount, 3);\n      for (int i = 0; i < 3; ++i)\n        "
+      if (Counts.Vec)
+        OS << "      checkCount(" << What << ", " << A << ".data.nCount, 3);\n";
+      OS << "      for (int i = 0; i < 3; ++i)\n        "
             "check("
          << What << ", " << A << ".data.arr[i], " << elem(P, D, "i", "0")
          << ", Tol);\n";
@@ -1086,9 +1189,10 @@ std::string TasteWriter::testCompare(const BSolver &S) const {
     case TypeKind::Rot3:
     case TypeKind::Pose: {
       std::string Q = P.K == TypeKind::Pose ? A + ".orientation" : A;
-      OS << "      {\n        checkCount(" << What << ", " << Q
-         << ".im.nCount, 3);\n"
-         << "        const Eigen::Quaterniond q(" << Q << ".re, " << Q
+      OS << "      {\n";
+      if (P.K == TypeKind::Pose ? Counts.PoseOri : Counts.Quat)
+        OS << "        checkCount(" << What << ", " << Q << ".im.nCount, 3);\n";
+      OS << "        const Eigen::Quaterniond q(" << Q << ".re, " << Q
          << ".im.arr[0], " << Q << ".im.arr[1], " << Q << ".im.arr[2]);\n"
          << "        check(" << What << ", q.norm(), 1.0, Tol);\n"
          << "        checkTrue(" << What << ", q.w() >= 0);\n"
@@ -1097,10 +1201,11 @@ std::string TasteWriter::testCompare(const BSolver &S) const {
          << "          for (int j = 0; j < 3; ++j)\n"
          << "            check(" << What << ", r(i, j), "
          << elem(P, D, "i", "j") << ", Tol);\n";
-      if (P.K == TypeKind::Pose)
+      if (P.K == TypeKind::Pose && Counts.PosePos)
         OS << "        checkCount(" << What << ", " << A
-           << ".position.data.nCount, 3);\n"
-           << "        for (int i = 0; i < 3; ++i)\n          check(" << What
+           << ".position.data.nCount, 3);\n";
+      if (P.K == TypeKind::Pose)
+        OS << "        for (int i = 0; i < 3; ++i)\n          check(" << What
            << ", " << A << ".position.data.arr[i], " << elem(P, D, "i", "3")
            << ", Tol);\n";
       OS << "      }\n";
@@ -1136,11 +1241,13 @@ std::string TasteWriter::test() const {
     // The wrong run-time size of each sized input: -k, outputs untouched.
     for (size_t K = 0; K < S.Ins.size(); ++K) {
       const Param &P = S.Ins[K];
-      std::string Count = P.K == TypeKind::JState ? ".nCount"
-                          : P.K == TypeKind::Vec3 ? ".data.nCount"
-                          : P.K == TypeKind::Rot3 ? ".im.nCount"
-                          : P.K == TypeKind::Pose ? ".position.data.nCount"
-                                                  : "";
+      std::string Count =
+          P.K == TypeKind::JState                   ? ".nCount"
+          : P.K == TypeKind::Vec3 && Counts.Vec     ? ".data.nCount"
+          : P.K == TypeKind::Rot3 && Counts.Quat    ? ".im.nCount"
+          : P.K == TypeKind::Pose && Counts.PosePos ? ".position.data.nCount"
+          : P.K == TypeKind::Pose && Counts.PoseOri ? ".orientation.im.nCount"
+                                                    : "";
       if (Count.empty())
         continue;
       Calls << "      if (n == 0) {\n        a_" << P.Name << Count
@@ -1238,9 +1345,12 @@ LogicalResult TasteWriter::run() {
 
 LogicalResult ilk::emitTasteBlock(const Module &M,
                                   const std::string &TargetName,
-                                  const TasteConfig &C, SourceMgr &SM,
-                                  DiagEngine &Diags, const CodeGenOptions &Opts,
-                                  FileMap &Files) {
+                                  const TasteConfig &C,
+                                  const std::vector<std::string> &ProjectASN1,
+                                  SourceMgr &SM, DiagEngine &Diags,
+                                  const CodeGenOptions &Opts, FileMap &Files) {
   assert(targetSupportsTaste(TargetName) && "checked by the driver");
-  return TasteWriter(M, TargetName == "eigen", C, SM, Diags, Opts, Files).run();
+  TasteWriter W(M, TargetName == "eigen", C, SM, Diags, Opts, Files);
+  W.setProjectASN1(ProjectASN1);
+  return W.run();
 }

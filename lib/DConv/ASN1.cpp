@@ -12,7 +12,9 @@
 //
 //===----------------------------------------------------------------------===//
 #include "ilk/DConv/ASN1.h"
+
 #include "ilk/Support/Format.h"
+#include <filesystem>
 
 #include <algorithm>
 #include <cmath>
@@ -1762,4 +1764,32 @@ std::string asn1::printSchemaSummary(const Schema &S) {
       }
     }
   return Out;
+}
+
+bool asn1::collectASN1Files(const std::vector<std::string> &Paths,
+                            std::vector<std::string> &Out, std::string &Error,
+                            const std::string &Skip) {
+  for (const std::string &F : Paths) {
+    std::error_code EC;
+    if (F == "-" || !std::filesystem::is_directory(F, EC)) {
+      Out.push_back(F);
+      continue;
+    }
+    std::vector<std::string> In;
+    for (const auto &E : std::filesystem::directory_iterator(F, EC))
+      if (E.path().extension() == ".asn" &&
+          (Skip.empty() || E.path().filename() != Skip))
+        In.push_back(E.path().string());
+    if (EC) {
+      Error = "cannot read directory '" + F + "': " + EC.message();
+      return false;
+    }
+    if (In.empty()) {
+      Error = "no .asn file in directory '" + F + "'";
+      return false;
+    }
+    std::sort(In.begin(), In.end());
+    Out.insert(Out.end(), In.begin(), In.end());
+  }
+  return true;
 }

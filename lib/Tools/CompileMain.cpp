@@ -12,6 +12,7 @@
 #include "ilk/CodeGen/EmissionPlan.h"
 #include "ilk/CodeGen/Targets.h"
 #include "ilk/CodeGen/Taste.h"
+#include "ilk/DConv/ASN1.h"
 #include "ilk/IR/Printer.h"
 #include "ilk/IR/Verifier.h"
 #include "ilk/Parse/Frontend.h"
@@ -31,7 +32,7 @@
 using namespace ilk;
 
 int ilk::compileMain(int Argc, char **Argv) {
-  std::vector<std::string> Pos, Params, CMakeArgs;
+  std::vector<std::string> Pos, Params, CMakeArgs, TasteASN1;
   std::string Out, EmitILK, ParamFile, JointLimits, RuntimeDir, TasteFile,
       Trig = "batch", Namespace, Api = "ilk", CMake = "cmake",
       TargetName = getTargets().front().Name;
@@ -64,6 +65,11 @@ int ilk::compileMain(int Argc, char **Argv) {
   P.addOption("--taste", TasteFile, "<config.yml>",
               "Also write the TASTE function block of this config (the "
               "seed's format) into <dir>/taste (docs/TASTE.md)");
+  P.addList("--taste-asn1", TasteASN1, "<file.asn|dir>",
+            "With --taste: the project's ASN.1 files (TASTE's types, the "
+            "ESROCOS Base-Types), whose layout the bridge is written for "
+            "instead of ILK's stand-ins; a directory stands for its .asn "
+            "files but ILK-Types.asn; repeatable");
   P.addFlag("--build", Build,
             "Configure and build the package in <dir>/build and run its tests");
   P.addList("--cmake-arg", CMakeArgs, "<arg>",
@@ -123,6 +129,14 @@ int ilk::compileMain(int Argc, char **Argv) {
     return toolError("--api kingen is the original tool chain's C++ API: it "
                      "goes with --target eigen");
 
+  if (TasteFile.empty() && !TasteASN1.empty())
+    return toolError("--taste-asn1 goes with --taste");
+  std::vector<std::string> TasteASN1Files;
+  {
+    std::string E;
+    if (!asn1::collectASN1Files(TasteASN1, TasteASN1Files, E, "ILK-Types.asn"))
+      return toolError(E);
+  }
   if (!TasteFile.empty()) {
     if (!targetSupportsTaste(Tgt->Name))
       return toolError("--taste needs --target eigen or c99");
@@ -178,7 +192,8 @@ int ilk::compileMain(int Argc, char **Argv) {
   if (failed(Tgt->Emit(*M, Diags, EO, Files, &PkgName)))
     return 1;
   if (!TasteFile.empty() &&
-      failed(emitTasteBlock(*M, Tgt->Name, Taste, SM, Diags, EO, Files)))
+      failed(emitTasteBlock(*M, Tgt->Name, Taste, TasteASN1Files, SM, Diags, EO,
+                            Files)))
     return 1;
 
   PackageDirectory Dir(Out);

@@ -147,25 +147,9 @@ int ilk::dconvMain(int Argc, char **Argv) {
   std::string Err;
   asn1::Schema Schema;
   bool OK = true;
-  // A directory stands for its *.asn files, in name order.
   std::vector<std::string> ASN1Files;
-  for (const std::string &F : Opt.ASN1s) {
-    std::error_code EC;
-    if (F != "-" && std::filesystem::is_directory(F, EC)) {
-      std::vector<std::string> In;
-      for (const auto &E : std::filesystem::directory_iterator(F, EC))
-        if (E.path().extension() == ".asn")
-          In.push_back(E.path().string());
-      if (EC)
-        return toolError("cannot read directory '" + F + "': " + EC.message());
-      if (In.empty())
-        return toolError("no .asn file in directory '" + F + "'");
-      std::sort(In.begin(), In.end());
-      ASN1Files.insert(ASN1Files.end(), In.begin(), In.end());
-    } else {
-      ASN1Files.push_back(F);
-    }
-  }
+  if (!asn1::collectASN1Files(Opt.ASN1s, ASN1Files, Err))
+    return toolError(Err);
   for (const std::string &F : ASN1Files) {
     auto File = SM.addFile(F, Err);
     if (!File)

@@ -18,6 +18,7 @@
 #include "ilk/Support/PackageDirectory.h"
 
 #include <string>
+#include <vector>
 
 namespace ilk {
 
@@ -28,11 +29,15 @@ constexpr const char *TasteDirName = "taste";
 /// "taste/"), for the package back end \p TargetName ("eigen" or "c99")
 /// emitted from verified module \p M with \p Opts. Reports at the config's
 /// locations what does not fit the module (robot name, unknown solvers)
-/// and fails.
+/// and fails. \p ProjectASN1, when not empty, are the ASN.1 files of the
+/// project's data view (TASTE's types, the Base-Types): the bridge and the
+/// block's data view header are written for their layout instead of ILK's
+/// stand-ins, and a type or field they lack is an error.
 LogicalResult emitTasteBlock(const Module &M, const std::string &TargetName,
-                             const TasteConfig &C, SourceMgr &SM,
-                             DiagEngine &Diags, const CodeGenOptions &Opts,
-                             FileMap &Files);
+                             const TasteConfig &C,
+                             const std::vector<std::string> &ProjectASN1,
+                             SourceMgr &SM, DiagEngine &Diags,
+                             const CodeGenOptions &Opts, FileMap &Files);
 
 /// Whether back end \p TargetName can carry a TASTE block.
 bool targetSupportsTaste(const std::string &TargetName);

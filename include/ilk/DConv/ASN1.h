@@ -165,6 +165,13 @@ private:
   std::vector<Module> Modules;
 };
 
+/// The files of \p Paths: a directory stands for its *.asn files in name
+/// order (those named \p Skip left out), anything else for itself. False
+/// with \p Error set for an unreadable directory or one without .asn files.
+bool collectASN1Files(const std::vector<std::string> &Paths,
+                      std::vector<std::string> &Out, std::string &Error,
+                      const std::string &Skip = "");
+
 /// One line per type assignment in source order, `Module.Name ::= KIND`
 /// (REAL, INTEGER, BOOLEAN, ENUMERATED, CHOICE, SEQUENCE, SEQUENCE OF,
 /// OCTET STRING, or the name a reference is written with), followed for a

@@ -3,7 +3,7 @@
 
     check-taste.py --work DIR --target eigen|c99 --model MODEL --query QUERY
                    --config CONFIG.yml --src SRC --runtime-cmake DIR
-                   --cmake CMAKE [--misra]
+                   --cmake CMAKE [--misra] [--taste-asn1 FILE|DIR]
 
 1. ilkc writes the package with the block (DIR/pkg, the block in taste/).
 2. strict: the bridge and the user-code skeleton compile warning-free with
@@ -63,13 +63,16 @@ def main():
               '--runtime-cmake', '--cmake', '--ilkc'):
         ap.add_argument(a, required=True)
     ap.add_argument('--misra', action='store_true')
+    ap.add_argument('--taste-asn1', action='append', default=[],
+                    help='passed to ilkc (the project data view)')
     args = ap.parse_args()
     work = args.work
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     pkg = os.path.join(work, 'pkg')
     run([args.ilkc, args.model, args.query, '--target', args.target,
-         '--taste', args.config, '-o', pkg])
+         '--taste', args.config, '-o', pkg] +
+        ['--taste-asn1=' + f for f in args.taste_asn1])
     taste = os.path.join(pkg, 'taste')
     block = [f[:-len('-bridge.h')] for f in os.listdir(taste) if f.endswith('-bridge.h')][0]
     cxx = args.target == 'eigen'
