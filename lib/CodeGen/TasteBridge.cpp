@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <cassert>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <tuple>
@@ -143,6 +144,7 @@ private:
   unsigned Dofs = 0, MaxJoints = 1;
   std::vector<BSolver> All;
   std::vector<const BSolver *> Chosen;
+  std::vector<const TasteConfig::Field *> ChosenFields; ///< config entries
   std::set<unsigned> JointSizes, JacSizes;
   std::unique_ptr<EigenModel> E;
   std::unique_ptr<C99Model> C99;
@@ -297,6 +299,7 @@ LogicalResult TasteWriter::checkConfig() {
       continue;
     }
     Chosen.push_back(&*It);
+    ChosenFields.push_back(&F);
   }
   // The block's files and file-scope names must not shadow the package's.
   if (Block == Robot) {
@@ -309,11 +312,11 @@ LogicalResult TasteWriter::checkConfig() {
   std::map<std::string, const TasteConfig::Field *> Seen;
   for (size_t I = 0; I < Chosen.size(); ++I) {
     std::string G = "solver_" + cppIdentifier(Chosen[I]->Fn);
-    auto [It, New] = Seen.insert({G, &C.Functions[I]});
+    auto [It, New] = Seen.insert({G, ChosenFields[I]});
     if (!New) {
-      Diags.error(C.Functions[I].Loc)
+      Diags.error(ChosenFields[I]->Loc)
           << "solvers '" << It->second->Value << "' and '"
-          << C.Functions[I].Value << "' would both be " << G;
+          << ChosenFields[I]->Value << "' would both be " << G;
       Ok = false;
     }
   }
@@ -321,13 +324,12 @@ LogicalResult TasteWriter::checkConfig() {
       {"load_model_constants", C.BlockName.Loc},
       {Block + "_startup", C.BlockName.Loc},
       {Block + "_initialized", C.BlockName.Loc},
-      {Block + "_norm2", C.BlockName.Loc},
       {Block + "_mc", C.BlockName.Loc}};
   for (size_t I = 0; I < Chosen.size(); ++I) {
     const std::string Fn = cppIdentifier(Chosen[I]->Fn);
     for (const std::string &G :
          {"solver_" + Fn, Block + "_PI_" + Fn, Block + "_cfg_" + Fn})
-      Globals.push_back({G, C.Functions[I].Loc});
+      Globals.push_back({G, ChosenFields[I]->Loc});
   }
   for (const auto &[G, Loc] : Globals)
     if (Cxx ? G == Robot : C99->Globals.count(G) > 0) {
@@ -468,7 +470,9 @@ std::string TasteWriter::dprotoModel() const {
         "// types (asn_*, the ESROCOS Base-Types and ILK-Types.asn) and the\n"
         "// solvers' types (sol_*). ilk-dconv reads it:\n"
         "//   ilk-dconv --dproto ilk-taste.dproto --asn1 ILK-Types.asn "
-        "--asn1 dataview --list\n\n"
+     << (ProjectASN1.empty() ? "--asn1 dataview"
+                             : "--asn1 <the project's ASN.1>")
+     << " --list\n\n"
      << "algebraic ilk_position :: Scalar{x,y,z}\n"
         "algebraic ilk_rotation :: Matrix{3,3}\n"
         "algebraic ilk_quaternion :: Scalar{x,y,z,w}\n"
@@ -650,6 +654,15 @@ LogicalResult TasteWriter::loadConversions() {
       Diags.error(Location()) << Err;
       return failure();
     }
+    // A project that holds an earlier ILK-Types.asn (docs: add it to the
+    // data view) gets this block's own instead.
+    static const std::regex OwnModule("(^|\\n)\\s*ILK-Types\\s+DEFINITIONS");
+    if (std::regex_search(*SM.getText(*File), OwnModule)) {
+      Diags.note(Location{*File, 1, 1})
+          << "not read: module ILK-Types is the block's own (taste/"
+             "ILK-Types.asn)";
+      continue;
+    }
     Ok &= succeeded(Schema.parseFile(SM, Diags, *File));
   }
   if (!Ok)
@@ -804,10 +817,11 @@ std::string TasteWriter::bridgeHeader() const {
         " * ILK status of a position IK that did not converge), "
      << Upper
      << "_BRIDGE_NOT_INITIALIZED\n"
-        " * before load_model_constants(), or -k when the run-time size "
-        "(nCount) of\n"
-        " * its k-th input is not what the solver takes; then no output is "
-        "written. */\n"
+        " * before load_model_constants(), or -k when its k-th input is "
+        "invalid (a\n"
+        " * run-time size, nCount, other than the solver's, or a quaternion "
+        "that is\n"
+        " * not a unit one); then no output is written. */\n"
      << "#ifndef " << G << "\n#define " << G << "\n\n"
      << "#include \"dataview-uniq.h\"\n\n"
      << "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n"
@@ -854,7 +868,6 @@ LogicalResult TasteWriter::bridgeSource(std::string &Out) {
      << initStatements() << "  " << Block << "_initialized = 1;\n}\n";
   std::ostringstream Top;
   Top.swap(OS);
-  bool NeedNorm = false;
   for (const BSolver *S : Chosen) {
     OS << "\n"
        << prototype(*S) << " {\n  int rc = " << Upper << "_BRIDGE_OK;\n  if ("
@@ -874,12 +887,12 @@ LogicalResult TasteWriter::bridgeSource(std::string &Out) {
           Conds.push_back("(" + In + "data.nCount != 3)");
         break;
       case TypeKind::Rot3:
-        Quat = "IN_" + P.Name;
+        Quat = "IN_" + P.Name + "->";
         if (Counts.Quat)
           Conds.push_back("(" + In + "im.nCount != 3)");
         break;
       case TypeKind::Pose:
-        Quat = "&IN_" + P.Name + "->orientation";
+        Quat = "IN_" + P.Name + "->orientation.";
         if (Counts.PosePos)
           Conds.push_back("(" + In + "position.data.nCount != 3)");
         if (Counts.PoseOri)
@@ -897,12 +910,17 @@ LogicalResult TasteWriter::bridgeSource(std::string &Out) {
         OS << "  if ((rc == " << Upper << "_BRIDGE_OK) && " << Cond
            << ") {\n    rc = -" << (K + 1) << ";\n  }\n";
       } else {
+        // Written out, not a helper: the project's quaternion type is
+        // whatever its Base-Pose has. NaN fails the range test too.
+        std::string N2;
+        for (const char *F : {"re", "im.arr[0]", "im.arr[1]", "im.arr[2]"})
+          N2 += std::string(N2.empty() ? "" : " + ") + "(" + Quat + F + " * " +
+                Quat + F + ")";
         OS << "  if (rc == " << Upper
-           << "_BRIDGE_OK) {\n    const double n2 = " << Block << "_norm2("
-           << Quat << ");\n    if (" << Cond << (Cond.empty() ? "" : " || ")
-           << "(n2 < (1.0 - 1e-6)) || (n2 > (1.0 + 1e-6))) {\n      rc = -"
+           << "_BRIDGE_OK) {\n    const double n2 = " << N2 << ";\n    if ("
+           << Cond << (Cond.empty() ? "" : " || ")
+           << "!((n2 >= (1.0 - 1e-6)) && (n2 <= (1.0 + 1e-6)))) {\n      rc = -"
            << (K + 1) << ";\n    }\n  }\n";
-        NeedNorm = true;
       }
     }
     OS << "  if (rc == " << Upper << "_BRIDGE_OK) {\n";
@@ -961,13 +979,7 @@ LogicalResult TasteWriter::bridgeSource(std::string &Out) {
          << "    }\n";
     OS << "  }\n  return rc;\n}\n";
   }
-  Out = Top.str();
-  if (NeedNorm)
-    Out += "\n/* The squared norm of quaternion q. */\nstatic double " + Block +
-           "_norm2(const asn1SccWrappers_Quaterniond *q) {\n  return (q->re * "
-           "q->re) + (q->im.arr[0] * q->im.arr[0]) +\n         (q->im.arr[1] * "
-           "q->im.arr[1]) + (q->im.arr[2] * q->im.arr[2]);\n}\n";
-  Out += OS.str();
+  Out = Top.str() + OS.str();
   return success();
 }
 
@@ -1248,6 +1260,21 @@ std::string TasteWriter::test() const {
           : P.K == TypeKind::Pose && Counts.PosePos ? ".position.data.nCount"
           : P.K == TypeKind::Pose && Counts.PoseOri ? ".orientation.im.nCount"
                                                     : "";
+      // A quaternion of zeros (TASTE's default value) is refused too.
+      if (P.K == TypeKind::Rot3 || P.K == TypeKind::Pose) {
+        std::string Q =
+            "a_" + P.Name + (P.K == TypeKind::Pose ? ".orientation" : "");
+        Calls << "      if (n == 1) {\n        const auto keep = " << Q
+              << ";\n        " << Q
+              << ".re = 0.0;\n        for (int i = 0; i < 3; ++i)\n          "
+              << Q << ".im.arr[i] = 0.0;\n        checkCount(\"" << Fn
+              << " unit quaternion check\", solver_" << Fn << "("
+              << join(BArgs, ", ") << "), -" << (K + 1) << ");\n        " << Q
+              << ".re = std::nan(\"\");\n        checkCount(\"" << Fn
+              << " NaN quaternion check\", solver_" << Fn << "("
+              << join(BArgs, ", ") << "), -" << (K + 1) << ");\n        " << Q
+              << " = keep;\n      }\n";
+      }
       if (Count.empty())
         continue;
       Calls << "      if (n == 0) {\n        a_" << P.Name << Count
@@ -1263,20 +1290,6 @@ std::string TasteWriter::test() const {
               << "std::memcmp(&before_" << O.Name << ", &a_" << O.Name
               << ", sizeof before_" << O.Name << ") == 0);\n";
       Calls << "        a_" << P.Name << Count << " += 1;\n      }\n";
-      // A quaternion of zeros (TASTE's default value) is refused too.
-      if (P.K == TypeKind::Rot3 || P.K == TypeKind::Pose) {
-        std::string Q =
-            "a_" + P.Name + (P.K == TypeKind::Pose ? ".orientation" : "");
-        Calls
-            << "      if (n == 1) {\n        const asn1SccWrappers_Quaterniond "
-               "keep = "
-            << Q << ";\n        " << Q
-            << ".re = 0.0;\n        for (int i = 0; i < 3; ++i)\n          "
-            << Q << ".im.arr[i] = 0.0;\n        checkCount(\"" << Fn
-            << " unit quaternion check\", solver_" << Fn << "("
-            << join(BArgs, ", ") << "), -" << (K + 1) << ");\n        " << Q
-            << " = keep;\n      }\n";
-      }
     }
     Calls << "      noHeap(true);\n"
           << "      const int rc = solver_" << Fn << "(" << join(BArgs, ", ")

@@ -81,6 +81,19 @@ bool ConfigReader::identifier(const YAML::Node &N, const std::string &Key,
       return fail(N, "'block_name' must not start with '_', 'ilk_' or "
                      "'asn1Scc' (names of C, ILK and asn1scc), not '" +
                          Out.Value + "'");
+    // taste/<block>.h stands first on the include path: it must not hide
+    // a header the bridge, the solvers or a TASTE data view include.
+    static const char *const Headers[] = {
+        "assert",   "complex",   "ctype",   "errno",  "fenv",   "float",
+        "inttypes", "iso646",    "limits",  "locale", "math",   "setjmp",
+        "signal",   "stdarg",    "stdbool", "stddef", "stdint", "stdio",
+        "stdlib",   "string",    "tgmath",  "time",   "wchar",  "wctype",
+        "asn1crt",  "robot-defs"};
+    for (const char *H : Headers)
+      if (Lower == H)
+        return fail(N, "'block_name' '" + Out.Value + "' would write " +
+                           Out.Value + ".h, which hides <" + H +
+                           ".h> from the block's build");
   }
   return true;
 }

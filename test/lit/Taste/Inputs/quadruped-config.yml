@@ -1,5 +1,5 @@
 # Every solver of examples/quadruped with its floating trunk: the base's
-# pose, twist and acceleration in, Jacobians of 6 + 12 columns, linear IK.
+# pose, twist and acceleration in, Jacobians of 6 + 3 and 3 columns, linear IK.
 block_name: 'legs'
 robot_name: 'quadruped'
 solver_functions:
