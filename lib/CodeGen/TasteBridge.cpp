@@ -102,7 +102,11 @@ private:
   LogicalResult convert(const std::string &From, const std::string &To,
                         const std::string &Src, const std::string &Dst,
                         std::string &Out);
+  /// The parameters of solver_<fn> of \p S, declared or as names.
+  std::vector<std::string> params(const BSolver &S, bool Declared) const;
   std::string prototype(const BSolver &S) const;
+  /// <block>_PI_<fn>: the parameters of solver_<fn> and OUT_status.
+  std::string piPrototype(const BSolver &S) const;
   /// The call of solver \p S on locals named after its parameters with
   /// \p Prefix; assigns the C99 IK status to \p Status if given.
   std::string call(const BSolver &S, const std::string &Prefix,
@@ -115,7 +119,7 @@ private:
   }
   /// The definitions of the statics and the body of the function setting
   /// them: defaults, then config.yml's model_constants.
-  std::string staticsDecl(bool ConstMc) const;
+  std::string staticsDecl() const;
 
   std::string initStatements() const;
   std::string bridgeHeader() const;
@@ -191,62 +195,56 @@ std::string TasteWriter::banner(const char *Open, const char *Close) const {
 }
 
 LogicalResult TasteWriter::describeSolvers() {
-  auto AddParams = [](std::vector<Param> &Out, const Type &T,
-                      const std::string &Name, const std::string &Local) {
-    Param P;
-    P.K = T.Kind;
-    P.N = T.N;
-    P.Name = Name;
-    P.LocalType = Local;
-    Out.push_back(P);
+  // Both back ends' models name solvers and parameters the same way; only
+  // the callable's spelling and the local types differ.
+  auto Collect = [&](const auto &Model, const std::string &CallPrefix,
+                     auto ArgType, auto OutType) {
+    Robot = Model.Robot;
+    Dofs = Model.Dofs;
+    for (const auto &S : Model.Solvers) {
+      BSolver B;
+      B.F = S.F;
+      B.Plan = &S;
+      B.Call = CallPrefix + S.Name;
+      for (size_t I = 0; I < S.F->Args.size(); ++I)
+        B.Ins.push_back({S.F->Args[I]->Ty.Kind, S.F->Args[I]->Ty.N,
+                         S.ArgNames[I], ArgType(S, I), false});
+      for (size_t K = 0; K < S.F->Outputs.size(); ++K)
+        B.Outs.push_back({S.F->Outputs[K].Ty.Kind, S.F->Outputs[K].Ty.N,
+                          S.OutNames[K], OutType(S, K), false});
+      All.push_back(B);
+    }
   };
-  auto Qualify = [&](const std::string &Ty) {
-    return Ty.find("::") == std::string::npos && Ty != "double"
-               ? Robot + "::" + Ty
-               : Ty;
-  };
-  const ModulePlan *Plan = nullptr;
   if (Cxx) {
     E = std::make_unique<EigenModel>(M, Diags, Opts);
     if (failed(E->collect()))
       return failure();
-    Robot = E->Robot;
-    Dofs = E->Dofs;
-    Plan = &E->Plan;
-    for (const EigenModel::Solver &S : E->Solvers) {
-      BSolver B;
-      B.F = S.F;
-      B.Plan = &S;
-      B.Call = Robot + "::" + S.Name;
-      for (size_t I = 0; I < S.F->Args.size(); ++I)
-        AddParams(B.Ins, S.F->Args[I]->Ty, S.ArgNames[I],
-                  Qualify(E->cppType(S.F->Args[I]->Ty)));
-      for (size_t K = 0; K < S.F->Outputs.size(); ++K)
-        AddParams(B.Outs, S.F->Outputs[K].Ty, S.OutNames[K],
-                  Qualify(S.OutTypes[K]));
-      All.push_back(B);
-    }
+    auto Qualify = [&](const std::string &Ty) {
+      return Ty.find("::") == std::string::npos && Ty != "double"
+                 ? E->Robot + "::" + Ty
+                 : Ty;
+    };
+    Collect(
+        *E, E->Robot + "::",
+        [&](const EigenModel::Solver &S, size_t I) {
+          return Qualify(E->cppType(S.F->Args[I]->Ty));
+        },
+        [&](const EigenModel::Solver &S, size_t K) {
+          return Qualify(S.OutTypes[K]);
+        });
     SolverSources = {"../" + Robot + ".cpp"};
   } else {
     C99 = std::make_unique<C99Model>(M, Diags, Opts);
     if (failed(C99->collect()))
       return failure();
-    Robot = C99->Robot;
-    Dofs = C99->Dofs;
-    Plan = &C99->Plan;
-    for (const C99Model::Solver &S : C99->Solvers) {
-      BSolver B;
-      B.F = S.F;
-      B.Plan = &S;
-      B.Call = S.Name;
-      for (size_t I = 0; I < S.F->Args.size(); ++I)
-        AddParams(B.Ins, S.F->Args[I]->Ty, S.ArgNames[I],
-                  C99->cType(S.F->Args[I]->Ty));
-      for (size_t K = 0; K < S.F->Outputs.size(); ++K)
-        AddParams(B.Outs, S.F->Outputs[K].Ty, S.OutNames[K],
-                  C99->cType(S.F->Outputs[K].Ty));
-      All.push_back(B);
-    }
+    Collect(
+        *C99, "",
+        [&](const C99Model::Solver &S, size_t I) {
+          return C99->cType(S.F->Args[I]->Ty);
+        },
+        [&](const C99Model::Solver &S, size_t K) {
+          return C99->cType(S.F->Outputs[K].Ty);
+        });
     SolverSources = {"../" + Robot + ".c"};
     for (const auto &[Name, Text] : getC99RuntimeFiles(C99->anyIK()))
       if (endsWith(Name, ".c"))
@@ -263,7 +261,6 @@ LogicalResult TasteWriter::describeSolvers() {
           if (O->Operands.size() > 1 && O->Operands[1] == B.F->Args[I].get())
             B.Ins[I].Velocity = true;
   }
-  (void)Plan;
   Header = Robot + ".h";
   return success();
 }
@@ -727,20 +724,30 @@ LogicalResult TasteWriter::convert(const std::string &From,
   return success();
 }
 
-std::string TasteWriter::prototype(const BSolver &S) const {
-  std::string P = "int solver_" + cppIdentifier(S.Fn) + "(";
+std::vector<std::string> TasteWriter::params(const BSolver &S,
+                                             bool Declared) const {
   std::vector<std::string> Ps;
   for (const Param &In : S.Ins)
-    Ps.push_back("const " + asnType(In) + " *IN_" + In.Name);
+    Ps.push_back((Declared ? "const " + asnType(In) + " *" : "") + "IN_" +
+                 In.Name);
   for (const Param &Out : S.Outs)
-    Ps.push_back(asnType(Out) + " *OUT_" + Out.Name);
+    Ps.push_back((Declared ? asnType(Out) + " *" : "") + "OUT_" + Out.Name);
   if (S.IKPos)
-    Ps.push_back("asn1SccILK_IK_Debug *OUT_dbg");
-  if (Ps.empty())
-    Ps.push_back("void");
-  for (size_t I = 0; I < Ps.size(); ++I)
-    P += (I ? ", " : "") + Ps[I];
-  return P + ")";
+    Ps.push_back(Declared ? "asn1SccILK_IK_Debug *OUT_dbg" : "OUT_dbg");
+  return Ps;
+}
+
+std::string TasteWriter::prototype(const BSolver &S) const {
+  std::vector<std::string> Ps = params(S, true);
+  return "int solver_" + cppIdentifier(S.Fn) + "(" +
+         (Ps.empty() ? "void" : join(Ps, ", ")) + ")";
+}
+
+std::string TasteWriter::piPrototype(const BSolver &S) const {
+  std::vector<std::string> Ps = params(S, true);
+  Ps.push_back("asn1SccT_Int32 *OUT_status");
+  return "void " + Block + "_PI_" + cppIdentifier(S.Fn) + "(" + join(Ps, ", ") +
+         ")";
 }
 
 std::string TasteWriter::call(const BSolver &S, const std::string &Prefix,
@@ -776,11 +783,10 @@ std::string TasteWriter::call(const BSolver &S, const std::string &Prefix,
   return Call;
 }
 
-std::string TasteWriter::staticsDecl(bool ConstMc) const {
+std::string TasteWriter::staticsDecl() const {
   std::string D;
   if (Cxx)
-    D += std::string("static ") + (ConstMc ? "const " : "") + Robot +
-         "::mc_config " + mcName() + ";\n";
+    D += "static " + Robot + "::mc_config " + mcName() + ";\n";
   for (const BSolver *S : Chosen)
     if (S->IKPos)
       D += std::string("static ") +
@@ -863,11 +869,9 @@ LogicalResult TasteWriter::bridgeSource(std::string &Out) {
   if (!Cxx)
     OS << "\n#include <stddef.h>\n";
   OS << "\n";
-  OS << staticsDecl(false) << "static int " << Block
+  OS << staticsDecl() << "static int " << Block
      << "_initialized = 0;\n\nvoid load_model_constants(void) {\n"
      << initStatements() << "  " << Block << "_initialized = 1;\n}\n";
-  std::ostringstream Top;
-  Top.swap(OS);
   for (const BSolver *S : Chosen) {
     OS << "\n"
        << prototype(*S) << " {\n  int rc = " << Upper << "_BRIDGE_OK;\n  if ("
@@ -979,7 +983,7 @@ LogicalResult TasteWriter::bridgeSource(std::string &Out) {
          << "    }\n";
     OS << "  }\n  return rc;\n}\n";
   }
-  Out = Top.str() + OS.str();
+  Out = OS.str();
   return success();
 }
 
@@ -998,17 +1002,8 @@ std::string TasteWriter::skeletonHeader() const {
      << "#include \"dataview-uniq.h\"\n\n"
      << "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n"
      << "void " << Block << "_startup(void);\n";
-  for (const BSolver *S : Chosen) {
-    std::string P = prototype(*S);
-    // int solver_<fn>(...) -> void <block>_PI_<fn>(..., status)
-    P = "void " + Block + "_PI_" + P.substr(std::string("int solver_").size());
-    P.pop_back();
-    if (endsWith(P, "(void"))
-      P.resize(P.size() - 4);
-    else
-      P += ", ";
-    OS << "void " << P.substr(5) << "asn1SccT_Int32 *OUT_status);\n";
-  }
+  for (const BSolver *S : Chosen)
+    OS << piPrototype(*S) << ";\n";
   OS << "\n#ifdef __cplusplus\n}\n#endif\n\n#endif /* " << G << " */\n";
   return OS.str();
 }
@@ -1018,27 +1013,11 @@ std::string TasteWriter::skeletonSource() const {
   OS << banner("/*", " */") << "#include \"" << Block << ".h\"\n#include \""
      << Block << "-bridge.h\"\n\n"
      << "void " << Block << "_startup(void) {\n  load_model_constants();\n}\n";
-  for (const BSolver *S : Chosen) {
-    std::string P = prototype(*S);
-    P = "void " + Block + "_PI_" + P.substr(std::string("int solver_").size());
-    P.pop_back();
-    bool NoParams = endsWith(P, "(void");
-    if (NoParams)
-      P.resize(P.size() - 4);
-    else
-      P += ", ";
-    std::vector<std::string> A;
-    for (const Param &In : S->Ins)
-      A.push_back("IN_" + In.Name);
-    for (const Param &Out : S->Outs)
-      A.push_back("OUT_" + Out.Name);
-    if (S->IKPos)
-      A.push_back("OUT_dbg");
+  for (const BSolver *S : Chosen)
     OS << "\n"
-       << P << "asn1SccT_Int32 *OUT_status) {\n"
+       << piPrototype(*S) << " {\n"
        << "  *OUT_status = (asn1SccT_Int32)solver_" << cppIdentifier(S->Fn)
-       << "(" << join(A, ", ") << ");\n}\n";
-  }
+       << "(" << join(params(*S, false), ", ") << ");\n}\n";
   return OS.str();
 }
 
@@ -1321,7 +1300,7 @@ std::string TasteWriter::test() const {
   // The direct calls get what the bridge has: the same statics, set the
   // same way.
   std::ostringstream Pre;
-  Pre << staticsDecl(false) << "\nstatic void initDirect() {\n"
+  Pre << staticsDecl() << "\nstatic void initDirect() {\n"
       << initStatements() << "}\n";
   return renderTemplate("taste/bridge-test.cc", {{"BANNER", banner("//")},
                                                  {"BLOCK", Block},

@@ -51,8 +51,6 @@ static bool isCIdentifier(const std::string &S) {
 
 bool ConfigReader::string(const YAML::Node &N, const std::string &Key,
                           TasteConfig::Field &Out) {
-  if (N.IsNull())
-    return fail(N, "'" + Key + "' has no value");
   if (!N.IsScalar())
     return fail(N, "'" + Key + "' must be a string");
   Out.Value = N.Scalar();

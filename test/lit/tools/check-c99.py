@@ -37,6 +37,8 @@ import subprocess
 import sys
 import xml.etree.ElementTree as ET
 
+import misra
+
 STRICT = ['-pedantic', '-Wall', '-Wextra', '-Wconversion', '-Wshadow',
           '-Wcast-qual', '-Wstrict-prototypes', '-Wvla', '-Werror']
 FORBIDDEN = {'malloc', 'calloc', 'realloc', 'free', 'aligned_alloc', 'alloca',
@@ -137,30 +139,13 @@ def check_loops(path):
     print('loops: %d in the generated source, each with a literal bound' % loops)
 
 
-def deviations(src_root):
-    """Rule -> files it is allowed in, from docs/C99.md's deviation table."""
-    allowed = {}
-    doc = open(os.path.join(src_root, 'docs', 'C99.md')).read()
-    for m in re.finditer(r'^\| (\d+\.\d+) \| `([^`]+)` \|', doc, re.M):
-        allowed.setdefault(m.group(1), set()).add(m.group(2))
-    return allowed
-
-
 def check_misra(c99, robot, sources, src_root):
     out = run(['cppcheck', '--addon=misra', '--std=c99', '-q', '-I' + c99] +
               [os.path.join(c99, s) for s in sources])
-    allowed = deviations(src_root)
-    found, deviated = [], 0
-    for m in re.finditer(r'^(\S+?):(\d+):\d+: .*\[misra-c2012-(\d+\.\d+)\]', out, re.M):
-        f, rule = os.path.relpath(m.group(1), c99), m.group(3)
-        key = '<robot>' + f[len(robot):] if f.startswith(robot + '.') else f
-        if key in allowed.get(rule, ()):
-            deviated += 1
-            continue
-        found.append('%s:%s: rule %s' % (f, m.group(2), rule))
-    if re.search(r'\b(error|warning):', out) or found:
-        sys.stdout.write(out)
-        sys.exit('check-c99: MISRA C:2012 violations: ' + '; '.join(found))
+    deviated = misra.check(
+        'check-c99', out, c99,
+        lambda f: '<robot>' + f[len(robot):] if f.startswith(robot + '.') else f,
+        os.path.join(src_root, 'docs', 'C99.md'))
     print('misra: no violation in %s and the runtime headers (%d documented deviations)'
           % (', '.join(sources), deviated))
 

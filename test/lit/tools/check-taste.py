@@ -31,6 +31,8 @@ import shutil
 import subprocess
 import sys
 
+import misra
+
 STRICT_C = ['-pedantic', '-Wall', '-Wextra', '-Wconversion', '-Wshadow',
             '-Wcast-qual', '-Wstrict-prototypes', '-Wvla', '-Werror']
 STRICT_CXX = ['-Wall', '-Wextra', '-pedantic', '-Werror']
@@ -46,15 +48,6 @@ def run(cmd, env=None, cwd=None):
         sys.stdout.write(r.stdout)
         sys.exit('check-taste: command failed (%d): %s' % (r.returncode, ' '.join(cmd)))
     return r.stdout
-
-
-def deviations(src_root):
-    """Rule -> files it is allowed in, from docs/TASTE.md's deviation table."""
-    allowed = {}
-    doc = open(os.path.join(src_root, 'docs', 'TASTE.md')).read()
-    for m in re.finditer(r'^\| (\d+\.\d+) \| `([^`]+)` \|', doc, re.M):
-        allowed.setdefault(m.group(1), set()).add(m.group(2))
-    return allowed
 
 
 def main():
@@ -172,20 +165,11 @@ def main():
     if args.misra:
         out = run(['cppcheck', '--addon=misra', '--std=c99', '-q'] + inc +
                   [os.path.join(taste, bridge), os.path.join(taste, block + '.c')])
-        allowed = deviations(args.src)
-        found, deviated = [], 0
-        for m in re.finditer(r'^(\S+?):(\d+):\d+: .*\[misra-c2012-(\d+\.\d+)\]', out, re.M):
-            f = os.path.relpath(os.path.normpath(m.group(1)), taste)
+        def key_of(f):
             key = f.replace(block, '<block>', 1) if f.startswith(block) else f
-            if key.startswith('../'):
-                key = key[3:]
-            if key in allowed.get(m.group(3), ()):
-                deviated += 1
-                continue
-            found.append('%s:%s: rule %s' % (f, m.group(2), m.group(3)))
-        if re.search(r'\b(error|warning):', out) or found:
-            sys.stdout.write(out)
-            sys.exit('check-taste: MISRA C:2012 violations: ' + '; '.join(found))
+            return key[3:] if key.startswith('../') else key
+        deviated = misra.check('check-taste', out, taste, key_of,
+                               os.path.join(args.src, 'docs', 'TASTE.md'))
         print('misra: no violation in %s and %s.c (%d documented deviations)'
               % (bridge, block, deviated))
 
