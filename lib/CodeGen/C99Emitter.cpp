@@ -121,7 +121,8 @@ NameScope C99Model::localScope() const {
   NameScope S(Globals);
   for (const char *N : CReserved)
     S.reserve(N);
-  for (const char *N : {"cfg", "dbg", "vel_dbg"})
+  // The fixed parameter names of the solvers and their batch forms.
+  for (const char *N : {"cfg", "dbg", "vel_dbg", "count", "status", "opts"})
     S.reserve(N);
   // The runtime's names, the generator's and C's reserved ones.
   for (const char *P : {"ik_", "ilk_", "ILK_", "_"})

@@ -41,6 +41,11 @@ struct C99Model {
   /// Prints the definitions of every solver, and before them the IK
   /// callbacks they call, into \p OS.
   void emitSolvers(std::ostream &OS) const;
+  /// The declaration of the batch entry point of \p S (C99Batch.cpp).
+  std::string batchSignature(const Solver &S) const;
+  /// The source file of the batch entry points: their kernels, chunks,
+  /// threads and per-configuration fallbacks.
+  std::string batchSource(const std::string &Banner) const;
 
   /// A scope for parameter and local names: it avoids every file-level
   /// name, C keywords and the names of <math.h>, and the prefixes of the

@@ -6,6 +6,7 @@
 // evaluator, the same data the Eigen package tests against).
 //
 //===----------------------------------------------------------------------===//
+#include "BatchKernel.h"
 #include "C99EmitterImpl.h"
 #include "ilk/CodeGen/C99Runtime.h"
 #include "ilk/CodeGen/ReferenceData.h"
@@ -73,6 +74,8 @@ private:
   }
   /// The tests of the package, by name (without .c), in order.
   std::vector<std::pair<std::string, std::string>> tests();
+  /// The test of \p S's batch entry point against single calls.
+  std::string batchTest(const C99Model::Solver &S);
   std::vector<std::string> sources() const;
   std::vector<std::string> runtimeHeaders() const;
 
@@ -95,6 +98,7 @@ std::string C99PackageWriter::header() {
   std::ostringstream OS;
   OS << banner() << "#ifndef " << guard("") << "\n#define " << guard("")
      << "\n\n#include \"robot-defs.h\"\n#include \"ilk/ilk_types.h\"\n"
+     << "#include \"ilk/ilk_batch.h\"\n"
      << (E.anyIK() ? "#include \"ilk/ilk_ik.h\"\n" : "")
      << "\n#ifdef __cplusplus\nextern \"C\" {\n#endif\n";
   for (const auto &S : E.Solvers) {
@@ -116,6 +120,24 @@ std::string C99PackageWriter::header() {
          << " may be NULL (docs/IK.md).\n";
     OS << " */\n" << E.signature(S) << ";\n";
   }
+  OS << "\n/* The batch entry points (" << E.Robot
+     << "_batch.c; docs/C99.md, \"Batches\"): the solver over count\n"
+        " * configurations. Each argument and output is an array of doubles, "
+        "one per\n"
+        " * element of its struct's data (a pose: data[0..11]) and "
+        "configuration: with\n"
+        " * opts NULL or opts->layout ILK_BATCH_SOA element e of "
+        "configuration k is at\n"
+        " * [e * stride + k] (stride: opts->stride, 0 or NULL: count), with "
+        "ILK_BATCH_AOS\n"
+        " * at [k * E + e]. Results equal the single calls' to the bit, "
+        "whatever\n"
+        " * opts->threads. Returns 0, or -1 (nothing written) for a stride "
+        "below count.\n"
+        " * IK solvers write each target's status to status[k] (status may be "
+        "NULL). */\n";
+  for (const auto &S : E.Solvers)
+    OS << E.batchSignature(S) << ";\n";
   OS << "\n#ifdef __cplusplus\n}\n#endif\n\n#endif /* " << guard("") << " */\n";
   return OS.str();
 }
@@ -201,7 +223,7 @@ std::string C99PackageWriter::source() {
 }
 
 std::vector<std::string> C99PackageWriter::sources() const {
-  std::vector<std::string> S = {E.Robot + ".c"};
+  std::vector<std::string> S = {E.Robot + ".c", E.Robot + "_batch.c"};
   for (const auto &[Name, Text] : getC99RuntimeFiles(E.anyIK()))
     if (Name.size() > 2 && endsWith(Name, ".c"))
       S.push_back(Name);
@@ -414,6 +436,97 @@ std::string C99PackageWriter::ikTest(const C99Model::Solver &S) {
   return renderTemplate("c99/ik-vel.c", Vars);
 }
 
+std::string C99PackageWriter::batchTest(const C99Model::Solver &S) {
+  const Function &F = *S.F;
+  const std::string JS = E.jstateType(E.Dofs), D = DofsMacro;
+  std::ostringstream OS;
+  OS << banner() << "/* " << S.Name
+     << "_batch against single calls, every configuration: both layouts, "
+        "a stride\n * above the count, 2 threads (with OpenMP), and a chunk "
+        "with an angle beyond\n * the sine polynomial's range (computed "
+        "again by the single solver). */\n"
+     << "#include \"" << E.Robot
+     << ".h\"\n\n#include <math.h>\n"
+        "#include <stdio.h>\n#include <stdlib.h>\n\n"
+        "static unsigned long rng = 11UL;\n"
+        "static double uniform(void) {\n"
+        "  rng = (rng * 6364136223846793005UL) + 1442695040888963407UL;\n"
+        "  return (((double)(rng >> 11) / 9007199254740992.0) * 7.0) - 3.5;\n"
+        "}\n\n"
+        "int main(void) {\n  const size_t n = 1000U;\n"
+        "  unsigned long failures = 0UL;\n  unsigned long exact = 0UL;\n"
+        "  unsigned long checked = 0UL;\n  double worst = 0.0;\n  int run;\n"
+        "  for (run = 0; run < 3; run++) {\n"
+        "    ilk_batch_options o = {1U, ILK_BATCH_SOA, 0U};\n"
+        "    const size_t s = (run == 1) ? (n + 5U) : n;\n"
+        "    size_t k;\n    size_t e;\n";
+  for (size_t I = 0; I < F.Args.size(); ++I)
+    OS << "    double *in" << I << " = malloc(s * " << D
+       << " * sizeof(double));\n";
+  for (size_t K = 0; K < F.Outputs.size(); ++K)
+    OS << "    double *out" << K << " = malloc(s * "
+       << batchElements(F.Outputs[K].Ty) << "U * sizeof(double));\n";
+  OS << "    if (run == 1) {\n      o.threads = 2U;\n      o.stride = s;\n"
+        "    }\n    if (run == 2) {\n      o.layout = ILK_BATCH_AOS;\n"
+        "    }\n#define AT(k, e, E) ((run == 2) ? (((k) * (E)) + (e)) : "
+        "(((e) * s) + (k)))\n";
+  for (size_t I = 0; I < F.Args.size(); ++I)
+    OS << "    for (k = 0U; k < n; k++) {\n      for (e = 0U; e < " << D
+       << "; e++) {\n        in" << I << "[AT(k, e, " << D
+       << ")] = ((k == 300U) && (e == 0U)) ? 1e6 : uniform();\n      }\n"
+          "    }\n";
+  OS << "    if (" << S.Name << "_batch(n";
+  for (size_t I = 0; I < F.Args.size(); ++I)
+    OS << ", in" << I;
+  for (size_t K = 0; K < F.Outputs.size(); ++K)
+    OS << ", out" << K;
+  OS << ", &o) != 0) {\n      failures++;\n    }\n"
+     << "    for (k = 0U; k < n; k++) {\n";
+  for (size_t I = 0; I < F.Args.size(); ++I)
+    OS << "      " << JS << " a" << I << ";\n";
+  for (size_t K = 0; K < F.Outputs.size(); ++K)
+    OS << "      " << E.cType(F.Outputs[K].Ty) << " r" << K << ";\n";
+  for (size_t I = 0; I < F.Args.size(); ++I)
+    OS << "      for (e = 0U; e < " << D << "; e++) {\n        a" << I
+       << ".data[e] = in" << I << "[AT(k, e, " << D << ")];\n      }\n";
+  OS << "      " << S.Name << "(";
+  for (size_t I = 0; I < F.Args.size(); ++I)
+    OS << (I ? ", " : "") << "&a" << I;
+  for (size_t K = 0; K < F.Outputs.size(); ++K)
+    OS << (K || !F.Args.empty() ? ", " : "") << "&r" << K;
+  OS << ");\n";
+  for (size_t K = 0; K < F.Outputs.size(); ++K) {
+    const Type &T = F.Outputs[K].Ty;
+    unsigned N = batchElements(T);
+    OS << "      for (e = 0U; e < " << N << "U; e++) {\n"
+       << "        const double want = "
+       << (T.isF64() ? "r" + std::to_string(K)
+                     : "r" + std::to_string(K) + ".data[e]")
+       << ";\n        const double got = out" << K << "[AT(k, e, " << N
+       << "U)];\n        const double d = fabs(want - got);\n"
+       << "        checked++;\n        exact += (want == got) ? 1UL : 0UL;\n"
+       << "        worst = (d > worst) ? d : worst;\n"
+       << "        failures += (d <= 1e-15) ? 0UL : 1UL;\n      }\n";
+  }
+  OS << "    }\n#undef AT\n";
+  for (size_t I = 0; I < F.Args.size(); ++I)
+    OS << "    free(in" << I << ");\n";
+  for (size_t K = 0; K < F.Outputs.size(); ++K)
+    OS << "    free(out" << K << ");\n";
+  OS << "  }\n  {\n    /* A stride below the count is refused. */\n"
+     << "    static double x[64 * 64];\n"
+     << "    const ilk_batch_options o = {1U, ILK_BATCH_SOA, 1U};\n"
+     << "    if (" << S.Name << "_batch(2U";
+  for (size_t I = 0; I < F.Args.size() + F.Outputs.size(); ++I)
+    OS << ", x";
+  OS << ", &o) != -1) {\n      failures++;\n    }\n  }\n"
+     << "  printf(\"" << S.Name
+     << "_batch: %lu values, %lu equal to the bit, max |diff| %.3g, %lu "
+        "failures\\n\",\n         checked, exact, worst, failures);\n"
+     << "  return (failures != 0UL) ? 1 : 0;\n}\n";
+  return OS.str();
+}
+
 std::vector<std::pair<std::string, std::string>> C99PackageWriter::tests() {
   // name, arguments of its run
   std::vector<std::pair<std::string, std::string>> T;
@@ -423,6 +536,7 @@ std::vector<std::pair<std::string, std::string>> C99PackageWriter::tests() {
     if (!testable(S))
       continue;
     T.push_back({S.Name + "-main", ""});
+    T.push_back({S.Name + "-batch", ""});
     if (S.HasPose)
       T.push_back({S.Name + "-cmp", "test/" + S.Name + "-reference.txt"});
   }
@@ -441,6 +555,7 @@ std::string C99PackageWriter::cmake() {
   return renderTemplate("c99/CMakeLists.txt",
                         {{"BANNER", banner(true)},
                          {"PACKAGE", Pkg},
+                         {"ROBOT", E.Robot},
                          {"SOURCES", joinWords(sources())},
                          {"HEADERS", E.Robot + ".h robot-defs.h"},
                          {"RUNTIME_HEADERS", joinWords(runtimeHeaders())},
@@ -466,6 +581,7 @@ std::string C99PackageWriter::makefile() {
 void C99PackageWriter::run() {
   Files[E.Robot + ".h"] = header();
   Files[E.Robot + ".c"] = source();
+  Files[E.Robot + "_batch.c"] = E.batchSource(banner());
   Files["robot-defs.h"] = robotDefs();
   for (const auto &[Name, Text] : getC99RuntimeFiles(E.anyIK()))
     Files[Name] = Text;
@@ -479,6 +595,7 @@ void C99PackageWriter::run() {
     if (!testable(S))
       continue;
     Files["test/" + S.Name + "-main.c"] = mainTest(S);
+    Files["test/" + S.Name + "-batch.c"] = batchTest(S);
     if (S.HasPose) {
       Files["test/" + S.Name + "-cmp.c"] = cmpTest(S);
       Files["test/" + S.Name + "-reference.txt"] =

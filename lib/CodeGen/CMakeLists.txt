@@ -1,9 +1,12 @@
 add_library(ILKCodeGen STATIC
+  BatchKernel.cpp
+  C99Batch.cpp
   C99Emitter.cpp
   C99PackageWriter.cpp
   C99Runtime.cpp
   CodeGenOptions.cpp
   CppNames.cpp
+  EigenBatch.cpp
   EigenEmitter.cpp
   EmissionPlan.cpp
   PackageWriter.cpp

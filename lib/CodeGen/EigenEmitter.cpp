@@ -158,7 +158,8 @@ LogicalResult EigenModel::collect() {
       S.OutTypes.push_back(Ty);
     }
   LocalReserved = Globals.used();
-  for (const char *N : {"mc", "cfg", "dbg", "vel_dbg", "sin_q", "cos_q"})
+  for (const char *N : {"mc", "cfg", "dbg", "vel_dbg", "sin_q", "cos_q",
+                        "count", "status", "opts"})
     LocalReserved.insert(N);
   for (Solver &S : Solvers) {
     const Function &F = *S.F;

@@ -55,6 +55,14 @@ struct EigenModel {
   std::string signature(const Solver &S, bool GivenTrig,
                         const BodyPlan *Body) const;
 
+  /// Whether the package has batch entry points (not with --api kingen).
+  bool hasBatch() const;
+  /// The declaration of the batch entry point of \p S (EigenBatch.cpp), for
+  /// the header or, with \p Definition, without the default argument.
+  std::string batchSignature(const Solver &S, bool Definition) const;
+  /// The source file of the batch entry points.
+  std::string batchSource(const std::string &Banner) const;
+
   /// A scope for parameter and local names: it avoids every namespace-level
   /// name, the fixed parameter names (mc, cfg, dbg, sin_q, ...), the ik_
   /// prefix of the names IK code uses and the C library's macros.

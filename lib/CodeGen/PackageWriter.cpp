@@ -6,6 +6,7 @@
 // directory atomically.
 //
 //===----------------------------------------------------------------------===//
+#include "BatchKernel.h"
 #include "EigenEmitterImpl.h"
 #include "ilk/CodeGen/CppNames.h"
 #include "ilk/CodeGen/ReferenceData.h"
@@ -58,6 +59,8 @@ private:
   std::string cmpTest(const EigenModel::Solver &S);
   std::string timingTest(const EigenModel::Solver &S);
   std::string noallocTest();
+  /// The test of \p S's batch entry point against single calls.
+  std::string batchTest(const EigenModel::Solver &S);
   /// The IK-FK consistency test of IK solver \p S of form \p F.
   std::string ikTest(const EigenModel::Solver &S, const IKForm &F);
   /// The arguments of a call to an IK solver of form \p F: the joint
@@ -104,6 +107,7 @@ std::string PackageWriter::header() {
                   "#include <ilk/eigen/ik.h>\n"
                 : "#include <ilk/runtime/core-types.h>\n")
      << (E.anyIK() && !KinGen ? "#include <ilk/runtime/ik.h>\n" : "")
+     << (E.hasBatch() ? "#include <ilk/runtime/batch.h>\n" : "")
      << "\n#include \"robot-defs.h\"\n\n"
      << "namespace " << E.Robot << " {\n\n"
      << "/// The constant geometry of the robot: poses of joint and user "
@@ -137,6 +141,29 @@ std::string PackageWriter::header() {
             "are\n"
             "/// not read.\n"
          << E.signature(S, true, nullptr) << ";\n";
+  }
+  if (E.hasBatch()) {
+    OS << "\n/// The batch entry points (" << E.Robot
+       << "_batch.cpp; docs/CodeGen.md, \"Batches\"): the solver over count\n"
+          "/// configurations. Each argument and output is an array of "
+          "doubles, one per\n"
+          "/// element of its type (row-major; a pose its top three rows) "
+          "and\n"
+          "/// configuration: in the default structure-of-arrays layout "
+          "element e of\n"
+          "/// configuration k is at [e * stride + k] (opts.stride, 0: "
+          "count), with\n"
+          "/// opts.layout = ilk::batch_layout::aos at [k * E + e]. "
+          "ilk::batch_map and\n"
+          "/// ilk::batch_pose view configuration k's values as Eigen types. "
+          "Results equal\n"
+          "/// the single calls' to the bit, whatever opts.threads. Returns 0, "
+          "or -1\n"
+          "/// (nothing written) for a stride below count. IK solvers write "
+          "each target's\n"
+          "/// status to status[k] (status may be null).\n";
+    for (const auto &S : E.Solvers)
+      OS << E.batchSignature(S, false) << ";\n";
   }
   OS << "\n} // namespace " << E.Robot << "\n\n#endif // " << guard("") << "\n";
   return KinGen ? kulSpelling(OS.str()) : OS.str();
@@ -228,6 +255,10 @@ std::string PackageWriter::cmake() {
     if (!testable(S))
       continue;
     Any = true;
+    if (E.hasBatch())
+      OS << "  " << P << "_test(" << S.Name << "-batch)\n"
+         << "  add_test(NAME " << S.Name << "-batch COMMAND " << S.Name
+         << "-batch)\n";
     OS << "  " << P << "_test(" << S.Name << "-main)\n"
        << "  add_test(NAME " << S.Name << "-main COMMAND " << S.Name
        << "-main)\n"
@@ -241,12 +272,31 @@ std::string PackageWriter::cmake() {
          << "-reference.txt --text --tolerance 1e-12)\n";
   }
   if (Any)
-    OS << renderTemplate("eigen/noalloc.cmake",
-                         {{"PACKAGE", P}, {"ROBOT", E.Robot}});
-  return renderTemplate("eigen/CMakeLists.txt", {{"BANNER", banner("#")},
-                                                 {"PACKAGE", P},
-                                                 {"ROBOT", E.Robot},
-                                                 {"TESTS", OS.str()}});
+    OS << renderTemplate(
+        "eigen/noalloc.cmake",
+        {{"PACKAGE", P},
+         {"ROBOT", E.Robot},
+         {"BATCH_SOURCE", E.hasBatch() ? " " + E.Robot + "_batch.cpp" : ""}});
+  return renderTemplate(
+      "eigen/CMakeLists.txt",
+      {{"BANNER", banner("#")},
+       {"PACKAGE", P},
+       {"ROBOT", E.Robot},
+       {"BATCH_SOURCE", E.hasBatch() ? " " + E.Robot + "_batch.cpp" : ""},
+       {"BATCH_FLAGS", E.hasBatch()
+                           ? "# The batch entry points' loops are "
+                             "vectorized with omp simd (no OpenMP\n"
+                             "# runtime; their threads are std::thread).\n"
+                             "if(CMAKE_CXX_COMPILER_ID MATCHES "
+                             "\"GNU|Clang\")\n"
+                             "  set_source_files_properties(" +
+                                 E.Robot +
+                                 "_batch.cpp PROPERTIES\n"
+                                 "    COMPILE_OPTIONS -fopenmp-simd "
+                                 "COMPILE_DEFINITIONS ILK_OPENMP_SIMD)\n"
+                                 "endif()\n"
+                           : ""},
+       {"TESTS", OS.str()}});
 }
 
 static const char *metatype(const std::string &ArgName, const Type &T) {
@@ -500,10 +550,106 @@ std::string PackageWriter::noallocTest() {
        << callSolver(S, "      ", inputArray(N), false) << "    }\n"
        << "    Counting = false;\n    "
           "Eigen::internal::set_is_malloc_allowed(true);\n  }\n";
+    if (!E.hasBatch())
+      continue;
+    // The batch entry point on one thread, both layouts, over two chunks
+    // and a remainder (the arrays are allocated before counting).
+    OS << "  {\n    const std::size_t n = 300;\n"
+       << "    std::vector<double> in(n * dofs_count * " << N << ", 0.25);\n";
+    for (size_t K = 0; K < S.OutNames.size(); ++K)
+      OS << "    std::vector<double> out" << K << "(n * "
+         << batchElements(S.F->Outputs[K].Ty) << ");\n";
+    OS << "    ilk::batch_options aos;\n"
+       << "    aos.layout = ilk::batch_layout::aos;\n"
+       << "    Eigen::internal::set_is_malloc_allowed(false);\n"
+       << "    Counting = true;\n"
+       << "    for (const ilk::batch_options &o : {ilk::batch_options(), aos}) "
+          "{\n      "
+       << S.Name << "_batch(mc, n";
+    for (size_t I = 0; I < N; ++I)
+      OS << ", in.data() + " << I << " * n * dofs_count";
+    for (size_t K = 0; K < S.OutNames.size(); ++K)
+      OS << ", out" << K << ".data()";
+    OS << ", o);\n      Calls += n;\n    }\n    Counting = false;\n    "
+          "Eigen::internal::set_is_malloc_allowed(true);\n  }\n";
   }
   return renderTemplate(
       "eigen/noalloc.cpp",
       {{"BANNER", banner()}, {"ROBOT", E.Robot}, {"CALLS", OS.str()}});
+}
+
+std::string PackageWriter::batchTest(const EigenModel::Solver &S) {
+  const Function &F = *S.F;
+  std::ostringstream OS;
+  OS << banner() << "// " << S.Name
+     << "_batch against single calls, every configuration: both layouts, "
+        "1 and 2\n// threads, a stride above the count, and a chunk with "
+        "an angle beyond the\n// sine polynomial's range (computed again "
+        "by the single solver).\n"
+     << "#include \"" << E.Robot << ".h\"\n\n"
+     << "#include <ilk/runtime/test-utils.h>\n\n#include <cmath>\n"
+        "#include <cstdio>\n#include <vector>\n\nusing namespace "
+     << E.Robot << ";\n\nint main() {\n  const mc_config mc;\n"
+     << "  ilk::Rng G(11);\n  const std::size_t n = 1000;\n"
+     << "  unsigned long failures = 0, exact = 0, checked = 0;\n"
+     << "  double worst = 0;\n  for (int run = 0; run < 3; ++run) {\n"
+     << "    ilk::batch_options o;\n    if (run == 1) {\n"
+     << "      o.threads = 2;\n      o.stride = n + 5;\n    }\n"
+     << "    if (run == 2)\n      o.layout = ilk::batch_layout::aos;\n"
+     << "    const std::size_t s = run == 1 ? n + 5 : n;\n"
+     << "    auto at = [&](std::size_t k, std::size_t e, std::size_t Es) {\n"
+     << "      return run == 2 ? k * Es + e : e * s + k;\n    };\n";
+  for (size_t I = 0; I < F.Args.size(); ++I)
+    OS << "    std::vector<double> in" << I << "(s * dofs_count);\n"
+       << "    for (std::size_t k = 0; k < n; ++k)\n"
+       << "      for (std::size_t e = 0; e < dofs_count; ++e)\n"
+       << "        in" << I << "[at(k, e, dofs_count)] = k == 300 && e == 0 "
+       << "? 1e6 : G.uniform(-3.5, 3.5);\n";
+  for (size_t K = 0; K < F.Outputs.size(); ++K)
+    OS << "    std::vector<double> out" << K << "(s * "
+       << batchElements(F.Outputs[K].Ty) << ", std::nan(\"\"));\n";
+  OS << "    if (" << S.Name << "_batch(mc, n";
+  for (size_t I = 0; I < F.Args.size(); ++I)
+    OS << ", in" << I << ".data()";
+  for (size_t K = 0; K < F.Outputs.size(); ++K)
+    OS << ", out" << K << ".data()";
+  OS << ", o) != 0)\n      ++failures;\n"
+     << "    for (std::size_t k = 0; k < n; ++k) {\n";
+  std::vector<std::string> Inputs;
+  for (size_t I = 0; I < F.Args.size(); ++I) {
+    OS << "      joint_state a" << I << ";\n"
+       << "      for (std::size_t e = 0; e < dofs_count; ++e)\n"
+       << "        a" << I << "(e) = in" << I << "[at(k, e, dofs_count)];\n";
+    Inputs.push_back("a" + std::to_string(I));
+  }
+  OS << callSolver(S, "      ", Inputs);
+  for (size_t K = 0; K < F.Outputs.size(); ++K) {
+    const Type &T = F.Outputs[K].Ty;
+    unsigned C = T.cols(), N = batchElements(T);
+    OS << "      for (std::size_t e = 0; e < " << N << "; ++e) {\n"
+       << "        const double want = " << S.OutNames[K]
+       << (T.isF64() ? ""
+                     : "(e / " + std::to_string(C) + ", e % " +
+                           std::to_string(C) + ")")
+       << ", got = out" << K << "[at(k, e, " << N << ")];\n"
+       << "        const double d = std::fabs(want - got);\n"
+       << "        ++checked;\n        exact += want == got;\n"
+       << "        worst = d > worst ? d : worst;\n"
+       << "        failures += !(d <= 1e-15);\n      }\n";
+  }
+  OS << "    }\n  }\n"
+     << "  // A stride below the count is refused.\n  {\n"
+     << "    ilk::batch_options o;\n    o.stride = 1;\n"
+     << "    std::vector<double> x(64 * 64);\n"
+     << "    if (" << S.Name << "_batch(mc, 2";
+  for (size_t I = 0; I < F.Args.size() + F.Outputs.size(); ++I)
+    OS << ", x.data()";
+  OS << ", o) != -1)\n      ++failures;\n  }\n"
+     << "  std::printf(\"" << S.Name
+     << "_batch: %lu values, %lu equal to the bit, max |diff| %.3g, %lu "
+        "failures\\n\",\n              checked, exact, worst, failures);\n"
+     << "  return failures != 0;\n}\n";
+  return OS.str();
 }
 
 std::vector<std::string> PackageWriter::ikArgs(const IKForm &F,
@@ -610,6 +756,8 @@ std::string PackageWriter::ikTest(const EigenModel::Solver &S,
 void PackageWriter::run() {
   Files[E.Robot + ".h"] = header();
   Files[E.Robot + ".cpp"] = source();
+  if (E.hasBatch())
+    Files[E.Robot + "_batch.cpp"] = E.batchSource(banner());
   Files["robot-defs.h"] = robotDefs();
   Files["CMakeLists.txt"] = cmake();
   Files[Pkg + "Config.cmake.in"] =
@@ -625,6 +773,8 @@ void PackageWriter::run() {
       continue;
     Any = true;
     Files["test/" + S.Name + "-main.cpp"] = mainTest(S);
+    if (E.hasBatch())
+      Files["test/" + S.Name + "-batch.cpp"] = batchTest(S);
     Files["test/" + S.Name + "-timing.cpp"] = timingTest(S);
     if (S.HasPose) {
       Files["test/" + S.Name + "-cmp.cpp"] = cmpTest(S);

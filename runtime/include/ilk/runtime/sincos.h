@@ -79,6 +79,48 @@ inline void sincos_batch(const double (&Xs)[N], double (&Ss)[N],
   C = SignC * Odd.select(SinR, CosR);
 }
 
+#if defined(__GNUC__)
+#define ILK_SINCOS_LANE_INLINE __attribute__((always_inline)) inline
+#else
+#define ILK_SINCOS_LANE_INLINE inline
+#endif
+
+/// One lane of sincos_batch, the same operations in the same order (so the
+/// same results to the bit) on a scalar: *S = sin(X), *C = cos(X) for
+/// |X| <= 1e5; returns 1 when X is outside that range (or NaN), where the
+/// results are not meaningful. The batch kernels (docs/CodeGen.md,
+/// "Batches") call it in their vectorized loops, always inlined.
+ILK_SINCOS_LANE_INLINE int sincos_lane(double X, double *S, double *C) {
+#if defined(__clang__)
+#pragma STDC FP_CONTRACT OFF
+#endif
+  using namespace detail;
+  const double K = (X * TwoOverPi + RoundMagic) - RoundMagic;
+  const double R = ((X - K * PiOver2Hi) - K * PiOver2Mid) - K * PiOver2Lo;
+  const double R2 = R * R;
+  double Sn = R2 * 1.58969099521155010221e-10 - 2.50507602534068634195e-08;
+  Sn = Sn * R2 + 2.75573137070700676789e-06;
+  Sn = Sn * R2 - 1.98412698298579493134e-04;
+  Sn = Sn * R2 + 8.33333333332248946124e-03;
+  Sn = Sn * R2 - 1.66666666666666324348e-01;
+  const double SinR = R + R * R2 * Sn;
+  double Co = R2 * -1.13596475577881948265e-11 + 2.08757232129817482790e-09;
+  Co = Co * R2 - 2.75573143513906633035e-07;
+  Co = Co * R2 + 2.48015872894767294178e-05;
+  Co = Co * R2 - 1.38888888888741095749e-03;
+  Co = Co * R2 + 4.16666666666666019037e-02;
+  const double Hz = 0.5 * R2;
+  const double W = 1.0 - Hz;
+  const double CosR = W + (((1.0 - W) - Hz) + R2 * R2 * Co);
+  const double Q = K - 4.0 * (((K * 0.25 - 0.375) + RoundMagic) - RoundMagic);
+  const bool Odd = (Q == 1.0) || (Q == 3.0);
+  const double SignS = Q >= 2.0 ? -1.0 : 1.0;
+  const double SignC = (Q == 1.0 || Q == 2.0) ? -1.0 : 1.0;
+  *S = SignS * (Odd ? CosR : SinR);
+  *C = SignC * (Odd ? SinR : CosR);
+  return std::fabs(X) <= 1e5 ? 0 : 1;
+}
+
 } // namespace ilk
 
 #endif // ILK_RUNTIME_SINCOS_H

@@ -1,0 +1,400 @@
+//===- BatchKernel.cpp - SIMD kernels over many configurations ------------===//
+//
+// A kernel is the solver's scalar program inside one loop over the
+// configurations of a batch, which the compiler vectorizes (ILK_BATCH_LOOP:
+// `omp simd`, or the compiler's own loop pragma) for the ISA the runtime
+// dispatch picked (ILK_BATCH_KERNEL: target_clones). Aggregates never exist
+// in a kernel: every value is resolved to its elements, so make, get and
+// projection ops cost nothing and the loop body is only the arithmetic of
+// the single-configuration solver, in the same order, so each lane computes
+// what a single call computes, to the bit.
+//
+//===----------------------------------------------------------------------===//
+#include "BatchKernel.h"
+#include "ilk/CodeGen/CppNames.h"
+#include "ilk/Support/ErrorHandling.h"
+#include "ilk/Support/PtrMap.h"
+
+#include <ostream>
+#include <vector>
+
+using namespace ilk;
+
+unsigned ilk::batchElements(const Type &T) {
+  return T.isPose() ? 12 : T.rows() * T.cols();
+}
+
+/// Whether op kind \p K only rearranges elements (no arithmetic).
+static bool isStructural(OpKind K) {
+  switch (K) {
+  case OpKind::JStateGet:
+  case OpKind::Vec3Get:
+  case OpKind::Rot3Get:
+  case OpKind::PoseRot:
+  case OpKind::PosePos:
+  case OpKind::TwistAng:
+  case OpKind::TwistLin:
+  case OpKind::AccelAng:
+  case OpKind::AccelLin:
+  case OpKind::JacGet:
+    return true;
+  default:
+    return isMakeOp(K);
+  }
+}
+
+static bool isScalarArith(OpKind K) {
+  switch (K) {
+  case OpKind::Add:
+  case OpKind::Sub:
+  case OpKind::Mul:
+  case OpKind::Div:
+  case OpKind::Neg:
+  case OpKind::Sin:
+  case OpKind::Cos:
+  case OpKind::Sqrt:
+  case OpKind::Atan2:
+    return true;
+  default:
+    return false;
+  }
+}
+
+bool ilk::canWriteBatchKernel(const BodyPlan &B) {
+  if (B.ReadsConstants || B.LivePosIK || B.LiveVelIK ||
+      B.Trig == TrigStrategy::Given)
+    return false;
+  for (const auto &O : B.S.F->Body) {
+    if (!B.Live.count(O.get()))
+      continue;
+    OpKind K = O->Kind;
+    if (K != OpKind::Const && K != OpKind::Return && !isStructural(K) &&
+        !isScalarArith(K))
+      return false;
+  }
+  return true;
+}
+
+namespace {
+class KernelWriter {
+public:
+  KernelWriter(const BodyPlan &B, const BatchSyntax &Syn, std::ostream &OS)
+      : B(B), F(*B.S.F), Syn(Syn), OS(OS) {}
+  void run(const std::string &Name);
+
+private:
+  using Elems = std::vector<std::string>;
+  /// The elements of \p V in batch layout.
+  const Elems &elems(const Value *V) { return Vals[V]; }
+  /// A fresh local holding \p Expr.
+  std::string local(const std::string &Expr) {
+    std::string N = "x" + std::to_string(NextLocal++);
+    OS << "    const double " << N << " = " << Expr << ";\n";
+    return N;
+  }
+  void op(const Op &O);
+  /// The names of the sine and cosine of the batch's slot \p Slot,
+  /// computed at the first request.
+  const std::string &trig(unsigned Slot, bool Sine);
+
+  const BodyPlan &B;
+  const Function &F;
+  const BatchSyntax &Syn;
+  std::ostream &OS;
+  PtrMap<Value, Elems> Vals;
+  std::vector<std::string> SlotSin, SlotCos;
+  unsigned NextLocal = 0;
+};
+} // namespace
+
+const std::string &KernelWriter::trig(unsigned Slot, bool Sine) {
+  if (SlotSin[Slot].empty()) {
+    std::string I = std::to_string(Slot);
+    SlotSin[Slot] = "s" + I;
+    SlotCos[Slot] = "c" + I;
+    OS << "    double s" << I << ", c" << I
+       << ";\n    big |= " << Syn.SinCosLane << "("
+       << elems(B.TrigArgs[Slot])[0] << ", &s" << I << ", &c" << I << ");\n";
+  }
+  return Sine ? SlotSin[Slot] : SlotCos[Slot];
+}
+
+void KernelWriter::op(const Op &O) {
+  auto A = [&](unsigned I) -> const std::string & {
+    return elems(O.Operands[I])[0];
+  };
+  auto Set = [&](const std::string &Expr) { Vals[&O.Result] = {local(Expr)}; };
+  auto Part = [&](unsigned Begin, unsigned N) {
+    const Elems &Src = elems(O.Operands[0]);
+    Vals[&O.Result] = Elems(Src.begin() + Begin, Src.begin() + Begin + N);
+  };
+  switch (O.Kind) {
+  case OpKind::Const: {
+    Elems E;
+    for (double V : O.Nums)
+      E.push_back(V < 0 ? "(" + cppDouble(V) + ")" : cppDouble(V));
+    Vals[&O.Result] = E;
+    return;
+  }
+  case OpKind::Add:
+    return Set(A(0) + " + " + A(1));
+  case OpKind::Sub:
+    return Set(A(0) + " - " + A(1));
+  case OpKind::Mul:
+    return Set(A(0) + " * " + A(1));
+  case OpKind::Div:
+    return Set(A(0) + " / " + A(1));
+  case OpKind::Neg:
+    return Set("-" + A(0));
+  case OpKind::Sin:
+  case OpKind::Cos:
+    if (const unsigned *Slot = B.TrigSlot.lookup(&O)) {
+      Vals[&O.Result] = {trig(*Slot, O.Kind == OpKind::Sin)};
+      return;
+    }
+    return Set(std::string(O.Kind == OpKind::Sin ? Syn.Sin : Syn.Cos) + "(" +
+               A(0) + ")");
+  case OpKind::Sqrt:
+    return Set(std::string(Syn.Sqrt) + "(" + A(0) + ")");
+  case OpKind::Atan2:
+    return Set(std::string(Syn.Atan2) + "(" + A(0) + ", " + A(1) + ")");
+  case OpKind::JStateGet:
+  case OpKind::Vec3Get:
+    return Part(O.getIndex(), 1);
+  case OpKind::Rot3Get:
+    return Part(O.getRow() * 3 + O.getColumn(), 1);
+  case OpKind::TwistAng:
+  case OpKind::AccelAng:
+    return Part(0, 3);
+  case OpKind::TwistLin:
+  case OpKind::AccelLin:
+    return Part(3, 3);
+  case OpKind::PoseRot:
+  case OpKind::PosePos: {
+    const Elems &P = elems(O.Operands[0]);
+    Elems E;
+    for (unsigned R = 0; R < 3; ++R)
+      if (O.Kind == OpKind::PosePos)
+        E.push_back(P[R * 4 + 3]);
+      else
+        for (unsigned C = 0; C < 3; ++C)
+          E.push_back(P[R * 4 + C]);
+    Vals[&O.Result] = E;
+    return;
+  }
+  case OpKind::JacGet: {
+    const Elems &J = elems(O.Operands[0]);
+    unsigned N = O.Operands[0]->Ty.N;
+    Elems E;
+    for (unsigned R = 0; R < 6; ++R)
+      E.push_back(J[R * N + O.getIndex()]);
+    Vals[&O.Result] = E;
+    return;
+  }
+  case OpKind::PoseMake: {
+    const Elems &Rot = elems(O.Operands[0]), &Pos = elems(O.Operands[1]);
+    Elems E;
+    for (unsigned R = 0; R < 3; ++R) {
+      for (unsigned C = 0; C < 3; ++C)
+        E.push_back(Rot[R * 3 + C]);
+      E.push_back(Pos[R]);
+    }
+    Vals[&O.Result] = E;
+    return;
+  }
+  case OpKind::JacMake: {
+    Elems E;
+    for (unsigned R = 0; R < 6; ++R)
+      for (const Value *Col : O.Operands)
+        E.push_back(elems(Col)[R]);
+    Vals[&O.Result] = E;
+    return;
+  }
+  case OpKind::Vec3Make:
+  case OpKind::Rot3Make:
+  case OpKind::JStateMake:
+  case OpKind::TwistMake:
+  case OpKind::AccelMake: {
+    Elems E; // the operands' elements in order
+    for (const Value *V : O.Operands)
+      for (const std::string &X : elems(V))
+        E.push_back(X);
+    Vals[&O.Result] = E;
+    return;
+  }
+  case OpKind::Return:
+    for (size_t K = 0; K < O.Operands.size(); ++K) {
+      const Elems &E = elems(O.Operands[K]);
+      for (size_t I = 0; I < E.size(); ++I)
+        OS << "    out" << K << "[" << I << " * s + k] = " << E[I] << ";\n";
+    }
+    return;
+  default:
+    ilk_unreachable("an op canWriteBatchKernel refuses");
+  }
+}
+
+void KernelWriter::run(const std::string &Name) {
+  SlotSin.assign(B.TrigArgs.size(), "");
+  SlotCos.assign(B.TrigArgs.size(), "");
+  OS << "ILK_BATCH_KERNEL static int " << Name << "(size_t n, size_t s";
+  for (size_t I = 0; I < F.Args.size(); ++I)
+    OS << ", const double *ILK_RESTRICT in" << I;
+  for (size_t K = 0; K < F.Outputs.size(); ++K)
+    OS << ", double *ILK_RESTRICT out" << K;
+  OS << ") {\n  int big = 0;\n  size_t k;\n";
+  // Arguments the body does not read are still parameters (one signature
+  // per solver); they cost nothing.
+  for (size_t I = 0; I < F.Args.size(); ++I)
+    if (!B.usesArg(I))
+      OS << "  (void)in" << I << ";\n";
+  OS << "  ILK_BATCH_LOOP\n  for (k = 0; k < n; ++k) {\n";
+  for (size_t I = 0; I < F.Args.size(); ++I) {
+    const Value *A = F.Args[I].get();
+    Elems E;
+    if (B.usesArg(I))
+      for (unsigned El = 0; El < batchElements(A->Ty); ++El)
+        E.push_back("in" + std::to_string(I) + "[" + std::to_string(El) +
+                    " * s + k]");
+    Vals[A] = E;
+  }
+  for (const auto &O : F.Body)
+    if (B.Live.count(O.get()))
+      op(*O);
+  OS << "  }\n  return big;\n}\n";
+}
+
+void ilk::writeBatchKernel(const BodyPlan &B, const std::string &Name,
+                           const BatchSyntax &Syn, std::ostream &OS) {
+  KernelWriter(B, Syn, OS).run(Name);
+}
+
+const char *const ilk::BatchKernelMacros =
+    R"ILK(/* The batch kernels' portability (docs/CodeGen.md, "Batches"): every
+ * kernel is compiled for AVX-512, AVX2 and the baseline, and the best the
+ * CPU has is chosen once, at load time (GCC and Clang target_clones, x86-64
+ * Linux; define ILK_BATCH_NO_DISPATCH for the baseline only). Contraction
+ * into FMA is off so that every lane computes what the single call does. */
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__) && \
+    !defined(ILK_BATCH_NO_DISPATCH)
+#if defined(__clang__)
+#define ILK_BATCH_KERNEL \
+  __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define ILK_BATCH_KERNEL                                       \
+  __attribute__((target_clones("avx512f", "avx2", "default"), \
+                 optimize("fp-contract=off")))
+#endif
+#else
+#define ILK_BATCH_KERNEL
+#endif
+/* The loop over the configurations is vectorized: omp simd where the
+ * compiler takes it (-fopenmp-simd or -fopenmp), else its own pragma. */
+#if defined(ILK_OPENMP_SIMD) || defined(_OPENMP)
+#define ILK_BATCH_LOOP _Pragma("omp simd reduction(|:big)")
+#elif defined(__clang__)
+#define ILK_BATCH_LOOP _Pragma("clang loop vectorize(enable)")
+#elif defined(__GNUC__)
+#define ILK_BATCH_LOOP _Pragma("GCC ivdep")
+#else
+#define ILK_BATCH_LOOP
+#endif
+#if defined(__GNUC__) || defined(__clang__)
+#define ILK_RESTRICT __restrict__
+#else
+#define ILK_RESTRICT
+#endif
+/* Configurations per chunk (the unit of threads) and per stack tile of
+ * the array-of-structures layout. */
+#define ILK_BATCH_CHUNK 256U
+#define ILK_BATCH_TILE 8U
+)ILK";
+
+std::string ilk::batchArrayParams(const BatchRange &R) {
+  std::string Out;
+  for (size_t I = 0; I < R.Ins.size(); ++I)
+    Out += (Out.empty() ? "" : ", ") + std::string("const double *in") +
+           std::to_string(I);
+  for (size_t K = 0; K < R.Outs.size(); ++K)
+    Out += (Out.empty() ? "" : ", ") + std::string("double *out") +
+           std::to_string(K);
+  return Out;
+}
+
+std::string ilk::batchArrayArgs(const BatchRange &R,
+                                const std::string &Offset) {
+  std::string Out;
+  for (size_t I = 0; I < R.Ins.size(); ++I)
+    Out += (Out.empty() ? "in" : ", in") + std::to_string(I) + Offset;
+  for (size_t K = 0; K < R.Outs.size(); ++K)
+    Out += (Out.empty() ? "out" : ", out") + std::to_string(K) + Offset;
+  return Out;
+}
+
+/// Doubles of stack the tiles of a kernel's array-of-structures path may
+/// take (32 KiB); larger solvers take one call per configuration.
+static constexpr unsigned MaxTileDoubles = 4096;
+static constexpr unsigned TileConfigs = 8; // ILK_BATCH_TILE
+
+void ilk::writeBatchRange(const BatchRange &R, std::ostream &OS) {
+  unsigned TileDoubles = 0;
+  for (unsigned E : R.Ins)
+    TileDoubles += E * TileConfigs;
+  for (unsigned E : R.Outs)
+    TileDoubles += E * TileConfigs;
+  bool Tiles = !R.Kernel.empty() && TileDoubles <= MaxTileDoubles;
+  for (unsigned E : R.Ins)
+    Tiles &= E > 0; // no zero-length arrays
+  for (unsigned E : R.Outs)
+    Tiles &= E > 0;
+  OS << "static void " << R.Name
+     << "(size_t begin, size_t end, size_t s, int aos, " << R.CtxParams
+     << batchArrayParams(R) << ") {\n  size_t c;\n  size_t k;\n";
+  if (R.Kernel.empty())
+    OS << "  (void)c;\n  for (k = begin; k < end; k++) {\n    " << R.One
+       << "(k, s, aos, " << R.CtxArgs << batchArrayArgs(R, "")
+       << ");\n  }\n}\n";
+  if (R.Kernel.empty())
+    return;
+  OS << "  for (c = begin; c < end; c += ILK_BATCH_CHUNK) {\n"
+     << "    const size_t n = ((end - c) < ILK_BATCH_CHUNK) ? (end - c) : "
+        "ILK_BATCH_CHUNK;\n"
+     << "    if (aos == 0) {\n      if (" << R.Kernel << "(n, s, "
+     << batchArrayArgs(R, " + c") << ") == 0) {\n        continue;\n      }\n"
+     << "    }";
+  if (Tiles) {
+    OS << " else {\n      int big = 0;\n      size_t t;\n"
+       << "      for (t = 0U; t < n; t += ILK_BATCH_TILE) {\n"
+       << "        const size_t m = ((n - t) < ILK_BATCH_TILE) ? (n - t) : "
+          "ILK_BATCH_TILE;\n";
+    for (size_t I = 0; I < R.Ins.size(); ++I)
+      OS << "        double ti" << I << "[" << R.Ins[I]
+         << "U * ILK_BATCH_TILE];\n";
+    for (size_t K = 0; K < R.Outs.size(); ++K)
+      OS << "        double to" << K << "[" << R.Outs[K]
+         << "U * ILK_BATCH_TILE];\n";
+    OS << "        size_t i;\n        size_t e;\n"
+       << "        for (i = 0U; i < m; i++) {\n";
+    for (size_t I = 0; I < R.Ins.size(); ++I)
+      OS << "          for (e = 0U; e < " << R.Ins[I] << "U; e++) {\n"
+         << "            ti" << I << "[(e * ILK_BATCH_TILE) + i] = in" << I
+         << "[((c + t + i) * " << R.Ins[I] << "U) + e];\n          }\n";
+    OS << "        }\n        big |= " << R.Kernel << "(m, ILK_BATCH_TILE";
+    for (size_t I = 0; I < R.Ins.size(); ++I)
+      OS << ", ti" << I;
+    for (size_t K = 0; K < R.Outs.size(); ++K)
+      OS << ", to" << K;
+    OS << ");\n        for (i = 0U; i < m; i++) {\n";
+    for (size_t K = 0; K < R.Outs.size(); ++K)
+      OS << "          for (e = 0U; e < " << R.Outs[K] << "U; e++) {\n"
+         << "            out" << K << "[((c + t + i) * " << R.Outs[K]
+         << "U) + e] = to" << K << "[(e * ILK_BATCH_TILE) + i];\n"
+         << "          }\n";
+    OS << "        }\n      }\n      if (big == 0) {\n        continue;\n"
+       << "      }\n    }\n";
+  } else {
+    OS << "\n";
+  }
+  OS << "    for (k = c; k < (c + n); k++) {\n      " << R.One << "(k, s, aos, "
+     << R.CtxArgs << batchArrayArgs(R, "") << ");\n    }\n  }\n}\n";
+}

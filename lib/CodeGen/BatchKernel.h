@@ -1,0 +1,87 @@
+//===- BatchKernel.h - SIMD kernels over many configurations ----*- C++ -*-===//
+//
+// The batch entry points of both back ends (docs/CodeGen.md, "Batches"):
+// the layout of a value over a batch, and the SIMD kernel of a forward
+// solver, the single-configuration program with every scalar a lane of a
+// loop over configurations. The kernel is the same C text for both back
+// ends (it is valid C99 and C++); the back ends write the entry points
+// around it in their own types.
+//
+//===----------------------------------------------------------------------===//
+#ifndef ILK_LIB_CODEGEN_BATCHKERNEL_H
+#define ILK_LIB_CODEGEN_BATCHKERNEL_H
+
+#include "ilk/CodeGen/EmissionPlan.h"
+
+#include <iosfwd>
+#include <string>
+
+namespace ilk {
+
+/// The number of doubles a value of type \p T has in a batch: the values
+/// an ILK literal of the type lists, in that order (row-major; a pose its
+/// top three rows, 12).
+unsigned batchElements(const Type &T);
+
+/// How the kernel spells what differs between C99 and C++.
+struct BatchSyntax {
+  const char *Sin, *Cos, *Sqrt, *Atan2;
+  /// The runtime's one-lane sine and cosine: int f(double x, double *s,
+  /// double *c), nonzero when x is outside the polynomial's range.
+  const char *SinCosLane;
+};
+
+/// Whether the live body of \p B is scalar arithmetic on the elements of
+/// the arguments (what lower-to-scalar leaves): the kernel can be written.
+/// Bodies with geometric ops, IK or constant poses cannot.
+bool canWriteBatchKernel(const BodyPlan &B);
+
+/// Writes `static int <Name>(size_t n, size_t s, const double *in0, ...,
+/// double *out0, ...)`: configurations k < n of the arguments in batch
+/// layout with element stride s (element e of configuration k at
+/// [e * s + k]) in, the outputs in the same layout out. It returns nonzero
+/// when some configuration had a sine or cosine argument outside the
+/// polynomial's range; the caller computes those configurations again with
+/// the single-configuration solver, which falls back to libm for them.
+/// \p B must satisfy canWriteBatchKernel.
+void writeBatchKernel(const BodyPlan &B, const std::string &Name,
+                      const BatchSyntax &Syn, std::ostream &OS);
+
+/// The C text of the macros kernels use (ILK_BATCH_KERNEL, ILK_BATCH_LOOP,
+/// ILK_RESTRICT, ILK_BATCH_CHUNK, ILK_BATCH_TILE), written once into every
+/// source file holding kernels.
+extern const char *const BatchKernelMacros;
+
+/// An array parameter of the batch functions: its element count.
+using BatchArrays = std::vector<unsigned>;
+
+/// The internal functions of one solver's batch entry point.
+struct BatchRange {
+  std::string Name;   ///< of the range function written
+  std::string Kernel; ///< of its kernel; empty: none (one call per config)
+  /// Of the back end's function computing configuration k of the batch
+  /// with the single-configuration solver: One(k, s, aos, <Ctx>, arrays).
+  std::string One;
+  /// Leading parameters (and the arguments passing them on) the back end's
+  /// functions take before the arrays, each followed by ", " (the Eigen
+  /// back end's mc_config, the IK settings and statuses).
+  std::string CtxParams, CtxArgs;
+  BatchArrays Ins, Outs;
+};
+
+/// "const double *in0, ..., double *out0, ..." of \p R's arrays.
+std::string batchArrayParams(const BatchRange &R);
+/// "in0, ..., out0, ..." with each array offset by \p Offset (or not).
+std::string batchArrayArgs(const BatchRange &R, const std::string &Offset);
+
+/// Writes `static void <R.Name>(size_t begin, size_t end, size_t s, int aos,
+/// <Ctx>, arrays)`: configurations [begin, end) in chunks of
+/// ILK_BATCH_CHUNK through the kernel (array-of-structures layouts through
+/// stack tiles of ILK_BATCH_TILE configurations, when those are small),
+/// with chunks the kernel reports out of its range, or every
+/// configuration when there is no kernel, through R.One.
+void writeBatchRange(const BatchRange &R, std::ostream &OS);
+
+} // namespace ilk
+
+#endif // ILK_LIB_CODEGEN_BATCHKERNEL_H

@@ -1,0 +1,162 @@
+//===- C99Batch.cpp - The C99 back end's batch entry points ---------------===//
+//
+// <robot>_batch.c: per solver `int <solver>_batch(count, arrays..., opts)`
+// over the shared kernels and chunk loop (BatchKernel.h), with the
+// per-configuration fallback through the single-configuration solver and
+// OpenMP threads when the package is compiled with OpenMP. It is the one
+// file of a C99 package outside MISRA C:2012 (docs/C99.md, "Batches"): its
+// dispatch and vectorization are compiler extensions.
+//
+//===----------------------------------------------------------------------===//
+#include "BatchKernel.h"
+#include "C99EmitterImpl.h"
+
+#include <sstream>
+
+using namespace ilk;
+
+/// The ctx parameters of solver \p S's batch functions.
+static std::string ctxParams(const C99Model::Solver &S) {
+  return S.HasIKPos ? "const ilk_ik_pos_cfg *cfg, ilk_ik_status *status, " : "";
+}
+
+static BatchRange rangeOf(const C99Model::Solver &S, bool Kernel) {
+  BatchRange R;
+  R.Name = S.Name + "_batch_range";
+  R.Kernel = Kernel ? S.Name + "_batch_kernel" : "";
+  R.One = S.Name + "_batch_one";
+  R.CtxParams = ctxParams(S);
+  R.CtxArgs = S.HasIKPos ? "cfg, status, " : "";
+  for (const auto &A : S.F->Args)
+    R.Ins.push_back(batchElements(A->Ty));
+  for (const FuncOutput &O : S.F->Outputs)
+    R.Outs.push_back(batchElements(O.Ty));
+  return R;
+}
+
+std::string C99Model::batchSignature(const Solver &S) const {
+  std::string Out = "int " + S.Name + "_batch(";
+  if (S.HasIKPos)
+    Out += "const ilk_ik_pos_cfg *cfg, ";
+  Out += "size_t count";
+  for (const std::string &N : S.ArgNames)
+    Out += ", const double *" + N;
+  for (const std::string &N : S.OutNames)
+    Out += ", double *" + N;
+  if (S.HasIKPos)
+    Out += ", ilk_ik_status *status";
+  return Out + ", const ilk_batch_options *opts)";
+}
+
+/// The index of element e of configuration k in an array of \p E elements.
+static std::string at(unsigned E) {
+  std::string N = std::to_string(E) + "U";
+  return "(aos != 0) ? ((k * " + N + ") + e) : ((e * s) + k)";
+}
+
+/// Writes the per-configuration fallback of \p S.
+static void writeOne(const C99Model &E, const C99Model::Solver &S,
+                     const BatchRange &R, std::ostream &OS) {
+  const Function &F = *S.F;
+  OS << "static void " << R.One << "(size_t k, size_t s, int aos, "
+     << R.CtxParams << batchArrayParams(R) << ") {\n";
+  for (size_t I = 0; I < F.Args.size(); ++I)
+    OS << "  " << E.cType(F.Args[I]->Ty) << " a" << I << ";\n";
+  for (size_t K = 0; K < F.Outputs.size(); ++K)
+    OS << "  " << E.cType(F.Outputs[K].Ty) << " r" << K << ";\n";
+  if (S.HasIKPos)
+    OS << "  ilk_ik_pos_dbg dbg;\n";
+  OS << "  size_t e;\n";
+  auto Elem = [](const Type &T, const std::string &X) {
+    return T.isF64() ? X : X + ".data[e]";
+  };
+  for (size_t I = 0; I < F.Args.size(); ++I) {
+    const Type &T = F.Args[I]->Ty;
+    OS << "  for (e = 0U; e < " << R.Ins[I] << "U; e++) {\n    "
+       << Elem(T, "a" + std::to_string(I)) << " = in" << I << "["
+       << at(R.Ins[I]) << "];\n  }\n";
+    if (T.isPose())
+      OS << "  a" << I << ".data[12] = 0.0;\n  a" << I
+         << ".data[13] = 0.0;\n  a" << I << ".data[14] = 0.0;\n  a" << I
+         << ".data[15] = 1.0;\n";
+  }
+  OS << "  " << (S.HasIKPos ? "(void)" : "") << S.Name << "(";
+  std::string Args = S.HasIKPos ? "cfg" : "";
+  for (size_t I = 0; I < F.Args.size(); ++I)
+    Args += (Args.empty() ? "" : ", ") +
+            std::string(F.Args[I]->Ty.isF64() ? "a" : "&a") + std::to_string(I);
+  for (size_t K = 0; K < F.Outputs.size(); ++K)
+    Args += (Args.empty() ? "&r" : ", &r") + std::to_string(K);
+  if (S.HasIKPos)
+    Args += ", &dbg";
+  if (S.HasIKVel)
+    Args += ", NULL";
+  OS << Args << ");\n";
+  for (size_t K = 0; K < F.Outputs.size(); ++K)
+    OS << "  for (e = 0U; e < " << R.Outs[K] << "U; e++) {\n    out" << K << "["
+       << at(R.Outs[K])
+       << "] = " << Elem(F.Outputs[K].Ty, "r" + std::to_string(K))
+       << ";\n  }\n";
+  if (S.HasIKPos)
+    OS << "  if (status != NULL) {\n    status[k] = dbg.status;\n  }\n";
+  OS << "}\n";
+}
+
+/// Writes the entry point of \p S.
+static void writeEntry(const C99Model &E, const C99Model::Solver &S,
+                       const BatchRange &R, std::ostream &OS) {
+  std::string Call = R.CtxArgs;
+  for (const std::string &N : S.ArgNames)
+    Call += N + ", ";
+  for (const std::string &N : S.OutNames)
+    Call += N + ", ";
+  Call.resize(Call.size() - 2);
+  OS << E.batchSignature(S) << " {\n"
+     << "  const size_t s = ((opts == NULL) || (opts->stride == 0U)) ? count "
+        ": opts->stride;\n"
+     << "  const int aos = ((opts != NULL) && (opts->layout == "
+        "ILK_BATCH_AOS)) ? 1 : 0;\n"
+     << "  if ((aos == 0) && (s < count)) {\n    return -1;\n  }\n"
+     << "#if defined(_OPENMP)\n"
+     << "  if ((opts != NULL) && (opts->threads > 1U) && (count > "
+        "ILK_BATCH_CHUNK)) {\n"
+     << "    const long chunks = (long)((count + (ILK_BATCH_CHUNK - 1U)) / "
+        "ILK_BATCH_CHUNK);\n    long i;\n"
+     << "#pragma omp parallel for num_threads((int)opts->threads) "
+        "schedule(static)\n"
+     << "    for (i = 0; i < chunks; i++) {\n"
+     << "      const size_t b = (size_t)i * ILK_BATCH_CHUNK;\n"
+     << "      const size_t e = ((count - b) < ILK_BATCH_CHUNK) ? count : (b "
+        "+ ILK_BATCH_CHUNK);\n"
+     << "      " << R.Name << "(b, e, s, aos, " << Call << ");\n    }\n"
+     << "    return 0;\n  }\n#endif\n"
+     << "  " << R.Name << "(0U, count, s, aos, " << Call << ");\n"
+     << "  return 0;\n}\n";
+}
+
+std::string C99Model::batchSource(const std::string &Banner) const {
+  std::ostringstream OS;
+  OS << Banner << "#include \"" << Robot << ".h\"\n\n"
+     << "#include \"ilk/ilk_sincos.h\"\n\n#include <math.h>\n\n"
+     << BatchKernelMacros;
+  static const BatchSyntax Syn = {"sin", "cos", "sqrt", "atan2",
+                                  "ilk_sincos_lane"};
+  for (const Solver &S : Solvers) {
+    BodyPlan B(S, Opts.TrigMode == CodeGenOptions::Trig::Batch
+                      ? TrigStrategy::Batch
+                      : TrigStrategy::Libm);
+    const bool Kernel = canWriteBatchKernel(B);
+    BatchRange R = rangeOf(S, Kernel);
+    OS << "\n";
+    writeOne(*this, S, R, OS);
+    if (Kernel) {
+      OS << "\n";
+      writeBatchKernel(B, R.Kernel, Syn, OS);
+    }
+    OS << "\n";
+    writeBatchRange(R, OS);
+    OS << "\n";
+    writeEntry(*this, S, R, OS);
+  }
+  return OS.str();
+}

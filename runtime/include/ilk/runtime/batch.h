@@ -1,0 +1,124 @@
+//===- batch.h - Many configurations at once --------------------*- C++ -*-===//
+//
+// Part of the ILK runtime: the options of the generated <solver>_batch
+// entry points, the threads they run on, and views of one configuration's
+// outputs as the usual Eigen types (docs/CodeGen.md, "Batches").
+//
+// Layout: every argument and output is an array of doubles over the batch,
+// one entry per element of its type in the order an ILK literal lists them
+// (row-major; a pose its top three rows, 12; a Jacobian 6 x N). In the
+// structure-of-arrays layout (the default) element e of configuration k is
+// at [e * stride + k]; in the array-of-structures layout at [k * E + e],
+// E the type's element count.
+//
+//===----------------------------------------------------------------------===//
+#ifndef ILK_RUNTIME_BATCH_H
+#define ILK_RUNTIME_BATCH_H
+
+#include "core-types.h"
+
+#include <cstddef>
+#include <thread>
+#include <vector>
+
+namespace ilk {
+
+enum class batch_layout {
+  soa, ///< element e of configuration k at [e * stride + k]
+  aos, ///< at [k * E + e], E the element count of the array's type
+};
+
+struct batch_options {
+  /// Threads to share the batch between (chunks of 256 configurations,
+  /// split evenly): results do not depend on it. 0 or 1: the calling
+  /// thread only, which allocates nothing.
+  unsigned threads = 1;
+  batch_layout layout = batch_layout::soa;
+  /// The structure-of-arrays element stride, >= count; 0: count.
+  std::size_t stride = 0;
+};
+
+/// Configurations per chunk: the unit threads share.
+constexpr std::size_t batch_chunk = 256;
+
+/// The element stride of a structure-of-arrays batch of \p Count, or 0 when
+/// the options are invalid (a stride below the count).
+inline std::size_t batch_stride(std::size_t Count, const batch_options &O) {
+  if (O.stride == 0)
+    return Count;
+  return O.stride >= Count ? O.stride : 0;
+}
+
+/// Runs Body(begin, end) over [0, Count) on up to O.threads threads, each
+/// taking a contiguous run of whole chunks; the calling thread takes the
+/// first. A thread that cannot be started leaves its run to the caller.
+template <class Fn>
+void batch_run(std::size_t Count, const batch_options &O, const Fn &Body) {
+  const std::size_t Chunks = (Count + batch_chunk - 1) / batch_chunk;
+  std::size_t T = O.threads > 1 ? O.threads : 1;
+  if (T > Chunks)
+    T = Chunks;
+  if (T <= 1) {
+    Body(std::size_t(0), Count);
+    return;
+  }
+  auto Begin = [&](std::size_t I) {
+    std::size_t B = Chunks * I / T * batch_chunk;
+    return B < Count ? B : Count;
+  };
+  std::vector<std::thread> Pool;
+  Pool.reserve(T - 1);
+  for (std::size_t I = 1; I < T; ++I) {
+    const std::size_t B = Begin(I), E = Begin(I + 1);
+#if defined(__cpp_exceptions)
+    try {
+      Pool.emplace_back([&Body, B, E] { Body(B, E); });
+    } catch (...) {
+      Body(B, E);
+    }
+#else
+    Pool.emplace_back([&Body, B, E] { Body(B, E); });
+#endif
+  }
+  Body(std::size_t(0), Begin(1));
+  for (std::thread &Th : Pool)
+    Th.join();
+}
+
+/// A view of the R x C value of configuration \p K in output (or input)
+/// array \p A of a batch of \p Count: element (r, c) is A's element
+/// r * C + c. Jacobians, twists, joint states, vectors and rotations are
+/// used as they are: `ilk::batch_map<6, 6>(J, k, n)`.
+template <int R, int C>
+Eigen::Map<const Eigen::Matrix<double, R, C,
+                               (C == 1 ? Eigen::ColMajor : Eigen::RowMajor)>,
+           0, Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>>
+batch_map(const double *A, std::size_t K, std::size_t Count,
+          const batch_options &O = {}) {
+  const bool Aos = O.layout == batch_layout::aos;
+  const std::size_t S = Aos ? 1 : batch_stride(Count, O);
+  const std::size_t Cfg = Aos ? std::size_t(R) * C : 1;
+  // Row-major: the outer stride is between rows; a column vector's between
+  // (its one) columns.
+  const Eigen::Index Outer = Eigen::Index(C == 1 ? R * S : C * S);
+  using M = Eigen::Map<
+      const Eigen::Matrix<double, R, C,
+                          (C == 1 ? Eigen::ColMajor : Eigen::RowMajor)>,
+      0, Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>>;
+  return M(A + K * Cfg, Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>(
+                            Outer, Eigen::Index(S)));
+}
+
+/// The pose of configuration \p K in pose array \p A (12 elements: the top
+/// three rows) as a 4 x 4 homogeneous matrix.
+inline pose_t batch_pose(const double *A, std::size_t K, std::size_t Count,
+                         const batch_options &O = {}) {
+  pose_t T;
+  T.topRows<3>() = batch_map<3, 4>(A, K, Count, O);
+  T.row(3) << 0.0, 0.0, 0.0, 1.0;
+  return T;
+}
+
+} // namespace ilk
+
+#endif // ILK_RUNTIME_BATCH_H
