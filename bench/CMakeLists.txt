@@ -32,12 +32,15 @@ function(ilk_bench_robot name model query base tip)
     set(ns ${name}_${level})
     set(dir ${ILK_BENCH_GEN}/${ns})
     add_custom_command(
-      OUTPUT ${dir}/${ns}.cpp ${dir}/${ns}.h
+      OUTPUT ${dir}/${ns}.cpp ${dir}/${ns}_batch.cpp ${dir}/${ns}.h
       COMMAND ilkc ${model} ${query} -o ${dir} -${level} --namespace ${ns}
               > /dev/null
       DEPENDS ilkc ${model} ${query}
       COMMENT "Generating ${ns}")
-    list(APPEND ILK_BENCH_SOURCES ${dir}/${ns}.cpp)
+    list(APPEND ILK_BENCH_SOURCES ${dir}/${ns}.cpp ${dir}/${ns}_batch.cpp)
+    # As the package's CMakeLists.txt compiles its batch entry points.
+    set_source_files_properties(${dir}/${ns}_batch.cpp PROPERTIES
+      COMPILE_OPTIONS -fopenmp-simd COMPILE_DEFINITIONS ILK_OPENMP_SIMD)
     string(APPEND ILK_BENCH_INCLUDES "#include \"${ns}/${ns}.h\"\n")
   endforeach()
   string(APPEND ILK_BENCH_ROBOTS
@@ -73,7 +76,9 @@ configure_file(${ILK_BENCH_GEN}/BenchRobots.inc.tmp
 add_executable(ilk-bench KinematicsBench.cpp ${ILK_BENCH_SOURCES})
 target_include_directories(ilk-bench PRIVATE ${ILK_BENCH_GEN}
                            ${PROJECT_SOURCE_DIR}/runtime/include)
-target_link_libraries(ilk-bench PRIVATE ILKKdlModel benchmark::benchmark)
+find_package(Threads REQUIRED)
+target_link_libraries(ilk-bench PRIVATE ILKKdlModel benchmark::benchmark
+                      Threads::Threads)
 # As a user would build generated code for speed; C99 as the package does.
 target_compile_options(ilk-bench PRIVATE -O3)
 set_target_properties(ilk-bench PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)

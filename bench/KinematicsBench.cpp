@@ -18,10 +18,14 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <random>
 #include <sstream>
+#include <tuple>
+#include <vector>
 
 using namespace ilk;
 
@@ -89,6 +93,15 @@ J jacobianOf(void (*)(const Mc &, const Js &, ilk::pose_t &, J &));
     }                                                                          \
     static void poseJac(const mc &M, const js &Q, ilk::pose_t &T, jac &J) {    \
       NS::pose_jac(M, Q, T, J);                                                \
+    }                                                                          \
+    static void poseBatch(const mc &M, size_t N, const double *Q, double *T,   \
+                          const ilk::batch_options &O) {                       \
+      NS::pose_batch(M, N, Q, T, O);                                           \
+    }                                                                          \
+    static void poseJacBatch(const mc &M, size_t N, const double *Q,           \
+                             double *T, double *J,                             \
+                             const ilk::batch_options &O) {                    \
+      NS::pose_jac_batch(M, N, Q, T, J, O);                                    \
     }                                                                          \
   };
 
@@ -250,6 +263,54 @@ void benchIlkPoseJac(benchmark::State &St, const RobotData *R) {
   }
 }
 
+/// One batch call over N configurations (the robot's, repeated) per
+/// iteration, on Threads threads; report.py divides by N. Also checks the
+/// batch against single calls (the README's agreement column).
+template <class Api, bool Jac>
+void benchIlkBatch(benchmark::State &St, const RobotData *R, size_t N,
+                   unsigned Threads) {
+  typename Api::mc Mc;
+  const size_t D = R->Q.front().size();
+  std::vector<double> Q(D * N), T(12 * N), J(Jac ? 6 * D * N : 0);
+  for (size_t K = 0; K < N; ++K)
+    for (size_t E = 0; E < D; ++E)
+      Q[E * N + K] = R->Q[K % R->Q.size()](Eigen::Index(E));
+  ilk::batch_options O;
+  O.threads = Threads;
+  for (auto _ : St) {
+    if (Jac)
+      Api::poseJacBatch(Mc, N, Q.data(), T.data(), J.data(), O);
+    else
+      Api::poseBatch(Mc, N, Q.data(), T.data(), O);
+    benchmark::DoNotOptimize(T.data());
+    benchmark::ClobberMemory();
+  }
+  St.counters["configs"] = double(N);
+}
+
+/// The largest difference between batch and single results.
+template <class Api> double batchAgreement(const RobotData &R) {
+  typename Api::mc Mc;
+  const size_t N = R.Q.size(), D = R.Q.front().size();
+  std::vector<double> Q(D * N), T(12 * N), J(6 * D * N);
+  for (size_t K = 0; K < N; ++K)
+    for (size_t E = 0; E < D; ++E)
+      Q[E * N + K] = R.Q[K](Eigen::Index(E));
+  Api::poseJacBatch(Mc, N, Q.data(), T.data(), J.data(), {});
+  double Worst = 0;
+  for (size_t K = 0; K < N; ++K) {
+    ilk::pose_t P;
+    typename Api::jac Jk;
+    typename Api::js Qk = R.Q[K];
+    Api::poseJac(Mc, Qk, P, Jk);
+    for (size_t E = 0; E < 12; ++E)
+      Worst = std::max(Worst, std::abs(P(E / 4, E % 4) - T[E * N + K]));
+    for (size_t E = 0; E < 6 * D; ++E)
+      Worst = std::max(Worst, std::abs(Jk(E / D, E % D) - J[E * N + K]));
+  }
+  return Worst;
+}
+
 void benchKdlPose(benchmark::State &St, const RobotData *R) {
   KDL::ChainFkSolverPos_recursive Fk(R->Kdl.Chain);
   KDL::Frame F;
@@ -303,6 +364,24 @@ void registerRobot(const char *Name, const char *Model, const char *Base,
                                benchIlkPoseJac<O2>, R);
   benchmark::RegisterBenchmark((N + "/fk+jac/ilk-c99").c_str(),
                                benchC99PoseJac<C99>, R);
+  // Batches: in cache (1024 configurations) on one thread, streaming (10^6)
+  // on one and two.
+  const double Agree = batchAgreement<O2>(*R);
+  benchmark::AddCustomContext("batch-agreement/" + N, std::to_string(Agree));
+  if (Agree > 1e-15) {
+    std::fprintf(stderr, "ilk-bench: %s batch differs from single calls by %g\n",
+                 Name, Agree);
+    R->Ok = false;
+  }
+  for (auto [Tag, Count, Threads] :
+       {std::tuple<const char *, size_t, unsigned>{"batch1k", 1024, 1},
+        {"batch1M", 1000000, 1},
+        {"batch1M-2t", 1000000, 2}}) {
+    benchmark::RegisterBenchmark((N + "/fk/ilk-" + Tag).c_str(),
+                                 benchIlkBatch<O2, false>, R, Count, Threads);
+    benchmark::RegisterBenchmark((N + "/fk+jac/ilk-" + Tag).c_str(),
+                                 benchIlkBatch<O2, true>, R, Count, Threads);
+  }
 }
 
 #define ILK_BENCH_ROBOT(Name, Model, Base, Tip)                                \

@@ -31,8 +31,9 @@ def main():
           f"{ctx.get('num_cpus', '?')} cores, generated code built with "
           "-O3 for the x86-64 baseline.\n")
     print("| robot | operation | KDL | ILK -O0 | ILK -O2 | ILK C99 | KDL/ILK -O0 "
-          "| KDL/ILK -O2 | C99/-O2 | max diff vs KDL (-O2) |")
-    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+          "| KDL/ILK -O2 | C99/-O2 | max diff vs KDL (-O2) "
+          "| ILK batch ns/config | -O2/batch | KDL/batch |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     # Rows in the order of bench/CMakeLists.txt (the runs come shuffled by
     # --benchmark_enable_random_interleaving), other robots after them.
     order = ["ur5", "panda", "iiwa14", "solo12", "talos"]
@@ -40,6 +41,7 @@ def main():
     rows = sorted(times.items(), key=lambda kv: (
         order.index(kv[0][0]) if kv[0][0] in order else len(order),
         kv[0][1] != "fk"))
+    batches = []
     for (robot, op), who in rows:
         med = {k: statistics.median(v) for k, v in who.items()}
         agree = ctx.get(f"agreement/{robot}/ilk-O2", "? ?").split()
@@ -51,8 +53,31 @@ def main():
                   for k in ("ilk-O0", "ilk-O2")]
         ratios.append(f"{med['ilk-c99'] / med['ilk-O2']:.2f}"
                       if "ilk-c99" in med and "ilk-O2" in med else "-")
+        # Batch times are per call of N configurations: per configuration.
+        per = {k: med[k] / n for k, n in (("ilk-batch1k", 1024),
+                                          ("ilk-batch1M", 1e6),
+                                          ("ilk-batch1M-2t", 1e6))
+               if k in med}
+        b = per.get("ilk-batch1k")
+        batch = [f"{b:.1f}" if b else "-",
+                 f"{med['ilk-O2'] / b:.1f}×" if b and "ilk-O2" in med else "-",
+                 f"{kdl / b:.0f}×" if b and kdl else "-"]
         print(f"| {robot} | {op} | " + " | ".join(cells + ratios) +
-              f" | {diff} |")
+              f" | {diff} | " + " | ".join(batch) + " |")
+        batches.append((robot, op, per))
+    print("\nBatches, ns per configuration: in cache (1,024 configurations) "
+          "and streaming (10^6, one and two threads); largest difference "
+          "from single calls.\n")
+    print("| robot | operation | 1,024 | 10^6 | 10^6, 2 threads "
+          "| 2 threads speed-up | batch vs single |")
+    print("|---|---|---:|---:|---:|---:|---:|")
+    for robot, op, per in batches:
+        one, two = per.get("ilk-batch1M"), per.get("ilk-batch1M-2t")
+        cells = [f"{per[k]:.2f}" if k in per else "-"
+                 for k in ("ilk-batch1k", "ilk-batch1M", "ilk-batch1M-2t")]
+        cells.append(f"{one / two:.2f}×" if one and two else "-")
+        cells.append(ctx.get(f"batch-agreement/{robot}", "-"))
+        print(f"| {robot} | {op} | " + " | ".join(cells) + " |")
 
 
 if __name__ == "__main__":

@@ -274,7 +274,8 @@ const char *const ilk::BatchKernelMacros =
  * kernel is compiled for AVX-512, AVX2 and the baseline, and the best the
  * CPU has is chosen once, at load time (GCC and Clang target_clones, x86-64
  * Linux; define ILK_BATCH_NO_DISPATCH for the baseline only). Contraction
- * into FMA is off so that every lane computes what the single call does. */
+ * into FMA is off so that every lane computes what the single call does;
+ * GCC's dynamic cost model vectorizes the loop at -O2 too. */
 #if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__) && \
     !defined(ILK_BATCH_NO_DISPATCH)
 #if defined(__clang__)
@@ -283,7 +284,7 @@ const char *const ilk::BatchKernelMacros =
 #else
 #define ILK_BATCH_KERNEL                                       \
   __attribute__((target_clones("avx512f", "avx2", "default"), \
-                 optimize("fp-contract=off")))
+                 optimize("fp-contract=off", "vect-cost-model=dynamic")))
 #endif
 #else
 #define ILK_BATCH_KERNEL
@@ -293,7 +294,7 @@ const char *const ilk::BatchKernelMacros =
 #if defined(ILK_OPENMP_SIMD) || defined(_OPENMP)
 #define ILK_BATCH_LOOP _Pragma("omp simd reduction(|:big)")
 #elif defined(__clang__)
-#define ILK_BATCH_LOOP _Pragma("clang loop vectorize(enable)")
+#define ILK_BATCH_LOOP _Pragma("clang loop vectorize(assume_safety)")
 #elif defined(__GNUC__)
 #define ILK_BATCH_LOOP _Pragma("GCC ivdep")
 #else

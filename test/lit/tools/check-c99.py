@@ -106,14 +106,15 @@ def params(decl):
     return out
 
 
-def check_strict(work, c99, sources):
+def check_strict(work, c99, sources, extra=()):
     objs = []
     for cc in ('gcc', 'clang-14'):
         for std in ('c99', 'c11'):
             for src in sources:
-                obj = os.path.join(work, 'strict', cc, std, src.replace('/', '_') + '.o')
+                obj = os.path.join(work, 'strict', cc, std, '_'.join(extra),
+                                   src.replace('/', '_') + '.o')
                 os.makedirs(os.path.dirname(obj), exist_ok=True)
-                run([cc, '-std=' + std, '-O2'] + STRICT +
+                run([cc, '-std=' + std, '-O2'] + STRICT + list(extra) +
                     ['-I' + c99, '-c', os.path.join(c99, src), '-o', obj])
                 objs.append(obj)
     for obj in objs:
@@ -331,10 +332,14 @@ def main():
         ['-' + args.opt, '-o', eigen, '--emit-ilk', ilk])
     run(['ilk-translate', '--emit-c99', ilk, '-o', c99])
     robot = re.search(r'^const unsigned int (\w+)_dofs_count', open(
-        [os.path.join(c99, f) for f in os.listdir(c99) if f.endswith('.c')][0]).read(), re.M).group(1)
+        [os.path.join(c99, f) for f in os.listdir(c99)
+         if f.endswith('.c') and not f.endswith('_batch.c')][0]).read(), re.M).group(1)
     sources = [robot + '.c'] + (['ilk/ilk_ik.c'] if os.path.exists(os.path.join(c99, 'ilk', 'ilk_ik.c')) else [])
     if args.strict:
         check_strict(work, c99, sources[:1])
+        # The batch entry points: the same warnings, vectorized or not.
+        check_strict(work, c99, [robot + '_batch.c'])
+        check_strict(work, c99, [robot + '_batch.c'], ['-fopenmp-simd', '-DILK_OPENMP_SIMD'])
         check_loops(os.path.join(c99, robot + '.c'))
     if args.misra:
         check_misra(c99, robot, sources[:1], args.src)
