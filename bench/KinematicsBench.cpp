@@ -369,8 +369,9 @@ void registerRobot(const char *Name, const char *Model, const char *Base,
   const double Agree = batchAgreement<O2>(*R);
   benchmark::AddCustomContext("batch-agreement/" + N, std::to_string(Agree));
   if (Agree > 1e-15) {
-    std::fprintf(stderr, "ilk-bench: %s batch differs from single calls by %g\n",
-                 Name, Agree);
+    std::fprintf(stderr,
+                 "ilk-bench: %s batch differs from single calls by %g\n", Name,
+                 Agree);
     R->Ok = false;
   }
   for (auto [Tag, Count, Threads] :

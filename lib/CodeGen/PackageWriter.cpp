@@ -636,6 +636,15 @@ std::string PackageWriter::batchTest(const EigenModel::Solver &S) {
        << "        ++checked;\n        exact += want == got;\n"
        << "        worst = d > worst ? d : worst;\n"
        << "        failures += !(d <= 1e-15);\n      }\n";
+    // The views of configuration k as Eigen types.
+    if (T.isPose())
+      OS << "      failures += !((ilk::batch_pose(out" << K
+         << ".data(), k, n, o) - " << S.OutNames[K]
+         << ").cwiseAbs().maxCoeff() <= 1e-15);\n";
+    else if (!T.isF64())
+      OS << "      failures += !((ilk::batch_map<" << T.rows() << ", "
+         << T.cols() << ">(out" << K << ".data(), k, n, o) - " << S.OutNames[K]
+         << ").cwiseAbs().maxCoeff() <= 1e-15);\n";
   }
   OS << "    }\n  }\n"
      << "  // A stride below the count is refused.\n  {\n"
