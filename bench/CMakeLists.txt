@@ -97,11 +97,14 @@ function(ilk_ik_robot ns model limits base tip)
     set(lim --joint-limits ${limits})
   endif()
   add_custom_command(
-    OUTPUT ${dir}/${ns}.cpp ${dir}/${ns}.h
+    OUTPUT ${dir}/${ns}.cpp ${dir}/${ns}_batch.cpp ${dir}/${ns}.h
     COMMAND ilkc ${model} ${query} ${lim} -o ${dir} --namespace ${ns} > /dev/null
     DEPENDS ilkc ${model} ${query} ${limits}
     COMMENT "Generating ${ns}")
-  set(ILK_IK_SOURCES ${ILK_IK_SOURCES} ${dir}/${ns}.cpp PARENT_SCOPE)
+  set_source_files_properties(${dir}/${ns}_batch.cpp PROPERTIES
+    COMPILE_OPTIONS -fopenmp-simd COMPILE_DEFINITIONS ILK_OPENMP_SIMD)
+  set(ILK_IK_SOURCES ${ILK_IK_SOURCES} ${dir}/${ns}.cpp ${dir}/${ns}_batch.cpp
+      PARENT_SCOPE)
   set(ILK_IK_INCLUDES "${ILK_IK_INCLUDES}#include \"${ns}/${ns}.h\"\n"
       PARENT_SCOPE)
   set(ILK_IK_ROBOTS "${ILK_IK_ROBOTS}ILK_IK_ROBOT(${ns}, \"${model}\", \"${limits}\", \"${base}\", \"${tip}\")\n"
@@ -132,7 +135,8 @@ configure_file(${ILK_BENCH_GEN}/IKRobots.inc.tmp ${ILK_BENCH_GEN}/IKRobots.inc
 add_executable(ilk-ik-bench IKBench.cpp ${ILK_IK_SOURCES})
 target_include_directories(ilk-ik-bench PRIVATE ${ILK_BENCH_GEN}
                            ${PROJECT_SOURCE_DIR}/runtime/include)
-target_link_libraries(ilk-ik-bench PRIVATE ILKKdlModel benchmark::benchmark)
+target_link_libraries(ilk-ik-bench PRIVATE ILKKdlModel benchmark::benchmark
+                      Threads::Threads)
 target_compile_options(ilk-ik-bench PRIVATE -O3)
 
 if(ILK_BUILD_TESTS)

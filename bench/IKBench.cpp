@@ -254,6 +254,12 @@ Tw twistOf(void (*)(const Mc &, const Js &, const Tw &, Js &,
                       js &Qd) {                                                \
       NS::ikvel(M, Q, V, Qd);                                                  \
     }                                                                          \
+    static void ikBatch(const mc &M, const ilk::ik_pos_cfg &C, size_t N,       \
+                        const double *P, const double *R, const double *G,     \
+                        double *Q, ilk::ik_status *St,                         \
+                        const ilk::batch_options &O) {                         \
+      NS::ik_batch(M, C, N, P, R, G, Q, St, O);                                \
+    }                                                                          \
   };
 #include "IKRobots.inc"
 #undef ILK_IK_ROBOT
@@ -323,6 +329,97 @@ template <class Api> double velAgreement(const Robot &R) {
   return Worst;
 }
 
+/// Batched position IK on the protocol's targets: solves per second on
+/// \p Threads threads (the protocol's settings, time budget included), and
+/// whether the batch equals single solves to the bit (checked with an
+/// iteration budget instead, which makes solves deterministic).
+template <class Api> std::string runIlkBatch(const Robot &R, bool &Ok) {
+  typename Api::mc Mc;
+  const size_t N = R.Targets.size();
+  typename Api::js Seed;
+  const size_t D = size_t(Seed.size());
+  for (int I = 0; I < int(D); ++I)
+    Seed(I) = R.Bounded[I] ? 0.5 * (R.Lo[I] + R.Hi[I]) : 0.0;
+  std::vector<double> P(3 * N), Rot(9 * N), G(D * N), Q(D * N);
+  std::vector<ilk::ik_status> St(N);
+  for (size_t T = 0; T < N; ++T) {
+    const KDL::Frame &F = R.Targets[T];
+    for (size_t I = 0; I < 3; ++I)
+      P[I * N + T] = F.p(int(I));
+    for (size_t I = 0; I < 9; ++I)
+      Rot[I * N + T] = F.M(int(I / 3), int(I % 3));
+    for (size_t I = 0; I < D; ++I)
+      G[I * N + T] = Seed(int(I));
+  }
+  ilk::ik_pos_cfg Cfg;
+  Cfg.eps_pos_err_norm = Tol;
+  Cfg.eps_or_err_norm = Tol;
+  Cfg.max_iter = 1 << 30;
+  Cfg.max_restarts = 1 << 30;
+  Cfg.max_time = Budget;
+  double PerSec[3] = {0, 0, 0};
+  for (unsigned Th = 1; Th <= 2; ++Th) {
+    ilk::batch_options O;
+    O.threads = Th;
+    auto Start = Clock::now();
+    Api::ikBatch(Mc, Cfg, N, P.data(), Rot.data(), G.data(), Q.data(),
+                 St.data(), O);
+    PerSec[Th] =
+        double(N) / std::chrono::duration<double>(Clock::now() - Start).count();
+  }
+  // Single solves, one thread, for the same count.
+  {
+    auto Start = Clock::now();
+    for (size_t T = 0; T < N; ++T) {
+      ilk::vector3_t Pt;
+      ilk::rot_m_t Rt;
+      for (int I = 0; I < 9; ++I)
+        Rt(I / 3, I % 3) = Rot[size_t(I) * N + T];
+      for (int I = 0; I < 3; ++I)
+        Pt(I) = P[size_t(I) * N + T];
+      typename Api::js Out;
+      ilk::ik_pos_dbg Dbg;
+      Api::ik(Mc, Cfg, Pt, Rt, Seed, Out, Dbg);
+    }
+    PerSec[0] =
+        double(N) / std::chrono::duration<double>(Clock::now() - Start).count();
+  }
+  // Identity with single solves, on two threads.
+  Cfg.max_iter = 200;
+  Cfg.max_restarts = 20;
+  Cfg.max_time = 0;
+  ilk::batch_options O;
+  O.threads = 2;
+  Api::ikBatch(Mc, Cfg, N, P.data(), Rot.data(), G.data(), Q.data(), St.data(),
+               O);
+  size_t Same = 0;
+  for (size_t T = 0; T < N; ++T) {
+    ilk::vector3_t Pt;
+    ilk::rot_m_t Rt;
+    for (int I = 0; I < 9; ++I)
+      Rt(I / 3, I % 3) = Rot[size_t(I) * N + T];
+    for (int I = 0; I < 3; ++I)
+      Pt(I) = P[size_t(I) * N + T];
+    typename Api::js Out;
+    ilk::ik_pos_dbg Dbg;
+    Api::ik(Mc, Cfg, Pt, Rt, Seed, Out, Dbg);
+    bool Eq = Dbg.status == St[T];
+    for (size_t I = 0; I < D; ++I)
+      Eq &= Out(int(I)) == Q[I * N + T];
+    Same += Eq;
+  }
+  Ok &= Same == N;
+  std::string Name = R.Name;
+  if (Name.size() > 3 && Name.compare(Name.size() - 3, 3, "_ik") == 0)
+    Name.resize(Name.size() - 3);
+  char Buf[256];
+  std::snprintf(Buf, sizeof Buf,
+                "| %s | %.0f | %.0f | %.0f | %.2f× | %zu / %zu |\n",
+                Name.c_str(), PerSec[0], PerSec[1], PerSec[2],
+                PerSec[2] / PerSec[1], Same, N);
+  return Buf;
+}
+
 } // namespace
 
 int main(int Argc, char **Argv) {
@@ -347,6 +444,12 @@ int main(int Argc, char **Argv) {
            "5 ms budget. Times in microseconds per solve.\n\n"
            "| robot | solver | solved | success | mean | median | p99 |\n"
            "|---|---|---:|---:|---:|---:|---:|\n";
+  std::ostringstream Batch;
+  Batch << "\nBatched position IK (`ik_batch`) on the same targets and "
+           "settings: solves per second.\n\n"
+           "| robot | single solves, 1 thread | batch, 1 thread | batch, 2 "
+           "threads | 2 threads speed-up | batch = single (bits, status) "
+           "|\n|---|---:|---:|---:|---:|---:|\n";
   bool Ok = true;
 #define ILK_IK_ROBOT(NS, Model, Limits, Base, Tip)                             \
   {                                                                            \
@@ -359,6 +462,7 @@ int main(int Argc, char **Argv) {
       Ok &= Agree <= 1e-9;                                                     \
       Table << row(#NS, "ILK", runIlk<NS##_api>(*R));                          \
       Table << row(#NS, "KDL NR_JL", runKdl(*R));                              \
+      Batch << runIlkBatch<NS##_api>(*R, Ok);                                  \
       benchmark::RegisterBenchmark(#NS "/ikvel/kdl", benchKdlVel, R);          \
       benchmark::RegisterBenchmark(#NS "/ikvel/ilk", benchIlkVel<NS##_api>,    \
                                    R);                                         \
@@ -366,13 +470,14 @@ int main(int Argc, char **Argv) {
   }
 #include "IKRobots.inc"
 #undef ILK_IK_ROBOT
+  Table << Batch.str();
   std::fputs(Table.str().c_str(), stdout);
   std::fflush(stdout);
   if (!Out.empty())
     std::ofstream(Out) << Table.str();
   if (!Ok) {
-    std::fprintf(stderr, "ilk-ik-bench: a robot failed to load or ikvel "
-                         "disagrees with KDL\n");
+    std::fprintf(stderr, "ilk-ik-bench: a robot failed to load, ikvel "
+                         "disagrees with KDL or ik_batch with single solves\n");
     return 1;
   }
   benchmark::RunSpecifiedBenchmarks();
