@@ -27,9 +27,12 @@ target_compile_definitions(ILKUnitTests PRIVATE
 gtest_discover_tests(ILKUnitTests DISCOVERY_TIMEOUT 60)
 
 # The runtime is tested on its own: only Eigen and runtime/include.
-add_executable(ILKRuntimeTests RuntimeTest.cpp IKRuntimeTest.cpp)
+add_executable(ILKRuntimeTests RuntimeTest.cpp IKRuntimeTest.cpp
+               BatchRuntimeTest.cpp)
 target_include_directories(ILKRuntimeTests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include)
-target_link_libraries(ILKRuntimeTests PRIVATE Eigen3::Eigen GTest::gtest GTest::gtest_main)
+find_package(Threads REQUIRED)
+target_link_libraries(ILKRuntimeTests PRIVATE Eigen3::Eigen GTest::gtest GTest::gtest_main
+                      Threads::Threads)
 target_compile_definitions(ILKRuntimeTests PRIVATE ILK_TEST_TMPDIR="${ILK_TEST_TMPDIR}")
 # The runtime tests check numbers, not speed: under the sanitizers they are
 # built at -O0, where nothing is optimized out of reach of the checks and the
