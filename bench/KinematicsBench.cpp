@@ -271,12 +271,17 @@ void benchIlkBatch(benchmark::State &St, const RobotData *R, size_t N,
                    unsigned Threads) {
   typename Api::mc Mc;
   const size_t D = R->Q.front().size();
-  std::vector<double> Q(D * N), T(12 * N), J(Jac ? 6 * D * N : 0);
+  const size_t Cols = size_t(Api::jac::ColsAtCompileTime);
+  // A stride off the powers of two, as docs/CodeGen.md advises (1,024
+  // configurations at stride 1,024 alias in the L1 cache).
+  const size_t S = N + 8;
+  std::vector<double> Q(D * S), T(12 * S), J(Jac ? 6 * Cols * S : 0);
   for (size_t K = 0; K < N; ++K)
     for (size_t E = 0; E < D; ++E)
-      Q[E * N + K] = R->Q[K % R->Q.size()](Eigen::Index(E));
+      Q[E * S + K] = R->Q[K % R->Q.size()](Eigen::Index(E));
   ilk::batch_options O;
   O.threads = Threads;
+  O.stride = S;
   for (auto _ : St) {
     if (Jac)
       Api::poseJacBatch(Mc, N, Q.data(), T.data(), J.data(), O);
@@ -292,7 +297,8 @@ void benchIlkBatch(benchmark::State &St, const RobotData *R, size_t N,
 template <class Api> double batchAgreement(const RobotData &R) {
   typename Api::mc Mc;
   const size_t N = R.Q.size(), D = R.Q.front().size();
-  std::vector<double> Q(D * N), T(12 * N), J(6 * D * N);
+  const size_t Cols = size_t(Api::jac::ColsAtCompileTime);
+  std::vector<double> Q(D * N), T(12 * N), J(6 * Cols * N);
   for (size_t K = 0; K < N; ++K)
     for (size_t E = 0; E < D; ++E)
       Q[E * N + K] = R.Q[K](Eigen::Index(E));
@@ -305,8 +311,8 @@ template <class Api> double batchAgreement(const RobotData &R) {
     Api::poseJac(Mc, Qk, P, Jk);
     for (size_t E = 0; E < 12; ++E)
       Worst = std::max(Worst, std::abs(P(E / 4, E % 4) - T[E * N + K]));
-    for (size_t E = 0; E < 6 * D; ++E)
-      Worst = std::max(Worst, std::abs(Jk(E / D, E % D) - J[E * N + K]));
+    for (size_t E = 0; E < 6 * Cols; ++E)
+      Worst = std::max(Worst, std::abs(Jk(E / Cols, E % Cols) - J[E * N + K]));
   }
   return Worst;
 }

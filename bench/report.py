@@ -65,7 +65,8 @@ def main():
         print(f"| {robot} | {op} | " + " | ".join(cells + ratios) +
               f" | {diff} | " + " | ".join(batch) + " |")
         batches.append((robot, op, per))
-    print("\nBatches, ns per configuration: in cache (1,024 configurations) "
+    print("\nBatches (`<solver>_batch`, structure-of-arrays, stride count + "
+          "8), ns per configuration: in cache (1,024 configurations) "
           "and streaming (10^6, one and two threads); largest difference "
           "from single calls.\n")
     print("| robot | operation | 1,024 | 10^6 | 10^6, 2 threads "

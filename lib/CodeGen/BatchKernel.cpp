@@ -286,8 +286,13 @@ const char *const ilk::BatchKernelMacros =
   __attribute__((target_clones("avx512f", "avx2", "default"), \
                  optimize("fp-contract=off", "vect-cost-model=dynamic")))
 #endif
+/* Without AVX2 (x86-64 before 2013) the kernels' 2-lane SSE2 code is
+ * slower than the single solver per configuration, which is taken there. */
+#define ILK_BATCH_WIDE() \
+  (__builtin_cpu_supports("avx2") || __builtin_cpu_supports("avx512f"))
 #else
 #define ILK_BATCH_KERNEL
+#define ILK_BATCH_WIDE() 1
 #endif
 /* The loop over the configurations is vectorized: omp simd where the
  * compiler takes it (-fopenmp-simd or -fopenmp), else its own pragma. */
@@ -357,7 +362,10 @@ void ilk::writeBatchRange(const BatchRange &R, std::ostream &OS) {
        << ");\n  }\n}\n";
   if (R.Kernel.empty())
     return;
-  OS << "  for (c = begin; c < end; c += ILK_BATCH_CHUNK) {\n"
+  OS << "  if (!ILK_BATCH_WIDE()) {\n    for (k = begin; k < end; k++) {\n      "
+     << R.One << "(k, s, aos, " << R.CtxArgs << batchArrayArgs(R, "")
+     << ");\n    }\n    return;\n  }\n"
+     << "  for (c = begin; c < end; c += ILK_BATCH_CHUNK) {\n"
      << "    const size_t n = ((end - c) < ILK_BATCH_CHUNK) ? (end - c) : "
         "ILK_BATCH_CHUNK;\n"
      << "    if (aos == 0) {\n      if (" << R.Kernel << "(n, s, "

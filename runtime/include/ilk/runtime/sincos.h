@@ -113,11 +113,12 @@ ILK_SINCOS_LANE_INLINE int sincos_lane(double X, double *S, double *C) {
   const double W = 1.0 - Hz;
   const double CosR = W + (((1.0 - W) - Hz) + R2 * R2 * Co);
   const double Q = K - 4.0 * (((K * 0.25 - 0.375) + RoundMagic) - RoundMagic);
+  // Negation rather than the batch's multiplication by -1: the same bits
+  // (for the finite values of the range), one operation fewer per lane.
   const bool Odd = (Q == 1.0) || (Q == 3.0);
-  const double SignS = Q >= 2.0 ? -1.0 : 1.0;
-  const double SignC = (Q == 1.0 || Q == 2.0) ? -1.0 : 1.0;
-  *S = SignS * (Odd ? CosR : SinR);
-  *C = SignC * (Odd ? SinR : CosR);
+  const double SS = Odd ? CosR : SinR, CC = Odd ? SinR : CosR;
+  *S = Q >= 2.0 ? -SS : SS;
+  *C = (Q == 1.0 || Q == 2.0) ? -CC : CC;
   return std::fabs(X) <= 1e5 ? 0 : 1;
 }
 
