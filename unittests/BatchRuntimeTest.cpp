@@ -59,7 +59,7 @@ TEST(BatchRuntime, SinCosLaneIsTheBatchToTheBit) {
 }
 
 // Every configuration once, in runs of whole chunks, whatever the thread
-// count; more threads than chunks use one thread per chunk.
+// count.
 TEST(BatchRuntime, BatchRunCoversEveryConfigurationOnce) {
   for (std::size_t Count : {0, 1, 255, 256, 257, 1000, 5000})
     for (unsigned Threads : {0u, 1u, 2u, 3u, 8u}) {
@@ -77,9 +77,9 @@ TEST(BatchRuntime, BatchRunCoversEveryConfigurationOnce) {
       for (std::size_t K = 0; K < Count; ++K)
         ASSERT_EQ(Seen[K].load(), 1) << Count << " " << Threads << " " << K;
       std::size_t Chunks = (Count + batch_chunk - 1) / batch_chunk;
-      std::size_t Want =
-          Threads > 1 ? std::min<std::size_t>(Threads, Chunks) : 1;
-      EXPECT_EQ(std::size_t(Runs.load()), std::max<std::size_t>(Want, 1));
+      // One run on one thread; one per chunk on several.
+      EXPECT_EQ(std::size_t(Runs.load()),
+                Threads > 1 && Chunks > 1 ? Chunks : 1);
     }
 }
 

@@ -123,7 +123,7 @@ static void writeEntry(const C99Model &E, const C99Model::Solver &S,
      << "    const long chunks = (long)((count + (ILK_BATCH_CHUNK - 1U)) / "
         "ILK_BATCH_CHUNK);\n    long i;\n"
      << "#pragma omp parallel for num_threads((int)opts->threads) "
-        "schedule(static)\n"
+        "schedule(dynamic)\n"
      << "    for (i = 0; i < chunks; i++) {\n"
      << "      const size_t b = (size_t)i * ILK_BATCH_CHUNK;\n"
      << "      const size_t e = ((count - b) < ILK_BATCH_CHUNK) ? count : (b "

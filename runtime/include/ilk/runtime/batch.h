@@ -17,6 +17,7 @@
 
 #include "core-types.h"
 
+#include <atomic>
 #include <cstddef>
 #include <thread>
 #include <vector>
@@ -29,8 +30,8 @@ enum class batch_layout {
 };
 
 struct batch_options {
-  /// Threads to share the batch between (chunks of 256 configurations,
-  /// split evenly): results do not depend on it. 0 or 1: the calling
+  /// Threads to share the batch between (each takes the next chunk of 256
+  /// configurations): results do not depend on it. 0 or 1: the calling
   /// thread only, which allocates nothing.
   unsigned threads = 1;
   batch_layout layout = batch_layout::soa;
@@ -49,9 +50,12 @@ inline std::size_t batch_stride(std::size_t Count, const batch_options &O) {
   return O.stride >= Count ? O.stride : 0;
 }
 
-/// Runs Body(begin, end) over [0, Count) on up to O.threads threads, each
-/// taking a contiguous run of whole chunks; the calling thread takes the
-/// first. A thread that cannot be started leaves its run to the caller.
+/// Runs Body(begin, end) over [0, Count) on up to O.threads threads (the
+/// calling thread one of them), each claiming the next chunk of
+/// batch_chunk configurations until none is left: solves of very different
+/// lengths (IK) still share the work evenly, and every configuration is
+/// computed the same whoever computes it. A thread that cannot be started
+/// leaves its chunks to the others.
 template <class Fn>
 void batch_run(std::size_t Count, const batch_options &O, const Fn &Body) {
   const std::size_t Chunks = (Count + batch_chunk - 1) / batch_chunk;
@@ -62,25 +66,27 @@ void batch_run(std::size_t Count, const batch_options &O, const Fn &Body) {
     Body(std::size_t(0), Count);
     return;
   }
-  auto Begin = [&](std::size_t I) {
-    std::size_t B = Chunks * I / T * batch_chunk;
-    return B < Count ? B : Count;
+  std::atomic<std::size_t> Next{0};
+  auto Work = [&] {
+    for (std::size_t C = Next++; C < Chunks; C = Next++) {
+      const std::size_t B = C * batch_chunk, E = B + batch_chunk;
+      Body(B, E < Count ? E : Count);
+    }
   };
   std::vector<std::thread> Pool;
   Pool.reserve(T - 1);
   for (std::size_t I = 1; I < T; ++I) {
-    const std::size_t B = Begin(I), E = Begin(I + 1);
 #if defined(__cpp_exceptions)
     try {
-      Pool.emplace_back([&Body, B, E] { Body(B, E); });
+      Pool.emplace_back(Work);
     } catch (...) {
-      Body(B, E);
+      break; // the running threads take the rest
     }
 #else
-    Pool.emplace_back([&Body, B, E] { Body(B, E); });
+    Pool.emplace_back(Work);
 #endif
   }
-  Body(std::size_t(0), Begin(1));
+  Work();
   for (std::thread &Th : Pool)
     Th.join();
 }
