@@ -373,7 +373,9 @@ void registerRobot(const char *Name, const char *Model, const char *Base,
   // Batches: in cache (1024 configurations) on one thread, streaming (10^6)
   // on one and two.
   const double Agree = batchAgreement<O2>(*R);
-  benchmark::AddCustomContext("batch-agreement/" + N, std::to_string(Agree));
+  char Buf[32];
+  std::snprintf(Buf, sizeof Buf, "%.3g", Agree);
+  benchmark::AddCustomContext("batch-agreement/" + N, Buf);
   if (Agree > 1e-15) {
     std::fprintf(stderr,
                  "ilk-bench: %s batch differs from single calls by %g\n", Name,
