@@ -362,7 +362,8 @@ void ilk::writeBatchRange(const BatchRange &R, std::ostream &OS) {
        << ");\n  }\n}\n";
   if (R.Kernel.empty())
     return;
-  OS << "  if (!ILK_BATCH_WIDE()) {\n    for (k = begin; k < end; k++) {\n      "
+  OS << "  if (!ILK_BATCH_WIDE()) {\n    for (k = begin; k < end; k++) {\n     "
+        " "
      << R.One << "(k, s, aos, " << R.CtxArgs << batchArrayArgs(R, "")
      << ");\n    }\n    return;\n  }\n"
      << "  for (c = begin; c < end; c += ILK_BATCH_CHUNK) {\n"
