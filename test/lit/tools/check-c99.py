@@ -15,7 +15,9 @@
    -pedantic -Wall -Wextra -Wconversion -Wshadow -Wcast-qual
    -Wstrict-prototypes -Wvla -Werror; the objects reference no heap or
    setjmp function; every loop of the generated source has a literal
-   bound, and there is no while, do or goto.
+   bound, and there is no while, do or goto. <robot>_batch.c (loops over
+   the batch's count) compiles under the same flags with gcc and omp simd
+   and with clang without, as C99, and references no heap either.
 3. --misra: cppcheck's MISRA C:2012 addon reports no violation in the
    generated source and the headers it includes but the deviations of
    docs/C99.md. (The runtime's one source, the same in every package, is
@@ -106,10 +108,11 @@ def params(decl):
     return out
 
 
-def check_strict(work, c99, sources, extra=()):
+def check_strict(work, c99, sources, extra=(), compilers=('gcc', 'clang-14'),
+                 stds=('c99', 'c11')):
     objs = []
-    for cc in ('gcc', 'clang-14'):
-        for std in ('c99', 'c11'):
+    for cc in compilers:
+        for std in stds:
             for src in sources:
                 obj = os.path.join(work, 'strict', cc, std, '_'.join(extra),
                                    src.replace('/', '_') + '.o')
@@ -122,8 +125,9 @@ def check_strict(work, c99, sources, extra=()):
         bad = undefined & FORBIDDEN
         if bad:
             sys.exit('check-c99: %s references %s' % (obj, ', '.join(sorted(bad))))
-    print('strict: %s compiles with gcc and clang as C99 and C11, no heap or setjmp'
-          % ', '.join(sources))
+    print('strict: %s compiles with %s as %s, no heap or setjmp'
+          % (', '.join(sources), ' and '.join(c.split('-')[0] for c in compilers),
+             ' and '.join(s.upper() for s in stds)))
 
 
 def check_loops(path):
@@ -337,9 +341,11 @@ def main():
     sources = [robot + '.c'] + (['ilk/ilk_ik.c'] if os.path.exists(os.path.join(c99, 'ilk', 'ilk_ik.c')) else [])
     if args.strict:
         check_strict(work, c99, sources[:1])
-        # The batch entry points: the same warnings, vectorized or not.
-        check_strict(work, c99, [robot + '_batch.c'])
-        check_strict(work, c99, [robot + '_batch.c'], ['-fopenmp-simd', '-DILK_OPENMP_SIMD'])
+        # The batch entry points, whose kernels compile three times (one per
+        # ISA): the same warnings with omp simd (gcc) and without (clang).
+        check_strict(work, c99, [robot + '_batch.c'], ['-fopenmp-simd', '-DILK_OPENMP_SIMD'],
+                     compilers=('gcc',), stds=('c99',))
+        check_strict(work, c99, [robot + '_batch.c'], compilers=('clang-14',), stds=('c99',))
         check_loops(os.path.join(c99, robot + '.c'))
     if args.misra:
         check_misra(c99, robot, sources[:1], args.src)
