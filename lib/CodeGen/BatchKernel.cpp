@@ -15,10 +15,31 @@
 #include "ilk/Support/ErrorHandling.h"
 #include "ilk/Support/PtrMap.h"
 
+#include <cassert>
+#include <cmath>
 #include <ostream>
 #include <vector>
 
 using namespace ilk;
+
+static const char *const BatchSuffixes[] = {
+    "_batch", "_batch_one", "_batch_kernel", "_batch_range", "_batch_entry"};
+
+std::string ilk::uniqueSolverName(NameScope &Scope, const std::string &Base) {
+  for (;;) {
+    std::string N = Scope.unique(Base);
+    bool Free = true;
+    for (const char *X : BatchSuffixes)
+      Free &= !Scope.taken(N + X);
+    if (!Free)
+      continue; // N stays taken; the next candidate gets a suffix
+    for (const char *X : BatchSuffixes)
+      Scope.reserve(N + X);
+    return N;
+  }
+}
+
+bool ilk::hasBatchEntry(const SolverPlan &S) { return !S.F->Outputs.empty(); }
 
 unsigned ilk::batchElements(const Type &T) {
   return T.isPose() ? 12 : T.rows() * T.cols();
@@ -43,6 +64,8 @@ static bool isStructural(OpKind K) {
   }
 }
 
+/// Arithmetic every vectorizer takes; libm calls (which may set errno) it
+/// does not.
 static bool isScalarArith(OpKind K) {
   switch (K) {
   case OpKind::Add:
@@ -50,10 +73,6 @@ static bool isScalarArith(OpKind K) {
   case OpKind::Mul:
   case OpKind::Div:
   case OpKind::Neg:
-  case OpKind::Sin:
-  case OpKind::Cos:
-  case OpKind::Sqrt:
-  case OpKind::Atan2:
     return true;
   default:
     return false;
@@ -68,8 +87,10 @@ bool ilk::canWriteBatchKernel(const BodyPlan &B) {
     if (!B.Live.count(O.get()))
       continue;
     OpKind K = O->Kind;
+    bool BatchedTrig =
+        (K == OpKind::Sin || K == OpKind::Cos) && B.TrigSlot.count(O.get());
     if (K != OpKind::Const && K != OpKind::Return && !isStructural(K) &&
-        !isScalarArith(K))
+        !isScalarArith(K) && !BatchedTrig)
       return false;
   }
   return true;
@@ -132,7 +153,7 @@ void KernelWriter::op(const Op &O) {
   case OpKind::Const: {
     Elems E;
     for (double V : O.Nums)
-      E.push_back(V < 0 ? "(" + cppDouble(V) + ")" : cppDouble(V));
+      E.push_back(std::signbit(V) ? "(" + cppDouble(V) + ")" : cppDouble(V));
     Vals[&O.Result] = E;
     return;
   }
@@ -147,17 +168,9 @@ void KernelWriter::op(const Op &O) {
   case OpKind::Neg:
     return Set("-" + A(0));
   case OpKind::Sin:
-  case OpKind::Cos:
-    if (const unsigned *Slot = B.TrigSlot.lookup(&O)) {
-      Vals[&O.Result] = {trig(*Slot, O.Kind == OpKind::Sin)};
-      return;
-    }
-    return Set(std::string(O.Kind == OpKind::Sin ? Syn.Sin : Syn.Cos) + "(" +
-               A(0) + ")");
-  case OpKind::Sqrt:
-    return Set(std::string(Syn.Sqrt) + "(" + A(0) + ")");
-  case OpKind::Atan2:
-    return Set(std::string(Syn.Atan2) + "(" + A(0) + ", " + A(1) + ")");
+  case OpKind::Cos: // a slot of the batch (canWriteBatchKernel)
+    Vals[&O.Result] = {trig(*B.TrigSlot.lookup(&O), O.Kind == OpKind::Sin)};
+    return;
   case OpKind::JStateGet:
   case OpKind::Vec3Get:
     return Part(O.getIndex(), 1);
@@ -270,26 +283,31 @@ void ilk::writeBatchKernel(const BodyPlan &B, const std::string &Name,
 }
 
 const char *const ilk::BatchKernelMacros =
-    R"ILK(/* The batch kernels' portability (docs/CodeGen.md, "Batches"): every
- * kernel is compiled for AVX-512, AVX2 and the baseline, and the best the
- * CPU has is chosen once, at load time (GCC and Clang target_clones, x86-64
- * Linux; define ILK_BATCH_NO_DISPATCH for the baseline only). Contraction
- * into FMA is off so that every lane computes what the single call does;
- * GCC's dynamic cost model vectorizes the loop at -O2 too. */
-#if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__) && \
-    !defined(ILK_BATCH_NO_DISPATCH)
-#if defined(__clang__)
-#define ILK_BATCH_KERNEL \
-  __attribute__((target_clones("avx512f", "avx2", "default")))
+    R"ILK(/* The batch kernels' portability (docs/CodeGen.md, "Batches"). On x86-64
+ * with glibc every kernel is compiled for AVX-512, AVX2 and the baseline,
+ * and the best the CPU has is chosen once, at load time (GCC and Clang
+ * target_clones; define ILK_BATCH_NO_DISPATCH for the build's flags only).
+ * Contraction into FMA is off so that every lane computes what the single
+ * call does (GCC: here; Clang: in the lane function and the package's
+ * -ffp-contract=off); GCC's dynamic cost model vectorizes at -O2 too. */
+#if defined(__GNUC__) && !defined(__clang__)
+#define ILK_BATCH_OPTIMIZE \
+  optimize("fp-contract=off", "vect-cost-model=dynamic")
 #else
+#define ILK_BATCH_OPTIMIZE
+#endif
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__GLIBC__) && \
+    !defined(ILK_BATCH_NO_DISPATCH)
 #define ILK_BATCH_KERNEL                                       \
   __attribute__((target_clones("avx512f", "avx2", "default"), \
-                 optimize("fp-contract=off", "vect-cost-model=dynamic")))
-#endif
+                 ILK_BATCH_OPTIMIZE))
 /* Without AVX2 (x86-64 before 2013) the kernels' 2-lane SSE2 code is
  * slower than the single solver per configuration, which is taken there. */
 #define ILK_BATCH_WIDE() \
   (__builtin_cpu_supports("avx2") || __builtin_cpu_supports("avx512f"))
+#elif defined(__GNUC__) && !defined(__clang__)
+#define ILK_BATCH_KERNEL __attribute__((ILK_BATCH_OPTIMIZE))
+#define ILK_BATCH_WIDE() 1
 #else
 #define ILK_BATCH_KERNEL
 #define ILK_BATCH_WIDE() 1
@@ -356,6 +374,7 @@ void ilk::writeBatchRange(const BatchRange &R, std::ostream &OS) {
   OS << "static void " << R.Name
      << "(size_t begin, size_t end, size_t s, int aos, " << R.CtxParams
      << batchArrayParams(R) << ") {\n  size_t c;\n  size_t k;\n";
+  assert(!R.Outs.empty() && "hasBatchEntry: solvers with outputs only");
   if (R.Kernel.empty())
     OS << "  (void)c;\n  for (k = begin; k < end; k++) {\n    " << R.One
        << "(k, s, aos, " << R.CtxArgs << batchArrayArgs(R, "")

@@ -18,6 +18,15 @@
 
 namespace ilk {
 
+class NameScope;
+/// A solver name from \p Scope for \p Base whose batch functions' names
+/// (<name>_batch, _batch_one, ...) are free too, and reserved with it: a
+/// solver `fk_batch` next to `fk` gets another name.
+std::string uniqueSolverName(NameScope &Scope, const std::string &Base);
+
+/// Whether solver \p S has a batch entry point (it has outputs).
+bool hasBatchEntry(const SolverPlan &S);
+
 /// The number of doubles a value of type \p T has in a batch: the values
 /// an ILK literal of the type lists, in that order (row-major; a pose its
 /// top three rows, 12).
@@ -25,15 +34,16 @@ unsigned batchElements(const Type &T);
 
 /// How the kernel spells what differs between C99 and C++.
 struct BatchSyntax {
-  const char *Sin, *Cos, *Sqrt, *Atan2;
   /// The runtime's one-lane sine and cosine: int f(double x, double *s,
   /// double *c), nonzero when x is outside the polynomial's range.
   const char *SinCosLane;
 };
 
-/// Whether the live body of \p B is scalar arithmetic on the elements of
-/// the arguments (what lower-to-scalar leaves): the kernel can be written.
-/// Bodies with geometric ops, IK or constant poses cannot.
+/// Whether the live body of \p B is arithmetic on the elements of the
+/// arguments that vectorizes (what lower-to-scalar leaves: + - * / and the
+/// batch's sines and cosines): the kernel can be written. Bodies with
+/// geometric ops, IK, constant poses or libm calls (sqrt, atan2, sines of
+/// --trig libm) cannot.
 bool canWriteBatchKernel(const BodyPlan &B);
 
 /// Writes `static int <Name>(size_t n, size_t s, const double *in0, ...,

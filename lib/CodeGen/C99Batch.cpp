@@ -102,16 +102,16 @@ static void writeOne(const C99Model &E, const C99Model::Solver &S,
   OS << "}\n";
 }
 
-/// Writes the entry point of \p S.
+/// Writes the entry point of \p S: the work in <solver>_batch_entry, whose
+/// names are all fixed ones, and the public function passing its arguments
+/// on (where only the user's names and the reserved ones are in scope).
 static void writeEntry(const C99Model &E, const C99Model::Solver &S,
                        const BatchRange &R, std::ostream &OS) {
-  std::string Call = R.CtxArgs;
-  for (const std::string &N : S.ArgNames)
-    Call += N + ", ";
-  for (const std::string &N : S.OutNames)
-    Call += N + ", ";
-  Call.resize(Call.size() - 2);
-  OS << E.batchSignature(S) << " {\n"
+  const std::string Arrays = batchArrayArgs(R, ""),
+                    Entry = S.Name + "_batch_entry";
+  OS << "static int " << Entry
+     << "(size_t count, const ilk_batch_options *opts, " << R.CtxParams
+     << batchArrayParams(R) << ") {\n"
      << "  const size_t s = ((opts == NULL) || (opts->stride == 0U)) ? count "
         ": opts->stride;\n"
      << "  const int aos = ((opts != NULL) && (opts->layout == "
@@ -128,10 +128,19 @@ static void writeEntry(const C99Model &E, const C99Model::Solver &S,
      << "      const size_t b = (size_t)i * ILK_BATCH_CHUNK;\n"
      << "      const size_t e = ((count - b) < ILK_BATCH_CHUNK) ? count : (b "
         "+ ILK_BATCH_CHUNK);\n"
-     << "      " << R.Name << "(b, e, s, aos, " << Call << ");\n    }\n"
+     << "      " << R.Name << "(b, e, s, aos, " << R.CtxArgs << Arrays
+     << ");\n    }\n"
      << "    return 0;\n  }\n#endif\n"
-     << "  " << R.Name << "(0U, count, s, aos, " << Call << ");\n"
-     << "  return 0;\n}\n";
+     << "  " << R.Name << "(0U, count, s, aos, " << R.CtxArgs << Arrays
+     << ");\n  return 0;\n}\n\n";
+  OS << E.batchSignature(S) << " {\n  return " << Entry << "(count, opts, "
+     << R.CtxArgs;
+  std::string Sep;
+  for (const std::string &N : S.ArgNames)
+    OS << Sep << N, Sep = ", ";
+  for (const std::string &N : S.OutNames)
+    OS << Sep << N, Sep = ", ";
+  OS << ");\n}\n";
 }
 
 std::string C99Model::batchSource(const std::string &Banner) const {
@@ -139,9 +148,10 @@ std::string C99Model::batchSource(const std::string &Banner) const {
   OS << Banner << "#include \"" << Robot << ".h\"\n\n"
      << "#include \"ilk/ilk_sincos.h\"\n\n#include <math.h>\n\n"
      << BatchKernelMacros;
-  static const BatchSyntax Syn = {"sin", "cos", "sqrt", "atan2",
-                                  "ilk_sincos_lane"};
+  static const BatchSyntax Syn = {"ilk_sincos_lane"};
   for (const Solver &S : Solvers) {
+    if (!hasBatchEntry(S))
+      continue;
     BodyPlan B(S, Opts.TrigMode == CodeGenOptions::Trig::Batch
                       ? TrigStrategy::Batch
                       : TrigStrategy::Libm);

@@ -10,6 +10,7 @@
 // over the op table without a default, so a new op is a compiler warning.
 //
 //===----------------------------------------------------------------------===//
+#include "BatchKernel.h"
 #include "C99EmitterImpl.h"
 #include "ilk/IR/IK.h"
 #include "ilk/Support/ErrorHandling.h"
@@ -184,7 +185,8 @@ LogicalResult C99Model::collect() {
   for (const SolverPlan &SP : Plan.solvers()) {
     Solver S;
     static_cast<SolverPlan &>(S) = SP;
-    S.Name = G.unique(Robot + "_" + cppIdentifier(M.str(SP.F->Name)));
+    S.Name =
+        uniqueSolverName(G, Robot + "_" + cppIdentifier(M.str(SP.F->Name)));
     Solvers.push_back(S);
   }
   // Constant poses: static objects of the source file, named after their

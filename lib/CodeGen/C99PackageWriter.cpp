@@ -135,9 +135,10 @@ std::string C99PackageWriter::header() {
         " * opts->threads. Returns 0, or -1 (nothing written) for a stride "
         "below count.\n"
         " * IK solvers write each target's status to status[k] (status may be "
-        "NULL). */\n";
+        "NULL).\n * No array may be NULL or overlap another. */\n";
   for (const auto &S : E.Solvers)
-    OS << E.batchSignature(S) << ";\n";
+    if (hasBatchEntry(S))
+      OS << E.batchSignature(S) << ";\n";
   OS << "\n#ifdef __cplusplus\n}\n#endif\n\n#endif /* " << guard("") << " */\n";
   return OS.str();
 }
@@ -447,7 +448,7 @@ std::string C99PackageWriter::batchTest(const C99Model::Solver &S) {
         "again by the single solver). */\n"
      << "#include \"" << E.Robot
      << ".h\"\n\n#include <math.h>\n"
-        "#include <stdio.h>\n#include <stdlib.h>\n\n"
+        "#include <stdio.h>\n#include <stdlib.h>\n#include <string.h>\n\n"
         "static unsigned long rng = 11UL;\n"
         "static double uniform(void) {\n"
         "  rng = (rng * 6364136223846793005UL) + 1442695040888963407UL;\n"
@@ -466,6 +467,10 @@ std::string C99PackageWriter::batchTest(const C99Model::Solver &S) {
   for (size_t K = 0; K < F.Outputs.size(); ++K)
     OS << "    double *out" << K << " = malloc(s * "
        << batchElements(F.Outputs[K].Ty) << "U * sizeof(double));\n";
+  // Outputs start as NaN: a value the batch does not write fails.
+  for (size_t K = 0; K < F.Outputs.size(); ++K)
+    OS << "    for (k = 0U; k < (s * " << batchElements(F.Outputs[K].Ty)
+       << "U); k++) {\n      out" << K << "[k] = nan(\"\");\n    }\n";
   OS << "    if (run == 1) {\n      o.threads = 2U;\n      o.stride = s;\n"
         "    }\n    if (run == 2) {\n      o.layout = ILK_BATCH_AOS;\n"
         "    }\n#define AT(k, e, E) ((run == 2) ? (((k) * (E)) + (e)) : "
@@ -504,9 +509,11 @@ std::string C99PackageWriter::batchTest(const C99Model::Solver &S) {
                      : "r" + std::to_string(K) + ".data[e]")
        << ";\n        const double got = out" << K << "[AT(k, e, " << N
        << "U)];\n        const double d = fabs(want - got);\n"
-       << "        checked++;\n        exact += (want == got) ? 1UL : 0UL;\n"
+       << "        const int same = memcmp(&want, &got, sizeof want) == 0;\n"
+       << "        checked++;\n        exact += same ? 1UL : 0UL;\n"
        << "        worst = (d > worst) ? d : worst;\n"
-       << "        failures += (d <= 1e-15) ? 0UL : 1UL;\n      }\n";
+       << "        /* The same operations: the same bits. */\n"
+       << "        failures += same ? 0UL : 1UL;\n      }\n";
   }
   OS << "    }\n#undef AT\n";
   for (size_t I = 0; I < F.Args.size(); ++I)
@@ -536,7 +543,8 @@ std::vector<std::pair<std::string, std::string>> C99PackageWriter::tests() {
     if (!testable(S))
       continue;
     T.push_back({S.Name + "-main", ""});
-    T.push_back({S.Name + "-batch", ""});
+    if (hasBatchEntry(S))
+      T.push_back({S.Name + "-batch", ""});
     if (S.HasPose)
       T.push_back({S.Name + "-cmp", "test/" + S.Name + "-reference.txt"});
   }
@@ -595,7 +603,8 @@ void C99PackageWriter::run() {
     if (!testable(S))
       continue;
     Files["test/" + S.Name + "-main.c"] = mainTest(S);
-    Files["test/" + S.Name + "-batch.c"] = batchTest(S);
+    if (hasBatchEntry(S))
+      Files["test/" + S.Name + "-batch.c"] = batchTest(S);
     if (S.HasPose) {
       Files["test/" + S.Name + "-cmp.c"] = cmpTest(S);
       Files["test/" + S.Name + "-reference.txt"] =

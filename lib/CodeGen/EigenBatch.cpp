@@ -75,7 +75,9 @@ static void writeOne(const EigenModel &E, const EigenModel::Solver &S,
     OS << "  " << S.OutTypes[K] << " r" << K << ";\n";
   if (S.HasIKPos)
     OS << "  ilk::ik_pos_dbg dbg;\n";
-  OS << "  " << S.Name << "(mc" << (S.HasIKPos ? ", cfg" : "");
+  // Qualified: a solver may share its name with a local here.
+  OS << "  ::" << E.Robot << "::" << S.Name << "(mc"
+     << (S.HasIKPos ? ", cfg" : "");
   for (size_t I = 0; I < F.Args.size(); ++I)
     OS << ", a" << I;
   for (size_t K = 0; K < F.Outputs.size(); ++K)
@@ -91,21 +93,30 @@ static void writeOne(const EigenModel &E, const EigenModel::Solver &S,
   OS << "}\n";
 }
 
+/// Writes the entry point of \p S: the work in <solver>_batch_entry, whose
+/// names are all fixed ones, and the public function passing its arguments
+/// on (where only the user's names and the reserved ones are in scope).
 static void writeEntry(const EigenModel &E, const EigenModel::Solver &S,
                        const BatchRange &R, std::ostream &OS) {
-  std::string Call = R.CtxArgs;
-  for (const std::string &N : S.ArgNames)
-    Call += N + ", ";
-  for (const std::string &N : S.OutNames)
-    Call += N + ", ";
-  Call.resize(Call.size() - 2);
-  OS << E.batchSignature(S, true) << " {\n"
+  const std::string Arrays = batchArrayArgs(R, ""),
+                    Entry = S.Name + "_batch_entry";
+  OS << "static int " << Entry
+     << "(std::size_t count, const ilk::batch_options &opts, " << R.CtxParams
+     << batchArrayParams(R) << ") {\n"
      << "  const bool aos = opts.layout == ilk::batch_layout::aos;\n"
      << "  const std::size_t s = ilk::batch_stride(count, opts);\n"
      << "  if (!aos && s == 0 && count > 0)\n    return -1;\n"
      << "  ilk::batch_run(count, opts, [&](std::size_t b, std::size_t e) {\n"
-     << "    " << R.Name << "(b, e, s, aos ? 1 : 0, " << Call << ");\n"
-     << "  });\n  return 0;\n}\n";
+     << "    " << R.Name << "(b, e, s, aos ? 1 : 0, " << R.CtxArgs << Arrays
+     << ");\n  });\n  return 0;\n}\n\n";
+  OS << E.batchSignature(S, true) << " {\n  return " << Entry
+     << "(count, opts, " << R.CtxArgs;
+  std::string Sep;
+  for (const std::string &N : S.ArgNames)
+    OS << Sep << N, Sep = ", ";
+  for (const std::string &N : S.OutNames)
+    OS << Sep << N, Sep = ", ";
+  OS << ");\n}\n";
 }
 
 bool EigenModel::hasBatch() const {
@@ -118,9 +129,10 @@ std::string EigenModel::batchSource(const std::string &Banner) const {
      << "#include <ilk/runtime/sincos.h>\n\n#include <cmath>\n"
      << "#include <stddef.h>\n\n"
      << BatchKernelMacros << "\nnamespace " << Robot << " {\n";
-  static const BatchSyntax Syn = {"std::sin", "std::cos", "std::sqrt",
-                                  "std::atan2", "ilk::sincos_lane"};
+  static const BatchSyntax Syn = {"ilk::sincos_lane"};
   for (const Solver &S : Solvers) {
+    if (!hasBatchEntry(S))
+      continue;
     BodyPlan B(S, Opts.TrigMode == CodeGenOptions::Trig::Batch
                       ? TrigStrategy::Batch
                       : TrigStrategy::Libm);

@@ -7,6 +7,7 @@
 // default, so a new op that is not handled here is a compiler warning.
 //
 //===----------------------------------------------------------------------===//
+#include "BatchKernel.h"
 #include "EigenEmitterImpl.h"
 #include "ilk/CodeGen/CppNames.h"
 #include "ilk/IR/IK.h"
@@ -123,7 +124,7 @@ LogicalResult EigenModel::collect() {
   for (const SolverPlan &SP : Plan.solvers()) {
     Solver S;
     static_cast<SolverPlan &>(S) = SP;
-    S.Name = Globals.unique(M.str(SP.F->Name));
+    S.Name = uniqueSolverName(Globals, M.str(SP.F->Name));
     Solvers.push_back(S);
   }
   for (Solver &S : Solvers)

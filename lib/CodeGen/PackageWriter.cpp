@@ -161,9 +161,11 @@ std::string PackageWriter::header() {
           "or -1\n"
           "/// (nothing written) for a stride below count. IK solvers write "
           "each target's\n"
-          "/// status to status[k] (status may be null).\n";
+          "/// status to status[k] (status may be null). No array may be null "
+          "or overlap\n/// another.\n";
     for (const auto &S : E.Solvers)
-      OS << E.batchSignature(S, false) << ";\n";
+      if (hasBatchEntry(S))
+        OS << E.batchSignature(S, false) << ";\n";
   }
   OS << "\n} // namespace " << E.Robot << "\n\n#endif // " << guard("") << "\n";
   return KinGen ? kulSpelling(OS.str()) : OS.str();
@@ -255,7 +257,7 @@ std::string PackageWriter::cmake() {
     if (!testable(S))
       continue;
     Any = true;
-    if (E.hasBatch())
+    if (E.hasBatch() && hasBatchEntry(S))
       OS << "  " << P << "_test(" << S.Name << "-batch)\n"
          << "  add_test(NAME " << S.Name << "-batch COMMAND " << S.Name
          << "-batch)\n";
@@ -550,7 +552,7 @@ std::string PackageWriter::noallocTest() {
        << callSolver(S, "      ", inputArray(N), false) << "    }\n"
        << "    Counting = false;\n    "
           "Eigen::internal::set_is_malloc_allowed(true);\n  }\n";
-    if (!E.hasBatch())
+    if (!E.hasBatch() || !hasBatchEntry(S))
       continue;
     // The batch entry point on one thread, both layouts, over two chunks
     // and a remainder (the arrays are allocated before counting).
@@ -588,7 +590,8 @@ std::string PackageWriter::batchTest(const EigenModel::Solver &S) {
         "by the single solver).\n"
      << "#include \"" << E.Robot << ".h\"\n\n"
      << "#include <ilk/runtime/test-utils.h>\n\n#include <cmath>\n"
-        "#include <cstdio>\n#include <vector>\n\nusing namespace "
+        "#include <cstdio>\n#include <cstring>\n#include <vector>\n\n"
+        "using namespace "
      << E.Robot << ";\n\nint main() {\n  const mc_config mc;\n"
      << "  ilk::Rng G(11);\n  const std::size_t n = 1000;\n"
      << "  unsigned long failures = 0, exact = 0, checked = 0;\n"
@@ -622,29 +625,41 @@ std::string PackageWriter::batchTest(const EigenModel::Solver &S) {
        << "        a" << I << "(e) = in" << I << "[at(k, e, dofs_count)];\n";
     Inputs.push_back("a" + std::to_string(I));
   }
-  OS << callSolver(S, "      ", Inputs);
+  // The outputs under the test's own names (r0...), the solver qualified:
+  // no user name meets the test's locals.
+  for (size_t K = 0; K < F.Outputs.size(); ++K)
+    OS << "      " << S.OutTypes[K] << " r" << K << ";\n";
+  OS << "      ::" << E.Robot << "::" << S.Name << "(mc";
+  for (const std::string &In : Inputs)
+    OS << ", " << In;
+  for (size_t K = 0; K < F.Outputs.size(); ++K)
+    OS << ", r" << K;
+  OS << ");\n";
   for (size_t K = 0; K < F.Outputs.size(); ++K) {
     const Type &T = F.Outputs[K].Ty;
     unsigned C = T.cols(), N = batchElements(T);
+    std::string R = "r" + std::to_string(K);
     OS << "      for (std::size_t e = 0; e < " << N << "; ++e) {\n"
-       << "        const double want = " << S.OutNames[K]
+       << "        const double want = " << R
        << (T.isF64() ? ""
                      : "(e / " + std::to_string(C) + ", e % " +
                            std::to_string(C) + ")")
        << ", got = out" << K << "[at(k, e, " << N << ")];\n"
        << "        const double d = std::fabs(want - got);\n"
-       << "        ++checked;\n        exact += want == got;\n"
+       << "        const bool same = std::memcmp(&want, &got, sizeof want) "
+          "== 0;\n"
+       << "        ++checked;\n        exact += same;\n"
        << "        worst = d > worst ? d : worst;\n"
-       << "        failures += !(d <= 1e-15);\n      }\n";
+       << "        failures += !same; // the same operations: the same bits\n"
+       << "      }\n";
     // The views of configuration k as Eigen types.
     if (T.isPose())
       OS << "      failures += !((ilk::batch_pose(out" << K
-         << ".data(), k, n, o) - " << S.OutNames[K]
-         << ").cwiseAbs().maxCoeff() <= 1e-15);\n";
+         << ".data(), k, n, o) - " << R << ").cwiseAbs().maxCoeff() == 0);\n";
     else if (!T.isF64())
       OS << "      failures += !((ilk::batch_map<" << T.rows() << ", "
-         << T.cols() << ">(out" << K << ".data(), k, n, o) - " << S.OutNames[K]
-         << ").cwiseAbs().maxCoeff() <= 1e-15);\n";
+         << T.cols() << ">(out" << K << ".data(), k, n, o) - " << R
+         << ").cwiseAbs().maxCoeff() == 0);\n";
   }
   OS << "    }\n  }\n"
      << "  // A stride below the count is refused.\n  {\n"
@@ -782,7 +797,7 @@ void PackageWriter::run() {
       continue;
     Any = true;
     Files["test/" + S.Name + "-main.cpp"] = mainTest(S);
-    if (E.hasBatch())
+    if (E.hasBatch() && hasBatchEntry(S))
       Files["test/" + S.Name + "-batch.cpp"] = batchTest(S);
     Files["test/" + S.Name + "-timing.cpp"] = timingTest(S);
     if (S.HasPose) {

@@ -55,7 +55,8 @@ inline std::size_t batch_stride(std::size_t Count, const batch_options &O) {
 /// batch_chunk configurations until none is left: solves of very different
 /// lengths (IK) still share the work evenly, and every configuration is
 /// computed the same whoever computes it. A thread that cannot be started
-/// leaves its chunks to the others.
+/// leaves its chunks to the others (with exceptions on; without, starting
+/// one aborts as std::thread does). Body must not throw.
 template <class Fn>
 void batch_run(std::size_t Count, const batch_options &O, const Fn &Body) {
   const std::size_t Chunks = (Count + batch_chunk - 1) / batch_chunk;
