@@ -357,6 +357,17 @@ template <class Api> std::string runIlkBatch(const Robot &R, bool &Ok) {
   Cfg.max_iter = 1 << 30;
   Cfg.max_restarts = 1 << 30;
   Cfg.max_time = Budget;
+  // The single solve of target T, read from the batch's arrays (with the
+  // settings Cfg has at the call).
+  auto solveOne = [&](size_t T, typename Api::js &Out, ilk::ik_pos_dbg &Dbg) {
+    ilk::vector3_t Pt;
+    ilk::rot_m_t Rt;
+    for (int I = 0; I < 9; ++I)
+      Rt(I / 3, I % 3) = Rot[size_t(I) * N + T];
+    for (int I = 0; I < 3; ++I)
+      Pt(I) = P[size_t(I) * N + T];
+    Api::ik(Mc, Cfg, Pt, Rt, Seed, Out, Dbg);
+  };
   double PerSec[3] = {0, 0, 0};
   for (unsigned Th = 1; Th <= 2; ++Th) {
     ilk::batch_options O;
@@ -371,15 +382,9 @@ template <class Api> std::string runIlkBatch(const Robot &R, bool &Ok) {
   {
     auto Start = Clock::now();
     for (size_t T = 0; T < N; ++T) {
-      ilk::vector3_t Pt;
-      ilk::rot_m_t Rt;
-      for (int I = 0; I < 9; ++I)
-        Rt(I / 3, I % 3) = Rot[size_t(I) * N + T];
-      for (int I = 0; I < 3; ++I)
-        Pt(I) = P[size_t(I) * N + T];
       typename Api::js Out;
       ilk::ik_pos_dbg Dbg;
-      Api::ik(Mc, Cfg, Pt, Rt, Seed, Out, Dbg);
+      solveOne(T, Out, Dbg);
     }
     PerSec[0] =
         double(N) / std::chrono::duration<double>(Clock::now() - Start).count();
@@ -394,15 +399,9 @@ template <class Api> std::string runIlkBatch(const Robot &R, bool &Ok) {
                O);
   size_t Same = 0;
   for (size_t T = 0; T < N; ++T) {
-    ilk::vector3_t Pt;
-    ilk::rot_m_t Rt;
-    for (int I = 0; I < 9; ++I)
-      Rt(I / 3, I % 3) = Rot[size_t(I) * N + T];
-    for (int I = 0; I < 3; ++I)
-      Pt(I) = P[size_t(I) * N + T];
     typename Api::js Out;
     ilk::ik_pos_dbg Dbg;
-    Api::ik(Mc, Cfg, Pt, Rt, Seed, Out, Dbg);
+    solveOne(T, Out, Dbg);
     bool Eq = Dbg.status == St[T];
     for (size_t I = 0; I < D; ++I)
       Eq &= Out(int(I)) == Q[I * N + T];

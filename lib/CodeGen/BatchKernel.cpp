@@ -427,3 +427,31 @@ void ilk::writeBatchRange(const BatchRange &R, std::ostream &OS) {
   OS << "    for (k = c; k < (c + n); k++) {\n      " << R.One << "(k, s, aos, "
      << R.CtxArgs << batchArrayArgs(R, "") << ");\n    }\n  }\n}\n";
 }
+
+void ilk::writeBatchSolver(
+    const SolverPlan &S, const std::string &Name, CodeGenOptions::Trig Mode,
+    BatchRange R, const BatchSyntax &Syn,
+    const std::function<void(const BatchRange &)> &WriteOne,
+    const std::function<void(const BatchRange &)> &WriteEntry,
+    std::ostream &OS) {
+  BodyPlan B(S, Mode == CodeGenOptions::Trig::Batch ? TrigStrategy::Batch
+                                                    : TrigStrategy::Libm);
+  const bool Kernel = canWriteBatchKernel(B);
+  R.Name = Name + "_batch_range";
+  R.Kernel = Kernel ? Name + "_batch_kernel" : "";
+  R.One = Name + "_batch_one";
+  for (const auto &A : S.F->Args)
+    R.Ins.push_back(batchElements(A->Ty));
+  for (const FuncOutput &O : S.F->Outputs)
+    R.Outs.push_back(batchElements(O.Ty));
+  OS << "\n";
+  WriteOne(R);
+  if (Kernel) {
+    OS << "\n";
+    writeBatchKernel(B, R.Kernel, Syn, OS);
+  }
+  OS << "\n";
+  writeBatchRange(R, OS);
+  OS << "\n";
+  WriteEntry(R);
+}

@@ -13,6 +13,7 @@
 
 #include "ilk/CodeGen/EmissionPlan.h"
 
+#include <functional>
 #include <iosfwd>
 #include <string>
 
@@ -91,6 +92,18 @@ std::string batchArrayArgs(const BatchRange &R, const std::string &Offset);
 /// with chunks the kernel reports out of its range, or every
 /// configuration when there is no kernel, through R.One.
 void writeBatchRange(const BatchRange &R, std::ostream &OS);
+
+/// Writes the batch functions of solver \p S, named after \p Name: the
+/// back end's per-configuration fallback (\p WriteOne), the kernel when the
+/// body allows one, the chunk loop and the back end's entry point
+/// (\p WriteEntry). \p Ctx holds the back end's CtxParams and CtxArgs; the
+/// names and arrays of the BatchRange passed on are filled in here.
+void writeBatchSolver(const SolverPlan &S, const std::string &Name,
+                      CodeGenOptions::Trig Mode, BatchRange Ctx,
+                      const BatchSyntax &Syn,
+                      const std::function<void(const BatchRange &)> &WriteOne,
+                      const std::function<void(const BatchRange &)> &WriteEntry,
+                      std::ostream &OS);
 
 } // namespace ilk
 

@@ -15,25 +15,6 @@
 
 using namespace ilk;
 
-/// The ctx parameters of solver \p S's batch functions.
-static std::string ctxParams(const C99Model::Solver &S) {
-  return S.HasIKPos ? "const ilk_ik_pos_cfg *cfg, ilk_ik_status *status, " : "";
-}
-
-static BatchRange rangeOf(const C99Model::Solver &S, bool Kernel) {
-  BatchRange R;
-  R.Name = S.Name + "_batch_range";
-  R.Kernel = Kernel ? S.Name + "_batch_kernel" : "";
-  R.One = S.Name + "_batch_one";
-  R.CtxParams = ctxParams(S);
-  R.CtxArgs = S.HasIKPos ? "cfg, status, " : "";
-  for (const auto &A : S.F->Args)
-    R.Ins.push_back(batchElements(A->Ty));
-  for (const FuncOutput &O : S.F->Outputs)
-    R.Outs.push_back(batchElements(O.Ty));
-  return R;
-}
-
 std::string C99Model::batchSignature(const Solver &S) const {
   std::string Out = "int " + S.Name + "_batch(";
   if (S.HasIKPos)
@@ -152,21 +133,15 @@ std::string C99Model::batchSource(const std::string &Banner) const {
   for (const Solver &S : Solvers) {
     if (!hasBatchEntry(S))
       continue;
-    BodyPlan B(S, Opts.TrigMode == CodeGenOptions::Trig::Batch
-                      ? TrigStrategy::Batch
-                      : TrigStrategy::Libm);
-    const bool Kernel = canWriteBatchKernel(B);
-    BatchRange R = rangeOf(S, Kernel);
-    OS << "\n";
-    writeOne(*this, S, R, OS);
-    if (Kernel) {
-      OS << "\n";
-      writeBatchKernel(B, R.Kernel, Syn, OS);
+    BatchRange Ctx;
+    if (S.HasIKPos) {
+      Ctx.CtxParams = "const ilk_ik_pos_cfg *cfg, ilk_ik_status *status, ";
+      Ctx.CtxArgs = "cfg, status, ";
     }
-    OS << "\n";
-    writeBatchRange(R, OS);
-    OS << "\n";
-    writeEntry(*this, S, R, OS);
+    writeBatchSolver(
+        S, S.Name, Opts.TrigMode, Ctx, Syn,
+        [&](const BatchRange &R) { writeOne(*this, S, R, OS); },
+        [&](const BatchRange &R) { writeEntry(*this, S, R, OS); }, OS);
   }
   return OS.str();
 }

@@ -13,24 +13,6 @@
 
 using namespace ilk;
 
-static BatchRange rangeOf(const EigenModel::Solver &S, bool Kernel) {
-  BatchRange R;
-  R.Name = S.Name + "_batch_range";
-  R.Kernel = Kernel ? S.Name + "_batch_kernel" : "";
-  R.One = S.Name + "_batch_one";
-  R.CtxParams = "const mc_config &mc, ";
-  R.CtxArgs = "mc, ";
-  if (S.HasIKPos) {
-    R.CtxParams += "const ilk::ik_pos_cfg &cfg, ilk::ik_status *status, ";
-    R.CtxArgs += "cfg, status, ";
-  }
-  for (const auto &A : S.F->Args)
-    R.Ins.push_back(batchElements(A->Ty));
-  for (const FuncOutput &O : S.F->Outputs)
-    R.Outs.push_back(batchElements(O.Ty));
-  return R;
-}
-
 std::string EigenModel::batchSignature(const Solver &S, bool Definition) const {
   std::string Out = "int " + S.Name + "_batch(const mc_config &mc, ";
   if (S.HasIKPos)
@@ -133,21 +115,17 @@ std::string EigenModel::batchSource(const std::string &Banner) const {
   for (const Solver &S : Solvers) {
     if (!hasBatchEntry(S))
       continue;
-    BodyPlan B(S, Opts.TrigMode == CodeGenOptions::Trig::Batch
-                      ? TrigStrategy::Batch
-                      : TrigStrategy::Libm);
-    const bool Kernel = canWriteBatchKernel(B);
-    BatchRange R = rangeOf(S, Kernel);
-    OS << "\n";
-    writeOne(*this, S, R, OS);
-    if (Kernel) {
-      OS << "\n";
-      writeBatchKernel(B, R.Kernel, Syn, OS);
+    BatchRange Ctx;
+    Ctx.CtxParams = "const mc_config &mc, ";
+    Ctx.CtxArgs = "mc, ";
+    if (S.HasIKPos) {
+      Ctx.CtxParams += "const ilk::ik_pos_cfg &cfg, ilk::ik_status *status, ";
+      Ctx.CtxArgs += "cfg, status, ";
     }
-    OS << "\n";
-    writeBatchRange(R, OS);
-    OS << "\n";
-    writeEntry(*this, S, R, OS);
+    writeBatchSolver(
+        S, S.Name, Opts.TrigMode, Ctx, Syn,
+        [&](const BatchRange &R) { writeOne(*this, S, R, OS); },
+        [&](const BatchRange &R) { writeEntry(*this, S, R, OS); }, OS);
   }
   OS << "\n} // namespace " << Robot << "\n";
   return OS.str();
