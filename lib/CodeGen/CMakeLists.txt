@@ -10,12 +10,13 @@ add_library(ILKCodeGen STATIC
   EigenEmitter.cpp
   EmissionPlan.cpp
   PackageWriter.cpp
+  PythonEmitter.cpp
   ReferenceData.cpp
   TasteBridge.cpp
   Targets.cpp
   Templates.cpp
 )
-target_link_libraries(ILKCodeGen PUBLIC ILKIR ILKDConv)
+target_link_libraries(ILKCodeGen PUBLIC ILKIR ILKDConv ILKPasses)
 
 # Template files of generated packages, embedded as C++ raw strings.
 file(GLOB_RECURSE ilk_templates RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/Templates
@@ -55,3 +56,22 @@ add_custom_command(
   COMMENT "Embedding the C99 runtime"
   VERBATIM)
 target_sources(ILKCodeGen PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/C99Runtime.inc)
+
+# The Python runtime, written into every Python package (PythonEmitter.h).
+set(ilk_py_rt ${PROJECT_SOURCE_DIR}/runtime/python)
+file(GLOB ilk_py_rt_files RELATIVE ${ilk_py_rt} CONFIGURE_DEPENDS
+     ${ilk_py_rt}/*.py)
+list(SORT ilk_py_rt_files)
+set(ilk_py_rt_paths "")
+foreach(t ${ilk_py_rt_files})
+  list(APPEND ilk_py_rt_paths ${ilk_py_rt}/${t})
+endforeach()
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/PythonRuntime.inc
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/PythonRuntime.inc
+          -DROOT=${ilk_py_rt} "-DFILES=${ilk_py_rt_files}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedTemplates.cmake
+  DEPENDS ${ilk_py_rt_paths} ${PROJECT_SOURCE_DIR}/cmake/EmbedTemplates.cmake
+  COMMENT "Embedding the Python runtime"
+  VERBATIM)
+target_sources(ILKCodeGen PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/PythonRuntime.inc)

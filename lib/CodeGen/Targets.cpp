@@ -2,6 +2,7 @@
 #include "ilk/CodeGen/Targets.h"
 #include "ilk/CodeGen/C99Emitter.h"
 #include "ilk/CodeGen/EigenEmitter.h"
+#include "ilk/CodeGen/PythonEmitter.h"
 
 using namespace ilk;
 

@@ -31,6 +31,36 @@ std::string ilk::cppStringLiteral(std::string_view S) {
   return Out + "\"";
 }
 
+std::string ilk::pythonStringText(std::string_view S) {
+  std::string Out, Text(S);
+  for (size_t I = 0; I < Text.size();) {
+    unsigned char C = Text[I];
+    if (C >= 0x80) {
+      unsigned Len = validUtf8Length(Text, I, Text.size());
+      if (Len) {
+        Out.append(Text, I, Len);
+        I += Len;
+      } else {
+        Out += hexByte(C);
+        ++I;
+      }
+      continue;
+    }
+    ++I;
+    if (C == '\\' || C == '"') {
+      Out += '\\';
+      Out += char(C);
+    } else if (C == '\n') {
+      Out += "\\n";
+    } else if (C >= 0x20 && C < 0x7F) {
+      Out += char(C);
+    } else {
+      Out += hexByte(C);
+    }
+  }
+  return Out;
+}
+
 std::string ilk::commentText(std::string_view S) {
   std::string Out, Text(S);
   for (size_t I = 0; I < Text.size();) {

@@ -19,6 +19,11 @@ namespace ilk {
 /// three-digit octal escapes.
 std::string cppStringLiteral(std::string_view S);
 
+/// Text for the inside of a Python string literal, `"..."` or a `"""`
+/// docstring: `\\` and `"` escaped, control characters as escapes, valid
+/// UTF-8 kept (Python source is UTF-8), other bytes as `\xNN`.
+std::string pythonStringText(std::string_view S);
+
 /// Text that may stand anywhere in a `//` or `#` comment line (C, C++, CMake,
 /// YAML, shell): control characters are spelled as escapes (a newline would
 /// end the comment), `\` as `\x5c` (a line ending in it continues in C), `??`

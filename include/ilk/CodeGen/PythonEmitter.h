@@ -1,0 +1,37 @@
+//===- PythonEmitter.h - ILK to NumPy/PyTorch array code --------*- C++ -*-===//
+//
+// Translates an ILK module into a Python package (docs/Python.md): one
+// `__init__.py` with a function per solver, straight-line array code over
+// the operations NumPy and PyTorch share, batched over any leading shape of
+// the inputs and differentiable with autograd; and the runtime it imports
+// (runtime/python: _ilk.py, and _ilk_ik.py for IK solvers).
+//
+//===----------------------------------------------------------------------===//
+#ifndef ILK_CODEGEN_PYTHONEMITTER_H
+#define ILK_CODEGEN_PYTHONEMITTER_H
+
+#include "ilk/CodeGen/CodeGenOptions.h"
+#include "ilk/IR/IR.h"
+#include "ilk/Support/Diagnostics.h"
+#include "ilk/Support/PackageDirectory.h"
+
+#include <string>
+
+namespace ilk {
+
+/// The Python back end (Targets.def): emits the package of verified module
+/// \p M into \p Files. Geometric ops (a module not optimized) are lowered to
+/// scalar arithmetic first, on a copy. \p PackageName, when given, receives
+/// the module name the package is imported by.
+LogicalResult emitPythonPackage(const Module &M, DiagEngine &Diags,
+                                const CodeGenOptions &Opts, FileMap &Files,
+                                std::string *PackageName = nullptr);
+
+/// The Python runtime files (runtime/python), by name: "_ilk.py" and, when
+/// \p WithIK, "_ilk_ik.py".
+std::vector<std::pair<std::string, std::string>>
+getPythonRuntimeFiles(bool WithIK);
+
+} // namespace ilk
+
+#endif // ILK_CODEGEN_PYTHONEMITTER_H
