@@ -112,26 +112,32 @@ static const LayoutWords PyLayout = {" (4x4 homogeneous matrix)",
 
 namespace {
 
-/// One element of a value: a Python expression, or a constant known here.
-struct Elem {
-  std::string Text;
-  bool IsConst = false;
+/// A scalar of the lowered program over the batch: a constant, an element
+/// of an array (`_t0[3]`), or arithmetic on other scalars. Scalars used
+/// once are written inline into their user (NumPy then reuses the
+/// temporaries' memory); the others become locals, deleted after their
+/// last use, so that only the frontier of the program is alive at a time.
+struct Node {
+  enum Kind { Const, Leaf, Neg, Binary, Call } K = Const;
   double C = 0;
-  static Elem constant(double V) {
-    Elem E;
-    E.IsConst = true;
-    E.C = V;
-    E.Text = pyDouble(V);
-    if (std::signbit(V) && !std::isnan(V))
-      E.Text = "(" + E.Text + ")";
-    return E;
-  }
+  std::string Text; ///< Leaf: the expression; Binary: operator; Call: name
+  std::vector<unsigned> Args;
+  unsigned Uses = 0, Left = 0;
+  unsigned Depth = 0; ///< of its expression, when written inline
+  std::string Name; ///< of its local, once written
 };
 
-/// A value: its elements, or (an argument, an IK result) a whole array
-/// whose elements are read when first needed.
+/// A statement: text and, between it, references to scalars.
+struct Part {
+  std::string Text;
+  int Node = -1;
+};
+using Stmt = std::vector<Part>;
+
+/// A value: its scalars, or (an argument, an IK result) a whole array whose
+/// elements are read when first needed.
 struct PyVal {
-  std::vector<Elem> E;
+  std::vector<unsigned> E;
   std::string Whole;
 };
 
@@ -160,34 +166,51 @@ private:
 /// The body of one generated function.
 class BodyWriter {
 public:
-  BodyWriter(const Module &M, const ModulePlan &Plan,
-             const Function &F, const std::vector<std::string> &FnNames,
+  BodyWriter(const Module &M, const ModulePlan &Plan, const Function &F,
+             const std::vector<std::string> &FnNames,
              const std::vector<std::string> &ArgNames, std::ostream &OS)
       : M(M), Plan(Plan), F(F), FnNames(FnNames), ArgNames(ArgNames), OS(OS) {}
   /// Writes the statements; returns the output expressions.
   std::vector<std::string> run();
-  bool UsesPosIK = false;
+  /// The body of a forward solver (_ilk.blocked): outputs into _o.
+  bool Blocked = false;
 
 private:
-  const std::vector<Elem> &elems(const Value *V);
-  /// The value as an array of the batch shape.
-  std::string whole(const Value *V);
-  std::string local(const std::string &Expr) {
-    std::string N = "_t" + std::to_string(Next++);
-    OS << "    " << N << " = " << Expr << "\n";
-    return N;
+  const std::vector<unsigned> &elems(const Value *V);
+  /// A local holding the value as an array of the batch shape; when
+  /// assembled here for output \p Out of a blocked body, written into
+  /// _o[Out].
+  std::string whole(const Value *V, int Out = -1);
+  std::string fresh() { return "_t" + std::to_string(Next++); }
+  unsigned node(Node N) {
+    for (unsigned A : N.Args)
+      ++Nodes[A].Uses;
+    Nodes.push_back(std::move(N));
+    return unsigned(Nodes.size() - 1);
   }
-  Elem localElem(const std::string &Expr) {
-    Elem E;
-    E.Text = local(Expr);
-    return E;
+  unsigned constant(double V) {
+    Node N;
+    N.C = V;
+    return node(N);
   }
-  /// A non-constant operand for a call that takes arrays only.
-  std::string arrayOf(const Elem &E) {
-    return E.IsConst ? "(_z + " + E.Text + ")" : E.Text;
+  /// Appends statement `<Name> = <Parts>` (no name: the parts alone).
+  void stmt(const std::string &Name, Stmt Parts) {
+    if (!Name.empty())
+      Parts.insert(Parts.begin(), Part{Name + " = "});
+    for (const Part &P : Parts)
+      if (P.Node >= 0)
+        ++Nodes[P.Node].Uses;
+    Stmts.push_back(std::move(Parts));
   }
+  /// "[a, b, ...]" of scalars \p E, as parts.
+  Stmt list(const std::vector<unsigned> &E);
   void op(const Op &O);
   void ikOp(const Op &O);
+
+  // Emission.
+  std::string ref(unsigned N, std::vector<std::string> &Dead);
+  std::string expr(unsigned N, std::vector<std::string> &Dead, unsigned &Depth);
+  void emit(const std::string &Line, std::vector<std::string> &Dead);
 
   const Module &M;
   const ModulePlan &Plan;
@@ -196,77 +219,105 @@ private:
   const std::vector<std::string> &ArgNames;
   std::ostream &OS;
   PtrMap<Value, PyVal> Vals;
+  std::vector<Node> Nodes;
+  std::vector<Stmt> Stmts;
   unsigned Next = 0;
 };
 
 } // namespace
 
-const std::vector<Elem> &BodyWriter::elems(const Value *V) {
+/// Inline expressions deeper than this become locals (Python's parser
+/// limits nesting).
+static const unsigned MaxInlineDepth = 24;
+
+static std::string constText(double V) {
+  std::string T = pyDouble(V);
+  return std::signbit(V) && !std::isnan(V) ? "(" + T + ")" : T;
+}
+
+Stmt BodyWriter::list(const std::vector<unsigned> &E) {
+  Stmt S{{"["}};
+  for (size_t I = 0; I < E.size(); ++I) {
+    if (I)
+      S.push_back({", "});
+    S.push_back({"", int(E[I])});
+  }
+  S.push_back({"]"});
+  return S;
+}
+
+const std::vector<unsigned> &BodyWriter::elems(const Value *V) {
   PyVal &P = Vals[V];
   if (P.E.empty() && !P.Whole.empty()) {
     // Read once, contiguous (_ilk.elements).
     std::vector<unsigned> Shape = shapeOf(V->Ty);
-    std::string L = local("_ilk.elements(_xp, " + P.Whole + ", " +
-                          std::to_string(Shape.size()) + ")");
-    unsigned N = V->Ty.isPose() ? 16 : 1;
-    if (!V->Ty.isPose())
-      for (unsigned D : Shape)
-        N *= D;
+    std::string L = fresh();
+    stmt(L, {{"_ilk.elements(_xp, " + P.Whole + ", " +
+              std::to_string(Shape.size()) + ")"}});
+    unsigned N = 1;
+    for (unsigned D : Shape)
+      N *= D;
+    if (V->Ty.isPose())
+      N = 12; // the bottom row is not an element of a pose
     for (unsigned I = 0; I < N; ++I) {
-      if (V->Ty.isPose() && I >= 12)
-        break; // the bottom row is not an element of a pose
-      Elem E;
+      Node E;
+      E.K = Node::Leaf;
       E.Text = L + "[" + std::to_string(I) + "]";
-      P.E.push_back(E);
+      P.E.push_back(node(E));
     }
   }
   return P.E;
 }
 
-std::string BodyWriter::whole(const Value *V) {
+std::string BodyWriter::whole(const Value *V, int Out) {
   PyVal &P = Vals[V];
   if (!P.Whole.empty())
     return P.Whole;
-  std::string List = "[";
-  const std::vector<Elem> &E = P.E;
-  for (size_t I = 0; I < E.size(); ++I)
-    List += (I ? ", " : "") + E[I].Text;
-  List += "]";
-  std::string Expr =
-      V->Ty.isPose()
-          ? "_ilk.pose(_xp, " + List + ", _z)"
-          : "_ilk.assemble(_xp, " + List + ", _z, " +
-                shapeTuple(shapeOf(V->Ty)) + ")";
-  P.Whole = local(Expr);
+  Stmt S{{V->Ty.isPose() ? "_ilk.pose(_xp, " : "_ilk.assemble(_xp, "}};
+  for (Part &X : list(P.E))
+    S.push_back(X);
+  std::string Dest = Out < 0 ? "" : ", _o[" + std::to_string(Out) + "]";
+  S.push_back({V->Ty.isPose()
+                   ? ", _z" + Dest + ")"
+                   : ", _z, " + shapeTuple(shapeOf(V->Ty)) + Dest + ")"});
+  P.Whole = fresh();
+  stmt(P.Whole, S);
   return P.Whole;
 }
 
 void BodyWriter::op(const Op &O) {
-  auto A = [&](unsigned I) -> const Elem & {
-    return elems(O.Operands[I])[0];
-  };
-  auto Set = [&](Elem E) { Vals[&O.Result].E = {std::move(E)}; };
+  auto A = [&](unsigned I) { return elems(O.Operands[I])[0]; };
+  auto Set = [&](unsigned N) { Vals[&O.Result].E = {N}; };
+  auto IsConst = [&](unsigned N) { return Nodes[N].K == Node::Const; };
   auto Binary = [&](const char *Sym, double (*Fold)(double, double)) {
-    const Elem &X = A(0), &Y = A(1);
-    if (X.IsConst && Y.IsConst)
-      return Set(Elem::constant(Fold(X.C, Y.C)));
-    Set(localElem(X.Text + " " + Sym + " " + Y.Text));
+    unsigned X = A(0), Y = A(1);
+    if (IsConst(X) && IsConst(Y))
+      return Set(constant(Fold(Nodes[X].C, Nodes[Y].C)));
+    Node N;
+    N.K = Node::Binary;
+    N.Text = Sym;
+    N.Args = {X, Y};
+    Set(node(N));
   };
   auto Call = [&](const char *Fn, double (*Fold)(double)) {
-    const Elem &X = A(0);
-    if (X.IsConst)
-      return Set(Elem::constant(Fold(X.C)));
-    Set(localElem(std::string("_xp.") + Fn + "(" + X.Text + ")"));
+    unsigned X = A(0);
+    if (IsConst(X))
+      return Set(constant(Fold(Nodes[X].C)));
+    Node N;
+    N.K = Node::Call;
+    N.Text = Fn;
+    N.Args = {X};
+    Set(node(N));
   };
   auto Part = [&](unsigned Begin, unsigned N) {
-    const std::vector<Elem> &Src = elems(O.Operands[0]);
+    const std::vector<unsigned> &Src = elems(O.Operands[0]);
     Vals[&O.Result].E.assign(Src.begin() + Begin, Src.begin() + Begin + N);
   };
   switch (O.Kind) {
   case OpKind::Const: {
-    std::vector<Elem> E;
+    std::vector<unsigned> E;
     for (double V : O.Nums)
-      E.push_back(Elem::constant(V));
+      E.push_back(constant(V));
     Vals[&O.Result].E = E;
     return;
   }
@@ -278,10 +329,15 @@ void BodyWriter::op(const Op &O) {
     return Binary("*", [](double X, double Y) { return X * Y; });
   case OpKind::Div:
     return Binary("/", [](double X, double Y) { return X / Y; });
-  case OpKind::Neg:
-    if (A(0).IsConst)
-      return Set(Elem::constant(-A(0).C));
-    return Set(localElem("-" + A(0).Text));
+  case OpKind::Neg: {
+    unsigned X = A(0);
+    if (IsConst(X))
+      return Set(constant(-Nodes[X].C));
+    Node N;
+    N.K = Node::Neg;
+    N.Args = {X};
+    return Set(node(N));
+  }
   case OpKind::Sin:
     return Call("sin", [](double X) { return std::sin(X); });
   case OpKind::Cos:
@@ -289,11 +345,14 @@ void BodyWriter::op(const Op &O) {
   case OpKind::Sqrt:
     return Call("sqrt", [](double X) { return std::sqrt(X); });
   case OpKind::Atan2: {
-    const Elem &Y = A(0), &X = A(1);
-    if (Y.IsConst && X.IsConst)
-      return Set(Elem::constant(std::atan2(Y.C, X.C)));
-    return Set(
-        localElem("_xp.arctan2(" + arrayOf(Y) + ", " + arrayOf(X) + ")"));
+    unsigned Y = A(0), X = A(1);
+    if (IsConst(Y) && IsConst(X))
+      return Set(constant(std::atan2(Nodes[Y].C, Nodes[X].C)));
+    Node N;
+    N.K = Node::Call;
+    N.Text = "arctan2";
+    N.Args = {Y, X};
+    return Set(node(N));
   }
   case OpKind::JStateGet:
   case OpKind::Vec3Get:
@@ -308,8 +367,8 @@ void BodyWriter::op(const Op &O) {
     return Part(3, 3);
   case OpKind::PoseRot:
   case OpKind::PosePos: {
-    const std::vector<Elem> &P = elems(O.Operands[0]);
-    std::vector<Elem> E;
+    const std::vector<unsigned> &P = elems(O.Operands[0]);
+    std::vector<unsigned> E;
     for (unsigned R = 0; R < 3; ++R)
       if (O.Kind == OpKind::PosePos)
         E.push_back(P[R * 4 + 3]);
@@ -320,17 +379,18 @@ void BodyWriter::op(const Op &O) {
     return;
   }
   case OpKind::JacGet: {
-    const std::vector<Elem> &J = elems(O.Operands[0]);
+    const std::vector<unsigned> &J = elems(O.Operands[0]);
     unsigned N = O.Operands[0]->Ty.N;
-    std::vector<Elem> E;
+    std::vector<unsigned> E;
     for (unsigned R = 0; R < 6; ++R)
       E.push_back(J[R * N + O.getIndex()]);
     Vals[&O.Result].E = E;
     return;
   }
   case OpKind::PoseMake: {
-    std::vector<Elem> Rot = elems(O.Operands[0]), Pos = elems(O.Operands[1]);
-    std::vector<Elem> E;
+    std::vector<unsigned> Rot = elems(O.Operands[0]),
+                          Pos = elems(O.Operands[1]);
+    std::vector<unsigned> E;
     for (unsigned R = 0; R < 3; ++R) {
       for (unsigned C = 0; C < 3; ++C)
         E.push_back(Rot[R * 3 + C]);
@@ -340,7 +400,7 @@ void BodyWriter::op(const Op &O) {
     return;
   }
   case OpKind::JacMake: {
-    std::vector<Elem> E;
+    std::vector<unsigned> E;
     for (unsigned R = 0; R < 6; ++R)
       for (const Value *Col : O.Operands)
         E.push_back(elems(Col)[R]);
@@ -352,9 +412,9 @@ void BodyWriter::op(const Op &O) {
   case OpKind::JStateMake:
   case OpKind::TwistMake:
   case OpKind::AccelMake: {
-    std::vector<Elem> E;
+    std::vector<unsigned> E;
     for (const Value *V : O.Operands)
-      for (const Elem &X : elems(V))
+      for (unsigned X : elems(V))
         E.push_back(X);
     Vals[&O.Result].E = E;
     return;
@@ -385,56 +445,131 @@ void BodyWriter::ikOp(const Op &O) {
     Coords += (I ? ", " : "") + std::to_string(Info.Coords[I]);
   Coords += "]";
   const std::string FK = FnNames[Plan.indexOf(Info.FK)];
-  const std::string Flat = "_ilk.flat(_xp, ";
-  std::string Q = local(Flat + whole(O.Operands[0]) + ", _b, (" +
-                        std::to_string(N) + ",))");
-  const std::vector<Elem> &T = elems(O.Operands[1]);
-  auto Vec = [&](std::vector<Elem> E, const std::vector<unsigned> &Shape) {
-    std::string List = "[";
-    for (size_t I = 0; I < E.size(); ++I)
-      List += (I ? ", " : "") + E[I].Text;
-    return local(Flat + "_ilk.assemble(_xp, " + List + "], _z, " +
-                 shapeTuple(Shape) + "), _b, " + shapeTuple(Shape) + ")");
+  // The runtime takes (B, ...) arrays: the batch flattened.
+  std::string Q = fresh();
+  stmt(Q, {{"_ilk.flat(_xp, " + whole(O.Operands[0]) + ", _b, (" +
+            std::to_string(N) + ",))"}});
+  const std::vector<unsigned> T = elems(O.Operands[1]);
+  auto Flat = [&](const std::vector<unsigned> &E,
+                  const std::vector<unsigned> &Shape) {
+    Stmt S{{"_ilk.flat(_xp, _ilk.assemble(_xp, "}};
+    for (Part &X : list(E))
+      S.push_back(X);
+    S.push_back({", _z, " + shapeTuple(Shape) + "), _b, " + shapeTuple(Shape) +
+                 ")"});
+    std::string L = fresh();
+    stmt(L, S);
+    return L;
   };
-  std::string R;
+  std::string R = fresh();
   if (!isPositionIK(O.Kind)) {
     // The twist [angular; linear] the runtime reads the requested half of.
-    std::vector<Elem> V(6, Elem::constant(0));
+    std::vector<unsigned> V(6, constant(0));
     for (unsigned I = 0; I < T.size(); ++I)
       V[(Space == IKSpace::Linear ? 3 : 0) + I] = T[I];
-    std::string Tw = Vec(V, {6});
-    std::string J = local(FK + "(" + Q + ")[" + std::to_string(Info.JacOut) +
-                          "]");
-    R = local("_ilk_ik.ik_vel(_xp, " + J + ", " + SpaceName + ", " + Tw +
-              ", " + Coords + ", " + std::to_string(N) + ", debug)");
-    std::string Qd = local(R + "[0]");
-    OS << "    _dbg = _ilk.unflat_debug(" << R << "[1], _b)\n";
-    Vals[&O.Result].Whole = local("_ilk.unflat(" + Qd + ", _b)");
-    return;
+    std::string Tw = Flat(V, {6});
+    std::string J = fresh();
+    stmt(J, {{FK + "(" + Q + ")[" + std::to_string(Info.JacOut) + "]"}});
+    stmt(R, {{"_ilk_ik.ik_vel(_xp, " + J + ", " + SpaceName + ", " + Tw +
+              ", " + Coords + ", " + std::to_string(N) + ", debug)"}});
+  } else {
+    std::vector<unsigned> P(3, constant(0)), Rot(9, constant(0));
+    Rot[0] = Rot[4] = Rot[8] = constant(1);
+    if (Space == IKSpace::Linear)
+      P = T;
+    else if (Space == IKSpace::Angular)
+      Rot = T;
+    else
+      for (unsigned Row = 0; Row < 3; ++Row) {
+        for (unsigned C = 0; C < 3; ++C)
+          Rot[Row * 3 + C] = T[Row * 4 + C];
+        P[Row] = T[Row * 4 + 3];
+      }
+    std::string PD = Flat(P, {3}), RD = Flat(Rot, {3, 3});
+    std::vector<double> Lo, Hi;
+    getCoordLimits(M, Info.Coords, Lo, Hi);
+    stmt("", {{"def _fk(_q):\n        _r = " + FK +
+               "(_q)\n        return _r[" + std::to_string(Info.PoseOut) +
+               "], _r[" + std::to_string(Info.JacOut) + "]"}});
+    stmt(R, {{"_ilk_ik.ik_pos(_xp, _fk, " + std::string(SpaceName) + ", " +
+              PD + ", " + RD + ", " + Q + ", " + Coords + ", " + pyList(Lo) +
+              ", " + pyList(Hi) +
+              ", cfg if cfg is not None else _ilk_ik.IKPosConfig())"}});
   }
-  UsesPosIK = true;
-  std::vector<Elem> P(3, Elem::constant(0)), Rot(9, Elem::constant(0));
-  Rot[0] = Rot[4] = Rot[8] = Elem::constant(1);
-  if (Space == IKSpace::Linear)
-    P = T;
-  else if (Space == IKSpace::Angular)
-    Rot = T;
-  else
-    for (unsigned Row = 0; Row < 3; ++Row) {
-      for (unsigned C = 0; C < 3; ++C)
-        Rot[Row * 3 + C] = T[Row * 4 + C];
-      P[Row] = T[Row * 4 + 3];
+  stmt("_dbg", {{"_ilk.unflat_debug(" + R + "[1], _b)"}});
+  std::string Res = fresh();
+  stmt(Res, {{"_ilk.unflat(" + R + "[0], _b)"}});
+  Vals[&O.Result].Whole = Res;
+}
+
+std::string BodyWriter::expr(unsigned I, std::vector<std::string> &Dead,
+                             unsigned &Depth) {
+  const Node &N = Nodes[I];
+  std::vector<std::string> A;
+  unsigned D = 0;
+  for (unsigned X : N.Args) {
+    unsigned DX = 0;
+    std::string T;
+    if (N.K == Node::Call && Nodes[X].K == Node::Const)
+      T = "(_z + " + constText(Nodes[X].C) + ")"; // calls take arrays only
+    else
+      T = ref(X, Dead);
+    const Node &C = Nodes[X];
+    bool Inlined = C.Name.empty() && C.K != Node::Const && C.K != Node::Leaf;
+    if (Inlined && (C.K == Node::Binary || C.K == Node::Neg))
+      T = "(" + T + ")";
+    if (Inlined)
+      DX = C.Depth;
+    D = std::max(D, DX);
+    A.push_back(T);
+  }
+  Depth = D + 1;
+  switch (N.K) {
+  case Node::Neg:
+    return "-" + A[0];
+  case Node::Binary:
+    return A[0] + " " + N.Text + " " + A[1];
+  case Node::Call:
+    return "_xp." + N.Text + "(" + A[0] + (A.size() > 1 ? ", " + A[1] : "") +
+           ")";
+  default:
+    ilk_unreachable("leaves have no expression");
+  }
+}
+
+std::string BodyWriter::ref(unsigned I, std::vector<std::string> &Dead) {
+  Node &N = Nodes[I];
+  if (N.K == Node::Const)
+    return constText(N.C);
+  if (N.K == Node::Leaf)
+    return N.Text;
+  if (N.Name.empty()) {
+    unsigned Depth = 0;
+    std::string E = expr(I, Dead, Depth);
+    if (N.Uses == 1 && Depth < MaxInlineDepth) {
+      N.Depth = Depth;
+      return E;
     }
-  std::string PD = Vec(P, {3}), RD = Vec(Rot, {3, 3});
-  std::vector<double> Lo, Hi;
-  getCoordLimits(M, Info.Coords, Lo, Hi);
-  OS << "    def _fk(_q):\n        _r = " << FK << "(_q)\n        return _r["
-     << Info.PoseOut << "], _r[" << Info.JacOut << "]\n";
-  R = local("_ilk_ik.ik_pos(_xp, _fk, " + std::string(SpaceName) + ", " + PD +
-            ", " + RD + ", " + Q + ", " + Coords + ", " + pyList(Lo) + ", " +
-            pyList(Hi) + ", cfg if cfg is not None else _ilk_ik.IKPosConfig())");
-  OS << "    _dbg = _ilk.unflat_debug(" << R << "[1], _b)\n";
-  Vals[&O.Result].Whole = local("_ilk.unflat(" + R + "[0], _b)");
+    // Written before the statement being built, which may still read
+    // what E reads: deletions wait for the end of that statement (Dead).
+    N.Name = fresh();
+    N.Left = N.Uses;
+    OS << "    " << N.Name << " = " << E << "\n";
+  }
+  if (--N.Left == 0)
+    Dead.push_back(N.Name);
+  return N.Name;
+}
+
+void BodyWriter::emit(const std::string &Line, std::vector<std::string> &Dead) {
+  OS << "    " << Line << "\n";
+  if (Dead.empty())
+    return;
+  OS << "    del ";
+  for (size_t I = 0; I < Dead.size(); ++I)
+    OS << (I ? ", " : "") << Dead[I];
+  OS << "\n";
+  Dead.clear();
 }
 
 std::vector<std::string> BodyWriter::run() {
@@ -459,8 +594,15 @@ std::vector<std::string> BodyWriter::run() {
       op(*O);
       continue;
     }
-    for (const Value *V : O->Operands)
-      Outs.push_back(whole(V));
+    for (size_t K = 0; K < O->Operands.size(); ++K)
+      Outs.push_back(whole(O->Operands[K], Blocked ? int(K) : -1));
+  }
+  for (const Stmt &S : Stmts) {
+    std::vector<std::string> Dead;
+    std::string Line;
+    for (const Part &P : S)
+      Line += P.Node >= 0 ? ref(unsigned(P.Node), Dead) : P.Text;
+    emit(Line, Dead);
   }
   return Outs;
 }
@@ -529,20 +671,41 @@ void PythonWriter::writeFunction(const SolverPlan &S, std::ostream &OS) {
     OS << "    With debug=True, also an IKVelDebug.\n";
   OS << "    \"\"\"\n";
 
-  OS << "    _xp, (";
-  for (const std::string &A : ArgNames)
-    OS << A << ", ";
-  OS << "), _b, _z = _ilk.arguments(" << pyString(FnNames[Index]) << ", (";
+  std::string Check = "_ilk.arguments(" + pyString(FnNames[Index]) + ", (";
   for (size_t I = 0; I < F.Args.size(); ++I)
-    OS << "(" << pyString(ArgNames[I]) << ", " << ArgNames[I] << ", "
-       << shapeTuple(shapeOf(F.Args[I]->Ty)) << "), ";
-  OS << "))\n";
+    Check += "(" + pyString(ArgNames[I]) + ", " + ArgNames[I] + ", " +
+             shapeTuple(shapeOf(F.Args[I]->Ty)) + "), ";
+  Check += "))";
+  const bool Tuple = F.Outputs.size() > 1;
+  if (!PosIK && !VelIK) {
+    // Forward solvers: the body is a function of checked arrays, which
+    // _ilk.blocked runs over cache-sized blocks of large NumPy batches.
+    const std::string Body = "_" + FnNames[Index] + "_body";
+    std::string In, Out;
+    for (const auto &A : F.Args)
+      In += shapeTuple(shapeOf(A->Ty)) + ", ";
+    for (const FuncOutput &O : F.Outputs)
+      Out += shapeTuple(shapeOf(O.Ty)) + ", ";
+    OS << "    _xp, _a, _b, _z = " << Check << "\n    return _ilk.blocked(_xp, "
+       << Body << ", _a, (" << In << "), _b, _z, (" << Out << "), "
+       << (Tuple ? ResultTypes[Index] : "None") << ")\n\n\ndef " << Body
+       << "(_xp, _z, _o";
+    for (const std::string &A : ArgNames)
+      OS << ", " << A;
+    OS << "):\n";
+  } else {
+    OS << "    _xp, (";
+    for (const std::string &A : ArgNames)
+      OS << A << ", ";
+    OS << "), _b, _z = " << Check << "\n";
+  }
   BodyWriter BW(M, Plan, F, FnNames, ArgNames, OS);
+  BW.Blocked = !PosIK && !VelIK;
   std::vector<std::string> Outs = BW.run();
   std::string Result;
   for (size_t K = 0; K < Outs.size(); ++K)
     Result += (K ? ", " : "") + Outs[K];
-  if (F.Outputs.size() > 1)
+  if (Tuple)
     Result = ResultTypes[Index] + "(" + Result + ")";
   if (PosIK)
     OS << "    return " << Result << ", _dbg\n";

@@ -99,9 +99,15 @@ def elements(xp, x, dims):
     return [cols[i] for i in range(n)]
 
 
-def assemble(xp, elems, zero, shape):
+def assemble(xp, elems, zero, shape, out=None):
     """An array of shape (*zero.shape, *shape) from its elements in row-major
-    order: arrays (broadcast to the batch) or Python numbers."""
+    order: arrays (broadcast to the batch) or Python numbers. With ``out``
+    (a NumPy array of that shape), written into it."""
+    if out is not None:
+        dest = out.reshape((out.shape[0], -1))
+        for i, e in enumerate(elems):
+            dest[:, i] = e
+        return out
     cols = []
     for e in elems:
         if isinstance(e, float):
@@ -113,9 +119,9 @@ def assemble(xp, elems, zero, shape):
     return xp.stack(cols, -1).reshape(tuple(zero.shape) + tuple(shape))
 
 
-def pose(xp, elems, zero):
+def pose(xp, elems, zero, out=None):
     """A 4x4 homogeneous pose from its top three rows (12 elements)."""
-    return assemble(xp, list(elems) + [0.0, 0.0, 0.0, 1.0], zero, (4, 4))
+    return assemble(xp, list(elems) + [0.0, 0.0, 0.0, 1.0], zero, (4, 4), out)
 
 
 def flat(xp, x, batch, trailing):
@@ -138,3 +144,47 @@ def unflat_debug(dbg, batch):
         if hasattr(value, 'shape'):
             setattr(dbg, name, unflat(value, batch))
     return dbg
+
+
+#: CPU batches larger than this are computed in blocks of this many
+#: configurations: the temporaries then stay in the cache and the allocator
+#: reuses them (2048: measured fastest on UR5 FK, docs/Python.md).
+BLOCK = 2048
+
+
+def blocked(xp, body, args, trailing, batch, zero, out_shapes, result):
+    """Runs ``body(xp, zero, outs, *args)`` (a generated forward solver's
+    body), over blocks of BLOCK configurations for large batches on the CPU
+    (NumPy, or PyTorch tensors autograd does not track), and
+    returns its outputs: ``result(*outputs)`` when it has several, else the
+    one. The body writes its outputs into ``outs`` (slices of the result
+    arrays) where they are not None."""
+    size = 1
+    for d in batch:
+        size *= d
+    # Tensors that autograd tracks or that live on a GPU are computed whole:
+    # writing into slices would cut the graph, and GPUs want large batches.
+    if size <= BLOCK or (xp is not numpy and (
+            zero.device.type != 'cpu' or any(a.requires_grad for a in args))):
+        return body(xp, zero, (None,) * len(out_shapes), *args)
+    flats = [flat(xp, a, batch, t) for a, t in zip(args, trailing)]
+    if xp is numpy:
+        outs = [numpy.empty((size,) + tuple(s), dtype=zero.dtype)
+                for s in out_shapes]
+        zero_block = numpy.zeros(BLOCK, dtype=zero.dtype)
+    else:
+        outs = [xp.empty((size,) + tuple(s), dtype=zero.dtype)
+                for s in out_shapes]
+        zero_block = xp.zeros(BLOCK, dtype=zero.dtype)
+    for begin in range(0, size, BLOCK):
+        end = min(begin + BLOCK, size)
+        dest = [o[begin:end] for o in outs]
+        r = body(xp, zero_block[:end - begin], dest,
+                 *[a[begin:end] for a in flats])
+        if result is None:
+            r = (r,)
+        for d, v in zip(dest, r):
+            if v is not d:  # an output the body did not assemble itself
+                d[...] = v
+    outs = [unflat(o, batch) for o in outs]
+    return result(*outs) if result is not None else outs[0]
