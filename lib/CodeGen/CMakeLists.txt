@@ -10,6 +10,7 @@ add_library(ILKCodeGen STATIC
   EigenEmitter.cpp
   EmissionPlan.cpp
   PackageWriter.cpp
+  PythonBinding.cpp
   PythonEmitter.cpp
   ReferenceData.cpp
   TasteBridge.cpp

@@ -63,6 +63,11 @@ struct EigenModel {
   /// The source file of the batch entry points.
   std::string batchSource(const std::string &Banner) const;
 
+  /// The name of the package's Python module (ilkc --python).
+  std::string pythonModuleName() const { return Robot + "_cpp"; }
+  /// The source of that module (PythonBinding.cpp).
+  std::string pythonBinding(const std::string &Banner) const;
+
   /// A scope for parameter and local names: it avoids every namespace-level
   /// name, the fixed parameter names (mc, cfg, dbg, sin_q, ...), the ik_
   /// prefix of the names IK code uses and the C library's macros.

@@ -54,6 +54,8 @@ private:
   std::string source();
   std::string robotDefs();
   std::string cmake();
+  std::string pythonCMake() const;
+  std::string pythonTest() const;
   std::string metadata();
   std::string mainTest(const EigenModel::Solver &S);
   std::string cmpTest(const EigenModel::Solver &S);
@@ -298,7 +300,30 @@ std::string PackageWriter::cmake() {
                                  "COMPILE_DEFINITIONS ILK_OPENMP_SIMD)\n"
                                  "endif()\n"
                            : ""},
-       {"TESTS", OS.str()}});
+       {"TESTS", OS.str()},
+       {"PYTHON", O.PythonBinding ? pythonCMake() : ""}});
+}
+
+std::string PackageWriter::pythonCMake() const {
+  const std::string &P = Pkg, Mod = E.pythonModuleName();
+  return "\n# The Python module " + Mod +
+         " (ilkc --python, docs/Python.md): pybind11 and NumPy;\n"
+         "# -DPython3_EXECUTABLE=... picks the interpreter.\n"
+         "option(" + P + "_PYTHON \"Build the Python module " + Mod +
+         "\" ON)\nif(" + P +
+         "_PYTHON)\n"
+         "  find_package(Python3 REQUIRED COMPONENTS Interpreter "
+         "Development.Module)\n"
+         "  find_package(pybind11 2.6 REQUIRED CONFIG)\n"
+         "  pybind11_add_module(" + Mod + " NO_EXTRAS python/module.cpp)\n"
+         "  target_link_libraries(" + Mod + " PRIVATE " + P + "_static)\n"
+         "  target_compile_options(" + Mod + " PRIVATE ${" + P +
+         "_FP_FLAGS})\n"
+         "  if(" + P + "_BUILD_TESTS)\n"
+         "    add_test(NAME python-module COMMAND ${Python3_EXECUTABLE}\n"
+         "      ${CMAKE_CURRENT_SOURCE_DIR}/test/python-module.py\n"
+         "      $<TARGET_FILE_DIR:" + Mod + "> ${CMAKE_CURRENT_SOURCE_DIR}/test)\n"
+         "  endif()\nendif()\n";
 }
 
 static const char *metatype(const std::string &ArgName, const Type &T) {
@@ -808,6 +833,29 @@ void PackageWriter::run() {
   }
   if (Any)
     Files["test/noalloc.cpp"] = noallocTest();
+  if (O.PythonBinding) {
+    Files["python/module.cpp"] = E.pythonBinding(banner());
+    Files["test/python-module.py"] = pythonTest();
+  }
+}
+
+std::string PackageWriter::pythonTest() const {
+  // Per solver with reference poses: its name and which outputs are poses.
+  std::ostringstream OS;
+  for (const auto &S : E.Solvers) {
+    if (!testable(S) || !S.HasPose)
+      continue;
+    OS << "    (\"" << pythonStringText(S.Name) << "\", [";
+    for (size_t K = 0; K < S.F->Outputs.size(); ++K)
+      if (S.F->Outputs[K].Ty.isPose())
+        OS << K << ", ";
+    OS << "]),\n";
+  }
+  return renderTemplate("eigen/python-module-test.py",
+                        {{"BANNER", banner("#")},
+                         {"MODULE", E.pythonModuleName()},
+                         {"DOFS", std::to_string(E.Dofs)},
+                         {"SOLVERS", OS.str()}});
 }
 
 LogicalResult ilk::emitEigenPackage(const Module &M, DiagEngine &Diags,

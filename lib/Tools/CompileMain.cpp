@@ -36,7 +36,8 @@ int ilk::compileMain(int Argc, char **Argv) {
   std::string Out, EmitILK, ParamFile, JointLimits, RuntimeDir, TasteFile,
       Trig = "batch", Namespace, Api = "ilk", CMake = "cmake",
       TargetName = getTargets().front().Name;
-  bool O0 = false, O2 = false, Build = false, FloatingBase = false;
+  bool O0 = false, O2 = false, Build = false, FloatingBase = false,
+       Python = false;
   ArgParser P("ilkc", "Compile a robot model and a query into a package (C++ "
                       "on Eigen, or C99)");
   P.addPositional(Pos, "<model> [<query>]",
@@ -70,6 +71,9 @@ int ilk::compileMain(int Argc, char **Argv) {
             "ESROCOS Base-Types), whose layout the bridge is written for "
             "instead of ILK's stand-ins; a directory stands for its .asn "
             "files but ILK-Types.asn; repeatable");
+  P.addFlag("--python", Python,
+            "With --target eigen: also a pybind11 Python module of the "
+            "package, <robot>_cpp (python/module.cpp; docs/Python.md)");
   P.addFlag("--build", Build,
             "Configure and build the package in <dir>/build and run its tests");
   P.addList("--cmake-arg", CMakeArgs, "<arg>",
@@ -129,6 +133,16 @@ int ilk::compileMain(int Argc, char **Argv) {
     return toolError("--api kingen is the original tool chain's C++ API: it "
                      "goes with --target eigen");
 
+  if (Python) {
+    if (std::string(Tgt->Name) != "eigen")
+      return toolError("--python builds a module of the C++ package: it goes "
+                       "with --target eigen (--target python writes array "
+                       "code instead)");
+    if (EO.Api != CodeGenOptions::API::ILK)
+      return toolError("--python binds ILK's API: it cannot go with --api "
+                       "kingen");
+    EO.PythonBinding = true;
+  }
   if (TasteFile.empty() && !TasteASN1.empty())
     return toolError("--taste-asn1 goes with --taste");
   std::vector<std::string> TasteASN1Files;

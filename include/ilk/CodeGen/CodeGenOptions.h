@@ -27,6 +27,9 @@ struct CodeGenOptions {
     std::string Target, Ref;
     std::vector<double> Nums; ///< the top three rows, row-major
   };
+  /// Eigen target: also a pybind11 module of the package (ilkc --python,
+  /// docs/Python.md).
+  bool PythonBinding = false;
   /// With --api kingen: the constant poses of the unoptimized module, which
   /// stay mc_config members when optimized code has folded them in.
   std::vector<ConstantPoseText> KinGenConstants;

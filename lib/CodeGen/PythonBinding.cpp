@@ -1,0 +1,220 @@
+//===- PythonBinding.cpp - The pybind11 module of an Eigen package --------===//
+//
+// `ilkc --python` adds python/module.cpp to the Eigen package: every solver
+// on NumPy arrays with the API of the generated Python code (docs/Python.md),
+// forward solvers through their batch entry points, IK solvers one single
+// solve per target. The helpers are the template eigen/python-module.cpp;
+// here each solver's function is written.
+//
+//===----------------------------------------------------------------------===//
+#include "EigenEmitterImpl.h"
+#include "ilk/CodeGen/Templates.h"
+#include "ilk/IR/IK.h"
+#include "ilk/Support/Escape.h"
+
+#include <sstream>
+
+using namespace ilk;
+
+static std::vector<unsigned> pyShape(const Type &T) {
+  switch (T.Kind) {
+  case TypeKind::F64:
+    return {};
+  case TypeKind::Vec3:
+    return {3};
+  case TypeKind::Rot3:
+    return {3, 3};
+  case TypeKind::Pose:
+    return {4, 4};
+  case TypeKind::Twist:
+  case TypeKind::Accel:
+    return {6};
+  case TypeKind::Jac:
+    return {6, T.N};
+  case TypeKind::JState:
+    return {T.N};
+  }
+  return {};
+}
+
+static std::string braced(const std::vector<unsigned> &S) {
+  std::string Out = "{";
+  for (size_t I = 0; I < S.size(); ++I)
+    Out += (I ? ", " : "") + std::to_string(S[I]);
+  return Out + "}";
+}
+
+static std::string shapeDoc(const std::vector<unsigned> &S) {
+  std::string Out = "(...";
+  for (unsigned D : S)
+    Out += ", " + std::to_string(D);
+  return Out + ")";
+}
+
+/// The single solver's argument \p I of configuration K read from batch
+/// array A (ilk_in, ilk::batch_pose).
+static std::string readArg(const EigenModel &E, const Type &T,
+                           const std::string &A) {
+  if (T.isF64())
+    return "const double X = " + A + "[K]";
+  std::string Decl = "const " + E.cppType(T) + " X = ";
+  if (T.isPose())
+    return Decl + "ilk::batch_pose(" + A + ", K, N)";
+  std::vector<unsigned> S = pyShape(T);
+  unsigned R = S[0], C = S.size() > 1 ? S[1] : 1;
+  return Decl + "ilk_in<" + std::to_string(R) + ", " + std::to_string(C) +
+         ">(" + A + ", K, N)";
+}
+
+std::string EigenModel::pythonBinding(const std::string &Banner) const {
+  const std::string Mod = pythonModuleName();
+  std::ostringstream D;
+  for (const Solver &S : Solvers) {
+    const Function &F = *S.F;
+    const std::string Name = S.Name;
+    const bool IK = S.HasIKPos || S.HasIKVel;
+    const size_t NA = F.Args.size(), NO = F.Outputs.size();
+    D << "  m.def(" << cppStringLiteral(Name) << ", [m](";
+    for (size_t I = 0; I < NA; ++I)
+      D << "py::object a" << I << ", ";
+    if (S.HasIKPos)
+      D << "py::object cfg, ";
+    if (S.HasIKVel && !S.HasIKPos)
+      D << "bool debug, ";
+    D << "unsigned threads) -> py::object {\n"
+      << "    const ilk_batch B = ilk_arguments(" << cppStringLiteral(Name)
+      << ", {";
+    for (size_t I = 0; I < NA; ++I)
+      D << (I ? ", " : "") << "{" << cppStringLiteral(S.ArgNames[I]) << ", a"
+        << I << ", " << braced(pyShape(F.Args[I]->Ty)) << "}";
+    D << "});\n    const std::size_t N = B.Count;\n";
+    for (size_t I = 0; I < NA; ++I)
+      D << "    const double *In" << I << " = B.in(" << I << ");\n";
+    for (size_t K = 0; K < NO; ++K)
+      D << "    py::array_t<double> O" << K << " = ilk_output(B, "
+        << braced(pyShape(F.Outputs[K].Ty)) << ");\n    double *Out" << K
+        << " = O" << K << ".mutable_data();\n";
+    D << "    ilk::batch_options Opts;\n    Opts.threads = threads;\n";
+    unsigned SvRows = 6;
+    if (S.HasIKForm && !isPositionIK(S.Form.IK->Kind))
+      SvRows = getIKSpace(S.Form.IK->Kind) == IKSpace::Pose ? 6 : 3;
+    if (S.HasIKPos)
+      D << "    const ilk::ik_pos_cfg Cfg = ilk_cfg(cfg);\n"
+           "    ilk_pos_dbg_arrays Dbg(B);\n";
+    else if (S.HasIKVel)
+      D << "    ilk_vel_dbg_arrays Dbg(B, " << SvRows << ");\n";
+    if (!IK) {
+      D << "    int Rc = 0;\n    if (N) {\n      py::gil_scoped_release "
+           "NoGil;\n      Rc = "
+        << Name << "_batch(ilk_mc(), N, ";
+      for (size_t I = 0; I < NA; ++I)
+        D << "In" << I << ", ";
+      for (size_t K = 0; K < NO; ++K)
+        D << "Out" << K << ", ";
+      D << "Opts);\n    }\n    if (Rc)\n      throw std::runtime_error("
+        << cppStringLiteral(Name + ": the batch entry point failed")
+        << ");\n";
+    } else {
+      D << "    {\n      py::gil_scoped_release NoGil;\n"
+           "      ilk::batch_run(N, Opts, [&](std::size_t Begin, std::size_t "
+           "End) {\n        for (std::size_t K = Begin; K < End; ++K) {\n";
+      std::string Call = Name + "(ilk_mc(), ";
+      if (S.HasIKPos)
+        Call += "Cfg, ";
+      for (size_t I = 0; I < NA; ++I) {
+        std::string R = readArg(*this, F.Args[I]->Ty, "In" + std::to_string(I));
+        R.replace(R.find(" X = "), 5, " A" + std::to_string(I) + " = ");
+        D << "          " << R << ";\n";
+        Call += "A" + std::to_string(I) + ", ";
+      }
+      for (size_t K = 0; K < NO; ++K) {
+        D << "          " << S.OutTypes[K] << " R" << K << ";\n";
+        Call += "R" + std::to_string(K) + ", ";
+      }
+      if (S.HasIKPos) {
+        D << "          ilk::ik_pos_dbg G;\n";
+        Call += "G";
+        if (S.HasIKVel)
+          Call += ", nullptr";
+      } else {
+        D << "          ilk::ik_vel_dbg G;\n";
+        Call += "debug ? &G : nullptr";
+      }
+      D << "          " << Call << ");\n";
+      for (size_t K = 0; K < NO; ++K)
+        D << "          ilk_store(R" << K << ", Out" << K << ", K, N);\n";
+      D << "          " << (S.HasIKPos ? "" : "if (debug)\n            ")
+        << "Dbg.store(G, K, N);\n        }\n      });\n    }\n";
+    }
+    std::string Res;
+    for (size_t K = 0; K < NO; ++K) {
+      const Type &T = F.Outputs[K].Ty;
+      Res += (K ? ", " : "") + std::string("ilk_result(O") +
+             std::to_string(K) + ", B, " +
+             std::to_string(pyShape(T).size()) + ", " +
+             (T.isPose() ? "true" : "false") + ")";
+    }
+    if (NO > 1)
+      Res = "m.attr(" + cppStringLiteral("_" + Name + "_result") + ")(" + Res +
+            ")";
+    if (S.HasIKPos)
+      D << "    return py::make_tuple(" << Res << ", Dbg.result(B, m));\n";
+    else if (S.HasIKVel)
+      D << "    if (debug)\n      return py::make_tuple(" << Res
+        << ", Dbg.result(B, m));\n    return " << Res << ";\n";
+    else
+      D << "    return " << Res << ";\n";
+    D << "  }";
+    for (size_t I = 0; I < NA; ++I)
+      D << ", py::arg(" << cppStringLiteral(S.ArgNames[I]) << ")";
+    if (S.HasIKPos)
+      D << ", py::arg(\"cfg\") = py::none()";
+    if (S.HasIKVel && !S.HasIKPos)
+      D << ", py::arg(\"debug\") = false";
+    D << ", py::kw_only(), py::arg(\"threads\") = 1,\n        ";
+    // The docstring: what each argument and output is.
+    std::string Doc = S.HasIKForm ? "IK solver: " + describeIKResult(M, S.Form)
+                                  : "Solver " + M.str(F.Name);
+    Doc += ".\n\nArguments (float64 NumPy arrays, any leading shape ...):\n";
+    for (size_t I = 0; I < NA; ++I)
+      Doc += "  " + S.ArgNames[I] + ": " + shapeDoc(pyShape(F.Args[I]->Ty)) +
+             ", " +
+             (F.Args[I]->Ty.isJState()
+                  ? "joint state (" + std::to_string(F.Args[I]->Ty.N) +
+                        " coordinates)"
+                  : describe(F.Args[I]->Ty)) +
+             "\n";
+    if (S.HasIKPos)
+      Doc += "  cfg: IKPosConfig (docs/IK.md); None: the defaults\n";
+    if (S.HasIKVel && !S.HasIKPos)
+      Doc += "  debug: also return an IKVelDebug\n";
+    Doc += "  threads: threads to share the batch between\n\nReturns";
+    if (NO > 1)
+      Doc += " a named tuple (" + Name + "_result)";
+    Doc += ":\n";
+    for (size_t K = 0; K < NO; ++K)
+      Doc += "  " + S.OutNames[K] + ": " + shapeDoc(pyShape(F.Outputs[K].Ty)) +
+             ", " + describe(F.Outputs[K].Ty) + "\n";
+    if (S.HasIKPos)
+      Doc += "and an IKPosDebug of arrays of the leading shape.\n";
+    D << cppStringLiteral(Doc) << ");\n";
+    if (NO > 1) {
+      D << "  m.attr(" << cppStringLiteral("_" + Name + "_result")
+        << ") = py::module_::import(\"collections\").attr(\"namedtuple\")("
+        << cppStringLiteral(Name + "_result") << ", py::make_tuple(";
+      for (size_t K = 0; K < NO; ++K)
+        D << (K ? ", " : "") << cppStringLiteral(S.OutNames[K]);
+      D << "));\n";
+    }
+  }
+  std::string Doc = "Kinematics of " + M.str(M.Name) +
+                    ": the compiled ILK C++ package on NumPy arrays "
+                    "(docs/Python.md).";
+  return renderTemplate("eigen/python-module.cpp",
+                        {{"BANNER", Banner},
+                         {"MODULE", Mod},
+                         {"ROBOT", Robot},
+                         {"DOC", cppStringLiteral(Doc)},
+                         {"DOFS", std::to_string(Dofs)},
+                         {"DEFS", D.str()}});
+}
