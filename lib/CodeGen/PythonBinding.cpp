@@ -8,6 +8,7 @@
 //
 //===----------------------------------------------------------------------===//
 #include "EigenEmitterImpl.h"
+#include "ilk/CodeGen/PythonEmitter.h"
 #include "ilk/CodeGen/Templates.h"
 #include "ilk/IR/IK.h"
 #include "ilk/Support/Escape.h"
@@ -15,27 +16,6 @@
 #include <sstream>
 
 using namespace ilk;
-
-static std::vector<unsigned> pyShape(const Type &T) {
-  switch (T.Kind) {
-  case TypeKind::F64:
-    return {};
-  case TypeKind::Vec3:
-    return {3};
-  case TypeKind::Rot3:
-    return {3, 3};
-  case TypeKind::Pose:
-    return {4, 4};
-  case TypeKind::Twist:
-  case TypeKind::Accel:
-    return {6};
-  case TypeKind::Jac:
-    return {6, T.N};
-  case TypeKind::JState:
-    return {T.N};
-  }
-  return {};
-}
 
 static std::string braced(const std::vector<unsigned> &S) {
   std::string Out = "{";
@@ -60,7 +40,7 @@ static std::string readArg(const EigenModel &E, const Type &T,
   std::string Decl = "const " + E.cppType(T) + " X = ";
   if (T.isPose())
     return Decl + "ilk::batch_pose(" + A + ", K, N)";
-  std::vector<unsigned> S = pyShape(T);
+  std::vector<unsigned> S = pythonShape(T);
   unsigned R = S[0], C = S.size() > 1 ? S[1] : 1;
   return Decl + "ilk_in<" + std::to_string(R) + ", " + std::to_string(C) +
          ">(" + A + ", K, N)";
@@ -86,13 +66,13 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
       << ", {";
     for (size_t I = 0; I < NA; ++I)
       D << (I ? ", " : "") << "{" << cppStringLiteral(S.ArgNames[I]) << ", a"
-        << I << ", " << braced(pyShape(F.Args[I]->Ty)) << "}";
+        << I << ", " << braced(pythonShape(F.Args[I]->Ty)) << "}";
     D << "});\n    const std::size_t N = B.Count;\n";
     for (size_t I = 0; I < NA; ++I)
       D << "    const double *In" << I << " = B.in(" << I << ");\n";
     for (size_t K = 0; K < NO; ++K)
       D << "    py::array_t<double> O" << K << " = ilk_output(B, "
-        << braced(pyShape(F.Outputs[K].Ty)) << ");\n    double *Out" << K
+        << braced(pythonShape(F.Outputs[K].Ty)) << ");\n    double *Out" << K
         << " = O" << K << ".mutable_data();\n";
     D << "    ilk::batch_options Opts;\n    Opts.threads = threads;\n";
     unsigned SvRows = 6;
@@ -151,7 +131,7 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
       const Type &T = F.Outputs[K].Ty;
       Res += (K ? ", " : "") + std::string("ilk_result(O") +
              std::to_string(K) + ", B, " +
-             std::to_string(pyShape(T).size()) + ", " +
+             std::to_string(pythonShape(T).size()) + ", " +
              (T.isPose() ? "true" : "false") + ")";
     }
     if (NO > 1)
@@ -177,7 +157,7 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
                                   : "Solver " + M.str(F.Name);
     Doc += ".\n\nArguments (float64 NumPy arrays, any leading shape ...):\n";
     for (size_t I = 0; I < NA; ++I)
-      Doc += "  " + S.ArgNames[I] + ": " + shapeDoc(pyShape(F.Args[I]->Ty)) +
+      Doc += "  " + S.ArgNames[I] + ": " + shapeDoc(pythonShape(F.Args[I]->Ty)) +
              ", " +
              (F.Args[I]->Ty.isJState()
                   ? "joint state (" + std::to_string(F.Args[I]->Ty.N) +
@@ -193,7 +173,7 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
       Doc += " a named tuple (" + Name + "_result)";
     Doc += ":\n";
     for (size_t K = 0; K < NO; ++K)
-      Doc += "  " + S.OutNames[K] + ": " + shapeDoc(pyShape(F.Outputs[K].Ty)) +
+      Doc += "  " + S.OutNames[K] + ": " + shapeDoc(pythonShape(F.Outputs[K].Ty)) +
              ", " + describe(F.Outputs[K].Ty) + "\n";
     if (S.HasIKPos)
       Doc += "and an IKPosDebug of arrays of the leading shape.\n";

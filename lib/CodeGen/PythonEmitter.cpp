@@ -70,8 +70,7 @@ static std::string pyString(const std::string &S) {
   return "\"" + pythonStringText(S) + "\"";
 }
 
-/// The trailing shape of a value of type \p T in the generated API.
-static std::vector<unsigned> shapeOf(const Type &T) {
+std::vector<unsigned> ilk::pythonShape(const Type &T) {
   switch (T.Kind) {
   case TypeKind::F64:
     return {};
@@ -250,7 +249,7 @@ const std::vector<unsigned> &BodyWriter::elems(const Value *V) {
   PyVal &P = Vals[V];
   if (P.E.empty() && !P.Whole.empty()) {
     // Read once, contiguous (_ilk.elements).
-    std::vector<unsigned> Shape = shapeOf(V->Ty);
+    std::vector<unsigned> Shape = pythonShape(V->Ty);
     std::string L = fresh();
     stmt(L, {{"_ilk.elements(_xp, " + P.Whole + ", " +
               std::to_string(Shape.size()) + ")"}});
@@ -279,7 +278,7 @@ std::string BodyWriter::whole(const Value *V, int Out) {
   std::string Dest = Out < 0 ? "" : ", _o[" + std::to_string(Out) + "]";
   S.push_back({V->Ty.isPose()
                    ? ", _z" + Dest + ")"
-                   : ", _z, " + shapeTuple(shapeOf(V->Ty)) + Dest + ")"});
+                   : ", _z, " + shapeTuple(pythonShape(V->Ty)) + Dest + ")"});
   P.Whole = fresh();
   stmt(P.Whole, S);
   return P.Whole;
@@ -645,7 +644,7 @@ void PythonWriter::writeFunction(const SolverPlan &S, std::ostream &OS) {
   OS << "\n    Arguments (NumPy arrays or PyTorch tensors, any leading shape "
         "...):\n";
   for (size_t I = 0; I < F.Args.size(); ++I)
-    OS << "      " << ArgNames[I] << ": " << shapeText(shapeOf(F.Args[I]->Ty))
+    OS << "      " << ArgNames[I] << ": " << shapeText(pythonShape(F.Args[I]->Ty))
        << ", " << pythonStringText(describeArg(*F.Args[I])) << "\n";
   if (PosIK)
     OS << "      cfg: IKPosConfig, the solver's settings (docs/IK.md); "
@@ -661,7 +660,7 @@ void PythonWriter::writeFunction(const SolverPlan &S, std::ostream &OS) {
     std::string D = T.isJState() && S.HasIKForm
                         ? describeIKResult(M, S.Form)
                         : describeValue(M, Plan.getFrameGraph(), T, PyLayout);
-    OS << "      " << ResultFields[Index][K] << ": " << shapeText(shapeOf(T))
+    OS << "      " << ResultFields[Index][K] << ": " << shapeText(pythonShape(T))
        << ", " << pythonStringText(D) << "\n";
   }
   if (PosIK)
@@ -674,7 +673,7 @@ void PythonWriter::writeFunction(const SolverPlan &S, std::ostream &OS) {
   std::string Check = "_ilk.arguments(" + pyString(FnNames[Index]) + ", (";
   for (size_t I = 0; I < F.Args.size(); ++I)
     Check += "(" + pyString(ArgNames[I]) + ", " + ArgNames[I] + ", " +
-             shapeTuple(shapeOf(F.Args[I]->Ty)) + "), ";
+             shapeTuple(pythonShape(F.Args[I]->Ty)) + "), ";
   Check += "))";
   const bool Tuple = F.Outputs.size() > 1;
   if (!PosIK && !VelIK) {
@@ -683,9 +682,9 @@ void PythonWriter::writeFunction(const SolverPlan &S, std::ostream &OS) {
     const std::string Body = "_" + FnNames[Index] + "_body";
     std::string In, Out;
     for (const auto &A : F.Args)
-      In += shapeTuple(shapeOf(A->Ty)) + ", ";
+      In += shapeTuple(pythonShape(A->Ty)) + ", ";
     for (const FuncOutput &O : F.Outputs)
-      Out += shapeTuple(shapeOf(O.Ty)) + ", ";
+      Out += shapeTuple(pythonShape(O.Ty)) + ", ";
     OS << "    _xp, _a, _b, _z = " << Check << "\n    return _ilk.blocked(_xp, "
        << Body << ", _a, (" << In << "), _b, _z, (" << Out << "), "
        << (Tuple ? ResultTypes[Index] : "None") << ")\n\n\ndef " << Body

@@ -114,25 +114,20 @@ class IKVelDebug:
     """Per-target diagnostics of ik_vel (ilk::ik_vel_dbg), arrays of xp:
     singular_values (..., S) of the requested Jacobian rows, largest first
     (S = min(rows, K)); rank (...,) int64, the singular values above 1e-6
-    times the largest; manipulability (...,), their product; max_damping
-    (...,), the largest lambda used (0 when the solve was undamped; the C++
-    field ``damping``). All zero for a target with non-finite input."""
+    times the largest; manipulability (...,), their product; damping (...,),
+    the largest lambda used (0 when the solve was undamped). All zero for a
+    target with non-finite input."""
 
-    def __init__(self, singular_values, rank, manipulability, max_damping):
+    def __init__(self, singular_values, rank, manipulability, damping):
         self.singular_values = singular_values
         self.rank = rank
         self.manipulability = manipulability
-        self.max_damping = max_damping
-
-    @property
-    def damping(self):
-        """The C++ name of max_damping."""
-        return self.max_damping
+        self.damping = damping
 
     def __repr__(self):
         return ("IKVelDebug(singular_values=%r, rank=%r, manipulability=%r, "
-                "max_damping=%r)" % (self.singular_values, self.rank,
-                                     self.manipulability, self.max_damping))
+                "damping=%r)" % (self.singular_values, self.rank,
+                                 self.manipulability, self.damping))
 
 
 # --- The array namespace -----------------------------------------------------

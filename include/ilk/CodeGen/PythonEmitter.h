@@ -16,6 +16,7 @@
 #include "ilk/Support/PackageDirectory.h"
 
 #include <string>
+#include <vector>
 
 namespace ilk {
 
@@ -26,6 +27,11 @@ namespace ilk {
 LogicalResult emitPythonPackage(const Module &M, DiagEngine &Diags,
                                 const CodeGenOptions &Opts, FileMap &Files,
                                 std::string *PackageName = nullptr);
+
+/// The trailing shape of a value of type \p T in the Python APIs (the
+/// generated code's and the compiled module's): (4, 4) poses, (6, N)
+/// Jacobians, (6,) twists, (N,) joint states, () scalars.
+std::vector<unsigned> pythonShape(const Type &T);
 
 /// The Python runtime files (runtime/python), by name: "_ilk.py" and, when
 /// \p WithIK, "_ilk_ik.py".
