@@ -6,5 +6,5 @@ solvers:
     outputs:
       poses:         [{target: link2, reference: base_link}]
       jacs:          [{target: link2, reference: base_link}]
-      velocities:    [{target: link2, reference: base_link}]
-      accelerations: [{target: link2, reference: base_link}]
+      velocities:    [{target: link2, reference: base_link, cframe: base_link}]
+      accelerations: [{target: link2, reference: base_link, cframe: base_link}]
