@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib/deps.sh
-ilk_ensure_deps
+ilk_ensure_deps "${ILK_PYTHON_PACKAGES[@]}"
 
 jobs=$(nproc)
 run_suite() {
@@ -30,7 +30,7 @@ scripts/check-format.sh
 # against KDL, the benchmarks' agreement checks and the package builds in the
 # plain build; the unit and runtime tests under the sanitizers.
 run_suite build/test -DILK_BUILD_BENCH=ON -DILK_BENCH_SMOKE=ON \
-          -DILK_BUILD_UNIT_TESTS=OFF
+          -DILK_BUILD_UNIT_TESTS=OFF -DPython3_EXECUTABLE=/usr/bin/python3
 # The sanitizer build uses clang: it compiles the instrumented Eigen code in
 # half the time GCC takes, and a second compiler's warnings (-Werror) come
 # for free.

@@ -15,3 +15,17 @@ add_test(NAME lit
 # lit's per-test timeout needs psutil, which is not installed; bound the
 # whole suite instead.
 set_tests_properties(lit PROPERTIES TIMEOUT 1800)
+
+# The Python back ends (test/python, docs/Python.md): pytest under the
+# interpreter that has Debian's NumPy, PyTorch, PyKDL and pybind11
+# (scripts/test.sh passes -DPython3_EXECUTABLE=/usr/bin/python3). Once, in
+# the plain build: it compiles C++ packages, which the sanitizers would only
+# slow down.
+if(NOT ILK_SANITIZE)
+  add_test(NAME python
+           COMMAND ${Python3_EXECUTABLE} -m pytest -p no:cacheprovider -q
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python
+                   --basetemp=${CMAKE_CURRENT_BINARY_DIR}/python-tmp)
+  set_tests_properties(python PROPERTIES TIMEOUT 1200 ENVIRONMENT
+    "ILK_TOOLS_DIR=${ILK_TOOLS_DIR};ILK_RUNTIME_CMAKE_DIR=${PROJECT_SOURCE_DIR}/runtime/cmake;ILK_SHARED_DATA=${ILK_SHARED_DATA_DIR};PYTHONDONTWRITEBYTECODE=1")
+endif()

@@ -56,7 +56,19 @@ static const char *const PythonKeywords[] = {
 static const char *const ModuleNames[] = {
     "DOFS",       "JOINT_NAMES",  "LOWER_LIMITS", "UPPER_LIMITS",
     "IKPosConfig", "IKPosDebug", "IKVelDebug",   "status_name",
+    "CONVERGED",  "ITERATION_BUDGET", "TIME_BUDGET", "SINGULAR",
+    "INVALID_INPUT",
     "cfg",        "debug"};
+
+/// A Python identifier for ILK name \p Name: cppIdentifier's, and a
+/// trailing '_' on Python keywords (`lambda` -> `lambda_`).
+static std::string pyIdentifier(const std::string &Name) {
+  std::string S = cppIdentifier(Name);
+  for (const char *K : PythonKeywords)
+    if (S == K)
+      return S + "_";
+  return S;
+}
 
 static std::string pyDouble(double V) {
   if (std::isnan(V))
@@ -621,7 +633,7 @@ void PythonWriter::writeFunction(const SolverPlan &S, std::ostream &OS) {
     Locals.reserve(K);
   std::vector<std::string> ArgNames;
   for (const auto &A : F.Args)
-    ArgNames.push_back(Locals.unique(cppIdentifier(M.str(A->Name))));
+    ArgNames.push_back(Locals.unique(pyIdentifier(M.str(A->Name))));
   // The IK solvers' keywords.
   bool PosIK = false, VelIK = false;
   for (const auto &O : F.Body)
@@ -742,7 +754,7 @@ LogicalResult PythonWriter::run(FileMap &Files, std::string *PackageName) {
   for (const char *N : ModuleNames)
     G.reserve(N);
   for (const SolverPlan &S : Plan.solvers())
-    FnNames.push_back(G.unique(cppIdentifier(M.str(S.F->Name))));
+    FnNames.push_back(G.unique(pyIdentifier(M.str(S.F->Name))));
   for (const SolverPlan &S : Plan.solvers()) {
     size_t I = Plan.indexOf(S.F);
     std::string T = "_" + FnNames[I] + "_result";
@@ -752,7 +764,7 @@ LogicalResult PythonWriter::run(FileMap &Files, std::string *PackageName) {
       Fields.reserve(K);
     std::vector<std::string> FieldNames;
     for (const FuncOutput &O : S.F->Outputs)
-      FieldNames.push_back(Fields.unique(cppIdentifier(M.str(O.Name))));
+      FieldNames.push_back(Fields.unique(pyIdentifier(M.str(O.Name))));
     ResultTypes.push_back(T);
     ResultFields.push_back(FieldNames);
   }
@@ -766,8 +778,9 @@ LogicalResult PythonWriter::run(FileMap &Files, std::string *PackageName) {
         "_ilk\n";
   bool AnyIK = Plan.anyIK();
   if (AnyIK)
-    OS << "from . import _ilk_ik\nfrom ._ilk_ik import IKPosConfig, "
-          "IKPosDebug, IKVelDebug, status_name\n";
+    OS << "from . import _ilk_ik\nfrom ._ilk_ik import (CONVERGED, "
+          "ITERATION_BUDGET, TIME_BUDGET, SINGULAR,\n    INVALID_INPUT, "
+          "IKPosConfig, IKPosDebug, IKVelDebug, status_name)\n";
   const unsigned Dofs = Plan.getNumDofs();
   OS << "\n#: The number of joint coordinates.\nDOFS = " << Dofs
      << "\n#: The joint of each coordinate.\nJOINT_NAMES = (";
@@ -801,7 +814,9 @@ LogicalResult PythonWriter::run(FileMap &Files, std::string *PackageName) {
     OS << pyString(N) << ", ";
   OS << "\"DOFS\", \"JOINT_NAMES\", \"LOWER_LIMITS\", \"UPPER_LIMITS\"";
   if (AnyIK)
-    OS << ", \"IKPosConfig\", \"IKPosDebug\", \"IKVelDebug\", \"status_name\"";
+    OS << ", \"CONVERGED\", \"ITERATION_BUDGET\", \"TIME_BUDGET\", "
+          "\"SINGULAR\",\n    \"INVALID_INPUT\", \"IKPosConfig\", "
+          "\"IKPosDebug\", \"IKVelDebug\", \"status_name\"";
   OS << "]\n";
   Files["__init__.py"] = OS.str();
   for (auto &RF : getPythonRuntimeFiles(AnyIK))

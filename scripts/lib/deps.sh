@@ -8,17 +8,26 @@ ILK_DEB_PACKAGES=(
   liborocos-kdl-dev libsleef-dev make cppcheck libmujoco-dev asn1c
 )
 
+# What the Python back ends' tests need (docs/Python.md): scripts/test.sh
+# and scripts/bench.sh install them; python3-torch is large (~175 packages,
+# about a minute), so nothing else does.
+ILK_PYTHON_PACKAGES=(
+  python3-dev python3-numpy python3-pytest python3-pykdl pybind11-dev
+  python3-torch
+)
+
 ilk_missing_packages() {
   local p
-  for p in "${ILK_DEB_PACKAGES[@]}"; do
+  for p in "${ILK_DEB_PACKAGES[@]}" "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" \
       || echo "$p"
   done
 }
 
+# ilk_ensure_deps [extra Debian packages...]
 ilk_ensure_deps() {
   local missing
-  missing=$(ilk_missing_packages | tr '\n' ' ')
+  missing=$(ilk_missing_packages "$@" | tr '\n' ' ')
   [ -z "${missing// /}" ] && return 0
   if [ "$(id -u)" -ne 0 ]; then
     echo "error: missing Debian packages: $missing" >&2
