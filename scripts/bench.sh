@@ -1,18 +1,20 @@
 #!/usr/bin/env bash
 # Builds bench/ in Release and runs it: generated code at -O0 and -O2 against
 # Orocos KDL on the same configurations, then generated IK against KDL's
-# (ilk-ik-bench: the TRAC-IK protocol, written to build/bench/ik-results.md). Prints the table and writes it to
+# (ilk-ik-bench: the TRAC-IK protocol, written to build/bench/ik-results.md),
+# then the Python back ends (bench/python_bench.py: python-results.md).
+# Prints the table and writes it to
 # build/bench/bench-results.md (raw numbers: bench-results.json).
 # Extra arguments go to the benchmark binary (e.g. --benchmark_filter=ur5).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib/deps.sh
-ilk_ensure_deps
+ilk_ensure_deps "${ILK_PYTHON_PACKAGES[@]}"
 
 dir=build/bench
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DILK_BUILD_BENCH=ON \
       -DILK_BUILD_TESTS=OFF >/dev/null
-cmake --build "$dir" --target ilk-bench ilk-ik-bench -j "$(nproc)"
+cmake --build "$dir" --target ilk-bench ilk-ik-bench ilkc -j "$(nproc)"
 cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
 "$dir/bin/ilk-bench" --benchmark_repetitions=5 \
   --benchmark_enable_random_interleaving=true \
@@ -25,3 +27,11 @@ echo
 "$dir/bin/ilk-ik-bench" --ik-out "$dir/ik-results.md" \
   --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
   "$@"
+
+# Python (docs/Python.md): generated NumPy/PyTorch code, the compiled
+# module, PyKDL and the C++ batch kernel, written to python-results.md.
+if [ -e ../shared/data/robots/panda.urdf ]; then
+  echo
+  /usr/bin/python3 bench/python_bench.py --ilkc "$dir/bin/ilkc" \
+    --work "$dir/python" --out "$dir/python-results.md"
+fi

@@ -61,7 +61,8 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
       D << "py::object cfg, ";
     if (S.HasIKVel && !S.HasIKPos)
       D << "bool debug, ";
-    D << "unsigned threads) -> py::object {\n"
+    D << "unsigned threads" << (IK ? "" : ", py::object out")
+      << ") -> py::object {\n"
       << "    const ilk_batch B = ilk_arguments(" << cppStringLiteral(Name)
       << ", {";
     for (size_t I = 0; I < NA; ++I)
@@ -70,10 +71,17 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
     D << "});\n    const std::size_t N = B.Count;\n";
     for (size_t I = 0; I < NA; ++I)
       D << "    const double *In" << I << " = B.in(" << I << ");\n";
-    for (size_t K = 0; K < NO; ++K)
-      D << "    py::array_t<double> O" << K << " = ilk_output(B, "
-        << braced(pythonShape(F.Outputs[K].Ty)) << ");\n    double *Out" << K
-        << " = O" << K << ".mutable_data();\n";
+    for (size_t K = 0; K < NO; ++K) {
+      std::string Shape = braced(pythonShape(F.Outputs[K].Ty));
+      D << "    py::array_t<double> O" << K << " = ";
+      if (IK)
+        D << "ilk_output(B, " << Shape << ");\n";
+      else
+        D << "out.is_none() ? ilk_output(B, " << Shape
+          << ") : ilk_output_into(" << cppStringLiteral(Name) << ", B, "
+          << Shape << ", out, " << K << ", " << NO << ");\n";
+      D << "    double *Out" << K << " = O" << K << ".mutable_data();\n";
+    }
     D << "    ilk::batch_options Opts;\n    Opts.threads = threads;\n";
     unsigned SvRows = 6;
     if (S.HasIKForm && !isPositionIK(S.Form.IK->Kind))
@@ -142,8 +150,9 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
     else if (S.HasIKVel)
       D << "    if (debug)\n      return py::make_tuple(" << Res
         << ", Dbg.result(B, m));\n    return " << Res << ";\n";
-    else
-      D << "    return " << Res << ";\n";
+    else // poses get their bottom row also when written into out
+      D << "    py::object Result = " << Res
+        << ";\n    return out.is_none() ? Result : out;\n";
     D << "  }";
     for (size_t I = 0; I < NA; ++I)
       D << ", py::arg(" << cppStringLiteral(S.ArgNames[I]) << ")";
@@ -151,7 +160,8 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
       D << ", py::arg(\"cfg\") = py::none()";
     if (S.HasIKVel && !S.HasIKPos)
       D << ", py::arg(\"debug\") = false";
-    D << ", py::kw_only(), py::arg(\"threads\") = 1,\n        ";
+    D << ", py::kw_only(), py::arg(\"threads\") = 1"
+      << (IK ? "" : ", py::arg(\"out\") = py::none()") << ",\n        ";
     // The docstring: what each argument and output is.
     std::string Doc = S.HasIKForm ? "IK solver: " + describeIKResult(M, S.Form)
                                   : "Solver " + M.str(F.Name);
@@ -168,7 +178,11 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
       Doc += "  cfg: IKPosConfig (docs/IK.md); None: the defaults\n";
     if (S.HasIKVel && !S.HasIKPos)
       Doc += "  debug: also return an IKVelDebug\n";
-    Doc += "  threads: threads to share the batch between\n\nReturns";
+    Doc += "  threads: threads to share the batch between\n";
+    if (!IK)
+      Doc += "  out: the result of an earlier call with this batch shape, "
+             "written again and returned\n";
+    Doc += "\nReturns";
     if (NO > 1)
       Doc += " a named tuple (" + Name + "_result)";
     Doc += ":\n";

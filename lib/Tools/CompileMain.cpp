@@ -39,7 +39,7 @@ int ilk::compileMain(int Argc, char **Argv) {
   bool O0 = false, O2 = false, Build = false, FloatingBase = false,
        Python = false;
   ArgParser P("ilkc", "Compile a robot model and a query into a package (C++ "
-                      "on Eigen, or C99)");
+                      "on Eigen, C99, or Python array code)");
   P.addPositional(Pos, "<model> [<query>]",
                   "A robot model (KinDSL; .urdf; .xml: MJCF or URDF), and a "
                   "query (.dtdsl or YAML); without a "

@@ -148,8 +148,10 @@ def unflat_debug(dbg, batch):
 
 #: CPU batches larger than this are computed in blocks of this many
 #: configurations: the temporaries then stay in the cache and the allocator
-#: reuses them (2048: measured fastest on UR5 FK, docs/Python.md).
-BLOCK = 2048
+#: reuses them (UR5 pose and pose + Jacobian at 100,000 configurations, ns
+#: per configuration: blocks of 1,024 132 / 204, 2,048 92 / 151, 8,192
+#: 74 / 127, 16,384 78 / 139; docs/Python.md).
+BLOCK = 8192
 
 
 def blocked(xp, body, args, trailing, batch, zero, out_shapes, result):

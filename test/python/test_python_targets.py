@@ -7,13 +7,13 @@ import math
 import os
 import subprocess
 import sys
-import xml.etree.ElementTree as ET
 
 import numpy as np
 import pytest
 import torch
 
 from conftest import CPP_ROBOTS, DATA, ROBOTS, model_path
+from kdl_chain import kdl_chain
 
 RNG = np.random.default_rng(20261223)
 
@@ -80,6 +80,12 @@ def test_forward_vs_cpp(packages, robot):
             assert isinstance(g, np.ndarray) and isinstance(t, torch.Tensor)
             assert max_rel(g, r) <= 1e-12, (robot, name)
             assert max_rel(t.numpy(), r) <= 1e-12, (robot, name)
+        # out= writes an earlier result again, in place.
+        again = getattr(cpp, name)(*[a[::-1].copy() for a in args],
+                                   out=getattr(cpp, name)(*args))
+        for r, g in zip(outputs(again), outputs(getattr(cpp, name)(
+                *[a[::-1].copy() for a in args]))):
+            assert np.array_equal(r, g)
         for shape in ((), (7,), (3, 5)):
             n = int(np.prod(shape))
             part = [a[:n].reshape(shape + a.shape[1:]) for a in args]
@@ -112,44 +118,6 @@ def test_autograd_jacobian(packages, robot, fn, pose, jac):
         k = geometric.shape[1]
         assert float((auto[:, :k] - geometric).abs().max()) <= 1e-10
         assert float(auto[:, k:].abs().sum()) == 0
-
-
-def kdl_chain(urdf, base, tip, with_names=False):
-    """A PyKDL chain from ``base`` to ``tip`` of a URDF, built as
-    kdl_parser builds it (joint frame = parent-to-joint origin)."""
-    import PyKDL as kdl
-    joints = {j.find('child').get('link'): j
-              for j in ET.parse(urdf).getroot().findall('joint')}
-    path = []
-    link = tip
-    while link != base:
-        j = joints[link]
-        path.append(j)
-        link = j.find('parent').get('link')
-    chain = kdl.Chain()
-    for j in reversed(path):
-        o = j.find('origin')
-        xyz = [float(v) for v in (o.get('xyz', '0 0 0') if o is not None
-                                  else '0 0 0').split()]
-        rpy = [float(v) for v in (o.get('rpy', '0 0 0') if o is not None
-                                  else '0 0 0').split()]
-        frame = kdl.Frame(kdl.Rotation.RPY(*rpy), kdl.Vector(*xyz))
-        kind = j.get('type')
-        if kind in ('revolute', 'continuous', 'prismatic'):
-            a = j.find('axis')
-            axis = kdl.Vector(*[float(v) for v in (
-                a.get('xyz') if a is not None else '1 0 0').split()])
-            joint = kdl.Joint(j.get('name'), frame.p, frame.M * axis,
-                              kdl.Joint.RotAxis if kind != 'prismatic'
-                              else kdl.Joint.TransAxis)
-        else:
-            joint = kdl.Joint(j.get('name'), kdl.Joint.Fixed)
-        chain.addSegment(kdl.Segment(j.find('child').get('link'), joint,
-                                     frame))
-    if with_names:
-        return chain, [j.get('name') for j in reversed(path)
-                       if j.get('type') != 'fixed']
-    return chain
 
 
 #: The shared URDF robots: (name, file, base, tip) of their queries'
