@@ -1,5 +1,6 @@
 //===- SupportTest.cpp - Source manager, diagnostics, formatting ----------===//
 #include "ilk/Support/Diagnostics.h"
+#include "ilk/Support/Escape.h"
 #include "ilk/Support/Format.h"
 #include "ilk/Support/PtrMap.h"
 
@@ -136,4 +137,14 @@ TEST(Support, PtrMapBehavesLikeAMap) {
   EXPECT_FALSE(S.count(&Objects[4]));
   PtrMap<int, int> Empty;
   EXPECT_EQ(Empty.lookup(&Objects[0]), nullptr);
+}
+
+// User text in Python strings: quotes and backslashes escaped, control
+// characters and invalid UTF-8 as escapes, valid UTF-8 kept.
+TEST(Escape, PythonStringText) {
+  EXPECT_EQ(pythonStringText("we\"ird\\dir"), "we\\\"ird\\\\dir");
+  EXPECT_EQ(pythonStringText("a\nb\tc"), "a\\nb\\x09c");
+  EXPECT_EQ(pythonStringText("\"\"\""), "\\\"\\\"\\\"");
+  EXPECT_EQ(pythonStringText("caf\xc3\xa9"), "caf\xc3\xa9");
+  EXPECT_EQ(pythonStringText("\xff"), "\\xff");
 }

@@ -309,20 +309,29 @@ std::string PackageWriter::pythonCMake() const {
   return "\n# The Python module " + Mod +
          " (ilkc --python, docs/Python.md): pybind11 and NumPy;\n"
          "# -DPython3_EXECUTABLE=... picks the interpreter.\n"
-         "option(" + P + "_PYTHON \"Build the Python module " + Mod +
-         "\" ON)\nif(" + P +
+         "option(" +
+         P + "_PYTHON \"Build the Python module " + Mod + "\" ON)\nif(" + P +
          "_PYTHON)\n"
          "  find_package(Python3 REQUIRED COMPONENTS Interpreter "
          "Development.Module)\n"
          "  find_package(pybind11 2.6 REQUIRED CONFIG)\n"
-         "  pybind11_add_module(" + Mod + " NO_EXTRAS python/module.cpp)\n"
-         "  target_link_libraries(" + Mod + " PRIVATE " + P + "_static)\n"
-         "  target_compile_options(" + Mod + " PRIVATE ${" + P +
+         "  pybind11_add_module(" +
+         Mod +
+         " NO_EXTRAS python/module.cpp)\n"
+         "  target_link_libraries(" +
+         Mod + " PRIVATE " + P +
+         "_static)\n"
+         "  target_compile_options(" +
+         Mod + " PRIVATE ${" + P +
          "_FP_FLAGS})\n"
-         "  if(" + P + "_BUILD_TESTS)\n"
+         "  if(" +
+         P +
+         "_BUILD_TESTS)\n"
          "    add_test(NAME python-module COMMAND ${Python3_EXECUTABLE}\n"
          "      ${CMAKE_CURRENT_SOURCE_DIR}/test/python-module.py\n"
-         "      $<TARGET_FILE_DIR:" + Mod + "> ${CMAKE_CURRENT_SOURCE_DIR}/test)\n"
+         "      $<TARGET_FILE_DIR:" +
+         Mod +
+         "> ${CMAKE_CURRENT_SOURCE_DIR}/test)\n"
          "  endif()\nendif()\n";
 }
 

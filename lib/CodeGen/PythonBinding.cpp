@@ -77,9 +77,9 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
       if (IK)
         D << "ilk_output(B, " << Shape << ");\n";
       else
-        D << "out.is_none() ? ilk_output(B, " << Shape
-          << ") : ilk_output_into(" << cppStringLiteral(Name) << ", B, "
-          << Shape << ", out, " << K << ", " << NO << ");\n";
+        D << "out.is_none() ? ilk_output(B, " << Shape << ") : ilk_output_into("
+          << cppStringLiteral(Name) << ", B, " << Shape << ", out, " << K
+          << ", " << NO << ");\n";
       D << "    double *Out" << K << " = O" << K << ".mutable_data();\n";
     }
     D << "    ilk::batch_options Opts;\n    Opts.threads = threads;\n";
@@ -100,8 +100,7 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
       for (size_t K = 0; K < NO; ++K)
         D << "Out" << K << ", ";
       D << "Opts);\n    }\n    if (Rc)\n      throw std::runtime_error("
-        << cppStringLiteral(Name + ": the batch entry point failed")
-        << ");\n";
+        << cppStringLiteral(Name + ": the batch entry point failed") << ");\n";
     } else {
       D << "    {\n      py::gil_scoped_release NoGil;\n"
            "      ilk::batch_run(N, Opts, [&](std::size_t Begin, std::size_t "
@@ -137,9 +136,8 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
     std::string Res;
     for (size_t K = 0; K < NO; ++K) {
       const Type &T = F.Outputs[K].Ty;
-      Res += (K ? ", " : "") + std::string("ilk_result(O") +
-             std::to_string(K) + ", B, " +
-             std::to_string(pythonShape(T).size()) + ", " +
+      Res += (K ? ", " : "") + std::string("ilk_result(O") + std::to_string(K) +
+             ", B, " + std::to_string(pythonShape(T).size()) + ", " +
              (T.isPose() ? "true" : "false") + ")";
     }
     if (NO > 1)
@@ -167,8 +165,8 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
                                   : "Solver " + M.str(F.Name);
     Doc += ".\n\nArguments (float64 NumPy arrays, any leading shape ...):\n";
     for (size_t I = 0; I < NA; ++I)
-      Doc += "  " + S.ArgNames[I] + ": " + shapeDoc(pythonShape(F.Args[I]->Ty)) +
-             ", " +
+      Doc += "  " + S.ArgNames[I] + ": " +
+             shapeDoc(pythonShape(F.Args[I]->Ty)) + ", " +
              (F.Args[I]->Ty.isJState()
                   ? "joint state (" + std::to_string(F.Args[I]->Ty.N) +
                         " coordinates)"
@@ -187,8 +185,9 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
       Doc += " a named tuple (" + Name + "_result)";
     Doc += ":\n";
     for (size_t K = 0; K < NO; ++K)
-      Doc += "  " + S.OutNames[K] + ": " + shapeDoc(pythonShape(F.Outputs[K].Ty)) +
-             ", " + describe(F.Outputs[K].Ty) + "\n";
+      Doc += "  " + S.OutNames[K] + ": " +
+             shapeDoc(pythonShape(F.Outputs[K].Ty)) + ", " +
+             describe(F.Outputs[K].Ty) + "\n";
     if (S.HasIKPos)
       Doc += "and an IKPosDebug of arrays of the leading shape.\n";
     D << cppStringLiteral(Doc) << ");\n";

@@ -53,12 +53,14 @@ static const char *const PythonKeywords[] = {
     "pass",   "raise",  "return",  "try",      "while",    "with",   "yield"};
 
 /// The module-level names of the generated package besides the solvers.
-static const char *const ModuleNames[] = {
-    "DOFS",       "JOINT_NAMES",  "LOWER_LIMITS", "UPPER_LIMITS",
-    "IKPosConfig", "IKPosDebug", "IKVelDebug",   "status_name",
-    "CONVERGED",  "ITERATION_BUDGET", "TIME_BUDGET", "SINGULAR",
-    "INVALID_INPUT",
-    "cfg",        "debug"};
+static const char *const ModuleNames[] = {"DOFS",          "JOINT_NAMES",
+                                          "LOWER_LIMITS",  "UPPER_LIMITS",
+                                          "IKPosConfig",   "IKPosDebug",
+                                          "IKVelDebug",    "status_name",
+                                          "CONVERGED",     "ITERATION_BUDGET",
+                                          "TIME_BUDGET",   "SINGULAR",
+                                          "INVALID_INPUT", "cfg",
+                                          "debug"};
 
 /// A Python identifier for ILK name \p Name: cppIdentifier's, and a
 /// trailing '_' on Python keywords (`lambda` -> `lambda_`).
@@ -135,7 +137,7 @@ struct Node {
   std::vector<unsigned> Args;
   unsigned Uses = 0, Left = 0;
   unsigned Depth = 0; ///< of its expression, when written inline
-  std::string Name; ///< of its local, once written
+  std::string Name;   ///< of its local, once written
 };
 
 /// A statement: text and, between it, references to scalars.
@@ -466,8 +468,8 @@ void BodyWriter::ikOp(const Op &O) {
     Stmt S{{"_ilk.flat(_xp, _ilk.assemble(_xp, "}};
     for (Part &X : list(E))
       S.push_back(X);
-    S.push_back({", _z, " + shapeTuple(Shape) + "), _b, " + shapeTuple(Shape) +
-                 ")"});
+    S.push_back(
+        {", _z, " + shapeTuple(Shape) + "), _b, " + shapeTuple(Shape) + ")"});
     std::string L = fresh();
     stmt(L, S);
     return L;
@@ -481,8 +483,8 @@ void BodyWriter::ikOp(const Op &O) {
     std::string Tw = Flat(V, {6});
     std::string J = fresh();
     stmt(J, {{FK + "(" + Q + ")[" + std::to_string(Info.JacOut) + "]"}});
-    stmt(R, {{"_ilk_ik.ik_vel(_xp, " + J + ", " + SpaceName + ", " + Tw +
-              ", " + Coords + ", " + std::to_string(N) + ", debug)"}});
+    stmt(R, {{"_ilk_ik.ik_vel(_xp, " + J + ", " + SpaceName + ", " + Tw + ", " +
+              Coords + ", " + std::to_string(N) + ", debug)"}});
   } else {
     std::vector<unsigned> P(3, constant(0)), Rot(9, constant(0));
     Rot[0] = Rot[4] = Rot[8] = constant(1);
@@ -499,12 +501,12 @@ void BodyWriter::ikOp(const Op &O) {
     std::string PD = Flat(P, {3}), RD = Flat(Rot, {3, 3});
     std::vector<double> Lo, Hi;
     getCoordLimits(M, Info.Coords, Lo, Hi);
-    stmt("", {{"def _fk(_q):\n        _r = " + FK +
-               "(_q)\n        return _r[" + std::to_string(Info.PoseOut) +
-               "], _r[" + std::to_string(Info.JacOut) + "]"}});
-    stmt(R, {{"_ilk_ik.ik_pos(_xp, _fk, " + std::string(SpaceName) + ", " +
-              PD + ", " + RD + ", " + Q + ", " + Coords + ", " + pyList(Lo) +
-              ", " + pyList(Hi) +
+    stmt("", {{"def _fk(_q):\n        _r = " + FK + "(_q)\n        return _r[" +
+               std::to_string(Info.PoseOut) + "], _r[" +
+               std::to_string(Info.JacOut) + "]"}});
+    stmt(R, {{"_ilk_ik.ik_pos(_xp, _fk, " + std::string(SpaceName) + ", " + PD +
+              ", " + RD + ", " + Q + ", " + Coords + ", " + pyList(Lo) + ", " +
+              pyList(Hi) +
               ", cfg if cfg is not None else _ilk_ik.IKPosConfig())"}});
   }
   stmt("_dbg", {{"_ilk.unflat_debug(" + R + "[1], _b)"}});
@@ -656,8 +658,9 @@ void PythonWriter::writeFunction(const SolverPlan &S, std::ostream &OS) {
   OS << "\n    Arguments (NumPy arrays or PyTorch tensors, any leading shape "
         "...):\n";
   for (size_t I = 0; I < F.Args.size(); ++I)
-    OS << "      " << ArgNames[I] << ": " << shapeText(pythonShape(F.Args[I]->Ty))
-       << ", " << pythonStringText(describeArg(*F.Args[I])) << "\n";
+    OS << "      " << ArgNames[I] << ": "
+       << shapeText(pythonShape(F.Args[I]->Ty)) << ", "
+       << pythonStringText(describeArg(*F.Args[I])) << "\n";
   if (PosIK)
     OS << "      cfg: IKPosConfig, the solver's settings (docs/IK.md); "
           "None: the defaults\n";
@@ -672,8 +675,8 @@ void PythonWriter::writeFunction(const SolverPlan &S, std::ostream &OS) {
     std::string D = T.isJState() && S.HasIKForm
                         ? describeIKResult(M, S.Form)
                         : describeValue(M, Plan.getFrameGraph(), T, PyLayout);
-    OS << "      " << ResultFields[Index][K] << ": " << shapeText(pythonShape(T))
-       << ", " << pythonStringText(D) << "\n";
+    OS << "      " << ResultFields[Index][K] << ": "
+       << shapeText(pythonShape(T)) << ", " << pythonStringText(D) << "\n";
   }
   if (PosIK)
     OS << "    and an IKPosDebug of arrays of the leading shape (status, "
@@ -837,15 +840,15 @@ static bool needsLowering(const Module &M) {
 }
 
 LogicalResult ilk::emitPythonPackage(const Module &M, DiagEngine &Diags,
-                                     const CodeGenOptions &Opts,
-                                     FileMap &Files,
+                                     const CodeGenOptions &Opts, FileMap &Files,
                                      std::string *PackageName) {
   if (!needsLowering(M))
     return PythonWriter(M, Diags, Opts).run(Files, PackageName);
   // The array code has no geometric runtime: a copy of the module is
   // lowered to scalars (and nothing else, at -O0).
   SourceMgr &SM = Diags.getSourceMgr();
-  uint32_t Id = SM.addBuffer("<lowered for python>", printModuleToString(M, SM));
+  uint32_t Id =
+      SM.addBuffer("<lowered for python>", printModuleToString(M, SM));
   std::unique_ptr<Module> Copy = parseModule(SM, Diags, M.getSymbols(), Id);
   if (!Copy)
     return failure();
