@@ -156,11 +156,14 @@ def main():
                                          else f_py(q)) -
                               (ref[0] if op == 'pose_jac' else ref)
                               ).max() <= 1e-12
+                res_py = f_py(q)
                 m = min(n, 2000)  # PyKDL: the loop's cost is per config
                 qk = q.reshape(-1, py.DOFS)[:m]
                 with torch.no_grad():
                     r = {
                         'numpy': ns_per_config(lambda: f_py(q), n),
+                        'numpy_out': ns_per_config(
+                            lambda: f_py(q, out=res_py), n),
                         'torch': ns_per_config(lambda: f_py(qt), n),
                         'binding': ns_per_config(lambda: f_cpp(q), n),
                         'binding_f': ns_per_config(lambda: f_cpp(qf), n),
@@ -183,18 +186,19 @@ def main():
            % (cpu, torch.__version__, np.__version__), '',
            '| robot | operation | batch | C++ batch kernel | compiled module '
            '| module, out= | module, column-major input | generated NumPy '
-           '| generated PyTorch (CPU) | PyKDL loop | module / kernel '
-           '| module out= / kernel | PyKDL / NumPy |',
-           '|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|']
+           '| NumPy, out= | generated PyTorch (CPU) | PyKDL loop '
+           '| module / kernel | module out= / kernel | PyKDL / NumPy '
+           '| PyKDL / NumPy out= |',
+           '|---|---|---:|' + '---:|' * 12]
     for name, op, n, r in rows:
         out.append('| %s | %s | %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f '
-                   '| %.0f | %.2f | %.2f | %.0f× |' % (
+                   '| %.1f | %.0f | %.2f | %.2f | %.0f× | %.0f× |' % (
                        name, op.replace('_', '+'), format(n, ','),
                        r['kernel'], r['binding'], r['binding_out'],
-                       r['binding_f'], r['numpy'], r['torch'], r['kdl'],
-                       r['binding'] / r['kernel'],
-                       r['binding_out'] / r['kernel'],
-                       r['kdl'] / r['numpy']))
+                       r['binding_f'], r['numpy'], r['numpy_out'], r['torch'],
+                       r['kdl'], r['binding'] / r['kernel'],
+                       r['binding_out'] / r['kernel'], r['kdl'] / r['numpy'],
+                       r['kdl'] / r['numpy_out']))
     text = '\n'.join(out) + '\n'
     print(text)
     if args.out:

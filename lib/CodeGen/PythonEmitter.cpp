@@ -59,8 +59,8 @@ static const char *const ModuleNames[] = {"DOFS",          "JOINT_NAMES",
                                           "IKVelDebug",    "status_name",
                                           "CONVERGED",     "ITERATION_BUDGET",
                                           "TIME_BUDGET",   "SINGULAR",
-                                          "INVALID_INPUT", "cfg",
-                                          "debug"};
+                                          "INVALID_INPUT", "out",
+                                          "cfg",           "debug"};
 
 /// A Python identifier for ILK name \p Name: cppIdentifier's, and a
 /// trailing '_' on Python keywords (`lambda` -> `lambda_`).
@@ -649,6 +649,8 @@ void PythonWriter::writeFunction(const SolverPlan &S, std::ostream &OS) {
     OS << (ArgNames.empty() ? "" : ", ") << "cfg=None";
   if (VelIK)
     OS << (ArgNames.empty() && !PosIK ? "" : ", ") << "debug=False";
+  if (!PosIK && !VelIK)
+    OS << (ArgNames.empty() ? "" : ", ") << "out=None";
   OS << "):\n    \"\"\"";
   if (S.HasIKForm)
     OS << "IK solver: " << pythonStringText(describeIKResult(M, S.Form))
@@ -666,6 +668,9 @@ void PythonWriter::writeFunction(const SolverPlan &S, std::ostream &OS) {
           "None: the defaults\n";
   if (VelIK)
     OS << "      debug: also return an IKVelDebug\n";
+  if (!PosIK && !VelIK)
+    OS << "      out: an earlier result of the same shapes, written again "
+          "and returned\n";
   OS << "\n    Returns";
   if (F.Outputs.size() > 1)
     OS << " a named tuple (" << FnNames[Index] << "_result)";
@@ -702,7 +707,7 @@ void PythonWriter::writeFunction(const SolverPlan &S, std::ostream &OS) {
       Out += shapeTuple(pythonShape(O.Ty)) + ", ";
     OS << "    _xp, _a, _b, _z = " << Check << "\n    return _ilk.blocked(_xp, "
        << Body << ", _a, (" << In << "), _b, _z, (" << Out << "), "
-       << (Tuple ? ResultTypes[Index] : "None") << ")\n\n\ndef " << Body
+       << (Tuple ? ResultTypes[Index] : "None") << ", out)\n\n\ndef " << Body
        << "(_xp, _z, _o";
     for (const std::string &A : ArgNames)
       OS << ", " << A;

@@ -154,29 +154,67 @@ def unflat_debug(dbg, batch):
 BLOCK = 8192
 
 
-def blocked(xp, body, args, trailing, batch, zero, out_shapes, result):
+def _check_out(xp, out, batch, zero, out_shapes, several):
+    """The arrays of ``out`` (an earlier result: one array, or a tuple of
+    them), checked against this call's results, as flat (B, ...) views."""
+    given = list(out) if several else [out]
+    if len(given) != len(out_shapes):
+        raise ValueError('out must hold %d arrays, not %d'
+                         % (len(out_shapes), len(given)))
+    views = []
+    for i, (o, s) in enumerate(zip(given, out_shapes)):
+        want = tuple(batch) + tuple(s)
+        contiguous = (o.flags.c_contiguous and o.flags.writeable
+                      if xp is numpy else o.is_contiguous())
+        if (_is_torch(o) != (xp is not numpy) or tuple(o.shape) != want or
+                o.dtype != zero.dtype or not contiguous):
+            raise ValueError('out[%d] must be a writeable contiguous %s array '
+                             'of shape %s and dtype %s, like the result of an '
+                             'earlier call' % (i, 'PyTorch' if xp is not numpy
+                                               else 'NumPy', _shape_text(want),
+                                               zero.dtype))
+        views.append(o.reshape((-1,) + tuple(s)))
+    return views
+
+
+def blocked(xp, body, args, trailing, batch, zero, out_shapes, result,
+            out=None):
     """Runs ``body(xp, zero, outs, *args)`` (a generated forward solver's
     body), over blocks of BLOCK configurations for large batches on the CPU
-    (NumPy, or PyTorch tensors autograd does not track), and
-    returns its outputs: ``result(*outputs)`` when it has several, else the
-    one. The body writes its outputs into ``outs`` (slices of the result
-    arrays) where they are not None."""
+    (NumPy, or PyTorch tensors autograd does not track), and returns its
+    outputs: ``result(*outputs)`` when it has several, else the one. The
+    body writes its outputs into ``outs`` (slices of the result arrays)
+    where they are not None. With ``out`` (an earlier result of the same
+    shapes), the outputs are written into it and it is returned."""
     size = 1
     for d in batch:
         size *= d
+    dest_all = None
+    if out is not None:
+        dest_all = _check_out(xp, out, batch, zero, out_shapes,
+                              result is not None)
     # Tensors that autograd tracks or that live on a GPU are computed whole:
     # writing into slices would cut the graph, and GPUs want large batches.
     if size <= BLOCK or (xp is not numpy and (
             zero.device.type != 'cpu' or any(a.requires_grad for a in args))):
-        return body(xp, zero, (None,) * len(out_shapes), *args)
+        r = body(xp, zero, (None,) * len(out_shapes), *args)
+        if out is None:
+            return r
+        for d, v in zip(dest_all, (r,) if result is None else r):
+            d[...] = v.reshape(d.shape)
+        return out
     flats = [flat(xp, a, batch, t) for a, t in zip(args, trailing)]
-    if xp is numpy:
+    if dest_all is not None:
+        outs = dest_all
+    elif xp is numpy:
         outs = [numpy.empty((size,) + tuple(s), dtype=zero.dtype)
                 for s in out_shapes]
-        zero_block = numpy.zeros(BLOCK, dtype=zero.dtype)
     else:
         outs = [xp.empty((size,) + tuple(s), dtype=zero.dtype)
                 for s in out_shapes]
+    if xp is numpy:
+        zero_block = numpy.zeros(BLOCK, dtype=zero.dtype)
+    else:
         zero_block = xp.zeros(BLOCK, dtype=zero.dtype)
     for begin in range(0, size, BLOCK):
         end = min(begin + BLOCK, size)
@@ -188,5 +226,7 @@ def blocked(xp, body, args, trailing, batch, zero, out_shapes, result):
         for d, v in zip(dest, r):
             if v is not d:  # an output the body did not assemble itself
                 d[...] = v
+    if out is not None:
+        return out
     outs = [unflat(o, batch) for o in outs]
     return result(*outs) if result is not None else outs[0]

@@ -80,12 +80,14 @@ def test_forward_vs_cpp(packages, robot):
             assert isinstance(g, np.ndarray) and isinstance(t, torch.Tensor)
             assert max_rel(g, r) <= 1e-12, (robot, name)
             assert max_rel(t.numpy(), r) <= 1e-12, (robot, name)
-        # out= writes an earlier result again, in place.
-        again = getattr(cpp, name)(*[a[::-1].copy() for a in args],
-                                   out=getattr(cpp, name)(*args))
-        for r, g in zip(outputs(again), outputs(getattr(cpp, name)(
-                *[a[::-1].copy() for a in args]))):
-            assert np.array_equal(r, g)
+        # out= writes an earlier result again, in place, in every flavour.
+        rev = [a[::-1].copy() for a in args]
+        for fn in (getattr(cpp, name), getattr(py, name)):
+            earlier = fn(*args)
+            again = fn(*rev, out=earlier)
+            assert again is earlier
+            for r, g in zip(outputs(again), outputs(fn(*rev))):
+                assert np.array_equal(r, g)
         for shape in ((), (7,), (3, 5)):
             n = int(np.prod(shape))
             part = [a[:n].reshape(shape + a.shape[1:]) for a in args]
