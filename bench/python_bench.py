@@ -91,6 +91,11 @@ def build(args):
     return b
 
 
+def ratio(x):
+    """A ratio as the table prints it: two significant digits below 10."""
+    return '%.2g' % x if x < 10 else '%.0f' % x
+
+
 def kdl_loop(chain, q, jac):
     """What a PyKDL user writes: per configuration fill a JntArray, solve,
     copy the results into NumPy arrays."""
@@ -192,13 +197,14 @@ def main():
            '|---|---|---:|' + '---:|' * 12]
     for name, op, n, r in rows:
         out.append('| %s | %s | %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f '
-                   '| %.1f | %.0f | %.2f | %.2f | %.0f× | %.0f× |' % (
+                   '| %.1f | %.0f | %.2f | %.2f | %s× | %s× |' % (
                        name, op.replace('_', '+'), format(n, ','),
                        r['kernel'], r['binding'], r['binding_out'],
                        r['binding_f'], r['numpy'], r['numpy_out'], r['torch'],
                        r['kdl'], r['binding'] / r['kernel'],
-                       r['binding_out'] / r['kernel'], r['kdl'] / r['numpy'],
-                       r['kdl'] / r['numpy_out']))
+                       r['binding_out'] / r['kernel'],
+                       ratio(r['kdl'] / r['numpy']),
+                       ratio(r['kdl'] / r['numpy_out'])))
     text = '\n'.join(out) + '\n'
     print(text)
     if args.out:

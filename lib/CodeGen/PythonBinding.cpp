@@ -13,6 +13,7 @@
 #include "ilk/IR/IK.h"
 #include "ilk/Support/Escape.h"
 
+#include <algorithm>
 #include <sstream>
 
 using namespace ilk;
@@ -49,11 +50,19 @@ static std::string readArg(const EigenModel &E, const Type &T,
 std::string EigenModel::pythonBinding(const std::string &Banner) const {
   const std::string Mod = pythonModuleName();
   std::ostringstream D;
+  // The generated Python package's names (the C++ ones keep Python
+  // keywords and may differ); the C++ names call the solvers.
+  const PythonNames PN = getPythonNames(M);
   for (const Solver &S : Solvers) {
     const Function &F = *S.F;
-    const std::string Name = S.Name;
+    const size_t Idx = Plan.indexOf(&F);
+    const std::string &Name = PN.Functions[Idx];
+    const std::vector<std::string> &ArgNames = PN.Args[Idx],
+                                   &OutNames = PN.Fields[Idx];
     const bool IK = S.HasIKPos || S.HasIKVel;
     const size_t NA = F.Args.size(), NO = F.Outputs.size();
+    if (!NO)
+      continue; // nothing to return, and no batch entry point
     D << "  m.def(" << cppStringLiteral(Name) << ", [m](";
     for (size_t I = 0; I < NA; ++I)
       D << "py::object a" << I << ", ";
@@ -66,8 +75,8 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
       << "    const ilk_batch B = ilk_arguments(" << cppStringLiteral(Name)
       << ", {";
     for (size_t I = 0; I < NA; ++I)
-      D << (I ? ", " : "") << "{" << cppStringLiteral(S.ArgNames[I]) << ", a"
-        << I << ", " << braced(pythonShape(F.Args[I]->Ty)) << "}";
+      D << (I ? ", " : "") << "{" << cppStringLiteral(ArgNames[I]) << ", a" << I
+        << ", " << braced(pythonShape(F.Args[I]->Ty)) << "}";
     D << "});\n    const std::size_t N = B.Count;\n";
     for (size_t I = 0; I < NA; ++I)
       D << "    const double *In" << I << " = B.in(" << I << ");\n";
@@ -82,10 +91,24 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
           << ", " << NO << ");\n";
       D << "    double *Out" << K << " = O" << K << ".mutable_data();\n";
     }
+    if (!IK) {
+      D << "    if (!out.is_none())\n      ilk_check_disjoint("
+        << cppStringLiteral(Name) << ", B, {";
+      for (size_t K = 0; K < NO; ++K)
+        D << (K ? ", " : "") << "O" << K;
+      D << "});\n";
+    }
     D << "    ilk::batch_options Opts;\n    Opts.threads = threads;\n";
+    // The singular values of the (first) velocity IK's task rows: as
+    // many as rows or coordinates, whichever is fewer (ik.h).
     unsigned SvRows = 6;
-    if (S.HasIKForm && !isPositionIK(S.Form.IK->Kind))
-      SvRows = getIKSpace(S.Form.IK->Kind) == IKSpace::Pose ? 6 : 3;
+    for (const auto &O : F.Body)
+      if (isIKOp(O->Kind) && !isPositionIK(O->Kind)) {
+        unsigned Rows = getIKSpace(O->Kind) == IKSpace::Pose ? 6 : 3;
+        SvRows =
+            std::min<unsigned>(Rows, unsigned(Plan.ikInfo(*O).Coords.size()));
+        break;
+      }
     if (S.HasIKPos)
       D << "    const ilk::ik_pos_cfg Cfg = ilk_cfg(cfg);\n"
            "    ilk_pos_dbg_arrays Dbg(B);\n";
@@ -94,7 +117,7 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
     if (!IK) {
       D << "    int Rc = 0;\n    if (N) {\n      py::gil_scoped_release "
            "NoGil;\n      Rc = "
-        << Name << "_batch(ilk_mc(), N, ";
+        << S.Name << "_batch(ilk_mc(), N, ";
       for (size_t I = 0; I < NA; ++I)
         D << "In" << I << ", ";
       for (size_t K = 0; K < NO; ++K)
@@ -105,7 +128,7 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
       D << "    {\n      py::gil_scoped_release NoGil;\n"
            "      ilk::batch_run(N, Opts, [&](std::size_t Begin, std::size_t "
            "End) {\n        for (std::size_t K = Begin; K < End; ++K) {\n";
-      std::string Call = Name + "(ilk_mc(), ";
+      std::string Call = S.Name + "(ilk_mc(), ";
       if (S.HasIKPos)
         Call += "Cfg, ";
       for (size_t I = 0; I < NA; ++I) {
@@ -153,7 +176,7 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
         << ";\n    return out.is_none() ? Result : out;\n";
     D << "  }";
     for (size_t I = 0; I < NA; ++I)
-      D << ", py::arg(" << cppStringLiteral(S.ArgNames[I]) << ")";
+      D << ", py::arg(" << cppStringLiteral(ArgNames[I]) << ")";
     if (S.HasIKPos)
       D << ", py::arg(\"cfg\") = py::none()";
     if (S.HasIKVel && !S.HasIKPos)
@@ -165,8 +188,8 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
                                   : "Solver " + M.str(F.Name);
     Doc += ".\n\nArguments (float64 NumPy arrays, any leading shape ...):\n";
     for (size_t I = 0; I < NA; ++I)
-      Doc += "  " + S.ArgNames[I] + ": " +
-             shapeDoc(pythonShape(F.Args[I]->Ty)) + ", " +
+      Doc += "  " + ArgNames[I] + ": " + shapeDoc(pythonShape(F.Args[I]->Ty)) +
+             ", " +
              (F.Args[I]->Ty.isJState()
                   ? "joint state (" + std::to_string(F.Args[I]->Ty.N) +
                         " coordinates)"
@@ -185,7 +208,7 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
       Doc += " a named tuple (" + Name + "_result)";
     Doc += ":\n";
     for (size_t K = 0; K < NO; ++K)
-      Doc += "  " + S.OutNames[K] + ": " +
+      Doc += "  " + OutNames[K] + ": " +
              shapeDoc(pythonShape(F.Outputs[K].Ty)) + ", " +
              describe(F.Outputs[K].Ty) + "\n";
     if (S.HasIKPos)
@@ -196,7 +219,7 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
         << ") = py::module_::import(\"collections\").attr(\"namedtuple\")("
         << cppStringLiteral(Name + "_result") << ", py::make_tuple(";
       for (size_t K = 0; K < NO; ++K)
-        D << (K ? ", " : "") << cppStringLiteral(S.OutNames[K]);
+        D << (K ? ", " : "") << cppStringLiteral(OutNames[K]);
       D << "));\n";
     }
   }

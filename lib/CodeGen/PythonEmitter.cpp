@@ -172,8 +172,7 @@ private:
   std::string Package;
   std::vector<std::string> FnNames; ///< per Plan.solvers()
   std::vector<std::string> ResultTypes;
-  std::vector<std::vector<std::string>> ResultFields;
-  std::set<std::string> Globals;
+  std::vector<std::vector<std::string>> ResultFields, ArgNamesOf;
 };
 
 /// The body of one generated function.
@@ -187,6 +186,8 @@ public:
   std::vector<std::string> run();
   /// The body of a forward solver (_ilk.blocked): outputs into _o.
   bool Blocked = false;
+  /// The function has position IK: its velocity IK reports no diagnostics.
+  bool HasPosIK = false;
 
 private:
   const std::vector<unsigned> &elems(const Value *V);
@@ -194,6 +195,9 @@ private:
   /// assembled here for output \p Out of a blocked body, written into
   /// _o[Out].
   std::string whole(const Value *V, int Out = -1);
+  /// A local holding the array of type \p T of scalars \p E (into
+  /// _o[Out] when Out >= 0).
+  std::string assemble(const std::vector<unsigned> &E, const Type &T, int Out);
   std::string fresh() { return "_t" + std::to_string(Next++); }
   unsigned node(Node N) {
     for (unsigned A : N.Args)
@@ -284,18 +288,23 @@ const std::vector<unsigned> &BodyWriter::elems(const Value *V) {
 
 std::string BodyWriter::whole(const Value *V, int Out) {
   PyVal &P = Vals[V];
-  if (!P.Whole.empty())
-    return P.Whole;
-  Stmt S{{V->Ty.isPose() ? "_ilk.pose(_xp, " : "_ilk.assemble(_xp, "}};
-  for (Part &X : list(P.E))
+  if (P.Whole.empty())
+    P.Whole = assemble(P.E, V->Ty, Out);
+  return P.Whole;
+}
+
+std::string BodyWriter::assemble(const std::vector<unsigned> &E, const Type &T,
+                                 int Out) {
+  Stmt S{{T.isPose() ? "_ilk.pose(_xp, " : "_ilk.assemble(_xp, "}};
+  for (Part &X : list(E))
     S.push_back(X);
   std::string Dest = Out < 0 ? "" : ", _o[" + std::to_string(Out) + "]";
-  S.push_back({V->Ty.isPose()
+  S.push_back({T.isPose()
                    ? ", _z" + Dest + ")"
-                   : ", _z, " + shapeTuple(pythonShape(V->Ty)) + Dest + ")"});
-  P.Whole = fresh();
-  stmt(P.Whole, S);
-  return P.Whole;
+                   : ", _z, " + shapeTuple(pythonShape(T)) + Dest + ")"});
+  std::string Name = fresh();
+  stmt(Name, S);
+  return Name;
 }
 
 void BodyWriter::op(const Op &O) {
@@ -484,7 +493,8 @@ void BodyWriter::ikOp(const Op &O) {
     std::string J = fresh();
     stmt(J, {{FK + "(" + Q + ")[" + std::to_string(Info.JacOut) + "]"}});
     stmt(R, {{"_ilk_ik.ik_vel(_xp, " + J + ", " + SpaceName + ", " + Tw + ", " +
-              Coords + ", " + std::to_string(N) + ", debug)"}});
+              Coords + ", " + std::to_string(N) + ", " +
+              (HasPosIK ? "False" : "debug") + ")"}});
   } else {
     std::vector<unsigned> P(3, constant(0)), Rot(9, constant(0));
     Rot[0] = Rot[4] = Rot[8] = constant(1);
@@ -509,7 +519,10 @@ void BodyWriter::ikOp(const Op &O) {
               pyList(Hi) +
               ", cfg if cfg is not None else _ilk_ik.IKPosConfig())"}});
   }
-  stmt("_dbg", {{"_ilk.unflat_debug(" + R + "[1], _b)"}});
+  // A function with position IK returns its (last) position IK's
+  // diagnostics, as the C++ solver does; else its velocity IK's.
+  if (isPositionIK(O.Kind) || !HasPosIK)
+    stmt("_dbg", {{"_ilk.unflat_debug(" + R + "[1], _b)"}});
   std::string Res = fresh();
   stmt(Res, {{"_ilk.unflat(" + R + "[0], _b)"}});
   Vals[&O.Result].Whole = Res;
@@ -607,8 +620,14 @@ std::vector<std::string> BodyWriter::run() {
       op(*O);
       continue;
     }
-    for (size_t K = 0; K < O->Operands.size(); ++K)
-      Outs.push_back(whole(O->Operands[K], Blocked ? int(K) : -1));
+    for (size_t K = 0; K < O->Operands.size(); ++K) {
+      const Value *V = O->Operands[K];
+      int Out = Blocked ? int(K) : -1;
+      // An argument returned as it is is assembled anew: of the batch's
+      // shape and dtype, and not the caller's array.
+      Outs.push_back(V->ArgNo >= 0 ? assemble(elems(V), V->Ty, Out)
+                                   : whole(V, Out));
+    }
   }
   for (const Stmt &S : Stmts) {
     std::vector<std::string> Dead;
@@ -629,13 +648,7 @@ std::string PythonWriter::describeArg(const Value &A) const {
 void PythonWriter::writeFunction(const SolverPlan &S, std::ostream &OS) {
   const Function &F = *S.F;
   size_t Index = Plan.indexOf(&F);
-  NameScope Locals(Globals);
-  Locals.reservePrefix("_");
-  for (const char *K : PythonKeywords)
-    Locals.reserve(K);
-  std::vector<std::string> ArgNames;
-  for (const auto &A : F.Args)
-    ArgNames.push_back(Locals.unique(pyIdentifier(M.str(A->Name))));
+  const std::vector<std::string> &ArgNames = ArgNamesOf[Index];
   // The IK solvers' keywords.
   bool PosIK = false, VelIK = false;
   for (const auto &O : F.Body)
@@ -647,8 +660,8 @@ void PythonWriter::writeFunction(const SolverPlan &S, std::ostream &OS) {
     OS << (I ? ", " : "") << ArgNames[I];
   if (PosIK)
     OS << (ArgNames.empty() ? "" : ", ") << "cfg=None";
-  if (VelIK)
-    OS << (ArgNames.empty() && !PosIK ? "" : ", ") << "debug=False";
+  if (VelIK && !PosIK)
+    OS << (ArgNames.empty() ? "" : ", ") << "debug=False";
   if (!PosIK && !VelIK)
     OS << (ArgNames.empty() ? "" : ", ") << "out=None";
   OS << "):\n    \"\"\"";
@@ -666,7 +679,7 @@ void PythonWriter::writeFunction(const SolverPlan &S, std::ostream &OS) {
   if (PosIK)
     OS << "      cfg: IKPosConfig, the solver's settings (docs/IK.md); "
           "None: the defaults\n";
-  if (VelIK)
+  if (VelIK && !PosIK)
     OS << "      debug: also return an IKVelDebug\n";
   if (!PosIK && !VelIK)
     OS << "      out: an earlier result of the same shapes, written again "
@@ -686,7 +699,7 @@ void PythonWriter::writeFunction(const SolverPlan &S, std::ostream &OS) {
   if (PosIK)
     OS << "    and an IKPosDebug of arrays of the leading shape (status, "
           "iterations, errors).\n";
-  if (VelIK)
+  if (VelIK && !PosIK)
     OS << "    With debug=True, also an IKVelDebug.\n";
   OS << "    \"\"\"\n";
 
@@ -720,6 +733,7 @@ void PythonWriter::writeFunction(const SolverPlan &S, std::ostream &OS) {
   }
   BodyWriter BW(M, Plan, F, FnNames, ArgNames, OS);
   BW.Blocked = !PosIK && !VelIK;
+  BW.HasPosIK = PosIK;
   std::vector<std::string> Outs = BW.run();
   std::string Result;
   for (size_t K = 0; K < Outs.size(); ++K)
@@ -752,31 +766,45 @@ std::string PythonWriter::moduleDoc() const {
   return OS.str();
 }
 
-LogicalResult PythonWriter::run(FileMap &Files, std::string *PackageName) {
-  Package =
-      Opts.Namespace.empty() ? cppIdentifier(M.str(M.Name)) : Opts.Namespace;
+PythonNames ilk::getPythonNames(const Module &M) {
+  PythonNames N;
   NameScope G;
   G.reservePrefix("_");
   for (const char *K : PythonKeywords)
     G.reserve(K);
-  for (const char *N : ModuleNames)
-    G.reserve(N);
-  for (const SolverPlan &S : Plan.solvers())
-    FnNames.push_back(G.unique(pyIdentifier(M.str(S.F->Name))));
-  for (const SolverPlan &S : Plan.solvers()) {
-    size_t I = Plan.indexOf(S.F);
-    std::string T = "_" + FnNames[I] + "_result";
-    NameScope Fields;
-    Fields.reservePrefix("_");
-    for (const char *K : PythonKeywords)
-      Fields.reserve(K);
-    std::vector<std::string> FieldNames;
-    for (const FuncOutput &O : S.F->Outputs)
-      FieldNames.push_back(Fields.unique(pyIdentifier(M.str(O.Name))));
-    ResultTypes.push_back(T);
-    ResultFields.push_back(FieldNames);
+  for (const char *X : ModuleNames)
+    G.reserve(X);
+  for (const auto &F : M.Functions)
+    N.Functions.push_back(G.unique(pyIdentifier(M.str(F->Name))));
+  for (const auto &F : M.Functions) {
+    // Arguments avoid every module-level name (an IK solver calls its
+    // forward function by name); fields only each other.
+    NameScope Locals(G.used()), Fields;
+    for (NameScope *S : {&Locals, &Fields}) {
+      S->reservePrefix("_");
+      for (const char *K : PythonKeywords)
+        S->reserve(K);
+    }
+    std::vector<std::string> Args, Outs;
+    for (const auto &A : F->Args)
+      Args.push_back(Locals.unique(pyIdentifier(M.str(A->Name))));
+    for (const FuncOutput &O : F->Outputs)
+      Outs.push_back(Fields.unique(pyIdentifier(M.str(O.Name))));
+    N.Args.push_back(Args);
+    N.Fields.push_back(Outs);
   }
-  Globals = G.used();
+  return N;
+}
+
+LogicalResult PythonWriter::run(FileMap &Files, std::string *PackageName) {
+  Package =
+      Opts.Namespace.empty() ? cppIdentifier(M.str(M.Name)) : Opts.Namespace;
+  PythonNames Names = getPythonNames(M);
+  FnNames = Names.Functions;
+  ResultFields = Names.Fields;
+  ArgNamesOf = Names.Args;
+  for (const std::string &F : FnNames)
+    ResultTypes.push_back("_" + F + "_result");
 
   std::ostringstream OS;
   OS << moduleDoc() << "# Generated by ILK";

@@ -41,7 +41,7 @@ def arguments(fn, specs):
     values, leading = [], []
     for name, value, trailing in specs:
         if xp is numpy:
-            if isinstance(value, numpy.ndarray) or numpy.isscalar(value):
+            if isinstance(value, (numpy.ndarray, numpy.generic)):
                 arr = numpy.asarray(value)
             else:
                 try:
@@ -73,7 +73,7 @@ def arguments(fn, specs):
                              '%s %s' % (s[0], _shape_text(l))
                              for s, l in zip(specs, leading)))) from None
     if xp is numpy:
-        dtype = numpy.result_type(*values)
+        dtype = numpy.result_type(*values) if values else numpy.float64
         zero = numpy.zeros(batch, dtype=dtype)
     else:
         dtype = values[0].dtype
@@ -116,7 +116,10 @@ def assemble(xp, elems, zero, shape, out=None):
             cols.append(xp.broadcast_to(e, zero.shape))
         else:
             cols.append(e)
-    return xp.stack(cols, -1).reshape(tuple(zero.shape) + tuple(shape))
+    r = xp.stack(cols, -1).reshape(tuple(zero.shape) + tuple(shape))
+    # NumPy 1.x promotes float32 scalars (an unbatched call) times Python
+    # floats to float64: the result keeps the arguments' dtype.
+    return r.astype(zero.dtype, copy=False) if xp is numpy else r
 
 
 def pose(xp, elems, zero, out=None):
@@ -157,17 +160,17 @@ BLOCK = 8192
 def _check_out(xp, out, batch, zero, out_shapes, several):
     """The arrays of ``out`` (an earlier result: one array, or a tuple of
     them), checked against this call's results, as flat (B, ...) views."""
-    given = list(out) if several else [out]
+    given = list(out) if several and isinstance(out, tuple) else [out]
     if len(given) != len(out_shapes):
         raise ValueError('out must hold %d arrays, not %d'
                          % (len(out_shapes), len(given)))
     views = []
     for i, (o, s) in enumerate(zip(given, out_shapes)):
         want = tuple(batch) + tuple(s)
-        contiguous = (o.flags.c_contiguous and o.flags.writeable
-                      if xp is numpy else o.is_contiguous())
-        if (_is_torch(o) != (xp is not numpy) or tuple(o.shape) != want or
-                o.dtype != zero.dtype or not contiguous):
+        kind = (isinstance(o, numpy.ndarray) if xp is numpy else _is_torch(o))
+        if not kind or tuple(o.shape) != want or o.dtype != zero.dtype or not (
+                o.flags.c_contiguous and o.flags.writeable if xp is numpy
+                else o.is_contiguous()):
             raise ValueError('out[%d] must be a writeable contiguous %s array '
                              'of shape %s and dtype %s, like the result of an '
                              'earlier call' % (i, 'PyTorch' if xp is not numpy
@@ -195,7 +198,7 @@ def blocked(xp, body, args, trailing, batch, zero, out_shapes, result,
                               result is not None)
     # Tensors that autograd tracks or that live on a GPU are computed whole:
     # writing into slices would cut the graph, and GPUs want large batches.
-    if size <= BLOCK or (xp is not numpy and (
+    if not out_shapes or size <= BLOCK or (xp is not numpy and (
             zero.device.type != 'cpu' or any(a.requires_grad for a in args))):
         r = body(xp, zero, (None,) * len(out_shapes), *args)
         if out is None:

@@ -57,7 +57,8 @@ def arguments(mod, name, q):
     random rates for qd and qdd."""
     args = []
     for p in inspect.signature(getattr(mod, name)).parameters:
-        args.append(q if p == 'q' else RNG.standard_normal(q.shape))
+        if p != 'out':
+            args.append(q if p == 'q' else RNG.standard_normal(q.shape))
     return args
 
 
@@ -97,6 +98,27 @@ def test_forward_vs_cpp(packages, robot):
                     assert max_rel(g.reshape(r[:n].shape), r[:n]) <= 1e-12
 
 
+@pytest.mark.parametrize('robot', ['ur5', 'solo12'])
+def test_blocked_vs_cpp(packages, robot):
+    # Batches larger than _ilk.BLOCK run in blocks written into the results
+    # (NumPy, and PyTorch without autograd), out= included: equal to the C++
+    # package (1e-12), and to the unblocked PyTorch code with autograd on.
+    py, cpp = packages.py(robot), packages.cpp(robot)
+    n = 2 * py._ilk.BLOCK + 123
+    q = configurations(py, n)
+    for name in forward_functions(py):
+        args = arguments(py, name, q)
+        ref = outputs(getattr(cpp, name)(*args))
+        fn = getattr(py, name)
+        t = [torch.tensor(a) for a in args]
+        tg = [torch.tensor(a, requires_grad=True) for a in args]
+        earlier = fn(*[a[::-1].copy() for a in args])
+        for got in (fn(*args), fn(*t), fn(*tg), fn(*args, out=earlier)):
+            for r, g in zip(ref, outputs(got)):
+                g = g.detach().numpy() if isinstance(g, torch.Tensor) else g
+                assert max_rel(g, r) <= 1e-12, (robot, name)
+
+
 @pytest.mark.parametrize('robot,fn,pose,jac', [('ur5', 'fk1', 0, 2),
                                                ('panda', 'fk', 0, 1)])
 def test_autograd_jacobian(packages, robot, fn, pose, jac):
@@ -104,7 +126,7 @@ def test_autograd_jacobian(packages, robot, fn, pose, jac):
     # the generated geometric Jacobian (1e-10).
     py = packages.py(robot)
     f = getattr(py, fn)
-    names = list(inspect.signature(f).parameters)
+    names = [n for n in inspect.signature(f).parameters if n != 'out']
     q = torch.tensor(configurations(py, 20))
 
     def position(qk):
@@ -303,11 +325,9 @@ def test_velocity_ik_vs_cpp(packages, robot, ik):
     py, cpp = packages.py(robot), packages.cpp(robot)
     q = configurations(py, 300)
     q[:20, 1:] = 0.0  # stretched out: singular
-    width = inspect.signature(getattr(py, ik)).parameters
     v = RNG.standard_normal((300, 6 if robot == 'panda' else 3))
     got, dbg = getattr(py, ik)(q, v, debug=True)
     ref, rdbg = getattr(cpp, ik)(q, v, debug=True)
-    assert 'debug' in width
     assert max_rel(got, ref) <= 1e-10
     # Squared: the square root amplifies a 1e-17 eigenvalue to 3e-9.
     assert max_rel(np.asarray(dbg.singular_values)**2,

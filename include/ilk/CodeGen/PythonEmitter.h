@@ -33,6 +33,17 @@ LogicalResult emitPythonPackage(const Module &M, DiagEngine &Diags,
 /// Jacobians, (6,) twists, (N,) joint states, () scalars.
 std::vector<unsigned> pythonShape(const Type &T);
 
+/// The Python names of a module's functions (by index in M.Functions),
+/// their arguments and their outputs (named-tuple fields), shared by the
+/// generated package and the compiled module (ilkc --python): ILK names
+/// made identifiers, keywords with a trailing '_', the packages' own names
+/// (DOFS, IKPosConfig, ...) and '_'-prefixed names avoided.
+struct PythonNames {
+  std::vector<std::string> Functions;
+  std::vector<std::vector<std::string>> Args, Fields;
+};
+PythonNames getPythonNames(const Module &M);
+
 /// The Python runtime files (runtime/python), by name: "_ilk.py" and, when
 /// \p WithIK, "_ilk_ik.py".
 std::vector<std::pair<std::string, std::string>>
