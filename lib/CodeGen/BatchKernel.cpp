@@ -145,10 +145,12 @@ void KernelWriter::op(const Op &O) {
     return elems(O.Operands[I])[0];
   };
   auto Set = [&](const std::string &Expr) { Vals[&O.Result] = {local(Expr)}; };
-  auto Part = [&](unsigned Begin, unsigned N) {
-    const Elems &Src = elems(O.Operands[0]);
-    Vals[&O.Result] = Elems(Src.begin() + Begin, Src.begin() + Begin + N);
-  };
+  Elems Moved;
+  if (structuralElements<std::string>(
+          O, [&](const Value *V) { return elems(V); }, Moved)) {
+    Vals[&O.Result] = Moved;
+    return;
+  }
   switch (O.Kind) {
   case OpKind::Const: {
     Elems E;
@@ -171,70 +173,6 @@ void KernelWriter::op(const Op &O) {
   case OpKind::Cos: // a slot of the batch (canWriteBatchKernel)
     Vals[&O.Result] = {trig(*B.TrigSlot.lookup(&O), O.Kind == OpKind::Sin)};
     return;
-  case OpKind::JStateGet:
-  case OpKind::Vec3Get:
-    return Part(O.getIndex(), 1);
-  case OpKind::Rot3Get:
-    return Part(O.getRow() * 3 + O.getColumn(), 1);
-  case OpKind::TwistAng:
-  case OpKind::AccelAng:
-    return Part(0, 3);
-  case OpKind::TwistLin:
-  case OpKind::AccelLin:
-    return Part(3, 3);
-  case OpKind::PoseRot:
-  case OpKind::PosePos: {
-    const Elems &P = elems(O.Operands[0]);
-    Elems E;
-    for (unsigned R = 0; R < 3; ++R)
-      if (O.Kind == OpKind::PosePos)
-        E.push_back(P[R * 4 + 3]);
-      else
-        for (unsigned C = 0; C < 3; ++C)
-          E.push_back(P[R * 4 + C]);
-    Vals[&O.Result] = E;
-    return;
-  }
-  case OpKind::JacGet: {
-    const Elems &J = elems(O.Operands[0]);
-    unsigned N = O.Operands[0]->Ty.N;
-    Elems E;
-    for (unsigned R = 0; R < 6; ++R)
-      E.push_back(J[R * N + O.getIndex()]);
-    Vals[&O.Result] = E;
-    return;
-  }
-  case OpKind::PoseMake: {
-    const Elems &Rot = elems(O.Operands[0]), &Pos = elems(O.Operands[1]);
-    Elems E;
-    for (unsigned R = 0; R < 3; ++R) {
-      for (unsigned C = 0; C < 3; ++C)
-        E.push_back(Rot[R * 3 + C]);
-      E.push_back(Pos[R]);
-    }
-    Vals[&O.Result] = E;
-    return;
-  }
-  case OpKind::JacMake: {
-    Elems E;
-    for (unsigned R = 0; R < 6; ++R)
-      for (const Value *Col : O.Operands)
-        E.push_back(elems(Col)[R]);
-    Vals[&O.Result] = E;
-    return;
-  }
-  case OpKind::Vec3Make:
-  case OpKind::Rot3Make:
-  case OpKind::JStateMake:
-  case OpKind::TwistMake:
-  case OpKind::AccelMake: {
-    Elems E; // the operands' elements in order
-    for (const Value *V : O.Operands)
-      for (const std::string &X : elems(V))
-        E.push_back(X);
-    Vals[&O.Result] = E;
-    return;
-  }
   case OpKind::Return:
     for (size_t K = 0; K < O.Operands.size(); ++K) {
       const Elems &E = elems(O.Operands[K]);

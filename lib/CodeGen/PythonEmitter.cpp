@@ -331,10 +331,12 @@ void BodyWriter::op(const Op &O) {
     N.Args = {X};
     Set(node(N));
   };
-  auto Part = [&](unsigned Begin, unsigned N) {
-    const std::vector<unsigned> &Src = elems(O.Operands[0]);
-    Vals[&O.Result].E.assign(Src.begin() + Begin, Src.begin() + Begin + N);
-  };
+  std::vector<unsigned> Moved;
+  if (structuralElements<unsigned>(
+          O, [&](const Value *V) { return elems(V); }, Moved)) {
+    Vals[&O.Result].E = Moved;
+    return;
+  }
   switch (O.Kind) {
   case OpKind::Const: {
     std::vector<unsigned> E;
@@ -375,71 +377,6 @@ void BodyWriter::op(const Op &O) {
     N.Text = "arctan2";
     N.Args = {Y, X};
     return Set(node(N));
-  }
-  case OpKind::JStateGet:
-  case OpKind::Vec3Get:
-    return Part(O.getIndex(), 1);
-  case OpKind::Rot3Get:
-    return Part(O.getRow() * 3 + O.getColumn(), 1);
-  case OpKind::TwistAng:
-  case OpKind::AccelAng:
-    return Part(0, 3);
-  case OpKind::TwistLin:
-  case OpKind::AccelLin:
-    return Part(3, 3);
-  case OpKind::PoseRot:
-  case OpKind::PosePos: {
-    const std::vector<unsigned> &P = elems(O.Operands[0]);
-    std::vector<unsigned> E;
-    for (unsigned R = 0; R < 3; ++R)
-      if (O.Kind == OpKind::PosePos)
-        E.push_back(P[R * 4 + 3]);
-      else
-        for (unsigned C = 0; C < 3; ++C)
-          E.push_back(P[R * 4 + C]);
-    Vals[&O.Result].E = E;
-    return;
-  }
-  case OpKind::JacGet: {
-    const std::vector<unsigned> &J = elems(O.Operands[0]);
-    unsigned N = O.Operands[0]->Ty.N;
-    std::vector<unsigned> E;
-    for (unsigned R = 0; R < 6; ++R)
-      E.push_back(J[R * N + O.getIndex()]);
-    Vals[&O.Result].E = E;
-    return;
-  }
-  case OpKind::PoseMake: {
-    std::vector<unsigned> Rot = elems(O.Operands[0]),
-                          Pos = elems(O.Operands[1]);
-    std::vector<unsigned> E;
-    for (unsigned R = 0; R < 3; ++R) {
-      for (unsigned C = 0; C < 3; ++C)
-        E.push_back(Rot[R * 3 + C]);
-      E.push_back(Pos[R]);
-    }
-    Vals[&O.Result].E = E;
-    return;
-  }
-  case OpKind::JacMake: {
-    std::vector<unsigned> E;
-    for (unsigned R = 0; R < 6; ++R)
-      for (const Value *Col : O.Operands)
-        E.push_back(elems(Col)[R]);
-    Vals[&O.Result].E = E;
-    return;
-  }
-  case OpKind::Vec3Make:
-  case OpKind::Rot3Make:
-  case OpKind::JStateMake:
-  case OpKind::TwistMake:
-  case OpKind::AccelMake: {
-    std::vector<unsigned> E;
-    for (const Value *V : O.Operands)
-      for (unsigned X : elems(V))
-        E.push_back(X);
-    Vals[&O.Result].E = E;
-    return;
   }
   ILK_IK_OP_CASES:
     return ikOp(O);

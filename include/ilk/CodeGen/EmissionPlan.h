@@ -150,6 +150,86 @@ struct BodyPlan {
 /// Whether \p K builds an aggregate from its operands (pose.make, ...).
 bool isMakeOp(OpKind K);
 
+/// For back ends that resolve every value to its elements (the batch
+/// kernels, the Python code): whether \p O only rearranges elements (a
+/// make, get or projection op), and then its result's elements in \p Out,
+/// in the order an ILK literal of its type lists them (a pose its top three
+/// rows), from those of its operands, which \p Elems(const Value *) gives.
+/// Operands are read in order, each once.
+template <class T, class ElemsFn>
+bool structuralElements(const Op &O, ElemsFn &&Elems, std::vector<T> &Out) {
+  Out.clear();
+  auto Part = [&](unsigned Begin, unsigned N) {
+    std::vector<T> Src = Elems(O.Operands[0]);
+    Out.assign(Src.begin() + Begin, Src.begin() + Begin + N);
+  };
+  switch (O.Kind) {
+  case OpKind::JStateGet:
+  case OpKind::Vec3Get:
+    Part(O.getIndex(), 1);
+    return true;
+  case OpKind::Rot3Get:
+    Part(O.getRow() * 3 + O.getColumn(), 1);
+    return true;
+  case OpKind::TwistAng:
+  case OpKind::AccelAng:
+    Part(0, 3);
+    return true;
+  case OpKind::TwistLin:
+  case OpKind::AccelLin:
+    Part(3, 3);
+    return true;
+  case OpKind::PoseRot:
+  case OpKind::PosePos: {
+    std::vector<T> P = Elems(O.Operands[0]);
+    for (unsigned R = 0; R < 3; ++R)
+      if (O.Kind == OpKind::PosePos)
+        Out.push_back(P[R * 4 + 3]);
+      else
+        for (unsigned C = 0; C < 3; ++C)
+          Out.push_back(P[R * 4 + C]);
+    return true;
+  }
+  case OpKind::JacGet: {
+    std::vector<T> J = Elems(O.Operands[0]);
+    unsigned N = O.Operands[0]->Ty.N;
+    for (unsigned R = 0; R < 6; ++R)
+      Out.push_back(J[R * N + O.getIndex()]);
+    return true;
+  }
+  case OpKind::PoseMake: {
+    std::vector<T> Rot = Elems(O.Operands[0]), Pos = Elems(O.Operands[1]);
+    for (unsigned R = 0; R < 3; ++R) {
+      for (unsigned C = 0; C < 3; ++C)
+        Out.push_back(Rot[R * 3 + C]);
+      Out.push_back(Pos[R]);
+    }
+    return true;
+  }
+  case OpKind::JacMake: {
+    std::vector<std::vector<T>> Cols;
+    for (const Value *Col : O.Operands)
+      Cols.push_back(Elems(Col));
+    for (unsigned R = 0; R < 6; ++R)
+      for (const std::vector<T> &Col : Cols)
+        Out.push_back(Col[R]);
+    return true;
+  }
+  case OpKind::Vec3Make:
+  case OpKind::Rot3Make:
+  case OpKind::JStateMake:
+  case OpKind::TwistMake:
+  case OpKind::AccelMake:
+    for (const Value *V : O.Operands) {
+      std::vector<T> E = Elems(V);
+      Out.insert(Out.end(), E.begin(), E.end());
+    }
+    return true;
+  default:
+    return false;
+  }
+}
+
 /// How a back end spells the layout of aggregates in the descriptions of
 /// describeValue.
 struct LayoutWords {
