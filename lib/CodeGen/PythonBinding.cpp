@@ -25,13 +25,6 @@ static std::string braced(const std::vector<unsigned> &S) {
   return Out + "}";
 }
 
-static std::string shapeDoc(const std::vector<unsigned> &S) {
-  std::string Out = "(...";
-  for (unsigned D : S)
-    Out += ", " + std::to_string(D);
-  return Out + ")";
-}
-
 /// The single solver's argument \p I of configuration K read from batch
 /// array A (ilk_in, ilk::batch_pose).
 static std::string readArg(const EigenModel &E, const Type &T,
@@ -188,13 +181,8 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
                                   : "Solver " + M.str(F.Name);
     Doc += ".\n\nArguments (float64 NumPy arrays, any leading shape ...):\n";
     for (size_t I = 0; I < NA; ++I)
-      Doc += "  " + ArgNames[I] + ": " + shapeDoc(pythonShape(F.Args[I]->Ty)) +
-             ", " +
-             (F.Args[I]->Ty.isJState()
-                  ? "joint state (" + std::to_string(F.Args[I]->Ty.N) +
-                        " coordinates)"
-                  : describe(F.Args[I]->Ty)) +
-             "\n";
+      Doc += "  " + ArgNames[I] + ": " + pythonShapeText(F.Args[I]->Ty) + ", " +
+             pythonDescribeArg(Plan, S, I) + "\n";
     if (S.HasIKPos)
       Doc += "  cfg: IKPosConfig (docs/IK.md); None: the defaults\n";
     if (S.HasIKVel && !S.HasIKPos)
@@ -208,9 +196,8 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
       Doc += " a named tuple (" + Name + "_result)";
     Doc += ":\n";
     for (size_t K = 0; K < NO; ++K)
-      Doc += "  " + OutNames[K] + ": " +
-             shapeDoc(pythonShape(F.Outputs[K].Ty)) + ", " +
-             describe(F.Outputs[K].Ty) + "\n";
+      Doc += "  " + OutNames[K] + ": " + pythonShapeText(F.Outputs[K].Ty) +
+             ", " + pythonDescribeOutput(Plan, S, K) + "\n";
     if (S.HasIKPos)
       Doc += "and an IKPosDebug of arrays of the leading shape.\n";
     D << cppStringLiteral(Doc) << ");\n";

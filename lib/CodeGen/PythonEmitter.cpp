@@ -112,9 +112,9 @@ static std::string shapeTuple(const std::vector<unsigned> &S) {
   return Out + (S.size() == 1 ? ",)" : ")");
 }
 
-static std::string shapeText(const std::vector<unsigned> &S) {
+std::string ilk::pythonShapeText(const Type &T) {
   std::string Out = "(...";
-  for (unsigned D : S)
+  for (unsigned D : pythonShape(T))
     Out += ", " + std::to_string(D);
   return Out + ")";
 }
@@ -122,6 +122,22 @@ static std::string shapeText(const std::vector<unsigned> &S) {
 static const LayoutWords PyLayout = {" (4x4 homogeneous matrix)",
                                      " [angular; linear]",
                                      ", rows [angular; linear])"};
+
+std::string ilk::pythonDescribeArg(const ModulePlan &P, const SolverPlan &S,
+                                   size_t I) {
+  const Type &T = S.F->Args[I]->Ty;
+  if (T.isJState())
+    return "joint state (" + std::to_string(T.N) + " coordinates)";
+  return describeValue(P.getModule(), P.getFrameGraph(), T, PyLayout);
+}
+
+std::string ilk::pythonDescribeOutput(const ModulePlan &P, const SolverPlan &S,
+                                      size_t K) {
+  const Type &T = S.F->Outputs[K].Ty;
+  if (T.isJState() && S.HasIKForm)
+    return describeIKResult(P.getModule(), S.Form);
+  return describeValue(P.getModule(), P.getFrameGraph(), T, PyLayout);
+}
 
 namespace {
 
@@ -156,20 +172,17 @@ struct PyVal {
 
 class PythonWriter {
 public:
-  PythonWriter(const Module &M, DiagEngine &Diags, const CodeGenOptions &Opts)
-      : M(M), Diags(Diags), Opts(Opts), Plan(M) {}
+  PythonWriter(const Module &M, const CodeGenOptions &Opts)
+      : M(M), Opts(Opts), Plan(M) {}
   LogicalResult run(FileMap &Files, std::string *PackageName);
 
 private:
   void writeFunction(const SolverPlan &S, std::ostream &OS);
-  std::string describeArg(const Value &A) const;
   std::string moduleDoc() const;
 
   const Module &M;
-  DiagEngine &Diags;
   const CodeGenOptions &Opts;
   ModulePlan Plan;
-  std::string Package;
   std::vector<std::string> FnNames; ///< per Plan.solvers()
   std::vector<std::string> ResultTypes;
   std::vector<std::vector<std::string>> ResultFields, ArgNamesOf;
@@ -576,12 +589,6 @@ std::vector<std::string> BodyWriter::run() {
   return Outs;
 }
 
-std::string PythonWriter::describeArg(const Value &A) const {
-  if (A.Ty.isJState())
-    return "joint state (" + std::to_string(A.Ty.N) + " coordinates)";
-  return describeValue(M, Plan.getFrameGraph(), A.Ty, PyLayout);
-}
-
 void PythonWriter::writeFunction(const SolverPlan &S, std::ostream &OS) {
   const Function &F = *S.F;
   size_t Index = Plan.indexOf(&F);
@@ -610,9 +617,8 @@ void PythonWriter::writeFunction(const SolverPlan &S, std::ostream &OS) {
   OS << "\n    Arguments (NumPy arrays or PyTorch tensors, any leading shape "
         "...):\n";
   for (size_t I = 0; I < F.Args.size(); ++I)
-    OS << "      " << ArgNames[I] << ": "
-       << shapeText(pythonShape(F.Args[I]->Ty)) << ", "
-       << pythonStringText(describeArg(*F.Args[I])) << "\n";
+    OS << "      " << ArgNames[I] << ": " << pythonShapeText(F.Args[I]->Ty)
+       << ", " << pythonStringText(pythonDescribeArg(Plan, S, I)) << "\n";
   if (PosIK)
     OS << "      cfg: IKPosConfig, the solver's settings (docs/IK.md); "
           "None: the defaults\n";
@@ -625,14 +631,10 @@ void PythonWriter::writeFunction(const SolverPlan &S, std::ostream &OS) {
   if (F.Outputs.size() > 1)
     OS << " a named tuple (" << FnNames[Index] << "_result)";
   OS << ", arrays of the arguments' kind, dtype and device:\n";
-  for (size_t K = 0; K < F.Outputs.size(); ++K) {
-    const Type &T = F.Outputs[K].Ty;
-    std::string D = T.isJState() && S.HasIKForm
-                        ? describeIKResult(M, S.Form)
-                        : describeValue(M, Plan.getFrameGraph(), T, PyLayout);
+  for (size_t K = 0; K < F.Outputs.size(); ++K)
     OS << "      " << ResultFields[Index][K] << ": "
-       << shapeText(pythonShape(T)) << ", " << pythonStringText(D) << "\n";
-  }
+       << pythonShapeText(F.Outputs[K].Ty) << ", "
+       << pythonStringText(pythonDescribeOutput(Plan, S, K)) << "\n";
   if (PosIK)
     OS << "    and an IKPosDebug of arrays of the leading shape (status, "
           "iterations, errors).\n";
@@ -734,8 +736,6 @@ PythonNames ilk::getPythonNames(const Module &M) {
 }
 
 LogicalResult PythonWriter::run(FileMap &Files, std::string *PackageName) {
-  Package =
-      Opts.Namespace.empty() ? cppIdentifier(M.str(M.Name)) : Opts.Namespace;
   PythonNames Names = getPythonNames(M);
   FnNames = Names.Functions;
   ResultFields = Names.Fields;
@@ -795,8 +795,8 @@ LogicalResult PythonWriter::run(FileMap &Files, std::string *PackageName) {
   for (auto &RF : getPythonRuntimeFiles(AnyIK))
     Files[RF.first] = RF.second;
   if (PackageName)
-    *PackageName = Package;
-  (void)Diags;
+    *PackageName =
+        Opts.Namespace.empty() ? cppIdentifier(M.str(M.Name)) : Opts.Namespace;
   return success();
 }
 
@@ -813,7 +813,7 @@ LogicalResult ilk::emitPythonPackage(const Module &M, DiagEngine &Diags,
                                      const CodeGenOptions &Opts, FileMap &Files,
                                      std::string *PackageName) {
   if (!needsLowering(M))
-    return PythonWriter(M, Diags, Opts).run(Files, PackageName);
+    return PythonWriter(M, Opts).run(Files, PackageName);
   // The array code has no geometric runtime: a copy of the module is
   // lowered to scalars (and nothing else, at -O0).
   SourceMgr &SM = Diags.getSourceMgr();
@@ -828,5 +828,5 @@ LogicalResult ilk::emitPythonPackage(const Module &M, DiagEngine &Diags,
   PM.add("dce");
   if (failed(PM.run(*Copy, Diags)))
     return failure();
-  return PythonWriter(*Copy, Diags, Opts).run(Files, PackageName);
+  return PythonWriter(*Copy, Opts).run(Files, PackageName);
 }

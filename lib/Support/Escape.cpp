@@ -12,6 +12,28 @@ static std::string hexByte(unsigned char C) {
   return Buf;
 }
 
+/// Appends \p S to \p Out keeping its valid UTF-8 sequences, bytes of
+/// invalid UTF-8 as `\xNN`, and each ASCII byte as \p Ascii(C, Out) writes
+/// it: the walk of the escapes below for text that may be UTF-8.
+template <class Fn>
+static void appendUtf8Escaped(std::string_view S, std::string &Out,
+                              Fn &&Ascii) {
+  const std::string Text(S);
+  for (size_t I = 0; I < Text.size();) {
+    unsigned char C = Text[I];
+    if (C < 0x80) {
+      Ascii(C, Out);
+      ++I;
+    } else if (unsigned Len = validUtf8Length(Text, I, Text.size())) {
+      Out.append(Text, I, Len);
+      I += Len;
+    } else {
+      Out += hexByte(C);
+      ++I;
+    }
+  }
+}
+
 std::string ilk::cppStringLiteral(std::string_view S) {
   std::string Out = "\"";
   for (unsigned char C : S) {
@@ -32,74 +54,48 @@ std::string ilk::cppStringLiteral(std::string_view S) {
 }
 
 std::string ilk::pythonStringText(std::string_view S) {
-  std::string Out, Text(S);
-  for (size_t I = 0; I < Text.size();) {
-    unsigned char C = Text[I];
-    if (C >= 0x80) {
-      unsigned Len = validUtf8Length(Text, I, Text.size());
-      if (Len) {
-        Out.append(Text, I, Len);
-        I += Len;
-      } else {
-        Out += hexByte(C);
-        ++I;
-      }
-      continue;
-    }
-    ++I;
+  std::string Out;
+  appendUtf8Escaped(S, Out, [](unsigned char C, std::string &O) {
     if (C == '\\' || C == '"') {
-      Out += '\\';
-      Out += char(C);
+      O += '\\';
+      O += char(C);
     } else if (C == '\n') {
-      Out += "\\n";
+      O += "\\n";
     } else if (C >= 0x20 && C < 0x7F) {
-      Out += char(C);
+      O += char(C);
     } else {
-      Out += hexByte(C);
+      O += hexByte(C);
     }
-  }
+  });
   return Out;
 }
 
 std::string ilk::commentText(std::string_view S) {
-  std::string Out, Text(S);
-  for (size_t I = 0; I < Text.size();) {
-    unsigned char C = Text[I];
-    if (C >= 0x80) {
-      unsigned Len = validUtf8Length(Text, I, Text.size());
-      if (Len) {
-        Out.append(Text, I, Len);
-        I += Len;
-      } else {
-        Out += hexByte(C);
-        ++I;
-      }
-      continue;
-    }
-    ++I;
+  std::string Out;
+  appendUtf8Escaped(S, Out, [](unsigned char C, std::string &O) {
     switch (C) {
     case '\n':
-      Out += "\\n";
-      continue;
+      O += "\\n";
+      return;
     case '\r':
-      Out += "\\r";
-      continue;
+      O += "\\r";
+      return;
     case '\t':
-      Out += "\\t";
-      continue;
+      O += "\\t";
+      return;
     case '\\':
-      Out += "\\x5c";
-      continue;
+      O += "\\x5c";
+      return;
     case '?':
-      Out += (!Out.empty() && Out.back() == '?') ? "\\?" : "?";
-      continue;
+      O += (!O.empty() && O.back() == '?') ? "\\?" : "?";
+      return;
     default:
       if (C < 0x20 || C == 0x7F)
-        Out += hexByte(C);
+        O += hexByte(C);
       else
-        Out += char(C);
+        O += char(C);
     }
-  }
+  });
   return Out;
 }
 
@@ -118,31 +114,21 @@ std::string ilk::yamlScalar(std::string_view S) {
   }
   if (Plain)
     return std::string(S);
-  std::string Out = "\"", Text(S);
-  for (size_t I = 0; I < Text.size();) {
-    unsigned char C = Text[I];
-    if (C >= 0x80) {
-      unsigned Len = validUtf8Length(Text, I, Text.size());
-      if (Len) {
-        Out.append(Text, I, Len);
-        I += Len;
-        continue;
-      }
-    }
-    ++I;
+  std::string Out = "\"";
+  appendUtf8Escaped(S, Out, [](unsigned char C, std::string &O) {
     if (C == '"' || C == '\\') {
-      Out += '\\';
-      Out += char(C);
+      O += '\\';
+      O += char(C);
     } else if (C == '\n') {
-      Out += "\\n";
+      O += "\\n";
     } else if (C == '\t') {
-      Out += "\\t";
-    } else if (C < 0x20 || C >= 0x7F) {
-      Out += hexByte(C); // a lone byte of invalid UTF-8 included
+      O += "\\t";
+    } else if (C < 0x20 || C == 0x7F) {
+      O += hexByte(C);
     } else {
-      Out += char(C);
+      O += char(C);
     }
-  }
+  });
   return Out + "\"";
 }
 

@@ -11,6 +11,7 @@
 #define ILK_CODEGEN_PYTHONEMITTER_H
 
 #include "ilk/CodeGen/CodeGenOptions.h"
+#include "ilk/CodeGen/EmissionPlan.h"
 #include "ilk/IR/IR.h"
 #include "ilk/Support/Diagnostics.h"
 #include "ilk/Support/PackageDirectory.h"
@@ -32,6 +33,19 @@ LogicalResult emitPythonPackage(const Module &M, DiagEngine &Diags,
 /// generated code's and the compiled module's): (4, 4) poses, (6, N)
 /// Jacobians, (6,) twists, (N,) joint states, () scalars.
 std::vector<unsigned> pythonShape(const Type &T);
+
+/// "(..., 4, 4)": the shape of a value of type \p T in the docstrings of
+/// both Python APIs.
+std::string pythonShapeText(const Type &T);
+
+/// What argument \p I, or output \p K, of solver \p S of plan \p P is, for
+/// the docstrings of both Python APIs: joint states by their size (an IK
+/// solver's result by what it reaches), the rest by describeValue with the
+/// Python layout (4x4 homogeneous poses, rows [angular; linear]).
+std::string pythonDescribeArg(const ModulePlan &P, const SolverPlan &S,
+                              size_t I);
+std::string pythonDescribeOutput(const ModulePlan &P, const SolverPlan &S,
+                                 size_t K);
 
 /// The Python names of a module's functions (by index in M.Functions),
 /// their arguments and their outputs (named-tuple fields), shared by the
