@@ -461,9 +461,16 @@ void BodyWriter::ikOp(const Op &O) {
     std::string PD = Flat(P, {3}), RD = Flat(Rot, {3, 3});
     std::vector<double> Lo, Hi;
     getCoordLimits(M, Info.Coords, Lo, Hi);
-    stmt("", {{"def _fk(_q):\n        _r = " + FK + "(_q)\n        return _r[" +
-               std::to_string(Info.PoseOut) + "], _r[" +
-               std::to_string(Info.JacOut) + "]"}});
+    // The runtime's iterates need none of the public function's checks:
+    // the forward solver's body is called directly (_ilk.forward).
+    std::string Shapes;
+    for (const FuncOutput &Out : Info.FK->Outputs)
+      Shapes += shapeTuple(pythonShape(Out.Ty)) + ", ";
+    stmt("", {{"def _fk(_q):\n        _r = _ilk.forward(_xp, _" + FK +
+               "_body, _q, (" + Shapes + "), " +
+               (Info.FK->Outputs.size() > 1 ? "_" + FK + "_result" : "None") +
+               ")\n        return _r[" + std::to_string(Info.PoseOut) +
+               "], _r[" + std::to_string(Info.JacOut) + "]"}});
     stmt(R, {{"_ilk_ik.ik_pos(_xp, _fk, " + std::string(SpaceName) + ", " + PD +
               ", " + RD + ", " + Q + ", " + Coords + ", " + pyList(Lo) + ", " +
               pyList(Hi) +

@@ -233,3 +233,16 @@ def blocked(xp, body, args, trailing, batch, zero, out_shapes, result,
         return out
     outs = [unflat(o, batch) for o in outs]
     return result(*outs) if result is not None else outs[0]
+
+
+def forward(xp, body, q, out_shapes, result):
+    """A generated forward solver's body at joint positions ``q`` (B, n)
+    that the IK runtime produced, through ``blocked``: the public function's
+    argument checks would only repeat themselves at every iteration."""
+    batch = tuple(q.shape[:-1])
+    if xp is numpy:
+        zero = numpy.zeros(batch, dtype=q.dtype)
+    else:
+        zero = xp.zeros(batch, dtype=q.dtype, device=q.device)
+    return blocked(xp, body, (q,), ((q.shape[-1],),), batch, zero, out_shapes,
+                   result)
