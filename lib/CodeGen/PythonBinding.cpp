@@ -25,19 +25,20 @@ static std::string braced(const std::vector<unsigned> &S) {
   return Out + "}";
 }
 
-/// The single solver's argument \p I of configuration K read from batch
-/// array A (ilk_in, ilk::batch_pose).
+/// The declaration of \p Var, the single solver's argument of type \p T
+/// for configuration K, read from batch array \p A (ilk::batch_map,
+/// ilk::batch_pose).
 static std::string readArg(const EigenModel &E, const Type &T,
-                           const std::string &A) {
+                           const std::string &Var, const std::string &A) {
   if (T.isF64())
-    return "const double X = " + A + "[K]";
-  std::string Decl = "const " + E.cppType(T) + " X = ";
+    return "const double " + Var + " = " + A + "[K]";
+  std::string Decl = "const " + E.cppType(T) + " " + Var + " = ";
   if (T.isPose())
     return Decl + "ilk::batch_pose(" + A + ", K, N)";
   std::vector<unsigned> S = pythonShape(T);
   unsigned R = S[0], C = S.size() > 1 ? S[1] : 1;
-  return Decl + "ilk_in<" + std::to_string(R) + ", " + std::to_string(C) +
-         ">(" + A + ", K, N)";
+  return Decl + "ilk::batch_map<" + std::to_string(R) + ", " +
+         std::to_string(C) + ">(" + A + ", K, N)";
 }
 
 std::string EigenModel::pythonBinding(const std::string &Banner) const {
@@ -125,9 +126,10 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
       if (S.HasIKPos)
         Call += "Cfg, ";
       for (size_t I = 0; I < NA; ++I) {
-        std::string R = readArg(*this, F.Args[I]->Ty, "In" + std::to_string(I));
-        R.replace(R.find(" X = "), 5, " A" + std::to_string(I) + " = ");
-        D << "          " << R << ";\n";
+        D << "          "
+          << readArg(*this, F.Args[I]->Ty, "A" + std::to_string(I),
+                     "In" + std::to_string(I))
+          << ";\n";
         Call += "A" + std::to_string(I) + ", ";
       }
       for (size_t K = 0; K < NO; ++K) {
