@@ -182,7 +182,7 @@ function(ilk_mjcf_test name)
   set(dir ${mgen}/${name})
   add_custom_command(
     OUTPUT ${dir}/${name}.cpp ${dir}/${name}.h
-    COMMAND ilkc ${xml} ${mgen}/${name}.dtdsl -o ${dir} --namespace ${name} > /dev/null
+    COMMAND ilkc ${xml} ${mgen}/${name}.dtdsl -o ${dir} --namespace ${name} --mjcf-compat 2.2 > /dev/null
     DEPENDS ilkc ${A_FILES} ${mgen}/${name}.dtdsl
     COMMENT "Generating ${name} from ${xml}")
   set(msources ${msources} ${dir}/${name}.cpp PARENT_SCOPE)

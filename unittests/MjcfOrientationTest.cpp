@@ -274,7 +274,11 @@ TEST(MjcfOrientation, RandomModelsAgreeWithMuJoCo) {
     std::string Errors;
     Diags.setHandler([&](const Diagnostic &D) { Errors += D.Message + "\n"; });
     uint32_t File = SM.addBuffer("m.xml", Text);
-    std::optional<RobotModel> Model = parseMJCF(SM, Diags, File);
+    // MuJoCo 2.2.2's rules: its vectors near unit length are divided too.
+    MJCFOptions Rules;
+    Rules.Compat = MJCFOptions::Rules::MuJoCo22;
+    std::optional<RobotModel> Model =
+        parseMJCF(SM, Diags, File, 0, std::string::npos, Rules);
     ASSERT_EQ(bool(Ref.M), bool(Model))
         << "MuJoCo: " << Ref.Err << "\nILK: " << Errors;
     if (!Model) {

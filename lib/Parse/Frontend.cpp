@@ -46,6 +46,11 @@ bool ilk::parseDefaultQueryOptions(const std::string &Frames,
   return true;
 }
 
+const char *const ilk::MJCFCompatHelp =
+    "MJCF: read models by the rules of MuJoCo 2.2 ('2.2': autolimits "
+    "defaults to false, no <frame>) instead of current MuJoCo's ('current', "
+    "the default; docs/Frontend.md)";
+
 const char *const ilk::AllowIncludeOutsideHelp =
     "MJCF: let <include> read files outside the model's folder (absolute "
     "paths, '..', links leading out); refused by default";

@@ -148,9 +148,16 @@ private:
   void readCompiler(const XElem &E);
   /// A <default>: nested in class \p Parent, or at the top level (null).
   void readDefault(const XElem &E, const DefaultClass *Parent);
-  void readBody(const XElem &E, int Parent, const DefaultClass *Cls);
+  /// A <body> in body \p Parent, placed in \p Outer: the pose of the
+  /// enclosing <frame>s in the parent's frame (identity without one).
+  void readBody(const XElem &E, int Parent, const DefaultClass *Cls,
+                const RigidPose &Outer);
+  /// The children of body \p Index (0: the world) or of a <frame> in it.
+  void readChildren(const XElem &E, size_t Index, const DefaultClass *Cls,
+                    const RigidPose &Outer);
   void readJoint(const XElem &E, const DefaultClass *Cls, BodyRec &B);
-  void readSite(const XElem &E, const DefaultClass *Cls, BodyRec &B);
+  void readSite(const XElem &E, const DefaultClass *Cls, BodyRec &B,
+                const RigidPose &Outer);
   std::optional<RobotModel> build();
 
   SourceMgr &SM;
@@ -164,7 +171,9 @@ private:
 
   bool Degrees = true; ///< <compiler angle="degree">, MuJoCo's default
   std::string EulerSeq = "xyz";
-  bool AutoLimits = false; ///< MuJoCo 2.2.2's default
+  /// <compiler autolimits>: current MuJoCo's default is true, 2.2.2's false.
+  bool AutoLimits = Opts.Compat == MJCFOptions::Rules::Current;
+  const bool KeepNearUnit = Opts.Compat == MJCFOptions::Rules::Current;
   /// MuJoCo's class 0, which elements without a class use: every top-level
   /// <default> adds to it and names it (its 'class', else "main"), the last
   /// name standing; the nested classes by name.
@@ -420,14 +429,14 @@ static Matrix3d axisAngle(const Vector3d &U, double A) {
 /// a vector shorter than 1e-7 counts as zero.
 constexpr double MjEPS = 1e-14;
 
-/// mjuu_normvec of MuJoCo 2.2.2: scales \p V to unit length; false, \p V
-/// untouched, when it counts as zero. (Later MuJoCo versions keep a vector
-/// within mjEPS of unit length as given; 2.2.2 divides it too, and the
-/// differential test, unittests/MjcfOrientationTest.cpp, tells the two
-/// apart.) A vector whose squared norm overflows (components over 1e154) is
+/// mjuu_normvec: scales \p V to unit length; false, \p V untouched, when
+/// it counts as zero. Current MuJoCo keeps a vector within mjEPS of unit
+/// length as given (\p KeepNearUnit); 2.2.2 divides it too, and the
+/// differential test (unittests/MjcfOrientationTest.cpp) tells the two
+/// apart. A vector whose squared norm overflows (components over 1e154) is
 /// scaled by its largest component first, where MuJoCo would divide it by
 /// infinity.
-static bool normvec(Vector3d &V) {
+static bool normvec(Vector3d &V, bool KeepNearUnit) {
   double N2 = V[0] * V[0] + V[1] * V[1] + V[2] * V[2];
   if (N2 < MjEPS)
     return false;
@@ -437,7 +446,8 @@ static bool normvec(Vector3d &V) {
     return true;
   }
   double N = std::sqrt(N2);
-  V /= N;
+  if (!KeepNearUnit || std::fabs(N - 1) > MjEPS)
+    V /= N;
   return true;
 }
 
@@ -499,7 +509,7 @@ bool MJCFReader::orientation(const XElem &E, const std::string &A,
     if (!numbers(E, "axisangle", Text, 4, V))
       return false;
     Vector3d U(V[0], V[1], V[2]);
-    if (!normvec(U)) {
+    if (!normvec(U, KeepNearUnit)) {
       error(E) << "attribute 'axisangle' of <" << E.Tag
                << "> has an axis shorter than 1e-7 (MuJoCo: \"axisangle too "
                   "small\")";
@@ -524,11 +534,11 @@ bool MJCFReader::orientation(const XElem &E, const std::string &A,
     Vector3d X(V[0], V[1], V[2]), Y(V[3], V[4], V[5]);
     // MuJoCo makes y orthogonal to x; what is left must not vanish.
     const char *Bad = nullptr;
-    if (!normvec(X)) {
+    if (!normvec(X, KeepNearUnit)) {
       Bad = "its x axis is shorter than 1e-7 (MuJoCo: \"xaxis too small\")";
     } else {
       Y -= X * X.dot(Y);
-      if (!normvec(Y))
+      if (!normvec(Y, KeepNearUnit))
         Bad = "its y axis orthogonal to x is shorter than 1e-7 (MuJoCo: "
               "\"yaxis too small\")";
     }
@@ -543,7 +553,7 @@ bool MJCFReader::orientation(const XElem &E, const std::string &A,
     // (1e-9 at 1e-7); the quaternion spreads that error as MuJoCo does,
     // where the columns taken as they are would differ from MuJoCo's frame.
     Vector3d Z = X.cross(Y);
-    if (!normvec(Z)) {
+    if (!normvec(Z, KeepNearUnit)) {
       error(E) << "attribute 'xyaxes' of <" << E.Tag
                << "> is degenerate: cross(xaxis, yaxis) is shorter than 1e-7";
       return false;
@@ -553,7 +563,7 @@ bool MJCFReader::orientation(const XElem &E, const std::string &A,
     if (!numbers(E, "zaxis", Text, 3, V))
       return false;
     Vector3d Z(V[0], V[1], V[2]);
-    if (!normvec(Z)) {
+    if (!normvec(Z, KeepNearUnit)) {
       error(E) << "attribute 'zaxis' of <" << E.Tag
                << "> is shorter than 1e-7 (MuJoCo: \"zaxis too small\")";
       return false;
@@ -562,7 +572,7 @@ bool MJCFReader::orientation(const XElem &E, const std::string &A,
     // when Z is (anti)parallel to it, which is when z x Z counts as zero.
     Vector3d Axis = Vector3d::UnitZ().cross(Z);
     double S = 0;
-    if (normvec(Axis))
+    if (normvec(Axis, KeepNearUnit))
       S = std::sqrt(Z.x() * Z.x() + Z.y() * Z.y());
     else
       Axis = Vector3d::UnitX();
@@ -717,7 +727,7 @@ void MJCFReader::readJoint(const XElem &E, const DefaultClass *Cls,
     double A[3] = {0, 0, 1};
     if (getNumbers(E, Cls, "axis", 3, A)) {
       J.Axis = Vector3d(A[0], A[1], A[2]);
-      if (!normvec(J.Axis)) {
+      if (!normvec(J.Axis, KeepNearUnit)) {
         error(E) << "joint " << Shown
                  << " has an axis shorter than 1e-7 (MuJoCo: \"axis too "
                     "small\")";
@@ -748,8 +758,9 @@ void MJCFReader::readJoint(const XElem &E, const DefaultClass *Cls,
     else if (HasRange) {
       error(E) << "joint " << Shown
                << " has 'range' but not 'limited'; set <compiler "
-                  "autolimits=\"true\"> or give 'limited' (MuJoCo 2.2.2 "
-                  "requires one of them)";
+                  "autolimits=\"true\"> or give 'limited' (MuJoCo 2.2.2, "
+                  "whose rules --mjcf-compat 2.2 applies, requires one of "
+                  "them)";
       return;
     }
     if (J.Limited) {
@@ -767,7 +778,16 @@ void MJCFReader::readJoint(const XElem &E, const DefaultClass *Cls,
   B.Joints.push_back(J);
 }
 
-void MJCFReader::readSite(const XElem &E, const DefaultClass *Cls, BodyRec &B) {
+/// \p Outer then \p Inner.
+static RigidPose compose(const RigidPose &Outer, const RigidPose &Inner) {
+  RigidPose P;
+  P.R = Outer.R * Inner.R;
+  P.P = Outer.P + Outer.R * Inner.P;
+  return P;
+}
+
+void MJCFReader::readSite(const XElem &E, const DefaultClass *Cls, BodyRec &B,
+                          const RigidPose &Outer) {
   if (get(E, Cls, "fromto")) {
     error(E) << "site " << (E.attr("name") ? "'" + *E.attr("name") + "' " : "")
              << "has 'fromto' (its own or its class's): ILK does not place "
@@ -775,7 +795,7 @@ void MJCFReader::readSite(const XElem &E, const DefaultClass *Cls, BodyRec &B) {
     return;
   }
   UserFrame F;
-  F.Pose = frame(E, Cls);
+  F.Pose = compose(Outer, frame(E, Cls));
   F.Loc = E.Loc;
   const std::string *N = E.attr("name");
   if (!N)
@@ -786,7 +806,8 @@ void MJCFReader::readSite(const XElem &E, const DefaultClass *Cls, BodyRec &B) {
   B.Sites.push_back(F);
 }
 
-void MJCFReader::readBody(const XElem &E, int Parent, const DefaultClass *Cls) {
+void MJCFReader::readBody(const XElem &E, int Parent, const DefaultClass *Cls,
+                          const RigidPose &Outer) {
   // Every check that can fail comes before the body is recorded. Unnamed
   // bodies are named in build(), after every user name is known.
   size_t Index = Bodies.size();
@@ -812,26 +833,51 @@ void MJCFReader::readBody(const XElem &E, int Parent, const DefaultClass *Cls) {
     if (!Cls)
       return;
   }
-  B.Pose = frame(E, nullptr); // bodies have no defaults
+  B.Pose = compose(Outer, frame(E, nullptr)); // bodies have no defaults
   if (!B.Name.empty())
     BodyIndex.emplace(B.Name, Index);
   Bodies.push_back(B);
+  readChildren(E, Index, Cls, RigidPose());
+}
+
+void MJCFReader::readChildren(const XElem &E, size_t Index,
+                              const DefaultClass *Cls, const RigidPose &Outer) {
+  const bool InFrame = E.Tag == "frame";
   for (const XElem *K : E.Kids) {
     const std::string &T = K->Tag;
-    if (T == "joint") {
-      if (const DefaultClass *KC = classOf(*K, Cls))
+    if (T == "joint" || T == "freejoint") {
+      if (Index == 0 && !InFrame)
+        error(*K) << "the world body cannot have joints";
+      else if (InFrame)
+        // A joint moves its body about an anchor in the body frame; ILK
+        // does not move one by a <frame>'s offset.
+        error(*K) << "<" << T
+                  << "> inside a <frame>: ILK reads bodies, sites and "
+                     "frames there; give the joint in its body";
+      else if (T == "freejoint")
+        readJoint(*K, nullptr, Bodies[Index]);
+      else if (const DefaultClass *KC = classOf(*K, Cls))
         readJoint(*K, KC, Bodies[Index]);
-    } else if (T == "freejoint") {
-      readJoint(*K, nullptr, Bodies[Index]);
     } else if (T == "site") {
       if (const DefaultClass *KC = classOf(*K, Cls))
-        readSite(*K, KC, Bodies[Index]);
+        readSite(*K, KC, Bodies[Index], Outer);
     } else if (T == "body") {
-      readBody(*K, int(Index), Cls);
-    } else if (T == "frame" || T == "replicate" || T == "attach") {
+      readBody(*K, int(Index), Cls, Outer);
+    } else if (T == "frame" && Opts.Compat == MJCFOptions::Rules::Current) {
+      // MuJoCo 3's <frame>: its pos and orientation place its children in
+      // the enclosing body, and its childclass is theirs.
+      const DefaultClass *FC = Cls;
+      if (const std::string *C = K->attr("childclass"))
+        if (!(FC = findClass(*K, *C)))
+          continue;
+      readChildren(*K, Index, FC, compose(Outer, frame(*K, nullptr)));
+    } else if (T == "frame") {
+      error(*K) << "<frame> is not MJCF of MuJoCo 2.2.2, whose rules "
+                   "--mjcf-compat 2.2 applies; place its bodies directly";
+    } else if (T == "replicate" || T == "attach") {
       error(*K) << "<" << T
-                << "> is not MJCF of MuJoCo 2.2.2, which ILK reads; place "
-                   "its bodies directly";
+                << "> (MuJoCo 3) is not read by ILK; write out the bodies "
+                   "it makes";
     } else if (T == "composite") {
       error(*K) << "<composite> makes bodies and joints that ILK does not "
                    "generate; write them out";
@@ -1020,19 +1066,7 @@ std::optional<RobotModel> MJCFReader::run(uint32_t File, size_t Begin,
     if (!Seen)
       Bodies[0].Loc = W->Loc;
     Seen = true;
-    for (const XElem *K : W->Kids) {
-      if (K->Tag == "body")
-        readBody(*K, 0, Main);
-      else if (K->Tag == "site") {
-        if (const DefaultClass *KC = classOf(*K, Main))
-          readSite(*K, KC, Bodies[0]);
-      } else if (K->Tag == "joint" || K->Tag == "freejoint")
-        error(*K) << "the world body cannot have joints";
-      else if (K->Tag == "frame" || K->Tag == "replicate" || K->Tag == "attach")
-        error(*K) << "<" << K->Tag
-                  << "> is not MJCF of MuJoCo 2.2.2, which ILK reads; place "
-                     "its bodies directly";
-    }
+    readChildren(*W, 0, Main, RigidPose());
   }
   if (!Ok)
     return std::nullopt;
@@ -1042,6 +1076,16 @@ std::optional<RobotModel> MJCFReader::run(uint32_t File, size_t Begin,
     return std::nullopt;
   }
   return build();
+}
+
+bool ilk::parseMJCFCompat(const std::string &Text, MJCFOptions &O) {
+  if (Text == "2.2")
+    O.Compat = MJCFOptions::Rules::MuJoCo22;
+  else if (Text == "current" || Text == "3")
+    O.Compat = MJCFOptions::Rules::Current;
+  else
+    return false;
+  return true;
 }
 
 std::optional<RobotModel> ilk::parseMJCF(SourceMgr &SM, DiagEngine &Diags,

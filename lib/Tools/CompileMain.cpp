@@ -37,7 +37,7 @@ int ilk::compileMain(int Argc, char **Argv) {
   std::vector<std::string> Pos, Params, CMakeArgs, TasteASN1;
   std::string Out, EmitILK, ParamFile, JointLimits, RuntimeDir, TasteFile,
       Trig = "batch", Namespace, Api = "ilk", CMake = "cmake", MaxSize, Frames,
-      Wrt, TargetName = getTargets().front().Name;
+      MJCFCompat, Wrt, TargetName = getTargets().front().Name;
   bool O0 = false, O2 = false, Build = false, FloatingBase = false,
        Python = false, IncludeOutside = false, Info = false;
   ArgParser P("ilkc", "Compile a robot model and a query into a package (C++ "
@@ -73,6 +73,7 @@ int ilk::compileMain(int Argc, char **Argv) {
   P.addOption("--frames", Frames, "<a,b,...>", FramesOptionHelp);
   P.addOption("--wrt", Wrt, "<frame>", WrtOptionHelp);
   P.addFlag("--allow-include-outside", IncludeOutside, AllowIncludeOutsideHelp);
+  P.addOption("--mjcf-compat", MJCFCompat, "<2.2|current>", MJCFCompatHelp);
   P.addOption("--taste", TasteFile, "<config.yml>",
               "Also write the TASTE function block of this config (the "
               "seed's format) into <dir>/taste (docs/TASTE.md)");
@@ -106,6 +107,9 @@ int ilk::compileMain(int Argc, char **Argv) {
     Opts.JointLimitsPath = JointLimits;
     Opts.FloatingBase = FloatingBase;
     Opts.MJCF.AllowIncludeOutside = IncludeOutside;
+    if (!MJCFCompat.empty() && !parseMJCFCompat(MJCFCompat, Opts.MJCF))
+      return toolError("--mjcf-compat takes 2.2 or current, not '" +
+                       MJCFCompat + "'");
     return printModelInfo(Opts, Params, ParamFile);
   }
   if (Out.empty())
@@ -201,6 +205,9 @@ int ilk::compileMain(int Argc, char **Argv) {
   Opts.JointLimitsPath = JointLimits;
   Opts.FloatingBase = FloatingBase;
   Opts.MJCF.AllowIncludeOutside = IncludeOutside;
+  if (!MJCFCompat.empty() && !parseMJCFCompat(MJCFCompat, Opts.MJCF))
+    return toolError("--mjcf-compat takes 2.2 or current, not '" + MJCFCompat +
+                     "'");
   std::string Err;
   if ((!Frames.empty() || !Wrt.empty()) && !Opts.QueryPath.empty())
     return toolError("--frames and --wrt choose what the query made without "

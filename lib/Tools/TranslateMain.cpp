@@ -42,7 +42,7 @@ struct Options {
   std::vector<std::string> Positional, Params;
   std::string Query, Output, ParamFile, JointLimits, EmitLimits,
       Trig = "batch", Namespace, Function, Target, Api = "ilk", MaxSize, Frames,
-      Wrt;
+      MJCFCompat, Wrt;
   /// The --target, or the --emit-<target> given (the flag's spelling).
   const ilk::Target *Emit = nullptr;
   std::string EmitFlag;
@@ -86,6 +86,7 @@ static int emitModel(const Options &O) {
     Opts.JointLimitsPath = O.JointLimits;
     Opts.FloatingBase = O.FloatingBase;
     Opts.MJCF.AllowIncludeOutside = O.IncludeOutside;
+    (void)parseMJCFCompat(O.MJCFCompat, Opts.MJCF); // checked in main
     for (const std::string &A : O.Params)
       if (!addParamAssignment(A, Opts.Params, Err))
         return toolError(Err);
@@ -229,6 +230,7 @@ int ilk::translateMain(int Argc, char **Argv) {
   P.addOption("--wrt", O.Wrt, "<frame>", WrtOptionHelp);
   P.addFlag("--allow-include-outside", O.IncludeOutside,
             AllowIncludeOutsideHelp);
+  P.addOption("--mjcf-compat", O.MJCFCompat, "<2.2|current>", MJCFCompatHelp);
   P.addOption("-o,--output", O.Output, "<file>",
               "Output file, '-' for stdout (default); a directory for "
               "--emit-<target>");
@@ -260,6 +262,11 @@ int ilk::translateMain(int Argc, char **Argv) {
                      "--import-mjcf, "
                      "--emit-<target> or --target <name>, --emit-urdf, "
                      "--emit-kindsl, --emit-dot or --info (see --help)");
+  MJCFOptions MJCFCompatOpts;
+  MJCFCompatOpts.AllowIncludeOutside = O.IncludeOutside;
+  if (!O.MJCFCompat.empty() && !parseMJCFCompat(O.MJCFCompat, MJCFCompatOpts))
+    return toolError("--mjcf-compat takes 2.2 or current, not '" +
+                     O.MJCFCompat + "'");
   if (!O.EmitLimits.empty() && !O.EmitKinDSL)
     return toolError("--emit-limits goes with --emit-kindsl");
   if (!O.EmitLimits.empty() &&
@@ -288,6 +295,7 @@ int ilk::translateMain(int Argc, char **Argv) {
     Opts.JointLimitsPath = O.JointLimits;
     Opts.FloatingBase = O.FloatingBase;
     Opts.MJCF.AllowIncludeOutside = O.IncludeOutside;
+    (void)parseMJCFCompat(O.MJCFCompat, Opts.MJCF); // checked in main
     return printModelInfo(Opts, O.Params, O.ParamFile);
   }
   if (O.EmitURDF || O.EmitKinDSL || O.EmitDot)
@@ -334,8 +342,7 @@ int ilk::translateMain(int Argc, char **Argv) {
   auto ParseModel = [&](size_t B, size_t E) {
     std::optional<RobotModel> Model =
         O.ImportURDF   ? parseURDF(SM, Diags, *ModelFile, B, E)
-        : O.ImportMJCF ? parseMJCF(SM, Diags, *ModelFile, B, E,
-                                   MJCFOptions{O.IncludeOutside})
+        : O.ImportMJCF ? parseMJCF(SM, Diags, *ModelFile, B, E, MJCFCompatOpts)
                        : parseKinDSL(SM, Diags, *ModelFile, Params, B, E);
     if (Model && O.FloatingBase)
       Model->setFloatingBase();

@@ -35,6 +35,7 @@ extern const char *const FramesOptionHelp, *const WrtOptionHelp;
 
 /// The --allow-include-outside help text both ilkc and ilk-translate show.
 extern const char *const AllowIncludeOutsideHelp;
+extern const char *const MJCFCompatHelp;
 
 /// The --floating-base help text both ilkc and ilk-translate show.
 extern const char *const FloatingBaseOptionHelp;

@@ -25,7 +25,15 @@ struct MJCFOptions {
   /// --allow-include-outside: <include> may read files outside the model's
   /// folder (absolute paths, '../', symbolic links leading out).
   bool AllowIncludeOutside = false;
+  /// Whose rules: current MuJoCo's (3.x, the Menagerie's), or, with
+  /// --mjcf-compat 2.2, MuJoCo 2.2.2's (Debian's, which the tests compare
+  /// with): autolimits defaults to false there, and vectors within 1e-14 of
+  /// unit length are divided by their length as well.
+  enum class Rules { Current, MuJoCo22 } Compat = Rules::Current;
 };
+
+/// Reads the value of --mjcf-compat ("2.2" or "current") into \p O.
+bool parseMJCFCompat(const std::string &Text, MJCFOptions &O);
 
 /// Parses and checks the MJCF model in bytes [Begin, End) of \p File
 /// (--split-input-file); <include> files are read relative to its

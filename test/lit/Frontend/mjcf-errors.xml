@@ -56,11 +56,12 @@ RUN: ilk-translate --import-mjcf %s --split-input-file --verify-diagnostics -o %
 
 // -----
 
-<!-- MuJoCo 2.2.2 does not guess limits from a range. -->
+<!-- With autolimits off (MuJoCo 2.2.2's default) a range needs 'limited'. -->
 <mujoco>
+  <compiler autolimits="false"/>
   <worldbody>
     <body name="a">
-      <!-- expected-error @+1 {{joint 'j' has 'range' but not 'limited'; set <compiler autolimits="true"> or give 'limited' (MuJoCo 2.2.2 requires one of them)}} -->
+      <!-- expected-error @+1 {{joint 'j' has 'range' but not 'limited'; set <compiler autolimits="true"> or give 'limited' (MuJoCo 2.2.2, whose rules --mjcf-compat 2.2 applies, requires one of them)}} -->
       <joint name="j" range="-1 1"/>
     </body>
   </worldbody>
@@ -434,8 +435,8 @@ RUN: ilk-translate --import-mjcf %s --split-input-file --verify-diagnostics -o %
 
 <mujoco>
   <worldbody>
-    <!-- expected-error @+1 {{<frame> is not MJCF of MuJoCo 2.2.2, which ILK reads; place its bodies directly}} -->
-    <frame><body name="a"><joint/></body></frame>
+    <!-- expected-error @+1 {{<replicate> (MuJoCo 3) is not read by ILK; write out the bodies it makes}} -->
+    <replicate count="2"><body name="a"><joint/></body></replicate>
   </worldbody>
 </mujoco>
 
@@ -503,6 +504,7 @@ RUN: ilk-translate --import-mjcf %s --split-input-file --verify-diagnostics -o %
 <!-- An explicit limited="auto" is no 'limited': without autolimits a range
      is an error. -->
 <mujoco>
+  <compiler autolimits="false"/>
   <worldbody>
     <body name="a">
       <!-- expected-error @+1 {{joint 'j' has 'range' but not 'limited'}} -->
