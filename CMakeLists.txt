@@ -60,6 +60,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${ILK_TOOLS_DIR})
 
 add_subdirectory(lib)
 add_subdirectory(tools)
+include(cmake/Install.cmake)
 
 if(ILK_BUILD_TESTS OR ILK_BUILD_BENCH)
   add_subdirectory(test/support)

@@ -29,3 +29,14 @@ if(NOT ILK_SANITIZE)
   set_tests_properties(python PROPERTIES TIMEOUT 1200 ENVIRONMENT
     "ILK_TOOLS_DIR=${ILK_TOOLS_DIR};ILK_RUNTIME_CMAKE_DIR=${PROJECT_SOURCE_DIR}/runtime/cmake;ILK_SHARED_DATA=${ILK_SHARED_DATA_DIR};PYTHONDONTWRITEBYTECODE=1")
 endif()
+
+# The install test (test/install/install-test.sh, docs/Install.md): install,
+# move the prefix, hide the source tree, build a find_package(ILK) consumer,
+# pkg-config and the .deb. Once, in the plain build.
+if(NOT ILK_SANITIZE)
+  add_test(NAME install
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install-test.sh
+                   ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/install-tmp)
+  set_tests_properties(install PROPERTIES TIMEOUT 900)
+endif()

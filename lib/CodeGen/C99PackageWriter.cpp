@@ -627,6 +627,8 @@ void C99PackageWriter::run() {
   Files["Makefile"] = makefile();
   Files[Pkg + "Config.cmake.in"] =
       renderTemplate("c99/Config.cmake.in", {{"PACKAGE", Pkg}});
+  Files[Pkg + ".pc.in"] =
+      renderTemplate("c99/pkg-config.pc.in", {{"PACKAGE", Pkg}});
   for (const auto &S : E.Solvers) {
     if (E.Dofs && S.HasIKForm)
       Files["test/" + S.Name + "-ik.c"] = ikTest(S);

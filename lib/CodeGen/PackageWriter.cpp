@@ -862,6 +862,8 @@ void PackageWriter::run() {
   Files["CMakeLists.txt"] = cmake();
   Files[Pkg + "Config.cmake.in"] =
       renderTemplate("eigen/Config.cmake.in", {{"PACKAGE", Pkg}});
+  Files[Pkg + ".pc.in"] =
+      renderTemplate("eigen/pkg-config.pc.in", {{"PACKAGE", Pkg}});
   Files["metadata.yml"] = metadata();
   bool Any = false;
   for (const auto &S : E.Solvers) {

@@ -8,8 +8,6 @@
 
 using namespace ilk;
 
-const char *ilk::getILKVersion() { return "0.1.0"; }
-
 ArgParser::ArgParser(std::string Tool, std::string Overview)
     : Tool(std::move(Tool)), Overview(std::move(Overview)) {}
 
@@ -89,7 +87,8 @@ int ArgParser::parse(int Argc, char **Argv, std::ostream &Out,
       return -1;
     }
     if (A == "--version") {
-      Out << Tool << " (ILK) " << getILKVersion() << "\n";
+      Out << Tool << " (ILK) " << getILKVersion() << " (commit "
+          << getILKRevision() << ")\n";
       return -1;
     }
     std::string Name = A, Value;

@@ -93,6 +93,14 @@ sys::ProgramResult sys::runProgram(const std::vector<std::string> &Args,
   return R;
 }
 
+std::string sys::executablePath() {
+  char Buf[4096];
+  ssize_t N = ::readlink("/proc/self/exe", Buf, sizeof(Buf) - 1);
+  if (N <= 0 || size_t(N) >= sizeof(Buf) - 1)
+    return "";
+  return std::string(Buf, size_t(N));
+}
+
 std::string sys::formatCommandLine(const std::vector<std::string> &Args) {
   std::string Out;
   for (const std::string &A : Args) {

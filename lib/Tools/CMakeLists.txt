@@ -3,12 +3,10 @@ add_library(ILKTools STATIC
   DConvMain.cpp
   ModelInfo.cpp
   OptMain.cpp
+  PackageBuild.cpp
   RunMain.cpp
   TranslateMain.cpp
 )
 target_link_libraries(ILKTools PUBLIC ILKCodeGen ILKDConv ILKExport ILKParse ILKPasses)
 # ilk-run draws samples with the runtime's generator (ilk/runtime/rng.h).
 target_include_directories(ILKTools PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include)
-# Where generated packages find the runtime when none is installed.
-target_compile_definitions(ILKTools PRIVATE
-  ILK_RUNTIME_CMAKE_DIR="${PROJECT_SOURCE_DIR}/runtime/cmake")

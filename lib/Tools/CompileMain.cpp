@@ -18,6 +18,7 @@
 #include "ilk/Parse/Frontend.h"
 #include "ilk/Passes/Pass.h"
 #include "ilk/Support/CommandLine.h"
+#include "ilk/Support/Format.h"
 #include "ilk/Support/OutputFile.h"
 #include "ilk/Support/PackageDirectory.h"
 #include "ilk/Support/Process.h"
@@ -25,11 +26,11 @@
 #include "ilk/Tools/Drivers.h"
 
 #include "ModelInfo.h"
+#include "PackageBuild.h"
 
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <thread>
 
 using namespace ilk;
 
@@ -39,7 +40,8 @@ int ilk::compileMain(int Argc, char **Argv) {
       Trig = "batch", Namespace, Api = "ilk", CMake = "cmake", MaxSize, Frames,
       MJCFCompat, Wrt, TargetName = getTargets().front().Name;
   bool O0 = false, O2 = false, Build = false, FloatingBase = false,
-       Python = false, IncludeOutside = false, Info = false;
+       Python = false, IncludeOutside = false, Info = false, NoTests = false;
+  std::string Jobs;
   ArgParser P("ilkc", "Compile a robot model and a query into a package (C++ "
                       "on Eigen, C99, or Python array code)");
   P.addPositional(Pos, "<model> [<query>]",
@@ -86,17 +88,35 @@ int ilk::compileMain(int Argc, char **Argv) {
             "With --target eigen: also a pybind11 Python module of the "
             "package, <robot>_cpp (python/module.cpp; docs/Python.md)");
   P.addFlag("--build", Build,
-            "Configure and build the package in <dir>/build and run its tests");
+            "Configure and build the package in <dir>/build and run its "
+            "tests; a failed build's logs are kept and named "
+            "(docs/CodeGen.md, \"Building\")");
+  P.addOption("-j,--jobs", Jobs, "<n>",
+              "With --build: parallel jobs for building and testing "
+              "(default: CMAKE_BUILD_PARALLEL_LEVEL, else the core count)");
+  P.addFlag("--no-tests", NoTests,
+            "With --build: build the libraries only, not the generated tests");
   P.addList("--cmake-arg", CMakeArgs, "<arg>",
             "Extra argument for configuring the package (with --build)");
   P.addOption("--cmake", CMake, "<program>",
               "The cmake used by --build (default: cmake on PATH); ctest "
               "is taken from the same directory");
   P.addOption("--runtime-dir", RuntimeDir, "<dir>",
-              "Directory of ilk-runtimeConfig.cmake (default: this ILK's "
-              "runtime)");
+              "Directory of ilk-runtimeConfig.cmake (default: "
+              "<prefix>/share/ilk/runtime/cmake of this ilkc, <prefix>/bin)");
   if (int RC = P.parse(Argc, Argv, std::cout, std::cerr))
     return RC < 0 ? 0 : RC;
+  unsigned BuildJobs = defaultBuildJobs();
+  if (!Jobs.empty()) {
+    auto N = parseInt(Jobs);
+    if (!N || *N < 1 || *N > 4096)
+      return toolError("-j takes a count of jobs from 1 to 4096, not '" +
+                       Jobs + "'");
+    BuildJobs = unsigned(*N);
+  }
+  if ((!Jobs.empty() || NoTests) && !Build)
+    return toolError(std::string(NoTests ? "--no-tests" : "-j") +
+                     " goes with --build");
   if (Pos.empty())
     return toolError("no robot model given (see --help)");
   if (Info) {
@@ -254,71 +274,50 @@ int ilk::compileMain(int Argc, char **Argv) {
     toolNote(N);
   if (!Dir.install(Err))
     return toolError(Err);
-  std::cout << "ilkc: wrote " << Files.size() << " files to " << Out << "\n";
   // Until commit() the previous package is kept aside; every failure from
-  // here on puts it back.
+  // here on puts it back (or removes the new one, when there was none).
   auto Abandon = [&](const std::string &Msg) {
+    bool Had = Dir.replacedExisting();
     Dir.rollback();
-    return toolError(Msg + "; the previous contents of '" + Out + "' are kept");
+    return toolError(Msg + (Had ? "; the previous contents of '" + Out +
+                                      "' are kept"
+                                : "; '" + Out + "' is not written"));
   };
   if (Build) {
-    if (RuntimeDir.empty())
-      RuntimeDir = ILK_RUNTIME_CMAKE_DIR;
-    std::string BuildDir =
-        (std::filesystem::path(Dir.path()) / "build").string();
-    std::string CTest = "ctest";
-    size_t Slash = CMake.rfind('/');
-    if (Slash != std::string::npos)
-      CTest = CMake.substr(0, Slash + 1) + "ctest";
-    std::vector<std::string> Cfg = {CMake,
-                                    "-S",
-                                    Dir.path(),
-                                    "-B",
-                                    BuildDir,
-                                    "-DCMAKE_BUILD_TYPE=Release",
-                                    "-D" + PkgName + "_BUILD_TESTS=ON"};
-    if (Tgt->UsesRuntimePackage && std::filesystem::exists(RuntimeDir))
-      Cfg.push_back("-Dilk-runtime_DIR=" + RuntimeDir);
-    Cfg.insert(Cfg.end(), CMakeArgs.begin(), CMakeArgs.end());
-    unsigned Jobs = std::max(1u, std::thread::hardware_concurrency());
-    struct Step {
-      std::vector<std::string> Args;
-      std::string Log, What;
-    } Steps[] = {{Cfg, BuildDir + "-configure.log", "configuring the package"},
-                 {{CMake, "--build", BuildDir, "-j", std::to_string(Jobs)},
-                  "",
-                  "building the package"},
-                 {{CTest, "--test-dir", BuildDir, "--output-on-failure"},
-                  "",
-                  "running the package's tests"}};
-    for (const Step &S : Steps) {
-      std::cout << "ilkc: " << sys::formatCommandLine(S.Args)
-                << (S.Log.empty() ? "" : " > " + S.Log) << std::endl;
-      sys::ProgramResult R = sys::runProgram(S.Args, S.Log);
-      if (int Sig = sys::interrupted()) {
-        Dir.rollback();
-        std::cerr << "ilkc: interrupted; the previous contents of '" << Out
-                  << "' are kept\n";
-        sys::exitForSignal(Sig);
-      }
-      if (R.succeeded())
-        continue;
-      if (!S.Log.empty()) {
-        std::ifstream In(S.Log);
-        if (In)
-          std::cout << In.rdbuf() << std::flush;
-      }
-      if (!R.Started)
-        return Abandon(S.What + " failed: " + R.Error);
-      return Abandon(S.What + " failed (" +
-                     (R.Signal ? "killed by signal " + std::to_string(R.Signal)
-                               : "exit code " + std::to_string(R.ExitCode)) +
-                     ")");
+    PackageBuildOptions BO;
+    BO.PackageDir = Dir.path();
+    BO.PackageName = PkgName;
+    BO.CMake = CMake;
+    BO.CMakeArgs = CMakeArgs;
+    BO.Tests = !NoTests;
+    BO.Jobs = BuildJobs;
+    if (Tgt->UsesRuntimePackage) {
+      BO.RuntimeDir = RuntimeDir.empty() ? defaultRuntimeDir() : RuntimeDir;
+      if (BO.RuntimeDir.empty())
+        toolNote("no ILK runtime next to this ilkc (<prefix>/share/ilk/"
+                 "runtime/cmake); CMake looks for an installed ilk-runtime");
     }
+    PackageBuildResult R = buildPackage(BO);
+    if (R.Signal) {
+      bool Had = Dir.replacedExisting();
+      Dir.rollback();
+      std::cerr << "ilkc: interrupted; "
+                << (Had ? "the previous contents of '" + Out + "' are kept"
+                        : "'" + Out + "' is not written")
+                << "\n";
+      sys::exitForSignal(R.Signal);
+    }
+    if (!R.Ok)
+      return Abandon(R.Error + (R.KeptLogs.empty()
+                                    ? std::string()
+                                    : "; its logs are kept in '" +
+                                          R.KeptLogs + "'"));
   }
   if (!EmitILK.empty() &&
       !writeOutputFile(EmitILK, printModuleToString(*M, SM), Err))
     return Abandon(Err);
   Dir.commit();
+  std::cout << "ilkc: wrote " << Files.size() << " files to " << Out
+            << (Build ? " and built them in " + Out + "/build" : "") << "\n";
   return 0;
 }

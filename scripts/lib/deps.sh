@@ -6,6 +6,7 @@ ILK_DEB_PACKAGES=(
   llvm-14-tools libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev libyaml-cpp-dev liburdfdom-dev libtinyxml-dev libconsole-bridge-dev
   liborocos-kdl-dev libsleef-dev make cppcheck libmujoco-dev asn1c
+  help2man pkg-config
 )
 
 # What the Python back ends' tests need (docs/Python.md): scripts/test.sh

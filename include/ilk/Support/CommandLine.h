@@ -57,6 +57,8 @@ private:
 
 /// The project version string printed by --version.
 const char *getILKVersion();
+/// The commit the tools were built from ("unknown" outside git).
+const char *getILKRevision();
 
 } // namespace ilk
 

@@ -54,6 +54,9 @@ public:
   void commit();
   void rollback();
 
+  /// After install(): whether DIR existed before (rollback() puts it back)
+  /// or rollback() leaves nothing there.
+  bool replacedExisting() const { return !Old.empty(); }
   /// The directory that is written (normalized, links resolved).
   const std::string &path() const { return Target; }
   /// What stage() did besides staging (e.g. restored an interrupted run's

@@ -27,6 +27,10 @@ struct ProgramResult {
 ProgramResult runProgram(const std::vector<std::string> &Args,
                          const std::string &LogFile = "");
 
+/// The absolute path of the running program (/proc/self/exe), or "" when
+/// the system does not say.
+std::string executablePath();
+
 /// \p Args as a shell would need them typed, for messages.
 std::string formatCommandLine(const std::vector<std::string> &Args);
 
