@@ -57,6 +57,17 @@ void Evaluator::evalIK(const Op &O, const std::vector<const RtValue *> &Ops,
     ilk::ik_pos_solve<Eigen::Dynamic, Eigen::Dynamic>(
         Fk, Space, P, R, Q, Coords.data(), Lo.data(), Hi.data(), K, Cfg, Out,
         Dbg);
+    if (IKLog) {
+      IKSolveReport Rep;
+      Rep.Solve = &O;
+      Rep.Converged = Dbg.status == ilk::ik_status::converged;
+      Rep.Status = ilk::ik_status_name(Dbg.status);
+      Rep.Iterations = Dbg.iter_count;
+      Rep.Restarts = Dbg.restarts;
+      Rep.PosError = Dbg.pos_error;
+      Rep.RotError = Dbg.or_error;
+      IKLog->push_back(Rep);
+    }
   } else {
     ilk::pose_t T;
     Eigen::Matrix<double, 6, Eigen::Dynamic> J;

@@ -36,7 +36,7 @@ struct Options {
   std::string Function, Q, Qd, Qdd, Passes, CheckPipeline,
       Samples = "20", Seed = "1", Tolerance = "1e-12", Dataset,
       MaxPosError = "1e-6", MaxRotError = "1e-6";
-  bool O2 = false, Split = false;
+  bool O2 = false, Split = false, AllowUnconverged = false;
 };
 
 } // namespace
@@ -401,6 +401,9 @@ int ilk::runMain(int Argc, char **Argv) {
               "Largest position error allowed by --dataset (default 1e-6)");
   P.addOption("--max-orientation-error", Opt.MaxRotError, "<rad>",
               "Largest orientation error allowed by --dataset (default 1e-6)");
+  P.addFlag("--allow-unconverged", Opt.AllowUnconverged,
+            "Exit with 0 also when a position-IK solve did not converge "
+            "(its status is printed either way)");
   P.addFlag("--split-input-file", Opt.Split,
             "Treat '// -----' chunks as separate modules (with "
             "--check-pipeline)");
@@ -478,7 +481,10 @@ int ilk::runMain(int Argc, char **Argv) {
       std::string Near = closestMatch(Opt.Function, Names);
       if (!Near.empty())
         Msg += "; did you mean '" + Near + "'?";
-      return toolError(Msg);
+      Msg += " (its functions: ";
+      for (size_t I = 0; I < Names.size(); ++I)
+        Msg += (I ? ", " : "") + Names[I];
+      return toolError(Msg + ")");
     }
   }
 
@@ -523,11 +529,29 @@ int ilk::runMain(int Argc, char **Argv) {
   if (!Given.empty())
     return toolError("function @" + M->str(F->Name) + " has no argument %" +
                      Given.begin()->first);
-  std::vector<RtValue> Out = Evaluator(*M).evalFunction(*F, In);
+  Evaluator E(*M);
+  std::vector<IKSolveReport> IKLog;
+  E.setIKLog(&IKLog);
+  std::vector<RtValue> Out = E.evalFunction(*F, In);
   for (size_t I = 0; I < Out.size(); ++I) {
     std::cout << M->str(F->Outputs[I].Name) << ": "
               << typeToString(F->Outputs[I].Ty, Syms) << "\n";
     printValue(std::cout, Out[I]);
+  }
+  // Each position-IK solve's outcome, as the generated code's dbg reports
+  // it; a solve that did not converge fails the run unless allowed.
+  bool AllConverged = true;
+  for (const IKSolveReport &R : IKLog) {
+    std::cout << "ik: " << R.Status << " after " << R.Iterations
+              << " iterations (" << R.Restarts << " restarts); position error "
+              << formatDouble(R.PosError) << " m, orientation error "
+              << formatDouble(R.RotError) << " rad\n";
+    AllConverged &= R.Converged;
+  }
+  if (!AllConverged && !Opt.AllowUnconverged) {
+    return toolError("the position IK of @" + M->str(F->Name) +
+                     " did not converge (see the status above; "
+                     "--allow-unconverged accepts it)");
   }
   return 0;
 }

@@ -15,11 +15,21 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace ilk {
 
 using RtValue = Eigen::MatrixXd;
+
+/// What one position-IK solve of an evaluation did (ilk-run reports it).
+struct IKSolveReport {
+  const Op *Solve = nullptr;
+  bool Converged = false;
+  std::string Status; ///< the runtime's name (ik_status_name)
+  int Iterations = 0, Restarts = 0;
+  double PosError = 0, RotError = 0; ///< m, rad (0 where not asked)
+};
 
 class Evaluator {
 public:
@@ -36,6 +46,8 @@ public:
   std::vector<RtValue> evalFunction(const Function &F,
                                     const std::vector<RtValue> &Args) const;
 
+  /// With \p Log set, every ik.pos* evaluation appends its report there.
+  void setIKLog(std::vector<IKSolveReport> *Log) const { IKLog = Log; }
   /// The tolerances ik.pos* ops solve to (the runtime's defaults).
   static void getIKPosTolerances(double &Pos, double &Rot);
 
@@ -50,6 +62,7 @@ private:
 
   const Module &M;
   std::unique_ptr<FrameGraph> G;
+  mutable std::vector<IKSolveReport> *IKLog = nullptr;
 };
 
 /// Evaluates one function repeatedly: operands are resolved to slots once,
