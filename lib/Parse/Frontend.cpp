@@ -55,6 +55,16 @@ const char *const ilk::AllowIncludeOutsideHelp =
     "MJCF: let <include> read files outside the model's folder (absolute "
     "paths, '..', links leading out); refused by default";
 
+ImportOptions::Format ilk::inferModelFormat(const std::string &Path,
+                                            const std::string &Text) {
+  using Format = ImportOptions::Format;
+  // MuJoCo and ROS both write .xml files: the root element tells.
+  if (endsWith(Path, ".xml"))
+    return getXMLRootName(Text) == "robot" ? Format::URDF : Format::MJCF;
+  return endsWith(Path, ".urdf") || endsWith(Path, ".xacro") ? Format::URDF
+                                                             : Format::KinDSL;
+}
+
 std::optional<RobotModel> ilk::loadRobotModel(const ImportOptions &Opts,
                                               SourceMgr &SM,
                                               DiagEngine &Diags) {
@@ -66,15 +76,8 @@ std::optional<RobotModel> ilk::loadRobotModel(const ImportOptions &Opts,
   }
   using Format = ImportOptions::Format;
   Format F = Opts.ModelFormat;
-  if (F == Format::Auto) {
-    const std::string &P = Opts.ModelPath;
-    F = endsWith(P, ".urdf") || endsWith(P, ".xacro") ? Format::URDF
-                                                      : Format::KinDSL;
-    // MuJoCo and ROS both write .xml files: the root element tells.
-    if (endsWith(P, ".xml"))
-      F = getXMLRootName(*SM.getText(*File)) == "robot" ? Format::URDF
-                                                        : Format::MJCF;
-  }
+  if (F == Format::Auto)
+    F = inferModelFormat(Opts.ModelPath, *SM.getText(*File));
   std::optional<RobotModel> Model;
   if (F != Format::KinDSL) {
     for (const auto &[Name, Value] : Opts.Params.Values)

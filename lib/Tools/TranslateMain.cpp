@@ -56,13 +56,14 @@ struct Options {
 /// --emit-urdf, --emit-kindsl, --emit-dot: a robot model (KinDSL, or URDF
 /// by extension) to text; --emit-dot of an .ilk module draws a function.
 static int emitModel(const Options &O) {
-  if (O.Positional.empty())
+  if (O.Positional.empty() && !O.EmitDot)
     return toolError("no input model given (see --help)");
-  std::string In = O.Positional[0];
+  // --emit-dot reads ILK from stdin ('-' or no input).
+  std::string In = O.Positional.empty() ? "-" : O.Positional[0];
   SourceMgr SM;
   DiagEngine Diags(SM);
   std::string Err, Text;
-  if (O.EmitDot && endsWith(In, ".ilk")) {
+  if (O.EmitDot && (endsWith(In, ".ilk") || In == "-")) {
     auto File = SM.addFile(In, Err);
     if (!File)
       return toolError(Err);
@@ -173,8 +174,9 @@ int ilk::translateMain(int Argc, char **Argv) {
   ArgParser P("ilk-translate",
               "Translate robot models and queries to ILK, and ILK to code");
   P.addPositional(O.Positional, "<input>",
-                  "The model to import or the ILK module to emit ('-' for "
-                  "stdin)",
+                  "The model to import (without --import-*: URDF, MJCF or "
+                  "KinDSL inferred as ilkc does) or the ILK module to emit "
+                  "('-' for stdin, also for --emit-dot)",
                   1);
   P.addFlag("--import-kindsl", O.ImportKinDSL,
             "Import a KinDSL robot model (and a query) into ILK");
@@ -192,7 +194,8 @@ int ilk::translateMain(int Argc, char **Argv) {
             "chains to each leaf) on stdout");
   P.addFlag("--emit-dot", O.EmitDot,
             "Draw a robot model's kinematic tree, or the dataflow of a "
-            "function of an .ilk module, as Graphviz DOT");
+            "function of an .ilk module (or of ILK on stdin), as Graphviz "
+            "DOT");
   P.addOption("--function", O.Function, "<name>",
               "With --emit-dot of an .ilk module: the function to draw "
               "(default: the first)");
@@ -256,6 +259,14 @@ int ilk::translateMain(int Argc, char **Argv) {
     if (!O.Emit)
       return toolError("unknown target '" + O.Target +
                        "' (targets: " + listTargetNames() + ")");
+  }
+  // No translation named: a model file is imported, its format inferred as
+  // ilkc does (the .ilk modules and stdin need one named).
+  bool InferImport = false;
+  if (Translations == 0 && !O.Positional.empty() && O.Positional[0] != "-" &&
+      !endsWith(O.Positional[0], ".ilk")) {
+    InferImport = true;
+    Translations = 1;
   }
   if (Translations != 1)
     return toolError("choose one translation: --import-kindsl, --import-urdf, "
@@ -323,6 +334,11 @@ int ilk::translateMain(int Argc, char **Argv) {
   auto ModelFile = SM.addFile(ModelPath, Err);
   if (!ModelFile)
     return toolError(Err);
+  if (InferImport) {
+    auto F = inferModelFormat(ModelPath, *SM.getText(*ModelFile));
+    O.ImportURDF = F == ImportOptions::Format::URDF;
+    O.ImportMJCF = F == ImportOptions::Format::MJCF;
+  }
   std::optional<uint32_t> QueryFile;
   if (!O.Query.empty()) {
     QueryFile = SM.addFile(O.Query, Err);

@@ -40,9 +40,14 @@ extern const char *const MJCFCompatHelp;
 /// The --floating-base help text both ilkc and ilk-translate show.
 extern const char *const FloatingBaseOptionHelp;
 
-/// Reads a robot model; the format comes from the option or the extension
-/// (.urdf; .xml: MJCF or URDF by the root element; else KinDSL). Applies the
-/// joint-limits file if there is one.
+/// The format of model \p Path with contents \p Text, as ilkc and
+/// ilk-translate infer it: .urdf and .xacro are URDF, .xml is URDF or MJCF
+/// by its root element (<robot>, <mujoco>), anything else KinDSL.
+ImportOptions::Format inferModelFormat(const std::string &Path,
+                                       const std::string &Text);
+
+/// Reads a robot model; the format comes from the option, else
+/// inferModelFormat. Applies the joint-limits file if there is one.
 std::optional<RobotModel> loadRobotModel(const ImportOptions &Opts,
                                          SourceMgr &SM, DiagEngine &Diags);
 
