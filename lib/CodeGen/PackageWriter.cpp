@@ -77,6 +77,12 @@ private:
   bool testable(const EigenModel::Solver &S) const {
     return S.AllJState && E.Dofs > 0;
   }
+  /// The package's tests (but noalloc), in order: name and arguments, where
+  /// a reference file is "@SRC@/test/<file>" for the build system to place.
+  std::vector<std::pair<std::string, std::string>> tests() const;
+  /// Whether the package has tests at all (then noalloc too).
+  bool anyTests() const { return !tests().empty(); }
+  std::string makefile();
 
   const EigenModel &E;
   const Module &M;
@@ -262,37 +268,44 @@ std::string PackageWriter::robotDefs() {
   return OS.str();
 }
 
+std::vector<std::pair<std::string, std::string>> PackageWriter::tests() const {
+  std::vector<std::pair<std::string, std::string>> T;
+  for (const auto &S : E.Solvers) {
+    if (E.Dofs && S.HasIKForm)
+      T.push_back({S.Name + "-ik", ""});
+    if (!testable(S))
+      continue;
+    if (E.hasBatch() && hasBatchEntry(S))
+      T.push_back({S.Name + "-batch", ""});
+    T.push_back({S.Name + "-main", ""});
+    T.push_back({S.Name + "-timing", "2 1000"});
+    if (S.HasPose)
+      T.push_back({S.Name + "-cmp", "@SRC@/test/" + S.Name +
+                                        "-reference.txt --text --tolerance "
+                                        "1e-12"});
+  }
+  return T;
+}
+
+/// \p Args with the reference files' @SRC@ replaced by \p Src.
+static std::string placeSources(std::string Args, const std::string &Src) {
+  for (size_t P = Args.find("@SRC@"); P != std::string::npos;
+       P = Args.find("@SRC@", P + Src.size()))
+    Args.replace(P, 5, Src);
+  return Args;
+}
+
 std::string PackageWriter::cmake() {
   const std::string &P = Pkg;
   std::ostringstream OS;
-  bool Any = false;
-  for (const auto &S : E.Solvers) {
-    if (E.Dofs && S.HasIKForm) {
-      Any = true;
-      OS << "  " << P << "_test(" << S.Name << "-ik)\n"
-         << "  add_test(NAME " << S.Name << "-ik COMMAND " << S.Name
-         << "-ik)\n";
-    }
-    if (!testable(S))
-      continue;
-    Any = true;
-    if (E.hasBatch() && hasBatchEntry(S))
-      OS << "  " << P << "_test(" << S.Name << "-batch)\n"
-         << "  add_test(NAME " << S.Name << "-batch COMMAND " << S.Name
-         << "-batch)\n";
-    OS << "  " << P << "_test(" << S.Name << "-main)\n"
-       << "  add_test(NAME " << S.Name << "-main COMMAND " << S.Name
-       << "-main)\n"
-       << "  " << P << "_test(" << S.Name << "-timing)\n"
-       << "  add_test(NAME " << S.Name << "-timing COMMAND " << S.Name
-       << "-timing 2 1000)\n";
-    if (S.HasPose)
-      OS << "  " << P << "_test(" << S.Name << "-cmp)\n"
-         << "  add_test(NAME " << S.Name << "-cmp COMMAND " << S.Name
-         << "-cmp ${CMAKE_CURRENT_SOURCE_DIR}/test/" << S.Name
-         << "-reference.txt --text --tolerance 1e-12)\n";
-  }
-  if (Any)
+  for (const auto &[Name, Args] : tests())
+    OS << "  " << P << "_test(" << Name << ")\n"
+       << "  add_test(NAME " << Name << " COMMAND " << Name
+       << (Args.empty()
+               ? ""
+               : " " + placeSources(Args, "${CMAKE_CURRENT_SOURCE_DIR}"))
+       << ")\n";
+  if (anyTests())
     OS << renderTemplate(
         "eigen/noalloc.cmake",
         {{"PACKAGE", P},
@@ -319,6 +332,34 @@ std::string PackageWriter::cmake() {
                            : ""},
        {"TESTS", OS.str()},
        {"PYTHON", O.PythonBinding ? pythonCMake() : ""}});
+}
+
+std::string PackageWriter::makefile() {
+  std::string Names, Runs;
+  for (const auto &[Name, Args] : tests()) {
+    Names += (Names.empty() ? "" : " ") + Name;
+    Runs += "\t$(O)/test/" + Name +
+            (Args.empty() ? "" : " " + placeSources(Args, ".")) + "\n";
+  }
+  if (anyTests()) {
+    Names += " noalloc";
+    Runs += "\t$(O)/test/noalloc\n";
+  }
+  std::string Sources = E.Robot + ".cpp";
+  if (E.hasBatch())
+    Sources += " " + E.Robot + "_batch.cpp";
+  return renderTemplate(
+      "eigen/Makefile",
+      {{"BANNER", banner("#")},
+       {"PACKAGE", Pkg},
+       {"ROBOT", E.Robot},
+       {"SOURCES", Sources},
+       {"BATCH_OBJECT",
+        E.hasBatch() ? "$(O)/" + E.Robot + "_batch.o $(O)/pic/" + E.Robot +
+                           "_batch.o: EXTRAFLAGS = $(SIMDFLAGS)\n"
+                     : ""},
+       {"TEST_NAMES", Names},
+       {"TEST_RUNS", Runs}});
 }
 
 std::string PackageWriter::pythonCMake() const {
@@ -860,6 +901,7 @@ void PackageWriter::run() {
     Files[E.Robot + "_batch.cpp"] = E.batchSource(banner());
   Files["robot-defs.h"] = robotDefs();
   Files["CMakeLists.txt"] = cmake();
+  Files["Makefile"] = makefile();
   Files[Pkg + "Config.cmake.in"] =
       renderTemplate("eigen/Config.cmake.in", {{"PACKAGE", Pkg}});
   Files[Pkg + ".pc.in"] =
