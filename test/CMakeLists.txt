@@ -40,3 +40,16 @@ if(NOT ILK_SANITIZE)
                    ${CMAKE_CURRENT_BINARY_DIR}/install-tmp)
   set_tests_properties(install PROPERTIES TIMEOUT 900)
 endif()
+
+# The command blocks of README.md and docs/GettingStarted.md, run as a
+# reader would type them, with this build installed (test/docs).
+if(NOT ILK_SANITIZE)
+  add_test(NAME docs
+           COMMAND ${Python3_EXECUTABLE}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/docs/run-doc-blocks.py
+                   --build ${CMAKE_BINARY_DIR} --src ${PROJECT_SOURCE_DIR}
+                   --tmp ${CMAKE_CURRENT_BINARY_DIR}/docs-tmp
+                   ${PROJECT_SOURCE_DIR}/README.md
+                   ${PROJECT_SOURCE_DIR}/docs/GettingStarted.md)
+  set_tests_properties(docs PROPERTIES TIMEOUT 900)
+endif()

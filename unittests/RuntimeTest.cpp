@@ -221,6 +221,47 @@ TEST(Runtime, DatasetsReadBothEncodings) {
             std::string::npos);
 }
 
+// A dataset of another query with a byte count that fits both record sizes
+// is told apart by its rotations (issue 31: the original fk-dataset, one
+// pose per record, read by a solver of two poses).
+TEST(Runtime, DatasetOfOtherPoseCountIsRefused) {
+  std::string Bin = ILK_TEST_TMPDIR "/ds-2poses.bin";
+  {
+    // 7 records of 2 joint values and 2 poses (26 values) = 13 records of
+    // 2 joint values and 1 pose (14 values).
+    std::ofstream B(Bin, std::ios::binary);
+    auto Put = [&](double V) {
+      float F = float(V);
+      B.write(reinterpret_cast<const char *>(&F), sizeof(F));
+    };
+    for (int I = 0; I < 7; ++I) {
+      Put(0.1 * I);
+      Put(-0.2 * I);
+      for (int P = 0; P < 2; ++P) {
+        double A = 0.3 * I + P, C = std::cos(A), S = std::sin(A);
+        Put(1 + I);
+        Put(2 - P);
+        Put(0.5);
+        const double R[9] = {C, -S, 0, S, C, 0, 0, 0, 1};
+        for (double X : R)
+          Put(X);
+      }
+    }
+  }
+  Dataset D;
+  ASSERT_TRUE(D.load(Bin, false, 2 + 24)) << D.Error;
+  EXPECT_TRUE(D.checkPoses(2, 2, Bin)) << D.Error;
+  ASSERT_TRUE(D.load(Bin, false, 2 + 12)) << D.Error;
+  EXPECT_EQ(D.size(), 13u);
+  EXPECT_FALSE(D.checkPoses(2, 1, Bin));
+  EXPECT_NE(D.Error.find("record 2: the values where the rotation of pose 1 "
+                         "belongs are no rotation matrix"),
+            std::string::npos)
+      << D.Error;
+  EXPECT_NE(D.Error.find("it reads as records of 2 pose(s)"), std::string::npos)
+      << D.Error;
+}
+
 #include <ilk/runtime/sincos.h>
 
 namespace {

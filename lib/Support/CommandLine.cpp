@@ -177,5 +177,18 @@ void ArgParser::printHelp(std::ostream &OS) const {
         "(default "
      << DiagEngine::DefaultErrorLimit << "; 0: show all)\n"
      << "  -h, --help\n      Print this help and exit\n"
-     << "  --version\n      Print the version and exit\n";
+     << "  --version\n      Print the version and the commit and exit\n";
+  if (!Examples.empty()) {
+    OS << "\nEXAMPLES:\n";
+    for (const auto &[Cmd, What] : Examples)
+      OS << "  " << Cmd << "\n      " << What << "\n";
+  }
+  if (!Doc.empty())
+    OS << "\nSee docs/" << Doc << " (installed: share/doc/ilk/" << Doc
+       << "); docs/GettingStarted.md walks a model to a program.\n";
+}
+
+void ArgParser::addExample(const std::string &Command,
+                           const std::string &What) {
+  Examples.push_back({Command, What});
 }

@@ -44,6 +44,15 @@ int ilk::compileMain(int Argc, char **Argv) {
   std::string Jobs;
   ArgParser P("ilkc", "Compile a robot model and a query into a package (C++ "
                       "on Eigen, C99, or Python array code)");
+  P.addExample("ilkc robot.urdf -o out/robot",
+               "The default package (C++ on Eigen): the pose of every link and "
+               "the Jacobian of every leaf wrt the root");
+  P.addExample(
+      "ilkc robot.urdf query.dtdsl --target c99 -o out/robot-c --build",
+      "A C99 package of the query's solvers, built and tested");
+  P.addExample("ilkc --info robot.urdf",
+               "The model's joints, coordinates, limits and chains");
+  P.setDoc("GettingStarted.md");
   P.addPositional(Pos, "<model> [<query>]",
                   "A robot model (KinDSL; .urdf; .xml: MJCF or URDF), and a "
                   "query (.dtdsl or YAML); without a "

@@ -34,9 +34,11 @@ struct Options {
 } // namespace
 
 /// Every dproto with its semantic, coord and DDR, and the dprotos it
-/// converts to.
-static std::string listModel(const Model &M, Generator &G) {
+/// converts to; \p Count gets the number of conversions listed.
+static std::string listModel(const Model &M, Generator &G,
+                             size_t *Count = nullptr) {
   std::string Out;
+  size_t N = 0;
   for (const DProto &D : M.getDProtos()) {
     Out += D.Name + ": " + D.Semantic;
     if (!D.Composite)
@@ -53,10 +55,13 @@ static std::string listModel(const Model &M, Generator &G) {
         To.push_back(E->Name);
     }
     std::sort(To.begin(), To.end());
-    for (const std::string &N : To)
-      Out += " " + N;
+    for (const std::string &Name : To)
+      Out += " " + Name;
     Out += To.empty() ? " (none)\n" : "\n";
+    N += To.size();
   }
+  if (Count)
+    *Count = N;
   return Out;
 }
 
@@ -65,6 +70,12 @@ int ilk::dconvMain(int Argc, char **Argv) {
   ArgParser P("ilk-dconv",
               "Conversion code between data representations of the same "
               "meaning, from dproto models (docs/DConv.md)");
+  P.addExample("ilk-dconv --dproto types.dproto --asn1 asn/ --list",
+               "What converts to what");
+  P.addExample("ilk-dconv --dproto types.dproto --asn1 asn/ --from rot_m_t "
+               "--to asn1SccWrappers_Quaterniond --lang c++ -o conv.cpp",
+               "The conversion function between two representations");
+  P.setDoc("DConv.md");
   P.addList("--dproto", Opt.DProtos, "<file.dproto>",
             "A dproto model ('-' for stdin); repeat for several files");
   P.addList("--asn1", Opt.ASN1s, "<file.asn|dir>",
@@ -207,7 +218,18 @@ int ilk::dconvMain(int Argc, char **Argv) {
   if (Opt.PrintASN1) {
     Out = asn1::printSchemaSummary(Schema);
   } else if (Opt.List) {
-    Out = listModel(M, G);
+    size_t Listed = 0, All = 0;
+    Out = listModel(M, G, &Listed);
+    // C99 cannot use Eigen types: say what C++ would list besides.
+    if (Opt.Lang == "c99") {
+      Generator Cxx(M, Opt.ASN1s.empty() ? nullptr : &Schema, Diags,
+                    dconv::Lang::Cxx);
+      listModel(M, Cxx, &All);
+      if (All > Listed)
+        toolNote(std::to_string(All - Listed) +
+                 " more conversions go through Eigen types, which only C++ "
+                 "code can use; --lang c++ lists them");
+    }
   } else if (Opt.EmitDataView) {
     std::vector<std::string> Roots = Opt.Roots;
     if (Roots.empty())

@@ -74,6 +74,12 @@ int ilk::optMain(int Argc, char **Argv) {
   Options Opt;
   ArgParser P("ilk-opt", "ILK modular optimizer: parse, verify, transform "
                          "and print ILK modules");
+  P.addExample("ilk-opt -O2 --stats robot.ilk -o robot.opt.ilk",
+               "Optimize a module and count what the passes did");
+  P.addExample("ilk-translate robot.urdf | ilk-opt -O2 | ilk-translate "
+               "--emit-eigen - -o out/robot",
+               "The pipeline ilkc runs, one tool per step");
+  P.setDoc("Passes.md");
   P.addPositional(Opt.Inputs, "<input.ilk>",
                   "Input file, '-' for stdin "
                   "(default)",

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstring>
 #include <ilk/runtime/core-types.h>
+#include <ilk/runtime/dataset.h>
 #include <ilk/runtime/rng.h>
 #include <iostream>
 #include <map>
@@ -287,26 +288,23 @@ static bool comparePipeline(const Module &Before, const Module &After,
 static int compareDataset(const Module &M, const Function &F,
                           const std::string &Path, double MaxPos,
                           double MaxRot) {
-  std::string Bytes, Err;
-  if (!readFile(Path, Bytes, Err)) {
-    return toolError(Err);
-  }
   if (F.Args.size() != 1 || !F.Args[0]->Ty.isJState()) {
     return toolError("--dataset needs a function of q only");
   }
   unsigned Dofs = F.Args[0]->Ty.N, Poses = 0;
   for (const FuncOutput &O : F.Outputs)
     Poses += O.Ty.isPose();
-  size_t Record = (Dofs + 12 * Poses) * sizeof(float);
-  if (Poses == 0 || Bytes.empty() || Bytes.size() % Record) {
-    return toolError("'" + Path + "' is not a dataset of " +
-                     std::to_string(Dofs) + " joint values and " +
-                     std::to_string(Poses) + " poses per entry (" +
-                     std::to_string(Bytes.size()) + " bytes)");
-  }
+  if (Poses == 0)
+    return toolError("--dataset compares poses, and @" + M.str(F.Name) +
+                     " has no pose output");
+  // The generated <solver>-cmp tests read datasets with the same code.
+  ilk::Dataset D;
+  if (!D.load(Path, false, Dofs + 12 * Poses) ||
+      !D.checkPoses(Dofs, Poses, Path))
+    return toolError(D.Error);
   Evaluator E(M);
   FunctionEvaluator FE(E, F);
-  size_t N = Bytes.size() / Record;
+  size_t N = D.size();
   double SumP = 0, SumR = 0, WorstP = 0, WorstR = 0;
   size_t Bad = 0, FirstBad = 0;
   // A NaN error is the worst there is: it sticks and it fails.
@@ -315,12 +313,8 @@ static int compareDataset(const Module &M, const Function &F,
       Worst = E;
   };
   for (size_t I = 0; I < N; ++I) {
-    const char *Rec = Bytes.data() + I * Record;
-    auto At = [&](size_t K) {
-      float V;
-      std::memcpy(&V, Rec + K * sizeof(float), sizeof(float));
-      return double(V);
-    };
+    const double *Rec = D.record(I);
+    auto At = [&](size_t K) { return Rec[K]; };
     RtValue Q(Dofs, 1);
     for (unsigned K = 0; K < Dofs; ++K)
       Q(K) = At(K);
@@ -372,6 +366,11 @@ static int compareDataset(const Module &M, const Function &F,
 int ilk::runMain(int Argc, char **Argv) {
   Options Opt;
   ArgParser P("ilk-run", "Evaluate an ILK function and print its outputs");
+  P.addExample("ilk-run robot.ilk --function fk --q 0.1,0.2,0.3",
+               "Evaluate fk at a configuration");
+  P.addExample("ilk-run robot.ilk --check-pipeline O2",
+               "Compare every function before and after -O2 at random inputs");
+  P.setDoc("LangRef.md");
   P.addPositional(Opt.Inputs, "<module.ilk>", "Input file, '-' for stdin", 1);
   P.addOption("--function", Opt.Function, "<name>",
               "Function to evaluate (optional if the module has one)");

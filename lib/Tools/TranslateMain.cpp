@@ -173,6 +173,13 @@ int ilk::translateMain(int Argc, char **Argv) {
   Options O;
   ArgParser P("ilk-translate",
               "Translate robot models and queries to ILK, and ILK to code");
+  P.addExample("ilk-translate robot.urdf --query query.dtdsl -o robot.ilk",
+               "Import a model and a query into ILK (the format inferred)");
+  P.addExample("ilk-translate --emit-c99 robot.ilk -o out/robot",
+               "The C99 package of an ILK module");
+  P.addExample("ilk-translate --emit-dot robot.urdf | dot -Tsvg -o tree.svg",
+               "Draw the kinematic tree");
+  P.setDoc("Frontend.md");
   P.addPositional(O.Positional, "<input>",
                   "The model to import (without --import-*: URDF, MJCF or "
                   "KinDSL inferred as ilkc does) or the ILK module to emit "

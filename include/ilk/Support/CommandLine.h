@@ -30,6 +30,12 @@ public:
   void addPositional(std::vector<std::string> &Target, const std::string &Meta,
                      const std::string &Help, unsigned Max);
 
+  /// An example command line for --help, with what it does.
+  void addExample(const std::string &Command, const std::string &What);
+  /// The document --help points to, e.g. "CodeGen.md" (in docs/ of the
+  /// source tree, share/doc/ilk of an install).
+  void setDoc(const std::string &Doc) { this->Doc = Doc; }
+
   /// Parses argv. Returns 0 to continue, or the exit code to return now
   /// (0 after --help/--version, 1 after a usage error, reported on \p Err).
   int parse(int Argc, char **Argv, std::ostream &Out, std::ostream &Err);
@@ -52,6 +58,8 @@ private:
   std::vector<Opt> Opts;
   std::vector<std::string> *Positional = nullptr;
   std::string PosMeta, PosHelp;
+  std::vector<std::pair<std::string, std::string>> Examples;
+  std::string Doc;
   unsigned PosMax = 0;
 };
 

@@ -74,12 +74,73 @@ public:
     }
     return true;
   }
+  /// Checks that every record holds rotation matrices (within 1e-4) where
+  /// \p Poses poses after \p Dofs joint values put them. A dataset written
+  /// for another number of poses usually has the same byte count divisible
+  /// by both record sizes; read as this one, its "rotations" are other
+  /// numbers. On failure sets Error, naming the pose counts that fit.
+  bool checkPoses(size_t Dofs, size_t Poses, const std::string &Path) {
+    size_t BadRec = 0, BadPose = 0;
+    double Off = 0;
+    if (rotationsFit(Dofs, Poses, BadRec, BadPose, Off))
+      return true;
+    std::ostringstream M;
+    M << "'" << Path << "' record " << BadRec + 1
+      << ": the values where the rotation of pose " << BadPose + 1
+      << " belongs are no rotation matrix (off by " << Off
+      << "), so the file does not hold records of " << Dofs
+      << " joint values and " << Poses << " pose(s) (" << Record << " values)";
+    std::string Fits;
+    for (size_t P = 1; P <= 16; ++P) {
+      size_t R = Dofs + 12 * P, B1, B2;
+      double O;
+      if (P == Poses || Values.size() % R)
+        continue;
+      Dataset Other = *this;
+      Other.Record = R;
+      if (Other.rotationsFit(Dofs, P, B1, B2, O))
+        Fits += (Fits.empty() ? "" : ", ") + std::to_string(P);
+    }
+    if (!Fits.empty())
+      M << "; it reads as records of " << Fits
+        << " pose(s): a dataset of another query";
+    Error = M.str();
+    return false;
+  }
   size_t size() const { return Record ? Values.size() / Record : 0; }
   const double *record(size_t I) const { return Values.data() + I * Record; }
 
   std::string Error;
 
 private:
+  bool rotationsFit(size_t Dofs, size_t Poses, size_t &BadRec, size_t &BadPose,
+                    double &Off) const {
+    for (size_t I = 0; I < size(); ++I)
+      for (size_t P = 0; P < Poses; ++P) {
+        const double *R = record(I) + Dofs + 12 * P + 3;
+        // |R R^T - I| entrywise, and the determinant against +1.
+        double Worst = 0;
+        for (int A = 0; A < 3; ++A)
+          for (int B = 0; B < 3; ++B) {
+            double D = R[3 * A] * R[3 * B] + R[3 * A + 1] * R[3 * B + 1] +
+                       R[3 * A + 2] * R[3 * B + 2] - (A == B ? 1.0 : 0.0);
+            Worst = D < 0 ? (-D > Worst ? -D : Worst) : (D > Worst ? D : Worst);
+          }
+        double Det = R[0] * (R[4] * R[8] - R[5] * R[7]) -
+                     R[1] * (R[3] * R[8] - R[5] * R[6]) +
+                     R[2] * (R[3] * R[7] - R[4] * R[6]);
+        double DD = Det > 1 ? Det - 1 : 1 - Det;
+        Worst = DD > Worst ? DD : Worst;
+        if (!(Worst <= 1e-4)) { // NaN fails too
+          BadRec = I;
+          BadPose = P;
+          Off = Worst;
+          return false;
+        }
+      }
+    return true;
+  }
+
   size_t Record = 0;
   std::vector<double> Values;
 };
