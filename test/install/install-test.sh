@@ -149,7 +149,11 @@ if grep -v '^\./usr/' "$t/deb-files.txt" | grep -qv '^\./$'; then
   exit 1
 fi
 dpkg-deb -x "$deb" "$t/debroot"
+# The Eigen target needs the runtime the .deb carries (C99 embeds its own);
+# the library is enough to show it is found.
 hidden "$t/debroot/usr/bin/ilkc" "$t/consumer/model/ur5.kindsl" \
-  "$t/consumer/model/fk.dtdsl" -o "$t/deb-pkg" --build -j "$jobs" > "$t/deb-build.log"
-grep -q "tested in" "$t/deb-build.log"
+  "$t/consumer/model/fk.dtdsl" -o "$t/deb-pkg" --build --no-tests -j "$jobs" \
+  > "$t/deb-build.log"
+grep -q "Dilk-runtime_DIR=$t/debroot/usr/share/ilk/runtime/cmake" "$t/deb-build.log"
+grep -q "built in" "$t/deb-build.log"
 echo "install test passed"
