@@ -99,8 +99,9 @@ PackageBuildResult ilk::buildPackage(const PackageBuildOptions &O) {
   size_t Slash = O.CMake.rfind('/');
   if (Slash != std::string::npos)
     CTest = O.CMake.substr(0, Slash + 1) + "ctest";
-  std::vector<std::string> Cfg = {O.CMake, "-S", O.PackageDir, "-B", BuildDir,
-                                  "-DCMAKE_BUILD_TYPE=Release"};
+  std::vector<std::string> Cfg = {O.CMake,      "-S",
+                                  O.PackageDir, "-B",
+                                  BuildDir,     "-DCMAKE_BUILD_TYPE=Release"};
   Cfg.push_back("-D" + O.PackageName +
                 "_BUILD_TESTS=" + (O.Tests ? "ON" : "OFF"));
   if (!O.RuntimeDir.empty())
@@ -133,9 +134,9 @@ PackageBuildResult ilk::buildPackage(const PackageBuildOptions &O) {
     std::error_code EC;
     fs::create_directories(BuildDir, EC);
     sys::ProgramResult R = sys::runProgram(P.Args, P.Log);
-    double Secs = std::chrono::duration<double>(
-                      std::chrono::steady_clock::now() - T0)
-                      .count();
+    double Secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - T0)
+            .count();
     Logs.push_back(P.Log);
     if ((Res.Signal = sys::interrupted()))
       return Res;

@@ -27,8 +27,8 @@ struct PackageBuildOptions {
 
 struct PackageBuildResult {
   bool Ok = false;
-  int Signal = 0;      ///< an interrupt that stopped it
-  std::string Error;   ///< what failed
+  int Signal = 0;       ///< an interrupt that stopped it
+  std::string Error;    ///< what failed
   std::string KeptLogs; ///< where the failed attempt's logs are, if kept
 };
 
