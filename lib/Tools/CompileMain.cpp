@@ -119,8 +119,8 @@ int ilk::compileMain(int Argc, char **Argv) {
   if (!Jobs.empty()) {
     auto N = parseInt(Jobs);
     if (!N || *N < 1 || *N > 4096)
-      return toolError("-j takes a count of jobs from 1 to 4096, not '" +
-                       Jobs + "'");
+      return toolError("-j takes a count of jobs from 1 to 4096, not '" + Jobs +
+                       "'");
     BuildJobs = unsigned(*N);
   }
   if ((!Jobs.empty() || NoTests) && !Build)
@@ -288,9 +288,9 @@ int ilk::compileMain(int Argc, char **Argv) {
   auto Abandon = [&](const std::string &Msg) {
     bool Had = Dir.replacedExisting();
     Dir.rollback();
-    return toolError(Msg + (Had ? "; the previous contents of '" + Out +
-                                      "' are kept"
-                                : "; '" + Out + "' is not written"));
+    return toolError(Msg +
+                     (Had ? "; the previous contents of '" + Out + "' are kept"
+                          : "; '" + Out + "' is not written"));
   };
   if (Build) {
     PackageBuildOptions BO;
@@ -317,10 +317,10 @@ int ilk::compileMain(int Argc, char **Argv) {
       sys::exitForSignal(R.Signal);
     }
     if (!R.Ok)
-      return Abandon(R.Error + (R.KeptLogs.empty()
-                                    ? std::string()
-                                    : "; its logs are kept in '" +
-                                          R.KeptLogs + "'"));
+      return Abandon(R.Error +
+                     (R.KeptLogs.empty()
+                          ? std::string()
+                          : "; its logs are kept in '" + R.KeptLogs + "'"));
   }
   if (!EmitILK.empty() &&
       !writeOutputFile(EmitILK, printModuleToString(*M, SM), Err))
