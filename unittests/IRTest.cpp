@@ -348,3 +348,38 @@ TEST(Ops, TypingColumnsMatchTheSignature) {
         << Info.Mnemonic << ": result letter '" << Info.Result << "'";
   }
 }
+
+// The classifying properties replace hand-kept op lists (issue 32): each is
+// consistent with the op's typing, so a new op that gets one wrong fails
+// here rather than in a back end.
+TEST(Ops, ClassifyingPropertiesMatchTheTyping) {
+  for (unsigned K = 0; K < getNumOpKinds(); ++K) {
+    const OpInfo &Info = getOpInfo(OpKind(K));
+    std::string Ops = Info.Operands, Sig = Info.Signature;
+    bool Variadic = Sig.find('V') != std::string::npos;
+    auto Has = [&](OpProp P) { return (Info.Props & P) != 0; };
+    if (Has(OpProp::Builds)) {
+      // Builds an aggregate from parts: a Move with an aggregate result.
+      EXPECT_TRUE(Has(OpProp::Move)) << Info.Mnemonic;
+      EXPECT_NE(Info.Result, 'f') << Info.Mnemonic;
+    } else if (Has(OpProp::Move)) {
+      // Takes an aggregate apart: one aggregate operand.
+      EXPECT_FALSE(Variadic) << Info.Mnemonic;
+      EXPECT_EQ(Ops.size(), 1u) << Info.Mnemonic;
+      EXPECT_NE(Ops[0], 'f') << Info.Mnemonic;
+    }
+    if (Has(OpProp::Arith)) {
+      EXPECT_EQ(Info.Result, 'f') << Info.Mnemonic;
+      EXPECT_EQ(Ops.find_first_not_of('f'), std::string::npos)
+          << Info.Mnemonic;
+      EXPECT_FALSE(Has(OpProp::Move) || Has(OpProp::Geometric))
+          << Info.Mnemonic;
+    }
+    // Every op but the terminator is pure; no op is both a move and
+    // geometry, or geometry and an IK loop.
+    EXPECT_EQ(Has(OpProp::Pure), !Has(OpProp::Terminator)) << Info.Mnemonic;
+    EXPECT_FALSE(Has(OpProp::Move) && Has(OpProp::Geometric)) << Info.Mnemonic;
+    EXPECT_FALSE(Has(OpProp::Geometric) && Has(OpProp::Iterative))
+        << Info.Mnemonic;
+  }
+}

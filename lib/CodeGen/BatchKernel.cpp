@@ -15,7 +15,6 @@
 #include "ilk/Support/ErrorHandling.h"
 #include "ilk/Support/PtrMap.h"
 
-#include <cassert>
 #include <cmath>
 #include <ostream>
 #include <vector>
@@ -45,40 +44,6 @@ unsigned ilk::batchElements(const Type &T) {
   return T.isPose() ? 12 : T.rows() * T.cols();
 }
 
-/// Whether op kind \p K only rearranges elements (no arithmetic).
-static bool isStructural(OpKind K) {
-  switch (K) {
-  case OpKind::JStateGet:
-  case OpKind::Vec3Get:
-  case OpKind::Rot3Get:
-  case OpKind::PoseRot:
-  case OpKind::PosePos:
-  case OpKind::TwistAng:
-  case OpKind::TwistLin:
-  case OpKind::AccelAng:
-  case OpKind::AccelLin:
-  case OpKind::JacGet:
-    return true;
-  default:
-    return isMakeOp(K);
-  }
-}
-
-/// Arithmetic every vectorizer takes; libm calls (which may set errno) it
-/// does not.
-static bool isScalarArith(OpKind K) {
-  switch (K) {
-  case OpKind::Add:
-  case OpKind::Sub:
-  case OpKind::Mul:
-  case OpKind::Div:
-  case OpKind::Neg:
-    return true;
-  default:
-    return false;
-  }
-}
-
 bool ilk::canWriteBatchKernel(const BodyPlan &B) {
   if (B.ReadsConstants || B.LivePosIK || B.LiveVelIK ||
       B.Trig == TrigStrategy::Given)
@@ -93,8 +58,9 @@ bool ilk::canWriteBatchKernel(const BodyPlan &B) {
     OpKind K = O->Kind;
     bool BatchedTrig =
         (K == OpKind::Sin || K == OpKind::Cos) && B.TrigSlot.count(O.get());
-    if (K != OpKind::Const && K != OpKind::Return && !isStructural(K) &&
-        !isScalarArith(K) && !BatchedTrig)
+    // Moves only rearrange elements; Arith ops vectorize.
+    if (K != OpKind::Const && K != OpKind::Return && !hasProp(K, Move) &&
+        !hasProp(K, Arith) && !BatchedTrig)
       return false;
   }
   return true;
@@ -316,7 +282,7 @@ void ilk::writeBatchRange(const BatchRange &R, std::ostream &OS) {
   OS << "static void " << R.Name
      << "(size_t begin, size_t end, size_t s, int aos, " << R.CtxParams
      << batchArrayParams(R) << ") {\n  size_t c;\n  size_t k;\n";
-  assert(!R.Outs.empty() && "hasBatchEntry: solvers with outputs only");
+  ILK_ASSERT(!R.Outs.empty(), "hasBatchEntry: solvers with outputs only");
   if (R.Kernel.empty())
     OS << "  (void)c;\n  for (k = begin; k < end; k++) {\n    " << R.One
        << "(k, s, aos, " << R.CtxArgs << batchArrayArgs(R, "")

@@ -9,21 +9,6 @@
 
 using namespace ilk;
 
-bool ilk::isMakeOp(OpKind K) {
-  switch (K) {
-  case OpKind::PoseMake:
-  case OpKind::TwistMake:
-  case OpKind::AccelMake:
-  case OpKind::JacMake:
-  case OpKind::JStateMake:
-  case OpKind::Rot3Make:
-  case OpKind::Vec3Make:
-    return true;
-  default:
-    return false;
-  }
-}
-
 std::string ilk::describeValue(const Module &M, const FrameGraph &G,
                                const Type &T, const LayoutWords &L) {
   auto S = [&](Symbol X) { return M.str(X); };
@@ -344,7 +329,7 @@ BodyPlan::BodyPlan(const SolverPlan &S, TrigStrategy Trig,
       while (!Work.empty()) {
         const Op *D = Work.back();
         Work.pop_back();
-        if (!isMakeOp(D->Kind))
+        if (!hasProp(D->Kind, Builds))
           continue;
         Inlined.insert(D);
         for (const Value *X : D->Operands)

@@ -8,8 +8,9 @@ using namespace ilk;
 
 const std::vector<Target> &ilk::getTargets() {
   static const std::vector<Target> Table = {
-#define ILK_TARGET(Name, Description, Emit, UsesRuntime)                       \
-  {#Name, Description, Emit, UsesRuntime},
+#define ILK_TARGET(Name, Description, Emit, UsesRuntime, KinGen, Python,       \
+                   Taste)                                                      \
+  {#Name, Description, Emit, UsesRuntime, KinGen, Python, Taste},
 #include "ilk/CodeGen/Targets.def"
   };
   return Table;
@@ -26,5 +27,13 @@ std::string ilk::listTargetNames() {
   std::string S;
   for (const Target &T : getTargets())
     S += (S.empty() ? "" : ", ") + std::string(T.Name);
+  return S;
+}
+
+std::string ilk::listTargetNames(bool (*Has)(const Target &), const char *Sep) {
+  std::string S;
+  for (const Target &T : getTargets())
+    if (Has(T))
+      S += (S.empty() ? "" : Sep) + std::string(T.Name);
   return S;
 }

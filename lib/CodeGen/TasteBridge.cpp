@@ -23,7 +23,6 @@
 #include "ilk/Support/Format.h"
 
 #include <algorithm>
-#include <cassert>
 #include <map>
 #include <regex>
 #include <set>
@@ -38,10 +37,6 @@ static std::string join(const std::vector<std::string> &V,
   for (size_t I = 0; I < V.size(); ++I)
     S += (I ? Sep : "") + V[I];
   return S;
-}
-
-bool ilk::targetSupportsTaste(const std::string &TargetName) {
-  return TargetName == "eigen" || TargetName == "c99";
 }
 
 namespace {
@@ -75,10 +70,11 @@ struct Part {
 
 class TasteWriter {
 public:
-  TasteWriter(const Module &M, bool Cxx, const TasteConfig &C, SourceMgr &SM,
-              DiagEngine &Diags, const CodeGenOptions &Opts, FileMap &Files)
-      : M(M), Cxx(Cxx), C(C), SM(SM), Diags(Diags), Opts(Opts), Files(Files),
-        Block(C.BlockName.Value) {
+  TasteWriter(const Module &M, const Target &Tgt, const TasteConfig &C,
+              SourceMgr &SM, DiagEngine &Diags, const CodeGenOptions &Opts,
+              FileMap &Files)
+      : M(M), Tgt(Tgt), Cxx(Tgt.Taste == TasteLang::Cxx), C(C), SM(SM),
+        Diags(Diags), Opts(Opts), Files(Files), Block(C.BlockName.Value) {
     Upper = Block;
     for (char &Ch : Upper)
       Ch = char(std::toupper((unsigned char)Ch));
@@ -139,7 +135,8 @@ private:
                    const std::string &J) const;
 
   const Module &M;
-  bool Cxx;
+  const Target &Tgt;
+  bool Cxx; ///< the bridge is C++ (on the Eigen package), else C
   const TasteConfig &C;
   SourceMgr &SM;
   DiagEngine &Diags;
@@ -191,7 +188,7 @@ std::string TasteWriter::banner(const char *Open, const char *Close) const {
                   (O == "/*"   ? cBlockCommentText(Name)
                    : O == "--" ? asnCommentText(Name)
                                : commentText(Name)) +
-                  "' (" + (Cxx ? "eigen" : "c99") + " back end).";
+                  "' (" + Tgt.Name + " back end).";
   B += std::string(" Do not edit.") + Close + "\n";
   return B;
 }
@@ -732,7 +729,7 @@ LogicalResult TasteWriter::loadConversions() {
                                     "ILK-Types.ILK-IK-Debug",
                                     "TASTE-BasicTypes.T-Int32"};
   if (failed(asn1::writeDataView(Schema, Roots, Diags, DataView))) {
-    assert(!Own && "ILK's own ASN.1 types have a data view");
+    ILK_ASSERT(!Own, "ILK's own ASN.1 types have a data view");
     return failure();
   }
   Files[path("dataview/dataview-uniq.h")] = DataView;
@@ -752,7 +749,7 @@ LogicalResult TasteWriter::convert(const std::string &From,
   // With ILK's stand-ins every conversion has a path; a project's types
   // may lack a field (reported at the dproto model's accessor).
   if (failed(Gen->generate(From, To, CO, Code))) {
-    assert(!ProjectASN1.empty() && "every bridge conversion has a path");
+    ILK_ASSERT(!ProjectASN1.empty(), "every bridge conversion has a path");
     return failure();
   }
   std::istringstream In(Code);
@@ -1372,14 +1369,13 @@ LogicalResult TasteWriter::run() {
   return success();
 }
 
-LogicalResult ilk::emitTasteBlock(const Module &M,
-                                  const std::string &TargetName,
+LogicalResult ilk::emitTasteBlock(const Module &M, const Target &Tgt,
                                   const TasteConfig &C,
                                   const std::vector<std::string> &ProjectASN1,
                                   SourceMgr &SM, DiagEngine &Diags,
                                   const CodeGenOptions &Opts, FileMap &Files) {
-  assert(targetSupportsTaste(TargetName) && "checked by the driver");
-  TasteWriter W(M, TargetName == "eigen", C, SM, Diags, Opts, Files);
+  ILK_ASSERT(Tgt.Taste != TasteLang::None, "checked by the driver");
+  TasteWriter W(M, Tgt, C, SM, Diags, Opts, Files);
   W.setProjectASN1(ProjectASN1);
   return W.run();
 }

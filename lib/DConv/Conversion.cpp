@@ -13,9 +13,9 @@
 #include "ilk/DConv/Conversion.h"
 #include "ilk/DConv/DataView.h"
 #include "ilk/Support/CommandLine.h"
+#include "ilk/Support/ErrorHandling.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cctype>
 #include <deque>
 #include <map>
@@ -806,8 +806,8 @@ LogicalResult Generator::Impl::hop(const DProto &A, const Base &SA,
               addressOf(SB, TB) + ");\n";
       return success();
     }
-    assert(A.Coord == Std->From && B.Coord == Std->To &&
-           "Model::check() rejects ILK's functions between other coords");
+    ILK_ASSERT(A.Coord == Std->From && B.Coord == Std->To,
+               "Model::check() rejects ILK's functions between other coords");
     std::vector<unsigned> In, Out;
     if (failed(canonicalElements(A, Std->From, C->Loc, In)) ||
         failed(canonicalElements(B, Std->To, C->Loc, Out)))

@@ -14,9 +14,8 @@
 //
 //===----------------------------------------------------------------------===//
 #include "ilk/Export/ModelExport.h"
+#include "ilk/Support/ErrorHandling.h"
 #include "ilk/Support/Format.h"
-
-#include <cassert>
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -103,7 +102,7 @@ Body lumped(const std::vector<Body> &Bs) {
 /// A number as KinDSL text. Import bounds every value
 /// (RobotModel::checkValues), so what is derived from them is finite.
 std::string num(double X) {
-  assert(std::isfinite(X) && "exporting a non-finite number");
+  ILK_ASSERT(std::isfinite(X), "exporting a non-finite number");
   if (std::abs(X) < 1e-15)
     return "0.0";
   std::string S = formatDouble(X);

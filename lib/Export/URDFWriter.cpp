@@ -10,11 +10,11 @@
 //
 //===----------------------------------------------------------------------===//
 #include "ilk/Export/ModelExport.h"
+#include "ilk/Support/ErrorHandling.h"
 #include "ilk/Support/Escape.h"
 #include "ilk/Support/Format.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <map>
 #include <set>
@@ -26,7 +26,7 @@ using namespace ilk;
 /// readable. Import bounds every value (RobotModel::checkValues), so what is
 /// derived from them is finite.
 static std::string num(double X) {
-  assert(std::isfinite(X) && "exporting a non-finite number");
+  ILK_ASSERT(std::isfinite(X), "exporting a non-finite number");
   return formatDouble(std::abs(X) < 1e-15 ? 0.0 : X);
 }
 

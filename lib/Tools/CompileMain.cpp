@@ -185,16 +185,19 @@ int ilk::compileMain(int Argc, char **Argv) {
     return toolError(NsErr);
   if (!parseAPI(Api, EO))
     return toolError("--api must be 'ilk' or 'kingen', not '" + Api + "'");
-  if (EO.Api == CodeGenOptions::API::KinGen &&
-      std::string(Tgt->Name) != "eigen")
-    return toolError("--api kingen is the original tool chain's C++ API: it "
-                     "goes with --target eigen");
+  if (EO.Api == CodeGenOptions::API::KinGen && !Tgt->KinGenAPI)
+    return toolError(
+        "--api kingen is the original tool chain's C++ API: it "
+        "goes with --target " +
+        listTargetNames([](const Target &T) { return T.KinGenAPI; }));
 
   if (Python) {
-    if (std::string(Tgt->Name) != "eigen")
-      return toolError("--python builds a module of the C++ package: it goes "
-                       "with --target eigen (--target python writes array "
-                       "code instead)");
+    if (!Tgt->PythonModule)
+      return toolError(
+          "--python builds a module of the C++ package: it goes with "
+          "--target " +
+          listTargetNames([](const Target &T) { return T.PythonModule; }) +
+          " (--target python writes array code instead)");
     if (EO.Api != CodeGenOptions::API::ILK)
       return toolError("--python binds ILK's API: it cannot go with --api "
                        "kingen");
@@ -209,8 +212,11 @@ int ilk::compileMain(int Argc, char **Argv) {
       return toolError(E);
   }
   if (!TasteFile.empty()) {
-    if (!targetSupportsTaste(Tgt->Name))
-      return toolError("--taste needs --target eigen or c99");
+    if (Tgt->Taste == TasteLang::None)
+      return toolError("--taste needs --target " +
+                       listTargetNames([](const Target &T) {
+                         return T.Taste != TasteLang::None;
+                       }));
     if (EO.Api != CodeGenOptions::API::ILK)
       return toolError("--taste bridges ILK's API: it cannot go with --api "
                        "kingen");
@@ -272,7 +278,7 @@ int ilk::compileMain(int Argc, char **Argv) {
   if (failed(Tgt->Emit(*M, Diags, EO, Files, &PkgName)))
     return 1;
   if (!TasteFile.empty() &&
-      failed(emitTasteBlock(*M, Tgt->Name, Taste, TasteASN1Files, SM, Diags, EO,
+      failed(emitTasteBlock(*M, *Tgt, Taste, TasteASN1Files, SM, Diags, EO,
                             Files)))
     return 1;
 

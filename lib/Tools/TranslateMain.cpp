@@ -152,10 +152,11 @@ static int emitPackage(const Options &O) {
     return toolError(Err);
   // An .ilk module's mc_config members are the constant poses it still has
   // (ilkc --api kingen keeps those of the unoptimized module).
-  if (EO.Api == CodeGenOptions::API::KinGen &&
-      std::string(O.Emit->Name) != "eigen")
-    return toolError("--api kingen is the original tool chain's C++ API: it "
-                     "goes with the eigen target");
+  if (EO.Api == CodeGenOptions::API::KinGen && !O.Emit->KinGenAPI)
+    return toolError(
+        "--api kingen is the original tool chain's C++ API: it goes with the " +
+        listTargetNames([](const Target &T) { return T.KinGenAPI; }) +
+        " target");
   EO.Origin = SM.getFileName(*File);
   if (failed(O.Emit->Emit(*M, Diags, EO, Files, nullptr)))
     return 1;

@@ -224,9 +224,6 @@ size_t bodyElements(const BodyPlan &B);
 /// gives none at all.
 bool speedAndEffort(const ModulePlan &P, std::string &Vel, std::string &Eff);
 
-/// Whether \p K builds an aggregate from its operands (pose.make, ...).
-bool isMakeOp(OpKind K);
-
 /// For back ends that resolve every value to its elements (the batch
 /// kernels, the Python code): whether \p O only rearranges elements (a
 /// make, get or projection op), and then its result's elements in \p Out,

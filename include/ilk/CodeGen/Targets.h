@@ -25,20 +25,32 @@ using EmitPackageFn = LogicalResult (*)(const Module &M, DiagEngine &Diags,
                                         FileMap &Files,
                                         std::string *PackageName);
 
+/// The language of a back end's TASTE bridge (Taste.h).
+enum class TasteLang { None, Cxx, C };
+
 struct Target {
   const char *Name;
   const char *Description;
   EmitPackageFn Emit;
   /// The package finds the installed ILK runtime (ilk-runtimeConfig.cmake).
   bool UsesRuntimePackage;
+  /// It prints the original tool chain's API too (--api kingen).
+  bool KinGenAPI;
+  /// ilkc --python adds a compiled Python module to its package.
+  bool PythonModule;
+  /// The TASTE bridge it gets (None: no --taste).
+  TasteLang Taste;
 };
 
 /// The back ends, in table order; the first is the default.
 const std::vector<Target> &getTargets();
 /// The target called \p Name, or null.
 const Target *findTarget(const std::string &Name);
-/// "eigen" or "eigen, c99": for help texts and messages.
+/// "eigen, c99, python": for help texts and messages; with \p Has, only
+/// the targets it accepts ("eigen or c99").
 std::string listTargetNames();
+std::string listTargetNames(bool (*Has)(const Target &),
+                            const char *Sep = " or ");
 
 } // namespace ilk
 

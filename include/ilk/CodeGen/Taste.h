@@ -12,6 +12,7 @@
 #define ILK_CODEGEN_TASTE_H
 
 #include "ilk/CodeGen/CodeGenOptions.h"
+#include "ilk/CodeGen/Targets.h"
 #include "ilk/IR/IR.h"
 #include "ilk/Parse/TasteConfig.h"
 #include "ilk/Support/Diagnostics.h"
@@ -26,21 +27,18 @@ namespace ilk {
 constexpr const char *TasteDirName = "taste";
 
 /// Adds the files of the TASTE function block \p C to \p Files (under
-/// "taste/"), for the package back end \p TargetName ("eigen" or "c99")
+/// "taste/"), for the package of back end \p Tgt (one with a Taste language)
 /// emitted from verified module \p M with \p Opts. Reports at the config's
 /// locations what does not fit the module (robot name, unknown solvers)
 /// and fails. \p ProjectASN1, when not empty, are the ASN.1 files of the
 /// project's data view (TASTE's types, the Base-Types): the bridge and the
 /// block's data view header are written for their layout instead of ILK's
 /// stand-ins, and a type or field they lack is an error.
-LogicalResult emitTasteBlock(const Module &M, const std::string &TargetName,
+LogicalResult emitTasteBlock(const Module &M, const Target &Tgt,
                              const TasteConfig &C,
                              const std::vector<std::string> &ProjectASN1,
                              SourceMgr &SM, DiagEngine &Diags,
                              const CodeGenOptions &Opts, FileMap &Files);
-
-/// Whether back end \p TargetName can carry a TASTE block.
-bool targetSupportsTaste(const std::string &TargetName);
 
 } // namespace ilk
 

@@ -35,6 +35,8 @@ enum OpProp : unsigned {
   Geometric = 1u << 4,
   Terminator = 1u << 5,
   Iterative = 1u << 6, ///< an ik.* op: a solver loop around a forward function
+  Builds = 1u << 7,    ///< a Move op that builds an aggregate from its parts
+  Arith = 1u << 8,     ///< f64 arithmetic every vectorizer takes (no libm)
 };
 
 struct OpInfo {
