@@ -370,8 +370,7 @@ TEST(Ops, ClassifyingPropertiesMatchTheTyping) {
     }
     if (Has(OpProp::Arith)) {
       EXPECT_EQ(Info.Result, 'f') << Info.Mnemonic;
-      EXPECT_EQ(Ops.find_first_not_of('f'), std::string::npos)
-          << Info.Mnemonic;
+      EXPECT_EQ(Ops.find_first_not_of('f'), std::string::npos) << Info.Mnemonic;
       EXPECT_FALSE(Has(OpProp::Move) || Has(OpProp::Geometric))
           << Info.Mnemonic;
     }
