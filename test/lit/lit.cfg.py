@@ -12,7 +12,7 @@ config.test_exec_root = os.path.join(config.ilk_obj_root, "test", "lit")
 # when the build tree has none) makes a fresh run start the slowest tests
 # first, so the package builds overlap the rest. Refresh it from
 # build/<dir>/test/lit/.lit_test_times.txt after adding slow tests.
-config.excludes = ["Inputs", "tools", "CMakeLists.txt", "lit.cfg.py",
+config.excludes = ["Inputs", "helpers", "CMakeLists.txt", "lit.cfg.py",
                    "lit.site.cfg.py.in"]
 
 config.environment["PATH"] = os.pathsep.join(
@@ -27,11 +27,11 @@ config.environment["UBSAN_OPTIONS"] = "print_stacktrace=1:halt_on_error=1"
 config.substitutions.append(("%shared", config.shared_data_dir))
 config.substitutions.append(
     ("%numcheck", "python3 " + os.path.join(config.ilk_src_root, "test", "lit",
-                                            "tools", "numcheck.py")))
+                                            "helpers", "numcheck.py")))
 config.substitutions.append(("%src", config.ilk_src_root))
 config.substitutions.append(
     ("%chainmodel", "python3 " + os.path.join(config.ilk_src_root, "test", "lit",
-                                              "tools", "chain-model.py")))
+                                              "helpers", "chain-model.py")))
 # Compiling generated code: %cxx (the compiler ILK is built with) and
 # %clangxx, with the runtime and Eigen on the include path.
 gen_flags = ("-std=c++14 -Wall -Wextra -pedantic -Werror -I%s -I%s" %
@@ -49,13 +49,13 @@ config.substitutions.append(("%clanggen", "clang-14 " + c_strict))
 config.substitutions.append(("%misra", "cppcheck --addon=misra --std=c99 -q"))
 config.substitutions.append(
     ("%checkc99", "python3 %s --runtime-include %s --eigen-include %s --src %s"
-     % (os.path.join(config.ilk_src_root, "test", "lit", "tools", "check-c99.py"),
+     % (os.path.join(config.ilk_src_root, "test", "lit", "helpers", "check-c99.py"),
         os.path.join(config.ilk_src_root, "runtime", "include"),
         config.eigen_include, config.ilk_src_root)))
 # %checktaste builds and checks the TASTE block of ilkc --taste.
 config.substitutions.append(
     ("%checktaste", "python3 %s --src %s --runtime-cmake %s --cmake %s --ilkc ilkc"
-     % (os.path.join(config.ilk_src_root, "test", "lit", "tools", "check-taste.py"),
+     % (os.path.join(config.ilk_src_root, "test", "lit", "helpers", "check-taste.py"),
         config.ilk_src_root, os.path.join(config.ilk_src_root, "runtime", "cmake"),
         config.cmake)))
 # After the longer names it is a prefix of.
@@ -63,7 +63,7 @@ config.substitutions.append(("%cxx", config.cxx_compiler))
 config.substitutions.append(("%cmake", config.cmake))
 config.substitutions.append(
     ("%checkpkg", "python3 " + os.path.join(config.ilk_src_root, "test", "lit",
-                                            "tools", "check-package.py")))
+                                            "helpers", "check-package.py")))
 if config.sanitize:
     config.environment["ILK_PACKAGE_CXXFLAGS"] = \
         "-fsanitize=address,undefined -fno-sanitize-recover=undefined"
