@@ -26,6 +26,7 @@ run_suite() {
 
 start=$(date +%s)
 scripts/check-format.sh
+scripts/check-includes.py   # the layering of docs/Architecture.md
 # Each test runs once, where it checks most (CMakeLists.txt): generated code
 # against KDL, the benchmarks' agreement checks and the package builds in the
 # plain build; the unit and runtime tests under the sanitizers.
