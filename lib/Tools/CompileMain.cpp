@@ -5,8 +5,9 @@
 //
 // Imports, optimizes (-O2 by default) and emits the package of a back end
 // (Targets.def; Eigen C++ by default) in one process; --build then configures
-// and builds it in DIR/build and runs its generated tests; --taste adds the
-// TASTE function block of a config.yml in DIR/taste (docs/TASTE.md).
+// and builds it in DIR/build and runs its generated tests (PackageBuild.h);
+// --taste adds the TASTE function block of a config.yml in DIR/taste
+// (docs/TASTE.md). One CompileJob per run, a member function per job.
 //
 //===----------------------------------------------------------------------===//
 #include "ilk/CodeGen/EmissionPlan.h"
@@ -34,7 +35,21 @@
 
 using namespace ilk;
 
-int ilk::compileMain(int Argc, char **Argv) {
+namespace {
+
+/// One run of ilkc, a member function per job: read the options, check
+/// them together, import and optimize, emit, then write (and build) the
+/// package. Each job returns Continue, or the exit code to stop with.
+class CompileJob {
+public:
+  static constexpr int Continue = -1;
+  int parseOptions(int Argc, char **Argv);
+  int validate();
+  int importAndOptimize();
+  int emit();
+  int writeAndBuild();
+
+private:
   std::vector<std::string> Pos, Params, CMakeArgs, TasteASN1;
   std::string Out, EmitILK, ParamFile, JointLimits, RuntimeDir, TasteFile,
       Trig = "batch", Namespace, Api = "ilk", CMake = "cmake", MaxSize, Frames,
@@ -42,6 +57,23 @@ int ilk::compileMain(int Argc, char **Argv) {
   bool O0 = false, O2 = false, Build = false, FloatingBase = false,
        Python = false, IncludeOutside = false, Info = false, NoTests = false;
   std::string Jobs;
+  unsigned BuildJobs = 1;
+  const Target *Tgt = nullptr;
+  CodeGenOptions EO;
+  std::vector<std::string> TasteASN1Files;
+  SourceMgr SM;
+  DiagEngine Diags{SM};
+  TasteConfig Taste;
+  ImportOptions Opts;
+  SymbolTable Syms;
+  std::unique_ptr<Module> M;
+  FileMap Files;
+  std::string PkgName;
+};
+
+} // namespace
+
+int CompileJob::parseOptions(int Argc, char **Argv) {
   ArgParser P("ilkc", "Compile a robot model and a query into a package (C++ "
                       "on Eigen, C99, or Python array code)");
   P.addExample("ilkc robot.urdf -o out/robot",
@@ -115,7 +147,13 @@ int ilk::compileMain(int Argc, char **Argv) {
               "<prefix>/share/ilk/runtime/cmake of this ilkc, <prefix>/bin)");
   if (int RC = P.parse(Argc, Argv, std::cout, std::cerr))
     return RC < 0 ? 0 : RC;
-  unsigned BuildJobs = defaultBuildJobs();
+  return Continue;
+}
+
+/// The options against each other and the target's row, before any input
+/// is read (--info answers here).
+int CompileJob::validate() {
+  BuildJobs = defaultBuildJobs();
   if (!Jobs.empty()) {
     auto N = parseInt(Jobs);
     if (!N || *N < 1 || *N > 4096)
@@ -170,11 +208,10 @@ int ilk::compileMain(int Argc, char **Argv) {
   }
   if (O0 && O2)
     return toolError("-O0 and -O2 are exclusive");
-  const Target *Tgt = findTarget(TargetName);
+  Tgt = findTarget(TargetName);
   if (!Tgt)
     return toolError("unknown target '" + TargetName +
                      "' (targets: " + listTargetNames() + ")");
-  CodeGenOptions EO;
   if (!parseTrigMode(Trig, EO))
     return toolError("--trig must be 'libm' or 'batch', not '" + Trig + "'");
   std::string SizeErr;
@@ -205,7 +242,6 @@ int ilk::compileMain(int Argc, char **Argv) {
   }
   if (TasteFile.empty() && !TasteASN1.empty())
     return toolError("--taste-asn1 goes with --taste");
-  std::vector<std::string> TasteASN1Files;
   {
     std::string E;
     if (!asn1::collectASN1Files(TasteASN1, TasteASN1Files, E, "ILK-Types.asn"))
@@ -222,10 +258,13 @@ int ilk::compileMain(int Argc, char **Argv) {
                        "kingen");
   }
 
-  SourceMgr SM;
-  DiagEngine Diags(SM);
+  return Continue;
+}
+
+/// The TASTE config (its mistakes cost no compilation), the model and the
+/// query, then the -O2 pipeline.
+int CompileJob::importAndOptimize() {
   // The TASTE config is read first: its mistakes cost no compilation.
-  TasteConfig Taste;
   if (!TasteFile.empty()) {
     if (!readTasteConfig(TasteFile, SM, Diags, Taste))
       return 1;
@@ -234,7 +273,6 @@ int ilk::compileMain(int Argc, char **Argv) {
           << "output_directory is not used: the block goes to '" << Out << "/"
           << TasteDirName << "'";
   }
-  ImportOptions Opts;
   Opts.ModelPath = Pos[0];
   Opts.QueryPath = Pos.size() > 1 ? Pos[1] : "";
   Opts.JointLimitsPath = JointLimits;
@@ -254,8 +292,7 @@ int ilk::compileMain(int Argc, char **Argv) {
       return toolError(Err);
   if (!ParamFile.empty() && !loadParamFile(ParamFile, Opts.Params, SM, Diags))
     return 1;
-  SymbolTable Syms;
-  auto M = importRobot(Opts, SM, Diags, Syms);
+  M = importRobot(Opts, SM, Diags, Syms);
   if (!M)
     return 1;
   if (EO.Api == CodeGenOptions::API::KinGen)
@@ -270,8 +307,11 @@ int ilk::compileMain(int Argc, char **Argv) {
     if (failed(PM.run(*M, Diags)) || failed(verifyModule(*M, Diags)))
       return 1;
   }
-  FileMap Files;
-  std::string PkgName;
+  return Continue;
+}
+
+/// The target's package and the TASTE block, in memory.
+int CompileJob::emit() {
   EO.Origin = Opts.ModelPath +
               (Opts.QueryPath.empty() ? "" : " and " + Opts.QueryPath) +
               (O0 ? " at -O0" : " at -O2");
@@ -282,6 +322,13 @@ int ilk::compileMain(int Argc, char **Argv) {
                             Files)))
     return 1;
 
+  return Continue;
+}
+
+/// Replaces the package directory, builds and tests it with --build, and
+/// keeps the previous package until everything succeeded.
+int CompileJob::writeAndBuild() {
+  std::string Err;
   PackageDirectory Dir(Out);
   if (!Dir.stage(Files, Err))
     return toolError(Err);
@@ -335,4 +382,18 @@ int ilk::compileMain(int Argc, char **Argv) {
   std::cout << "ilkc: wrote " << Files.size() << " files to " << Out
             << (Build ? " and built them in " + Out + "/build" : "") << "\n";
   return 0;
+}
+
+int ilk::compileMain(int Argc, char **Argv) {
+  CompileJob J;
+  int RC = J.parseOptions(Argc, Argv);
+  if (RC == CompileJob::Continue)
+    RC = J.validate();
+  if (RC == CompileJob::Continue)
+    RC = J.importAndOptimize();
+  if (RC == CompileJob::Continue)
+    RC = J.emit();
+  if (RC == CompileJob::Continue)
+    RC = J.writeAndBuild();
+  return RC;
 }
