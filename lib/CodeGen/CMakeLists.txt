@@ -8,6 +8,7 @@ add_library(ILKCodeGen STATIC
   CppNames.cpp
   EigenBatch.cpp
   EigenEmitter.cpp
+  EmbeddedFiles.cpp
   EmissionPlan.cpp
   PackageWriter.cpp
   PythonBinding.cpp

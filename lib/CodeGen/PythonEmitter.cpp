@@ -11,6 +11,7 @@
 //===----------------------------------------------------------------------===//
 #include "ilk/CodeGen/PythonEmitter.h"
 #include "ilk/CodeGen/CppNames.h"
+#include "ilk/CodeGen/EmbeddedFiles.h"
 #include "ilk/CodeGen/EmissionPlan.h"
 #include "ilk/IR/IK.h"
 #include "ilk/IR/Parser.h"
@@ -26,20 +27,10 @@
 
 using namespace ilk;
 
-namespace {
-struct Embedded {
-  const char *Name;
-  const char *Text;
-};
-const Embedded RuntimeTable[] = {
-#include "PythonRuntime.inc"
-};
-} // namespace
-
 std::vector<std::pair<std::string, std::string>>
 ilk::getPythonRuntimeFiles(bool WithIK) {
   std::vector<std::pair<std::string, std::string>> Files;
-  for (const Embedded &E : RuntimeTable)
+  for (const EmbeddedFile &E : getEmbeddedFiles(EmbeddedSet::PythonRuntime))
     if (WithIK || std::string(E.Name) != "_ilk_ik.py")
       Files.push_back({E.Name, E.Text});
   return Files;

@@ -1,5 +1,6 @@
 //===- Templates.cpp - Text files of generated packages -------------------===//
 #include "ilk/CodeGen/Templates.h"
+#include "ilk/CodeGen/EmbeddedFiles.h"
 #include "ilk/Support/ErrorHandling.h"
 
 #include <cctype>
@@ -7,29 +8,16 @@
 
 using namespace ilk;
 
-namespace {
-struct Embedded {
-  const char *Name;
-  const char *Text;
-};
-const Embedded Table[] = {
-#include "Templates.inc"
-};
-} // namespace
-
 std::vector<std::string> ilk::listTemplates() {
   std::vector<std::string> Names;
-  for (const Embedded &E : Table)
+  for (const EmbeddedFile &E : getEmbeddedFiles(EmbeddedSet::Templates))
     Names.push_back(E.Name);
   return Names;
 }
 
 std::string ilk::renderTemplate(const std::string &Name,
                                 const TemplateVars &Vars) {
-  const char *Text = nullptr;
-  for (const Embedded &E : Table)
-    if (Name == E.Name)
-      Text = E.Text;
+  const char *Text = findEmbeddedFile(EmbeddedSet::Templates, Name.c_str());
   ILK_ASSERT(Text, "no such template");
   std::vector<bool> Used(Vars.size(), false);
   std::string Out;
