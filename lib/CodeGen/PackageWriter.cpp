@@ -698,99 +698,80 @@ std::string PackageWriter::noallocTest() {
 }
 
 std::string PackageWriter::batchTest(const EigenModel::Solver &S) {
+  // The fixed text is eigen/batch-test.cpp.in; this writes the solver's
+  // arrays, calls and comparisons.
   const Function &F = *S.F;
-  std::ostringstream OS;
-  OS << banner() << "// " << S.Name
-     << "_batch against single calls, every configuration: both layouts, "
-        "1 and 2\n// threads, a stride above the count, and a chunk with "
-        "an angle beyond the\n// sine polynomial's range (computed again "
-        "by the single solver).\n"
-     << "#include \"" << E.Robot << ".h\"\n\n"
-     << "#include <ilk/runtime/test-utils.h>\n\n#include <cmath>\n"
-        "#include <cstdio>\n#include <cstring>\n#include <vector>\n\n"
-        "using namespace "
-     << E.Robot << ";\n\nint main() {\n  const mc_config mc;\n"
-     << "  ilk::Rng G(11);\n  const std::size_t n = 1000;\n"
-     << "  unsigned long failures = 0, exact = 0, checked = 0;\n"
-     << "  double worst = 0;\n  for (int run = 0; run < 3; ++run) {\n"
-     << "    ilk::batch_options o;\n    if (run == 1) {\n"
-     << "      o.threads = 2;\n      o.stride = n + 5;\n    }\n"
-     << "    if (run == 2)\n      o.layout = ilk::batch_layout::aos;\n"
-     << "    const std::size_t s = run == 1 ? n + 5 : n;\n"
-     << "    auto at = [&](std::size_t k, std::size_t e, std::size_t Es) {\n"
-     << "      return run == 2 ? k * Es + e : e * s + k;\n    };\n";
-  for (size_t I = 0; I < F.Args.size(); ++I)
-    OS << "    std::vector<double> in" << I << "(s * dofs_count);\n"
-       << "    for (std::size_t k = 0; k < n; ++k)\n"
-       << "      for (std::size_t e = 0; e < dofs_count; ++e)\n"
-       << "        in" << I << "[at(k, e, dofs_count)] = k == 300 && e == 0 "
-       << "? 1e6 : G.uniform(-3.5, 3.5);\n";
-  for (size_t K = 0; K < F.Outputs.size(); ++K)
-    OS << "    std::vector<double> out" << K << "(s * "
-       << batchElements(F.Outputs[K].Ty) << ", std::nan(\"\"));\n";
-  OS << "    if (" << S.Name << "_batch(mc, n";
-  for (size_t I = 0; I < F.Args.size(); ++I)
-    OS << ", in" << I << ".data()";
-  for (size_t K = 0; K < F.Outputs.size(); ++K)
-    OS << ", out" << K << ".data()";
-  OS << ", o) != 0)\n      ++failures;\n"
-     << "    for (std::size_t k = 0; k < n; ++k) {\n";
+  std::ostringstream Arrays, Single;
+  std::string BatchArgs, ShortArgs;
+  for (size_t I = 0; I < F.Args.size(); ++I) {
+    Arrays << "    std::vector<double> in" << I << "(s * dofs_count);\n"
+           << "    for (std::size_t k = 0; k < n; ++k)\n"
+           << "      for (std::size_t e = 0; e < dofs_count; ++e)\n"
+           << "        in" << I
+           << "[at(k, e, dofs_count)] = k == 300 && e == 0 "
+           << "? 1e6 : G.uniform(-3.5, 3.5);\n";
+    BatchArgs += ", in" + std::to_string(I) + ".data()";
+  }
+  for (size_t K = 0; K < F.Outputs.size(); ++K) {
+    Arrays << "    std::vector<double> out" << K << "(s * "
+           << batchElements(F.Outputs[K].Ty) << ", std::nan(\"\"));\n";
+    BatchArgs += ", out" + std::to_string(K) + ".data()";
+  }
+  for (size_t I = 0; I < F.Args.size() + F.Outputs.size(); ++I)
+    ShortArgs += ", x.data()";
   std::vector<std::string> Inputs;
   for (size_t I = 0; I < F.Args.size(); ++I) {
-    OS << "      joint_state a" << I << ";\n"
-       << "      for (std::size_t e = 0; e < dofs_count; ++e)\n"
-       << "        a" << I << "(e) = in" << I << "[at(k, e, dofs_count)];\n";
+    Single << "      joint_state a" << I << ";\n"
+           << "      for (std::size_t e = 0; e < dofs_count; ++e)\n"
+           << "        a" << I << "(e) = in" << I
+           << "[at(k, e, dofs_count)];\n";
     Inputs.push_back("a" + std::to_string(I));
   }
   // The outputs under the test's own names (r0...), the solver qualified:
   // no user name meets the test's locals.
   for (size_t K = 0; K < F.Outputs.size(); ++K)
-    OS << "      " << S.OutTypes[K] << " r" << K << ";\n";
-  OS << "      ::" << E.Robot << "::" << S.Name << "(mc";
+    Single << "      " << S.OutTypes[K] << " r" << K << ";\n";
+  Single << "      ::" << E.Robot << "::" << S.Name << "(mc";
   for (const std::string &In : Inputs)
-    OS << ", " << In;
+    Single << ", " << In;
   for (size_t K = 0; K < F.Outputs.size(); ++K)
-    OS << ", r" << K;
-  OS << ");\n";
+    Single << ", r" << K;
+  Single << ");\n";
   for (size_t K = 0; K < F.Outputs.size(); ++K) {
     const Type &T = F.Outputs[K].Ty;
     unsigned C = T.cols(), N = batchElements(T);
     std::string R = "r" + std::to_string(K);
-    OS << "      for (std::size_t e = 0; e < " << N << "; ++e) {\n"
-       << "        const double want = " << R
-       << (T.isF64() ? ""
-                     : "(e / " + std::to_string(C) + ", e % " +
-                           std::to_string(C) + ")")
-       << ", got = out" << K << "[at(k, e, " << N << ")];\n"
-       << "        const double d = std::fabs(want - got);\n"
-       << "        const bool same = std::memcmp(&want, &got, sizeof want) "
-          "== 0;\n"
-       << "        ++checked;\n        exact += same;\n"
-       << "        worst = d > worst ? d : worst;\n"
-       << "        failures += !same; // the same operations: the same bits\n"
-       << "      }\n";
+    Single << "      for (std::size_t e = 0; e < " << N << "; ++e) {\n"
+           << "        const double want = " << R
+           << (T.isF64() ? ""
+                         : "(e / " + std::to_string(C) + ", e % " +
+                               std::to_string(C) + ")")
+           << ", got = out" << K << "[at(k, e, " << N << ")];\n"
+           << "        const double d = std::fabs(want - got);\n"
+           << "        const bool same = std::memcmp(&want, &got, sizeof want) "
+              "== 0;\n"
+           << "        ++checked;\n        exact += same;\n"
+           << "        worst = d > worst ? d : worst;\n"
+           << "        failures += !same; // the same operations: the same "
+              "bits\n"
+           << "      }\n";
     // The views of configuration k as Eigen types.
     if (T.isPose())
-      OS << "      failures += !((ilk::batch_pose(out" << K
-         << ".data(), k, n, o) - " << R << ").cwiseAbs().maxCoeff() == 0);\n";
+      Single << "      failures += !((ilk::batch_pose(out" << K
+             << ".data(), k, n, o) - " << R
+             << ").cwiseAbs().maxCoeff() == 0);\n";
     else if (!T.isF64())
-      OS << "      failures += !((ilk::batch_map<" << T.rows() << ", "
-         << T.cols() << ">(out" << K << ".data(), k, n, o) - " << R
-         << ").cwiseAbs().maxCoeff() == 0);\n";
+      Single << "      failures += !((ilk::batch_map<" << T.rows() << ", "
+             << T.cols() << ">(out" << K << ".data(), k, n, o) - " << R
+             << ").cwiseAbs().maxCoeff() == 0);\n";
   }
-  OS << "    }\n  }\n"
-     << "  // A stride below the count is refused.\n  {\n"
-     << "    ilk::batch_options o;\n    o.stride = 1;\n"
-     << "    std::vector<double> x(64 * 64);\n"
-     << "    if (" << S.Name << "_batch(mc, 2";
-  for (size_t I = 0; I < F.Args.size() + F.Outputs.size(); ++I)
-    OS << ", x.data()";
-  OS << ", o) != -1)\n      ++failures;\n  }\n"
-     << "  std::printf(\"" << S.Name
-     << "_batch: %lu values, %lu equal to the bit, max |diff| %.3g, %lu "
-        "failures\\n\",\n              checked, exact, worst, failures);\n"
-     << "  return failures != 0;\n}\n";
-  return OS.str();
+  return renderTemplate("eigen/batch-test.cpp", {{"BANNER", banner()},
+                                                 {"SOLVER", S.Name},
+                                                 {"ROBOT", E.Robot},
+                                                 {"ARRAYS", Arrays.str()},
+                                                 {"BATCH_ARGS", BatchArgs},
+                                                 {"SINGLE", Single.str()},
+                                                 {"SHORT_ARGS", ShortArgs}});
 }
 
 std::vector<std::string> PackageWriter::ikArgs(const IKForm &F,
