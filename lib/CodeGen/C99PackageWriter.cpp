@@ -466,102 +466,75 @@ std::string C99PackageWriter::ikTest(const C99Model::Solver &S) {
 }
 
 std::string C99PackageWriter::batchTest(const C99Model::Solver &S) {
+  // The fixed text is c99/batch-test.c.in; this writes the solver's
+  // arrays, calls and comparisons.
   const Function &F = *S.F;
   const std::string JS = E.jstateType(E.Dofs), D = DofsMacro;
-  std::ostringstream OS;
-  OS << banner() << "/* " << S.Name
-     << "_batch against single calls, every configuration: both layouts, "
-        "a stride\n * above the count, 2 threads (with OpenMP), UINT_MAX "
-        "threads (as many as there\n * are chunks), and a chunk "
-        "with an angle beyond the sine polynomial's range\n * (computed "
-        "again by the single solver). */\n"
-     << "#include \"" << E.Robot
-     << ".h\"\n\n#include <limits.h>\n#include <math.h>\n"
-        "#include <stdio.h>\n#include <stdlib.h>\n#include <string.h>\n\n"
-        "static unsigned long rng = 11UL;\n"
-        "static double uniform(void) {\n"
-        "  rng = (rng * 6364136223846793005UL) + 1442695040888963407UL;\n"
-        "  return (((double)(rng >> 11) / 9007199254740992.0) * 7.0) - 3.5;\n"
-        "}\n\n"
-        "int main(void) {\n  const size_t n = 1000U;\n"
-        "  unsigned long failures = 0UL;\n  unsigned long exact = 0UL;\n"
-        "  unsigned long checked = 0UL;\n  double worst = 0.0;\n  int run;\n"
-        "  for (run = 0; run < 4; run++) {\n"
-        "    ilk_batch_options o = {1U, ILK_BATCH_SOA, 0U};\n"
-        "    const size_t s = (run == 1) ? (n + 5U) : n;\n"
-        "    size_t k;\n    size_t e;\n";
+  std::ostringstream Arrays, Fill, Single, Frees;
+  std::string BatchArgs, ShortArgs;
   for (size_t I = 0; I < F.Args.size(); ++I)
-    OS << "    double *in" << I << " = malloc(s * " << D
-       << " * sizeof(double));\n";
+    Arrays << "    double *in" << I << " = malloc(s * " << D
+           << " * sizeof(double));\n";
   for (size_t K = 0; K < F.Outputs.size(); ++K)
-    OS << "    double *out" << K << " = malloc(s * "
-       << batchElements(F.Outputs[K].Ty) << "U * sizeof(double));\n";
+    Arrays << "    double *out" << K << " = malloc(s * "
+           << batchElements(F.Outputs[K].Ty) << "U * sizeof(double));\n";
   // Outputs start as NaN: a value the batch does not write fails.
   for (size_t K = 0; K < F.Outputs.size(); ++K)
-    OS << "    for (k = 0U; k < (s * " << batchElements(F.Outputs[K].Ty)
-       << "U); k++) {\n      out" << K << "[k] = nan(\"\");\n    }\n";
-  OS << "    if (run == 1) {\n      o.threads = 2U;\n      o.stride = s;\n"
-        "    }\n    if (run == 2) {\n      o.layout = ILK_BATCH_AOS;\n"
-        "    }\n    if (run == 3) {\n      o.threads = UINT_MAX;\n"
-        "    }\n#define AT(k, e, E) ((run == 2) ? (((k) * (E)) + (e)) : "
-        "(((e) * s) + (k)))\n";
+    Arrays << "    for (k = 0U; k < (s * " << batchElements(F.Outputs[K].Ty)
+           << "U); k++) {\n      out" << K << "[k] = nan(\"\");\n    }\n";
   for (size_t I = 0; I < F.Args.size(); ++I)
-    OS << "    for (k = 0U; k < n; k++) {\n      for (e = 0U; e < " << D
-       << "; e++) {\n        in" << I << "[AT(k, e, " << D
-       << ")] = ((k == 300U) && (e == 0U)) ? 1e6 : uniform();\n      }\n"
-          "    }\n";
-  OS << "    if (" << S.Name << "_batch(n";
+    Fill << "    for (k = 0U; k < n; k++) {\n      for (e = 0U; e < " << D
+         << "; e++) {\n        in" << I << "[AT(k, e, " << D
+         << ")] = ((k == 300U) && (e == 0U)) ? 1e6 : uniform();\n      }\n"
+            "    }\n";
   for (size_t I = 0; I < F.Args.size(); ++I)
-    OS << ", in" << I;
+    BatchArgs += ", in" + std::to_string(I);
   for (size_t K = 0; K < F.Outputs.size(); ++K)
-    OS << ", out" << K;
-  OS << ", &o) != 0) {\n      failures++;\n    }\n"
-     << "    for (k = 0U; k < n; k++) {\n";
+    BatchArgs += ", out" + std::to_string(K);
+  for (size_t I = 0; I < F.Args.size() + F.Outputs.size(); ++I)
+    ShortArgs += ", x";
   for (size_t I = 0; I < F.Args.size(); ++I)
-    OS << "      " << JS << " a" << I << ";\n";
+    Single << "      " << JS << " a" << I << ";\n";
   for (size_t K = 0; K < F.Outputs.size(); ++K)
-    OS << "      " << E.cType(F.Outputs[K].Ty) << " r" << K << ";\n";
+    Single << "      " << E.cType(F.Outputs[K].Ty) << " r" << K << ";\n";
   for (size_t I = 0; I < F.Args.size(); ++I)
-    OS << "      for (e = 0U; e < " << D << "; e++) {\n        a" << I
-       << ".data[e] = in" << I << "[AT(k, e, " << D << ")];\n      }\n";
-  OS << "      " << S.Name << "(";
+    Single << "      for (e = 0U; e < " << D << "; e++) {\n        a" << I
+           << ".data[e] = in" << I << "[AT(k, e, " << D << ")];\n      }\n";
+  Single << "      " << S.Name << "(";
   for (size_t I = 0; I < F.Args.size(); ++I)
-    OS << (I ? ", " : "") << "&a" << I;
+    Single << (I ? ", " : "") << "&a" << I;
   for (size_t K = 0; K < F.Outputs.size(); ++K)
-    OS << (K || !F.Args.empty() ? ", " : "") << "&r" << K;
-  OS << ");\n";
+    Single << (K || !F.Args.empty() ? ", " : "") << "&r" << K;
+  Single << ");\n";
   for (size_t K = 0; K < F.Outputs.size(); ++K) {
     const Type &T = F.Outputs[K].Ty;
     unsigned N = batchElements(T);
-    OS << "      for (e = 0U; e < " << N << "U; e++) {\n"
-       << "        const double want = "
-       << (T.isF64() ? "r" + std::to_string(K)
-                     : "r" + std::to_string(K) + ".data[e]")
-       << ";\n        const double got = out" << K << "[AT(k, e, " << N
-       << "U)];\n        const double d = fabs(want - got);\n"
-       << "        const int same = memcmp(&want, &got, sizeof want) == 0;\n"
-       << "        checked++;\n        exact += same ? 1UL : 0UL;\n"
-       << "        worst = (d > worst) ? d : worst;\n"
-       << "        /* The same operations: the same bits. */\n"
-       << "        failures += same ? 0UL : 1UL;\n      }\n";
+    Single << "      for (e = 0U; e < " << N << "U; e++) {\n"
+           << "        const double want = "
+           << (T.isF64() ? "r" + std::to_string(K)
+                         : "r" + std::to_string(K) + ".data[e]")
+           << ";\n        const double got = out" << K << "[AT(k, e, " << N
+           << "U)];\n        const double d = fabs(want - got);\n"
+           << "        const int same = memcmp(&want, &got, sizeof want) == "
+              "0;\n"
+           << "        checked++;\n        exact += same ? 1UL : 0UL;\n"
+           << "        worst = (d > worst) ? d : worst;\n"
+           << "        /* The same operations: the same bits. */\n"
+           << "        failures += same ? 0UL : 1UL;\n      }\n";
   }
-  OS << "    }\n#undef AT\n";
   for (size_t I = 0; I < F.Args.size(); ++I)
-    OS << "    free(in" << I << ");\n";
+    Frees << "    free(in" << I << ");\n";
   for (size_t K = 0; K < F.Outputs.size(); ++K)
-    OS << "    free(out" << K << ");\n";
-  OS << "  }\n  {\n    /* A stride below the count is refused. */\n"
-     << "    static double x[64 * 64];\n"
-     << "    const ilk_batch_options o = {1U, ILK_BATCH_SOA, 1U};\n"
-     << "    if (" << S.Name << "_batch(2U";
-  for (size_t I = 0; I < F.Args.size() + F.Outputs.size(); ++I)
-    OS << ", x";
-  OS << ", &o) != -1) {\n      failures++;\n    }\n  }\n"
-     << "  printf(\"" << S.Name
-     << "_batch: %lu values, %lu equal to the bit, max |diff| %.3g, %lu "
-        "failures\\n\",\n         checked, exact, worst, failures);\n"
-     << "  return (failures != 0UL) ? 1 : 0;\n}\n";
-  return OS.str();
+    Frees << "    free(out" << K << ");\n";
+  return renderTemplate("c99/batch-test.c", {{"BANNER", banner()},
+                                             {"SOLVER", S.Name},
+                                             {"ROBOT", E.Robot},
+                                             {"ARRAYS", Arrays.str()},
+                                             {"FILL", Fill.str()},
+                                             {"BATCH_ARGS", BatchArgs},
+                                             {"SINGLE", Single.str()},
+                                             {"FREES", Frees.str()},
+                                             {"SHORT_ARGS", ShortArgs}});
 }
 
 std::vector<std::pair<std::string, std::string>> C99PackageWriter::tests() {
