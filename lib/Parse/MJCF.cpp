@@ -1078,13 +1078,16 @@ std::optional<RobotModel> MJCFReader::run(uint32_t File, size_t Begin,
   return build();
 }
 
-bool ilk::parseMJCFCompat(const std::string &Text, MJCFOptions &O) {
+bool ilk::parseMJCFCompat(const std::string &Text, MJCFOptions &O,
+                          std::string &Err) {
   if (Text == "2.2")
     O.Compat = MJCFOptions::Rules::MuJoCo22;
-  else if (Text == "current" || Text == "3")
+  else if (Text.empty() || Text == "current" || Text == "3")
     O.Compat = MJCFOptions::Rules::Current;
-  else
+  else {
+    Err = "--mjcf-compat takes 2.2 or current, not '" + Text + "'";
     return false;
+  }
   return true;
 }
 

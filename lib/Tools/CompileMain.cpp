@@ -166,17 +166,17 @@ int CompileJob::validate() {
                      " goes with --build");
   if (Pos.empty())
     return toolError("no robot model given (see --help)");
+  // The import options every job uses; the query is set by the import.
+  Opts.ModelPath = Pos[0];
+  Opts.JointLimitsPath = JointLimits;
+  Opts.FloatingBase = FloatingBase;
+  Opts.MJCF.AllowIncludeOutside = IncludeOutside;
+  std::string CompatErr;
+  if (!parseMJCFCompat(MJCFCompat, Opts.MJCF, CompatErr))
+    return toolError(CompatErr);
   if (Info) {
     if (Pos.size() > 1 || !Out.empty())
       return toolError("--info describes a model: it takes no query and no -o");
-    ImportOptions Opts;
-    Opts.ModelPath = Pos[0];
-    Opts.JointLimitsPath = JointLimits;
-    Opts.FloatingBase = FloatingBase;
-    Opts.MJCF.AllowIncludeOutside = IncludeOutside;
-    if (!MJCFCompat.empty() && !parseMJCFCompat(MJCFCompat, Opts.MJCF))
-      return toolError("--mjcf-compat takes 2.2 or current, not '" +
-                       MJCFCompat + "'");
     return printModelInfo(Opts, Params, ParamFile);
   }
   if (Out.empty())
@@ -273,14 +273,7 @@ int CompileJob::importAndOptimize() {
           << "output_directory is not used: the block goes to '" << Out << "/"
           << TasteDirName << "'";
   }
-  Opts.ModelPath = Pos[0];
   Opts.QueryPath = Pos.size() > 1 ? Pos[1] : "";
-  Opts.JointLimitsPath = JointLimits;
-  Opts.FloatingBase = FloatingBase;
-  Opts.MJCF.AllowIncludeOutside = IncludeOutside;
-  if (!MJCFCompat.empty() && !parseMJCFCompat(MJCFCompat, Opts.MJCF))
-    return toolError("--mjcf-compat takes 2.2 or current, not '" + MJCFCompat +
-                     "'");
   std::string Err;
   if ((!Frames.empty() || !Wrt.empty()) && !Opts.QueryPath.empty())
     return toolError("--frames and --wrt choose what the query made without "
@@ -338,12 +331,15 @@ int CompileJob::writeAndBuild() {
     return toolError(Err);
   // Until commit() the previous package is kept aside; every failure from
   // here on puts it back (or removes the new one, when there was none).
-  auto Abandon = [&](const std::string &Msg) {
+  // What a rollback leaves, said only as it is.
+  auto RollBack = [&]() {
     bool Had = Dir.replacedExisting();
     Dir.rollback();
-    return toolError(Msg +
-                     (Had ? "; the previous contents of '" + Out + "' are kept"
-                          : "; '" + Out + "' is not written"));
+    return Had ? "the previous contents of '" + Out + "' are kept"
+               : "'" + Out + "' is not written";
+  };
+  auto Abandon = [&](const std::string &Msg) {
+    return toolError(Msg + "; " + RollBack());
   };
   if (Build) {
     PackageBuildOptions BO;
@@ -361,12 +357,7 @@ int CompileJob::writeAndBuild() {
     }
     PackageBuildResult R = buildPackage(BO);
     if (R.Signal) {
-      bool Had = Dir.replacedExisting();
-      Dir.rollback();
-      std::cerr << "ilkc: interrupted; "
-                << (Had ? "the previous contents of '" + Out + "' are kept"
-                        : "'" + Out + "' is not written")
-                << "\n";
+      std::cerr << "ilkc: interrupted; " << RollBack() << "\n";
       sys::exitForSignal(R.Signal);
     }
     if (!R.Ok)

@@ -50,6 +50,7 @@ struct Options {
        EmitURDF = false, EmitKinDSL = false, EmitDot = false, Split = false,
        VerifyDiags = false, FloatingBase = false, IncludeOutside = false,
        Info = false;
+  MJCFOptions MJCF; ///< --mjcf-compat and --allow-include-outside, checked
 };
 } // namespace
 
@@ -86,8 +87,7 @@ static int emitModel(const Options &O) {
     Opts.ModelPath = In;
     Opts.JointLimitsPath = O.JointLimits;
     Opts.FloatingBase = O.FloatingBase;
-    Opts.MJCF.AllowIncludeOutside = O.IncludeOutside;
-    (void)parseMJCFCompat(O.MJCFCompat, Opts.MJCF); // checked in main
+    Opts.MJCF = O.MJCF;
     for (const std::string &A : O.Params)
       if (!addParamAssignment(A, Opts.Params, Err))
         return toolError(Err);
@@ -281,11 +281,10 @@ int ilk::translateMain(int Argc, char **Argv) {
                      "--import-mjcf, "
                      "--emit-<target> or --target <name>, --emit-urdf, "
                      "--emit-kindsl, --emit-dot or --info (see --help)");
-  MJCFOptions MJCFCompatOpts;
-  MJCFCompatOpts.AllowIncludeOutside = O.IncludeOutside;
-  if (!O.MJCFCompat.empty() && !parseMJCFCompat(O.MJCFCompat, MJCFCompatOpts))
-    return toolError("--mjcf-compat takes 2.2 or current, not '" +
-                     O.MJCFCompat + "'");
+  O.MJCF.AllowIncludeOutside = O.IncludeOutside;
+  std::string CompatErr;
+  if (!parseMJCFCompat(O.MJCFCompat, O.MJCF, CompatErr))
+    return toolError(CompatErr);
   if (!O.EmitLimits.empty() && !O.EmitKinDSL)
     return toolError("--emit-limits goes with --emit-kindsl");
   if (!O.EmitLimits.empty() &&
@@ -313,8 +312,7 @@ int ilk::translateMain(int Argc, char **Argv) {
     Opts.ModelPath = O.Positional[0];
     Opts.JointLimitsPath = O.JointLimits;
     Opts.FloatingBase = O.FloatingBase;
-    Opts.MJCF.AllowIncludeOutside = O.IncludeOutside;
-    (void)parseMJCFCompat(O.MJCFCompat, Opts.MJCF); // checked in main
+    Opts.MJCF = O.MJCF;
     return printModelInfo(Opts, O.Params, O.ParamFile);
   }
   if (O.EmitURDF || O.EmitKinDSL || O.EmitDot)
@@ -366,7 +364,7 @@ int ilk::translateMain(int Argc, char **Argv) {
   auto ParseModel = [&](size_t B, size_t E) {
     std::optional<RobotModel> Model =
         O.ImportURDF   ? parseURDF(SM, Diags, *ModelFile, B, E)
-        : O.ImportMJCF ? parseMJCF(SM, Diags, *ModelFile, B, E, MJCFCompatOpts)
+        : O.ImportMJCF ? parseMJCF(SM, Diags, *ModelFile, B, E, O.MJCF)
                        : parseKinDSL(SM, Diags, *ModelFile, Params, B, E);
     if (Model && O.FloatingBase)
       Model->setFloatingBase();

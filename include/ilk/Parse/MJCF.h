@@ -32,8 +32,9 @@ struct MJCFOptions {
   enum class Rules { Current, MuJoCo22 } Compat = Rules::Current;
 };
 
-/// Reads the value of --mjcf-compat ("2.2" or "current") into \p O.
-bool parseMJCFCompat(const std::string &Text, MJCFOptions &O);
+/// Reads the value of --mjcf-compat ("2.2", "current" or "3"; empty: the
+/// default) into \p O; false with the message in \p Err otherwise.
+bool parseMJCFCompat(const std::string &Text, MJCFOptions &O, std::string &Err);
 
 /// Parses and checks the MJCF model in bytes [Begin, End) of \p File
 /// (--split-input-file); <include> files are read relative to its
