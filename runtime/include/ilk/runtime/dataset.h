@@ -82,7 +82,7 @@ public:
   bool checkPoses(size_t Dofs, size_t Poses, const std::string &Path) {
     size_t BadRec = 0, BadPose = 0;
     double Off = 0;
-    if (rotationsFit(Dofs, Poses, BadRec, BadPose, Off))
+    if (rotationsFit(Record, Dofs, Poses, BadRec, BadPose, Off))
       return true;
     std::ostringstream M;
     M << "'" << Path << "' record " << BadRec + 1
@@ -94,11 +94,8 @@ public:
     for (size_t P = 1; P <= 16; ++P) {
       size_t R = Dofs + 12 * P, B1, B2;
       double O;
-      if (P == Poses || Values.size() % R)
-        continue;
-      Dataset Other = *this;
-      Other.Record = R;
-      if (Other.rotationsFit(Dofs, P, B1, B2, O))
+      if (P != Poses && Values.size() % R == 0 &&
+          rotationsFit(R, Dofs, P, B1, B2, O))
         Fits += (Fits.empty() ? "" : ", ") + std::to_string(P);
     }
     if (!Fits.empty())
@@ -113,11 +110,13 @@ public:
   std::string Error;
 
 private:
-  bool rotationsFit(size_t Dofs, size_t Poses, size_t &BadRec, size_t &BadPose,
-                    double &Off) const {
-    for (size_t I = 0; I < size(); ++I)
+  /// Whether the values, read as records of \p Rec values, hold rotations
+  /// where \p Poses poses after \p Dofs joint values put them.
+  bool rotationsFit(size_t Rec, size_t Dofs, size_t Poses, size_t &BadRec,
+                    size_t &BadPose, double &Off) const {
+    for (size_t I = 0; I < Values.size() / Rec; ++I)
       for (size_t P = 0; P < Poses; ++P) {
-        const double *R = record(I) + Dofs + 12 * P + 3;
+        const double *R = Values.data() + I * Rec + Dofs + 12 * P + 3;
         // |R R^T - I| entrywise, and the determinant against +1.
         double Worst = 0;
         for (int A = 0; A < 3; ++A)
