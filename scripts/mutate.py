@@ -807,12 +807,12 @@ class Campaign:
         # Conversions: pairs --list names, and random pairs of the text's dprotos.
         text = files.get('model.dproto', '')
         names = re.findall(r'(?m)^\s*dproto\s+([A-Za-z_][\w-]*)', text)
-        todo = rng.sample(pairs, min(len(pairs), 3))
+        picks = rng.sample(pairs, min(len(pairs), 3))
         if names:
-            todo.append((rng.choice(names), rng.choice(names)))
+            picks.append((rng.choice(names), rng.choice(names)))
             if rng.random() < 0.1:
-                todo.append((rng.choice(names), 'no_such_dproto'))
-        for k, (a, b) in enumerate(todo):
+                picks.append((rng.choice(names), 'no_such_dproto'))
+        for k, (a, b) in enumerate(picks):
             out = os.path.join(d, 'out', 'conv%d.c' % k)
             argv = base + ['--from', a, '--to', b]
             clang = 'c99'

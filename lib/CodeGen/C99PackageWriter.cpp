@@ -563,14 +563,17 @@ std::string C99PackageWriter::cmake() {
       OS << " ${CMAKE_CURRENT_SOURCE_DIR}/" << Args;
     OS << ")\n";
   }
-  return renderTemplate("c99/CMakeLists.txt",
-                        {{"BANNER", banner(true)},
-                         {"PACKAGE", Pkg},
-                         {"ROBOT", E.Robot},
-                         {"SOURCES", joinWords(sources())},
-                         {"HEADERS", E.Robot + ".h robot-defs.h"},
-                         {"RUNTIME_HEADERS", joinWords(runtimeHeaders())},
-                         {"TESTS", OS.str()}});
+  return renderTemplate(
+      "c99/CMakeLists.txt",
+      {{"BANNER", banner(true)},
+       {"PACKAGE", Pkg},
+       {"ROBOT", E.Robot},
+       {"SOURCES", joinWords(sources())},
+       {"HEADERS", E.Robot + ".h robot-defs.h"},
+       {"RUNTIME_HEADERS", joinWords(runtimeHeaders())},
+       {"PKGCONFIG", renderTemplate("common/pkg-config.cmake",
+                                    {{"PACKAGE", Pkg}, {"CFLAGS", ""}})},
+       {"TESTS", OS.str()}});
 }
 
 std::string C99PackageWriter::makefile() {

@@ -311,9 +311,17 @@ std::string PackageWriter::cmake() {
         {{"PACKAGE", P},
          {"ROBOT", E.Robot},
          {"BATCH_SOURCE", E.hasBatch() ? " " + E.Robot + "_batch.cpp" : ""}});
+  // The pkg-config file is every package's; the Eigen one names the
+  // runtime's headers too.
+  std::string PkgConfig =
+      renderTemplate("common/pkg-config.cmake",
+                     {{"PACKAGE", P},
+                      {"CFLAGS", renderTemplate("eigen/pkg-config-cflags.cmake",
+                                                {{"PACKAGE", P}})}});
   return renderTemplate(
       "eigen/CMakeLists.txt",
       {{"BANNER", banner("#")},
+       {"PKGCONFIG", PkgConfig},
        {"PACKAGE", P},
        {"ROBOT", E.Robot},
        {"BATCH_SOURCE", E.hasBatch() ? " " + E.Robot + "_batch.cpp" : ""},
