@@ -41,11 +41,13 @@ for f in bin/ilkc bin/ilk-translate bin/ilk-opt bin/ilk-run bin/ilk-dconv \
 done
 grep -q 'ilkc' "$prefix/share/man/man1/ilkc.1"
 "$prefix/bin/ilkc" --version | grep -E '^ilkc \(ILK\) [0-9.]+ \(commit [0-9a-f]+|unknown'
-# The completion script completes ilkc's options.
-bash -c "source '$prefix/share/bash-completion/completions/ilkc'
+# The completion script completes ilkc's options. Outputs are captured
+# before grep -q reads them: with pipefail, a writer that grep -q leaves
+# behind dies of SIGPIPE and fails the step at random.
+completions=$(bash -c "source '$prefix/share/bash-completion/completions/ilkc'
   COMP_WORDS=('$prefix/bin/ilkc' --ta); COMP_CWORD=1
-  _ilk_complete '$prefix/bin/ilkc'; printf '%s\n' \"\${COMPREPLY[@]}\"" \
-  | grep -qx -- '--target'
+  _ilk_complete '$prefix/bin/ilkc'; printf '%s\n' \"\${COMPREPLY[@]}\"")
+grep -qx -- '--target' <<< "$completions"
 
 step "the consumer project, with its own copy of the model"
 cp -r "$src/test/install/consumer" "$t/consumer"
@@ -136,16 +138,17 @@ step "cpack -G DEB"
 deb=$(ls "$t"/deb/ilk_*.deb)
 dpkg-deb -f "$deb" Package Version Architecture Depends
 [ "$(dpkg-deb -f "$deb" Package)" = ilk ]
-dpkg-deb -f "$deb" Depends | grep -q 'libeigen3-dev'
+grep -q 'libeigen3-dev' <<< "$(dpkg-deb -f "$deb" Depends)"
 dpkg-deb -c "$deb" | awk '{print $6}' > "$t/deb-files.txt"
 for f in ./usr/bin/ilkc ./usr/share/ilk/runtime/cmake/ilk-runtimeConfig.cmake \
          ./usr/share/cmake/ILK/ILKConfig.cmake ./usr/share/man/man1/ilkc.1 \
          ./usr/share/doc/ilk/README.md ./usr/share/bash-completion/completions/ilkc; do
   grep -qx -- "$f" "$t/deb-files.txt" || { echo "error: the .deb lacks $f" >&2; exit 1; }
 done
-if grep -v '^\./usr/' "$t/deb-files.txt" | grep -qv '^\./$'; then
+outside=$(grep -v '^\./usr/' "$t/deb-files.txt" | grep -v '^\./$' || true)
+if [ -n "$outside" ]; then
   echo "error: the .deb installs outside /usr:" >&2
-  grep -v '^\./usr/' "$t/deb-files.txt" >&2
+  echo "$outside" >&2
   exit 1
 fi
 dpkg-deb -x "$deb" "$t/debroot"
