@@ -2,6 +2,7 @@
 #ifndef ILK_LIB_CODEGEN_C99EMITTERIMPL_H
 #define ILK_LIB_CODEGEN_C99EMITTERIMPL_H
 
+#include "CFamilyEmitter.h"
 #include "ilk/CodeGen/C99Emitter.h"
 #include "ilk/CodeGen/CppNames.h"
 #include "ilk/CodeGen/EmissionPlan.h"
@@ -15,21 +16,17 @@ namespace ilk {
 /// The C99 back end's view of a module: the emission plan and the C names
 /// of everything (solvers, parameters, types), with the checks of what the
 /// C99 code cannot hold.
-struct C99Model {
+struct C99Model : TargetModel {
   /// A solver of the plan with its C names.
-  struct Solver : SolverPlan {
-    std::string Name; ///< <robot>_<solver>
-    std::vector<std::string> ArgNames, OutNames;
+  struct Solver : TargetSolver {
     /// A body printed in parts (BodySplit): their functions and the type
     /// of the record they pass values on in.
     std::vector<std::string> PartNames;
     std::string RecordType;
-    /// Per output: for a Jacobian, the array naming its columns' joints.
-    std::vector<std::string> ColumnArrays;
   };
 
   C99Model(const Module &M, DiagEngine &D, const CodeGenOptions &O)
-      : M(M), Diags(D), Opts(O), Plan(M), Dofs(Plan.getNumDofs()) {}
+      : TargetModel(M, D, O) {}
   LogicalResult collect();
   /// Reports values too large for the stack of the generated code.
   LogicalResult checkSizes(const Function &F) const;
@@ -69,14 +66,7 @@ struct C99Model {
   const Solver &solverOf(const Function *F) const {
     return Solvers[Plan.indexOf(F)];
   }
-  bool anyIK() const { return Plan.anyIK(); }
 
-  const Module &M;
-  DiagEngine &Diags;
-  const CodeGenOptions &Opts;
-  ModulePlan Plan;
-  unsigned Dofs;
-  std::string Robot; ///< the prefix of every global name
   std::vector<Solver> Solvers;
   std::vector<std::string> ConstNames; ///< per Plan.constants()
   std::set<unsigned> JStateSizes;      ///< sizes other than Dofs in use

@@ -1,5 +1,6 @@
 add_library(ILKCodeGen STATIC
   BatchKernel.cpp
+  CFamilyEmitter.cpp
   C99Batch.cpp
   C99Emitter.cpp
   C99PackageWriter.cpp

@@ -8,6 +8,7 @@
 //
 //===----------------------------------------------------------------------===//
 #include "BatchKernel.h"
+#include "CFamilyEmitter.h"
 #include "EigenEmitterImpl.h"
 #include "ilk/CodeGen/CppNames.h"
 #include "ilk/IR/IK.h"
@@ -24,26 +25,36 @@
 
 using namespace ilk;
 
+/// The Eigen row of the C-family syntax table.
+static const CSyntax EigenSyntax = {
+    /*Math=*/"std::",
+    /*Runtime=*/"ilk::",
+    /*Infinity=*/"std::numeric_limits<double>::infinity()",
+    /*TableConst=*/"const ",
+    /*Arrow=*/".",
+    /*CommentOpen=*/"// ",
+    /*CommentClose=*/"",
+    /*AxisOpen=*/"ilk::vector3_t(",
+    /*AxisClose=*/")",
+    /*Vec3=*/"ilk::vector3_t",
+    /*Rot3=*/"ilk::rot_m_t",
+    /*Pose=*/"ilk::pose_t",
+    /*Motion=*/"ilk::twist_t",
+    /*ByPointer=*/false,
+    /*Parenthesize=*/false,
+    /*OneDeclaratorPerLine=*/false,
+    /*SinCosCount=*/false,
+    /*TypedefRecord=*/false,
+    /*VoidParams=*/false,
+};
+
 std::string EigenModel::cppType(const Type &T) const {
-  switch (T.Kind) {
-  case TypeKind::F64:
-    return "double";
-  case TypeKind::Vec3:
-    return "ilk::vector3_t";
-  case TypeKind::Rot3:
-    return "ilk::rot_m_t";
-  case TypeKind::Pose:
-    return "ilk::pose_t";
-  case TypeKind::Twist:
-  case TypeKind::Accel:
-    return "ilk::twist_t";
-  case TypeKind::Jac:
-    return "ilk::jacobian_t<" + std::to_string(T.N) + ">";
-  case TypeKind::JState:
-    return T.N == Dofs ? std::string("joint_state")
-                       : "ilk::joint_state_t<" + std::to_string(T.N) + ">";
-  }
-  ilk_unreachable("a type kind without a C++ type");
+  return cFamilyType(EigenSyntax, T, [&](const Type &S) {
+    const std::string N = std::to_string(S.N);
+    return S.isJac()     ? "ilk::jacobian_t<" + N + ">"
+           : S.N == Dofs ? std::string("joint_state")
+                         : "ilk::joint_state_t<" + N + ">";
+  });
 }
 
 std::string EigenModel::narrowOutput(const Solver &S, size_t K,
@@ -71,42 +82,19 @@ std::string EigenModel::describe(const Type &T) const {
 static constexpr unsigned EigenMaxFixedDoubles = 16384;
 
 LogicalResult EigenModel::checkSizes(const Function &F) const {
-  bool Ok = true;
-  auto Check = [&](const Type &T, Location L, const std::string &What) {
-    size_t N = size_t(T.rows()) * T.cols();
-    if (N <= EigenMaxFixedDoubles)
-      return;
-    Ok = false;
-    Diags.error(L) << What << " of type " << typeToString(T, M.getSymbols())
-                   << " holds " << unsigned(N) << " doubles, more than the "
-                   << EigenMaxFixedDoubles
-                   << " Eigen allows in a fixed-size matrix on the stack "
-                      "(EIGEN_STACK_ALLOCATION_LIMIT): the Eigen back end "
-                      "supports up to 16384 joint coordinates and Jacobians "
-                      "of up to 2730 columns";
-  };
-  for (const auto &A : F.Args)
-    Check(A->Ty, F.Loc, "argument %" + M.str(A->Name));
-  for (const FuncOutput &O : F.Outputs)
-    Check(O.Ty, F.Loc, "output '" + M.str(O.Name) + "'");
-  for (const auto &O : F.Body) {
-    if (O->hasResult() && Ok)
-      Check(O->getType(), O->Loc, "the result");
-    if (!isIKOp(O->Kind) || !isPositionIK(O->Kind))
-      continue;
-    size_t K = Plan.ikInfo(*O).Coords.size();
-    if (K * K > EigenMaxFixedDoubles) {
-      Ok = false;
-      Diags.error(O->Loc) << "position IK over " << unsigned(K)
-                          << " coordinates needs a " << unsigned(K) << "x"
-                          << unsigned(K)
-                          << " matrix, more than Eigen allows on the stack "
-                             "(EIGEN_STACK_ALLOCATION_LIMIT, 16384 doubles): "
-                             "the Eigen back end solves position IK over up "
-                             "to 128 coordinates";
-    }
-  }
-  return Ok ? success() : failure();
+  return TargetModel::checkSizes(
+      F, EigenMaxFixedDoubles,
+      " Eigen allows in a fixed-size matrix on the stack "
+      "(EIGEN_STACK_ALLOCATION_LIMIT): the Eigen back end supports up to "
+      "16384 joint coordinates and Jacobians of up to 2730 columns",
+      [](size_t K, unsigned) { return K * K; },
+      [](size_t K, size_t, unsigned) {
+        const std::string N = std::to_string(K);
+        return "position IK over " + N + " coordinates needs a " + N + "x" + N +
+               " matrix, more than Eigen allows on the stack "
+               "(EIGEN_STACK_ALLOCATION_LIMIT, 16384 doubles): the Eigen back "
+               "end solves position IK over up to 128 coordinates";
+      });
 }
 
 LogicalResult EigenModel::collect() {
@@ -217,63 +205,95 @@ LogicalResult EigenModel::collect() {
 }
 
 namespace {
-/// Prints one function body of the emission plan as Eigen C++.
-class FunctionEmitter {
+/// Prints one function body as Eigen C++: values are Eigen's fixed-size
+/// matrices, constant poses members of mc_config.
+class FunctionEmitter : public CFamilyEmitter {
 public:
   FunctionEmitter(const EigenModel &E, const EigenModel::Solver &S,
                   std::ostream &OS, bool GivenTrig)
-      : E(E), M(E.M), S(S), F(*S.F), OS(OS), Given(GivenTrig),
-        B(S, E.trigStrategy(GivenTrig), E.widened(S)),
-        Split(splitBody(B, E.Opts.MaxFunctionElements)) {}
-  void run();
+      : CFamilyEmitter(E, S, OS,
+                       BodyPlan(S, E.trigStrategy(GivenTrig), E.widened(S)),
+                       EigenSyntax, E.localScope(), S.PartNames[GivenTrig],
+                       S.RecordType[GivenTrig]),
+        E(E), S(S), Given(GivenTrig) {}
 
 private:
-  const std::string &name(const Value *V) { return Names[V]; }
-  std::string num(double V) { return cppDouble(V); }
-  /// The joint's rate of motion given the coordinate rates \p Q: s * q(c).
-  std::string jointRate(const Joint &J, const Value *Q) {
-    std::string X = name(Q) + "(" + std::to_string(J.Coord) + ")";
-    return J.Scale != 1.0 ? num(J.Scale) + " * " + X : X;
+  std::string typeName(const Type &T) const override { return E.cppType(T); }
+  std::string signature() const override { return E.signature(S, Given, &B); }
+  std::string argDecl(size_t I) const override {
+    const Type &T = F.Args[I]->Ty;
+    return (T.isF64() ? "double " : "const " + E.cppType(T) + " &") +
+           S.ArgNames[I];
   }
-  /// The joint's position: s * q(c) + o.
-  std::string jointValue(const Joint &J, const Value *Q) {
-    std::string X = jointRate(J, Q);
-    return J.Offset != 0.0 ? X + " + " + num(J.Offset) : X;
+  std::string outDecl(size_t K) const override {
+    return S.OutTypes[K] + " &" + S.OutNames[K];
   }
-  std::string axis(const Joint &J) {
-    return num(J.Axis[0]) + ", " + num(J.Axis[1]) + ", " + num(J.Axis[2]);
+  CName constantName(unsigned I) override {
+    return {CName::Object, "mc." + E.ConstantNames[I]};
   }
-  const Joint &joint(const Op &O) { return E.Plan.joint(O); }
-  bool isForward(const Op &O) { return E.Plan.isForward(O); }
-  void emitOp(const Op &O);
-  /// An ik.* op: a call of the runtime solver with the forward function.
-  void emitIK(const Op &O);
-  void emitTrigBatch();
-  /// Writes piece \p P of output \p Target, of type \p OutTy.
-  void writePiece(const std::string &Target, const Type &OutTy,
-                  const OutputPiece &P);
+  std::string constantsParam(bool Decl) const override {
+    return Decl ? "const mc_config &mc" : "mc";
+  }
+  void prologue(bool) override {}
+  void epilogue() override {}
+  void partPrologue(const BodySplit::Part &) override {}
+  std::string element(const CName &N, const Type &T, unsigned R,
+                      unsigned C) const override {
+    return T.cols() == 1
+               ? N.S + "(" + std::to_string(R) + ")"
+               : N.S + "(" + std::to_string(R) + ", " + std::to_string(C) + ")";
+  }
+  /// `R << a, b, ...;` after the declaration.
+  void commaInit(const Op &O, const std::vector<std::string> &Parts) {
+    decl(O);
+    OS << "  " << name(&O.Result).S << " <<";
+    for (size_t I = 0; I < Parts.size(); ++I)
+      OS << (I ? ", " : " ") << Parts[I];
+    OS << ";\n";
+  }
+  void emitElements(const Op &O,
+                    const std::vector<std::string> &Elems) override {
+    if (O.Kind != OpKind::Vec3Make)
+      return commaInit(O, Elems);
+    assign(O, typeName(O.getType()) + "(" + Elems[0] + ", " + Elems[1] + ", " +
+                  Elems[2] + ")");
+  }
+  void emitStack(const Op &O) override {
+    if (O.getType().cols() == 1)
+      return commaInit(O, {scalar(O.Operands[0]), scalar(O.Operands[1])});
+    decl(O);
+    for (size_t I = 0; I < O.Operands.size(); ++I)
+      OS << "  " << name(&O.Result).S << ".col(" << I
+         << ") = " << name(O.Operands[I]).S << ";\n";
+  }
+  void emitSlice(const Op &O, unsigned Row, unsigned Col) override {
+    const Value *V = O.Operands[0];
+    const std::string &A = name(V).S;
+    if (V->Ty.isJac())
+      return assign(O, A + ".col(" + std::to_string(Col) + ")");
+    const char *Fn = V->Ty.isPose() ? (Col ? "position" : "rotation")
+                     : Row          ? "linear"
+                                    : "angular";
+    assign(O, std::string("ilk::") + Fn + "(" + A + ")");
+  }
+  void emitMotionArith(const Op &O, bool Neg) override {
+    const std::string &A = name(O.Operands[0]).S;
+    assign(O, Neg ? "-" + A : A + " + " + name(O.Operands[1]).S);
+  }
+  void emitReturn(const Op &O) override;
+  void emitIKSolve(const Op &O, const IKInfo &Info) override;
+  void writePiece(const CName &Out, const Type &OutTy,
+                  const OutputPiece &P) override;
 
   const EigenModel &E;
-  const Module &M;
   const EigenModel::Solver &S;
-  const Function &F;
-  std::ostream &OS;
   bool Given;
-  BodyPlan B;
-  BodySplit Split;
-  PtrMap<Value, std::string> Names;
-  std::string TrigX, TrigS, TrigC; ///< names of the batch's arrays
-  std::string Record;              ///< the parts' record parameter
-  /// The statements [Begin, End) of the plan, each stored into the record
-  /// when a later part reads it.
-  void emitStatements(size_t Begin, size_t End);
-  /// The body as parts (BodySplit), and the solver calling them.
-  void emitParts();
 };
 } // namespace
 
-void FunctionEmitter::writePiece(const std::string &T, const Type &OutTy,
+void FunctionEmitter::writePiece(const CName &Out, const Type &OutTy,
                                  const OutputPiece &P) {
+  const std::string &T = Out.S;
   const Value *V = P.Src;
   const int R0 = int(P.Row), C0 = int(P.Col);
   if (!V) { // a pose's bottom row
@@ -295,371 +315,34 @@ void FunctionEmitter::writePiece(const std::string &T, const Type &OutTy,
   else
     OS << T << ".block<" << Rows << ", " << Cols << ">(" << R0 << ", " << C0
        << ")";
-  OS << " = " << name(V) << ";\n";
+  OS << " = " << name(V).S << ";\n";
 }
 
-void FunctionEmitter::run() {
-  // Names: outputs computed in place take the output's name, f64 constants
-  // are literals, constant poses mc_config members, precomputed sines and
-  // cosines entries of sin_q/cos_q or of the batch's arrays.
-  Names.reserve(F.Args.size() + F.Body.size());
-  NameScope Scope = E.localScope();
-  for (size_t I = 0; I < F.Args.size(); ++I) {
-    Names[F.Args[I].get()] = S.ArgNames[I];
-    Scope.reserve(S.ArgNames[I]);
-  }
-  for (const std::string &N : S.OutNames)
-    Scope.reserve(N);
-  for (const auto &O : F.Body) {
-    if (!B.Live.count(O.get()) || !O->hasResult())
+void FunctionEmitter::emitReturn(const Op &O) {
+  for (size_t K = 0; K < O.Operands.size(); ++K) {
+    if (const int *D = B.DirectOut.lookup(O.Operands[K]); D && *D == int(K))
       continue;
-    const Value *V = &O->Result;
-    const int *D = B.DirectOut.lookup(V);
-    if (B.Trig == TrigStrategy::Given && B.isPrecomputedTrig(*O))
-      Names[V] = std::string(O->Kind == OpKind::Sin ? "sin_q(" : "cos_q(") +
-                 std::to_string(O->Operands[0]->Def->getIndex()) + ")";
-    else if (D)
-      Names[V] = S.OutNames[*D];
-    else if (O->Kind == OpKind::Const && O->getType().isF64())
-      Names[V] = num(O->Nums[0]);
-    else if (O->Kind == OpKind::Const && O->getType().isPose())
-      Names[V] = "mc." + E.ConstantNames[E.Plan.constantOf(*O)];
-    else
-      Names[V] = Scope.unique(V->Name ? M.str(V->Name) : "v");
-  }
-  if (!B.TrigArgs.empty()) {
-    TrigX = Scope.unique("trig_x");
-    TrigS = Scope.unique("trig_s");
-    TrigC = Scope.unique("trig_c");
-    if (Split.RecordTrig) {
-      Record = Scope.unique("live");
-      TrigS = Record + "." + TrigS;
-      TrigC = Record + "." + TrigC;
+    const std::string &A = name(O.Operands[K]).S;
+    const std::vector<unsigned> &Wide = S.WideCols[K];
+    if (Wide.empty()) {
+      OS << "  " << S.OutNames[K] << " = " << A << ";\n";
+      continue;
     }
-    for (const auto &O : F.Body)
-      if (const unsigned *Slot = B.TrigSlot.lookup(O.get()))
-        Names[&O->Result] = (O->Kind == OpKind::Sin ? TrigS : TrigC) + "[" +
-                            std::to_string(*Slot) + "]";
-  }
-  if (Split.isSplit()) {
-    if (Record.empty())
-      Record = Scope.unique("live");
-    return emitParts();
-  }
-
-  OS << E.signature(S, B.Trig == TrigStrategy::Given, &B) << " {\n";
-  emitStatements(0, B.Statements.size());
-  OS << "}\n";
-}
-
-void FunctionEmitter::emitStatements(size_t Begin, size_t End) {
-  for (size_t I = Begin; I < End; ++I) {
-    const Statement &St = B.Statements[I];
-    switch (St.K) {
-    case Statement::Compute:
-      emitOp(*St.O);
-      break;
-    case Statement::TrigBatch:
-      emitTrigBatch();
-      break;
-    case Statement::WriteOutput: {
-      auto Late = Split.Late.find(I);
-      for (const OutputPiece &P :
-           Late != Split.Late.end() ? Late->second : outputPieces(B, *St.O))
-        writePiece(name(&St.O->Result), St.O->getType(), P);
-      break;
-    }
-    }
-    if (St.O && St.O->hasResult() && Split.stored(&St.O->Result)) {
-      const std::string &N = name(&St.O->Result);
-      OS << "  " << Record << "." << N << " = " << N << ";\n";
-    }
-    if (auto Early = Split.Early.find(I); Early != Split.Early.end())
-      for (const auto &[Top, P] : Early->second)
-        writePiece(name(&Top->Result), Top->getType(), P);
+    OS << "  " << S.OutNames[K] << ".setZero();\n";
+    for (size_t C = 0; C < Wide.size(); ++C)
+      OS << "  " << S.OutNames[K] << ".col(" << Wide[C] << ") = " << A
+         << ".col(" << C << ");\n";
   }
 }
 
-void FunctionEmitter::emitParts() {
-  // The record: every crossing value under its local name, and the batch's
-  // sines and cosines.
-  const std::string &RecordType = S.RecordType[Given];
-  const bool HasRecord = !Split.Crossing.empty() || Split.RecordTrig;
-  if (HasRecord) {
-    OS << "// The values the parts of " << S.Name
-       << " pass on (docs/CodeGen.md, \"Large bodies\").\nstruct " << RecordType
-       << " {\n";
-    for (const Value *V : Split.Crossing)
-      OS << "  " << E.cppType(V->Ty) << " " << name(V) << ";\n";
-    if (Split.RecordTrig) {
-      const std::string N = std::to_string(B.TrigArgs.size());
-      OS << "  double " << TrigS.substr(Record.size() + 1) << "[" << N << "], "
-         << TrigC.substr(Record.size() + 1) << "[" << N << "];\n";
-    }
-    OS << "};\n\n";
-  }
-  PtrMap<Value, std::string> Local = Names;
-  for (unsigned P = 0; P < Split.Parts.size(); ++P) {
-    const BodySplit::Part &Pt = Split.Parts[P];
-    // Crossing values of earlier parts are read in the record.
-    for (const Value *V : Split.Crossing)
-      Names[V] = Split.readsRecord(V, P) ? Record + "." + Local[V] : Local[V];
-    std::vector<std::string> Params;
-    if (!Pt.Constants.empty())
-      Params.push_back("const mc_config &mc");
-    for (size_t A = 0; A < F.Args.size(); ++A) {
-      const Type &T = F.Args[A]->Ty;
-      if (Pt.Args[A])
-        Params.push_back(
-            (T.isF64() ? "double " : "const " + E.cppType(T) + " &") +
-            S.ArgNames[A]);
-      if (A == 0 && Pt.GivenSin)
-        Params.push_back("const " + E.cppType(T) + " &sin_q");
-      if (A == 0 && Pt.GivenCos)
-        Params.push_back("const " + E.cppType(T) + " &cos_q");
-    }
-    for (size_t K = 0; K < F.Outputs.size(); ++K)
-      if (Pt.Outs[K])
-        Params.push_back(S.OutTypes[K] + " &" + S.OutNames[K]);
-    if (Pt.Record)
-      Params.push_back((Pt.WritesRecord ? "" : "const ") + RecordType + " &" +
-                       Record);
-    OS << "static void " << S.PartNames[Given][P] << "(";
-    for (size_t I = 0; I < Params.size(); ++I)
-      OS << (I ? ", " : "") << Params[I];
-    OS << ") {\n";
-    emitStatements(Pt.Begin, Pt.End);
-    OS << "}\n\n";
-  }
-  OS << E.signature(S, Given, &B) << " {\n";
-  if (HasRecord)
-    OS << "  " << RecordType << " " << Record << ";\n";
-  for (unsigned P = 0; P < Split.Parts.size(); ++P) {
-    const BodySplit::Part &Pt = Split.Parts[P];
-    std::vector<std::string> Args;
-    if (!Pt.Constants.empty())
-      Args.push_back("mc");
-    for (size_t A = 0; A < F.Args.size(); ++A) {
-      if (Pt.Args[A])
-        Args.push_back(S.ArgNames[A]);
-      if (A == 0 && Pt.GivenSin)
-        Args.push_back("sin_q");
-      if (A == 0 && Pt.GivenCos)
-        Args.push_back("cos_q");
-    }
-    for (size_t K = 0; K < F.Outputs.size(); ++K)
-      if (Pt.Outs[K])
-        Args.push_back(S.OutNames[K]);
-    if (Pt.Record)
-      Args.push_back(Record);
-    OS << "  " << S.PartNames[Given][P] << "(";
-    for (size_t I = 0; I < Args.size(); ++I)
-      OS << (I ? ", " : "") << Args[I];
-    OS << ");\n";
-  }
-  OS << "}\n";
-}
-
-void FunctionEmitter::emitTrigBatch() {
-  size_t N = B.TrigArgs.size();
-  OS << "  const double " << TrigX << "[" << N << "] = {";
-  for (size_t I = 0; I < N; ++I)
-    OS << (I ? ", " : "") << name(B.TrigArgs[I]);
-  OS << "};\n";
-  if (!Split.RecordTrig) // else the record has them
-    OS << "  double " << TrigS << "[" << N << "], " << TrigC << "[" << N
-       << "];\n";
-  OS << "  ilk::sincos_batch(" << TrigX << ", " << TrigS << ", " << TrigC
-     << ");\n";
-}
-
-void FunctionEmitter::emitOp(const Op &O) {
-  const Type &T = O.getType();
-  const std::string &R = O.hasResult() ? name(&O.Result) : std::string();
-  bool Direct = O.hasResult() && B.DirectOut.count(&O.Result);
-  std::string Ty = O.hasResult() ? E.cppType(T) : "";
-  auto A = [&](unsigned I) -> const std::string & {
-    return name(O.Operands[I]);
-  };
-  auto Decl = [&]() {
-    if (!Direct)
-      OS << "  " << Ty << " " << R << ";\n";
-  };
-  auto Assign = [&](const std::string &Expr) {
-    if (Direct)
-      OS << "  " << R << " = " << Expr << ";\n";
-    else
-      OS << "  const " << Ty << " " << R << " = " << Expr << ";\n";
-  };
-  auto Binary = [&](const char *Opr) { Assign(A(0) + " " + Opr + " " + A(1)); };
-  auto Call = [&](const std::string &Fn, const std::string &Args) {
-    Decl();
-    OS << "  " << Fn << "(" << Args << ", " << R << ");\n";
-  };
-  auto CommaInit = [&](const std::vector<std::string> &Parts) {
-    Decl();
-    OS << "  " << R << " <<";
-    for (size_t I = 0; I < Parts.size(); ++I)
-      OS << (I ? ", " : " ") << Parts[I];
-    OS << ";\n";
-  };
-  auto Operands = [&]() {
-    std::vector<std::string> P;
-    for (size_t I = 0; I < O.Operands.size(); ++I)
-      P.push_back(A(I));
-    return P;
-  };
-
-  switch (O.Kind) {
-  case OpKind::Const: {
-    if (T.isF64() || T.isPose())
-      return; // a literal or an mc_config member
-    std::vector<std::string> P;
-    for (double V : O.Nums)
-      P.push_back(num(V));
-    CommaInit(P);
-    return;
-  }
-  case OpKind::Add:
-    return Binary("+");
-  case OpKind::Sub:
-    return Binary("-");
-  case OpKind::Mul:
-    return Binary("*");
-  case OpKind::Div:
-    return Binary("/");
-  case OpKind::Neg: // of a literal -2.5: -(-2.5), not --2.5
-    return Assign(A(0)[0] == '-' ? "-(" + A(0) + ")" : "-" + A(0));
-  case OpKind::Sin:
-    return Assign("std::sin(" + A(0) + ")");
-  case OpKind::Cos:
-    return Assign("std::cos(" + A(0) + ")");
-  case OpKind::Sqrt:
-    return Assign("std::sqrt(" + A(0) + ")");
-  case OpKind::Atan2:
-    return Assign("std::atan2(" + A(0) + ", " + A(1) + ")");
-  case OpKind::JStateGet:
-  case OpKind::Vec3Get:
-    return Assign(A(0) + "(" + std::to_string(O.getIndex()) + ")");
-  case OpKind::Rot3Get:
-    return Assign(A(0) + "(" + std::to_string(O.getRow()) + ", " +
-                  std::to_string(O.getColumn()) + ")");
-  case OpKind::JStateMake:
-  case OpKind::Rot3Make:
-    return CommaInit(Operands());
-  case OpKind::Vec3Make:
-    return Assign(Ty + "(" + A(0) + ", " + A(1) + ", " + A(2) + ")");
-  case OpKind::PoseMake:
-    return Call("ilk::make_pose", A(0) + ", " + A(1));
-  case OpKind::PoseRot:
-    return Assign("ilk::rotation(" + A(0) + ")");
-  case OpKind::PosePos:
-    return Assign("ilk::position(" + A(0) + ")");
-  case OpKind::TwistMake:
-  case OpKind::AccelMake:
-    return CommaInit({A(0), A(1)});
-  case OpKind::TwistAng:
-  case OpKind::AccelAng:
-    return Assign("ilk::angular(" + A(0) + ")");
-  case OpKind::TwistLin:
-  case OpKind::AccelLin:
-    return Assign("ilk::linear(" + A(0) + ")");
-  case OpKind::JacMake:
-    Decl();
-    for (size_t I = 0; I < O.Operands.size(); ++I)
-      OS << "  " << R << ".col(" << I << ") = " << A(I) << ";\n";
-    return;
-  case OpKind::JacGet:
-    return Assign(A(0) + ".col(" + std::to_string(O.getIndex()) + ")");
-  case OpKind::PoseJoint: {
-    const Joint &J = joint(O);
-    std::string Fn =
-        J.Kind == JointKind::Revolute ? "ilk::revolute_" : "ilk::prismatic_";
-    Fn += isForward(O) ? "a_x_b" : "b_x_a";
-    return Call(Fn, axis(J) + ", " + jointValue(J, O.Operands[0]));
-  }
-  case OpKind::PoseCompose:
-    return Call("ilk::compose", A(0) + ", " + A(1));
-  case OpKind::PoseInverse:
-    return Call("ilk::inverse", A(0));
-  case OpKind::JacCol: {
-    const Joint &J = joint(O);
-    std::string K = num(double(O.getPolarity()) * J.Scale);
-    std::string Ax = "ilk::vector3_t(" + axis(J) + ")";
-    if (J.Kind == JointKind::Revolute)
-      return Call("ilk::jcol_revolute",
-                  K + ", " + Ax + ", " + A(0) + ", " + A(1));
-    return Call("ilk::jcol_prismatic", K + ", " + Ax + ", " + A(0));
-  }
-  case OpKind::TwistJoint:
-  case OpKind::AccelJoint: {
-    const Joint &J = joint(O);
-    std::string Rate = jointRate(J, O.Operands[0]);
-    if (!isForward(O))
-      Rate = "-(" + Rate + ")";
-    std::vector<std::string> P;
-    bool Rev = J.Kind == JointKind::Revolute;
-    for (int Half = 0; Half < 2; ++Half)
-      for (int I = 0; I < 3; ++I) {
-        bool Moving = (Half == 0) == Rev;
-        P.push_back(
-            Moving && J.Axis[I] != 0.0
-                ? (J.Axis[I] == 1.0 ? Rate : num(J.Axis[I]) + " * " + Rate)
-                : "0.0");
-      }
-    return CommaInit(P);
-  }
-  case OpKind::TwistTransport:
-    return Call("ilk::twist_transport", A(0) + ", " + A(1));
-  case OpKind::TwistRotate:
-  case OpKind::AccelRotate:
-    return Call("ilk::motion_rotate", A(0) + ", " + A(1));
-  case OpKind::TwistAdd:
-  case OpKind::TwistSum:
-    return Binary("+");
-  case OpKind::TwistNeg:
-    return Assign("-" + A(0));
-  case OpKind::AccelTransport:
-    return Call("ilk::accel_transport", A(0) + ", " + A(1) + ", " + A(2));
-  case OpKind::AccelAdd:
-    return Call("ilk::accel_add",
-                A(0) + ", " + A(1) + ", " + A(2) + ", " + A(3));
-  ILK_IK_OP_CASES:
-    return emitIK(O);
-  case OpKind::Return:
-    for (size_t K = 0; K < O.Operands.size(); ++K) {
-      if (const int *D = B.DirectOut.lookup(O.Operands[K]); D && *D == int(K))
-        continue;
-      const std::vector<unsigned> &Wide = S.WideCols[K];
-      if (Wide.empty()) {
-        OS << "  " << S.OutNames[K] << " = " << A(K) << ";\n";
-        continue;
-      }
-      OS << "  " << S.OutNames[K] << ".setZero();\n";
-      for (size_t C = 0; C < Wide.size(); ++C)
-        OS << "  " << S.OutNames[K] << ".col(" << Wide[C] << ") = " << A(K)
-           << ".col(" << C << ");\n";
-    }
-    return;
-  }
-}
-
-void FunctionEmitter::emitIK(const Op &O) {
-  const IKInfo &Info = E.Plan.ikInfo(O);
+void FunctionEmitter::emitIKSolve(const Op &O, const IKInfo &Info) {
   const EigenModel::Solver *Fk = &E.solverOf(Info.FK);
-  const std::string &R = name(&O.Result);
-  const std::string &Q = name(O.Operands[0]), &Target = name(O.Operands[1]);
-  const size_t K = Info.Coords.size();
+  const std::string &R = name(&O.Result).S;
+  const std::string &Q = name(O.Operands[0]).S, &Target = name(O.Operands[1]).S;
   IKSpace Space = getIKSpace(O.Kind);
   const char *SpaceName = Space == IKSpace::Linear    ? "ilk::ik_space::linear"
                           : Space == IKSpace::Angular ? "ilk::ik_space::angular"
                                                       : "ilk::ik_space::pose";
-  if (!B.DirectOut.count(&O.Result))
-    OS << "  " << E.cppType(O.getType()) << " " << R << ";\n";
-  OS << "  {\n    const int ik_coords[" << K << "] = {";
-  for (size_t C = 0; C < K; ++C)
-    OS << (C ? ", " : "") << Info.Coords[C];
-  OS << "};\n";
   // The forward function's outputs: the pose and Jacobian used, and any
   // others it computes.
   // A widened (--api kingen) Jacobian is narrowed to the path's columns,
@@ -684,20 +367,7 @@ void FunctionEmitter::emitIK(const Op &O) {
   };
   const std::string JacType = E.cppType(Fk->F->Outputs[Info.JacOut].Ty);
   if (isPositionIK(O.Kind)) {
-    std::vector<double> Lo, Hi;
-    getCoordLimits(M, Info.Coords, Lo, Hi);
-    auto Bound = [&](double V) {
-      return std::isinf(V) ? std::string(V < 0 ? "-" : "") +
-                                 "std::numeric_limits<double>::infinity()"
-                           : num(V);
-    };
-    OS << "    const double ik_lo[" << K << "] = {";
-    for (size_t C = 0; C < K; ++C)
-      OS << (C ? ", " : "") << Bound(Lo[C]);
-    OS << "};\n    const double ik_hi[" << K << "] = {";
-    for (size_t C = 0; C < K; ++C)
-      OS << (C ? ", " : "") << Bound(Hi[C]);
-    OS << "};\n    auto ik_fk = [&mc](const joint_state &ik_q, ilk::pose_t "
+    OS << "    auto ik_fk = [&mc](const joint_state &ik_q, ilk::pose_t "
           "&ik_T, "
        << JacType << " &ik_J) {\n";
     FkCall("ik_q", "ik_T", "ik_J", "      ");

@@ -2,6 +2,7 @@
 #ifndef ILK_LIB_CODEGEN_EIGENEMITTERIMPL_H
 #define ILK_LIB_CODEGEN_EIGENEMITTERIMPL_H
 
+#include "CFamilyEmitter.h"
 #include "ilk/CodeGen/CppNames.h"
 #include "ilk/CodeGen/EigenEmitter.h"
 #include "ilk/CodeGen/EmissionPlan.h"
@@ -17,12 +18,11 @@ namespace ilk {
 /// The Eigen back end's view of a module: the emission plan, and the C++
 /// names of everything (solvers, parameters, mc_config members, Jacobian
 /// typedefs) with the checks of what Eigen cannot hold.
-struct EigenModel {
+struct EigenModel : TargetModel {
 
   /// A solver of the plan with its C++ names.
-  struct Solver : SolverPlan {
-    std::string Name;
-    std::vector<std::string> ArgNames, OutNames, OutTypes;
+  struct Solver : TargetSolver {
+    std::vector<std::string> OutTypes;
     /// --api kingen: per Jacobian output, the column of the 6 x dofs (6 x
     /// (6 + dofs) across a floating base) output each of the IR's columns
     /// goes to; empty for outputs of the IR's own shape.
@@ -32,8 +32,6 @@ struct EigenModel {
     /// record they pass values on in.
     std::vector<std::string> PartNames[2];
     std::string RecordType[2];
-    /// Per output: for a Jacobian, the array naming its columns' joints.
-    std::vector<std::string> ColumnArrays;
   };
   struct McMember {
     std::string Name;
@@ -41,7 +39,7 @@ struct EigenModel {
   };
 
   EigenModel(const Module &M, DiagEngine &D, const CodeGenOptions &O)
-      : M(M), Diags(D), Opts(O), Plan(M), Dofs(Plan.getNumDofs()) {}
+      : TargetModel(M, D, O) {}
   LogicalResult collect();
   /// Reports values too large for Eigen's fixed-size matrices.
   LogicalResult checkSizes(const Function &F) const;
@@ -102,14 +100,7 @@ struct EigenModel {
   const Solver &solverOf(const Function *F) const {
     return Solvers[Plan.indexOf(F)];
   }
-  bool anyIK() const { return Plan.anyIK(); }
 
-  const Module &M;
-  DiagEngine &Diags;
-  const CodeGenOptions &Opts;
-  ModulePlan Plan;
-  unsigned Dofs;
-  std::string Robot; ///< the C++ namespace
   std::vector<Solver> Solvers;
   std::vector<McMember> McMembers;             ///< sorted by name
   std::vector<std::string> ConstantNames;      ///< per Plan.constants()
