@@ -8,6 +8,7 @@
 //===----------------------------------------------------------------------===//
 #include "BatchKernel.h"
 #include "C99EmitterImpl.h"
+#include "PackageSkeleton.h"
 #include "ilk/CodeGen/C99Runtime.h"
 #include "ilk/CodeGen/ReferenceData.h"
 #include "ilk/CodeGen/Templates.h"
@@ -74,6 +75,13 @@ private:
   }
   /// The tests of the package, by name (without .c), in order.
   std::vector<std::pair<std::string, std::string>> tests();
+  std::vector<PackageTest> packageTests() const {
+    return ilk::packageTests(
+        E, E.Solvers,
+        {PackageTest::IK, PackageTest::Main, PackageTest::Batch,
+         PackageTest::Cmp},
+        true, [&](const C99Model::Solver &S) { return testable(S); });
+  }
   /// The test of \p S's batch entry point against single calls.
   std::string batchTest(const C99Model::Solver &S);
   std::vector<std::string> sources() const;
@@ -206,30 +214,15 @@ std::string C99PackageWriter::source() {
      << "\n#include <math.h>\n\nconst unsigned int " << E.Robot
      << "_dofs_count = " << D << "U;\n";
   if (D) {
+    const CoordinateLists L = coordinateLists(E, "1", "0");
     OS << "const char *const " << E.Robot << "_joint_names[" << DofsMacro
-       << "] = {";
-    bool Limits = false;
-    for (unsigned C = 0; C < D; ++C) {
-      const Joint &J = E.Plan.getCoordJoint(C);
-      OS << (C ? ", " : "") << cppStringLiteral(M.str(J.Name));
-      Limits |= J.HasLimits;
-    }
-    OS << "};\n";
-    if (Limits) {
-      std::string Has, Lo, Hi;
-      for (unsigned C = 0; C < D; ++C) {
-        const Joint &J = E.Plan.getCoordJoint(C);
-        Has += std::string(C ? ", " : "") + (J.HasLimits ? "1" : "0");
-        Lo +=
-            std::string(C ? ", " : "") + cppDouble(J.HasLimits ? J.Lower : 0.0);
-        Hi +=
-            std::string(C ? ", " : "") + cppDouble(J.HasLimits ? J.Upper : 0.0);
-      }
+       << "] = {" << L.Names << "};\n";
+    if (L.AnyLimits)
       OS << "const int " << E.Robot << "_joint_has_limits[" << DofsMacro
-         << "] = {" << Has << "};\nconst double " << E.Robot << "_joint_lower["
-         << DofsMacro << "] = {" << Lo << "};\nconst double " << E.Robot
-         << "_joint_upper[" << DofsMacro << "] = {" << Hi << "};\n";
-    }
+         << "] = {" << L.Has << "};\nconst double " << E.Robot
+         << "_joint_lower[" << DofsMacro << "] = {" << L.Lower
+         << "};\nconst double " << E.Robot << "_joint_upper[" << DofsMacro
+         << "] = {" << L.Upper << "};\n";
     std::string Vel, Eff;
     if (speedAndEffort(E.Plan, Vel, Eff))
       OS << "const double " << E.Robot << "_joint_velocity_limits[" << DofsMacro
@@ -289,24 +282,11 @@ std::string C99PackageWriter::callSolver(const C99Model::Solver &S,
                                          const std::vector<std::string> &In,
                                          const std::string &Prefix,
                                          bool Declare) {
-  std::ostringstream OS;
-  const Function &F = *S.F;
-  if (Declare)
-    OS << outputDecls(S, Ind, Prefix);
-  OS << Ind << S.Name << "(";
-  for (size_t I = 0; I < In.size(); ++I)
-    OS << (I ? ", " : "") << In[I];
-  for (size_t K = 0; K < F.Outputs.size(); ++K)
-    OS << (In.empty() && K == 0 ? "" : ", ") << "&" << Prefix << S.OutNames[K];
-  OS << ");\n";
-  return OS.str();
-}
-
-static std::vector<std::string> inputArray(size_t N) {
-  std::vector<std::string> V;
-  for (size_t I = 0; I < N; ++I)
-    V.push_back("&in[" + std::to_string(I) + "]");
-  return V;
+  std::vector<std::string> Args = In;
+  for (const std::string &Out : S.OutNames)
+    Args.push_back("&" + Prefix + Out);
+  return (Declare ? outputDecls(S, Ind, Prefix) : "") +
+         callStatement(Ind, S.Name, Args);
 }
 
 std::string C99PackageWriter::mainTest(const C99Model::Solver &S) {
@@ -324,7 +304,7 @@ std::string C99PackageWriter::mainTest(const C99Model::Solver &S) {
   // Declarations first (C90-style, as the rest of the file).
   std::string Decls = outputDecls(S, "  ", "o_");
   std::string Stmt =
-      callSolver(S, "  ", inputArray(F.Args.size()), "o_", false);
+      callSolver(S, "  ", inputArray(F.Args.size(), "&"), "o_", false);
   return renderTemplate("c99/main.c",
                         {{"BANNER", banner()},
                          {"SOLVER", S.Name},
@@ -341,7 +321,7 @@ std::string C99PackageWriter::cmpTest(const C99Model::Solver &S) {
   const Function &F = *S.F;
   std::string Decls = outputDecls(S, "    ", "o_");
   std::string Stmt =
-      callSolver(S, "    ", inputArray(F.Args.size()), "o_", false);
+      callSolver(S, "    ", inputArray(F.Args.size(), "&"), "o_", false);
   std::string Compare;
   unsigned P = 0;
   for (size_t K = 0; K < F.Outputs.size(); ++K)
@@ -369,19 +349,7 @@ std::string C99PackageWriter::ikTest(const C99Model::Solver &S) {
   const bool Pos = isPositionIK(F.IK->Kind);
   const IKSpace Space = getIKSpace(F.IK->Kind);
   const size_t K = F.Info.Coords.size();
-  std::vector<double> Lo, Hi;
-  getCoordLimits(M, F.Info.Coords, Lo, Hi);
-  std::string Coords, LoS, HiS, Bounded;
-  for (size_t C = 0; C < K; ++C) {
-    Bounded += std::string(C ? ", " : "") +
-               (std::isfinite(Lo[C]) && std::isfinite(Hi[C]) ? "1" : "0");
-    // Targets of unbounded coordinates are drawn from one turn.
-    Coords += (C ? ", " : "") + std::to_string(F.Info.Coords[C]);
-    LoS += (C ? ", " : "") +
-           cppDouble(std::isfinite(Lo[C]) ? Lo[C] : -3.141592653589793);
-    HiS += (C ? ", " : "") +
-           cppDouble(std::isfinite(Hi[C]) ? Hi[C] : 3.141592653589793);
-  }
+  const IKTestLists L = ikTestLists(M, F.Info, "1", "0");
   // The forward function at Q, its pose copied to T, its Jacobian to J.
   auto FkCall = [&](const std::string &Ind, const std::string &Q,
                     const std::string &T, const std::string &J) {
@@ -423,7 +391,7 @@ std::string C99PackageWriter::ikTest(const C99Model::Solver &S) {
       {"BANNER", banner()},      {"SOLVER", S.Name},
       {"ROBOT", E.Robot},        {"JSTATE", E.jstateType(E.Dofs)},
       {"DOFS_MACRO", DofsMacro}, {"K", std::to_string(K)},
-      {"COORDS", Coords},        {"IK_ARGS", Args}};
+      {"COORDS", L.Coords},      {"IK_ARGS", Args}};
   if (Pos) {
     std::string Target = FkCall("    ", "&q", "want", "");
     if (Setup.find("target_p") != std::string::npos)
@@ -433,20 +401,20 @@ std::string C99PackageWriter::ikTest(const C99Model::Solver &S) {
       Target += "    ilk_rot_t target_r;\n    for (c = 0; c < 9; ++c) {\n"
                 "      target_r.data[c] = want.data[4 * (c / 3) + c % 3];\n"
                 "    }\n";
-    std::string Check;
-    if (Space != IKSpace::Angular)
-      Check += "      worst_pos = ep > worst_pos ? ep : worst_pos;\n"
-               "      ok = ok && ep <= cfg.eps_pos_err_norm * (1 + 1e-9);\n";
-    if (Space != IKSpace::Linear)
-      Check += "      worst_rot = er > worst_rot ? er : worst_rot;\n"
-               "      ok = ok && er <= cfg.eps_or_err_norm * (1 + 1e-9);\n";
-    Vars.insert(Vars.end(),
-                {{"LO", LoS},
-                 {"HI", HiS},
-                 {"BOUNDED", Bounded},
-                 {"FK_TARGET", Target},
-                 {"FK_SOLUTION", FkCall("      ", "&sol", "got", "")},
-                 {"CHECK_ERRORS", Check}});
+    Vars.insert(
+        Vars.end(),
+        {{"LO", L.Lo},
+         {"HI", L.Hi},
+         {"BOUNDED", L.Bounded},
+         {"FK_TARGET", Target},
+         {"FK_SOLUTION", FkCall("      ", "&sol", "got", "")},
+         {"CHECK_ERRORS",
+          ikErrorChecks(
+              Space,
+              "      worst_pos = ep > worst_pos ? ep : worst_pos;\n"
+              "      ok = ok && ep <= cfg.eps_pos_err_norm * (1 + 1e-9);\n",
+              "      worst_rot = er > worst_rot ? er : worst_rot;\n"
+              "      ok = ok && er <= cfg.eps_or_err_norm * (1 + 1e-9);\n")}});
     return renderTemplate("c99/ik-pos.c", Vars);
   }
   std::string Jac = "    {\n" + callSolver(Fk, "      ", {"&q"}, "fk_") +
@@ -540,17 +508,10 @@ std::string C99PackageWriter::batchTest(const C99Model::Solver &S) {
 std::vector<std::pair<std::string, std::string>> C99PackageWriter::tests() {
   // name, arguments of its run
   std::vector<std::pair<std::string, std::string>> T;
-  for (const auto &S : E.Solvers) {
-    if (E.Dofs && S.HasIKForm)
-      T.push_back({S.Name + "-ik", ""});
-    if (!testable(S))
-      continue;
-    T.push_back({S.Name + "-main", ""});
-    if (hasBatchEntry(S))
-      T.push_back({S.Name + "-batch", ""});
-    if (S.HasPose)
-      T.push_back({S.Name + "-cmp", "test/" + S.Name + "-reference.txt"});
-  }
+  for (const PackageTest &PT : packageTests())
+    T.push_back({PT.Name, PT.K == PackageTest::Cmp
+                              ? "test/" + PT.S->Name + "-reference.txt"
+                              : ""});
   return T;
 }
 
@@ -605,20 +566,22 @@ void C99PackageWriter::run() {
       renderTemplate("c99/Config.cmake.in", {{"PACKAGE", Pkg}});
   Files[Pkg + ".pc.in"] =
       renderTemplate("c99/pkg-config.pc.in", {{"PACKAGE", Pkg}});
-  for (const auto &S : E.Solvers) {
-    if (E.Dofs && S.HasIKForm)
-      Files["test/" + S.Name + "-ik.c"] = ikTest(S);
-    if (!testable(S))
-      continue;
-    Files["test/" + S.Name + "-main.c"] = mainTest(S);
-    if (hasBatchEntry(S))
-      Files["test/" + S.Name + "-batch.c"] = batchTest(S);
-    if (S.HasPose) {
-      Files["test/" + S.Name + "-cmp.c"] = cmpTest(S);
-      Files["test/" + S.Name + "-reference.txt"] =
-          writeReferencePoses(M, *S.F, S.Name);
+  writeTests(M, packageTests(), ".c", Files, [&](const PackageTest &T) {
+    const auto &S = static_cast<const C99Model::Solver &>(*T.S);
+    switch (T.K) {
+    case PackageTest::IK:
+      return ikTest(S);
+    case PackageTest::Batch:
+      return batchTest(S);
+    case PackageTest::Main:
+      return mainTest(S);
+    case PackageTest::Cmp:
+      return cmpTest(S);
+    case PackageTest::Timing:
+      break;
     }
-  }
+    ilk_unreachable("a test kind the C99 package does not have");
+  });
 }
 
 LogicalResult ilk::emitC99Package(const Module &M, DiagEngine &Diags,

@@ -11,6 +11,7 @@ add_library(ILKCodeGen STATIC
   EigenEmitter.cpp
   EmbeddedFiles.cpp
   EmissionPlan.cpp
+  PackageSkeleton.cpp
   PackageWriter.cpp
   PythonBinding.cpp
   PythonEmitter.cpp

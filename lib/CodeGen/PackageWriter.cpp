@@ -8,6 +8,7 @@
 //===----------------------------------------------------------------------===//
 #include "BatchKernel.h"
 #include "EigenEmitterImpl.h"
+#include "PackageSkeleton.h"
 #include "ilk/CodeGen/CppNames.h"
 #include "ilk/CodeGen/ReferenceData.h"
 #include "ilk/CodeGen/Templates.h"
@@ -80,6 +81,13 @@ private:
   /// The package's tests (but noalloc), in order: name and arguments, where
   /// a reference file is "@SRC@/test/<file>" for the build system to place.
   std::vector<std::pair<std::string, std::string>> tests() const;
+  std::vector<PackageTest> packageTests() const {
+    return ilk::packageTests(
+        E, E.Solvers,
+        {PackageTest::IK, PackageTest::Batch, PackageTest::Main,
+         PackageTest::Timing, PackageTest::Cmp},
+        E.hasBatch(), [&](const EigenModel::Solver &S) { return testable(S); });
+  }
   /// Whether the package has tests at all (then noalloc too).
   bool anyTests() const { return !tests().empty(); }
   std::string makefile();
@@ -230,31 +238,16 @@ std::string PackageWriter::robotDefs() {
   for (const auto &[Name, Ty] : E.Typedefs)
     OS << "using " << Name << " = " << Ty << ";\n";
   if (E.Dofs) {
+    const CoordinateLists L = coordinateLists(E, "true", "false");
     OS << "\n/// The joints in coordinate order: q(i) is the position of "
           "joint_names[i].\n"
-       << "constexpr const char *joint_names[dofs_count] = {";
-    bool Limits = false;
-    for (unsigned C = 0; C < E.Dofs; ++C) {
-      const Joint &J = E.Plan.getCoordJoint(C);
-      OS << (C ? ", " : "") << cppStringLiteral(M.str(J.Name));
-      Limits |= J.HasLimits;
-    }
-    OS << "};\n";
-    if (Limits) {
-      std::string Has, Lo, Hi;
-      for (unsigned C = 0; C < E.Dofs; ++C) {
-        const Joint &J = E.Plan.getCoordJoint(C);
-        Has += std::string(C ? ", " : "") + (J.HasLimits ? "true" : "false");
-        Lo +=
-            std::string(C ? ", " : "") + cppDouble(J.HasLimits ? J.Lower : 0.0);
-        Hi +=
-            std::string(C ? ", " : "") + cppDouble(J.HasLimits ? J.Upper : 0.0);
-      }
+       << "constexpr const char *joint_names[dofs_count] = {" << L.Names
+       << "};\n";
+    if (L.AnyLimits)
       OS << "/// Position limits (meaningful where joint_has_limits is true).\n"
-         << "constexpr bool joint_has_limits[dofs_count] = {" << Has << "};\n"
-         << "constexpr double joint_lower[dofs_count] = {" << Lo << "};\n"
-         << "constexpr double joint_upper[dofs_count] = {" << Hi << "};\n";
-    }
+         << "constexpr bool joint_has_limits[dofs_count] = {" << L.Has << "};\n"
+         << "constexpr double joint_lower[dofs_count] = {" << L.Lower << "};\n"
+         << "constexpr double joint_upper[dofs_count] = {" << L.Upper << "};\n";
     std::string Vel, Eff;
     if (speedAndEffort(E.Plan, Vel, Eff))
       OS << "/// Speed (rad/s or m/s) and effort (N m or N) limits of the "
@@ -270,20 +263,12 @@ std::string PackageWriter::robotDefs() {
 
 std::vector<std::pair<std::string, std::string>> PackageWriter::tests() const {
   std::vector<std::pair<std::string, std::string>> T;
-  for (const auto &S : E.Solvers) {
-    if (E.Dofs && S.HasIKForm)
-      T.push_back({S.Name + "-ik", ""});
-    if (!testable(S))
-      continue;
-    if (E.hasBatch() && hasBatchEntry(S))
-      T.push_back({S.Name + "-batch", ""});
-    T.push_back({S.Name + "-main", ""});
-    T.push_back({S.Name + "-timing", "2 1000"});
-    if (S.HasPose)
-      T.push_back({S.Name + "-cmp", "@SRC@/test/" + S.Name +
-                                        "-reference.txt --text --tolerance "
-                                        "1e-12"});
-  }
+  for (const PackageTest &PT : packageTests())
+    T.push_back({PT.Name, PT.K == PackageTest::Timing ? "2 1000"
+                          : PT.K == PackageTest::Cmp
+                              ? "@SRC@/test/" + PT.S->Name +
+                                    "-reference.txt --text --tolerance 1e-12"
+                              : ""});
   return T;
 }
 
@@ -528,24 +513,14 @@ std::string PackageWriter::callSolver(const EigenModel::Solver &S,
                                       const std::string &Ind,
                                       const std::vector<std::string> &Inputs,
                                       bool Declare) {
-  std::ostringstream OS;
+  std::string Decls;
   if (Declare)
     for (size_t K = 0; K < S.OutNames.size(); ++K)
-      OS << Ind << S.OutTypes[K] << " " << S.OutNames[K] << ";\n";
-  OS << Ind << S.Name << "(mc";
-  for (const std::string &In : Inputs)
-    OS << ", " << In;
-  for (const std::string &N : S.OutNames)
-    OS << ", " << N;
-  OS << ");\n";
-  return OS.str();
-}
-
-static std::vector<std::string> inputArray(size_t N) {
-  std::vector<std::string> V;
-  for (size_t I = 0; I < N; ++I)
-    V.push_back("in[" + std::to_string(I) + "]");
-  return V;
+      Decls += Ind + S.OutTypes[K] + " " + S.OutNames[K] + ";\n";
+  std::vector<std::string> Args = {"mc"};
+  Args.insert(Args.end(), Inputs.begin(), Inputs.end());
+  Args.insert(Args.end(), S.OutNames.begin(), S.OutNames.end());
+  return Decls + callStatement(Ind, S.Name, Args);
 }
 
 std::string PackageWriter::mainTest(const EigenModel::Solver &S) {
@@ -820,20 +795,7 @@ std::string PackageWriter::ikTest(const EigenModel::Solver &S,
   const bool Pos = isPositionIK(F.IK->Kind);
   const IKSpace Space = getIKSpace(F.IK->Kind);
   const size_t K = F.Info.Coords.size();
-  std::vector<double> Lo, Hi;
-  getCoordLimits(M, F.Info.Coords, Lo, Hi);
-  std::string Coords, LoS, HiS, Bounded;
-  for (size_t C = 0; C < K; ++C) {
-    Bounded +=
-        std::string(C ? ", " : "") +
-        (std::isfinite(Lo[C]) && std::isfinite(Hi[C]) ? "true" : "false");
-    // Targets of unbounded coordinates are drawn from one turn.
-    Coords += (C ? ", " : "") + std::to_string(F.Info.Coords[C]);
-    LoS += (C ? ", " : "") +
-           cppDouble(std::isfinite(Lo[C]) ? Lo[C] : -3.141592653589793);
-    HiS += (C ? ", " : "") +
-           cppDouble(std::isfinite(Hi[C]) ? Hi[C] : 3.141592653589793);
-  }
+  const IKTestLists L = ikTestLists(M, F.Info, "true", "false");
   auto FkCall = [&](const std::string &Ind, const std::string &Q,
                     const std::string &T, const std::string &J) {
     std::ostringstream C;
@@ -856,24 +818,24 @@ std::string PackageWriter::ikTest(const EigenModel::Solver &S,
                        {"SOLVER", S.Name},
                        {"ROBOT", E.Robot},
                        {"K", std::to_string(K)},
-                       {"COORDS", Coords},
-                       {"LO", LoS},
-                       {"HI", HiS},
+                       {"COORDS", L.Coords},
+                       {"LO", L.Lo},
+                       {"HI", L.Hi},
                        {"JAC_TYPE", E.cppType(Fk.F->Outputs[F.Info.JacOut].Ty)},
                        {"FK_TARGET", FkCall("    ", "q", "Want", "J")}};
   if (Pos) {
-    std::string Check;
-    if (Space != IKSpace::Angular)
-      Check += "      WorstPos = std::max(WorstPos, Ep);\n"
-               "      Ok = Ok && Ep <= cfg.eps_pos_err_norm * (1 + 1e-9);\n";
-    if (Space != IKSpace::Linear)
-      Check += "      WorstRot = std::max(WorstRot, Er);\n"
-               "      Ok = Ok && Er <= cfg.eps_or_err_norm * (1 + 1e-9);\n";
-    Vars.insert(Vars.end(),
-                {{"BOUNDED", Bounded},
-                 {"IK_ARGS", Args("mid", "Want", "")},
-                 {"FK_SOLUTION", FkCall("      ", "sol", "Got", "")},
-                 {"CHECK_ERRORS", Check}});
+    Vars.insert(
+        Vars.end(),
+        {{"BOUNDED", L.Bounded},
+         {"IK_ARGS", Args("mid", "Want", "")},
+         {"FK_SOLUTION", FkCall("      ", "sol", "Got", "")},
+         {"CHECK_ERRORS",
+          ikErrorChecks(
+              Space,
+              "      WorstPos = std::max(WorstPos, Ep);\n"
+              "      Ok = Ok && Ep <= cfg.eps_pos_err_norm * (1 + 1e-9);\n",
+              "      WorstRot = std::max(WorstRot, Er);\n"
+              "      Ok = Ok && Er <= cfg.eps_or_err_norm * (1 + 1e-9);\n")}});
     return renderTemplate("eigen/ik-pos.cpp", Vars);
   }
   Vars.insert(Vars.end(),
@@ -896,26 +858,24 @@ void PackageWriter::run() {
   Files[Pkg + ".pc.in"] =
       renderTemplate("eigen/pkg-config.pc.in", {{"PACKAGE", Pkg}});
   Files["metadata.yml"] = metadata();
-  bool Any = false;
-  for (const auto &S : E.Solvers) {
-    if (E.Dofs && S.HasIKForm) {
-      Files["test/" + S.Name + "-ik.cpp"] = ikTest(S, S.Form);
-      Any = true;
+  const std::vector<PackageTest> Tests = packageTests();
+  writeTests(M, Tests, ".cpp", Files, [&](const PackageTest &T) {
+    const auto &S = static_cast<const EigenModel::Solver &>(*T.S);
+    switch (T.K) {
+    case PackageTest::IK:
+      return ikTest(S, S.Form);
+    case PackageTest::Batch:
+      return batchTest(S);
+    case PackageTest::Main:
+      return mainTest(S);
+    case PackageTest::Timing:
+      return timingTest(S);
+    case PackageTest::Cmp:
+      return cmpTest(S);
     }
-    if (!testable(S))
-      continue;
-    Any = true;
-    Files["test/" + S.Name + "-main.cpp"] = mainTest(S);
-    if (E.hasBatch() && hasBatchEntry(S))
-      Files["test/" + S.Name + "-batch.cpp"] = batchTest(S);
-    Files["test/" + S.Name + "-timing.cpp"] = timingTest(S);
-    if (S.HasPose) {
-      Files["test/" + S.Name + "-cmp.cpp"] = cmpTest(S);
-      Files["test/" + S.Name + "-reference.txt"] =
-          writeReferencePoses(M, *S.F, S.Name);
-    }
-  }
-  if (Any)
+    ilk_unreachable("a test kind without a writer");
+  });
+  if (!Tests.empty())
     Files["test/noalloc.cpp"] = noallocTest();
   if (O.PythonBinding) {
     Files["python/module.cpp"] = E.pythonBinding(banner());
