@@ -180,12 +180,7 @@ LogicalResult C99Model::collect() {
   // The arrays naming Jacobian columns, and the parts of large bodies, are
   // file-scope names too.
   for (Solver &S : Solvers)
-    for (const FuncOutput &O : S.F->Outputs)
-      S.ColumnArrays.push_back(O.Ty.isJac() && O.Ty.N > 0
-                                   ? G.unique(S.Name + "_" +
-                                              cppIdentifier(M.str(O.Name)) +
-                                              "_columns")
-                                   : "");
+    S.nameColumnArrays(M, G);
   for (Solver &S : Solvers) {
     BodySplit Split =
         splitBody(BodyPlan(S, trigStrategy()), Opts.MaxFunctionElements);
@@ -204,13 +199,8 @@ LogicalResult C99Model::collect() {
   for (const std::string &N : ConstNames)
     Globals.insert(N);
   for (Solver &S : Solvers) {
-    const Function &F = *S.F;
-    Ok &= succeeded(checkSizes(F));
-    NameScope Params = localScope();
-    for (const auto &A : F.Args)
-      S.ArgNames.push_back(Params.unique(M.str(A->Name)));
-    for (const FuncOutput &O : F.Outputs)
-      S.OutNames.push_back(Params.unique(M.str(O.Name)));
+    Ok &= succeeded(checkSizes(*S.F));
+    S.nameParameters(M, localScope());
   }
   return Ok ? success() : failure();
 }

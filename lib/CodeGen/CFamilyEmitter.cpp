@@ -48,6 +48,22 @@ LogicalResult TargetModel::checkSizes(
   return Ok ? success() : failure();
 }
 
+void TargetSolver::nameParameters(const Module &M, NameScope Params) {
+  for (const auto &A : F->Args)
+    ArgNames.push_back(Params.unique(M.str(A->Name)));
+  for (const FuncOutput &O : F->Outputs)
+    OutNames.push_back(Params.unique(M.str(O.Name)));
+}
+
+void TargetSolver::nameColumnArrays(const Module &M, NameScope &Globals) {
+  for (const FuncOutput &O : F->Outputs)
+    ColumnArrays.push_back(O.Ty.isJac() && O.Ty.N > 0
+                               ? Globals.unique(Name + "_" +
+                                                cppIdentifier(M.str(O.Name)) +
+                                                "_columns")
+                               : "");
+}
+
 CFamilyEmitter::CFamilyEmitter(const TargetModel &T, const TargetSolver &S,
                                std::ostream &OS, BodyPlan B, const CSyntax &Syn,
                                NameScope Scope,

@@ -104,6 +104,11 @@ struct TargetSolver : SolverPlan {
   std::vector<std::string> ArgNames, OutNames;
   /// Per output: for a Jacobian, the array naming its columns' joints.
   std::vector<std::string> ColumnArrays;
+
+  /// Names the arguments and outputs, avoiding the names \p Params holds.
+  void nameParameters(const Module &M, NameScope Params);
+  /// Names the column arrays, names of the scope \p Globals.
+  void nameColumnArrays(const Module &M, NameScope &Globals);
 };
 
 /// How the code refers to a value.

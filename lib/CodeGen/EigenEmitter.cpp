@@ -150,12 +150,7 @@ LogicalResult EigenModel::collect() {
   // The arrays naming Jacobian columns, and the parts of large bodies, are
   // namespace-level names too.
   for (Solver &S : Solvers)
-    for (const FuncOutput &O : S.F->Outputs)
-      S.ColumnArrays.push_back(
-          O.Ty.isJac() && O.Ty.N > 0
-              ? Globals.unique(S.Name + "_" + cppIdentifier(M.str(O.Name)) +
-                               "_columns")
-              : "");
+    S.nameColumnArrays(M, Globals);
   for (Solver &S : Solvers)
     for (bool Given : {false, true}) {
       if (Given && !S.TrigGiven)
@@ -174,13 +169,8 @@ LogicalResult EigenModel::collect() {
                         "count", "status", "opts"})
     LocalReserved.insert(N);
   for (Solver &S : Solvers) {
-    const Function &F = *S.F;
-    Ok &= succeeded(checkSizes(F));
-    NameScope Params = localScope();
-    for (const auto &A : F.Args)
-      S.ArgNames.push_back(Params.unique(M.str(A->Name)));
-    for (const FuncOutput &O : F.Outputs)
-      S.OutNames.push_back(Params.unique(M.str(O.Name)));
+    Ok &= succeeded(checkSizes(*S.F));
+    S.nameParameters(M, localScope());
   }
   // mc_config members, named after their frame pair.
   NameScope Members;
