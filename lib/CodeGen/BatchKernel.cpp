@@ -363,3 +363,27 @@ void ilk::writeBatchSolver(
   OS << "\n";
   WriteEntry(R);
 }
+
+std::string ilk::batchEntryArrays(const std::vector<std::string> &Args,
+                                  const std::vector<std::string> &Outs) {
+  std::string Out;
+  for (const std::string &N : Args)
+    Out += ", const double *" + N;
+  for (const std::string &N : Outs)
+    Out += ", double *" + N;
+  return Out;
+}
+
+void ilk::writeBatchForward(const std::string &Signature,
+                            const std::string &Entry, const BatchRange &R,
+                            const std::vector<std::string> &Args,
+                            const std::vector<std::string> &Outs,
+                            std::ostream &OS) {
+  OS << Signature << " {\n  return " << Entry << "(count, opts, " << R.CtxArgs;
+  std::string Sep;
+  for (const std::string &N : Args)
+    OS << Sep << N, Sep = ", ";
+  for (const std::string &N : Outs)
+    OS << Sep << N, Sep = ", ";
+  OS << ");\n}\n";
+}

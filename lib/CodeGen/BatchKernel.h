@@ -110,6 +110,19 @@ void writeBatchSolver(const SolverPlan &S, const std::string &Name,
                       const std::function<void(const BatchRange &)> &WriteEntry,
                       std::ostream &OS);
 
+/// ", const double *<arg>, ..., double *<out>, ...": the arrays of the
+/// public batch entry point of a solver with names \p Args and \p Outs.
+std::string batchEntryArrays(const std::vector<std::string> &Args,
+                             const std::vector<std::string> &Outs);
+
+/// Writes the public batch entry point \p Signature, passing its arguments
+/// on to \p Entry(count, opts, <R.CtxArgs>, <Args>, <Outs>), where only the
+/// user's names and the reserved ones are in scope.
+void writeBatchForward(const std::string &Signature, const std::string &Entry,
+                       const BatchRange &R,
+                       const std::vector<std::string> &Args,
+                       const std::vector<std::string> &Outs, std::ostream &OS);
+
 } // namespace ilk
 
 #endif // ILK_LIB_CODEGEN_BATCHKERNEL_H

@@ -20,10 +20,7 @@ std::string C99Model::batchSignature(const Solver &S) const {
   if (S.HasIKPos)
     Out += "const ilk_ik_pos_cfg *cfg, ";
   Out += "size_t count";
-  for (const std::string &N : S.ArgNames)
-    Out += ", const double *" + N;
-  for (const std::string &N : S.OutNames)
-    Out += ", double *" + N;
+  Out += batchEntryArrays(S.ArgNames, S.OutNames);
   if (S.HasIKPos)
     Out += ", ilk_ik_status *status";
   return Out + ", const ilk_batch_options *opts)";
@@ -119,14 +116,7 @@ static void writeEntry(const C99Model &E, const C99Model::Solver &S,
      << "    return 0;\n  }\n#endif\n"
      << "  " << R.Name << "(0U, count, s, aos, " << R.CtxArgs << Arrays
      << ");\n  return 0;\n}\n\n";
-  OS << E.batchSignature(S) << " {\n  return " << Entry << "(count, opts, "
-     << R.CtxArgs;
-  std::string Sep;
-  for (const std::string &N : S.ArgNames)
-    OS << Sep << N, Sep = ", ";
-  for (const std::string &N : S.OutNames)
-    OS << Sep << N, Sep = ", ";
-  OS << ");\n}\n";
+  writeBatchForward(E.batchSignature(S), Entry, R, S.ArgNames, S.OutNames, OS);
 }
 
 std::string C99Model::batchSource(const std::string &Banner) const {

@@ -346,10 +346,9 @@ std::string C99PackageWriter::ikTest(const C99Model::Solver &S) {
   const C99Model::Solver &Fk = E.solverOf(F.Info.FK);
   const std::string &PoseOut = Fk.OutNames[F.Info.PoseOut];
   const std::string &JacOut = Fk.OutNames[F.Info.JacOut];
-  const bool Pos = isPositionIK(F.IK->Kind);
-  const IKSpace Space = getIKSpace(F.IK->Kind);
-  const size_t K = F.Info.Coords.size();
-  const IKTestLists L = ikTestLists(M, F.Info, "1", "0");
+  const IKTestLists L = ikTestLists(M, F, "1", "0");
+  const bool Pos = L.Pos;
+  const IKSpace Space = L.Space;
   // The forward function at Q, its pose copied to T, its Jacobian to J.
   auto FkCall = [&](const std::string &Ind, const std::string &Q,
                     const std::string &T, const std::string &J) {
@@ -390,7 +389,7 @@ std::string C99PackageWriter::ikTest(const C99Model::Solver &S) {
   TemplateVars Vars = {
       {"BANNER", banner()},      {"SOLVER", S.Name},
       {"ROBOT", E.Robot},        {"JSTATE", E.jstateType(E.Dofs)},
-      {"DOFS_MACRO", DofsMacro}, {"K", std::to_string(K)},
+      {"DOFS_MACRO", DofsMacro}, {"K", std::to_string(L.K)},
       {"COORDS", L.Coords},      {"IK_ARGS", Args}};
   if (Pos) {
     std::string Target = FkCall("    ", "&q", "want", "");

@@ -9,10 +9,10 @@ add_library(ILKCodeGen STATIC
   CppNames.cpp
   EigenBatch.cpp
   EigenEmitter.cpp
+  EigenPackageWriter.cpp
   EmbeddedFiles.cpp
   EmissionPlan.cpp
   PackageSkeleton.cpp
-  PackageWriter.cpp
   PythonBinding.cpp
   PythonEmitter.cpp
   ReferenceData.cpp

@@ -18,10 +18,7 @@ std::string EigenModel::batchSignature(const Solver &S, bool Definition) const {
   if (S.HasIKPos)
     Out += "const ilk::ik_pos_cfg &cfg, ";
   Out += "std::size_t count";
-  for (const std::string &N : S.ArgNames)
-    Out += ", const double *" + N;
-  for (const std::string &N : S.OutNames)
-    Out += ", double *" + N;
+  Out += batchEntryArrays(S.ArgNames, S.OutNames);
   if (S.HasIKPos)
     Out += ", ilk::ik_status *status";
   return Out + ", const ilk::batch_options &opts" +
@@ -91,14 +88,8 @@ static void writeEntry(const EigenModel &E, const EigenModel::Solver &S,
      << "  ilk::batch_run(count, opts, [&](std::size_t b, std::size_t e) {\n"
      << "    " << R.Name << "(b, e, s, aos ? 1 : 0, " << R.CtxArgs << Arrays
      << ");\n  });\n  return 0;\n}\n\n";
-  OS << E.batchSignature(S, true) << " {\n  return " << Entry
-     << "(count, opts, " << R.CtxArgs;
-  std::string Sep;
-  for (const std::string &N : S.ArgNames)
-    OS << Sep << N, Sep = ", ";
-  for (const std::string &N : S.OutNames)
-    OS << Sep << N, Sep = ", ";
-  OS << ");\n}\n";
+  writeBatchForward(E.batchSignature(S, true), Entry, R, S.ArgNames, S.OutNames,
+                    OS);
 }
 
 bool EigenModel::hasBatch() const {

@@ -37,11 +37,15 @@ CoordinateLists ilk::coordinateLists(const TargetModel &E, const char *True,
   return L;
 }
 
-IKTestLists ilk::ikTestLists(const Module &M, const IKInfo &Info,
-                             const char *True, const char *False) {
+IKTestLists ilk::ikTestLists(const Module &M, const IKForm &F, const char *True,
+                             const char *False) {
+  const IKInfo &Info = F.Info;
   std::vector<double> Lo, Hi;
   getCoordLimits(M, Info.Coords, Lo, Hi);
   IKTestLists L;
+  L.Pos = isPositionIK(F.IK->Kind);
+  L.Space = getIKSpace(F.IK->Kind);
+  L.K = Info.Coords.size();
   for (size_t C = 0; C < Info.Coords.size(); ++C) {
     const std::string Sep = C ? ", " : "";
     L.Bounded +=

@@ -96,9 +96,12 @@ CoordinateLists coordinateLists(const TargetModel &E, const char *True,
 /// the ranges targets are drawn from (one turn where unbounded) and whether
 /// each is bounded (\p True, \p False).
 struct IKTestLists {
+  bool Pos;      ///< position IK (else velocity IK)
+  IKSpace Space; ///< what of the target it solves for
+  size_t K;      ///< coordinates it solves for
   std::string Coords, Lo, Hi, Bounded;
 };
-IKTestLists ikTestLists(const Module &M, const IKInfo &Info, const char *True,
+IKTestLists ikTestLists(const Module &M, const IKForm &F, const char *True,
                         const char *False);
 
 /// The checks of a position IK test's errors of space \p Space: \p Pos

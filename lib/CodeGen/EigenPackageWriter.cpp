@@ -1,4 +1,4 @@
-//===- PackageWriter.cpp - The files of a generated package ---------------===//
+//===- EigenPackageWriter.cpp - The files of an Eigen package -------------===//
 //
 // Everything around the solvers: headers, robot-defs.h, the CMake package,
 // metadata.yml for the TASTE integration, generated tests and their
@@ -792,10 +792,9 @@ std::string PackageWriter::ikTest(const EigenModel::Solver &S,
   const EigenModel::Solver &Fk = E.solverOf(F.Info.FK);
   const std::string &PoseOut = Fk.OutNames[F.Info.PoseOut];
   const std::string &JacOut = Fk.OutNames[F.Info.JacOut];
-  const bool Pos = isPositionIK(F.IK->Kind);
-  const IKSpace Space = getIKSpace(F.IK->Kind);
-  const size_t K = F.Info.Coords.size();
-  const IKTestLists L = ikTestLists(M, F.Info, "true", "false");
+  const IKTestLists L = ikTestLists(M, F, "true", "false");
+  const bool Pos = L.Pos;
+  const IKSpace Space = L.Space;
   auto FkCall = [&](const std::string &Ind, const std::string &Q,
                     const std::string &T, const std::string &J) {
     std::ostringstream C;
@@ -817,7 +816,7 @@ std::string PackageWriter::ikTest(const EigenModel::Solver &S,
   TemplateVars Vars = {{"BANNER", banner()},
                        {"SOLVER", S.Name},
                        {"ROBOT", E.Robot},
-                       {"K", std::to_string(K)},
+                       {"K", std::to_string(L.K)},
                        {"COORDS", L.Coords},
                        {"LO", L.Lo},
                        {"HI", L.Hi},
