@@ -7,6 +7,7 @@
 //===----------------------------------------------------------------------===//
 #include "TestUtils.h"
 #include "ilk/IR/Builder.h"
+#include "ilk/IR/OpCases.h"
 #include "ilk/IR/Printer.h"
 #include "ilk/IR/Verifier.h"
 
@@ -352,6 +353,34 @@ TEST(Ops, TypingColumnsMatchTheSignature) {
 // The classifying properties replace hand-kept op lists (issue 32): each is
 // consistent with the op's typing, so a new op that gets one wrong fails
 // here rather than in a back end.
+/// Which group of OpCases.h lists \p K: 'M' move, 'G' geometric, 'I' IK,
+/// '-' none.
+static char caseGroup(OpKind K) {
+  switch (K) {
+  ILK_MOVE_OP_CASES:
+    return 'M';
+  ILK_GEOMETRIC_OP_CASES:
+    return 'G';
+  ILK_IK_OP_CASES:
+    return 'I';
+  default:
+    return '-';
+  }
+}
+
+// The case groups of exhaustive switches list exactly the ops of their
+// property: an op added to Ops.def with one is missing nowhere.
+TEST(Ops, CaseGroupsMatchTheProperties) {
+  for (unsigned K = 0; K < getNumOpKinds(); ++K) {
+    const OpKind Op = OpKind(K);
+    const char G = caseGroup(Op);
+    const char *Name = getOpInfo(Op).Mnemonic;
+    EXPECT_EQ(G == 'M', hasProp(Op, OpProp::Move)) << Name;
+    EXPECT_EQ(G == 'G', hasProp(Op, OpProp::Geometric)) << Name;
+    EXPECT_EQ(G == 'I', hasProp(Op, OpProp::Iterative)) << Name;
+  }
+}
+
 TEST(Ops, ClassifyingPropertiesMatchTheTyping) {
   for (unsigned K = 0; K < getNumOpKinds(); ++K) {
     const OpInfo &Info = getOpInfo(OpKind(K));

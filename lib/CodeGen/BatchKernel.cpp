@@ -12,6 +12,7 @@
 //===----------------------------------------------------------------------===//
 #include "BatchKernel.h"
 #include "ilk/CodeGen/CppNames.h"
+#include "ilk/IR/OpCases.h"
 #include "ilk/Support/ErrorHandling.h"
 #include "ilk/Support/PtrMap.h"
 
@@ -150,7 +151,12 @@ void KernelWriter::op(const Op &O) {
         OS << "    out" << K << "[" << I << " * s + k] = " << E[I] << ";\n";
     }
     return;
-  default:
+  ILK_MOVE_OP_CASES:
+    ilk_unreachable("a make or get op structuralElements did not take");
+  ILK_GEOMETRIC_OP_CASES:
+  ILK_IK_OP_CASES:
+  case OpKind::Sqrt:
+  case OpKind::Atan2:
     ilk_unreachable("an op canWriteBatchKernel refuses");
   }
 }

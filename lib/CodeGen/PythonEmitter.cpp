@@ -394,8 +394,12 @@ void BodyWriter::op(const Op &O) {
   }
   ILK_IK_OP_CASES:
     return ikOp(O);
-  default:
+  ILK_MOVE_OP_CASES:
+    ilk_unreachable("a make or get op structuralElements did not take");
+  ILK_GEOMETRIC_OP_CASES:
     ilk_unreachable("a geometric op after lower-to-scalar");
+  case OpKind::Return:
+    ilk_unreachable("the return op is written with the outputs");
   }
 }
 

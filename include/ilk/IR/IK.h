@@ -11,6 +11,7 @@
 
 #include "ilk/IR/FrameGraph.h"
 #include "ilk/IR/IR.h"
+#include "ilk/IR/OpCases.h"
 #include "ilk/Support/Diagnostics.h"
 #include "ilk/Support/LogicalResult.h"
 
@@ -19,15 +20,6 @@
 namespace ilk {
 
 enum class IKSpace { Linear, Angular, Pose };
-
-/// The case labels of the ik.* ops, for switches that cover every op.
-#define ILK_IK_OP_CASES                                                        \
-  case OpKind::IKVel:                                                          \
-  case OpKind::IKVelLin:                                                       \
-  case OpKind::IKVelAng:                                                       \
-  case OpKind::IKPos:                                                          \
-  case OpKind::IKPosLin:                                                       \
-  case OpKind::IKPosAng
 
 bool isIKOp(OpKind K);
 bool isPositionIK(OpKind K);
