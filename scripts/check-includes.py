@@ -38,7 +38,6 @@ EXCEPTIONS = {
     # The TASTE writer's config type lives in lib/Parse: lib/Taste takes both.
     ("include/ilk/CodeGen/Taste.h", "ilk/Parse/TasteConfig.h"),
     # The Python back end runs its own pass pipeline: the driver will.
-    ("lib/CodeGen/PythonEmitter.cpp", "ilk/Passes/Pass.h"),
 }
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+[<"](ilk/[^">]+)[">]')

@@ -14,9 +14,6 @@
 #include "ilk/CodeGen/EmbeddedFiles.h"
 #include "ilk/CodeGen/EmissionPlan.h"
 #include "ilk/IR/IK.h"
-#include "ilk/IR/Parser.h"
-#include "ilk/IR/Printer.h"
-#include "ilk/Passes/Pass.h"
 #include "ilk/Support/ErrorHandling.h"
 #include "ilk/Support/Escape.h"
 #include "ilk/Support/PtrMap.h"
@@ -846,33 +843,18 @@ LogicalResult PythonWriter::run(FileMap &Files, std::string *PackageName) {
   return success();
 }
 
-/// Whether some op of \p M is geometric (the module was not lowered).
-static bool needsLowering(const Module &M) {
-  for (const auto &F : M.Functions)
-    for (const auto &O : F->Body)
-      if (hasProp(O->Kind, Geometric))
-        return true;
-  return false;
-}
-
 LogicalResult ilk::emitPythonPackage(const Module &M, DiagEngine &Diags,
                                      const CodeGenOptions &Opts, FileMap &Files,
                                      std::string *PackageName) {
-  if (!needsLowering(M))
-    return PythonWriter(M, Opts).run(Files, PackageName);
-  // The array code has no geometric runtime: a copy of the module is
-  // lowered to scalars (and nothing else, at -O0).
-  SourceMgr &SM = Diags.getSourceMgr();
-  uint32_t Id =
-      SM.addBuffer("<lowered for python>", printModuleToString(M, SM));
-  std::unique_ptr<Module> Copy = parseModule(SM, Diags, M.getSymbols(), Id);
-  if (!Copy)
-    return failure();
-  PassManager PM;
-  PM.setVerifyEach(false);
-  PM.add("lower-to-scalar");
-  PM.add("dce");
-  if (failed(PM.run(*Copy, Diags)))
-    return failure();
-  return PythonWriter(*Copy, Opts).run(Files, PackageName);
+  // The array code has no geometric runtime: the driver lowers the module
+  // to scalars first (Targets.def, ScalarIR).
+  for (const auto &F : M.Functions)
+    for (const auto &O : F->Body)
+      if (hasProp(O->Kind, Geometric)) {
+        Diags.error(O->Loc)
+            << "the Python back end takes a module lowered to scalars: run "
+               "lower-to-scalar first (ilkc and ilk-translate do)";
+        return failure();
+      }
+  return PythonWriter(M, Opts).run(Files, PackageName);
 }

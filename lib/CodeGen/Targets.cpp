@@ -9,8 +9,8 @@ using namespace ilk;
 const std::vector<Target> &ilk::getTargets() {
   static const std::vector<Target> Table = {
 #define ILK_TARGET(Name, Description, Emit, UsesRuntime, KinGen, Python,       \
-                   Taste)                                                      \
-  {#Name, Description, Emit, UsesRuntime, KinGen, Python, Taste},
+                   Taste, ScalarIR)                                            \
+  {#Name, Description, Emit, UsesRuntime, KinGen, Python, Taste, ScalarIR},
 #include "ilk/CodeGen/Targets.def"
   };
   return Table;

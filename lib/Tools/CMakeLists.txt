@@ -5,6 +5,7 @@ add_library(ILKTools STATIC
   OptMain.cpp
   PackageBuild.cpp
   RunMain.cpp
+  TargetIR.cpp
   TranslateMain.cpp
 )
 target_link_libraries(ILKTools PUBLIC ILKCodeGen ILKDConv ILKExport ILKParse ILKPasses)

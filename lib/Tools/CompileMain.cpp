@@ -28,6 +28,7 @@
 
 #include "ModelInfo.h"
 #include "PackageBuild.h"
+#include "TargetIR.h"
 
 #include <filesystem>
 #include <fstream>
@@ -308,7 +309,8 @@ int CompileJob::emit() {
   EO.Origin = Opts.ModelPath +
               (Opts.QueryPath.empty() ? "" : " and " + Opts.QueryPath) +
               (O0 ? " at -O0" : " at -O2");
-  if (failed(Tgt->Emit(*M, Diags, EO, Files, &PkgName)))
+  if (failed(prepareModuleFor(*Tgt, *M, Diags)) ||
+      failed(Tgt->Emit(*M, Diags, EO, Files, &PkgName)))
     return 1;
   if (!TasteFile.empty() &&
       failed(emitTasteBlock(*M, *Tgt, Taste, TasteASN1Files, SM, Diags, EO,

@@ -32,6 +32,7 @@
 #include "ilk/Tools/Drivers.h"
 
 #include "ModelInfo.h"
+#include "TargetIR.h"
 
 #include <iostream>
 
@@ -158,7 +159,8 @@ static int emitPackage(const Options &O) {
         listTargetNames([](const Target &T) { return T.KinGenAPI; }) +
         " target");
   EO.Origin = SM.getFileName(*File);
-  if (failed(O.Emit->Emit(*M, Diags, EO, Files, nullptr)))
+  if (failed(prepareModuleFor(*O.Emit, *M, Diags)) ||
+      failed(O.Emit->Emit(*M, Diags, EO, Files, nullptr)))
     return 1;
   std::vector<std::string> Notes;
   bool Written = writePackageDirectory(O.Output, Files, Err, &Notes);

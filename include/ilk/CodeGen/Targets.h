@@ -40,6 +40,8 @@ struct Target {
   bool PythonModule;
   /// The TASTE bridge it gets (None: no --taste).
   TasteLang Taste;
+  /// It takes the module lowered to scalars (prepareModuleFor).
+  bool ScalarIR;
 };
 
 /// The back ends, in table order; the first is the default.
