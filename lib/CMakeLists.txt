@@ -1,5 +1,6 @@
 add_subdirectory(Support)
 add_subdirectory(IR)
+add_subdirectory(Interp)
 add_subdirectory(Passes)
 add_subdirectory(Parse)
 add_subdirectory(CodeGen)

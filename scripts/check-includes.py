@@ -19,12 +19,13 @@ import sys
 LAYERS = {
     "Support": set(),
     "IR": {"Support"},
-    "Passes": {"IR", "Support"},
+    "Interp": {"IR", "Support", "runtime"},
+    "Passes": {"Interp", "IR", "Support"},
     "Parse": {"IR", "Support"},
     "Export": {"Parse", "IR", "Support"},
     "DConv": {"Support"},
-    "CodeGen": {"DConv", "IR", "Support"},
-    "Tools": {"CodeGen", "DConv", "Export", "Parse", "Passes", "IR",
+    "CodeGen": {"DConv", "Interp", "IR", "Support"},
+    "Tools": {"CodeGen", "DConv", "Export", "Parse", "Passes", "Interp", "IR",
               "Support", "runtime"},
     "drivers": {"Tools", "Support"},
     "runtime": set(),
@@ -33,11 +34,8 @@ LAYERS = {
 # Known wrong arrows (file, included header), to be removed by issue 32
 # item 4; docs/Architecture.md lists them.
 EXCEPTIONS = {
-    # The interpreter runs the runtime's IK: it moves out of lib/IR.
-    ("lib/IR/EvaluatorIK.cpp", "ilk/runtime/ik.h"),
     # The TASTE writer's config type lives in lib/Parse: lib/Taste takes both.
     ("include/ilk/CodeGen/Taste.h", "ilk/Parse/TasteConfig.h"),
-    # The Python back end runs its own pass pipeline: the driver will.
 }
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+[<"](ilk/[^">]+)[">]')

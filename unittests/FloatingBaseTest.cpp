@@ -17,8 +17,8 @@
 //
 //===----------------------------------------------------------------------===//
 #include "TestUtils.h"
-#include "ilk/IR/Evaluator.h"
 #include "ilk/IR/FrameGraph.h"
+#include "ilk/Interp/Evaluator.h"
 #include "ilk/Parse/Frontend.h"
 #include "ilk/Parse/Lowering.h"
 #include "ilk/Passes/Pass.h"

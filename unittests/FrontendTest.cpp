@@ -8,9 +8,9 @@
 //
 //===----------------------------------------------------------------------===//
 #include "TestUtils.h"
-#include "ilk/IR/Evaluator.h"
 #include "ilk/IR/Printer.h"
 #include "ilk/IR/Verifier.h"
+#include "ilk/Interp/Evaluator.h"
 #include "ilk/Parse/KinDSL.h"
 #include "ilk/Parse/Lowering.h"
 #include "ilk/Parse/RobotModelBuilder.h"

@@ -9,7 +9,7 @@
 //===----------------------------------------------------------------------===//
 #include "KdlModel.h"
 #include "TestUtils.h"
-#include "ilk/IR/Evaluator.h"
+#include "ilk/Interp/Evaluator.h"
 #include "ilk/Parse/Frontend.h"
 #include "ilk/Passes/Pass.h"
 

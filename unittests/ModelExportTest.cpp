@@ -11,7 +11,7 @@
 #include "ilk/Export/ModelExport.h"
 #include "KdlUrdf.h"
 #include "TestUtils.h"
-#include "ilk/IR/Evaluator.h"
+#include "ilk/Interp/Evaluator.h"
 #include "ilk/Parse/Frontend.h"
 #include "ilk/Parse/JointLimits.h"
 #include "ilk/Parse/KinDSL.h"

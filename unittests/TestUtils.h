@@ -2,8 +2,8 @@
 #ifndef ILK_UNITTESTS_TESTUTILS_H
 #define ILK_UNITTESTS_TESTUTILS_H
 
-#include "ilk/IR/Evaluator.h"
 #include "ilk/IR/IR.h"
+#include "ilk/Interp/Evaluator.h"
 #include "ilk/Support/Diagnostics.h"
 
 #include <memory>

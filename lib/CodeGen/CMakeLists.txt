@@ -20,7 +20,7 @@ add_library(ILKCodeGen STATIC
   Targets.cpp
   Templates.cpp
 )
-target_link_libraries(ILKCodeGen PUBLIC ILKIR ILKDConv)
+target_link_libraries(ILKCodeGen PUBLIC ILKIR ILKInterp ILKDConv)
 
 # ilk_embed(<inc> <what> <root> <glob>...): the files under <root> matching
 # the globs, embedded as C++ raw strings into <inc> (cmake/EmbedTemplates.cmake)

@@ -1,6 +1,6 @@
 //===- ReferenceData.cpp - Reference poses for generated tests ------------===//
 #include "ilk/CodeGen/ReferenceData.h"
-#include "ilk/IR/Evaluator.h"
+#include "ilk/Interp/Evaluator.h"
 #include "ilk/Support/Format.h"
 
 #include <random>

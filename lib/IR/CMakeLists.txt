@@ -1,8 +1,7 @@
 add_library(ILKIR STATIC
   Builder.cpp
-  Evaluator.cpp
-  EvaluatorIK.cpp
   FrameGraph.cpp
+  Geometry.cpp
   IK.cpp
   IR.cpp
   Lexer.cpp
@@ -13,5 +12,3 @@ add_library(ILKIR STATIC
   Verifier.cpp
 )
 target_link_libraries(ILKIR PUBLIC ILKSupport Eigen3::Eigen)
-# The evaluator runs the runtime's IK solvers, so ilk-run and generated code agree.
-target_include_directories(ILKIR PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include)

@@ -1,7 +1,7 @@
 //===- Verifier.cpp - Structural and geometric checks of ILK -------------===//
 #include "ilk/IR/Verifier.h"
-#include "ilk/IR/Evaluator.h"
 #include "ilk/IR/FrameGraph.h"
+#include "ilk/IR/Geometry.h"
 #include "ilk/IR/IK.h"
 #include "ilk/Support/Format.h"
 #include "ilk/Support/PtrMap.h"

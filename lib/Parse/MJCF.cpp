@@ -14,7 +14,7 @@
 //===----------------------------------------------------------------------===//
 #include "ilk/Parse/MJCF.h"
 #include "XMLFile.h"
-#include "ilk/IR/Evaluator.h"
+#include "ilk/IR/Geometry.h"
 #include "ilk/IR/Symbol.h"
 #include "ilk/Parse/RobotModelBuilder.h"
 #include "ilk/Support/ErrorHandling.h"

@@ -1,6 +1,6 @@
 //===- RobotModel.cpp - A robot's links, joints and frames ----------------===//
 #include "ilk/Parse/RobotModel.h"
-#include "ilk/IR/Evaluator.h"
+#include "ilk/IR/Geometry.h"
 #include "ilk/Support/Format.h"
 
 #include <Eigen/Eigenvalues>

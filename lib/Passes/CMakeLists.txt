@@ -7,4 +7,4 @@ add_library(ILKPasses STATIC
   ScalarIdentities.cpp
   PassManager.cpp
 )
-target_link_libraries(ILKPasses PUBLIC ILKIR)
+target_link_libraries(ILKPasses PUBLIC ILKIR ILKInterp)

@@ -8,8 +8,9 @@
 //
 //===----------------------------------------------------------------------===//
 #include "ilk/IR/Builder.h"
-#include "ilk/IR/Evaluator.h"
 #include "ilk/IR/FrameGraph.h"
+#include "ilk/IR/Geometry.h"
+#include "ilk/Interp/Evaluator.h"
 #include "ilk/Passes/Pass.h"
 #include "ilk/Passes/ScalarIdentities.h"
 #include "ilk/Support/ErrorHandling.h"

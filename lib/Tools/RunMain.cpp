@@ -6,11 +6,11 @@
 // compares every function before and after a pass pipeline at random inputs.
 //
 //===----------------------------------------------------------------------===//
-#include "ilk/IR/Evaluator.h"
 #include "ilk/IR/IK.h"
 #include "ilk/IR/Parser.h"
 #include "ilk/IR/Printer.h"
 #include "ilk/IR/Verifier.h"
+#include "ilk/Interp/Evaluator.h"
 #include "ilk/Passes/Pass.h"
 #include "ilk/Support/CommandLine.h"
 #include "ilk/Support/ErrorHandling.h"

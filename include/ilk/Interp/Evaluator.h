@@ -4,11 +4,13 @@
 // it and constant-fold uses it to compute folded constants, so the two can
 // never disagree. Values are dense matrices in the layout of Type::rows() x
 // Type::cols(): poses are 4x4 homogeneous matrices, twists and accelerations
-// 6-vectors [angular; linear], Jacobians 6xN.
+// 6-vectors [angular; linear], Jacobians 6xN. The interpreter is its own
+// library (ILKInterp), the only one of the compiler that includes the
+// generated code's runtime: ik.* ops run the runtime's solvers.
 //
 //===----------------------------------------------------------------------===//
-#ifndef ILK_IR_EVALUATOR_H
-#define ILK_IR_EVALUATOR_H
+#ifndef ILK_INTERP_EVALUATOR_H
+#define ILK_INTERP_EVALUATOR_H
 
 #include "ilk/IR/FrameGraph.h"
 #include "ilk/IR/IR.h"
@@ -86,15 +88,6 @@ private:
   std::vector<const RtValue *> In;
 };
 
-/// True if \p R is orthonormal (to 1e-9) with determinant +1: what a `const`
-/// rotation must be.
-bool isRotationMatrix(const Eigen::Matrix3d &R);
-
-/// Exact sine and cosine at multiples of pi/2 (within a few ulps), so that
-/// model angles written as PI/2 fold to exact 0 and +-1.
-double exactSin(double X);
-double exactCos(double X);
-
 } // namespace ilk
 
-#endif // ILK_IR_EVALUATOR_H
+#endif // ILK_INTERP_EVALUATOR_H

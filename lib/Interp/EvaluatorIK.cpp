@@ -5,8 +5,8 @@
 // code of the compiler to build, and no other evaluator code needs it.
 //
 //===----------------------------------------------------------------------===//
-#include "ilk/IR/Evaluator.h"
 #include "ilk/IR/IK.h"
+#include "ilk/Interp/Evaluator.h"
 
 #include <ilk/runtime/ik.h>
 
