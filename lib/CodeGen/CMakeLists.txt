@@ -5,11 +5,13 @@ add_library(ILKCodeGen STATIC
   C99Emitter.cpp
   C99PackageWriter.cpp
   C99Runtime.cpp
+  C99Taste.cpp
   CodeGenOptions.cpp
   CppNames.cpp
   EigenBatch.cpp
   EigenEmitter.cpp
   EigenPackageWriter.cpp
+  EigenTaste.cpp
   EmbeddedFiles.cpp
   EmissionPlan.cpp
   PackageSkeleton.cpp

@@ -8,9 +8,8 @@
 // run-time size checks dconv leaves to it (docs/DConv.md).
 //
 //===----------------------------------------------------------------------===//
-#include "C99EmitterImpl.h"
-#include "EigenEmitterImpl.h"
-#include "ilk/CodeGen/C99Runtime.h"
+#include "ilk/CodeGen/CppNames.h"
+#include "ilk/CodeGen/EmissionPlan.h"
 #include "ilk/CodeGen/Taste.h"
 #include "ilk/CodeGen/Templates.h"
 #include "ilk/DConv/ASN1.h"
@@ -73,8 +72,8 @@ public:
   TasteWriter(const Module &M, const Target &Tgt, const TasteConfig &C,
               SourceMgr &SM, DiagEngine &Diags, const CodeGenOptions &Opts,
               FileMap &Files)
-      : M(M), Tgt(Tgt), Cxx(Tgt.Taste == TasteLang::Cxx), C(C), SM(SM),
-        Diags(Diags), Opts(Opts), Files(Files), Block(C.BlockName.Value) {
+      : M(M), Tgt(Tgt), C(C), SM(SM), Diags(Diags), Opts(Opts), Files(Files),
+        Block(C.BlockName.Value) {
     Upper = Block;
     for (char &Ch : Upper)
       Ch = char(std::toupper((unsigned char)Ch));
@@ -136,7 +135,8 @@ private:
 
   const Module &M;
   const Target &Tgt;
-  bool Cxx; ///< the bridge is C++ (on the Eigen package), else C
+  TastePackage Pkg; ///< what the target says of its package
+  bool Cxx = false; ///< the bridge is C++ (Pkg.Lang)
   const TasteConfig &C;
   SourceMgr &SM;
   DiagEngine &Diags;
@@ -149,8 +149,6 @@ private:
   std::vector<const BSolver *> Chosen;
   std::vector<const TasteConfig::Field *> ChosenFields; ///< config entries
   std::set<unsigned> JointSizes, JacSizes;
-  std::unique_ptr<EigenModel> E;
-  std::unique_ptr<C99Model> C99;
   // The conversion model, loaded once.
   asn1::Schema Schema;
   dconv::Model Model;
@@ -194,61 +192,27 @@ std::string TasteWriter::banner(const char *Open, const char *Close) const {
 }
 
 LogicalResult TasteWriter::describeSolvers() {
-  // Both back ends' models name solvers and parameters the same way; only
-  // the callable's spelling and the local types differ.
-  auto Collect = [&](const auto &Model, const std::string &CallPrefix,
-                     auto ArgType, auto OutType) {
-    Robot = Model.Robot;
-    Dofs = Model.Dofs;
-    for (const auto &S : Model.Solvers) {
-      BSolver B;
-      B.F = S.F;
-      B.Plan = &S;
-      B.Call = CallPrefix + S.Name;
-      for (size_t I = 0; I < S.F->Args.size(); ++I)
-        B.Ins.push_back({S.F->Args[I]->Ty.Kind, S.F->Args[I]->Ty.N,
-                         S.ArgNames[I], ArgType(S, I), false});
-      for (size_t K = 0; K < S.F->Outputs.size(); ++K)
-        B.Outs.push_back({S.F->Outputs[K].Ty.Kind, S.F->Outputs[K].Ty.N,
-                          S.OutNames[K], OutType(S, K), false});
-      All.push_back(B);
-    }
-  };
-  if (Cxx) {
-    E = std::make_unique<EigenModel>(M, Diags, Opts);
-    if (failed(E->collect()))
-      return failure();
-    auto Qualify = [&](const std::string &Ty) {
-      return Ty.find("::") == std::string::npos && Ty != "double"
-                 ? E->Robot + "::" + Ty
-                 : Ty;
-    };
-    Collect(
-        *E, E->Robot + "::",
-        [&](const EigenModel::Solver &S, size_t I) {
-          return Qualify(E->cppType(S.F->Args[I]->Ty));
-        },
-        [&](const EigenModel::Solver &S, size_t K) {
-          return Qualify(S.OutTypes[K]);
-        });
-    SolverSources = {"../" + Robot + ".cpp"};
-  } else {
-    C99 = std::make_unique<C99Model>(M, Diags, Opts);
-    if (failed(C99->collect()))
-      return failure();
-    Collect(
-        *C99, "",
-        [&](const C99Model::Solver &S, size_t I) {
-          return C99->cType(S.F->Args[I]->Ty);
-        },
-        [&](const C99Model::Solver &S, size_t K) {
-          return C99->cType(S.F->Outputs[K].Ty);
-        });
-    SolverSources = {"../" + Robot + ".c"};
-    for (const auto &[Name, Text] : getC99RuntimeFiles(C99->anyIK()))
-      if (endsWith(Name, ".c"))
-        SolverSources.push_back("../" + Name);
+  // The target describes its package; the bridge only reads that.
+  if (failed(Tgt.Taste(M, Diags, Opts, Pkg)))
+    return failure();
+  Cxx = Pkg.Lang == TasteLang::Cxx;
+  Robot = Pkg.Robot;
+  Dofs = Pkg.Dofs;
+  for (const TasteSolver &S : Pkg.Solvers) {
+    BSolver B;
+    B.F = S.Plan.F;
+    B.Plan = &S.Plan;
+    B.Call = S.Call;
+    for (size_t I = 0; I < S.ArgNames.size(); ++I)
+      B.Ins.push_back({B.F->Args[I]->Ty.Kind, B.F->Args[I]->Ty.N, S.ArgNames[I],
+                       S.ArgTypes[I], false});
+    for (size_t K = 0; K < S.OutNames.size(); ++K)
+      B.Outs.push_back({B.F->Outputs[K].Ty.Kind, B.F->Outputs[K].Ty.N,
+                        S.OutNames[K], S.OutTypes[K], false});
+    All.push_back(B);
   }
+  for (const std::string &Src : Pkg.Sources)
+    SolverSources.push_back("../" + Src);
   for (BSolver &B : All) {
     B.Fn = M.str(B.F->Name);
     B.IKPos = B.Plan->HasIKPos;
@@ -328,10 +292,10 @@ LogicalResult TasteWriter::checkConfig() {
       Globals.push_back({G, ChosenFields[I]->Loc});
   }
   for (const auto &[G, Loc] : Globals)
-    if (Cxx ? G == Robot : C99->Globals.count(G) > 0) {
+    if (Pkg.Globals.count(G)) {
       Diags.error(Loc) << "the bridge's " << G
-                       << " would clash with the package's "
-                       << (Cxx ? "namespace" : "name") << " " << G;
+                       << " would clash with the package's " << Pkg.GlobalsAre
+                       << " " << G;
       Ok = false;
     }
   if (!Ok)
@@ -823,8 +787,7 @@ std::string TasteWriter::staticsDecl() const {
     D += "static " + Robot + "::mc_config " + mcName() + ";\n";
   for (const BSolver *S : Chosen)
     if (S->IKPos)
-      D += std::string("static ") +
-           (Cxx ? "ilk::ik_pos_cfg " : "ilk_ik_pos_cfg ") + cfgName(*S) + ";\n";
+      D += std::string("static ") + Pkg.IKPosCfg + " " + cfgName(*S) + ";\n";
   return D;
 }
 
@@ -966,8 +929,7 @@ LogicalResult TasteWriter::bridgeSource(std::string &Out) {
       for (const Param &P : *Ps)
         OS << "    " << P.LocalType << " l_" << P.Name << ";\n";
     if (S->IKPos)
-      OS << "    " << (Cxx ? "ilk::ik_pos_dbg" : "ilk_ik_pos_dbg")
-         << " l_dbg;\n";
+      OS << "    " << Pkg.IKPosDbg << " l_dbg;\n";
     if (!Cxx && S->IKPos)
       OS << "    ilk_ik_status st;\n";
     for (const Param &P : S->Ins) {
@@ -1259,7 +1221,7 @@ std::string TasteWriter::test() const {
       BArgs.push_back("&a_" + P.Name);
     }
     if (S.IKPos) {
-      Calls << "      " << (Cxx ? "ilk::ik_pos_dbg" : "ilk_ik_pos_dbg")
+      Calls << "      " << Pkg.IKPosDbg
             << " d_dbg;\n      asn1SccILK_IK_Debug a_dbg;\n";
       BArgs.push_back("&a_dbg");
     }
@@ -1362,10 +1324,8 @@ LogicalResult TasteWriter::run() {
   Files[path("user_init_pre.sh")] = userInitPre();
   Files[path("linkings.yml")] = linkings();
   Files[path("test/" + Block + "-bridge-test.cc")] = test();
-  if (Cxx)
-    for (const auto &[Name, Text] : getC99RuntimeFiles(false))
-      if (Name == "ilk/ilk_dconv.h")
-        Files[path(Name)] = Text;
+  for (const auto &[Name, Text] : Pkg.Runtime)
+    Files[path(Name)] = Text;
   return success();
 }
 
@@ -1374,7 +1334,7 @@ LogicalResult ilk::emitTasteBlock(const Module &M, const Target &Tgt,
                                   const std::vector<std::string> &ProjectASN1,
                                   SourceMgr &SM, DiagEngine &Diags,
                                   const CodeGenOptions &Opts, FileMap &Files) {
-  ILK_ASSERT(Tgt.Taste != TasteLang::None, "checked by the driver");
+  ILK_ASSERT(Tgt.Taste, "checked by the driver");
   TasteWriter W(M, Tgt, C, SM, Diags, Opts, Files);
   W.setProjectASN1(ProjectASN1);
   return W.run();

@@ -249,11 +249,10 @@ int CompileJob::validate() {
       return toolError(E);
   }
   if (!TasteFile.empty()) {
-    if (Tgt->Taste == TasteLang::None)
-      return toolError("--taste needs --target " +
-                       listTargetNames([](const Target &T) {
-                         return T.Taste != TasteLang::None;
-                       }));
+    if (!Tgt->Taste)
+      return toolError(
+          "--taste needs --target " +
+          listTargetNames([](const Target &T) { return T.Taste != nullptr; }));
     if (EO.Api != CodeGenOptions::API::ILK)
       return toolError("--taste bridges ILK's API: it cannot go with --api "
                        "kingen");

@@ -11,6 +11,7 @@
 #define ILK_CODEGEN_C99EMITTER_H
 
 #include "ilk/CodeGen/CodeGenOptions.h"
+#include "ilk/CodeGen/TastePackage.h"
 #include "ilk/IR/IR.h"
 #include "ilk/Support/Diagnostics.h"
 #include "ilk/Support/PackageDirectory.h"
@@ -26,6 +27,10 @@ namespace ilk {
 LogicalResult emitC99Package(const Module &M, DiagEngine &Diags,
                              const CodeGenOptions &Opts, FileMap &Files,
                              std::string *PackageName = nullptr);
+
+/// The C99 package of \p M as a TASTE bridge wraps it (Targets.def).
+LogicalResult describeC99Package(const Module &M, DiagEngine &Diags,
+                                 const CodeGenOptions &Opts, TastePackage &P);
 
 } // namespace ilk
 

@@ -11,6 +11,7 @@
 #define ILK_CODEGEN_EIGENEMITTER_H
 
 #include "ilk/CodeGen/CodeGenOptions.h"
+#include "ilk/CodeGen/TastePackage.h"
 #include "ilk/IR/IR.h"
 #include "ilk/Support/Diagnostics.h"
 #include "ilk/Support/PackageDirectory.h"
@@ -27,6 +28,10 @@ namespace ilk {
 LogicalResult emitEigenPackage(const Module &M, DiagEngine &Diags,
                                const CodeGenOptions &Opts, FileMap &Files,
                                std::string *PackageName = nullptr);
+
+/// The Eigen package of \p M as a TASTE bridge wraps it (Targets.def).
+LogicalResult describeEigenPackage(const Module &M, DiagEngine &Diags,
+                                   const CodeGenOptions &Opts, TastePackage &P);
 
 } // namespace ilk
 

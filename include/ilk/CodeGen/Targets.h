@@ -8,6 +8,7 @@
 #define ILK_CODEGEN_TARGETS_H
 
 #include "ilk/CodeGen/CodeGenOptions.h"
+#include "ilk/CodeGen/TastePackage.h"
 #include "ilk/IR/IR.h"
 #include "ilk/Support/Diagnostics.h"
 #include "ilk/Support/PackageDirectory.h"
@@ -25,9 +26,6 @@ using EmitPackageFn = LogicalResult (*)(const Module &M, DiagEngine &Diags,
                                         FileMap &Files,
                                         std::string *PackageName);
 
-/// The language of a back end's TASTE bridge (Taste.h).
-enum class TasteLang { None, Cxx, C };
-
 struct Target {
   const char *Name;
   const char *Description;
@@ -38,8 +36,8 @@ struct Target {
   bool KinGenAPI;
   /// ilkc --python adds a compiled Python module to its package.
   bool PythonModule;
-  /// The TASTE bridge it gets (None: no --taste).
-  TasteLang Taste;
+  /// Describes its package to a TASTE bridge (Taste.h); null: no --taste.
+  TastePackageFn Taste;
   /// It takes the module lowered to scalars (prepareModuleFor).
   bool ScalarIR;
 };

@@ -1,0 +1,39 @@
+//===- C99Taste.cpp - The C99 package as a TASTE bridge sees it -----------===//
+#include "C99EmitterImpl.h"
+#include "ilk/CodeGen/C99Emitter.h"
+#include "ilk/CodeGen/C99Runtime.h"
+#include "ilk/Support/Format.h"
+
+using namespace ilk;
+
+LogicalResult ilk::describeC99Package(const Module &M, DiagEngine &Diags,
+                                      const CodeGenOptions &Opts,
+                                      TastePackage &P) {
+  C99Model E(M, Diags, Opts);
+  if (failed(E.collect()))
+    return failure();
+  P.Lang = TasteLang::C;
+  P.Robot = E.Robot;
+  P.Dofs = E.Dofs;
+  for (const C99Model::Solver &S : E.Solvers) {
+    TasteSolver T;
+    T.Plan = S;
+    T.Call = S.Name;
+    T.ArgNames = S.ArgNames;
+    T.OutNames = S.OutNames;
+    for (const auto &A : S.F->Args)
+      T.ArgTypes.push_back(E.cType(A->Ty));
+    for (const FuncOutput &O : S.F->Outputs)
+      T.OutTypes.push_back(E.cType(O.Ty));
+    P.Solvers.push_back(T);
+  }
+  P.Sources = {E.Robot + ".c"};
+  for (const auto &[Name, Text] : getC99RuntimeFiles(E.anyIK()))
+    if (endsWith(Name, ".c"))
+      P.Sources.push_back(Name);
+  P.Globals = E.Globals;
+  P.GlobalsAre = "name";
+  P.IKPosCfg = "ilk_ik_pos_cfg";
+  P.IKPosDbg = "ilk_ik_pos_dbg";
+  return success();
+}
