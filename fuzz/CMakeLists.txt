@@ -7,7 +7,8 @@ endif()
 function(ilk_add_fuzzer name)
   add_executable(${name} ${ARGN})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
-  target_link_libraries(${name} PRIVATE ILKDConv ILKExport ILKParse ILKPasses)
+  target_link_libraries(${name} PRIVATE ILKDConv ILKExport ILKParse ILKPasses
+                        ILKTaste)
 endfunction()
 
 ilk_add_fuzzer(ilk-ir-fuzzer IRFuzzer.cpp)

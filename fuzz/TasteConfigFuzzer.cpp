@@ -6,7 +6,7 @@
 //
 //===----------------------------------------------------------------------===//
 #include "FuzzInput.h"
-#include "ilk/Parse/TasteConfig.h"
+#include "ilk/Taste/TasteConfig.h"
 
 using namespace ilk;
 

@@ -7,9 +7,10 @@ Every source of the compiler belongs to a library: lib/<L>/ and
 include/ilk/<L>/ to L, tools/ to the drivers, runtime/ to the runtime. A
 library may include its own headers and those of the libraries LAYERS allows
 it; the runtime includes nothing of the compiler; the drivers only the tool
-bodies and Support. EXCEPTIONS are today's known wrong arrows, each with
+bodies and Support. EXCEPTIONS would be known wrong arrows, each with
 the issue that removes it: a new one fails, and so does an exception that is
-gone (delete its line). unittests/, bench/ and fuzz/ may include anything.
+gone (delete its line); there are none. The tools include of lib/Target only
+its registry (REGISTRIES). unittests/, bench/ and fuzz/ may include anything.
 """
 import os
 import re
@@ -24,19 +25,22 @@ LAYERS = {
     "Parse": {"IR", "Support"},
     "Export": {"Parse", "IR", "Support"},
     "DConv": {"Support"},
-    "CodeGen": {"DConv", "Interp", "IR", "Support"},
-    "Tools": {"CodeGen", "DConv", "Export", "Parse", "Passes", "Interp", "IR",
-              "Support", "runtime"},
+    "CodeGen": {"Interp", "IR", "Support"},
+    "Target": {"CodeGen", "Interp", "IR", "Support"},
+    "Taste": {"Target", "CodeGen", "DConv", "Parse", "IR", "Support"},
+    "Tools": {"Taste", "Target", "CodeGen", "DConv", "Export", "Parse",
+              "Passes", "Interp", "IR", "Support", "runtime"},
     "drivers": {"Tools", "Support"},
     "runtime": set(),
 }
 
-# Known wrong arrows (file, included header), to be removed by issue 32
-# item 4; docs/Architecture.md lists them.
-EXCEPTIONS = {
-    # The TASTE writer's config type lives in lib/Parse: lib/Taste takes both.
-    ("include/ilk/CodeGen/Taste.h", "ilk/Parse/TasteConfig.h"),
-}
+# Known wrong arrows (file, included header); docs/Architecture.md lists
+# them.
+EXCEPTIONS = set()
+
+# Of these libraries, the tools see only the registry: a back end is reached
+# through its Targets.def row, never by its own header.
+REGISTRIES = {"Target": {"ilk/Target/Targets.h"}}
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+[<"](ilk/[^">]+)[">]')
 
@@ -86,6 +90,13 @@ def main():
                         continue
                     inc = m.group(1)
                     to = layer_of_header(inc)
+                    if (layer in ("Tools", "drivers") and to in REGISTRIES and
+                            inc not in REGISTRIES[to]):
+                        bad.append("%s:%d: error: the tools reach %s only "
+                                   "through %s; docs/Architecture.md" %
+                                   (path, no, to,
+                                    ", ".join(sorted(REGISTRIES[to]))))
+                        continue
                     if to == layer or to in LAYERS.get(layer, set()):
                         continue
                     if (path, inc) in EXCEPTIONS:

@@ -16,7 +16,7 @@ add_executable(ILKUnitTests
   SupportTest.cpp
   TestUtils.cpp
 )
-target_link_libraries(ILKUnitTests PRIVATE ILKCodeGen ILKDConv ILKExport ILKParse ILKPasses ILKKdlModel GTest::gtest GTest::gtest_main)
+target_link_libraries(ILKUnitTests PRIVATE ILKTarget ILKTaste ILKDConv ILKExport ILKParse ILKPasses ILKKdlModel GTest::gtest GTest::gtest_main)
 # Tests write only below the build tree, never to /tmp.
 set(ILK_TEST_TMPDIR ${CMAKE_CURRENT_BINARY_DIR}/test-tmp)
 file(MAKE_DIRECTORY ${ILK_TEST_TMPDIR})

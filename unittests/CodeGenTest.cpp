@@ -1,6 +1,6 @@
 //===- CodeGenTest.cpp - Generated files read back as what they say -------===//
 #include "TestUtils.h"
-#include "ilk/CodeGen/EigenEmitter.h"
+#include "ilk/Target/EigenEmitter.h"
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>

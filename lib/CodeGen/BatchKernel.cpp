@@ -10,7 +10,7 @@
 // what a single call computes, to the bit.
 //
 //===----------------------------------------------------------------------===//
-#include "BatchKernel.h"
+#include "ilk/CodeGen/BatchKernel.h"
 #include "ilk/CodeGen/CppNames.h"
 #include "ilk/IR/OpCases.h"
 #include "ilk/Support/ErrorHandling.h"

@@ -6,7 +6,7 @@
 // once; the target's part of an op is a pure virtual of CFamilyEmitter.h.
 //
 //===----------------------------------------------------------------------===//
-#include "CFamilyEmitter.h"
+#include "ilk/CodeGen/CFamilyEmitter.h"
 #include "ilk/IR/IK.h"
 #include "ilk/Support/ErrorHandling.h"
 #include "ilk/Support/Format.h"

@@ -1,28 +1,19 @@
+# What every back end shares: the emission plan, the C-family printer and
+# package skeleton, batch kernels, names, options, reference data and the
+# embedded templates and runtimes. The back ends are lib/Target/<name>.
 add_library(ILKCodeGen STATIC
   BatchKernel.cpp
   CFamilyEmitter.cpp
-  C99Batch.cpp
-  C99Emitter.cpp
-  C99PackageWriter.cpp
   C99Runtime.cpp
-  C99Taste.cpp
   CodeGenOptions.cpp
   CppNames.cpp
-  EigenBatch.cpp
-  EigenEmitter.cpp
-  EigenPackageWriter.cpp
-  EigenTaste.cpp
   EmbeddedFiles.cpp
   EmissionPlan.cpp
   PackageSkeleton.cpp
-  PythonBinding.cpp
-  PythonEmitter.cpp
   ReferenceData.cpp
-  TasteBridge.cpp
-  Targets.cpp
   Templates.cpp
 )
-target_link_libraries(ILKCodeGen PUBLIC ILKIR ILKInterp ILKDConv)
+target_link_libraries(ILKCodeGen PUBLIC ILKIR ILKInterp)
 
 # ilk_embed(<inc> <what> <root> <glob>...): the files under <root> matching
 # the globs, embedded as C++ raw strings into <inc> (cmake/EmbedTemplates.cmake)

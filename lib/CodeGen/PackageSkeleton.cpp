@@ -1,5 +1,5 @@
 //===- PackageSkeleton.cpp - What the C-family packages share -------------===//
-#include "PackageSkeleton.h"
+#include "ilk/CodeGen/PackageSkeleton.h"
 #include "ilk/Support/Escape.h"
 #include "ilk/Support/Format.h"
 

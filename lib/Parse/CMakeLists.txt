@@ -10,7 +10,6 @@ add_library(ILKParse STATIC
   QueryYAML.cpp
   RobotModel.cpp
   RobotModelBuilder.cpp
-  TasteConfig.cpp
   TextLexer.cpp
   URDF.cpp
   XMLFile.cpp

@@ -1,6 +1,6 @@
 //===- JointLimits.cpp - Joint limits from a YAML file --------------------===//
 #include "ilk/Parse/JointLimits.h"
-#include "YAMLText.h"
+#include "ilk/Parse/YAMLText.h"
 #include "ilk/Support/Format.h"
 
 #include <yaml-cpp/yaml.h>

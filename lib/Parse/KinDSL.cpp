@@ -25,8 +25,8 @@
 //===----------------------------------------------------------------------===//
 #include "ilk/Parse/KinDSL.h"
 #include "TextLexer.h"
-#include "YAMLText.h"
 #include "ilk/Parse/RobotModelBuilder.h"
+#include "ilk/Parse/YAMLText.h"
 #include "ilk/Support/Format.h"
 
 #include <cmath>

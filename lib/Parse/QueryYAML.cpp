@@ -20,8 +20,8 @@
 // reference's.
 //
 //===----------------------------------------------------------------------===//
-#include "YAMLText.h"
 #include "ilk/Parse/Query.h"
+#include "ilk/Parse/YAMLText.h"
 #include "ilk/Support/Format.h"
 
 #include <yaml-cpp/yaml.h>

@@ -1,5 +1,5 @@
 //===- YAMLText.cpp - Parsing YAML inputs with located errors -------------===//
-#include "YAMLText.h"
+#include "ilk/Parse/YAMLText.h"
 
 #include <yaml-cpp/depthguard.h>
 

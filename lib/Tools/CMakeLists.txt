@@ -8,6 +8,7 @@ add_library(ILKTools STATIC
   TargetIR.cpp
   TranslateMain.cpp
 )
-target_link_libraries(ILKTools PUBLIC ILKCodeGen ILKDConv ILKExport ILKParse ILKPasses)
+target_link_libraries(ILKTools PUBLIC ILKTarget ILKTaste ILKDConv ILKExport ILKParse
+                      ILKPasses)
 # ilk-run draws samples with the runtime's generator (ilk/runtime/rng.h).
 target_include_directories(ILKTools PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include)

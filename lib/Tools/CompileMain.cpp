@@ -11,8 +11,6 @@
 //
 //===----------------------------------------------------------------------===//
 #include "ilk/CodeGen/EmissionPlan.h"
-#include "ilk/CodeGen/Targets.h"
-#include "ilk/CodeGen/Taste.h"
 #include "ilk/DConv/ASN1.h"
 #include "ilk/IR/Printer.h"
 #include "ilk/IR/Verifier.h"
@@ -24,6 +22,8 @@
 #include "ilk/Support/PackageDirectory.h"
 #include "ilk/Support/Process.h"
 #include "ilk/Support/ToolMain.h"
+#include "ilk/Target/Targets.h"
+#include "ilk/Taste/Taste.h"
 #include "ilk/Tools/Drivers.h"
 
 #include "ModelInfo.h"

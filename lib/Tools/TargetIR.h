@@ -2,7 +2,7 @@
 #ifndef ILK_LIB_TOOLS_TARGETIR_H
 #define ILK_LIB_TOOLS_TARGETIR_H
 
-#include "ilk/CodeGen/Targets.h"
+#include "ilk/Target/Targets.h"
 
 namespace ilk {
 

@@ -14,7 +14,6 @@
 // comments in the inputs instead of printed.
 //
 //===----------------------------------------------------------------------===//
-#include "ilk/CodeGen/Targets.h"
 #include "ilk/Export/ModelExport.h"
 #include "ilk/IR/Parser.h"
 #include "ilk/IR/Printer.h"
@@ -29,6 +28,7 @@
 #include "ilk/Support/OutputFile.h"
 #include "ilk/Support/PackageDirectory.h"
 #include "ilk/Support/ToolMain.h"
+#include "ilk/Target/Targets.h"
 #include "ilk/Tools/Drivers.h"
 
 #include "ModelInfo.h"

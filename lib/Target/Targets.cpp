@@ -1,8 +1,8 @@
 //===- Targets.cpp - The registry of back ends ----------------------------===//
-#include "ilk/CodeGen/Targets.h"
-#include "ilk/CodeGen/C99Emitter.h"
-#include "ilk/CodeGen/EigenEmitter.h"
-#include "ilk/CodeGen/PythonEmitter.h"
+#include "ilk/Target/Targets.h"
+#include "ilk/Target/C99Emitter.h"
+#include "ilk/Target/EigenEmitter.h"
+#include "ilk/Target/PythonEmitter.h"
 
 using namespace ilk;
 
@@ -11,7 +11,7 @@ const std::vector<Target> &ilk::getTargets() {
 #define ILK_TARGET(Name, Description, Emit, UsesRuntime, KinGen, Python,       \
                    Taste, ScalarIR)                                            \
   {#Name, Description, Emit, UsesRuntime, KinGen, Python, Taste, ScalarIR},
-#include "ilk/CodeGen/Targets.def"
+#include "ilk/Target/Targets.def"
   };
   return Table;
 }

@@ -8,8 +8,8 @@
 // dispatch and vectorization are compiler extensions.
 //
 //===----------------------------------------------------------------------===//
-#include "BatchKernel.h"
 #include "C99EmitterImpl.h"
+#include "ilk/CodeGen/BatchKernel.h"
 
 #include <sstream>
 

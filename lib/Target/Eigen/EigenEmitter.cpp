@@ -7,9 +7,9 @@
 // default, so a new op that is not handled here is a compiler warning.
 //
 //===----------------------------------------------------------------------===//
-#include "BatchKernel.h"
-#include "CFamilyEmitter.h"
 #include "EigenEmitterImpl.h"
+#include "ilk/CodeGen/BatchKernel.h"
+#include "ilk/CodeGen/CFamilyEmitter.h"
 #include "ilk/CodeGen/CppNames.h"
 #include "ilk/IR/IK.h"
 #include "ilk/Support/ErrorHandling.h"

@@ -1,7 +1,7 @@
 //===- EigenTaste.cpp - The Eigen package as a TASTE bridge sees it -------===//
 #include "EigenEmitterImpl.h"
 #include "ilk/CodeGen/C99Runtime.h"
-#include "ilk/CodeGen/EigenEmitter.h"
+#include "ilk/Target/EigenEmitter.h"
 
 using namespace ilk;
 

@@ -1,8 +1,8 @@
 //===- C99Taste.cpp - The C99 package as a TASTE bridge sees it -----------===//
 #include "C99EmitterImpl.h"
-#include "ilk/CodeGen/C99Emitter.h"
 #include "ilk/CodeGen/C99Runtime.h"
 #include "ilk/Support/Format.h"
+#include "ilk/Target/C99Emitter.h"
 
 using namespace ilk;
 

@@ -10,9 +10,9 @@
 // over the op table without a default, so a new op is a compiler warning.
 //
 //===----------------------------------------------------------------------===//
-#include "BatchKernel.h"
 #include "C99EmitterImpl.h"
-#include "CFamilyEmitter.h"
+#include "ilk/CodeGen/BatchKernel.h"
+#include "ilk/CodeGen/CFamilyEmitter.h"
 #include "ilk/IR/IK.h"
 #include "ilk/Support/ErrorHandling.h"
 #include "ilk/Support/Escape.h"

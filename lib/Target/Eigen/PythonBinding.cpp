@@ -8,10 +8,10 @@
 //
 //===----------------------------------------------------------------------===//
 #include "EigenEmitterImpl.h"
-#include "ilk/CodeGen/PythonEmitter.h"
 #include "ilk/CodeGen/Templates.h"
 #include "ilk/IR/IK.h"
 #include "ilk/Support/Escape.h"
+#include "ilk/Target/PythonEmitter.h"
 
 #include <algorithm>
 #include <sstream>

@@ -6,10 +6,10 @@
 // evaluator, the same data the Eigen package tests against).
 //
 //===----------------------------------------------------------------------===//
-#include "BatchKernel.h"
 #include "C99EmitterImpl.h"
-#include "PackageSkeleton.h"
+#include "ilk/CodeGen/BatchKernel.h"
 #include "ilk/CodeGen/C99Runtime.h"
+#include "ilk/CodeGen/PackageSkeleton.h"
 #include "ilk/CodeGen/ReferenceData.h"
 #include "ilk/CodeGen/Templates.h"
 #include "ilk/IR/IK.h"

@@ -9,7 +9,7 @@
 // outputs are assembled into arrays.
 //
 //===----------------------------------------------------------------------===//
-#include "ilk/CodeGen/PythonEmitter.h"
+#include "ilk/Target/PythonEmitter.h"
 #include "ilk/CodeGen/CppNames.h"
 #include "ilk/CodeGen/EmbeddedFiles.h"
 #include "ilk/CodeGen/EmissionPlan.h"

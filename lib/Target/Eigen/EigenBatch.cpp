@@ -6,8 +6,8 @@
 // the threads of ilk::batch_run (ilk/runtime/batch.h).
 //
 //===----------------------------------------------------------------------===//
-#include "BatchKernel.h"
 #include "EigenEmitterImpl.h"
+#include "ilk/CodeGen/BatchKernel.h"
 
 #include <sstream>
 

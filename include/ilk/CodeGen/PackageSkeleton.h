@@ -11,8 +11,8 @@
 #ifndef ILK_LIB_CODEGEN_PACKAGESKELETON_H
 #define ILK_LIB_CODEGEN_PACKAGESKELETON_H
 
-#include "BatchKernel.h"
-#include "CFamilyEmitter.h"
+#include "ilk/CodeGen/BatchKernel.h"
+#include "ilk/CodeGen/CFamilyEmitter.h"
 #include "ilk/CodeGen/ReferenceData.h"
 #include "ilk/IR/IK.h"
 #include "ilk/Support/PackageDirectory.h"

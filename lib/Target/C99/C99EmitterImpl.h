@@ -2,10 +2,10 @@
 #ifndef ILK_LIB_CODEGEN_C99EMITTERIMPL_H
 #define ILK_LIB_CODEGEN_C99EMITTERIMPL_H
 
-#include "CFamilyEmitter.h"
-#include "ilk/CodeGen/C99Emitter.h"
+#include "ilk/CodeGen/CFamilyEmitter.h"
 #include "ilk/CodeGen/CppNames.h"
 #include "ilk/CodeGen/EmissionPlan.h"
+#include "ilk/Target/C99Emitter.h"
 
 #include <iosfwd>
 #include <set>

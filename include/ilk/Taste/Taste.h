@@ -12,11 +12,11 @@
 #define ILK_CODEGEN_TASTE_H
 
 #include "ilk/CodeGen/CodeGenOptions.h"
-#include "ilk/CodeGen/Targets.h"
 #include "ilk/IR/IR.h"
-#include "ilk/Parse/TasteConfig.h"
 #include "ilk/Support/Diagnostics.h"
 #include "ilk/Support/PackageDirectory.h"
+#include "ilk/Target/Targets.h"
+#include "ilk/Taste/TasteConfig.h"
 
 #include <string>
 #include <vector>

@@ -2,10 +2,10 @@
 #ifndef ILK_LIB_CODEGEN_EIGENEMITTERIMPL_H
 #define ILK_LIB_CODEGEN_EIGENEMITTERIMPL_H
 
-#include "CFamilyEmitter.h"
+#include "ilk/CodeGen/CFamilyEmitter.h"
 #include "ilk/CodeGen/CppNames.h"
-#include "ilk/CodeGen/EigenEmitter.h"
 #include "ilk/CodeGen/EmissionPlan.h"
+#include "ilk/Target/EigenEmitter.h"
 
 #include <iosfwd>
 #include <map>

@@ -10,7 +10,6 @@
 //===----------------------------------------------------------------------===//
 #include "ilk/CodeGen/CppNames.h"
 #include "ilk/CodeGen/EmissionPlan.h"
-#include "ilk/CodeGen/Taste.h"
 #include "ilk/CodeGen/Templates.h"
 #include "ilk/DConv/ASN1.h"
 #include "ilk/DConv/Conversion.h"
@@ -20,6 +19,7 @@
 #include "ilk/Support/ErrorHandling.h"
 #include "ilk/Support/Escape.h"
 #include "ilk/Support/Format.h"
+#include "ilk/Taste/Taste.h"
 
 #include <algorithm>
 #include <map>

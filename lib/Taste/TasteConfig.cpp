@@ -1,6 +1,6 @@
 //===- TasteConfig.cpp - The config.yml of a TASTE function block ---------===//
-#include "ilk/Parse/TasteConfig.h"
-#include "YAMLText.h"
+#include "ilk/Taste/TasteConfig.h"
+#include "ilk/Parse/YAMLText.h"
 #include "ilk/Support/Format.h"
 
 #include <yaml-cpp/yaml.h>

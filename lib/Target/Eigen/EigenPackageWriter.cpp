@@ -6,10 +6,10 @@
 // directory atomically.
 //
 //===----------------------------------------------------------------------===//
-#include "BatchKernel.h"
 #include "EigenEmitterImpl.h"
-#include "PackageSkeleton.h"
+#include "ilk/CodeGen/BatchKernel.h"
 #include "ilk/CodeGen/CppNames.h"
+#include "ilk/CodeGen/PackageSkeleton.h"
 #include "ilk/CodeGen/ReferenceData.h"
 #include "ilk/CodeGen/Templates.h"
 #include "ilk/IR/IK.h"

@@ -1,0 +1,2 @@
+add_library(ILKTargetPython STATIC PythonEmitter.cpp)
+target_link_libraries(ILKTargetPython PUBLIC ILKCodeGen)
