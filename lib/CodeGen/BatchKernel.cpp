@@ -157,6 +157,7 @@ void KernelWriter::op(const Op &O) {
   ILK_IK_OP_CASES:
   case OpKind::Sqrt:
   case OpKind::Atan2:
+  case OpKind::Acos:
     ilk_unreachable("an op canWriteBatchKernel refuses");
   }
 }

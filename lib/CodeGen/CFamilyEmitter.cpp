@@ -358,6 +358,8 @@ void CFamilyEmitter::emitOp(const Op &O) {
     return Math("sqrt");
   case OpKind::Atan2:
     return Math("atan2");
+  case OpKind::Acos:
+    return Math("acos");
   case OpKind::JStateGet:
   case OpKind::Vec3Get:
     return assign(O, elem(O.Operands[0], O.getIndex()));

@@ -436,6 +436,7 @@ void Verifier::verifyOp(const Op &O) {
   case OpKind::Mul:
   case OpKind::Div:
   case OpKind::Atan2:
+  case OpKind::Acos:
   case OpKind::Neg:
   case OpKind::Sin:
   case OpKind::Cos:

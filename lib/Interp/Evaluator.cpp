@@ -106,6 +106,9 @@ void Evaluator::evalOp(const Op &O, const std::vector<const RtValue *> &Ops,
   case OpKind::Atan2:
     Scalar(std::atan2(S(0), S(1)));
     return;
+  case OpKind::Acos: // NaN outside [-1, 1], as in C
+    Scalar(std::acos(S(0)));
+    return;
   case OpKind::JStateGet:
   case OpKind::Vec3Get:
   case OpKind::JacGet: {

@@ -514,6 +514,7 @@ bool ScalarLowering::lower(Op &O, Comps &Out) {
   case OpKind::Cos:
   case OpKind::Sqrt:
   case OpKind::Atan2:
+  case OpKind::Acos:
   case OpKind::Return:
   // Iterative solvers stay calls; their operands are rebuilt for them.
   ILK_IK_OP_CASES:

@@ -379,6 +379,8 @@ void BodyWriter::op(const Op &O) {
     return Call("cos", [](double X) { return std::cos(X); });
   case OpKind::Sqrt:
     return Call("sqrt", [](double X) { return std::sqrt(X); });
+  case OpKind::Acos:
+    return Call("arccos", [](double X) { return std::acos(X); });
   case OpKind::Atan2: {
     unsigned Y = A(0), X = A(1);
     if (IsConst(Y) && IsConst(X))
