@@ -52,6 +52,27 @@ struct TastePackage {
   FileMap Runtime;
 };
 
+/// Adds \p Solvers (of a target's model: TargetSolver with its names) to
+/// \p P, each called <CallPrefix><name>, with the local types \p ArgType(S,
+/// I) and \p OutType(S, K).
+template <class SolverT, class ArgTypeFn, class OutTypeFn>
+void addTasteSolvers(const std::vector<SolverT> &Solvers,
+                     const std::string &CallPrefix, ArgTypeFn &&ArgType,
+                     OutTypeFn &&OutType, TastePackage &P) {
+  for (const SolverT &S : Solvers) {
+    TasteSolver T;
+    T.Plan = S;
+    T.Call = CallPrefix + S.Name;
+    T.ArgNames = S.ArgNames;
+    T.OutNames = S.OutNames;
+    for (size_t I = 0; I < S.F->Args.size(); ++I)
+      T.ArgTypes.push_back(ArgType(S, I));
+    for (size_t K = 0; K < S.F->Outputs.size(); ++K)
+      T.OutTypes.push_back(OutType(S, K));
+    P.Solvers.push_back(T);
+  }
+}
+
 /// Describes the package of verified module \p M emitted with \p Opts into
 /// \p P; reports what the back end refuses and fails.
 using TastePackageFn = LogicalResult (*)(const Module &M, DiagEngine &Diags,

@@ -15,18 +15,15 @@ LogicalResult ilk::describeC99Package(const Module &M, DiagEngine &Diags,
   P.Lang = TasteLang::C;
   P.Robot = E.Robot;
   P.Dofs = E.Dofs;
-  for (const C99Model::Solver &S : E.Solvers) {
-    TasteSolver T;
-    T.Plan = S;
-    T.Call = S.Name;
-    T.ArgNames = S.ArgNames;
-    T.OutNames = S.OutNames;
-    for (const auto &A : S.F->Args)
-      T.ArgTypes.push_back(E.cType(A->Ty));
-    for (const FuncOutput &O : S.F->Outputs)
-      T.OutTypes.push_back(E.cType(O.Ty));
-    P.Solvers.push_back(T);
-  }
+  addTasteSolvers(
+      E.Solvers, "",
+      [&](const C99Model::Solver &S, size_t I) {
+        return E.cType(S.F->Args[I]->Ty);
+      },
+      [&](const C99Model::Solver &S, size_t K) {
+        return E.cType(S.F->Outputs[K].Ty);
+      },
+      P);
   P.Sources = {E.Robot + ".c"};
   for (const auto &[Name, Text] : getC99RuntimeFiles(E.anyIK()))
     if (endsWith(Name, ".c"))

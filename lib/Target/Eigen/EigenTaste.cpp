@@ -21,18 +21,15 @@ LogicalResult ilk::describeEigenPackage(const Module &M, DiagEngine &Diags,
   P.Lang = TasteLang::Cxx;
   P.Robot = E.Robot;
   P.Dofs = E.Dofs;
-  for (const EigenModel::Solver &S : E.Solvers) {
-    TasteSolver T;
-    T.Plan = S;
-    T.Call = E.Robot + "::" + S.Name;
-    T.ArgNames = S.ArgNames;
-    T.OutNames = S.OutNames;
-    for (const auto &A : S.F->Args)
-      T.ArgTypes.push_back(Qualify(E.cppType(A->Ty)));
-    for (const std::string &Ty : S.OutTypes)
-      T.OutTypes.push_back(Qualify(Ty));
-    P.Solvers.push_back(T);
-  }
+  addTasteSolvers(
+      E.Solvers, E.Robot + "::",
+      [&](const EigenModel::Solver &S, size_t I) {
+        return Qualify(E.cppType(S.F->Args[I]->Ty));
+      },
+      [&](const EigenModel::Solver &S, size_t K) {
+        return Qualify(S.OutTypes[K]);
+      },
+      P);
   P.Sources = {E.Robot + ".cpp"};
   P.Globals = {E.Robot};
   P.GlobalsAre = "namespace";
