@@ -103,9 +103,19 @@ function(ilk_ik_robot ns model limits base tip)
     COMMENT "Generating ${ns}")
   set_source_files_properties(${dir}/${ns}_batch.cpp PROPERTIES
     COMPILE_OPTIONS -fopenmp-simd COMPILE_DEFINITIONS ILK_OPENMP_SIMD)
+  # The C99 package of the same query (<ns>_c99): the C IK core on the C99
+  # FK. Its runtime's one source, ilk_ik.c, is the same in every C99
+  # package: it is compiled once, from runtime/c99.
+  set(cdir ${ILK_BENCH_GEN}/${ns}_c99)
+  add_custom_command(
+    OUTPUT ${cdir}/${ns}_c99.c ${cdir}/${ns}_c99.h
+    COMMAND ilkc ${model} ${query} ${lim} -o ${cdir} --target c99
+            --namespace ${ns}_c99 > /dev/null
+    DEPENDS ilkc ${model} ${query} ${limits}
+    COMMENT "Generating ${ns}_c99")
   set(ILK_IK_SOURCES ${ILK_IK_SOURCES} ${dir}/${ns}.cpp ${dir}/${ns}_batch.cpp
-      PARENT_SCOPE)
-  set(ILK_IK_INCLUDES "${ILK_IK_INCLUDES}#include \"${ns}/${ns}.h\"\n"
+      ${cdir}/${ns}_c99.c PARENT_SCOPE)
+  set(ILK_IK_INCLUDES "${ILK_IK_INCLUDES}#include \"${ns}/${ns}.h\"\n#include \"${ns}_c99/${ns}_c99.h\"\n"
       PARENT_SCOPE)
   set(ILK_IK_ROBOTS "${ILK_IK_ROBOTS}ILK_IK_ROBOT(${ns}, \"${model}\", \"${limits}\", \"${base}\", \"${tip}\")\n"
       PARENT_SCOPE)
@@ -132,12 +142,14 @@ file(WRITE ${ILK_BENCH_GEN}/IKRobots.inc.tmp
      "${ILK_IK_INCLUDES}\n#ifdef ILK_IK_ROBOT\n${ILK_IK_ROBOTS}#endif\n")
 configure_file(${ILK_BENCH_GEN}/IKRobots.inc.tmp ${ILK_BENCH_GEN}/IKRobots.inc
                COPYONLY)
-add_executable(ilk-ik-bench IKBench.cpp ${ILK_IK_SOURCES})
+add_executable(ilk-ik-bench IKBench.cpp ${ILK_IK_SOURCES}
+               ${PROJECT_SOURCE_DIR}/runtime/c99/ilk/ilk_ik.c)
 target_include_directories(ilk-ik-bench PRIVATE ${ILK_BENCH_GEN}
                            ${PROJECT_SOURCE_DIR}/runtime/include)
 target_link_libraries(ilk-ik-bench PRIVATE ILKKdlModel benchmark::benchmark
                       Threads::Threads)
 target_compile_options(ilk-ik-bench PRIVATE -O3)
+set_target_properties(ilk-ik-bench PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 
 if(ILK_BUILD_TESTS)
   # Not a timing: runs the agreement check against KDL that precedes the

@@ -236,6 +236,42 @@ std::string row(std::string Robot, const char *Who, const Stats &S) {
   return Buf;
 }
 
+/// Seconds of the steady clock: the C99 IK's clock for max_time.
+double steadySeconds() {
+  return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+}
+
+/// The C99 package's settings and result in the C++ runtime's terms.
+ilk_ik_pos_cfg toC(const ilk::ik_pos_cfg &C) {
+  ilk_ik_pos_cfg Out;
+  ilk_ik_pos_cfg_init(&Out);
+  Out.eps_pos_err_norm = C.eps_pos_err_norm;
+  Out.eps_or_err_norm = C.eps_or_err_norm;
+  Out.max_iter = C.max_iter;
+  Out.ls_damping = C.ls_damping;
+  Out.max_step = C.max_step;
+  Out.max_restarts = C.max_restarts;
+  Out.stall_iter = C.stall_iter;
+  Out.max_time = C.max_time;
+  Out.clock = &steadySeconds;
+  Out.seed = C.seed;
+  return Out;
+}
+ilk::ik_pos_dbg fromC(const ilk_ik_pos_dbg &D) {
+  ilk::ik_pos_dbg Out;
+  Out.iter_count = D.iter_count;
+  Out.restarts = D.restarts;
+  Out.pos_error = D.pos_error;
+  Out.or_error = D.or_error;
+  Out.status = D.status == ILK_IK_CONVERGED ? ilk::ik_status::converged
+               : D.status == ILK_IK_ITERATION_BUDGET
+                   ? ilk::ik_status::iteration_budget
+               : D.status == ILK_IK_TIME_BUDGET ? ilk::ik_status::time_budget
+               : D.status == ILK_IK_SINGULAR    ? ilk::ik_status::singular
+                                                : ilk::ik_status::invalid_input;
+  return Out;
+}
+
 /// The generated functions of one namespace, in a form templates can use.
 template <class Mc, class Js, class Tw>
 Tw twistOf(void (*)(const Mc &, const Js &, const Tw &, Js &,
@@ -259,6 +295,30 @@ Tw twistOf(void (*)(const Mc &, const Js &, const Tw &, Js &,
                         double *Q, ilk::ik_status *St,                         \
                         const ilk::batch_options &O) {                         \
       NS::ik_batch(M, C, N, P, R, G, Q, St, O);                                \
+    }                                                                          \
+  };                                                                           \
+  /* The C99 package of the same query: the C IK core on the C99 FK. */        \
+  struct NS##_c99api {                                                         \
+    struct mc {};                                                              \
+    using js = NS::joint_state;                                                \
+    static void ik(const mc &, const ilk::ik_pos_cfg &C,                       \
+                   const ilk::vector3_t &P, const ilk::rot_m_t &R,             \
+                   const js &G, js &Q, ilk::ik_pos_dbg &D) {                   \
+      ilk_ik_pos_cfg Cc = toC(C);                                              \
+      ilk_vec3_t Pc;                                                           \
+      ilk_rot_t Rc;                                                            \
+      NS##_c99_joint_state Gc, Qc;                                             \
+      for (int I = 0; I < 3; ++I)                                              \
+        Pc.data[I] = P(I);                                                     \
+      for (int I = 0; I < 9; ++I)                                              \
+        Rc.data[I] = R(I / 3, I % 3);                                          \
+      for (int I = 0; I < int(G.size()); ++I)                                  \
+        Gc.data[I] = G(I);                                                     \
+      ilk_ik_pos_dbg Dc;                                                       \
+      NS##_c99_ik(&Cc, &Pc, &Rc, &Gc, &Qc, &Dc);                               \
+      for (int I = 0; I < int(Q.size()); ++I)                                  \
+        Q(I) = Qc.data[I];                                                     \
+      D = fromC(Dc);                                                           \
     }                                                                          \
   };
 #include "IKRobots.inc"
@@ -460,6 +520,7 @@ int main(int Argc, char **Argv) {
       std::fprintf(stderr, "%s ikvel vs KDL pinv: %.3g rad/s\n", #NS, Agree);  \
       Ok &= Agree <= 1e-9;                                                     \
       Table << row(#NS, "ILK", runIlk<NS##_api>(*R));                          \
+      Table << row(#NS, "ILK C99", runIlk<NS##_c99api>(*R));                   \
       Table << row(#NS, "KDL NR_JL", runKdl(*R));                              \
       Batch << runIlkBatch<NS##_api>(*R, Ok);                                  \
       benchmark::RegisterBenchmark(#NS "/ikvel/kdl", benchKdlVel, R);          \
