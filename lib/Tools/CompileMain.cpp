@@ -70,6 +70,9 @@ private:
   std::unique_ptr<Module> M;
   FileMap Files;
   std::string PkgName;
+  /// What --emit-ilk writes: the optimized module, before the target's row
+  /// prepares it (a ScalarIR target lowers it in place).
+  std::string ILKText;
 };
 
 } // namespace
@@ -308,6 +311,8 @@ int CompileJob::emit() {
   EO.Origin = Opts.ModelPath +
               (Opts.QueryPath.empty() ? "" : " and " + Opts.QueryPath) +
               (O0 ? " at -O0" : " at -O2");
+  if (!EmitILK.empty())
+    ILKText = printModuleToString(*M, SM);
   if (failed(prepareModuleFor(*Tgt, *M, Diags)) ||
       failed(Tgt->Emit(*M, Diags, EO, Files, &PkgName)))
     return 1;
@@ -367,8 +372,7 @@ int CompileJob::writeAndBuild() {
                           ? std::string()
                           : "; its logs are kept in '" + R.KeptLogs + "'"));
   }
-  if (!EmitILK.empty() &&
-      !writeOutputFile(EmitILK, printModuleToString(*M, SM), Err))
+  if (!EmitILK.empty() && !writeOutputFile(EmitILK, ILKText, Err))
     return Abandon(Err);
   Dir.commit();
   std::cout << "ilkc: wrote " << Files.size() << " files to " << Out
