@@ -8,6 +8,7 @@
 // run-time size checks dconv leaves to it (docs/DConv.md).
 //
 //===----------------------------------------------------------------------===//
+#include "ilk/CodeGen/C99Runtime.h"
 #include "ilk/CodeGen/CppNames.h"
 #include "ilk/CodeGen/EmissionPlan.h"
 #include "ilk/CodeGen/Templates.h"
@@ -1324,8 +1325,11 @@ LogicalResult TasteWriter::run() {
   Files[path("user_init_pre.sh")] = userInitPre();
   Files[path("linkings.yml")] = linkings();
   Files[path("test/" + Block + "-bridge-test.cc")] = test();
-  for (const auto &[Name, Text] : Pkg.Runtime)
-    Files[path(Name)] = Text;
+  // The conversions' helpers, where the package has no copy of them.
+  if (!Pkg.CarriesC99Runtime)
+    for (const auto &[Name, Text] : getC99RuntimeFiles(false))
+      if (Name == "ilk/ilk_dconv.h")
+        Files[path(Name)] = Text;
   return success();
 }
 

@@ -13,7 +13,6 @@
 #include "ilk/CodeGen/EmissionPlan.h"
 #include "ilk/IR/IR.h"
 #include "ilk/Support/Diagnostics.h"
-#include "ilk/Support/PackageDirectory.h"
 
 #include <set>
 #include <string>
@@ -48,8 +47,10 @@ struct TastePackage {
   const char *GlobalsAre = "name";
   /// The runtime's types of position-IK settings and diagnostics.
   std::string IKPosCfg, IKPosDbg;
-  /// Files of the runtime the bridge directory carries (by path in it).
-  FileMap Runtime;
+  /// The package carries the C99 runtime's headers (ilk/ilk_*.h), among
+  /// them the ilk_dconv.h the bridge's conversions include; else the
+  /// bridge directory carries that header itself.
+  bool CarriesC99Runtime = false;
 };
 
 /// Adds \p Solvers (of a target's model: TargetSolver with its names) to

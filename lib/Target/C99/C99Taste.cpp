@@ -32,5 +32,6 @@ LogicalResult ilk::describeC99Package(const Module &M, DiagEngine &Diags,
   P.GlobalsAre = "name";
   P.IKPosCfg = "ilk_ik_pos_cfg";
   P.IKPosDbg = "ilk_ik_pos_dbg";
+  P.CarriesC99Runtime = true;
   return success();
 }

@@ -1,6 +1,5 @@
 //===- EigenTaste.cpp - The Eigen package as a TASTE bridge sees it -------===//
 #include "EigenEmitterImpl.h"
-#include "ilk/CodeGen/C99Runtime.h"
 #include "ilk/Target/EigenEmitter.h"
 
 using namespace ilk;
@@ -35,9 +34,5 @@ LogicalResult ilk::describeEigenPackage(const Module &M, DiagEngine &Diags,
   P.GlobalsAre = "namespace";
   P.IKPosCfg = "ilk::ik_pos_cfg";
   P.IKPosDbg = "ilk::ik_pos_dbg";
-  // The bridge's conversions use the C99 runtime's dconv helpers.
-  for (const auto &[Name, Text] : getC99RuntimeFiles(false))
-    if (Name == "ilk/ilk_dconv.h")
-      P.Runtime[Name] = Text;
   return success();
 }
