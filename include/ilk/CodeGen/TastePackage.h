@@ -53,14 +53,16 @@ struct TastePackage {
   bool CarriesC99Runtime = false;
 };
 
-/// Adds \p Solvers (of a target's model: TargetSolver with its names) to
-/// \p P, each called <CallPrefix><name>, with the local types \p ArgType(S,
-/// I) and \p OutType(S, K).
-template <class SolverT, class ArgTypeFn, class OutTypeFn>
-void addTasteSolvers(const std::vector<SolverT> &Solvers,
-                     const std::string &CallPrefix, ArgTypeFn &&ArgType,
-                     OutTypeFn &&OutType, TastePackage &P) {
-  for (const SolverT &S : Solvers) {
+/// Describes model \p E in \p P: its robot name, coordinates and solvers
+/// (TargetSolver with their names), each called <CallPrefix><name>, with the
+/// local types \p ArgType(S, I) and \p OutType(S, K).
+template <class ModelT, class ArgTypeFn, class OutTypeFn>
+void addTasteSolvers(const ModelT &E, const std::string &CallPrefix,
+                     ArgTypeFn &&ArgType, OutTypeFn &&OutType,
+                     TastePackage &P) {
+  P.Robot = E.Robot;
+  P.Dofs = E.Dofs;
+  for (const auto &S : E.Solvers) {
     TasteSolver T;
     T.Plan = S;
     T.Call = CallPrefix + S.Name;

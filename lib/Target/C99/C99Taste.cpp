@@ -13,10 +13,8 @@ LogicalResult ilk::describeC99Package(const Module &M, DiagEngine &Diags,
   if (failed(E.collect()))
     return failure();
   P.Lang = TasteLang::C;
-  P.Robot = E.Robot;
-  P.Dofs = E.Dofs;
   addTasteSolvers(
-      E.Solvers, "",
+      E, "",
       [&](const C99Model::Solver &S, size_t I) {
         return E.cType(S.F->Args[I]->Ty);
       },

@@ -18,10 +18,8 @@ LogicalResult ilk::describeEigenPackage(const Module &M, DiagEngine &Diags,
                : Ty;
   };
   P.Lang = TasteLang::Cxx;
-  P.Robot = E.Robot;
-  P.Dofs = E.Dofs;
   addTasteSolvers(
-      E.Solvers, E.Robot + "::",
+      E, E.Robot + "::",
       [&](const EigenModel::Solver &S, size_t I) {
         return Qualify(E.cppType(S.F->Args[I]->Ty));
       },
