@@ -14,13 +14,10 @@
 #include "ilk/CodeGen/BatchKernel.h"
 #include "ilk/CodeGen/CFamilyEmitter.h"
 #include "ilk/IR/IK.h"
-#include "ilk/Support/ErrorHandling.h"
 #include "ilk/Support/Escape.h"
 #include "ilk/Support/Format.h"
-#include "ilk/Support/PtrMap.h"
 
 #include <cctype>
-#include <cmath>
 #include <sstream>
 
 using namespace ilk;

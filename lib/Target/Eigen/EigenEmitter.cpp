@@ -12,16 +12,10 @@
 #include "ilk/CodeGen/CFamilyEmitter.h"
 #include "ilk/CodeGen/CppNames.h"
 #include "ilk/IR/IK.h"
-#include "ilk/Support/ErrorHandling.h"
 #include "ilk/Support/Format.h"
-#include "ilk/Support/PtrMap.h"
 
 #include <algorithm>
-#include <cctype>
-#include <cmath>
-#include <sstream>
-#include <unordered_map>
-#include <unordered_set>
+#include <ostream>
 
 using namespace ilk;
 
