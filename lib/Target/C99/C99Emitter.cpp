@@ -414,11 +414,12 @@ std::string FunctionEmitter::callback(const IKInfo &Info) {
   C << "\n/* " << Fk.Name
     << " for the IK runtime: joint positions in, pose and Jacobian out. */\n"
     << "static void " << Name
-    << "(const double q[], double pose[16], double jac[]) {\n"
+    << "(const void *ctx, const double q[], double pose[16], double jac[]) "
+       "{\n"
     << "  " << E.jstateType(E.Dofs) << " x;\n";
   for (size_t O = 0; O < FF.Outputs.size(); ++O)
     C << "  " << E.cType(FF.Outputs[O].Ty) << " out" << O << ";\n";
-  C << "  int i;\n  for (i = 0; i < " << E.Dofs
+  C << "  int i;\n  (void)ctx;\n  for (i = 0; i < " << E.Dofs
     << "; i++) {\n    x.data[i] = q[i];\n  }\n"
     << "  " << (Fk.HasIKPos ? "(void)" : "") << Fk.Name << "(&x";
   for (size_t O = 0; O < FF.Outputs.size(); ++O)
@@ -446,6 +447,7 @@ void FunctionEmitter::emitIKSolve(const Op &O, const IKInfo &Info) {
           "1.0};\n"
        << "    ilk_ik_pos_problem ik_prob;\n    int ik_i;\n"
        << "    ik_prob.fk = &" << callback(Info) << ";\n"
+       << "    ik_prob.ctx = NULL;\n"
        << "    ik_prob.space = " << SpaceName << ";\n"
        << "    ik_prob.n = " << E.Dofs << ";\n    ik_prob.k = " << K << ";\n"
        << "    ik_prob.coords = ik_coords;\n    ik_prob.lo = ik_lo;\n"

@@ -1,23 +1,31 @@
 /*===- ilk_ik.c - Velocity and position inverse kinematics in C99 --------===*
  *
- * Part of the ILK C99 runtime; a line-by-line port of the C++ runtime's
- * ik.h and rots.h (docs/IK.md) to arrays: matrices are row-major, a 6 x k
+ * Part of the ILK C99 runtime and ILK's one implementation of IK
+ * (docs/IK.md), on arrays: matrices are row-major, a 6 x k
  * Jacobian is jac[k * r + c], small symmetric matrices (at most 6 x 6) live
  * in fixed arrays of 36 with the row stride of their size.
  *
  *===---------------------------------------------------------------------===*/
+#ifndef ILK_IK_CXX_INLINE
 #include "ilk_ik.h"
 #include "ilk_dconv.h"
 
 #include <math.h>
 #include <stddef.h>
 
+/* The linkage of the public functions and of the file's own. The C++
+ * runtime's ik.h compiles this file as C++ inside a namespace with both
+ * inline (ILK_IK_CXX_INLINE), so a C++ program needs no C source. */
+#define ILK_IK_EXTERN
+#define ILK_IK_STATIC static
+#endif
+
 #define ILK_PI 3.14159265358979323846
 /* The damping at which a solve gives up and restarts: an initial
  * ls_damping at or above it could never take a step. */
 #define ILK_IK_MAX_DAMPING 1e12
 
-void ilk_ik_pos_cfg_init(ilk_ik_pos_cfg *cfg) {
+ILK_IK_EXTERN void ilk_ik_pos_cfg_init(ilk_ik_pos_cfg *cfg) {
   cfg->eps_pos_err_norm = 1e-6;
   cfg->eps_or_err_norm = 1e-6;
   cfg->max_iter = 500;
@@ -30,7 +38,7 @@ void ilk_ik_pos_cfg_init(ilk_ik_pos_cfg *cfg) {
   cfg->seed = 1U;
 }
 
-const char *ilk_ik_status_name(ilk_ik_status status) {
+ILK_IK_EXTERN const char *ilk_ik_status_name(ilk_ik_status status) {
   const char *name;
   switch (status) {
   case ILK_IK_CONVERGED:
@@ -56,10 +64,10 @@ const char *ilk_ik_status_name(ilk_ik_status status) {
 }
 
 /* std::max and std::min, ties and all. */
-static double ilk_max(double a, double b) { return (a < b) ? b : a; }
-static double ilk_min(double a, double b) { return (b < a) ? b : a; }
+ILK_IK_STATIC double ilk_max(double a, double b) { return (a < b) ? b : a; }
+ILK_IK_STATIC double ilk_min(double a, double b) { return (b < a) ? b : a; }
 
-static int ilk_all_finite(const double x[], int n) {
+ILK_IK_STATIC int ilk_all_finite(const double x[], int n) {
   int ok = 1;
   int i;
   for (i = 0; i < n; i++) {
@@ -71,7 +79,7 @@ static int ilk_all_finite(const double x[], int n) {
 }
 
 /* SplitMix64, the generator of the C++ runtime (rng.h). */
-static uint64_t ilk_rng_next(uint64_t *state) {
+ILK_IK_STATIC uint64_t ilk_rng_next(uint64_t *state) {
   uint64_t z;
   *state = *state + 0x9E3779B97F4A7C15ULL;
   z = *state;
@@ -81,7 +89,7 @@ static uint64_t ilk_rng_next(uint64_t *state) {
 }
 
 /* Uniform in [lo, hi). */
-static double ilk_rng_uniform(uint64_t *state, double lo, double hi) {
+ILK_IK_STATIC double ilk_rng_uniform(uint64_t *state, double lo, double hi) {
   const uint64_t bits = ilk_rng_next(state) >> 11U;
   return lo + ((hi - lo) * ((double)bits / 9007199254740992.0));
 }
@@ -89,7 +97,7 @@ static double ilk_rng_uniform(uint64_t *state, double lo, double hi) {
 /* The rotation vector (axis times angle in [0, pi]) of rotation r: through
  * its quaternion with w >= 0, computed as Eigen computes it from a matrix
  * (ilk_dconv_rot2quat). */
-static void ilk_rotation_vector(const double r[9], double out[3]) {
+ILK_IK_STATIC void ilk_rotation_vector(const double r[9], double out[3]) {
   double q[4]; /* w, x, y, z */
   double s;
   ilk_dconv_rot2quat(r, q);
@@ -108,7 +116,7 @@ static void ilk_rotation_vector(const double r[9], double out[3]) {
 }
 
 /* log(r_des r_act^T), r_act the rotation block of pose t. */
-static void ilk_orientation_error(const double r_des[9], const double t[16],
+ILK_IK_STATIC void ilk_orientation_error(const double r_des[9], const double t[16],
                                   double out[3]) {
   double m[9];
   int i;
@@ -123,11 +131,11 @@ static void ilk_orientation_error(const double r_des[9], const double t[16],
   ilk_rotation_vector(m, out);
 }
 
-static double ilk_norm3(const double v[3]) {
+ILK_IK_STATIC double ilk_norm3(const double v[3]) {
   return sqrt(((v[0] * v[0]) + (v[1] * v[1])) + (v[2] * v[2]));
 }
 
-static int ilk_is_rotation(const double r[9]) {
+ILK_IK_STATIC int ilk_is_rotation(const double r[9]) {
   int ok = ilk_all_finite(r, 9);
   if (ok != 0) {
     double worst = 0.0;
@@ -155,7 +163,7 @@ static int ilk_is_rotation(const double r[9]) {
 /* The task error [orientation; position] (or one half) into e (6, zero
  * beyond the rows), the matching rows of jac (6 x k) into a; returns the
  * number of rows. */
-static int ilk_task_rows(ilk_ik_space space, const double t[16],
+ILK_IK_STATIC int ilk_task_rows(ilk_ik_space space, const double t[16],
                          const double jac[], int k, const double p_des[3],
                          const double r_des[9], double e[6], double a[],
                          double *pos_err, double *or_err) {
@@ -201,7 +209,7 @@ static int ilk_task_rows(ilk_ik_space space, const double t[16],
 
 /* m (s x s, stride s) = A A^T when the rows x k matrix A (rows <= 6) is at
  * least as wide as tall, else A^T A (then k <= 6); returns 1 for A A^T. */
-static int ilk_normal_matrix(const double a[], int rows, int k, double m[36],
+ILK_IK_STATIC int ilk_normal_matrix(const double a[], int rows, int k, double m[36],
                              int *size) {
   int wide = 0;
   int i;
@@ -238,7 +246,7 @@ static int ilk_normal_matrix(const double a[], int rows, int k, double m[36],
 
 /* Cholesky factorization in place of the n x n matrix h (stride n): its
  * lower triangle becomes L, h = L L^T; 0 if h is not positive definite. */
-static int ilk_cholesky_factor(double h[], int n) {
+ILK_IK_STATIC int ilk_cholesky_factor(double h[], int n) {
   int ok = 1;
   int j;
   int i;
@@ -266,7 +274,7 @@ static int ilk_cholesky_factor(double h[], int n) {
 }
 
 /* Solves L L^T x = b in place, L from ilk_cholesky_factor. */
-static void ilk_cholesky_solve(const double lm[], int n, double b[]) {
+ILK_IK_STATIC void ilk_cholesky_solve(const double lm[], int n, double b[]) {
   int i;
   int l;
   for (i = 0; i < n; i++) {
@@ -288,7 +296,7 @@ static void ilk_cholesky_solve(const double lm[], int n, double b[]) {
 /* Eigen-decomposition of the symmetric n x n matrix a (n <= 6, destroyed)
  * by cyclic Jacobi rotations: ev the eigenvalues ascending, the columns of
  * v (when not NULL) the eigenvectors. */
-static void ilk_symmetric_eigen(double a[36], int n, double ev[6], double *v) {
+ILK_IK_STATIC void ilk_symmetric_eigen(double a[36], int n, double ev[6], double *v) {
   int sweep;
   int p;
   int q;
@@ -383,7 +391,7 @@ static void ilk_symmetric_eigen(double a[36], int n, double ev[6], double *v) {
   }
 }
 
-void ilk_ik_vel_solve(const double jac[], int k, ilk_ik_space space,
+ILK_IK_EXTERN void ilk_ik_vel_solve(const double jac[], int k, ilk_ik_space space,
                       const double v[6], const int coords[], int n, double qd[],
                       ilk_ik_vel_dbg *dbg) {
   const double eps = 1e-2;
@@ -553,7 +561,7 @@ typedef struct {
   double *h;    /* k x k */
 } ilk_ik_pos_state;
 
-static void ilk_clamp(const ilk_ik_pos_problem *prob, double x[]) {
+ILK_IK_STATIC void ilk_clamp(const ilk_ik_pos_problem *prob, double x[]) {
   int c;
   for (c = 0; c < prob->k; c++) {
     const int i = prob->coords[c];
@@ -562,16 +570,16 @@ static void ilk_clamp(const ilk_ik_pos_problem *prob, double x[]) {
 }
 
 /* Evaluates the FK at x and the task rows. */
-static int ilk_eval(const ilk_ik_pos_state *st, const double x[], double t[16],
+ILK_IK_STATIC int ilk_eval(const ilk_ik_pos_state *st, const double x[], double t[16],
                     double jac[], double e[6], double a[], double *pos_err,
                     double *or_err) {
   const ilk_ik_pos_problem *prob = st->prob;
-  prob->fk(x, t, jac);
+  prob->fk(prob->ctx, x, t, jac);
   return ilk_task_rows(prob->space, t, jac, prob->k, st->p_des, st->r_des, e, a,
                        pos_err, or_err);
 }
 
-static double ilk_cost(const double e[6]) {
+ILK_IK_STATIC double ilk_cost(const double e[6]) {
   double s = 0.0;
   int i;
   for (i = 0; i < 6; i++) {
@@ -582,7 +590,7 @@ static double ilk_cost(const double e[6]) {
 
 /* The Levenberg-Marquardt step (A^T A + lambda (diag + I)) dq = A^T e at
  * q, recomputed without the coordinates a bound blocks. */
-static void ilk_lm_step(const ilk_ik_pos_state *st, const double q[],
+ILK_IK_STATIC void ilk_lm_step(const ilk_ik_pos_state *st, const double q[],
                         const double e[6], double lambda, double max_step) {
   const ilk_ik_pos_problem *prob = st->prob;
   const int k = prob->k;
@@ -653,7 +661,7 @@ static void ilk_lm_step(const ilk_ik_pos_state *st, const double q[],
 }
 
 /* Whether the task has a position part, an orientation part. */
-static int ilk_wants_pos(ilk_ik_space space) {
+ILK_IK_STATIC int ilk_wants_pos(ilk_ik_space space) {
   int want = 0;
   if (space != ILK_IK_SPACE_ANGULAR) {
     want = 1;
@@ -661,7 +669,7 @@ static int ilk_wants_pos(ilk_ik_space space) {
   return want;
 }
 
-static int ilk_wants_or(ilk_ik_space space) {
+ILK_IK_STATIC int ilk_wants_or(ilk_ik_space space) {
   int want = 0;
   if (space != ILK_IK_SPACE_LINEAR) {
     want = 1;
@@ -669,7 +677,7 @@ static int ilk_wants_or(ilk_ik_space space) {
   return want;
 }
 
-static int ilk_converged(const ilk_ik_pos_cfg *cfg, int want_pos, int want_or,
+ILK_IK_STATIC int ilk_converged(const ilk_ik_pos_cfg *cfg, int want_pos, int want_or,
                          double p, double o) {
   int yes = 0;
   if (((want_pos == 0) || (p <= cfg->eps_pos_err_norm)) &&
@@ -679,14 +687,14 @@ static int ilk_converged(const ilk_ik_pos_cfg *cfg, int want_pos, int want_or,
   return yes;
 }
 
-static void ilk_copy(double dst[], const double src[], int n) {
+ILK_IK_STATIC void ilk_copy(double dst[], const double src[], int n) {
   int i;
   for (i = 0; i < n; i++) {
     dst[i] = src[i];
   }
 }
 
-static int ilk_valid_input(const ilk_ik_pos_problem *prob,
+ILK_IK_STATIC int ilk_valid_input(const ilk_ik_pos_problem *prob,
                            const double p_des[3], const double r_des[9],
                            const double guess[], const ilk_ik_pos_cfg *cfg) {
   const int want_pos = ilk_wants_pos(prob->space);
@@ -711,7 +719,7 @@ static int ilk_valid_input(const ilk_ik_pos_problem *prob,
   return valid;
 }
 
-static void ilk_finish(ilk_ik_pos_dbg *dbg, ilk_ik_status status,
+ILK_IK_STATIC void ilk_finish(ilk_ik_pos_dbg *dbg, ilk_ik_status status,
                        const double t[16]) {
   int i;
   int j;
@@ -725,7 +733,7 @@ static void ilk_finish(ilk_ik_pos_dbg *dbg, ilk_ik_status status,
 }
 
 /* The solve once the input is known to be valid; t holds the FK at q. */
-static ilk_ik_status ilk_ik_pos_iterate(const ilk_ik_pos_state *st,
+ILK_IK_STATIC ilk_ik_status ilk_ik_pos_iterate(const ilk_ik_pos_state *st,
                                         const ilk_ik_pos_cfg *cfg, double q[],
                                         double t[16], double e[6],
                                         double pos_err0, double or_err0,
@@ -848,7 +856,7 @@ static ilk_ik_status ilk_ik_pos_iterate(const ilk_ik_pos_state *st,
   return stop;
 }
 
-ilk_ik_status ilk_ik_pos_solve(const ilk_ik_pos_problem *prob,
+ILK_IK_EXTERN ilk_ik_status ilk_ik_pos_solve(const ilk_ik_pos_problem *prob,
                                const double p_des[3], const double r_des[9],
                                const double guess[], const ilk_ik_pos_cfg *cfg,
                                double q[], ilk_ik_pos_dbg *dbg) {

@@ -1,8 +1,9 @@
 /*===- ilk_ik.h - Velocity and position inverse kinematics in C99 --------===*
  *
- * Part of the ILK C99 runtime: the algorithms of the C++ runtime's ik.h
- * (docs/IK.md), with the same settings, statuses and results. Without
- * templates, the sizes are arguments and the memory is the caller's: a
+ * Part of the ILK C99 runtime: ILK's one implementation of velocity and
+ * position IK (docs/IK.md). C99 packages call it; the C++ runtime's ik.h
+ * wraps it for Eigen types (Eigen packages, the Python module, ILK's
+ * evaluator). The sizes are arguments and the memory is the caller's: a
  * generated solver passes arrays of the exact sizes (no heap, no
  * variable-length arrays); every loop is bounded by these sizes or by the
  * iteration budget max_iter.
@@ -13,6 +14,7 @@
 
 #include "ilk_types.h"
 
+#include <stddef.h>
 #include <stdint.h>
 
 #ifdef __cplusplus
@@ -77,12 +79,15 @@ typedef struct {
 
 /* The forward kinematics position IK iterates on: at joint positions q
  * (n values), the pose (row-major 4x4) and the 6 x k Jacobian (row-major) of
- * the solver's coordinates. */
-typedef void (*ilk_ik_fk_fn)(const double q[], double pose[16], double jac[]);
+ * the solver's coordinates. ctx is the problem's, passed through (a C++
+ * caller's model constants and FK; NULL for a C99 package). */
+typedef void (*ilk_ik_fk_fn)(const void *ctx, const double q[],
+                             double pose[16], double jac[]);
 
 /* The problem of one position IK solve. */
 typedef struct {
   ilk_ik_fk_fn fk;
+  const void *ctx; /* the first argument of fk */
   ilk_ik_space space;
   int n;             /* joint coordinates of q */
   int k;             /* coordinates solved for */

@@ -11,9 +11,15 @@
 
 #include "ilk/runtime/core-types.h"
 
-#include <Eigen/Geometry>
-
 namespace ilk {
+
+/// a x b, as Eigen's cross() computes it (the same products and
+/// differences), without <Eigen/Geometry>: that module took a third of
+/// the compile time of a generated package's source.
+inline vector3_t cross(const vector3_t &a, const vector3_t &b) {
+  return vector3_t(a(1) * b(2) - a(2) * b(1), a(2) * b(0) - a(0) * b(2),
+                   a(0) * b(1) - a(1) * b(0));
+}
 
 /// twist.transport: the motion seen at the origin of D, in D's axes, given
 /// D_H_C and the motion at C's origin in C's axes.
@@ -21,7 +27,7 @@ inline void twist_transport(const pose_t &c_wrt_d, const twist_t &v,
                             twist_t &out) {
   const auto R = rotation(c_wrt_d);
   const vector3_t w = R * angular(v);
-  linear(out) = R * linear(v) + position(c_wrt_d).cross(w);
+  linear(out) = R * linear(v) + cross(position(c_wrt_d), w);
   angular(out) = w;
 }
 
@@ -41,7 +47,7 @@ inline void accel_transport(const pose_t &c_wrt_d, const accel_t &a,
   const auto R = rotation(c_wrt_d);
   const vector3_t r = -position(c_wrt_d);
   const vector3_t alpha = R * angular(a), w = R * angular(v);
-  linear(out) = R * linear(a) + alpha.cross(r) + w.cross(w.cross(r));
+  linear(out) = R * linear(a) + cross(alpha, r) + cross(w, cross(w, r));
   angular(out) = alpha;
 }
 
@@ -50,8 +56,8 @@ inline void accel_transport(const pose_t &c_wrt_d, const accel_t &a,
 inline void accel_add(const accel_t &a1, const accel_t &a2, const twist_t &v1,
                       const twist_t &v2, accel_t &out) {
   const vector3_t w1 = angular(v1), w2 = angular(v2);
-  angular(out) = angular(a1) + angular(a2) + w2.cross(w1);
-  linear(out) = linear(a1) + linear(a2) + 2.0 * w2.cross(linear(v1));
+  angular(out) = angular(a1) + angular(a2) + cross(w2, w1);
+  linear(out) = linear(a1) + linear(a2) + 2.0 * cross(w2, linear(v1));
 }
 
 /// jac.col for a revolute joint: k * [z; z x (p - o)] with z = R_j * axis.
@@ -59,7 +65,7 @@ inline void jcol_revolute(double k, const vector3_t &axis,
                           const pose_t &joint_wrt_c, const pose_t &point_wrt_c,
                           twist_t &col) {
   const vector3_t z = k * (rotation(joint_wrt_c) * axis);
-  linear(col) = z.cross(position(point_wrt_c) - position(joint_wrt_c));
+  linear(col) = cross(z, position(point_wrt_c) - position(joint_wrt_c));
   angular(col) = z;
 }
 
