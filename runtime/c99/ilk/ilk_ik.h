@@ -81,8 +81,8 @@ typedef struct {
  * (n values), the pose (row-major 4x4) and the 6 x k Jacobian (row-major) of
  * the solver's coordinates. ctx is the problem's, passed through (a C++
  * caller's model constants and FK; NULL for a C99 package). */
-typedef void (*ilk_ik_fk_fn)(const void *ctx, const double q[],
-                             double pose[16], double jac[]);
+typedef void (*ilk_ik_fk_fn)(const void *ctx, const double q[], double pose[16],
+                             double jac[]);
 
 /* The problem of one position IK solve. */
 typedef struct {

@@ -185,8 +185,8 @@ template <int N, int K, class FkFn> struct FkBridge {
                    double Jac[]) {
     const FkBridge &B = *static_cast<const FkBridge *>(Ctx);
     using RowPose = Eigen::Matrix<double, 4, 4, Eigen::RowMajor>;
-    using RowJac = Eigen::Matrix<double, 6, K,
-                                 K == 1 ? Eigen::ColMajor : Eigen::RowMajor>;
+    using RowJac =
+        Eigen::Matrix<double, 6, K, K == 1 ? Eigen::ColMajor : Eigen::RowMajor>;
     const Matrix<N, 1> Qv = Eigen::Map<const Matrix<N, 1>>(Q, B.Nq);
     pose_t T;
     Matrix<6, K> J(6, B.Kc);
