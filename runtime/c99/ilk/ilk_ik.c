@@ -20,6 +20,16 @@
 #define ILK_IK_STATIC static
 #endif
 
+#if defined(__GNUC__) && !defined(__clang__)
+/* The loops run over at most 6 coordinates or 6 x 6 entries: GCC's loop
+ * vectorizer's alias checks and remainder loops cost more than they save
+ * (UR5 position IK about 12 % faster without either vectorizer,
+ * bench/IKBench.cpp). Pushed
+ * and popped: ik.h compiles this file into C++ translation units. */
+#pragma GCC push_options
+#pragma GCC optimize("no-tree-vectorize")
+#endif
+
 #define ILK_PI 3.14159265358979323846
 /* The damping at which a solve gives up and restarts: an initial
  * ls_damping at or above it could never take a step. */
@@ -482,7 +492,7 @@ ILK_IK_EXTERN void ilk_ik_vel_solve(const double jac[], int k, ilk_ik_space spac
       ilk_symmetric_eigen(work, s, ev, (damped != 0) ? u : NULL);
       if (damped != 0) {
         double w[6];
-        double utb[6];
+        double utb[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
         for (i = 0; i < s; i++) {
           const double s2 = ilk_max(ev[i], 0.0);
           double l2 = 0.0;
@@ -921,3 +931,7 @@ ILK_IK_EXTERN ilk_ik_status ilk_ik_pos_solve(const ilk_ik_pos_problem *prob,
   ilk_finish(dbg, status, t);
   return status;
 }
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC pop_options
+#endif
