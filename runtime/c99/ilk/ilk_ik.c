@@ -21,10 +21,9 @@
 #endif
 
 #if defined(__GNUC__) && !defined(__clang__)
-/* The loops run over at most 6 coordinates or 6 x 6 entries: GCC's loop
- * vectorizer's alias checks and remainder loops cost more than they save
- * (UR5 position IK about 12 % faster without either vectorizer,
- * bench/IKBench.cpp). Pushed
+/* The loops run over at most 6 coordinates or 6 x 6 entries: GCC's
+ * vectorizers' alias checks and remainder loops cost more than they save
+ * (UR5 position IK about 12 % faster without, bench/IKBench.cpp). Pushed
  * and popped: ik.h compiles this file into C++ translation units. */
 #pragma GCC push_options
 #pragma GCC optimize("no-tree-vectorize")
@@ -126,8 +125,8 @@ ILK_IK_STATIC void ilk_rotation_vector(const double r[9], double out[3]) {
 }
 
 /* log(r_des r_act^T), r_act the rotation block of pose t. */
-ILK_IK_STATIC void ilk_orientation_error(const double r_des[9], const double t[16],
-                                  double out[3]) {
+ILK_IK_STATIC void ilk_orientation_error(const double r_des[9],
+                                         const double t[16], double out[3]) {
   double m[9];
   int i;
   int j;
@@ -174,9 +173,10 @@ ILK_IK_STATIC int ilk_is_rotation(const double r[9]) {
  * beyond the rows), the matching rows of jac (6 x k) into a; returns the
  * number of rows. */
 ILK_IK_STATIC int ilk_task_rows(ilk_ik_space space, const double t[16],
-                         const double jac[], int k, const double p_des[3],
-                         const double r_des[9], double e[6], double a[],
-                         double *pos_err, double *or_err) {
+                                const double jac[], int k,
+                                const double p_des[3], const double r_des[9],
+                                double e[6], double a[], double *pos_err,
+                                double *or_err) {
   int rows = 0;
   int i;
   int c;
@@ -219,8 +219,8 @@ ILK_IK_STATIC int ilk_task_rows(ilk_ik_space space, const double t[16],
 
 /* m (s x s, stride s) = A A^T when the rows x k matrix A (rows <= 6) is at
  * least as wide as tall, else A^T A (then k <= 6); returns 1 for A A^T. */
-ILK_IK_STATIC int ilk_normal_matrix(const double a[], int rows, int k, double m[36],
-                             int *size) {
+ILK_IK_STATIC int ilk_normal_matrix(const double a[], int rows, int k,
+                                    double m[36], int *size) {
   int wide = 0;
   int i;
   int j;
@@ -306,7 +306,8 @@ ILK_IK_STATIC void ilk_cholesky_solve(const double lm[], int n, double b[]) {
 /* Eigen-decomposition of the symmetric n x n matrix a (n <= 6, destroyed)
  * by cyclic Jacobi rotations: ev the eigenvalues ascending, the columns of
  * v (when not NULL) the eigenvectors. */
-ILK_IK_STATIC void ilk_symmetric_eigen(double a[36], int n, double ev[6], double *v) {
+ILK_IK_STATIC void ilk_symmetric_eigen(double a[36], int n, double ev[6],
+                                       double *v) {
   int sweep;
   int p;
   int q;
@@ -401,9 +402,10 @@ ILK_IK_STATIC void ilk_symmetric_eigen(double a[36], int n, double ev[6], double
   }
 }
 
-ILK_IK_EXTERN void ilk_ik_vel_solve(const double jac[], int k, ilk_ik_space space,
-                      const double v[6], const int coords[], int n, double qd[],
-                      ilk_ik_vel_dbg *dbg) {
+ILK_IK_EXTERN void ilk_ik_vel_solve(const double jac[], int k,
+                                    ilk_ik_space space, const double v[6],
+                                    const int coords[], int n, double qd[],
+                                    ilk_ik_vel_dbg *dbg) {
   const double eps = 1e-2;
   const double lambda_max = 5e-2;
   int r0 = 0;
@@ -580,9 +582,9 @@ ILK_IK_STATIC void ilk_clamp(const ilk_ik_pos_problem *prob, double x[]) {
 }
 
 /* Evaluates the FK at x and the task rows. */
-ILK_IK_STATIC int ilk_eval(const ilk_ik_pos_state *st, const double x[], double t[16],
-                    double jac[], double e[6], double a[], double *pos_err,
-                    double *or_err) {
+ILK_IK_STATIC int ilk_eval(const ilk_ik_pos_state *st, const double x[],
+                           double t[16], double jac[], double e[6], double a[],
+                           double *pos_err, double *or_err) {
   const ilk_ik_pos_problem *prob = st->prob;
   prob->fk(prob->ctx, x, t, jac);
   return ilk_task_rows(prob->space, t, jac, prob->k, st->p_des, st->r_des, e, a,
@@ -601,7 +603,8 @@ ILK_IK_STATIC double ilk_cost(const double e[6]) {
 /* The Levenberg-Marquardt step (A^T A + lambda (diag + I)) dq = A^T e at
  * q, recomputed without the coordinates a bound blocks. */
 ILK_IK_STATIC void ilk_lm_step(const ilk_ik_pos_state *st, const double q[],
-                        const double e[6], double lambda, double max_step) {
+                               const double e[6], double lambda,
+                               double max_step) {
   const ilk_ik_pos_problem *prob = st->prob;
   const int k = prob->k;
   int pass;
@@ -687,8 +690,8 @@ ILK_IK_STATIC int ilk_wants_or(ilk_ik_space space) {
   return want;
 }
 
-ILK_IK_STATIC int ilk_converged(const ilk_ik_pos_cfg *cfg, int want_pos, int want_or,
-                         double p, double o) {
+ILK_IK_STATIC int ilk_converged(const ilk_ik_pos_cfg *cfg, int want_pos,
+                                int want_or, double p, double o) {
   int yes = 0;
   if (((want_pos == 0) || (p <= cfg->eps_pos_err_norm)) &&
       ((want_or == 0) || (o <= cfg->eps_or_err_norm))) {
@@ -705,8 +708,9 @@ ILK_IK_STATIC void ilk_copy(double dst[], const double src[], int n) {
 }
 
 ILK_IK_STATIC int ilk_valid_input(const ilk_ik_pos_problem *prob,
-                           const double p_des[3], const double r_des[9],
-                           const double guess[], const ilk_ik_pos_cfg *cfg) {
+                                  const double p_des[3], const double r_des[9],
+                                  const double guess[],
+                                  const ilk_ik_pos_cfg *cfg) {
   const int want_pos = ilk_wants_pos(prob->space);
   const int want_or = ilk_wants_or(prob->space);
   int valid = 0;
@@ -730,7 +734,7 @@ ILK_IK_STATIC int ilk_valid_input(const ilk_ik_pos_problem *prob,
 }
 
 ILK_IK_STATIC void ilk_finish(ilk_ik_pos_dbg *dbg, ilk_ik_status status,
-                       const double t[16]) {
+                              const double t[16]) {
   int i;
   int j;
   dbg->status = status;
@@ -744,10 +748,11 @@ ILK_IK_STATIC void ilk_finish(ilk_ik_pos_dbg *dbg, ilk_ik_status status,
 
 /* The solve once the input is known to be valid; t holds the FK at q. */
 ILK_IK_STATIC ilk_ik_status ilk_ik_pos_iterate(const ilk_ik_pos_state *st,
-                                        const ilk_ik_pos_cfg *cfg, double q[],
-                                        double t[16], double e[6],
-                                        double pos_err0, double or_err0,
-                                        double start, ilk_ik_pos_dbg *dbg) {
+                                               const ilk_ik_pos_cfg *cfg,
+                                               double q[], double t[16],
+                                               double e[6], double pos_err0,
+                                               double or_err0, double start,
+                                               ilk_ik_pos_dbg *dbg) {
   const ilk_ik_pos_problem *prob = st->prob;
   const int n = prob->n;
   const int k = prob->k;
@@ -867,9 +872,11 @@ ILK_IK_STATIC ilk_ik_status ilk_ik_pos_iterate(const ilk_ik_pos_state *st,
 }
 
 ILK_IK_EXTERN ilk_ik_status ilk_ik_pos_solve(const ilk_ik_pos_problem *prob,
-                               const double p_des[3], const double r_des[9],
-                               const double guess[], const ilk_ik_pos_cfg *cfg,
-                               double q[], ilk_ik_pos_dbg *dbg) {
+                                             const double p_des[3],
+                                             const double r_des[9],
+                                             const double guess[],
+                                             const ilk_ik_pos_cfg *cfg,
+                                             double q[], ilk_ik_pos_dbg *dbg) {
   const int n = prob->n;
   const int k = prob->k;
   ilk_ik_pos_state st;
