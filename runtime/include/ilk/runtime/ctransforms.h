@@ -13,9 +13,15 @@
 
 namespace ilk {
 
+// Every function is a template with nothing to deduce, called as a plain
+// function: its Eigen expressions are instantiated only when a translation
+// unit calls it. As plain inline functions they were instantiated in every
+// file including this header (a quarter of the compile time of a generated
+// package's source, most of which calls none of them).
+
 /// a x b, as Eigen's cross() computes it (the same products and
-/// differences), without <Eigen/Geometry>: that module took a third of
-/// the compile time of a generated package's source.
+/// differences), without including <Eigen/Geometry> for it.
+template <class = void>
 inline vector3_t cross(const vector3_t &a, const vector3_t &b) {
   return vector3_t(a(1) * b(2) - a(2) * b(1), a(2) * b(0) - a(0) * b(2),
                    a(0) * b(1) - a(1) * b(0));
@@ -23,6 +29,7 @@ inline vector3_t cross(const vector3_t &a, const vector3_t &b) {
 
 /// twist.transport: the motion seen at the origin of D, in D's axes, given
 /// D_H_C and the motion at C's origin in C's axes.
+template <class = void>
 inline void twist_transport(const pose_t &c_wrt_d, const twist_t &v,
                             twist_t &out) {
   const auto R = rotation(c_wrt_d);
@@ -32,6 +39,7 @@ inline void twist_transport(const pose_t &c_wrt_d, const twist_t &v,
 }
 
 /// twist.rotate / accel.rotate: change of coordinates only.
+template <class = void>
 inline void motion_rotate(const pose_t &c_wrt_d, const twist_t &v,
                           twist_t &out) {
   const auto R = rotation(c_wrt_d);
@@ -42,6 +50,7 @@ inline void motion_rotate(const pose_t &c_wrt_d, const twist_t &v,
 
 /// accel.transport: acceleration of the body point at D's origin, given the
 /// acceleration \p a and the twist \p v at C's origin, in C's axes.
+template <class = void>
 inline void accel_transport(const pose_t &c_wrt_d, const accel_t &a,
                             const twist_t &v, accel_t &out) {
   const auto R = rotation(c_wrt_d);
@@ -53,6 +62,7 @@ inline void accel_transport(const pose_t &c_wrt_d, const accel_t &a,
 
 /// accel.add: acceleration of A wrt C from A wrt B (a1, v1) and B wrt C
 /// (a2, v2), with the Coriolis term.
+template <class = void>
 inline void accel_add(const accel_t &a1, const accel_t &a2, const twist_t &v1,
                       const twist_t &v2, accel_t &out) {
   const vector3_t w1 = angular(v1), w2 = angular(v2);
@@ -61,6 +71,7 @@ inline void accel_add(const accel_t &a1, const accel_t &a2, const twist_t &v1,
 }
 
 /// jac.col for a revolute joint: k * [z; z x (p - o)] with z = R_j * axis.
+template <class = void>
 inline void jcol_revolute(double k, const vector3_t &axis,
                           const pose_t &joint_wrt_c, const pose_t &point_wrt_c,
                           twist_t &col) {
@@ -70,6 +81,7 @@ inline void jcol_revolute(double k, const vector3_t &axis,
 }
 
 /// jac.col for a prismatic joint: k * [0; R_j * axis].
+template <class = void>
 inline void jcol_prismatic(double k, const vector3_t &axis,
                            const pose_t &joint_wrt_c, twist_t &col) {
   angular(col).setZero();
