@@ -236,42 +236,6 @@ std::string row(std::string Robot, const char *Who, const Stats &S) {
   return Buf;
 }
 
-/// Seconds of the steady clock: the C99 IK's clock for max_time.
-double steadySeconds() {
-  return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
-}
-
-/// The C99 package's settings and result in the C++ runtime's terms.
-ilk_ik_pos_cfg toC(const ilk::ik_pos_cfg &C) {
-  ilk_ik_pos_cfg Out;
-  ilk_ik_pos_cfg_init(&Out);
-  Out.eps_pos_err_norm = C.eps_pos_err_norm;
-  Out.eps_or_err_norm = C.eps_or_err_norm;
-  Out.max_iter = C.max_iter;
-  Out.ls_damping = C.ls_damping;
-  Out.max_step = C.max_step;
-  Out.max_restarts = C.max_restarts;
-  Out.stall_iter = C.stall_iter;
-  Out.max_time = C.max_time;
-  Out.clock = &steadySeconds;
-  Out.seed = C.seed;
-  return Out;
-}
-ilk::ik_pos_dbg fromC(const ilk_ik_pos_dbg &D) {
-  ilk::ik_pos_dbg Out;
-  Out.iter_count = D.iter_count;
-  Out.restarts = D.restarts;
-  Out.pos_error = D.pos_error;
-  Out.or_error = D.or_error;
-  Out.status = D.status == ILK_IK_CONVERGED ? ilk::ik_status::converged
-               : D.status == ILK_IK_ITERATION_BUDGET
-                   ? ilk::ik_status::iteration_budget
-               : D.status == ILK_IK_TIME_BUDGET ? ilk::ik_status::time_budget
-               : D.status == ILK_IK_SINGULAR    ? ilk::ik_status::singular
-                                                : ilk::ik_status::invalid_input;
-  return Out;
-}
-
 /// The generated functions of one namespace, in a form templates can use.
 template <class Mc, class Js, class Tw>
 Tw twistOf(void (*)(const Mc &, const Js &, const Tw &, Js &,
@@ -304,7 +268,7 @@ Tw twistOf(void (*)(const Mc &, const Js &, const Tw &, Js &,
     static void ik(const mc &, const ilk::ik_pos_cfg &C,                       \
                    const ilk::vector3_t &P, const ilk::rot_m_t &R,             \
                    const js &G, js &Q, ilk::ik_pos_dbg &D) {                   \
-      ilk_ik_pos_cfg Cc = toC(C);                                              \
+      ilk_ik_pos_cfg Cc = ilk::to_c(C);                                        \
       ilk_vec3_t Pc;                                                           \
       ilk_rot_t Rc;                                                            \
       NS##_c99_joint_state Gc, Qc;                                             \
@@ -318,7 +282,7 @@ Tw twistOf(void (*)(const Mc &, const Js &, const Tw &, Js &,
       NS##_c99_ik(&Cc, &Pc, &Rc, &Gc, &Qc, &Dc);                               \
       for (int I = 0; I < int(Q.size()); ++I)                                  \
         Q(I) = Qc.data[I];                                                     \
-      D = fromC(Dc);                                                           \
+      D = ilk::from_c(Dc);                                                     \
     }                                                                          \
   };
 #include "IKRobots.inc"

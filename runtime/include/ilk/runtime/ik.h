@@ -198,6 +198,40 @@ template <int N, int K, class FkFn> struct FkBridge {
 
 } // namespace detail
 
+/// \p Cfg in the C core's terms (a C99 package's ilk_ik_pos_cfg), the
+/// steady clock reading the time budget.
+inline ::ilk_ik_pos_cfg to_c(const ik_pos_cfg &Cfg) {
+  ::ilk_ik_pos_cfg C;
+  core::ilk_ik_pos_cfg_init(&C);
+  C.eps_pos_err_norm = Cfg.eps_pos_err_norm;
+  C.eps_or_err_norm = Cfg.eps_or_err_norm;
+  C.max_iter = Cfg.max_iter;
+  C.ls_damping = Cfg.ls_damping;
+  C.max_step = Cfg.max_step;
+  C.max_restarts = Cfg.max_restarts;
+  C.stall_iter = Cfg.stall_iter;
+  C.max_time = Cfg.max_time;
+  C.clock = &detail::steadySeconds;
+  C.seed = Cfg.seed;
+  return C;
+}
+
+/// The C core's result (a C99 package's ilk_ik_pos_dbg) in C++ terms.
+inline ik_pos_dbg from_c(const ::ilk_ik_pos_dbg &D) {
+  ik_pos_dbg Dbg;
+  Dbg.iter_count = D.iter_count;
+  for (int I = 0; I < 3; ++I) {
+    Dbg.actual_pos(I) = D.actual_pos.data[I];
+    for (int J = 0; J < 3; ++J)
+      Dbg.actual_or(I, J) = D.actual_or.data[3 * I + J];
+  }
+  Dbg.status = detail::fromC(D.status);
+  Dbg.restarts = D.restarts;
+  Dbg.pos_error = D.pos_error;
+  Dbg.or_error = D.or_error;
+  return Dbg;
+}
+
 /// Joint velocities that realize the requested part of a twist: qd = J_sel^+
 /// v_sel, damped near singularities (docs/IK.md). \p J is the 6 x K
 /// geometric Jacobian ([angular; linear]) of the coordinates \p Coords; \p V
@@ -256,17 +290,7 @@ void ik_pos_solve(FkFn &&Fk, ik_space Space, const vector3_t &PDes,
   P.hi = Hi;
   P.work = S.Work;
   P.work_size = S.workSize();
-  ::ilk_ik_pos_cfg C;
-  C.eps_pos_err_norm = Cfg.eps_pos_err_norm;
-  C.eps_or_err_norm = Cfg.eps_or_err_norm;
-  C.max_iter = Cfg.max_iter;
-  C.ls_damping = Cfg.ls_damping;
-  C.max_step = Cfg.max_step;
-  C.max_restarts = Cfg.max_restarts;
-  C.stall_iter = Cfg.stall_iter;
-  C.max_time = Cfg.max_time;
-  C.clock = &detail::steadySeconds;
-  C.seed = Cfg.seed;
+  const ::ilk_ik_pos_cfg C = to_c(Cfg);
   double Pd[3], Rd[9];
   for (int I = 0; I < 3; ++I) {
     Pd[I] = PDes(I);
@@ -280,16 +304,7 @@ void ik_pos_solve(FkFn &&Fk, ik_space Space, const vector3_t &PDes,
   Q.resize(Nq);
   for (int I = 0; I < Nq; ++I)
     Q(I) = S.Q[I];
-  Dbg.iter_count = D.iter_count;
-  for (int I = 0; I < 3; ++I) {
-    Dbg.actual_pos(I) = D.actual_pos.data[I];
-    for (int J = 0; J < 3; ++J)
-      Dbg.actual_or(I, J) = D.actual_or.data[3 * I + J];
-  }
-  Dbg.status = detail::fromC(D.status);
-  Dbg.restarts = D.restarts;
-  Dbg.pos_error = D.pos_error;
-  Dbg.or_error = D.or_error;
+  Dbg = from_c(D);
 }
 
 /// The same with fixed-size arrays of the coordinates and their limits.
