@@ -140,6 +140,10 @@ void KernelWriter::op(const Op &O) {
     return Set(A(0) + " / " + A(1));
   case OpKind::Neg:
     return Set("-" + A(0));
+  case OpKind::Lt:
+    return Set("((" + A(0) + " < " + A(1) + ") ? 1.0 : 0.0)");
+  case OpKind::Select:
+    return Set("((" + A(0) + " != 0.0) ? " + A(1) + " : " + A(2) + ")");
   case OpKind::Sin:
   case OpKind::Cos: // a slot of the batch (canWriteBatchKernel)
     Vals[&O.Result] = {trig(*B.TrigSlot.lookup(&O), O.Kind == OpKind::Sin)};

@@ -360,6 +360,10 @@ void CFamilyEmitter::emitOp(const Op &O) {
     return Math("atan2");
   case OpKind::Acos:
     return Math("acos");
+  case OpKind::Lt:
+    return assign(O, "(" + A(0) + " < " + A(1) + ") ? 1.0 : 0.0");
+  case OpKind::Select:
+    return assign(O, "(" + A(0) + " != 0.0) ? " + A(1) + " : " + A(2));
   case OpKind::JStateGet:
   case OpKind::Vec3Get:
     return assign(O, elem(O.Operands[0], O.getIndex()));

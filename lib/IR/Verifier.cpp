@@ -437,6 +437,8 @@ void Verifier::verifyOp(const Op &O) {
   case OpKind::Div:
   case OpKind::Atan2:
   case OpKind::Acos:
+  case OpKind::Lt:
+  case OpKind::Select:
   case OpKind::Neg:
   case OpKind::Sin:
   case OpKind::Cos:

@@ -109,6 +109,12 @@ void Evaluator::evalOp(const Op &O, const std::vector<const RtValue *> &Ops,
   case OpKind::Acos: // NaN outside [-1, 1], as in C
     Scalar(std::acos(S(0)));
     return;
+  case OpKind::Lt:
+    Scalar(S(0) < S(1) ? 1.0 : 0.0);
+    return;
+  case OpKind::Select:
+    Scalar(S(0) != 0.0 ? S(1) : S(2));
+    return;
   case OpKind::JStateGet:
   case OpKind::Vec3Get:
   case OpKind::JacGet: {

@@ -5,6 +5,7 @@ add_library(ILKParse STATIC
   Frontend.cpp
   JointLimits.cpp
   KinDSL.cpp
+  ClosedFormIK.cpp
   Lowering.cpp
   QueryDSL.cpp
   QueryYAML.cpp

@@ -1,5 +1,6 @@
 //===- Lowering.cpp - From a robot and a query to an ILK module -----------===//
 #include "ilk/Parse/Lowering.h"
+#include "ilk/Parse/ClosedFormIK.h"
 #include "ilk/IR/Builder.h"
 #include "ilk/IR/FrameGraph.h"
 #include "ilk/Support/ErrorHandling.h"
@@ -56,6 +57,8 @@ private:
   bool resolvePair(const FramePair &P, Resolved &Out);
   void lowerInverse(const SolverSpec &S, const Resolved &R,
                     const std::string &FK);
+  /// A `method: analytic` solver and its `_nearest` companion.
+  void lowerClosedForm(const SolverSpec &S, const Resolved &R);
   void lowerForward(const std::string &Name, Location Loc,
                     const std::vector<SolverOutput> &Outs,
                     const std::vector<Resolved> &Frames);
@@ -747,6 +750,117 @@ void Lowering::lowerInverse(const SolverSpec &S, const Resolved &R,
   IM->Functions.push_back(std::move(F));
 }
 
+void Lowering::lowerClosedForm(const SolverSpec &S, const Resolved &R) {
+  auto Fail = [&](Location L, const std::string &Msg) {
+    Diags.error(L) << "IK solver '" << S.Name << "': " << Msg;
+    Ok = false;
+  };
+  Location ML = S.MethodLoc.isKnown() ? S.MethodLoc : S.Loc;
+  if (S.IKMethod != SolverSpec::Analytic)
+    return Fail(S.FreeJoint.Loc, "'free' needs 'method: analytic'");
+  if (S.IKLevel != SolverSpec::Position)
+    return Fail(ML, "'method: analytic' is for position IK; velocity IK is "
+                    "linear and always solved exactly by 'IKvel'");
+  if (S.IKSpace == SolverSpec::Angular)
+    return Fail(ML, "no closed form for the orientation alone; use 'vect: "
+                    "pose' or 'method: numeric'");
+  // The chain: the reference must be an ancestor of the target.
+  std::vector<int> Path; // frames from the target up to the reference
+  for (int F = R.A; F != R.B; F = IM->Frames[F].Parent) {
+    if (F < 0)
+      return Fail(S.IKFrames.Loc,
+                  "'" + S.IKFrames.Ref.Name + "' is not an ancestor of '" +
+                      S.IKFrames.Target.Name +
+                      "'; a closed form needs a chain from the reference out "
+                      "to the target");
+    Path.push_back(F);
+  }
+  // Poses relative to the reference, every joint at angle 0.
+  RigidPose Acc;
+  ClosedFormChain C;
+  C.Position = S.IKSpace == SolverSpec::Linear;
+  std::vector<bool> Coords(IM->getNumDofs(), false);
+  for (size_t I = Path.size(); I-- > 0;) {
+    int F = Path[I];
+    const RigidPose &P = Facts[F].ToParent;
+    Acc.P = Acc.P + Acc.R * P.P;
+    Acc.R = Acc.R * P.R;
+    int JI = IM->Frames[F].Joint;
+    if (JI < 0)
+      continue;
+    const Joint &J = IM->Joints[JI];
+    std::string JN = IM->str(J.Name);
+    if (J.Kind != JointKind::Revolute)
+      return Fail(ML,
+                  "joint '" + JN +
+                      "' is prismatic; ILK's closed forms are for revolute "
+                      "chains (use 'method: numeric')");
+    if (Coords[J.Coord])
+      return Fail(ML, "joint '" + JN +
+                          "' shares its coordinate with another joint of the "
+                          "chain (a mimic joint); use 'method: numeric'");
+    Coords[J.Coord] = true;
+    ClosedFormJoint CJ;
+    CJ.Joint = unsigned(JI);
+    CJ.Axis = Acc.R * Eigen::Vector3d(J.Axis[0], J.Axis[1], J.Axis[2]);
+    CJ.Point = Acc.P;
+    if (JN == S.FreeJoint.Name)
+      C.Free = int(C.Joints.size());
+    C.Joints.push_back(CJ);
+  }
+  C.Tool = Acc;
+  if (!S.FreeJoint.Name.empty() && C.Free < 0)
+    return Fail(S.FreeJoint.Loc, "'free: " + S.FreeJoint.Name +
+                                     "' is not a joint between '" +
+                                     S.IKFrames.Ref.Name + "' and '" +
+                                     S.IKFrames.Target.Name + "'");
+  std::string Why;
+  std::optional<ClosedFormPlan> Plan = classifyClosedForm(C, Why);
+  if (!Plan)
+    return Fail(ML, "no closed form for this chain: " + Why +
+                        " (tolerance " + formatNumber(ClosedFormTolerance) +
+                        "); use 'method: numeric'");
+
+  Location L = S.IKFrames.Loc;
+  unsigned Dofs = IM->getNumDofs();
+  for (bool Nearest : {false, true}) {
+    auto F = std::make_unique<Function>();
+    F->Name = Syms.intern(S.Name + (Nearest ? "_nearest" : ""));
+    F->Loc = S.Loc;
+    Value *P = F->addArg(Syms.intern("desired_position"), Type::vec3());
+    Value *Rot = C.Position ? nullptr
+                            : F->addArg(Syms.intern("desired_orientation"),
+                                        Type::rot3());
+    Value *Free =
+        C.Free < 0 ? nullptr
+                   : F->addArg(Syms.intern("free_position"), Type::f64());
+    Value *QRef =
+        Nearest ? F->addArg(Syms.intern("q_ref"), Type::jstate(Dofs)) : nullptr;
+    ClosedFormResult Res = buildClosedFormIK(*IM, *F, C, *Plan, P, Rot, Free, L);
+    auto Out = [&](const char *N, Type T, Value *V) {
+      FuncOutput O;
+      O.Name = Syms.intern(N);
+      O.Ty = T;
+      O.Loc = L;
+      F->Outputs.push_back(O);
+      V->Name = O.Name;
+      return V;
+    };
+    std::vector<Value *> Rets;
+    if (Nearest) {
+      auto [Q, Kind] =
+          buildNearestSolution(*IM, *F, Res, Plan->NumSolutions, QRef, L);
+      Rets = {Out("q_ik", Type::jstate(Dofs), Q), Out("kind", Type::f64(), Kind)};
+    } else {
+      Rets = {Out("solutions", Res.Solutions->Ty, Res.Solutions),
+              Out("kinds", Res.Kinds->Ty, Res.Kinds),
+              Out("count", Type::f64(), Res.Count)};
+    }
+    F->append(makeOp(OpKind::Return, Type(), Rets, S.Loc));
+    IM->Functions.push_back(std::move(F));
+  }
+}
+
 std::unique_ptr<Module> Lowering::run() {
   IM = std::make_unique<Module>(Syms);
   if (!Q.Robot.empty() && Q.Robot != RM.Name) {
@@ -836,6 +950,11 @@ std::unique_ptr<Module> Lowering::run() {
     Resolved R;
     if (!resolvePair(S.IKFrames, R))
       continue;
+    if (S.IKMethod == SolverSpec::Analytic || !S.FreeJoint.Name.empty()) {
+      if (Claim(S.Name + "_nearest", S.Loc))
+        lowerClosedForm(S, R);
+      continue;
+    }
     if (FreeJoint >= 0 && G->crossesFreeJoint(R.A, R.B)) {
       Diags.error(S.IKFrames.Loc)
           << "IK solver '" << S.Name << "': '" << S.IKFrames.Target.Name

@@ -4,7 +4,8 @@
 //   solver* solver   ::= 'FK' ID '{' output* '}'
 //              | ('IKpos' | 'IKvel') ID '{' 'vect' ':'
 //              ('linear'|'angular'|'pose')
-//                                          'frames' ':' pair '}'
+//                                          'frames' ':' pair
+//              ('method' ':' ('numeric'|'analytic'))? ('free' ':' ID)? '}'
 //   output   ::= ('pose' | 'velocity' | 'acceleration' | 'Jacobian' |
 //   'jacobian')
 //                ':' pair
@@ -136,16 +137,29 @@ bool QueryParser::solver(Query &Q) {
   }
   S.K = SolverSpec::Inverse;
   S.IKLevel = Kw == "IKpos" ? SolverSpec::Position : SolverSpec::Velocity;
-  bool HasVect = false, HasFrames = false;
+  bool HasVect = false, HasFrames = false, HasMethod = false, HasFree = false;
   while (!cur().is('}')) {
     std::string K;
-    if (!keyword({"vect", "frames"}, K, "in an IK solver"))
+    if (!keyword({"vect", "frames", "method", "free"}, K, "in an IK solver"))
       return false;
-    if ((K == "vect" && HasVect) || (K == "frames" && HasFrames))
+    if ((K == "vect" && HasVect) || (K == "frames" && HasFrames) ||
+        (K == "method" && HasMethod) || (K == "free" && HasFree))
       return fail("duplicate '" + K + "' in IK solver '" + S.Name + "'");
     if (!expectPunct(':'))
       return false;
-    if (K == "vect") {
+    if (K == "method") {
+      std::string V;
+      S.MethodLoc = Lex.loc();
+      if (!keyword({"numeric", "analytic"}, V, "after 'method:'"))
+        return false;
+      S.IKMethod =
+          V == "analytic" ? SolverSpec::Analytic : SolverSpec::Numeric;
+      HasMethod = true;
+    } else if (K == "free") {
+      if (!name(S.FreeJoint, "a joint name"))
+        return false;
+      HasFree = true;
+    } else if (K == "vect") {
       std::string V;
       if (!keyword({"linear", "angular", "pose"}, V, "after 'vect:'"))
         return false;

@@ -14,6 +14,8 @@
 //       level: position | velocity
 //       cfgSpace: linear | angular | pose
 //       frames: {target, reference}
+//       method: numeric | analytic      (position level; default numeric)
+//       free: <joint>                   (analytic: a joint given as input)
 //
 // As in the original generator, velocities (and accelerations) are given in
 // the target's coordinates unless `cframe` names a frame; Jacobians in the
@@ -180,9 +182,22 @@ bool YAMLQueryReader::solver(const YAML::Node &N, Query &Q) {
     return true;
   }
   if (Kind == "IK") {
-    if (!keys(N, {"name", "kind", "level", "cfgSpace", "frames"},
+    if (!keys(N, {"name", "kind", "level", "cfgSpace", "frames", "method",
+                  "free"},
               "an IK solver"))
       return false;
+    std::string Method;
+    if (!scalar(N, "method", Method, S.MethodLoc, false) ||
+        !scalar(N, "free", S.FreeJoint.Name, S.FreeJoint.Loc, false))
+      return false;
+    if (Method == "analytic")
+      S.IKMethod = SolverSpec::Analytic;
+    else if (!Method.empty() && Method != "numeric") {
+      Diags.error(S.MethodLoc)
+          << "IK method must be 'numeric' or 'analytic', not '" << Method
+          << "'";
+      return false;
+    }
     S.K = SolverSpec::Inverse;
     std::string Level, Space;
     Location LL, SL;

@@ -515,6 +515,8 @@ bool ScalarLowering::lower(Op &O, Comps &Out) {
   case OpKind::Sqrt:
   case OpKind::Atan2:
   case OpKind::Acos:
+  case OpKind::Lt:
+  case OpKind::Select:
   case OpKind::Return:
   // Iterative solvers stay calls; their operands are rebuilt for them.
   ILK_IK_OP_CASES:

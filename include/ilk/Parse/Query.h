@@ -51,6 +51,11 @@ struct SolverSpec {
   enum Level { Velocity, Position } IKLevel = Position;
   enum Space { Linear, Angular, Full } IKSpace = Full;
   FramePair IKFrames; ///< inverse solvers
+  /// Position IK: the numeric solver, or the closed form (docs/IK.md).
+  enum Method { Numeric, Analytic } IKMethod = Numeric;
+  Location MethodLoc;
+  /// A closed form's joint given as an input (7-DoF arms); empty: none.
+  FrameRef FreeJoint;
 };
 
 struct Query {

@@ -210,6 +210,14 @@ private:
   /// _o[Out] when Out >= 0).
   std::string assemble(const std::vector<unsigned> &E, const Type &T, int Out);
   std::string fresh() { return "_t" + std::to_string(Next++); }
+  /// The comparison `x < y` (a boolean array).
+  unsigned less(unsigned X, unsigned Y) {
+    Node N;
+    N.K = Node::Binary;
+    N.Text = "<";
+    N.Args = {X, Y};
+    return node(N);
+  }
   unsigned node(Node N) {
     for (unsigned A : N.Args)
       ++Nodes[A].Uses;
@@ -381,6 +389,42 @@ void BodyWriter::op(const Op &O) {
     return Call("sqrt", [](double X) { return std::sqrt(X); });
   case OpKind::Acos:
     return Call("arccos", [](double X) { return std::acos(X); });
+  case OpKind::Lt: {
+    // A float array, so that arithmetic and outputs keep float64; a select
+    // tests the comparison itself.
+    unsigned X = A(0), Y = A(1);
+    if (IsConst(X) && IsConst(Y))
+      return Set(constant(Nodes[X].C < Nodes[Y].C ? 1.0 : 0.0));
+    Node Z;
+    Z.K = Node::Leaf;
+    Z.Text = "_z";
+    Node N;
+    N.K = Node::Binary;
+    N.Text = "+";
+    N.Args = {node(Z), less(X, Y)};
+    return Set(node(N));
+  }
+  case OpKind::Select: {
+    unsigned C = A(0);
+    if (IsConst(C))
+      return Set(Nodes[C].C != 0.0 ? A(1) : A(2));
+    const Op *Def = O.Operands[0]->Def;
+    unsigned Cond;
+    if (Def && Def->Kind == OpKind::Lt) {
+      Cond = less(elems(Def->Operands[0])[0], elems(Def->Operands[1])[0]);
+    } else {
+      Node Ne;
+      Ne.K = Node::Binary;
+      Ne.Text = "!=";
+      Ne.Args = {C, constant(0.0)};
+      Cond = node(Ne);
+    }
+    Node N;
+    N.K = Node::Call;
+    N.Text = "where";
+    N.Args = {Cond, A(1), A(2)};
+    return Set(node(N));
+  }
   case OpKind::Atan2: {
     unsigned Y = A(0), X = A(1);
     if (IsConst(Y) && IsConst(X))
@@ -516,9 +560,12 @@ std::string BodyWriter::expr(unsigned I, std::vector<std::string> &Dead,
     return "-" + A[0];
   case Node::Binary:
     return A[0] + " " + N.Text + " " + A[1];
-  case Node::Call:
-    return "_xp." + N.Text + "(" + A[0] + (A.size() > 1 ? ", " + A[1] : "") +
-           ")";
+  case Node::Call: {
+    std::string L = "_xp." + N.Text + "(" + A[0];
+    for (size_t I = 1; I < A.size(); ++I)
+      L += ", " + A[I];
+    return L + ")";
+  }
   default:
     ilk_unreachable("leaves have no expression");
   }

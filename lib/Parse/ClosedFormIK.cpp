@@ -1,0 +1,807 @@
+//===- ClosedFormIK.cpp - Closed-form IK written as ILK ops ---------------===//
+//
+// The decompositions follow IK-Geo (Elias & Wen, 2022): canonical
+// subproblems on the product-of-exponentials form of the chain,
+//
+//   R = R(h1, t1) ... R(hn, tn) R0,  p = o1 + R1 (o2 - o1) + ... ,
+//
+// with every axis h_i and axis point o_i in reference coordinates at angle 0
+// (any point of an axis will do, so intersecting axes share one). Each
+// subproblem is written here once, over symbolic scalars that fold while
+// the program is built: geometry known at generation time costs nothing,
+// and a free joint's angle (7-DoF arms) simply makes the later axes
+// symbolic.
+//
+//===----------------------------------------------------------------------===//
+#include "ilk/Parse/ClosedFormIK.h"
+
+#include "ilk/IR/Builder.h"
+#include "ilk/IR/Geometry.h"
+#include "ilk/Support/ErrorHandling.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <array>
+#include <cmath>
+
+using namespace ilk;
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+//===----------------------------------------------------------------------===//
+// Classification
+//===----------------------------------------------------------------------===//
+
+namespace {
+/// A chain's axes at one angle of its free joint, the free joint removed.
+struct Lines {
+  std::vector<Vector3d> H, O;
+  Vector3d ToolP;
+};
+} // namespace
+
+static Matrix3d rotation(const Vector3d &K, double T) {
+  return Eigen::AngleAxisd(T, K).toRotationMatrix();
+}
+
+/// The axes of \p C with its free joint (if any) at angle \p T.
+static Lines linesAt(const ClosedFormChain &C, double T) {
+  Lines L;
+  Matrix3d R = Matrix3d::Identity();
+  Vector3d Pf = Vector3d::Zero();
+  for (size_t I = 0; I < C.Joints.size(); ++I) {
+    const ClosedFormJoint &J = C.Joints[I];
+    if (int(I) == C.Free) {
+      R = rotation(J.Axis, T);
+      Pf = J.Point;
+      continue;
+    }
+    L.H.push_back(R * J.Axis);
+    L.O.push_back(Pf + R * (J.Point - Pf));
+  }
+  L.ToolP = Pf + R * (C.Tool.P - Pf);
+  return L;
+}
+
+static bool parallel(const Vector3d &A, const Vector3d &B) {
+  return A.cross(B).norm() <= ClosedFormTolerance;
+}
+
+/// The point nearest to all of \p Hs/\p Os in the least-squares sense.
+static Vector3d commonPoint(const std::vector<Vector3d> &Hs,
+                            const std::vector<Vector3d> &Os) {
+  Matrix3d A = Matrix3d::Zero();
+  Vector3d B = Vector3d::Zero();
+  for (size_t I = 0; I < Hs.size(); ++I) {
+    Matrix3d P = Matrix3d::Identity() - Hs[I] * Hs[I].transpose();
+    A += P;
+    B += P * Os[I];
+  }
+  return A.ldlt().solve(B);
+}
+
+static bool intersect(const Lines &L, std::initializer_list<unsigned> Is,
+                      Vector3d *At = nullptr) {
+  std::vector<Vector3d> Hs, Os;
+  for (unsigned I : Is) {
+    Hs.push_back(L.H[I]);
+    Os.push_back(L.O[I]);
+  }
+  for (size_t I = 0; I < Hs.size(); ++I)
+    for (size_t J = I + 1; J < Hs.size(); ++J)
+      if (parallel(Hs[I], Hs[J]))
+        return false;
+  Vector3d P = commonPoint(Hs, Os);
+  for (size_t I = 0; I < Hs.size(); ++I)
+    if ((P - Os[I] - Hs[I] * Hs[I].dot(P - Os[I])).norm() >
+        ClosedFormTolerance)
+      return false;
+  if (At)
+    *At = P;
+  return true;
+}
+
+std::string ClosedFormPlan::describe() const {
+  switch (K) {
+  case Position3Parallel:
+    return "3R position, axes 2 and 3 parallel";
+  case Position3Intersecting:
+    return "3R position, axes 1 and 2 intersecting";
+  case SphericalWristParallel:
+    return "6R spherical wrist (axes 4, 5, 6 intersect), axes 2 and 3 "
+           "parallel";
+  case SphericalWristIntersecting:
+    return "6R spherical wrist (axes 4, 5, 6 intersect), axes 1 and 2 "
+           "intersecting";
+  case ThreeParallel:
+    return "6R with axes 2, 3, 4 parallel and axes 5, 6 intersecting (UR "
+           "family)";
+  }
+  ilk_unreachable("a family without a description");
+}
+
+/// Which position family the first three lines of \p L are in, if any;
+/// \p W is the point the position is of.
+static std::optional<bool> position3(const Lines &L, const Vector3d &W,
+                                     std::string &Why) {
+  // The third joint must move W, or nothing decides its angle.
+  auto Moves = [&](unsigned I, const Vector3d &P) {
+    return (P - L.O[I] - L.H[I] * L.H[I].dot(P - L.O[I])).norm() >
+           ClosedFormTolerance;
+  };
+  if (!Moves(2, W)) {
+    Why = "the point to place lies on axis 3";
+    return std::nullopt;
+  }
+  if (parallel(L.H[1], L.H[2]) && !parallel(L.H[0], L.H[1]))
+    return true;
+  if (intersect(L, {0, 1}))
+    return false;
+  Why = "axes 2 and 3 are not parallel and axes 1 and 2 do not intersect";
+  return std::nullopt;
+}
+
+std::optional<ClosedFormPlan> ilk::classifyClosedForm(const ClosedFormChain &C,
+                                                      std::string &Why) {
+  unsigned N = unsigned(C.Joints.size()) - (C.Free >= 0 ? 1 : 0);
+  // A free joint's angle changes the later axes: a property must hold at
+  // every angle, so it is tested at a few.
+  std::vector<Lines> Samples;
+  for (double T : C.Free >= 0 ? std::vector<double>{0.0, 0.7, 2.1, -2.6}
+                              : std::vector<double>{0.0})
+    Samples.push_back(linesAt(C, T));
+  auto All = [&](auto Test) {
+    for (const Lines &L : Samples)
+      if (!Test(L))
+        return false;
+    return true;
+  };
+  ClosedFormPlan P;
+  std::string W;
+  if (C.Position) {
+    if (N != 3) {
+      Why = "a closed-form position solver needs 3 revolute joints, the "
+            "chain has " +
+            std::to_string(N);
+      return std::nullopt;
+    }
+    std::optional<bool> Par;
+    bool Same = All([&](const Lines &L) {
+      std::optional<bool> F = position3(L, L.ToolP, W);
+      if (!F || (Par && *Par != *F))
+        return false;
+      Par = F;
+      return true;
+    });
+    if (!Same) {
+      Why = W.empty() ? "the axes' relations change with the free joint" : W;
+      return std::nullopt;
+    }
+    P.K = *Par ? ClosedFormPlan::Position3Parallel
+               : ClosedFormPlan::Position3Intersecting;
+    P.NumSolutions = 4;
+    return P;
+  }
+  if (N != 6) {
+    Why = "a closed-form pose solver needs 6 revolute joints (7 with one of "
+          "them free), the chain has " +
+          std::to_string(N);
+    return std::nullopt;
+  }
+  std::string WhyUR, WhySW;
+  if (All([&](const Lines &L) {
+        if (!parallel(L.H[1], L.H[2]) || !parallel(L.H[1], L.H[3])) {
+          WhyUR = "axes 2, 3, 4 are not parallel";
+          return false;
+        }
+        if (parallel(L.H[0], L.H[1]) || parallel(L.H[4], L.H[1])) {
+          WhyUR = "axis 1 or axis 5 is parallel to axis 2";
+          return false;
+        }
+        if (!intersect(L, {4, 5})) {
+          WhyUR = "axes 5 and 6 do not intersect";
+          return false;
+        }
+        return true;
+      })) {
+    P.K = ClosedFormPlan::ThreeParallel;
+    P.NumSolutions = 8;
+    return P;
+  }
+  std::optional<bool> Par;
+  if (All([&](const Lines &L) {
+        Vector3d Wc;
+        if (!intersect(L, {3, 4, 5}, &Wc)) {
+          WhySW = "axes 4, 5, 6 do not intersect";
+          return false;
+        }
+        std::optional<bool> F = position3(L, Wc, WhySW);
+        if (!F || (Par && *Par != *F))
+          return false;
+        Par = F;
+        return true;
+      })) {
+    P.K = *Par ? ClosedFormPlan::SphericalWristParallel
+               : ClosedFormPlan::SphericalWristIntersecting;
+    P.NumSolutions = 8;
+    return P;
+  }
+  Why = "not a spherical wrist (" + WhySW + ") and not the UR family (" +
+        WhyUR + ")";
+  return std::nullopt;
+}
+
+//===----------------------------------------------------------------------===//
+// Symbolic scalars
+//===----------------------------------------------------------------------===//
+
+namespace {
+
+/// A scalar of the program being built: a constant or an ILK value.
+struct S {
+  Value *V = nullptr;
+  double C = 0;
+  bool isConst() const { return !V; }
+  bool is(double X) const { return !V && C == X; }
+};
+using V3 = std::array<S, 3>;
+using M3 = std::array<S, 9>; ///< row-major
+
+/// Two angles of a subproblem and whether they are least-squares.
+struct Pair {
+  S A, B, LS;
+};
+
+class Builder {
+public:
+  Builder(Function &F, Location L) : F(F), L(L) {}
+
+  static S c(double X) { return S{nullptr, X}; }
+  Value *val(S X) {
+    if (X.V)
+      return X.V;
+    return F.append(makeConst(X.C, L))->getResult();
+  }
+  S emit(OpKind K, std::vector<S> A) {
+    std::vector<Value *> Ops;
+    for (S X : A)
+      Ops.push_back(val(X));
+    return S{F.append(makeOp(K, Type::f64(), Ops, L))->getResult(), 0};
+  }
+
+  S add(S A, S B) {
+    if (A.isConst() && B.isConst())
+      return c(A.C + B.C);
+    if (A.is(0))
+      return B;
+    if (B.is(0))
+      return A;
+    return emit(OpKind::Add, {A, B});
+  }
+  S sub(S A, S B) {
+    if (A.isConst() && B.isConst())
+      return c(A.C - B.C);
+    if (B.is(0))
+      return A;
+    if (A.is(0))
+      return neg(B);
+    return emit(OpKind::Sub, {A, B});
+  }
+  S mul(S A, S B) {
+    if (A.isConst() && B.isConst())
+      return c(A.C * B.C);
+    if (A.is(0) || B.is(0))
+      return c(0);
+    if (A.is(1))
+      return B;
+    if (B.is(1))
+      return A;
+    if (A.is(-1))
+      return neg(B);
+    if (B.is(-1))
+      return neg(A);
+    return emit(OpKind::Mul, {A, B});
+  }
+  S div(S A, S B) {
+    if (A.isConst() && B.isConst())
+      return c(A.C / B.C);
+    if (B.is(1))
+      return A;
+    if (A.is(0))
+      return c(0);
+    return emit(OpKind::Div, {A, B});
+  }
+  S neg(S A) {
+    if (A.isConst())
+      return c(-A.C);
+    if (A.V->Def && A.V->Def->Kind == OpKind::Neg)
+      return S{A.V->Def->Operands[0], 0};
+    return emit(OpKind::Neg, {A});
+  }
+  S sqrt(S A) {
+    return A.isConst() ? c(std::sqrt(A.C)) : emit(OpKind::Sqrt, {A});
+  }
+  S atan2(S Y, S X) {
+    return Y.isConst() && X.isConst() ? c(std::atan2(Y.C, X.C))
+                                      : emit(OpKind::Atan2, {Y, X});
+  }
+  S acos(S A) {
+    return A.isConst() ? c(std::acos(A.C)) : emit(OpKind::Acos, {A});
+  }
+  S sin(S A) {
+    return A.isConst() ? c(exactSin(A.C)) : emit(OpKind::Sin, {A});
+  }
+  S cos(S A) {
+    return A.isConst() ? c(exactCos(A.C)) : emit(OpKind::Cos, {A});
+  }
+  S lt(S A, S B) {
+    if (A.isConst() && B.isConst())
+      return c(A.C < B.C ? 1 : 0);
+    return emit(OpKind::Lt, {A, B});
+  }
+  S select(S Cond, S A, S B) {
+    if (Cond.isConst())
+      return Cond.C != 0 ? A : B;
+    if (A.V == B.V && (A.V || A.C == B.C))
+      return A;
+    return emit(OpKind::Select, {Cond, A, B});
+  }
+  /// 1 if either is not 0 (both are 0 or 1).
+  S orF(S A, S B) { return select(A, c(1), B); }
+  S abs(S A) { return select(lt(A, c(0)), neg(A), A); }
+  S clamp(S X, double Lo, double Hi) {
+    return select(lt(c(Hi), X), c(Hi), select(lt(X, c(Lo)), c(Lo), X));
+  }
+  /// An angle in (-3pi, 3pi) brought into (-pi, pi].
+  S wrap(S T) {
+    return select(lt(c(M_PI), T), sub(T, c(2 * M_PI)),
+                  select(lt(T, c(-M_PI)), add(T, c(2 * M_PI)), T));
+  }
+
+  // Vectors.
+  static V3 cv(const Vector3d &X) { return {c(X(0)), c(X(1)), c(X(2))}; }
+  S dot(const V3 &A, const V3 &B) {
+    return add(add(mul(A[0], B[0]), mul(A[1], B[1])), mul(A[2], B[2]));
+  }
+  V3 cross(const V3 &A, const V3 &B) {
+    return {sub(mul(A[1], B[2]), mul(A[2], B[1])),
+            sub(mul(A[2], B[0]), mul(A[0], B[2])),
+            sub(mul(A[0], B[1]), mul(A[1], B[0]))};
+  }
+  V3 addV(const V3 &A, const V3 &B) {
+    return {add(A[0], B[0]), add(A[1], B[1]), add(A[2], B[2])};
+  }
+  V3 subV(const V3 &A, const V3 &B) {
+    return {sub(A[0], B[0]), sub(A[1], B[1]), sub(A[2], B[2])};
+  }
+  V3 scale(S K, const V3 &A) {
+    return {mul(K, A[0]), mul(K, A[1]), mul(K, A[2])};
+  }
+  V3 negV(const V3 &A) { return {neg(A[0]), neg(A[1]), neg(A[2])}; }
+  V3 matVec(const M3 &R, const V3 &X, bool Transposed = false) {
+    V3 Out;
+    for (int I = 0; I < 3; ++I) {
+      auto E = [&](int J) { return Transposed ? R[J * 3 + I] : R[I * 3 + J]; };
+      Out[I] = add(add(mul(E(0), X[0]), mul(E(1), X[1])), mul(E(2), X[2]));
+    }
+    return Out;
+  }
+  M3 matMat(const M3 &A, const M3 &B, bool TransposeB = false) {
+    M3 Out;
+    for (int I = 0; I < 3; ++I)
+      for (int J = 0; J < 3; ++J) {
+        auto Bk = [&](int K) { return TransposeB ? B[J * 3 + K] : B[K * 3 + J]; };
+        Out[I * 3 + J] =
+            add(add(mul(A[I * 3], Bk(0)), mul(A[I * 3 + 1], Bk(1))),
+                mul(A[I * 3 + 2], Bk(2)));
+      }
+    return Out;
+  }
+  /// R(k, t) x by Rodrigues' formula.
+  V3 rot(const V3 &K, S T, const V3 &X) {
+    S Co = cos(T), Si = sin(T);
+    V3 KxX = cross(K, X);
+    S KX = mul(dot(K, X), sub(c(1), Co));
+    V3 Out;
+    for (int I = 0; I < 3; ++I)
+      Out[I] = add(add(mul(X[I], Co), mul(KxX[I], Si)), mul(K[I], KX));
+    return Out;
+  }
+
+  // Subproblems (IK-Geo's numbering).
+  /// SP1: t with R(k, t) p1 = p2 (least squares when the projections on the
+  /// plane of k differ; LS flags the degenerate p1 on the axis).
+  std::pair<S, S> sp1(const V3 &P1, const V3 &P2, const V3 &K) {
+    S Kp1 = dot(K, P1), Kp2 = dot(K, P2);
+    S T = atan2(dot(K, cross(P1, P2)), sub(dot(P1, P2), mul(Kp1, Kp2)));
+    S Perp = sub(dot(P1, P1), mul(Kp1, Kp1));
+    return {T, lt(Perp, c(Tiny))};
+  }
+  /// SP4: t with h . R(k, t) p = d: two solutions, least squares (the
+  /// nearest) when there is none.
+  Pair sp4(const V3 &H, const V3 &P, const V3 &K, S D) {
+    S Kp = dot(K, P), Hk = dot(H, K);
+    S Cc = mul(Hk, Kp);
+    S A = sub(dot(H, P), Cc);
+    S B = dot(H, cross(K, P));
+    S R = sqrt(add(mul(A, A), mul(B, B)));
+    S Deg = lt(R, c(Tiny));
+    S X = div(sub(D, Cc), select(Deg, c(1), R));
+    S LS = orF(Deg, lt(c(1 + 1e-9), abs(X)));
+    S Al = select(Deg, c(0), acos(clamp(X, -1, 1)));
+    S Ph = atan2(B, A);
+    return {wrap(add(Ph, Al)), wrap(sub(Ph, Al)), LS};
+  }
+  /// SP3: t with |R(k, t) p1 - p2| = d, given d^2.
+  Pair sp3(const V3 &P1, const V3 &P2, const V3 &K, S D2) {
+    S D = mul(c(0.5), sub(add(dot(P1, P1), dot(P2, P2)), D2));
+    return sp4(P2, P1, K, D);
+  }
+
+  static constexpr double Tiny = 1e-12;
+
+private:
+  Function &F;
+  Location L;
+};
+
+/// One branch of a decomposition: joint angles of the chain (free joint
+/// excluded) and whether any step was least-squares.
+struct Branch {
+  std::vector<S> T;
+  S LS;
+};
+
+} // namespace
+
+//===----------------------------------------------------------------------===//
+// Decompositions
+//===----------------------------------------------------------------------===//
+
+namespace {
+class Solver {
+public:
+  Solver(Builder &B, const ClosedFormChain &C, S FreeT) : B(B) {
+    // The axes after a free joint turn with it about its axis.
+    std::array<V3, 3> Rf; // columns of R(h_f, t_f)
+    V3 Pf = {Builder::c(0), Builder::c(0), Builder::c(0)};
+    bool AfterFree = false;
+    V3 Hf;
+    for (size_t I = 0; I < C.Joints.size(); ++I) {
+      const ClosedFormJoint &J = C.Joints[I];
+      if (int(I) == C.Free) {
+        AfterFree = true;
+        Hf = Builder::cv(J.Axis);
+        Pf = Builder::cv(J.Point);
+        for (int K = 0; K < 3; ++K) {
+          V3 E = {Builder::c(K == 0), Builder::c(K == 1), Builder::c(K == 2)};
+          Rf[K] = B.rot(Hf, FreeT, E);
+        }
+        continue;
+      }
+      H.push_back(AfterFree ? turn(Rf, Builder::cv(J.Axis))
+                            : Builder::cv(J.Axis));
+      O.push_back(AfterFree
+                      ? B.addV(Pf, turn(Rf, B.subV(Builder::cv(J.Point), Pf)))
+                      : Builder::cv(J.Point));
+    }
+    ToolP = Builder::cv(C.Tool.P);
+    for (int I = 0; I < 3; ++I)
+      for (int J = 0; J < 3; ++J)
+        ToolR[I * 3 + J] = Builder::c(C.Tool.R(I, J));
+    if (AfterFree) {
+      ToolP = B.addV(Pf, turn(Rf, B.subV(ToolP, Pf)));
+      M3 R;
+      for (int I = 0; I < 3; ++I)
+        for (int J = 0; J < 3; ++J)
+          R[I * 3 + J] = Rf[J][I];
+      ToolR = B.matMat(R, ToolR);
+    }
+    // Points where axes meet, at the free joint's angle 0 (they are the
+    // same point turned for any angle: classifyClosedForm checked it).
+    Zero = linesAt(C, 0.0);
+  }
+
+  /// The point of lines \p Is (intersecting), turned with the free joint.
+  V3 meet(std::initializer_list<unsigned> Is) {
+    std::vector<Vector3d> Hs, Os;
+    for (unsigned I : Is) {
+      Hs.push_back(Zero.H[I]);
+      Os.push_back(Zero.O[I]);
+    }
+    Vector3d P = commonPoint(Hs, Os);
+    // Written as O[i] + s h[i] along the first line, so that a free joint
+    // before it turns it too.
+    unsigned I0 = *Is.begin();
+    double Along = Zero.H[I0].dot(P - Zero.O[I0]);
+    return B.addV(O[I0], B.scale(Builder::c(Along), H[I0]));
+  }
+
+  /// Position of a point W (at angles 0) at \p P by joints 0..2: 4 branches.
+  std::vector<Branch> position3(bool Parallel, const V3 &W, const V3 &P) {
+    std::vector<Branch> Out;
+    if (Parallel) {
+      Pair T1 = B.sp4(H[1], B.subV(P, O[0]), B.negV(H[0]),
+                      B.dot(H[1], B.subV(W, O[0])));
+      for (S Th1 : {T1.A, T1.B}) {
+        V3 V = B.subV(B.rot(B.negV(H[0]), Th1, B.subV(P, O[0])),
+                      B.subV(O[1], O[0]));
+        Pair T3 = B.sp3(B.subV(W, O[2]), B.subV(O[1], O[2]), H[2], B.dot(V, V));
+        for (S Th3 : {T3.A, T3.B}) {
+          V3 P1 = B.addV(B.subV(O[2], O[1]), B.rot(H[2], Th3, B.subV(W, O[2])));
+          auto [Th2, LS2] = B.sp1(P1, V, H[1]);
+          Out.push_back({{Th1, Th2, Th3}, B.orF(T1.LS, B.orF(T3.LS, LS2))});
+        }
+      }
+      return Out;
+    }
+    V3 Sh = meet({0, 1});
+    V3 PS = B.subV(P, Sh);
+    Pair T3 = B.sp3(B.subV(W, O[2]), B.subV(Sh, O[2]), H[2], B.dot(PS, PS));
+    for (S Th3 : {T3.A, T3.B}) {
+      V3 U = B.addV(B.subV(O[2], Sh), B.rot(H[2], Th3, B.subV(W, O[2])));
+      // SP2: R(-h1, t1) (p - S) = R(h2, t2) u.
+      Pair T1 = B.sp4(H[1], PS, B.negV(H[0]), B.dot(H[1], U));
+      for (S Th1 : {T1.A, T1.B}) {
+        auto [Th2, LS2] = B.sp1(U, B.rot(B.negV(H[0]), Th1, PS), H[1]);
+        Out.push_back({{Th1, Th2, Th3}, B.orF(T3.LS, B.orF(T1.LS, LS2))});
+      }
+    }
+    return Out;
+  }
+
+  std::vector<Branch> solve(const ClosedFormPlan &Plan, const V3 &Pt,
+                            const M3 *Rt) {
+    switch (Plan.K) {
+    case ClosedFormPlan::Position3Parallel:
+    case ClosedFormPlan::Position3Intersecting:
+      return position3(Plan.K == ClosedFormPlan::Position3Parallel, ToolP, Pt);
+    case ClosedFormPlan::SphericalWristParallel:
+    case ClosedFormPlan::SphericalWristIntersecting:
+      return sphericalWrist(Plan.K == ClosedFormPlan::SphericalWristParallel,
+                            Pt, *Rt);
+    case ClosedFormPlan::ThreeParallel:
+      return threeParallel(Pt, *Rt);
+    }
+    ilk_unreachable("a family without a decomposition");
+  }
+
+private:
+  /// R x for R given by its columns.
+  V3 turn(const std::array<V3, 3> &Cols, const V3 &X) {
+    return B.addV(B.addV(B.scale(X[0], Cols[0]), B.scale(X[1], Cols[1])),
+                  B.scale(X[2], Cols[2]));
+  }
+  /// R(h_i, -t) x.
+  V3 back(unsigned I, S T, const V3 &X) { return B.rot(B.negV(H[I]), T, X); }
+
+  std::vector<Branch> sphericalWrist(bool Parallel, const V3 &Pt,
+                                     const M3 &Rt) {
+    M3 R06 = B.matMat(Rt, ToolR, /*TransposeB=*/true);
+    V3 W = meet({3, 4, 5});
+    V3 PW = B.subV(Pt, B.matVec(R06, B.subV(ToolP, W)));
+    V3 Y = B.matVec(R06, H[5]);
+    V3 Pp = B.cross(H[4], H[5]); // not 0: axes 5 and 6 are not parallel
+    V3 Z = B.matVec(R06, Pp);
+    std::vector<Branch> Out;
+    for (const Branch &Pos : position3(Parallel, W, PW)) {
+      // R36 x = R3^T R2^T R1^T R06 x.
+      V3 Vh = back(2, Pos.T[2], back(1, Pos.T[1], back(0, Pos.T[0], Y)));
+      V3 Vp = back(2, Pos.T[2], back(1, Pos.T[1], back(0, Pos.T[0], Z)));
+      // SP2: R(-h4, t4) R36 h6 = R(h5, t5) h6.
+      Pair T4 = B.sp4(H[4], Vh, B.negV(H[3]), B.dot(H[4], H[5]));
+      for (S Th4 : {T4.A, T4.B}) {
+        auto [Th5, LS5] = B.sp1(H[5], back(3, Th4, Vh), H[4]);
+        auto [Th6, LS6] = B.sp1(Pp, back(4, Th5, back(3, Th4, Vp)), H[5]);
+        Branch Br = Pos;
+        Br.T.push_back(Th4);
+        Br.T.push_back(Th5);
+        Br.T.push_back(Th6);
+        Br.LS = B.orF(Pos.LS, B.orF(T4.LS, B.orF(LS5, LS6)));
+        Out.push_back(Br);
+      }
+    }
+    return Out;
+  }
+
+  std::vector<Branch> threeParallel(const V3 &Pt, const M3 &Rt) {
+    M3 R06 = B.matMat(Rt, ToolR, /*TransposeB=*/true);
+    V3 P56 = meet({4, 5});
+    V3 P06 = B.subV(Pt, B.matVec(R06, B.subV(ToolP, P56)));
+    // Axes 3 and 4 are axis 2 or its reverse.
+    S S3 = Builder::c(Zero.H[1].dot(Zero.H[2]) > 0 ? 1 : -1),
+      S4 = Builder::c(Zero.H[1].dot(Zero.H[3]) > 0 ? 1 : -1);
+    V3 X = B.cross(H[1], H[0]); // perpendicular to axis 2, not 0
+    std::vector<Branch> Out;
+    Pair T1 = B.sp4(H[1], B.subV(P06, O[0]), B.negV(H[0]),
+                    B.dot(H[1], B.subV(P56, O[0])));
+    for (S Th1 : {T1.A, T1.B}) {
+      V3 R1h2 = B.rot(H[0], Th1, H[1]);
+      Pair T5 = B.sp4(H[1], H[5], H[4],
+                      B.dot(R1h2, B.matVec(R06, H[5])));
+      for (S Th5 : {T5.A, T5.B}) {
+        auto [Th6, LS6] = B.sp1(B.matVec(R06, R1h2, /*Transposed=*/true),
+                                back(4, Th5, H[1]), H[5]);
+        V3 Y = back(0, Th1, B.matVec(R06, back(5, Th6, back(4, Th5, X))));
+        auto [Th234, LS234] = B.sp1(X, Y, H[1]);
+        V3 D = B.subV(B.subV(back(0, Th1, B.subV(P06, O[0])),
+                             B.subV(O[1], O[0])),
+                      B.rot(H[1], Th234, B.subV(P56, O[3])));
+        Pair T3 = B.sp3(B.subV(O[3], O[2]), B.subV(O[1], O[2]), H[2],
+                        B.dot(D, D));
+        for (S Th3 : {T3.A, T3.B}) {
+          V3 P1 = B.addV(B.subV(O[2], O[1]),
+                         B.rot(H[2], Th3, B.subV(O[3], O[2])));
+          auto [Th2, LS2] = B.sp1(P1, D, H[1]);
+          S Th4 = B.wrap(B.mul(
+              S4, B.sub(B.sub(Th234, Th2), B.mul(S3, Th3))));
+          Branch Br;
+          Br.T = {Th1, Th2, Th3, Th4, Th5, Th6};
+          Br.LS = B.orF(B.orF(T1.LS, T5.LS),
+                        B.orF(B.orF(LS6, LS234), B.orF(T3.LS, LS2)));
+          Out.push_back(Br);
+        }
+      }
+    }
+    return Out;
+  }
+
+  Builder &B;
+  std::vector<V3> H, O;
+  V3 ToolP;
+  M3 ToolR;
+  Lines Zero;
+};
+} // namespace
+
+/// Tolerance of the joint-limit test (rad or m): a solution on a limit is
+/// inside.
+static constexpr double LimitTolerance = 1e-9;
+
+ClosedFormResult ilk::buildClosedFormIK(Module &M, Function &F,
+                                        const ClosedFormChain &C,
+                                        const ClosedFormPlan &P, Value *Pos,
+                                        Value *Rot, Value *FreeAngle,
+                                        Location L) {
+  Builder B(F, L);
+  auto Get = [&](OpKind K, Value *V, std::vector<int64_t> Is) {
+    auto O = makeOp(K, Type::f64(), {V}, L);
+    O->Ints = std::move(Is);
+    return S{F.append(std::move(O))->getResult(), 0};
+  };
+  V3 Pt = {Get(OpKind::Vec3Get, Pos, {0}), Get(OpKind::Vec3Get, Pos, {1}),
+           Get(OpKind::Vec3Get, Pos, {2})};
+  M3 Rt;
+  if (Rot)
+    for (int I = 0; I < 3; ++I)
+      for (int J = 0; J < 3; ++J)
+        Rt[I * 3 + J] = Get(OpKind::Rot3Get, Rot, {I, J});
+  S FreeQ, FreeT;
+  if (C.Free >= 0) {
+    const Joint &J = M.Joints[C.Joints[size_t(C.Free)].Joint];
+    FreeQ = S{FreeAngle, 0};
+    FreeT = B.add(B.mul(Builder::c(J.Scale), FreeQ), Builder::c(J.Offset));
+  }
+  Solver Sv(B, C, FreeT);
+  std::vector<Branch> Br = Sv.solve(P, Pt, Rot ? &Rt : nullptr);
+  ILK_ASSERT(Br.size() == P.NumSolutions, "a family's branch count");
+
+  unsigned Dofs = M.getNumDofs();
+  std::vector<Value *> Sol, Kinds;
+  S Count = Builder::c(0);
+  for (const Branch &Bn : Br) {
+    std::vector<S> Q(Dofs, Builder::c(0));
+    S Out = Builder::c(0);
+    unsigned K = 0;
+    for (size_t I = 0; I < C.Joints.size(); ++I) {
+      const Joint &J = M.Joints[C.Joints[I].Joint];
+      if (int(I) == C.Free) {
+        Q[J.Coord] = FreeQ;
+        continue;
+      }
+      // q = (t - offset) / scale, then into the limits by one period.
+      S X = B.div(B.sub(Bn.T[K++], Builder::c(J.Offset)), Builder::c(J.Scale));
+      if (J.HasLimits) {
+        double Period = 2 * M_PI / std::abs(J.Scale);
+        S Lo = Builder::c(J.Lower - LimitTolerance),
+          Hi = Builder::c(J.Upper + LimitTolerance);
+        X = B.select(B.lt(X, Lo), B.add(X, Builder::c(Period)),
+                     B.select(B.lt(Hi, X), B.sub(X, Builder::c(Period)), X));
+        Out = B.orF(Out, B.orF(B.lt(X, Lo), B.lt(Hi, X)));
+      }
+      Q[J.Coord] = X;
+    }
+    S Kind = B.select(Out, Builder::c(2), B.select(Bn.LS, Builder::c(1),
+                                                   Builder::c(0)));
+    Count = B.add(Count, B.lt(Kind, Builder::c(0.5)));
+    for (S X : Q)
+      Sol.push_back(B.val(X));
+    Kinds.push_back(B.val(Kind));
+  }
+  ClosedFormResult R;
+  R.Solutions = F.append(makeOp(OpKind::JStateMake,
+                                Type::jstate(uint32_t(Sol.size())), Sol, L))
+                    ->getResult();
+  R.Kinds = F.append(makeOp(OpKind::JStateMake,
+                            Type::jstate(uint32_t(Kinds.size())), Kinds, L))
+                ->getResult();
+  R.Count = B.val(Count);
+  return R;
+}
+
+std::pair<Value *, Value *>
+ilk::buildNearestSolution(Module &M, Function &F, const ClosedFormResult &R,
+                          unsigned NumSolutions, Value *QRef, Location L) {
+  Builder B(F, L);
+  unsigned Dofs = M.getNumDofs();
+  auto Get = [&](Value *V, unsigned I) {
+    auto O = makeOp(OpKind::JStateGet, Type::f64(), {V}, L);
+    O->Ints = {int64_t(I)};
+    return S{F.append(std::move(O))->getResult(), 0};
+  };
+  std::vector<S> Ref(Dofs);
+  for (unsigned I = 0; I < Dofs; ++I)
+    Ref[I] = Get(QRef, I);
+  // The joint (one per coordinate) that gives a coordinate its period.
+  std::vector<const Joint *> Of(Dofs, nullptr);
+  for (const Joint &J : M.Joints)
+    if (!J.isFree() && J.Kind == JointKind::Revolute && !Of[J.Coord])
+      Of[J.Coord] = &J;
+  std::vector<S> Best;
+  S BestKey, BestKind;
+  for (unsigned K = 0; K < NumSolutions; ++K) {
+    S Kind = Get(R.Kinds, K);
+    std::vector<S> Q(Dofs);
+    S Cost = Builder::c(0);
+    for (unsigned I = 0; I < Dofs; ++I) {
+      S X = Get(R.Solutions, K * Dofs + I);
+      const Joint *J = Of[I];
+      if (J) {
+        double Period = 2 * M_PI / std::abs(J->Scale);
+        if (J->HasLimits) {
+          // The 2pi-equivalents inside the limits are among X - P, X, X + P.
+          S Lo = Builder::c(J->Lower - LimitTolerance),
+            Hi = Builder::c(J->Upper + LimitTolerance);
+          for (double Sh : {-Period, Period}) {
+            S Y = B.add(X, Builder::c(Sh));
+            S In = B.select(B.lt(Y, Lo), Builder::c(0),
+                            B.select(B.lt(Hi, Y), Builder::c(0),
+                                     Builder::c(1)));
+            S Closer = B.lt(B.abs(B.sub(Y, Ref[I])), B.abs(B.sub(X, Ref[I])));
+            X = B.select(In, B.select(Closer, Y, X), X);
+          }
+        } else {
+          // The nearest equivalent: the wrapped difference.
+          S D = B.sub(Ref[I], X);
+          S A = B.mul(D, Builder::c(2 * M_PI / Period));
+          S W = B.mul(B.atan2(B.sin(A), B.cos(A)), Builder::c(Period / (2 * M_PI)));
+          X = B.sub(Ref[I], W);
+        }
+      }
+      Q[I] = X;
+      S D = B.sub(X, Ref[I]);
+      Cost = B.add(Cost, B.mul(D, D));
+    }
+    // Exact solutions first, then least-squares ones; never one outside
+    // the limits.
+    S Key = B.add(B.mul(Kind, Builder::c(1e10)), Cost);
+    if (K == 0) {
+      Best = Q;
+      BestKey = Key;
+      BestKind = Kind;
+      continue;
+    }
+    S Take = B.lt(Key, BestKey);
+    for (unsigned I = 0; I < Dofs; ++I)
+      Best[I] = B.select(Take, Q[I], Best[I]);
+    BestKey = B.select(Take, Key, BestKey);
+    BestKind = B.select(Take, Kind, BestKind);
+  }
+  S None = B.lt(Builder::c(1.5), BestKind);
+  std::vector<Value *> Out;
+  for (unsigned I = 0; I < Dofs; ++I)
+    Out.push_back(B.val(B.select(None, Ref[I], Best[I])));
+  Value *Q = F.append(makeOp(OpKind::JStateMake, Type::jstate(Dofs), Out, L))
+                 ->getResult();
+  return {Q, B.val(BestKind)};
+}
