@@ -87,10 +87,14 @@ static bool intersect(const Lines &L, std::initializer_list<unsigned> Is,
     Hs.push_back(L.H[I]);
     Os.push_back(L.O[I]);
   }
+  // Lines through one point: some two of them are not parallel (a wrist's
+  // first and last axes may coincide at angle 0).
+  bool Crossing = false;
   for (size_t I = 0; I < Hs.size(); ++I)
     for (size_t J = I + 1; J < Hs.size(); ++J)
-      if (parallel(Hs[I], Hs[J]))
-        return false;
+      Crossing |= !parallel(Hs[I], Hs[J]);
+  if (!Crossing)
+    return false;
   Vector3d P = commonPoint(Hs, Os);
   for (size_t I = 0; I < Hs.size(); ++I)
     if ((P - Os[I] - Hs[I] * Hs[I].dot(P - Os[I])).norm() >
@@ -133,10 +137,12 @@ static std::optional<bool> position3(const Lines &L, const Vector3d &W,
     Why = "the point to place lies on axis 3";
     return std::nullopt;
   }
-  if (parallel(L.H[1], L.H[2]) && !parallel(L.H[0], L.H[1]))
-    return true;
+  // Intersecting first: with a free joint between axes 2 and 3 they may be
+  // parallel at one of its angles only.
   if (intersect(L, {0, 1}))
     return false;
+  if (parallel(L.H[1], L.H[2]) && !parallel(L.H[0], L.H[1]))
+    return true;
   Why = "axes 2 and 3 are not parallel and axes 1 and 2 do not intersect";
   return std::nullopt;
 }
@@ -216,6 +222,8 @@ std::optional<ClosedFormPlan> ilk::classifyClosedForm(const ClosedFormChain &C,
           return false;
         }
         std::optional<bool> F = position3(L, Wc, WhySW);
+        if (F && Par && *Par != *F)
+          WhySW = "the relations of axes 1, 2, 3 change with the free joint";
         if (!F || (Par && *Par != *F))
           return false;
         Par = F;
@@ -414,8 +422,10 @@ public:
   std::pair<S, S> sp1(const V3 &P1, const V3 &P2, const V3 &K) {
     S Kp1 = dot(K, P1), Kp2 = dot(K, P2);
     S T = atan2(dot(K, cross(P1, P2)), sub(dot(P1, P2), mul(Kp1, Kp2)));
+    // Degenerate (every angle a solution) only within 1e-10 of the axis:
+    // nearer, the angle is still well defined to ~1e-10 rad.
     S Perp = sub(dot(P1, P1), mul(Kp1, Kp1));
-    return {T, lt(Perp, c(Tiny))};
+    return {T, lt(Perp, c(Tiny * Tiny))};
   }
   /// SP4: t with h . R(k, t) p = d: two solutions, least squares (the
   /// nearest) when there is none.
@@ -425,7 +435,7 @@ public:
     S A = sub(dot(H, P), Cc);
     S B = dot(H, cross(K, P));
     S R = sqrt(add(mul(A, A), mul(B, B)));
-    S Deg = lt(R, c(Tiny));
+    S Deg = lt(R, c(Tiny * 1e-2));
     S X = div(sub(D, Cc), select(Deg, c(1), R));
     S LS = orF(Deg, lt(c(1 + 1e-9), abs(X)));
     S Al = select(Deg, c(0), acos(clamp(X, -1, 1)));
@@ -438,7 +448,9 @@ public:
     return sp4(P2, P1, K, D);
   }
 
-  static constexpr double Tiny = 1e-12;
+  /// Lengths (m, or sines of angles) below which a subproblem is
+  /// degenerate.
+  static constexpr double Tiny = 1e-10;
 
 private:
   Function &F;

@@ -854,7 +854,7 @@ void Lowering::lowerClosedForm(const SolverSpec &S, const Resolved &R) {
     } else {
       Rets = {Out("solutions", Res.Solutions->Ty, Res.Solutions),
               Out("kinds", Res.Kinds->Ty, Res.Kinds),
-              Out("count", Type::f64(), Res.Count)};
+              Out("num_solutions", Type::f64(), Res.Count)};
     }
     F->append(makeOp(OpKind::Return, Type(), Rets, S.Loc));
     IM->Functions.push_back(std::move(F));

@@ -66,7 +66,7 @@ std::optional<ClosedFormPlan> classifyClosedForm(const ClosedFormChain &C,
 struct ClosedFormResult {
   Value *Solutions = nullptr; ///< jstate<NumSolutions * dofs>, slot-major
   Value *Kinds = nullptr;     ///< jstate<NumSolutions>: 0, 1 or 2
-  Value *Count = nullptr;     ///< f64: the slots of kind 0
+  Value *Count = nullptr;     ///< f64: the number of slots of kind 0
 };
 
 /// Appends to \p F the ops that solve \p C by \p P for the target given by
