@@ -162,6 +162,7 @@ void KernelWriter::op(const Op &O) {
   case OpKind::Sqrt:
   case OpKind::Atan2:
   case OpKind::Acos:
+  case OpKind::Floor:
     ilk_unreachable("an op canWriteBatchKernel refuses");
   }
 }

@@ -437,6 +437,7 @@ void Verifier::verifyOp(const Op &O) {
   case OpKind::Div:
   case OpKind::Atan2:
   case OpKind::Acos:
+  case OpKind::Floor:
   case OpKind::Lt:
   case OpKind::Select:
   case OpKind::Neg:

@@ -109,6 +109,9 @@ void Evaluator::evalOp(const Op &O, const std::vector<const RtValue *> &Ops,
   case OpKind::Acos: // NaN outside [-1, 1], as in C
     Scalar(std::acos(S(0)));
     return;
+  case OpKind::Floor:
+    Scalar(std::floor(S(0)));
+    return;
   case OpKind::Lt:
     Scalar(S(0) < S(1) ? 1.0 : 0.0);
     return;

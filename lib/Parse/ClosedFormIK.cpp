@@ -255,9 +255,16 @@ struct S {
 using V3 = std::array<S, 3>;
 using M3 = std::array<S, 9>; ///< row-major
 
+/// An angle with its cosine and sine: the subproblems find all three
+/// without calling sin or cos (their cost was most of a solve).
+struct Ang {
+  S T, C, Sn;
+};
+
 /// Two angles of a subproblem and whether they are least-squares.
 struct Pair {
-  S A, B, LS;
+  Ang A, B;
+  S LS;
 };
 
 class Builder {
@@ -342,6 +349,13 @@ public:
   S cos(S A) {
     return A.isConst() ? c(exactCos(A.C)) : emit(OpKind::Cos, {A});
   }
+  S floor(S A) {
+    return A.isConst() ? c(std::floor(A.C)) : emit(OpKind::Floor, {A});
+  }
+  /// The equivalent of \p X modulo \p P nearest to \p Ref.
+  S nearestEquivalent(S X, S Ref, double P) {
+    return add(X, mul(c(P), floor(add(div(sub(Ref, X), c(P)), c(0.5)))));
+  }
   S lt(S A, S B) {
     if (A.isConst() && B.isConst())
       return c(A.C < B.C ? 1 : 0);
@@ -405,9 +419,30 @@ public:
       }
     return Out;
   }
+  Ang angle(S T) { return {T, cos(T), sin(T)}; }
+  /// atan2(y, x) with its cosine and sine (1 and 0 at the origin).
+  Ang polar(S Y, S X) {
+    S R = sqrt(add(mul(X, X), mul(Y, Y)));
+    S Zero = lt(R, c(1e-300));
+    S Rs = select(Zero, c(1), R);
+    return {atan2(Y, X), select(Zero, c(1), div(X, Rs)),
+            select(Zero, c(0), div(Y, Rs))};
+  }
+  /// a + b and a - b.
+  Ang sum(const Ang &A, const Ang &B) {
+    return {add(A.T, B.T), sub(mul(A.C, B.C), mul(A.Sn, B.Sn)),
+            add(mul(A.Sn, B.C), mul(A.C, B.Sn))};
+  }
+  Ang difference(const Ang &A, const Ang &B) {
+    return {sub(A.T, B.T), add(mul(A.C, B.C), mul(A.Sn, B.Sn)),
+            sub(mul(A.Sn, B.C), mul(A.C, B.Sn))};
+  }
+  Ang negate(const Ang &A) { return {neg(A.T), A.C, neg(A.Sn)}; }
+  /// The same angle brought into (-pi, pi].
+  Ang wrapped(const Ang &A) { return {wrap(A.T), A.C, A.Sn}; }
   /// R(k, t) x by Rodrigues' formula.
-  V3 rot(const V3 &K, S T, const V3 &X) {
-    S Co = cos(T), Si = sin(T);
+  V3 rot(const V3 &K, const Ang &T, const V3 &X) {
+    S Co = T.C, Si = T.Sn;
     V3 KxX = cross(K, X);
     S KX = mul(dot(K, X), sub(c(1), Co));
     V3 Out;
@@ -419,9 +454,9 @@ public:
   // Subproblems (IK-Geo's numbering).
   /// SP1: t with R(k, t) p1 = p2 (least squares when the projections on the
   /// plane of k differ; LS flags the degenerate p1 on the axis).
-  std::pair<S, S> sp1(const V3 &P1, const V3 &P2, const V3 &K) {
+  std::pair<Ang, S> sp1(const V3 &P1, const V3 &P2, const V3 &K) {
     S Kp1 = dot(K, P1), Kp2 = dot(K, P2);
-    S T = atan2(dot(K, cross(P1, P2)), sub(dot(P1, P2), mul(Kp1, Kp2)));
+    Ang T = polar(dot(K, cross(P1, P2)), sub(dot(P1, P2), mul(Kp1, Kp2)));
     // Degenerate (every angle a solution) only within 1e-10 of the axis:
     // nearer, the angle is still well defined to ~1e-10 rad.
     S Perp = sub(dot(P1, P1), mul(Kp1, Kp1));
@@ -436,11 +471,16 @@ public:
     S B = dot(H, cross(K, P));
     S R = sqrt(add(mul(A, A), mul(B, B)));
     S Deg = lt(R, c(Tiny * 1e-2));
-    S X = div(sub(D, Cc), select(Deg, c(1), R));
+    S Rs = select(Deg, c(1), R);
+    S X = div(sub(D, Cc), Rs);
     S LS = orF(Deg, lt(c(1 + 1e-9), abs(X)));
-    S Al = select(Deg, c(0), acos(clamp(X, -1, 1)));
-    S Ph = atan2(B, A);
-    return {wrap(add(Ph, Al)), wrap(sub(Ph, Al)), LS};
+    S Xc = clamp(X, -1, 1);
+    // phi = atan2(B, A), alpha = acos(x): t = phi +- alpha.
+    Ang Ph = {atan2(B, A), select(Deg, c(1), div(A, Rs)),
+              select(Deg, c(0), div(B, Rs))};
+    Ang Al = {select(Deg, c(0), acos(Xc)), select(Deg, c(1), Xc),
+              select(Deg, c(0), sqrt(sub(c(1), mul(Xc, Xc))))};
+    return {wrapped(sum(Ph, Al)), wrapped(difference(Ph, Al)), LS};
   }
   /// SP3: t with |R(k, t) p1 - p2| = d, given d^2.
   Pair sp3(const V3 &P1, const V3 &P2, const V3 &K, S D2) {
@@ -460,7 +500,7 @@ private:
 /// One branch of a decomposition: joint angles of the chain (free joint
 /// excluded) and whether any step was least-squares.
 struct Branch {
-  std::vector<S> T;
+  std::vector<Ang> T;
   S LS;
 };
 
@@ -487,7 +527,7 @@ public:
         Pf = Builder::cv(J.Point);
         for (int K = 0; K < 3; ++K) {
           V3 E = {Builder::c(K == 0), Builder::c(K == 1), Builder::c(K == 2)};
-          Rf[K] = B.rot(Hf, FreeT, E);
+          Rf[K] = B.rot(Hf, B.angle(FreeT), E);
         }
         continue;
       }
@@ -535,11 +575,11 @@ public:
     if (Parallel) {
       Pair T1 = B.sp4(H[1], B.subV(P, O[0]), B.negV(H[0]),
                       B.dot(H[1], B.subV(W, O[0])));
-      for (S Th1 : {T1.A, T1.B}) {
+      for (const Ang &Th1 : {T1.A, T1.B}) {
         V3 V = B.subV(B.rot(B.negV(H[0]), Th1, B.subV(P, O[0])),
                       B.subV(O[1], O[0]));
         Pair T3 = B.sp3(B.subV(W, O[2]), B.subV(O[1], O[2]), H[2], B.dot(V, V));
-        for (S Th3 : {T3.A, T3.B}) {
+        for (const Ang &Th3 : {T3.A, T3.B}) {
           V3 P1 = B.addV(B.subV(O[2], O[1]), B.rot(H[2], Th3, B.subV(W, O[2])));
           auto [Th2, LS2] = B.sp1(P1, V, H[1]);
           Out.push_back({{Th1, Th2, Th3}, B.orF(T1.LS, B.orF(T3.LS, LS2))});
@@ -550,11 +590,11 @@ public:
     V3 Sh = meet({0, 1});
     V3 PS = B.subV(P, Sh);
     Pair T3 = B.sp3(B.subV(W, O[2]), B.subV(Sh, O[2]), H[2], B.dot(PS, PS));
-    for (S Th3 : {T3.A, T3.B}) {
+    for (const Ang &Th3 : {T3.A, T3.B}) {
       V3 U = B.addV(B.subV(O[2], Sh), B.rot(H[2], Th3, B.subV(W, O[2])));
       // SP2: R(-h1, t1) (p - S) = R(h2, t2) u.
       Pair T1 = B.sp4(H[1], PS, B.negV(H[0]), B.dot(H[1], U));
-      for (S Th1 : {T1.A, T1.B}) {
+      for (const Ang &Th1 : {T1.A, T1.B}) {
         auto [Th2, LS2] = B.sp1(U, B.rot(B.negV(H[0]), Th1, PS), H[1]);
         Out.push_back({{Th1, Th2, Th3}, B.orF(T3.LS, B.orF(T1.LS, LS2))});
       }
@@ -585,7 +625,9 @@ private:
                   B.scale(X[2], Cols[2]));
   }
   /// R(h_i, -t) x.
-  V3 back(unsigned I, S T, const V3 &X) { return B.rot(B.negV(H[I]), T, X); }
+  V3 back(unsigned I, const Ang &T, const V3 &X) {
+    return B.rot(B.negV(H[I]), T, X);
+  }
 
   std::vector<Branch> sphericalWrist(bool Parallel, const V3 &Pt,
                                      const M3 &Rt) {
@@ -602,7 +644,7 @@ private:
       V3 Vp = back(2, Pos.T[2], back(1, Pos.T[1], back(0, Pos.T[0], Z)));
       // SP2: R(-h4, t4) R36 h6 = R(h5, t5) h6.
       Pair T4 = B.sp4(H[4], Vh, B.negV(H[3]), B.dot(H[4], H[5]));
-      for (S Th4 : {T4.A, T4.B}) {
+      for (const Ang &Th4 : {T4.A, T4.B}) {
         auto [Th5, LS5] = B.sp1(H[5], back(3, Th4, Vh), H[4]);
         auto [Th6, LS6] = B.sp1(Pp, back(4, Th5, back(3, Th4, Vp)), H[5]);
         Branch Br = Pos;
@@ -627,11 +669,11 @@ private:
     std::vector<Branch> Out;
     Pair T1 = B.sp4(H[1], B.subV(P06, O[0]), B.negV(H[0]),
                     B.dot(H[1], B.subV(P56, O[0])));
-    for (S Th1 : {T1.A, T1.B}) {
+    for (const Ang &Th1 : {T1.A, T1.B}) {
       V3 R1h2 = B.rot(H[0], Th1, H[1]);
       Pair T5 = B.sp4(H[1], H[5], H[4],
                       B.dot(R1h2, B.matVec(R06, H[5])));
-      for (S Th5 : {T5.A, T5.B}) {
+      for (const Ang &Th5 : {T5.A, T5.B}) {
         auto [Th6, LS6] = B.sp1(B.matVec(R06, R1h2, /*Transposed=*/true),
                                 back(4, Th5, H[1]), H[5]);
         V3 Y = back(0, Th1, B.matVec(R06, back(5, Th6, back(4, Th5, X))));
@@ -641,12 +683,13 @@ private:
                       B.rot(H[1], Th234, B.subV(P56, O[3])));
         Pair T3 = B.sp3(B.subV(O[3], O[2]), B.subV(O[1], O[2]), H[2],
                         B.dot(D, D));
-        for (S Th3 : {T3.A, T3.B}) {
+        for (const Ang &Th3 : {T3.A, T3.B}) {
           V3 P1 = B.addV(B.subV(O[2], O[1]),
                          B.rot(H[2], Th3, B.subV(O[3], O[2])));
           auto [Th2, LS2] = B.sp1(P1, D, H[1]);
-          S Th4 = B.wrap(B.mul(
-              S4, B.sub(B.sub(Th234, Th2), B.mul(S3, Th3))));
+          Ang D23 = B.difference(B.difference(Th234, Th2),
+                                 S3.C < 0 ? B.negate(Th3) : Th3);
+          Ang Th4 = B.wrapped(S4.C < 0 ? B.negate(D23) : D23);
           Branch Br;
           Br.T = {Th1, Th2, Th3, Th4, Th5, Th6};
           Br.LS = B.orF(B.orF(T1.LS, T5.LS),
@@ -711,15 +754,23 @@ ClosedFormResult ilk::buildClosedFormIK(Module &M, Function &F,
         Q[J.Coord] = FreeQ;
         continue;
       }
-      // q = (t - offset) / scale, then into the limits by one period.
-      S X = B.div(B.sub(Bn.T[K++], Builder::c(J.Offset)), Builder::c(J.Scale));
-      if (J.HasLimits) {
+      // q = (t - offset) / scale: within the limits as it is, else the
+      // least equivalent above the lower limit.
+      S X = B.div(B.sub(Bn.T[K++].T, Builder::c(J.Offset)),
+                  Builder::c(J.Scale));
+      // Angles come in (-pi, pi]: limits holding that range need no test.
+      double QA = (-M_PI - J.Offset) / J.Scale, QB = (M_PI - J.Offset) / J.Scale;
+      bool Within = J.Lower - LimitTolerance <= std::min(QA, QB) &&
+                    std::max(QA, QB) <= J.Upper + LimitTolerance;
+      if (J.HasLimits && !Within) {
         double Period = 2 * M_PI / std::abs(J.Scale);
         S Lo = Builder::c(J.Lower - LimitTolerance),
           Hi = Builder::c(J.Upper + LimitTolerance);
-        X = B.select(B.lt(X, Lo), B.add(X, Builder::c(Period)),
-                     B.select(B.lt(Hi, X), B.sub(X, Builder::c(Period)), X));
-        Out = B.orF(Out, B.orF(B.lt(X, Lo), B.lt(Hi, X)));
+        S Up = B.add(X, B.mul(Builder::c(Period),
+                              B.floor(B.div(B.sub(Lo, X), Builder::c(Period)))));
+        Up = B.select(B.lt(Up, Lo), B.add(Up, Builder::c(Period)), Up);
+        X = B.select(B.orF(B.lt(X, Lo), B.lt(Hi, X)), Up, X);
+        Out = B.orF(Out, B.lt(Hi, X));
       }
       Q[J.Coord] = X;
     }
@@ -769,26 +820,18 @@ ilk::buildNearestSolution(Module &M, Function &F, const ClosedFormResult &R,
       S X = Get(R.Solutions, K * Dofs + I);
       const Joint *J = Of[I];
       if (J) {
+        // The equivalent nearest to the reference; within the limits, the
+        // nearest one inside them (the next one over), or the solution.
         double Period = 2 * M_PI / std::abs(J->Scale);
+        S Y = B.nearestEquivalent(X, Ref[I], Period);
         if (J->HasLimits) {
-          // The 2pi-equivalents inside the limits are among X - P, X, X + P.
           S Lo = Builder::c(J->Lower - LimitTolerance),
             Hi = Builder::c(J->Upper + LimitTolerance);
-          for (double Sh : {-Period, Period}) {
-            S Y = B.add(X, Builder::c(Sh));
-            S In = B.select(B.lt(Y, Lo), Builder::c(0),
-                            B.select(B.lt(Hi, Y), Builder::c(0),
-                                     Builder::c(1)));
-            S Closer = B.lt(B.abs(B.sub(Y, Ref[I])), B.abs(B.sub(X, Ref[I])));
-            X = B.select(In, B.select(Closer, Y, X), X);
-          }
-        } else {
-          // The nearest equivalent: the wrapped difference.
-          S D = B.sub(Ref[I], X);
-          S A = B.mul(D, Builder::c(2 * M_PI / Period));
-          S W = B.mul(B.atan2(B.sin(A), B.cos(A)), Builder::c(Period / (2 * M_PI)));
-          X = B.sub(Ref[I], W);
+          Y = B.select(B.lt(Hi, Y), B.sub(Y, Builder::c(Period)),
+                       B.select(B.lt(Y, Lo), B.add(Y, Builder::c(Period)), Y));
+          Y = B.select(B.orF(B.lt(Y, Lo), B.lt(Hi, Y)), X, Y);
         }
+        X = Y;
       }
       Q[I] = X;
       S D = B.sub(X, Ref[I]);

@@ -515,6 +515,7 @@ bool ScalarLowering::lower(Op &O, Comps &Out) {
   case OpKind::Sqrt:
   case OpKind::Atan2:
   case OpKind::Acos:
+  case OpKind::Floor:
   case OpKind::Lt:
   case OpKind::Select:
   case OpKind::Return:

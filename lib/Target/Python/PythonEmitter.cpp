@@ -389,6 +389,8 @@ void BodyWriter::op(const Op &O) {
     return Call("sqrt", [](double X) { return std::sqrt(X); });
   case OpKind::Acos:
     return Call("arccos", [](double X) { return std::acos(X); });
+  case OpKind::Floor:
+    return Call("floor", [](double X) { return std::floor(X); });
   case OpKind::Lt: {
     // A float array, so that arithmetic and outputs keep float64; a select
     // tests the comparison itself.

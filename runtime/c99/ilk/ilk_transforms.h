@@ -16,6 +16,15 @@
 
 #include <math.h>
 
+/* lt and select: branches without control flow (closed-form IK). As
+ * functions rather than ?: in the solver's body, they keep static analysers
+ * (cppcheck's MISRA addon) from following every combination of branches. */
+static inline double ilk_lt(double a, double b) { return (a < b) ? 1.0 : 0.0; }
+
+static inline double ilk_select(double c, double a, double b) {
+  return (c != 0.0) ? a : b;
+}
+
 /* The homogeneous row of a pose. */
 static inline void ilk_pose_last_row(ilk_pose_t *h) {
   h->data[12] = 0.0;

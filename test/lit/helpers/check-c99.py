@@ -22,8 +22,8 @@
    generated source and the headers it includes but the deviations of
    docs/C99.md. (The runtime's one source, the same in every package, is
    checked once: test/lit/CodeGen/c99-runtime.test.)
-4. A C++ program calls every solver of joint states of both packages at N
-   random inputs: every output must agree to 1e-13 relative to max(1, |x|),
+4. A C++ program calls every solver of joint states, vectors, rotations
+   and scalars (closed-form IK) of both packages at N random inputs: every output must agree to 1e-13 relative to max(1, |x|),
    and the C calls must raise no FE_INVALID, FE_DIVBYZERO or FE_OVERFLOW.
    Every position IK solver gets --ik-targets reachable targets (the FK of
    random configurations within the limits) from random guesses: the two
@@ -217,23 +217,31 @@ def harness(robot, eigen_h, c_h, defs, samples, ik_targets, ilk):
         cp = cdecl.get(name)
         if cp is None:
             sys.exit('check-c99: no C99 solver %s_%s' % (robot, name))
-        ins = [p for p in ep[1:] if p[0].startswith('const ')]
-        outs = [p for p in ep[1:] if not p[0].startswith('const ')]
+        # Inputs: const references and scalars by value.
+        ins = [p for p in ep[1:] if p[0].startswith('const ') or p[1] == '']
+        outs = [p for p in ep[1:] if not (p[0].startswith('const ') or p[1] == '')]
         ik_pos = any(t == 'ilk::ik_pos_cfg' for t, _, _ in [(p[0].replace('const ', ''), 0, 0) for p in ins])
         ik_vel = any('ik_vel_dbg' in p[0] for p in outs)
-        plain = all(p[0] == 'const joint_state' for p in ins) and not ik_vel
+        plain = all(p[0] in ('const joint_state', 'const ilk::vector3_t', 'const ilk::rot_m_t', 'double')
+                    for p in ins) and not ik_vel
         if plain and ins:
             code.append('  { // %s\n    double W = 0;\n    for (int S = 0; S < %d; ++S) {' % (name, samples))
-            for k, (_, _, n) in enumerate(ins):
-                code.append('      %s::joint_state e%d; %s_joint_state c%d;' % (robot, k, robot, k))
-                code.append('      for (unsigned I = 0; I < %s; ++I) c%d.data[I] = e%d(I) = uni(-3.1, 3.1);'
-                            % (dofs, k, k))
+            cins = []
+            for k, (t, _, n) in enumerate(ins):
+                if t == 'double':
+                    code.append('      double e%d = uni(-3.1, 3.1), c%d = e%d;' % (k, k, k))
+                    cins.append('c%d' % k)
+                    continue
+                code.append('      %s e%d; %s c%d;' % (etype(t), k, cp[k][0].replace('const ', ''), k))
+                code.append('      for (int I = 0; I < int(e%d.size()); ++I) c%d.data[I] = e%d(I / e%d.cols(), I %% e%d.cols()) = uni(-3.1, 3.1);'
+                            % (k, k, k, k, k))
+                cins.append('&c%d' % k)
             for k, (t, _, n) in enumerate(outs):
                 code.append('      %s eo%d; %s co%d;' % (etype(t), k, cp[len(ins) + k][0], k))
             code.append('      %s::%s(mc, %s);' % (robot, name, ', '.join(
                 ['e%d' % k for k in range(len(ins))] + ['eo%d' % k for k in range(len(outs))])))
             code.append('      c_begin();\n      %s_%s(%s);\n      c_end();' % (robot, name, ', '.join(
-                ['&c%d' % k for k in range(len(ins))] + ['&co%d' % k for k in range(len(outs))])))
+                cins + ['&co%d' % k for k in range(len(outs))])))
             for k in range(len(outs)):
                 code.append('      W = std::fmax(W, diff(eo%d, co%d));' % (k, k))
             code.append('    }\n    std::printf("%s: %d inputs, max relative difference %%.3g\\n", W);\n'

@@ -19,6 +19,15 @@ namespace ilk {
 // file including this header (a quarter of the compile time of a generated
 // package's source, most of which calls none of them).
 
+/// lt and select: branches without control flow (closed-form IK), as the C99
+/// runtime's ilk_lt and ilk_select.
+template <class = void> inline double lt(double a, double b) {
+  return (a < b) ? 1.0 : 0.0;
+}
+template <class = void> inline double select(double c, double a, double b) {
+  return (c != 0.0) ? a : b;
+}
+
 /// a x b, as Eigen's cross() computes it (the same products and
 /// differences), without including <Eigen/Geometry> for it.
 template <class = void>
