@@ -52,6 +52,10 @@ config.substitutions.append(
      % (os.path.join(config.ilk_src_root, "test", "lit", "helpers", "check-c99.py"),
         os.path.join(config.ilk_src_root, "runtime", "include"),
         config.eigen_include, config.ilk_src_root)))
+# %checkclosedform checks a closed-form IK solver through its C99 package.
+config.substitutions.append(
+    ("%checkclosedform", "python3 " + os.path.join(
+        config.ilk_src_root, "test", "lit", "helpers", "check-closed-form.py")))
 # %checktaste builds and checks the TASTE block of ilkc --taste.
 config.substitutions.append(
     ("%checktaste", "python3 %s --src %s --runtime-cmake %s --cmake %s --ilkc ilkc"

@@ -27,6 +27,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #define PI 3.14159265358979323846
 #define CAT2(a, b) a##_##b
@@ -123,6 +124,7 @@ static double angle_distance(const double *a, const double *b) {
   return m;
 }
 
+#if FREE_COORD >= 0
 /* The task error [rotation; position] of q against the target. */
 static void task_error(const FN(joint_state) * q, const ilk_vec3_t *p,
                        const ilk_rot_t *r, double e[6]) {
@@ -230,6 +232,7 @@ static int own_newton(const ilk_vec3_t *p, const ilk_rot_t *r,
   }
   return 0;
 }
+#endif
 
 static SOLS_T sols;
 static KINDS_T kinds;
@@ -274,7 +277,47 @@ static int finite_outputs(double count) {
   return isfinite(count);
 }
 
-int main(void) {
+/* Interpreter agreement (check-closed-form.py): "--targets n" prints n
+ * reachable targets (position, row-major rotation, free coordinate);
+ * "--at <13 numbers>" prints the solver's outputs at one. */
+static int agreement_mode(int argc, char **argv) {
+  int i, k;
+  if (argc == 3 && strcmp(argv[1], "--targets") == 0) {
+    int n = atoi(argv[2]);
+    for (i = 0; i < n; i++) {
+      FN(joint_state) q;
+      ilk_vec3_t p;
+      ilk_rot_t r;
+      random_q(&q);
+      target_of(&q, &p, &r);
+      for (k = 0; k < 3; k++)
+        printf("%.17g ", p.data[k]);
+      for (k = 0; k < 9; k++)
+        printf("%.17g ", r.data[k]);
+      printf("%.17g\n", FREE_COORD >= 0 ? q.data[FC] : 0.0);
+    }
+    return 1;
+  }
+  if (argc == 15 && strcmp(argv[1], "--at") == 0) {
+    ilk_vec3_t p;
+    ilk_rot_t r;
+    double count;
+    for (k = 0; k < 3; k++)
+      p.data[k] = atof(argv[2 + k]);
+    for (k = 0; k < 9; k++)
+      r.data[k] = atof(argv[5 + k]);
+    solve(&p, &r, atof(argv[14]), &count);
+    for (k = 0; k < K * N; k++)
+      printf("%.17g\n", sols.data[k]);
+    for (k = 0; k < K; k++)
+      printf("%.17g\n", kinds.data[k]);
+    printf("%.17g\n", count);
+    return 1;
+  }
+  return 0;
+}
+
+int main(int argc, char **argv) {
   int t, k, fails = 0, found = 0, exact_total = 0, missed = 0;
   int numeric_found = 0, illcond = 0;
   double max_ep = 0, max_er = 0, max_gen = 0, max_near = 0;
@@ -293,6 +336,8 @@ int main(void) {
       on_chain[k] = ep + er > 1e-9;
     }
   }
+  if (agreement_mode(argc, argv))
+    return 0;
   for (t = 0; t < TARGETS; t++) {
     FN(joint_state) q, ref, near;
     ilk_vec3_t p;
