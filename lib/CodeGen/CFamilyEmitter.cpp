@@ -363,10 +363,11 @@ void CFamilyEmitter::emitOp(const Op &O) {
   case OpKind::Floor:
     return Math("floor");
   case OpKind::Lt:
-    return assign(O, std::string(Syn.Runtime) + "lt(" + A(0) + ", " + A(1) + ")");
+    return assign(O,
+                  std::string(Syn.Runtime) + "lt(" + A(0) + ", " + A(1) + ")");
   case OpKind::Select:
-    return assign(O, std::string(Syn.Runtime) + "select(" + A(0) + ", " + A(1) + ", " +
-                         A(2) + ")");
+    return assign(O, std::string(Syn.Runtime) + "select(" + A(0) + ", " + A(1) +
+                         ", " + A(2) + ")");
   case OpKind::JStateGet:
   case OpKind::Vec3Get:
     return assign(O, elem(O.Operands[0], O.getIndex()));

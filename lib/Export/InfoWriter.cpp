@@ -5,6 +5,7 @@
 //
 //===----------------------------------------------------------------------===//
 #include "ilk/Export/ModelExport.h"
+#include "ilk/Parse/Lowering.h"
 #include "ilk/Support/Format.h"
 
 #include <sstream>
@@ -123,6 +124,10 @@ std::string ilk::writeModelInfo(const RobotModel &M) {
       OS << (N++ ? ", " : " ") << "q[" << C << "] " << J.Name;
     }
     OS << (N ? "\n" : " no moving joint\n");
+    if (N)
+      OS << "    closed-form IK (method: analytic): "
+         << describeClosedForm(M, linkFrame(M, int(L)), linkFrame(M, 0))
+         << "\n";
   }
   return OS.str();
 }

@@ -97,8 +97,7 @@ static bool intersect(const Lines &L, std::initializer_list<unsigned> Is,
     return false;
   Vector3d P = commonPoint(Hs, Os);
   for (size_t I = 0; I < Hs.size(); ++I)
-    if ((P - Os[I] - Hs[I] * Hs[I].dot(P - Os[I])).norm() >
-        ClosedFormTolerance)
+    if ((P - Os[I] - Hs[I] * Hs[I].dot(P - Os[I])).norm() > ClosedFormTolerance)
       return false;
   if (At)
     *At = P;
@@ -343,12 +342,8 @@ public:
   S acos(S A) {
     return A.isConst() ? c(std::acos(A.C)) : emit(OpKind::Acos, {A});
   }
-  S sin(S A) {
-    return A.isConst() ? c(exactSin(A.C)) : emit(OpKind::Sin, {A});
-  }
-  S cos(S A) {
-    return A.isConst() ? c(exactCos(A.C)) : emit(OpKind::Cos, {A});
-  }
+  S sin(S A) { return A.isConst() ? c(exactSin(A.C)) : emit(OpKind::Sin, {A}); }
+  S cos(S A) { return A.isConst() ? c(exactCos(A.C)) : emit(OpKind::Cos, {A}); }
   S floor(S A) {
     return A.isConst() ? c(std::floor(A.C)) : emit(OpKind::Floor, {A});
   }
@@ -412,7 +407,9 @@ public:
     M3 Out;
     for (int I = 0; I < 3; ++I)
       for (int J = 0; J < 3; ++J) {
-        auto Bk = [&](int K) { return TransposeB ? B[J * 3 + K] : B[K * 3 + J]; };
+        auto Bk = [&](int K) {
+          return TransposeB ? B[J * 3 + K] : B[K * 3 + J];
+        };
         Out[I * 3 + J] =
             add(add(mul(A[I * 3], Bk(0)), mul(A[I * 3 + 1], Bk(1))),
                 mul(A[I * 3 + 2], Bk(2)));
@@ -671,21 +668,20 @@ private:
                     B.dot(H[1], B.subV(P56, O[0])));
     for (const Ang &Th1 : {T1.A, T1.B}) {
       V3 R1h2 = B.rot(H[0], Th1, H[1]);
-      Pair T5 = B.sp4(H[1], H[5], H[4],
-                      B.dot(R1h2, B.matVec(R06, H[5])));
+      Pair T5 = B.sp4(H[1], H[5], H[4], B.dot(R1h2, B.matVec(R06, H[5])));
       for (const Ang &Th5 : {T5.A, T5.B}) {
         auto [Th6, LS6] = B.sp1(B.matVec(R06, R1h2, /*Transposed=*/true),
                                 back(4, Th5, H[1]), H[5]);
         V3 Y = back(0, Th1, B.matVec(R06, back(5, Th6, back(4, Th5, X))));
         auto [Th234, LS234] = B.sp1(X, Y, H[1]);
-        V3 D = B.subV(B.subV(back(0, Th1, B.subV(P06, O[0])),
-                             B.subV(O[1], O[0])),
-                      B.rot(H[1], Th234, B.subV(P56, O[3])));
-        Pair T3 = B.sp3(B.subV(O[3], O[2]), B.subV(O[1], O[2]), H[2],
-                        B.dot(D, D));
+        V3 D =
+            B.subV(B.subV(back(0, Th1, B.subV(P06, O[0])), B.subV(O[1], O[0])),
+                   B.rot(H[1], Th234, B.subV(P56, O[3])));
+        Pair T3 =
+            B.sp3(B.subV(O[3], O[2]), B.subV(O[1], O[2]), H[2], B.dot(D, D));
         for (const Ang &Th3 : {T3.A, T3.B}) {
-          V3 P1 = B.addV(B.subV(O[2], O[1]),
-                         B.rot(H[2], Th3, B.subV(O[3], O[2])));
+          V3 P1 =
+              B.addV(B.subV(O[2], O[1]), B.rot(H[2], Th3, B.subV(O[3], O[2])));
           auto [Th2, LS2] = B.sp1(P1, D, H[1]);
           Ang D23 = B.difference(B.difference(Th234, Th2),
                                  S3.C < 0 ? B.negate(Th3) : Th3);
@@ -756,26 +752,28 @@ ClosedFormResult ilk::buildClosedFormIK(Module &M, Function &F,
       }
       // q = (t - offset) / scale: within the limits as it is, else the
       // least equivalent above the lower limit.
-      S X = B.div(B.sub(Bn.T[K++].T, Builder::c(J.Offset)),
-                  Builder::c(J.Scale));
+      S X =
+          B.div(B.sub(Bn.T[K++].T, Builder::c(J.Offset)), Builder::c(J.Scale));
       // Angles come in (-pi, pi]: limits holding that range need no test.
-      double QA = (-M_PI - J.Offset) / J.Scale, QB = (M_PI - J.Offset) / J.Scale;
+      double QA = (-M_PI - J.Offset) / J.Scale,
+             QB = (M_PI - J.Offset) / J.Scale;
       bool Within = J.Lower - LimitTolerance <= std::min(QA, QB) &&
                     std::max(QA, QB) <= J.Upper + LimitTolerance;
       if (J.HasLimits && !Within) {
         double Period = 2 * M_PI / std::abs(J.Scale);
         S Lo = Builder::c(J.Lower - LimitTolerance),
           Hi = Builder::c(J.Upper + LimitTolerance);
-        S Up = B.add(X, B.mul(Builder::c(Period),
-                              B.floor(B.div(B.sub(Lo, X), Builder::c(Period)))));
+        S Up =
+            B.add(X, B.mul(Builder::c(Period),
+                           B.floor(B.div(B.sub(Lo, X), Builder::c(Period)))));
         Up = B.select(B.lt(Up, Lo), B.add(Up, Builder::c(Period)), Up);
         X = B.select(B.orF(B.lt(X, Lo), B.lt(Hi, X)), Up, X);
         Out = B.orF(Out, B.lt(Hi, X));
       }
       Q[J.Coord] = X;
     }
-    S Kind = B.select(Out, Builder::c(2), B.select(Bn.LS, Builder::c(1),
-                                                   Builder::c(0)));
+    S Kind = B.select(Out, Builder::c(2),
+                      B.select(Bn.LS, Builder::c(1), Builder::c(0)));
     Count = B.add(Count, B.lt(Kind, Builder::c(0.5)));
     for (S X : Q)
       Sol.push_back(B.val(X));
@@ -792,9 +790,10 @@ ClosedFormResult ilk::buildClosedFormIK(Module &M, Function &F,
   return R;
 }
 
-std::pair<Value *, Value *>
-ilk::buildNearestSolution(Module &M, Function &F, const ClosedFormResult &R,
-                          unsigned NumSolutions, Value *QRef, Location L) {
+std::pair<Value *, Value *> ilk::buildNearestSolution(Module &M, Function &F,
+                                                      const ClosedFormResult &R,
+                                                      unsigned NumSolutions,
+                                                      Value *QRef, Location L) {
   Builder B(F, L);
   unsigned Dofs = M.getNumDofs();
   auto Get = [&](Value *V, unsigned I) {

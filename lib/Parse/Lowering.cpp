@@ -1,8 +1,8 @@
 //===- Lowering.cpp - From a robot and a query to an ILK module -----------===//
 #include "ilk/Parse/Lowering.h"
-#include "ilk/Parse/ClosedFormIK.h"
 #include "ilk/IR/Builder.h"
 #include "ilk/IR/FrameGraph.h"
+#include "ilk/Parse/ClosedFormIK.h"
 #include "ilk/Support/ErrorHandling.h"
 #include "ilk/Support/Format.h"
 
@@ -59,6 +59,17 @@ private:
                     const std::string &FK);
   /// A `method: analytic` solver and its `_nearest` companion.
   void lowerClosedForm(const SolverSpec &S, const Resolved &R);
+  /// The chain from ILK frame \p B out to \p A, or nothing and why not.
+  std::optional<ClosedFormChain> closedFormChain(int A, int B, bool Position,
+                                                 const std::string &FreeJoint,
+                                                 std::string &Why);
+
+public:
+  /// For ilkc --info: the family of the chain from \p Ref to \p Target.
+  std::string describeClosedForm(const std::string &Target,
+                                 const std::string &Ref);
+
+private:
   void lowerForward(const std::string &Name, Location Loc,
                     const std::vector<SolverOutput> &Outs,
                     const std::vector<Resolved> &Frames);
@@ -750,6 +761,66 @@ void Lowering::lowerInverse(const SolverSpec &S, const Resolved &R,
   IM->Functions.push_back(std::move(F));
 }
 
+std::optional<ClosedFormChain>
+Lowering::closedFormChain(int A, int B, bool Position,
+                          const std::string &FreeJoint, std::string &Why) {
+  // The reference must be an ancestor of the target.
+  std::vector<int> Path; // frames from the target up to the reference
+  for (int F = A; F != B; F = IM->Frames[F].Parent) {
+    if (F < 0) {
+      Why = "'" + IM->str(IM->Frames[B].Name) + "' is not an ancestor of '" +
+            IM->str(IM->Frames[A].Name) +
+            "'; a closed form needs a chain from the reference out to the "
+            "target";
+      return std::nullopt;
+    }
+    Path.push_back(F);
+  }
+  // Poses relative to the reference, every joint at angle 0.
+  RigidPose Acc;
+  ClosedFormChain C;
+  C.Position = Position;
+  std::vector<bool> Coords(IM->getNumDofs(), false);
+  for (size_t I = Path.size(); I-- > 0;) {
+    int F = Path[I];
+    const RigidPose &P = Facts[F].ToParent;
+    Acc.P = Acc.P + Acc.R * P.P;
+    Acc.R = Acc.R * P.R;
+    int JI = IM->Frames[F].Joint;
+    if (JI < 0)
+      continue;
+    const Joint &J = IM->Joints[JI];
+    std::string JN = IM->str(J.Name);
+    if (J.Kind != JointKind::Revolute) {
+      Why = "joint '" + JN +
+            "' is prismatic; ILK's closed forms are for revolute chains";
+      return std::nullopt;
+    }
+    if (Coords[J.Coord]) {
+      Why = "joint '" + JN +
+            "' shares its coordinate with another joint of the chain (a "
+            "mimic joint)";
+      return std::nullopt;
+    }
+    Coords[J.Coord] = true;
+    ClosedFormJoint CJ;
+    CJ.Joint = unsigned(JI);
+    CJ.Axis = Acc.R * Eigen::Vector3d(J.Axis[0], J.Axis[1], J.Axis[2]);
+    CJ.Point = Acc.P;
+    if (JN == FreeJoint)
+      C.Free = int(C.Joints.size());
+    C.Joints.push_back(CJ);
+  }
+  C.Tool = Acc;
+  if (!FreeJoint.empty() && C.Free < 0) {
+    Why = "'free: " + FreeJoint + "' is not a joint between '" +
+          IM->str(IM->Frames[B].Name) + "' and '" +
+          IM->str(IM->Frames[A].Name) + "'";
+    return std::nullopt;
+  }
+  return C;
+}
+
 void Lowering::lowerClosedForm(const SolverSpec &S, const Resolved &R) {
   auto Fail = [&](Location L, const std::string &Msg) {
     Diags.error(L) << "IK solver '" << S.Name << "': " << Msg;
@@ -764,62 +835,22 @@ void Lowering::lowerClosedForm(const SolverSpec &S, const Resolved &R) {
   if (S.IKSpace == SolverSpec::Angular)
     return Fail(ML, "no closed form for the orientation alone; use 'vect: "
                     "pose' or 'method: numeric'");
-  // The chain: the reference must be an ancestor of the target.
-  std::vector<int> Path; // frames from the target up to the reference
-  for (int F = R.A; F != R.B; F = IM->Frames[F].Parent) {
-    if (F < 0)
-      return Fail(S.IKFrames.Loc,
-                  "'" + S.IKFrames.Ref.Name + "' is not an ancestor of '" +
-                      S.IKFrames.Target.Name +
-                      "'; a closed form needs a chain from the reference out "
-                      "to the target");
-    Path.push_back(F);
-  }
-  // Poses relative to the reference, every joint at angle 0.
-  RigidPose Acc;
-  ClosedFormChain C;
-  C.Position = S.IKSpace == SolverSpec::Linear;
-  std::vector<bool> Coords(IM->getNumDofs(), false);
-  for (size_t I = Path.size(); I-- > 0;) {
-    int F = Path[I];
-    const RigidPose &P = Facts[F].ToParent;
-    Acc.P = Acc.P + Acc.R * P.P;
-    Acc.R = Acc.R * P.R;
-    int JI = IM->Frames[F].Joint;
-    if (JI < 0)
-      continue;
-    const Joint &J = IM->Joints[JI];
-    std::string JN = IM->str(J.Name);
-    if (J.Kind != JointKind::Revolute)
-      return Fail(ML,
-                  "joint '" + JN +
-                      "' is prismatic; ILK's closed forms are for revolute "
-                      "chains (use 'method: numeric')");
-    if (Coords[J.Coord])
-      return Fail(ML, "joint '" + JN +
-                          "' shares its coordinate with another joint of the "
-                          "chain (a mimic joint); use 'method: numeric'");
-    Coords[J.Coord] = true;
-    ClosedFormJoint CJ;
-    CJ.Joint = unsigned(JI);
-    CJ.Axis = Acc.R * Eigen::Vector3d(J.Axis[0], J.Axis[1], J.Axis[2]);
-    CJ.Point = Acc.P;
-    if (JN == S.FreeJoint.Name)
-      C.Free = int(C.Joints.size());
-    C.Joints.push_back(CJ);
-  }
-  C.Tool = Acc;
-  if (!S.FreeJoint.Name.empty() && C.Free < 0)
-    return Fail(S.FreeJoint.Loc, "'free: " + S.FreeJoint.Name +
-                                     "' is not a joint between '" +
-                                     S.IKFrames.Ref.Name + "' and '" +
-                                     S.IKFrames.Target.Name + "'");
   std::string Why;
-  std::optional<ClosedFormPlan> Plan = classifyClosedForm(C, Why);
-  if (!Plan)
-    return Fail(ML, "no closed form for this chain: " + Why +
-                        " (tolerance " + formatNumber(ClosedFormTolerance) +
-                        "); use 'method: numeric'");
+  std::optional<ClosedFormChain> C = closedFormChain(
+      R.A, R.B, S.IKSpace == SolverSpec::Linear, S.FreeJoint.Name, Why);
+  std::optional<ClosedFormPlan> Plan;
+  if (C)
+    Plan = classifyClosedForm(*C, Why);
+  if (!Plan) {
+    bool AtFree =
+        !C && !S.FreeJoint.Name.empty() && Why.rfind("'free:", 0) == 0;
+    return Fail(
+        AtFree ? S.FreeJoint.Loc : ML,
+        "no closed form for this chain: " + Why +
+            (C ? " (tolerance " + formatNumber(ClosedFormTolerance) + ")"
+               : "") +
+            "; use 'method: numeric'");
+  }
 
   Location L = S.IKFrames.Loc;
   unsigned Dofs = IM->getNumDofs();
@@ -828,15 +859,16 @@ void Lowering::lowerClosedForm(const SolverSpec &S, const Resolved &R) {
     F->Name = Syms.intern(S.Name + (Nearest ? "_nearest" : ""));
     F->Loc = S.Loc;
     Value *P = F->addArg(Syms.intern("desired_position"), Type::vec3());
-    Value *Rot = C.Position ? nullptr
-                            : F->addArg(Syms.intern("desired_orientation"),
-                                        Type::rot3());
-    Value *Free =
-        C.Free < 0 ? nullptr
-                   : F->addArg(Syms.intern("free_position"), Type::f64());
+    Value *Rot = C->Position ? nullptr
+                             : F->addArg(Syms.intern("desired_orientation"),
+                                         Type::rot3());
+    Value *Free = C->Free < 0
+                      ? nullptr
+                      : F->addArg(Syms.intern("free_position"), Type::f64());
     Value *QRef =
         Nearest ? F->addArg(Syms.intern("q_ref"), Type::jstate(Dofs)) : nullptr;
-    ClosedFormResult Res = buildClosedFormIK(*IM, *F, C, *Plan, P, Rot, Free, L);
+    ClosedFormResult Res =
+        buildClosedFormIK(*IM, *F, *C, *Plan, P, Rot, Free, L);
     auto Out = [&](const char *N, Type T, Value *V) {
       FuncOutput O;
       O.Name = Syms.intern(N);
@@ -850,7 +882,8 @@ void Lowering::lowerClosedForm(const SolverSpec &S, const Resolved &R) {
     if (Nearest) {
       auto [Q, Kind] =
           buildNearestSolution(*IM, *F, Res, Plan->NumSolutions, QRef, L);
-      Rets = {Out("q_ik", Type::jstate(Dofs), Q), Out("kind", Type::f64(), Kind)};
+      Rets = {Out("q_ik", Type::jstate(Dofs), Q),
+              Out("kind", Type::f64(), Kind)};
     } else {
       Rets = {Out("solutions", Res.Solutions->Ty, Res.Solutions),
               Out("kinds", Res.Kinds->Ty, Res.Kinds),
@@ -859,6 +892,58 @@ void Lowering::lowerClosedForm(const SolverSpec &S, const Resolved &R) {
     F->append(makeOp(OpKind::Return, Type(), Rets, S.Loc));
     IM->Functions.push_back(std::move(F));
   }
+}
+
+std::string Lowering::describeClosedForm(const std::string &Target,
+                                         const std::string &Ref) {
+  IM = std::make_unique<Module>(Syms);
+  buildFacts();
+  int MA = RM.findFrame(Target), MB = RM.findFrame(Ref);
+  ILK_ASSERT(MA >= 0 && MB >= 0, "--info names frames of the model");
+  int A = ModelToILK[size_t(MA)], B = ModelToILK[size_t(MB)];
+  std::string Why;
+  auto Try = [&](bool Position, const std::string &Free) -> std::string {
+    std::optional<ClosedFormChain> C =
+        closedFormChain(A, B, Position, Free, Why);
+    std::optional<ClosedFormPlan> P;
+    if (C)
+      P = classifyClosedForm(*C, Why);
+    return P ? P->describe() : "";
+  };
+  std::optional<ClosedFormChain> C = closedFormChain(A, B, false, "", Why);
+  if (!C)
+    return "none: " + Why;
+  std::string D;
+  switch (C->Joints.size()) {
+  case 3:
+    D = Try(true, "");
+    return D.empty() ? "none: " + Why : "position (vect: linear), " + D;
+  case 6:
+    D = Try(false, "");
+    return D.empty() ? "none: " + Why : "pose, " + D;
+  case 7:
+    for (const ClosedFormJoint &J : C->Joints) {
+      std::string N = IM->str(IM->Joints[J.Joint].Name);
+      std::string F = Try(false, N);
+      if (!F.empty())
+        D += (D.empty() ? "" : "; ") + ("free: " + N + ", " + F);
+    }
+    return D.empty() ? "none with any one joint given (free:)"
+                     : "pose with " + D;
+  default:
+    return "none: closed forms are for 3 joints (position), 6, or 7 with one "
+           "given";
+  }
+}
+
+std::string ilk::describeClosedForm(const RobotModel &M,
+                                    const std::string &Target,
+                                    const std::string &Ref) {
+  Query Q;
+  SymbolTable Syms;
+  SourceMgr SM;
+  DiagEngine Diags(SM);
+  return Lowering(M, Q, Syms, Diags).describeClosedForm(Target, Ref);
 }
 
 std::unique_ptr<Module> Lowering::run() {

@@ -152,8 +152,7 @@ bool QueryParser::solver(Query &Q) {
       S.MethodLoc = Lex.loc();
       if (!keyword({"numeric", "analytic"}, V, "after 'method:'"))
         return false;
-      S.IKMethod =
-          V == "analytic" ? SolverSpec::Analytic : SolverSpec::Numeric;
+      S.IKMethod = V == "analytic" ? SolverSpec::Analytic : SolverSpec::Numeric;
       HasMethod = true;
     } else if (K == "free") {
       if (!name(S.FreeJoint, "a joint name"))

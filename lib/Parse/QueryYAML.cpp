@@ -182,8 +182,8 @@ bool YAMLQueryReader::solver(const YAML::Node &N, Query &Q) {
     return true;
   }
   if (Kind == "IK") {
-    if (!keys(N, {"name", "kind", "level", "cfgSpace", "frames", "method",
-                  "free"},
+    if (!keys(N,
+              {"name", "kind", "level", "cfgSpace", "frames", "method", "free"},
               "an IK solver"))
       return false;
     std::string Method;

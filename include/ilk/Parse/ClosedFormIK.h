@@ -26,16 +26,16 @@ constexpr double ClosedFormTolerance = 1e-9;
 
 /// One revolute joint of the chain, with every joint at angle 0.
 struct ClosedFormJoint {
-  unsigned Joint = 0;      ///< index in Module::Joints
-  Eigen::Vector3d Axis;    ///< unit axis, in reference coordinates
-  Eigen::Vector3d Point;   ///< a point of the axis, in reference coordinates
+  unsigned Joint = 0;    ///< index in Module::Joints
+  Eigen::Vector3d Axis;  ///< unit axis, in reference coordinates
+  Eigen::Vector3d Point; ///< a point of the axis, in reference coordinates
 };
 
 /// The chain from the reference frame to the target frame.
 struct ClosedFormChain {
   std::vector<ClosedFormJoint> Joints; ///< from the reference outwards
-  RigidPose Tool;     ///< the target frame wrt the reference, angles 0
-  int Free = -1;      ///< index in Joints of the joint given as an input
+  RigidPose Tool;        ///< the target frame wrt the reference, angles 0
+  int Free = -1;         ///< index in Joints of the joint given as an input
   bool Position = false; ///< position only (`vect: linear`)
 };
 

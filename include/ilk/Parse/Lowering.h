@@ -30,6 +30,13 @@ namespace ilk {
 std::unique_ptr<Module> lowerToILK(const RobotModel &M, const Query &Q,
                                    SymbolTable &Syms, DiagEngine &Diags);
 
+/// ilkc --info: which closed-form IK family (docs/IK.md) the chain from
+/// frame \p Ref out to frame \p Target is in, or why it is in none. Chains
+/// of 3 joints are tried for position, of 6 for the pose, of 7 for the pose
+/// with each joint in turn given (`free:`).
+std::string describeClosedForm(const RobotModel &M, const std::string &Target,
+                               const std::string &Ref);
+
 /// What the query made when none is given holds (ilkc --frames, --wrt).
 struct DefaultQueryOptions {
   std::vector<FrameRef> Frames; ///< empty: every link and user frame

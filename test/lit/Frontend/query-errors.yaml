@@ -62,6 +62,17 @@ solvers:
 // -----
 robot: branched
 solvers:
+  - name: ik
+    kind: IK
+    level: position
+    cfgSpace: pose
+    frames: {target: l_tool, reference: fr_base}
+    # expected-error @+1 {{IK method must be 'numeric' or 'analytic', not 'closed-form'}}
+    method: closed-form
+
+// -----
+robot: branched
+solvers:
   - name: f
   # expected-error @+1 {{invalid YAML: end of sequence not found}}
    kind: sweeping

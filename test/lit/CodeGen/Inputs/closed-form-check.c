@@ -98,8 +98,8 @@ static void target_of(const FN(joint_state) * q, ilk_vec3_t *p, ilk_rot_t *r) {
 
 /* Largest position and rotation-entry differences of two targets. */
 static void target_error(const ilk_vec3_t *p1, const ilk_rot_t *r1,
-                         const ilk_vec3_t *p2, const ilk_rot_t *r2,
-                         double *ep, double *er) {
+                         const ilk_vec3_t *p2, const ilk_rot_t *r2, double *ep,
+                         double *er) {
   int i;
   *ep = 0;
   *er = 0;
@@ -346,8 +346,7 @@ int main(int argc, char **argv) {
     int exact = 0;
     random_q(&q);
     target_of(&q, &p, &r);
-    solve(&p, &r, FREE_COORD >= 0 ? q.data[FC] : 0,
-          &count);
+    solve(&p, &r, FREE_COORD >= 0 ? q.data[FC] : 0, &count);
     if (!finite_outputs(count)) {
       printf("FAIL target %d: a non-finite output\n", t);
       fails++;
@@ -391,8 +390,7 @@ int main(int argc, char **argv) {
       ref.data[k] = q.data[k] + uniform(-1e-3, 1e-3);
     if (FREE_COORD >= 0)
       ref.data[FC] = q.data[FC];
-    nearest(&p, &r, FREE_COORD >= 0 ? q.data[FC] : 0,
-            &ref, &near, &kind);
+    nearest(&p, &r, FREE_COORD >= 0 ? q.data[FC] : 0, &ref, &near, &kind);
     /* No farther from ref than the generating configuration (a candidate),
      * within the limits, and a solution. */
     if (kind == 0) {
@@ -436,8 +434,7 @@ int main(int argc, char **argv) {
     int s;
     random_q(&q);
     target_of(&q, &p, &r);
-    solve(&p, &r, FREE_COORD >= 0 ? q.data[FC] : 0,
-          &count);
+    solve(&p, &r, FREE_COORD >= 0 ? q.data[FC] : 0, &count);
     ilk_ik_pos_cfg_init(&cfg);
     cfg.eps_pos_err_norm = 1e-11;
     cfg.eps_or_err_norm = 1e-11;
@@ -498,14 +495,12 @@ int main(int argc, char **argv) {
         if (HAS_LIMITS(i) && (q.data[i] < LOWER(i) || q.data[i] > UPPER(i)))
           q.data[i] = 0.5 * (LOWER(i) + UPPER(i));
       target_of(&q, &p, &r);
-      solve(&p, &r, FREE_COORD >= 0 ? q.data[FC] : 0,
-            &count);
+      solve(&p, &r, FREE_COORD >= 0 ? q.data[FC] : 0, &count);
       bad += !finite_outputs(count);
       /* ... and ten times out of reach. */
       for (i = 0; i < 3; i++)
         p.data[i] = 10 * p.data[i] + (i == 0 ? 10 : 0);
-      solve(&p, &r, FREE_COORD >= 0 ? q.data[FC] : 0,
-            &count);
+      solve(&p, &r, FREE_COORD >= 0 ? q.data[FC] : 0, &count);
       bad += !finite_outputs(count);
       exact_out += count != 0;
     }
