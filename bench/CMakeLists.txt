@@ -151,7 +151,65 @@ target_link_libraries(ilk-ik-bench PRIVATE ILKKdlModel benchmark::benchmark
 target_compile_options(ilk-ik-bench PRIVATE -O3)
 set_target_properties(ilk-ik-bench PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 
+# Closed-form IK: ilk_cf_robot(<ns> <model> <limits or ""> <kind>) generates
+# the C99 package of bench/robots/<ns>.dtdsl (fk, ikc: method analytic, ik:
+# numeric); <kind> is the traits macro of ClosedFormBench.cpp, with its
+# arguments after the namespace.
+set(ILK_CF_INCLUDES "")
+set(ILK_CF_TRAITS "")
+set(ILK_CF_ROBOTS "")
+set(ILK_CF_SOURCES "")
+function(ilk_cf_robot ns model limits kind)
+  set(dir ${ILK_BENCH_GEN}/${ns})
+  set(query ${CMAKE_CURRENT_SOURCE_DIR}/robots/${ns}.dtdsl)
+  set(lim "")
+  if(limits)
+    set(lim --joint-limits ${limits})
+  endif()
+  add_custom_command(
+    OUTPUT ${dir}/${ns}.c ${dir}/${ns}_batch.c ${dir}/${ns}.h
+    COMMAND ilkc ${model} ${query} ${lim} -o ${dir} --target c99
+            --namespace ${ns} > /dev/null
+    DEPENDS ilkc ${model} ${query} ${limits}
+    COMMENT "Generating ${ns}")
+  set(ILK_CF_SOURCES ${ILK_CF_SOURCES} ${dir}/${ns}.c ${dir}/${ns}_batch.c
+      PARENT_SCOPE)
+  set(ILK_CF_INCLUDES "${ILK_CF_INCLUDES}#include \"${ns}/${ns}.h\"\n"
+      PARENT_SCOPE)
+  string(REPLACE ";" ", " args "${ARGN}")
+  set(ILK_CF_TRAITS "${ILK_CF_TRAITS}${kind}(${ns}, ${args})\n" PARENT_SCOPE)
+  set(ILK_CF_ROBOTS "${ILK_CF_ROBOTS}ILK_CF_ROBOT(${ns})\n" PARENT_SCOPE)
+endfunction()
+if(EXISTS ${shared}/kin-gen/models/ur5/ur5-kul.kindsl)
+  ilk_cf_robot(ur5_cf ${shared}/kin-gen/models/ur5/ur5-kul.kindsl
+               ${shared}/limits/ur5-kul-joint-limits.yaml ILK_CF_POSE
+               "\"UR family\"")
+else()
+  ilk_cf_robot(ur5_cf ${PROJECT_SOURCE_DIR}/examples/ur5/ur5.kindsl
+               ${PROJECT_SOURCE_DIR}/examples/ur5/ur5-joint-limits.yaml
+               ILK_CF_POSE "\"UR family\"")
+endif()
+if(EXISTS ${urdfs}/iiwa14_no_collision.urdf)
+  ilk_cf_robot(iiwa14_cf ${urdfs}/iiwa14_no_collision.urdf "" ILK_CF_FREE 2
+               "\"spherical wrist, joint 3 given\"")
+  ilk_cf_robot(solo12_cf ${urdfs}/solo12.urdf "" ILK_CF_POSITION
+               "\"3R leg, position\"")
+endif()
+file(WRITE ${ILK_BENCH_GEN}/ClosedFormRobots.inc.tmp
+     "${ILK_CF_INCLUDES}\n#ifdef ILK_CF_TRAITS\n${ILK_CF_TRAITS}#endif\n#ifdef ILK_CF_ROBOT\n${ILK_CF_ROBOTS}#endif\n")
+configure_file(${ILK_BENCH_GEN}/ClosedFormRobots.inc.tmp
+               ${ILK_BENCH_GEN}/ClosedFormRobots.inc COPYONLY)
+add_executable(ilk-closed-form-bench ClosedFormBench.cpp ${ILK_CF_SOURCES}
+               ${PROJECT_SOURCE_DIR}/runtime/c99/ilk/ilk_ik.c)
+target_include_directories(ilk-closed-form-bench PRIVATE ${ILK_BENCH_GEN})
+target_compile_options(ilk-closed-form-bench PRIVATE -O3)
+set_target_properties(ilk-closed-form-bench PROPERTIES C_STANDARD 99
+                      C_EXTENSIONS OFF)
+
 if(ILK_BUILD_TESTS)
+  # Not a timing: every closed form solves every target of a short run.
+  add_test(NAME closed-form-bench-smoke
+           COMMAND ilk-closed-form-bench --samples 200)
   # Not a timing: runs the agreement check against KDL that precedes the
   # benchmarks, so the benchmark cannot rot.
   add_test(NAME bench-agreement

@@ -2,6 +2,7 @@
 # Builds bench/ in Release and runs it: generated code at -O0 and -O2 against
 # Orocos KDL on the same configurations, then generated IK against KDL's
 # (ilk-ik-bench: the TRAC-IK protocol, written to build/bench/ik-results.md),
+# closed-form IK against the numeric solver (ilk-closed-form-bench),
 # then the Python back ends (bench/python_bench.py: python-results.md).
 # Prints the table and writes it to
 # build/bench/bench-results.md (raw numbers: bench-results.json).
@@ -14,7 +15,8 @@ ilk_ensure_deps "${ILK_PYTHON_PACKAGES[@]}"
 dir=build/bench
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DILK_BUILD_BENCH=ON \
       -DILK_BUILD_TESTS=OFF >/dev/null
-cmake --build "$dir" --target ilk-bench ilk-ik-bench ilkc -j "$(nproc)"
+cmake --build "$dir" --target ilk-bench ilk-ik-bench ilk-closed-form-bench ilkc \
+  -j "$(nproc)"
 cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
 "$dir/bin/ilk-bench" --benchmark_repetitions=5 \
   --benchmark_enable_random_interleaving=true \
@@ -27,6 +29,10 @@ echo
 "$dir/bin/ilk-ik-bench" --ik-out "$dir/ik-results.md" \
   --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
   "$@"
+
+# Closed-form IK (docs/IK.md, "Closed form"): closed-form-results.md.
+echo
+"$dir/bin/ilk-closed-form-bench" --out "$dir/closed-form-results.md"
 
 # Python (docs/Python.md): generated NumPy/PyTorch code, the compiled
 # module, PyKDL and the C++ batch kernel, written to python-results.md.
