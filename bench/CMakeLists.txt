@@ -12,6 +12,28 @@ set(ILK_BENCH_INCLUDES "")
 set(ILK_BENCH_ROBOTS "")
 set(ILK_BENCH_SOURCES "")
 
+# ilk_bench_package(<ns> <model> <query> <eigen|c99> <ilkc options>...):
+# the rule that generates package <ns> into ${ILK_BENCH_GEN}/<ns>.
+function(ilk_bench_package ns model query target)
+  set(dir ${ILK_BENCH_GEN}/${ns})
+  set(ext cpp)
+  if(target STREQUAL "c99")
+    set(ext c)
+  endif()
+  set(deps "")
+  foreach(a ${ARGN})
+    if(EXISTS ${a})
+      list(APPEND deps ${a})
+    endif()
+  endforeach()
+  add_custom_command(
+    OUTPUT ${dir}/${ns}.${ext} ${dir}/${ns}_batch.${ext} ${dir}/${ns}.h
+    COMMAND ilkc ${model} ${query} ${ARGN} -o ${dir} --target ${target}
+            --namespace ${ns} > /dev/null
+    DEPENDS ilkc ${model} ${query} ${deps}
+    COMMENT "Generating ${ns}")
+endfunction()
+
 # ilk_bench_robot(<name> <model> <query> <base link> <tip link>): generates
 # namespaces <name>_O0 and <name>_O2 from the query, whose solvers must be
 # `pose` (tip wrt base) and `pose_jac` (the same and its Jacobian), and the
@@ -20,23 +42,13 @@ enable_language(C)
 function(ilk_bench_robot name model query base tip)
   set(ns ${name}_c99)
   set(dir ${ILK_BENCH_GEN}/${ns})
-  add_custom_command(
-    OUTPUT ${dir}/${ns}.c ${dir}/${ns}.h
-    COMMAND ilkc ${model} ${query} -o ${dir} -O2 --target c99 --namespace ${ns}
-            > /dev/null
-    DEPENDS ilkc ${model} ${query}
-    COMMENT "Generating ${ns}")
+  ilk_bench_package(${ns} ${model} ${query} c99 -O2)
   list(APPEND ILK_BENCH_SOURCES ${dir}/${ns}.c)
   string(APPEND ILK_BENCH_INCLUDES "#include \"${ns}/${ns}.h\"\n")
   foreach(level O0 O2)
     set(ns ${name}_${level})
     set(dir ${ILK_BENCH_GEN}/${ns})
-    add_custom_command(
-      OUTPUT ${dir}/${ns}.cpp ${dir}/${ns}_batch.cpp ${dir}/${ns}.h
-      COMMAND ilkc ${model} ${query} -o ${dir} -${level} --namespace ${ns}
-              > /dev/null
-      DEPENDS ilkc ${model} ${query}
-      COMMENT "Generating ${ns}")
+    ilk_bench_package(${ns} ${model} ${query} eigen -${level})
     list(APPEND ILK_BENCH_SOURCES ${dir}/${ns}.cpp ${dir}/${ns}_batch.cpp)
     # As the package's CMakeLists.txt compiles its batch entry points.
     set_source_files_properties(${dir}/${ns}_batch.cpp PROPERTIES
@@ -96,23 +108,14 @@ function(ilk_ik_robot ns model limits base tip)
   if(limits)
     set(lim --joint-limits ${limits})
   endif()
-  add_custom_command(
-    OUTPUT ${dir}/${ns}.cpp ${dir}/${ns}_batch.cpp ${dir}/${ns}.h
-    COMMAND ilkc ${model} ${query} ${lim} -o ${dir} --namespace ${ns} > /dev/null
-    DEPENDS ilkc ${model} ${query} ${limits}
-    COMMENT "Generating ${ns}")
+  ilk_bench_package(${ns} ${model} ${query} eigen ${lim})
   set_source_files_properties(${dir}/${ns}_batch.cpp PROPERTIES
     COMPILE_OPTIONS -fopenmp-simd COMPILE_DEFINITIONS ILK_OPENMP_SIMD)
   # The C99 package of the same query (<ns>_c99): the C IK core on the C99
   # FK. Its runtime's one source, ilk_ik.c, is the same in every C99
   # package: it is compiled once, from runtime/c99.
   set(cdir ${ILK_BENCH_GEN}/${ns}_c99)
-  add_custom_command(
-    OUTPUT ${cdir}/${ns}_c99.c ${cdir}/${ns}_c99.h
-    COMMAND ilkc ${model} ${query} ${lim} -o ${cdir} --target c99
-            --namespace ${ns}_c99 > /dev/null
-    DEPENDS ilkc ${model} ${query} ${limits}
-    COMMENT "Generating ${ns}_c99")
+  ilk_bench_package(${ns}_c99 ${model} ${query} c99 ${lim})
   set(ILK_IK_SOURCES ${ILK_IK_SOURCES} ${dir}/${ns}.cpp ${dir}/${ns}_batch.cpp
       ${cdir}/${ns}_c99.c PARENT_SCOPE)
   set(ILK_IK_INCLUDES "${ILK_IK_INCLUDES}#include \"${ns}/${ns}.h\"\n#include \"${ns}_c99/${ns}_c99.h\"\n"
@@ -166,12 +169,7 @@ function(ilk_cf_robot ns model limits kind)
   if(limits)
     set(lim --joint-limits ${limits})
   endif()
-  add_custom_command(
-    OUTPUT ${dir}/${ns}.c ${dir}/${ns}_batch.c ${dir}/${ns}.h
-    COMMAND ilkc ${model} ${query} ${lim} -o ${dir} --target c99
-            --namespace ${ns} > /dev/null
-    DEPENDS ilkc ${model} ${query} ${limits}
-    COMMENT "Generating ${ns}")
+  ilk_bench_package(${ns} ${model} ${query} c99 ${lim})
   set(ILK_CF_SOURCES ${ILK_CF_SOURCES} ${dir}/${ns}.c ${dir}/${ns}_batch.c
       PARENT_SCOPE)
   set(ILK_CF_INCLUDES "${ILK_CF_INCLUDES}#include \"${ns}/${ns}.h\"\n"
