@@ -12,25 +12,24 @@ set(ILK_BENCH_INCLUDES "")
 set(ILK_BENCH_ROBOTS "")
 set(ILK_BENCH_SOURCES "")
 
-# ilk_bench_package(<ns> <model> <query> <eigen|c99> <ilkc options>...):
-# the rule that generates package <ns> into ${ILK_BENCH_GEN}/<ns>.
-function(ilk_bench_package ns model query target)
+# ilk_bench_package(<ns> <model> <query> <limits or ""> <eigen|c99>
+# <ilkc options>...): the rule that generates package <ns> into
+# ${ILK_BENCH_GEN}/<ns>, with the joint limits file if one is given.
+function(ilk_bench_package ns model query limits target)
   set(dir ${ILK_BENCH_GEN}/${ns})
   set(ext cpp)
   if(target STREQUAL "c99")
     set(ext c)
   endif()
-  set(deps "")
-  foreach(a ${ARGN})
-    if(EXISTS ${a})
-      list(APPEND deps ${a})
-    endif()
-  endforeach()
+  set(lim "")
+  if(limits)
+    set(lim --joint-limits ${limits})
+  endif()
   add_custom_command(
     OUTPUT ${dir}/${ns}.${ext} ${dir}/${ns}_batch.${ext} ${dir}/${ns}.h
-    COMMAND ilkc ${model} ${query} ${ARGN} -o ${dir} --target ${target}
+    COMMAND ilkc ${model} ${query} ${lim} ${ARGN} -o ${dir} --target ${target}
             --namespace ${ns} > /dev/null
-    DEPENDS ilkc ${model} ${query} ${deps}
+    DEPENDS ilkc ${model} ${query} ${limits}
     COMMENT "Generating ${ns}")
 endfunction()
 
@@ -42,13 +41,13 @@ enable_language(C)
 function(ilk_bench_robot name model query base tip)
   set(ns ${name}_c99)
   set(dir ${ILK_BENCH_GEN}/${ns})
-  ilk_bench_package(${ns} ${model} ${query} c99 -O2)
+  ilk_bench_package(${ns} ${model} ${query} "" c99 -O2)
   list(APPEND ILK_BENCH_SOURCES ${dir}/${ns}.c)
   string(APPEND ILK_BENCH_INCLUDES "#include \"${ns}/${ns}.h\"\n")
   foreach(level O0 O2)
     set(ns ${name}_${level})
     set(dir ${ILK_BENCH_GEN}/${ns})
-    ilk_bench_package(${ns} ${model} ${query} eigen -${level})
+    ilk_bench_package(${ns} ${model} ${query} "" eigen -${level})
     list(APPEND ILK_BENCH_SOURCES ${dir}/${ns}.cpp ${dir}/${ns}_batch.cpp)
     # As the package's CMakeLists.txt compiles its batch entry points.
     set_source_files_properties(${dir}/${ns}_batch.cpp PROPERTIES
@@ -104,18 +103,14 @@ set(ILK_IK_SOURCES "")
 function(ilk_ik_robot ns model limits base tip)
   set(dir ${ILK_BENCH_GEN}/${ns})
   set(query ${CMAKE_CURRENT_SOURCE_DIR}/robots/${ns}.dtdsl)
-  set(lim "")
-  if(limits)
-    set(lim --joint-limits ${limits})
-  endif()
-  ilk_bench_package(${ns} ${model} ${query} eigen ${lim})
+  ilk_bench_package(${ns} ${model} ${query} "${limits}" eigen)
   set_source_files_properties(${dir}/${ns}_batch.cpp PROPERTIES
     COMPILE_OPTIONS -fopenmp-simd COMPILE_DEFINITIONS ILK_OPENMP_SIMD)
   # The C99 package of the same query (<ns>_c99): the C IK core on the C99
   # FK. Its runtime's one source, ilk_ik.c, is the same in every C99
   # package: it is compiled once, from runtime/c99.
   set(cdir ${ILK_BENCH_GEN}/${ns}_c99)
-  ilk_bench_package(${ns}_c99 ${model} ${query} c99 ${lim})
+  ilk_bench_package(${ns}_c99 ${model} ${query} "${limits}" c99)
   set(ILK_IK_SOURCES ${ILK_IK_SOURCES} ${dir}/${ns}.cpp ${dir}/${ns}_batch.cpp
       ${cdir}/${ns}_c99.c PARENT_SCOPE)
   set(ILK_IK_INCLUDES "${ILK_IK_INCLUDES}#include \"${ns}/${ns}.h\"\n#include \"${ns}_c99/${ns}_c99.h\"\n"
@@ -165,11 +160,7 @@ set(ILK_CF_SOURCES "")
 function(ilk_cf_robot ns model limits kind)
   set(dir ${ILK_BENCH_GEN}/${ns})
   set(query ${CMAKE_CURRENT_SOURCE_DIR}/robots/${ns}.dtdsl)
-  set(lim "")
-  if(limits)
-    set(lim --joint-limits ${limits})
-  endif()
-  ilk_bench_package(${ns} ${model} ${query} c99 ${lim})
+  ilk_bench_package(${ns} ${model} ${query} "${limits}" c99)
   set(ILK_CF_SOURCES ${ILK_CF_SOURCES} ${dir}/${ns}.c ${dir}/${ns}_batch.c
       PARENT_SCOPE)
   set(ILK_CF_INCLUDES "${ILK_CF_INCLUDES}#include \"${ns}/${ns}.h\"\n"
