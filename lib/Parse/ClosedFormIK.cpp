@@ -105,6 +105,11 @@ static bool intersect(const Lines &L, std::initializer_list<unsigned> Is,
 }
 
 std::string ClosedFormPlan::describe() const {
+  return describeFamily() +
+         (Reversed ? ", counted from the target (the chain reversed)" : "");
+}
+
+std::string ClosedFormPlan::describeFamily() const {
   switch (K) {
   case Position3Parallel:
     return "3R position, axes 2 and 3 parallel";
@@ -146,8 +151,45 @@ static std::optional<bool> position3(const Lines &L, const Vector3d &W,
   return std::nullopt;
 }
 
+/// The chain from the target back to the reference, in the target's
+/// coordinates at angle 0: T^-1 = T0^-1 R(hn, tn)^-1 ... R(h1, t1)^-1, each
+/// inverse rotation conjugated by T0 being the rotation about the reversed
+/// axis by the same angle.
+static ClosedFormChain reversedChain(const ClosedFormChain &C) {
+  ClosedFormChain R;
+  R.Position = C.Position;
+  Matrix3d Rt = C.Tool.R.transpose();
+  for (size_t I = C.Joints.size(); I-- > 0;) {
+    ClosedFormJoint J = C.Joints[I];
+    J.Axis = -(Rt * J.Axis);
+    J.Point = Rt * (J.Point - C.Tool.P);
+    if (int(I) == C.Free)
+      R.Free = int(R.Joints.size());
+    R.Joints.push_back(J);
+  }
+  R.Tool.R = Rt;
+  R.Tool.P = -(Rt * C.Tool.P);
+  return R;
+}
+
+static std::optional<ClosedFormPlan> classifyOneWay(const ClosedFormChain &C,
+                                                    std::string &Why);
+
 std::optional<ClosedFormPlan> ilk::classifyClosedForm(const ClosedFormChain &C,
                                                       std::string &Why) {
+  std::optional<ClosedFormPlan> P = classifyOneWay(C, Why);
+  if (P || C.Position || C.Joints.size() - (C.Free >= 0 ? 1 : 0) != 6)
+    return P;
+  // A pose family may hold with the target's joints first.
+  std::string WhyReversed;
+  P = classifyOneWay(reversedChain(C), WhyReversed);
+  if (P)
+    P->Reversed = true;
+  return P;
+}
+
+static std::optional<ClosedFormPlan> classifyOneWay(const ClosedFormChain &C,
+                                                    std::string &Why) {
   unsigned N = unsigned(C.Joints.size()) - (C.Free >= 0 ? 1 : 0);
   // A free joint's angle changes the later axes: a property must hold at
   // every angle, so it is tested at a few.
@@ -733,7 +775,21 @@ ClosedFormResult ilk::buildClosedFormIK(Module &M, Function &F,
     FreeQ = S{FreeAngle, 0};
     FreeT = B.add(B.mul(Builder::c(J.Scale), FreeQ), Builder::c(J.Offset));
   }
-  Solver Sv(B, C, FreeT);
+  // A reversed family solves the inverse target on the reversed chain, whose
+  // joints are the same joints, with the same angles, in reverse order.
+  ClosedFormChain Rev;
+  if (P.Reversed) {
+    Rev = reversedChain(C);
+    M3 Ri;
+    for (int I = 0; I < 3; ++I)
+      for (int J = 0; J < 3; ++J)
+        Ri[I * 3 + J] = Rt[J * 3 + I];
+    V3 Pi = B.negV(B.matVec(Ri, Pt));
+    Rt = Ri;
+    Pt = Pi;
+  }
+  const ClosedFormChain &Cs = P.Reversed ? Rev : C;
+  Solver Sv(B, Cs, FreeT);
   std::vector<Branch> Br = Sv.solve(P, Pt, Rot ? &Rt : nullptr);
   ILK_ASSERT(Br.size() == P.NumSolutions, "a family's branch count");
 
@@ -744,9 +800,9 @@ ClosedFormResult ilk::buildClosedFormIK(Module &M, Function &F,
     std::vector<S> Q(Dofs, Builder::c(0));
     S Out = Builder::c(0);
     unsigned K = 0;
-    for (size_t I = 0; I < C.Joints.size(); ++I) {
-      const Joint &J = M.Joints[C.Joints[I].Joint];
-      if (int(I) == C.Free) {
+    for (size_t I = 0; I < Cs.Joints.size(); ++I) {
+      const Joint &J = M.Joints[Cs.Joints[I].Joint];
+      if (int(I) == Cs.Free) {
         Q[J.Coord] = FreeQ;
         continue;
       }

@@ -54,7 +54,14 @@ struct ClosedFormPlan {
     ThreeParallel
   } K;
   unsigned NumSolutions = 0;
+  /// The family holds for the chain reversed (the target's joints first,
+  /// e.g. a spherical wrist at the base): the program solves the inverse
+  /// target on the reversed chain.
+  bool Reversed = false;
   std::string describe() const;
+
+private:
+  std::string describeFamily() const;
 };
 
 /// Picks the family of \p C. On failure returns nothing and says in \p Why
