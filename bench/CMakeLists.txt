@@ -51,7 +51,8 @@ function(ilk_bench_robot name model query base tip)
     list(APPEND ILK_BENCH_SOURCES ${dir}/${ns}.cpp ${dir}/${ns}_batch.cpp)
     # As the package's CMakeLists.txt compiles its batch entry points.
     set_source_files_properties(${dir}/${ns}_batch.cpp PROPERTIES
-      COMPILE_OPTIONS -fopenmp-simd COMPILE_DEFINITIONS ILK_OPENMP_SIMD)
+      COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno"
+      COMPILE_DEFINITIONS ILK_OPENMP_SIMD)
     string(APPEND ILK_BENCH_INCLUDES "#include \"${ns}/${ns}.h\"\n")
   endforeach()
   string(APPEND ILK_BENCH_ROBOTS
@@ -105,7 +106,8 @@ function(ilk_ik_robot ns model limits base tip)
   set(query ${CMAKE_CURRENT_SOURCE_DIR}/robots/${ns}.dtdsl)
   ilk_bench_package(${ns} ${model} ${query} "${limits}" eigen)
   set_source_files_properties(${dir}/${ns}_batch.cpp PROPERTIES
-    COMPILE_OPTIONS -fopenmp-simd COMPILE_DEFINITIONS ILK_OPENMP_SIMD)
+    COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno"
+      COMPILE_DEFINITIONS ILK_OPENMP_SIMD)
   # The C99 package of the same query (<ns>_c99): the C IK core on the C99
   # FK. Its runtime's one source, ilk_ik.c, is the same in every C99
   # package: it is compiled once, from runtime/c99.
@@ -161,6 +163,10 @@ function(ilk_cf_robot ns model limits kind)
   set(dir ${ILK_BENCH_GEN}/${ns})
   set(query ${CMAKE_CURRENT_SOURCE_DIR}/robots/${ns}.dtdsl)
   ilk_bench_package(${ns} ${model} ${query} "${limits}" c99)
+  # As the package's CMakeLists.txt compiles its batch entry points.
+  set_source_files_properties(${ILK_BENCH_GEN}/${ns}/${ns}_batch.c PROPERTIES
+    COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno"
+    COMPILE_DEFINITIONS ILK_OPENMP_SIMD)
   set(ILK_CF_SOURCES ${ILK_CF_SOURCES} ${dir}/${ns}.c ${dir}/${ns}_batch.c
       PARENT_SCOPE)
   set(ILK_CF_INCLUDES "${ILK_CF_INCLUDES}#include \"${ns}/${ns}.h\"\n"

@@ -330,3 +330,37 @@ TEST(Runtime, SinCosBatchIsAccurate) {
   EXPECT_EQ(Sy[0], std::sin(1e9));
   EXPECT_TRUE(std::isnan(Cy[1]));
 }
+
+// The runtime's atan2 and acos (ilk_sincos.h, closed-form IK) against
+// glibc: within 1 and 2 ulp on 200,000 arguments of every sign and of
+// magnitudes 1e-4 to 1e4 (10^7 when measured), and C's conventions for zeros
+// and infinities: the quadrant of signed zeros, atan2(inf, inf) = pi/4.
+TEST(Runtime, Atan2AndAcosAreAccurate) {
+  Rng G(9);
+  double WorstAtan = 0, WorstAcos = 0;
+  for (int I = 0; I < 200000; ++I) {
+    double Y = G.uniform(-1, 1) * std::pow(10.0, G.uniform(-4, 4));
+    double X = G.uniform(-1, 1) * std::pow(10.0, G.uniform(-4, 4));
+    if (I % 7 == 0)
+      Y = X * G.uniform(0.9, 1.1); // near the breakpoint at 1
+    WorstAtan = std::max(WorstAtan, ulps(ilk_atan2(Y, X), std::atan2(Y, X)));
+    double C = I % 5 == 0 ? 1 - G.uniform(0, 1e-6) : G.uniform(-1, 1);
+    if (I % 3 == 0)
+      C = -C;
+    WorstAcos = std::max(WorstAcos, ulps(ilk_acos(C), std::acos(C)));
+  }
+  EXPECT_LE(WorstAtan, 1.0);
+  EXPECT_LE(WorstAcos, 2.0);
+  const double Inf = INFINITY;
+  const double Cases[][2] = {
+      {0.0, 0.0},  {-0.0, 0.0}, {0.0, -0.0},     {-0.0, -0.0},   {1.0, 0.0},
+      {-1.0, 0.0}, {0.0, -1.0}, {-0.0, -1.0},    {Inf, Inf},     {Inf, -Inf},
+      {1.0, Inf},  {1.0, -Inf}, {1e300, 1e-300}, {1e-300, 1e300}};
+  for (const auto &P : Cases)
+    EXPECT_LE(ulps(ilk_atan2(P[0], P[1]), std::atan2(P[0], P[1])), 1.0)
+        << P[0] << ", " << P[1];
+  EXPECT_EQ(ilk_acos(1.0), 0.0);
+  EXPECT_EQ(ilk_acos(-1.0), std::acos(-1.0));
+  EXPECT_TRUE(std::isnan(ilk_acos(1.5)));
+  EXPECT_TRUE(std::isnan(ilk_atan2(NAN, 1.0)));
+}

@@ -59,9 +59,14 @@ bool ilk::canWriteBatchKernel(const BodyPlan &B) {
     OpKind K = O->Kind;
     bool BatchedTrig =
         (K == OpKind::Sin || K == OpKind::Cos) && B.TrigSlot.count(O.get());
+    // The runtime's arctangents (when sines are the polynomial's too), and
+    // sqrt and floor, which vectorize once errno is off (ILK_BATCH_OPTIMIZE).
+    bool Lane = B.Trig != TrigStrategy::Libm &&
+                (K == OpKind::Atan2 || K == OpKind::Acos || K == OpKind::Sqrt ||
+                 K == OpKind::Floor);
     // Moves only rearrange elements; Arith ops vectorize.
     if (K != OpKind::Const && K != OpKind::Return && !hasProp(K, Move) &&
-        !hasProp(K, Arith) && !BatchedTrig)
+        !hasProp(K, Arith) && !BatchedTrig && !Lane)
       return false;
   }
   return true;
@@ -157,12 +162,16 @@ void KernelWriter::op(const Op &O) {
     return;
   ILK_MOVE_OP_CASES:
     ilk_unreachable("a make or get op structuralElements did not take");
+  case OpKind::Sqrt:
+    return Set("sqrt(" + A(0) + ")");
+  case OpKind::Floor:
+    return Set("floor(" + A(0) + ")");
+  case OpKind::Atan2:
+    return Set("ilk_atan2_lane(" + A(0) + ", " + A(1) + ")");
+  case OpKind::Acos:
+    return Set("ilk_acos_lane(" + A(0) + ")");
   ILK_GEOMETRIC_OP_CASES:
   ILK_IK_OP_CASES:
-  case OpKind::Sqrt:
-  case OpKind::Atan2:
-  case OpKind::Acos:
-  case OpKind::Floor:
     ilk_unreachable("an op canWriteBatchKernel refuses");
   }
 }
@@ -238,6 +247,10 @@ const char *const ilk::BatchKernelMacros =
 #define ILK_BATCH_LOOP _Pragma("omp simd reduction(|:big)")
 #elif defined(__clang__)
 #define ILK_BATCH_LOOP _Pragma("clang loop vectorize(assume_safety)")
+/* A kernel calling sqrt vectorizes with -fno-math-errno only (the package's
+ * build files pass it); without, Clang runs it a lane at a time rather
+ * than failing the build. */
+#pragma clang diagnostic ignored "-Wpass-failed"
 #elif defined(__GNUC__)
 #define ILK_BATCH_LOOP _Pragma("GCC ivdep")
 #else

@@ -356,9 +356,17 @@ void CFamilyEmitter::emitOp(const Op &O) {
     return Math("cos");
   case OpKind::Sqrt:
     return Math("sqrt");
+  // With the polynomial sines (the default, --trig batch) the arctangent
+  // is the runtime's too, so that batches vectorize it and equal the
+  // single calls to the bit (ilk_sincos.h; the same C function in both C
+  // targets).
   case OpKind::Atan2:
+    if (T.Opts.TrigMode == CodeGenOptions::Trig::Batch)
+      return assign(O, "ilk_atan2(" + A(0) + ", " + A(1) + ")");
     return Math("atan2");
   case OpKind::Acos:
+    if (T.Opts.TrigMode == CodeGenOptions::Trig::Batch)
+      return assign(O, "ilk_acos(" + A(0) + ")");
     return Math("acos");
   case OpKind::Floor:
     return Math("floor");

@@ -313,14 +313,17 @@ std::string PackageWriter::cmake() {
        {"BATCH_FLAGS", E.hasBatch()
                            ? "# The batch entry points' loops are "
                              "vectorized with omp simd (no OpenMP\n"
-                             "# runtime; their threads are std::thread).\n"
+                             "# runtime; their threads are std::thread), and "
+                             "without errno so that\n# sqrt vectorizes too "
+                             "(no value changes).\n"
                              "if(CMAKE_CXX_COMPILER_ID MATCHES "
                              "\"GNU|Clang\")\n"
                              "  set_source_files_properties(" +
                                  E.Robot +
                                  "_batch.cpp PROPERTIES\n"
-                                 "    COMPILE_OPTIONS -fopenmp-simd "
-                                 "COMPILE_DEFINITIONS ILK_OPENMP_SIMD)\n"
+                                 "    COMPILE_OPTIONS "
+                                 "\"-fopenmp-simd;-fno-math-errno\"\n"
+                                 "    COMPILE_DEFINITIONS ILK_OPENMP_SIMD)\n"
                                  "endif()\n"
                            : ""},
        {"TESTS", OS.str()},

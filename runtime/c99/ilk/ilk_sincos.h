@@ -97,4 +97,87 @@ static inline void ilk_sincos_batch(const double x[], double s[], double c[],
   }
 }
 
+/* atan2(y, x) without branches, for the closed-form IK (docs/IK.md): the
+ * reduction and odd minimax polynomial of fdlibm's atan (breakpoints 7/16,
+ * 11/16, 19/16, 39/16, each with atan of its centre in two parts), chosen
+ * by selections instead of branches, then the quadrant of (x, y) with
+ * fdlibm's atan2 conventions for zeros of either sign. At most 2 ulp from
+ * glibc (RuntimeTest.cpp); NaN in, NaN out. Vectorizes like
+ * ilk_sincos_lane: the batch kernels inline it in their loops. */
+ILK_SINCOS_INLINE double ilk_atan2_lane(double y, double x) {
+#if defined(__clang__)
+#pragma STDC FP_CONTRACT OFF
+#endif
+  const double pi = 3.14159265358979311600e+00;
+  const double pi_lo = 1.22464679914735317720e-16;
+  const double ax = fabs(x);
+  const double ay = fabs(y);
+  /* |y| / |x|, with 0 / 0 = 0, y / 0 = inf and inf / inf = 1 as atan2
+   * wants them, dividing by no zero (no floating-point exception); the
+   * division is outside the selections, which then stay branch-free. */
+  const double q = ay / ((ax == 0.0) ? 1.0 : ax);
+  const double t =
+      (ay == 0.0) ? 0.0
+                  : ((ay == ax) ? 1.0 : ((ax == 0.0) ? (double)INFINITY : q));
+  /* The interval of t, each breakpoint overriding the one below: two-way
+   * selections that vectorizers turn into blends (a chain of nested ones
+   * GCC turns back into branches). */
+  /* The reduced argument's numerator and denominator on each interval. */
+  const double n0 = (2.0 * t) - 1.0;
+  const double d0 = 2.0 + t;
+  const double n1 = t - 1.0;
+  const double d1 = t + 1.0;
+  const double n2 = t - 1.5;
+  const double d2 = 1.0 + (1.5 * t);
+  double num = t;
+  double den = 1.0;
+  double hi = 0.0;
+  double lo = 0.0;
+  num = (t >= 0.4375) ? n0 : num;
+  den = (t >= 0.4375) ? d0 : den;
+  hi = (t >= 0.4375) ? 4.63647609000806093515e-01 : hi;
+  lo = (t >= 0.4375) ? 2.26987774529616870924e-17 : lo;
+  num = (t >= 0.6875) ? n1 : num;
+  den = (t >= 0.6875) ? d1 : den;
+  hi = (t >= 0.6875) ? 7.85398163397448278999e-01 : hi;
+  lo = (t >= 0.6875) ? 3.06161699786838301793e-17 : lo;
+  num = (t >= 1.1875) ? n2 : num;
+  den = (t >= 1.1875) ? d2 : den;
+  hi = (t >= 1.1875) ? 9.82793723247329054082e-01 : hi;
+  lo = (t >= 1.1875) ? 1.39033110312309984516e-17 : lo;
+  num = (t >= 2.4375) ? -1.0 : num;
+  den = (t >= 2.4375) ? t : den;
+  hi = (t >= 2.4375) ? 1.57079632679489655800e+00 : hi;
+  lo = (t >= 2.4375) ? 6.12323399573676603587e-17 : lo;
+  const double r = num / den;
+  const double z = r * r;
+  const double w = z * z;
+  double s1 = (w * 1.62858201153657823623e-02) + 4.97687799461593236017e-02;
+  double s2 = (w * -3.65315727442169155270e-02) - 5.83357013379057348645e-02;
+  double a;
+  s1 = (s1 * w) + 6.66107313738753120669e-02;
+  s1 = (s1 * w) + 9.09088713343650656196e-02;
+  s1 = (s1 * w) + 1.42857142725034663711e-01;
+  s1 = z * ((s1 * w) + 3.33333333333329318027e-01);
+  s2 = (s2 * w) - 7.69187620504482999495e-02;
+  s2 = (s2 * w) - 1.11111104054623557880e-01;
+  s2 = w * ((s2 * w) - 1.99999999998764832476e-01);
+  /* hi = lo = 0 below 7/16: then this is r - r (s1 + s2) to the bit. */
+  a = hi - (((r * (s1 + s2)) - lo) - r);
+  /* x < 0 (or -0): the other half plane; then y's sign. */
+  a = (copysign(1.0, x) < 0.0) ? (pi - (a - pi_lo)) : a;
+  return copysign(a, y);
+}
+
+/* acos(x) = atan2(sqrt((1 - x)(1 + x)), x): NaN outside [-1, 1], as C's. */
+ILK_SINCOS_INLINE double ilk_acos_lane(double x) {
+  return ilk_atan2_lane(sqrt((1.0 - x) * (1.0 + x)), x);
+}
+
+/* The single-call forms, which the compiler may leave as calls. */
+static inline double ilk_atan2(double y, double x) {
+  return ilk_atan2_lane(y, x);
+}
+static inline double ilk_acos(double x) { return ilk_acos_lane(x); }
+
 #endif /* ILK_C99_SINCOS_H */
