@@ -28,6 +28,8 @@ using namespace ilk;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
+static constexpr double Pi = 3.14159265358979323846;
+
 //===----------------------------------------------------------------------===//
 // Classification
 //===----------------------------------------------------------------------===//
@@ -413,8 +415,8 @@ public:
   }
   /// An angle in (-3pi, 3pi) brought into (-pi, pi].
   S wrap(S T) {
-    return select(lt(c(M_PI), T), sub(T, c(2 * M_PI)),
-                  select(lt(T, c(-M_PI)), add(T, c(2 * M_PI)), T));
+    return select(lt(c(Pi), T), sub(T, c(2 * Pi)),
+                  select(lt(T, c(-Pi)), add(T, c(2 * Pi)), T));
   }
 
   // Vectors.
@@ -811,12 +813,11 @@ ClosedFormResult ilk::buildClosedFormIK(Module &M, Function &F,
       S X =
           B.div(B.sub(Bn.T[K++].T, Builder::c(J.Offset)), Builder::c(J.Scale));
       // Angles come in (-pi, pi]: limits holding that range need no test.
-      double QA = (-M_PI - J.Offset) / J.Scale,
-             QB = (M_PI - J.Offset) / J.Scale;
+      double QA = (-Pi - J.Offset) / J.Scale, QB = (Pi - J.Offset) / J.Scale;
       bool Within = J.Lower - LimitTolerance <= std::min(QA, QB) &&
                     std::max(QA, QB) <= J.Upper + LimitTolerance;
       if (J.HasLimits && !Within) {
-        double Period = 2 * M_PI / std::abs(J.Scale);
+        double Period = 2 * Pi / std::abs(J.Scale);
         S Lo = Builder::c(J.Lower - LimitTolerance),
           Hi = Builder::c(J.Upper + LimitTolerance);
         S Up =
@@ -877,7 +878,7 @@ std::pair<Value *, Value *> ilk::buildNearestSolution(Module &M, Function &F,
       if (J) {
         // The equivalent nearest to the reference; within the limits, the
         // nearest one inside them (the next one over), or the solution.
-        double Period = 2 * M_PI / std::abs(J->Scale);
+        double Period = 2 * Pi / std::abs(J->Scale);
         S Y = B.nearestEquivalent(X, Ref[I], Period);
         if (J->HasLimits) {
           S Lo = Builder::c(J->Lower - LimitTolerance),

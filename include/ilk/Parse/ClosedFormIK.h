@@ -4,8 +4,9 @@
 // classified at generation time (which axes intersect or are parallel,
 // within ClosedFormTolerance), the subproblem decomposition of that family
 // is chosen once, and the solution is written as straight-line ILK scalar
-// ops (sqrt, atan2, acos, lt, select): one program that the passes optimize
-// and every back end prints. Every branch has a fixed slot; see docs/IK.md.
+// ops (sqrt, atan2, acos, floor, lt, select): one program that the passes
+// optimize and every back end prints. Every branch has a fixed slot; see
+// docs/IK.md.
 //
 //===----------------------------------------------------------------------===//
 #ifndef ILK_PARSE_CLOSEDFORMIK_H
