@@ -370,12 +370,12 @@ void CFamilyEmitter::emitOp(const Op &O) {
     return Math("acos");
   case OpKind::Floor:
     return Math("floor");
+  // The C99 runtime's functions in both C targets (ctransforms.h includes
+  // ilk_transforms.h): written once.
   case OpKind::Lt:
-    return assign(O,
-                  std::string(Syn.Runtime) + "lt(" + A(0) + ", " + A(1) + ")");
+    return assign(O, "ilk_lt(" + A(0) + ", " + A(1) + ")");
   case OpKind::Select:
-    return assign(O, std::string(Syn.Runtime) + "select(" + A(0) + ", " + A(1) +
-                         ", " + A(2) + ")");
+    return assign(O, "ilk_select(" + A(0) + ", " + A(1) + ", " + A(2) + ")");
   case OpKind::JStateGet:
   case OpKind::Vec3Get:
     return assign(O, elem(O.Operands[0], O.getIndex()));

@@ -10,6 +10,8 @@
 #define ILK_RUNTIME_CTRANSFORMS_H
 
 #include "ilk/runtime/core-types.h"
+// ilk_lt and ilk_select (closed-form IK), written once for both C targets.
+#include "../../../c99/ilk/ilk_transforms.h"
 
 namespace ilk {
 
@@ -18,15 +20,6 @@ namespace ilk {
 // unit calls it. As plain inline functions they were instantiated in every
 // file including this header (a quarter of the compile time of a generated
 // package's source, most of which calls none of them).
-
-/// lt and select: branches without control flow (closed-form IK), as the C99
-/// runtime's ilk_lt and ilk_select.
-template <class = void> inline double lt(double a, double b) {
-  return (a < b) ? 1.0 : 0.0;
-}
-template <class = void> inline double select(double c, double a, double b) {
-  return (c != 0.0) ? a : b;
-}
 
 /// a x b, as Eigen's cross() computes it (the same products and
 /// differences), without including <Eigen/Geometry> for it.
