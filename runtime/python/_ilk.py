@@ -86,14 +86,20 @@ def arguments(fn, specs):
 def elements(xp, x, dims):
     """The elements of ``x`` over its ``dims`` trailing dimensions, in
     row-major order, as contiguous arrays of the leading shape: one copy,
-    after which the arithmetic runs on contiguous memory."""
+    after which the arithmetic runs on contiguous memory. The copy is made
+    with fresh strides: NumPy calls a (3, 1) array contiguous and keeps its
+    stride of 24 bytes, and its SIMD sin and cos fall back to libm (which
+    rounds differently) when a strided operand's span, running past the
+    array, reaches the output's memory: one configuration would then round
+    differently from the same configuration in a batch."""
     shape = tuple(x.shape)
     lead = shape[:len(shape) - dims]
     n = 1
     for d in shape[len(shape) - dims:]:
         n *= d
     if xp is numpy:
-        cols = numpy.ascontiguousarray(numpy.moveaxis(x.reshape(lead + (n,)), -1, 0))
+        cols = numpy.array(numpy.moveaxis(x.reshape(lead + (n,)), -1, 0),
+                           order='C', copy=True)
     else:
         cols = x.reshape(lead + (n,)).movedim(-1, 0).contiguous()
     return [cols[i] for i in range(n)]

@@ -209,19 +209,24 @@ class _Ops:
     def atan2(self, y, x):
         if self.torch:
             return self.xp.atan2(y, x)
-        # NumPy's SIMD arctan2 of strided operands can round differently
-        # from call to call (seen with numpy 1.24 on AVX-512); contiguous
-        # operands always take the same path.
-        return np.arctan2(np.ascontiguousarray(y), np.ascontiguousarray(x))
+        # NumPy's SIMD arctan2 falls back to libm, which rounds differently,
+        # when a strided operand's span reaches the output's memory (seen
+        # with numpy 1.24 on AVX-512): copies with fresh unit strides always
+        # take the SIMD path (ascontiguousarray keeps the stride of a
+        # one-element column).
+        return np.arctan2(np.array(y, order='C', copy=True),
+                          np.array(x, order='C', copy=True))
 
     def columns(self, q):
         """q (b, n) laid out column by column, so that the q[:, i] a
         forward function reads are contiguous: NumPy's SIMD sin and cos of
         strided columns round differently depending on the addresses, which
-        would make two identical solves differ in the last bits."""
+        would make two identical solves differ in the last bits. A fresh
+        copy: asfortranarray returns a (1, n) array as it is, whose columns
+        keep a stride of n elements (see _ilk.elements)."""
         if self.torch:
             return q.t().contiguous().t()
-        return np.asfortranarray(q)
+        return np.array(q, order='F', copy=True)
 
     def all_rows(self, a):
         """Per leading index, whether every entry is true."""

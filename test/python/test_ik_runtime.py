@@ -236,6 +236,22 @@ def test_pos_deterministic_and_batch_independent():
         assert di.iter_count[0] == d1.iter_count[i]
 
 
+def test_one_configuration_keeps_no_row_stride():
+    # A (1, 3) batch's columns get unit strides: NumPy keeps a stride of 24
+    # bytes on a one-element column, and its SIMD sin, cos and arctan2 fall
+    # back to libm (other roundings) when such a column's span reaches the
+    # output's memory, which made a target solved alone differ from the same
+    # target in a batch on some machines.
+    import _ilk  # noqa: E402
+    q = np.arange(3.0).reshape(1, 3)
+    cols = ik._Ops(np, q).columns(q)
+    assert [cols[:, j].strides for j in range(3)] == [(8,)] * 3
+    assert np.array_equal(cols, q)
+    elems = _ilk.elements(np, q, 1)
+    assert [e.strides for e in elems] == [(8,)] * 3
+    assert [e[0] for e in elems] == [0.0, 1.0, 2.0]
+
+
 def test_pos_torch_deterministic():
     torch = pytest.importorskip("torch")
     p, R = targets(30, RNG_SEED + 5)
