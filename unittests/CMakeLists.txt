@@ -4,6 +4,7 @@ include(GoogleTest)
 if(ILK_BUILD_UNIT_TESTS)
 add_executable(ILKUnitTests
   CodeGenTest.cpp
+  DynamicsTest.cpp
   DConvASN1Test.cpp
   FloatingBaseTest.cpp
   FrontendTest.cpp

@@ -39,34 +39,15 @@ static std::string origin(const RigidPose &P) {
          "\"/>";
 }
 
-/// The pose of a KinDSL user frame relative to its link.
-static const RigidPose *userFramePose(const Link &L, const std::string &Name) {
-  for (const UserFrame &F : L.Frames)
-    if (F.Name == Name)
-      return &F.Pose;
-  return nullptr;
-}
-
 static void writeInertial(std::ostream &OS, const Link &L) {
   const InertiaSpec &I = L.Inertia;
   if (!I.Present)
     return;
-  // KinDSL: moments about the origin of RefFrame (the link frame when
-  // empty), in its coordinates, products with opposite sign; CoM in the same
-  // coordinates.
-  RigidPose Ref;
-  if (!I.RefFrame.empty())
-    if (const RigidPose *P = userFramePose(L, I.RefFrame))
-      Ref = *P;
-  Eigen::Matrix3d Io;
-  Io << I.Ix, -I.Ixy, -I.Ixz, -I.Ixy, I.Iy, -I.Iyz, -I.Ixz, -I.Iyz, I.Iz;
-  const Eigen::Vector3d &C = I.CoM;
-  Eigen::Matrix3d Ic =
-      Io - I.Mass * (C.squaredNorm() * Eigen::Matrix3d::Identity() -
-                     C * C.transpose());
+  // URDF: about the centre of mass, in axes that are the link's here.
+  LinkInertia LI = getLinkInertia(L);
+  const Eigen::Matrix3d &Ic = LI.AboutCoM;
   RigidPose At;
-  At.R = Ref.R;
-  At.P = Ref.P + Ref.R * C;
+  At.P = LI.CoM;
   auto N = num;
   OS << "    <inertial>\n      " << origin(At) << "\n      <mass value=\""
      << N(I.Mass) << "\"/>\n      <inertia ixx=\"" << N(Ic(0, 0)) << "\" ixy=\""

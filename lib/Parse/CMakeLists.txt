@@ -6,6 +6,7 @@ add_library(ILKParse STATIC
   JointLimits.cpp
   KinDSL.cpp
   ClosedFormIK.cpp
+  Dynamics.cpp
   Lowering.cpp
   QueryDSL.cpp
   QueryYAML.cpp

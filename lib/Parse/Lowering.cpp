@@ -3,6 +3,7 @@
 #include "ilk/IR/Builder.h"
 #include "ilk/IR/FrameGraph.h"
 #include "ilk/Parse/ClosedFormIK.h"
+#include "ilk/Parse/Dynamics.h"
 #include "ilk/Support/ErrorHandling.h"
 #include "ilk/Support/Format.h"
 
@@ -73,6 +74,8 @@ private:
   void lowerForward(const std::string &Name, Location Loc,
                     const std::vector<SolverOutput> &Outs,
                     const std::vector<Resolved> &Frames);
+  /// ID, FD, Gravity, Bias and MassMatrix solvers (docs/Dynamics.md).
+  void lowerDynamics(const SolverSpec &S);
 
   const RobotModel &RM;
   const Query &Q;
@@ -894,6 +897,49 @@ void Lowering::lowerClosedForm(const SolverSpec &S, const Resolved &R) {
   }
 }
 
+void Lowering::lowerDynamics(const SolverSpec &S) {
+  std::string Why;
+  Location Where;
+  if (!checkDynamics(RM, Why, Where)) {
+    auto E = Diags.error(S.Loc);
+    E << "dynamics solver '" << S.Name << "': " << Why;
+    if (Where.isKnown())
+      E.attachNote(Where) << "here";
+    Ok = false;
+    return;
+  }
+  auto F = std::make_unique<Function>();
+  F->Name = Syms.intern(S.Name);
+  F->Loc = S.Loc;
+  Type JS = Type::jstate(IM->getNumDofs());
+  DynamicsKind K = S.DynKind;
+  Value *Q = F->addArg(Syms.intern("q"), JS);
+  Value *Qd = nullptr, *In = nullptr;
+  if (K == DynamicsKind::Inverse || K == DynamicsKind::Bias ||
+      K == DynamicsKind::Forward)
+    Qd = F->addArg(Syms.intern("qd"), JS);
+  if (K == DynamicsKind::Inverse)
+    In = F->addArg(Syms.intern("qdd"), JS);
+  if (K == DynamicsKind::Forward)
+    In = F->addArg(Syms.intern("tau"), JS);
+  Value *R = buildDynamics(
+      *F, RM, K, Eigen::Vector3d(S.Gravity[0], S.Gravity[1], S.Gravity[2]), Q,
+      Qd, In, S.Loc);
+  const char *Name = K == DynamicsKind::Inverse      ? "tau"
+                     : K == DynamicsKind::Gravity    ? "tau_g"
+                     : K == DynamicsKind::Bias       ? "bias"
+                     : K == DynamicsKind::MassMatrix ? "mass_matrix"
+                                                     : "qdd";
+  FuncOutput O;
+  O.Name = Syms.intern(Name);
+  O.Ty = R->Ty;
+  O.Loc = S.Loc;
+  F->Outputs.push_back(O);
+  R->Name = O.Name;
+  F->append(makeOp(OpKind::Return, Type(), {R}, S.Loc));
+  IM->Functions.push_back(std::move(F));
+}
+
 std::string Lowering::describeClosedForm(const std::string &Target,
                                          const std::string &Ref) {
   IM = std::make_unique<Module>(Syms);
@@ -1077,6 +1123,9 @@ std::unique_ptr<Module> Lowering::run() {
     }
     lowerInverse(S, R, FK);
   }
+  for (const SolverSpec &S : Q.Solvers)
+    if (S.K == SolverSpec::Dynamics)
+      lowerDynamics(S);
   if (!Ok)
     return nullptr;
   return std::move(IM);

@@ -10,6 +10,8 @@
 //   'jacobian')
 //                ':' pair
 //   pair     ::= ID 'wrt' ID ('in' ID)?
+//   solver   ::= ('ID' | 'FD' | 'Gravity' | 'Bias' | 'MassMatrix') ID
+//                '{' ('gravity' ':' '(' num ',' num ',' num ')')? '}'
 //
 // Beyond the original: `acceleration`, the `in C` coordinate frame, outputs
 // and solvers in any order, and an optional Frames block.
@@ -19,6 +21,9 @@
 #include "ilk/Parse/Query.h"
 #include "ilk/Support/ErrorHandling.h"
 #include "ilk/Support/Format.h"
+
+#include <cmath>
+#include <cstdlib>
 
 using namespace ilk;
 
@@ -57,6 +62,8 @@ private:
   bool keyword(const std::vector<std::string> &Valid, std::string &Out,
                const char *Ctx);
   bool pair(FramePair &P);
+  bool number(double &Out);
+  bool dynamics(SolverSpec &S);
   bool solver(Query &Q);
 
   DiagEngine &Diags;
@@ -102,11 +109,52 @@ bool QueryParser::pair(FramePair &P) {
   return true;
 }
 
+bool QueryParser::number(double &Out) {
+  bool Neg = false;
+  if (cur().is('-')) {
+    Neg = true;
+    Lex.consume();
+  }
+  if (cur().K != TextToken::Number)
+    return expected("a number");
+  Out = std::strtod(std::string(cur().Text).c_str(), nullptr);
+  if (!std::isfinite(Out) || std::fabs(Out) > 1e12)
+    return fail("number out of range (at most 1e12 in magnitude)");
+  if (Neg)
+    Out = -Out;
+  Lex.consume();
+  return true;
+}
+
+bool QueryParser::dynamics(SolverSpec &S) {
+  bool HasGravity = false;
+  while (!cur().is('}')) {
+    std::string K;
+    if (!keyword({"gravity"}, K, "in a dynamics solver"))
+      return false;
+    if (HasGravity)
+      return fail("duplicate 'gravity' in solver '" + S.Name + "'");
+    HasGravity = true;
+    S.GravityLoc = Lex.loc();
+    if (!expectPunct(':') || !expectPunct('('))
+      return false;
+    for (int I = 0; I < 3; ++I)
+      if ((I && !expectPunct(',')) || !number(S.Gravity[I]))
+        return false;
+    if (!expectPunct(')'))
+      return false;
+  }
+  Lex.consume();
+  return true;
+}
+
 bool QueryParser::solver(Query &Q) {
   SolverSpec S;
   std::string Kw;
   S.Loc = Lex.loc();
-  if (!keyword({"FK", "IKpos", "IKvel"}, Kw,
+  if (!keyword({"FK", "IKpos", "IKvel", "ID", "FD", "Gravity", "Bias",
+                "MassMatrix"},
+               Kw,
                Q.Solvers.empty() && !Q.HasFramesBlock && Q.Robot.empty()
                    ? "at the start of a query ('Robot', 'Frames' or a solver)"
                    : "to start a solver"))
@@ -116,6 +164,17 @@ bool QueryParser::solver(Query &Q) {
     return false;
   S.Name = N.Name;
   S.Loc = N.Loc;
+  for (DynamicsKind D :
+       {DynamicsKind::Inverse, DynamicsKind::Gravity, DynamicsKind::Bias,
+        DynamicsKind::MassMatrix, DynamicsKind::Forward})
+    if (Kw == getDynamicsKeyword(D)) {
+      S.K = SolverSpec::Dynamics;
+      S.DynKind = D;
+      if (!dynamics(S))
+        return false;
+      Q.Solvers.push_back(S);
+      return true;
+    }
   if (Kw == "FK") {
     while (!cur().is('}')) {
       SolverOutput O;
@@ -183,7 +242,8 @@ bool QueryParser::solver(Query &Q) {
 std::optional<Query> QueryParser::run() {
   Query Q;
   if (cur().K == TextToken::Eof) {
-    fail("expected a solver ('FK', 'IKpos', 'IKvel'), found end of input "
+    fail("expected a solver ('FK', 'IKpos', 'IKvel', 'ID', ...), found end "
+         "of input "
          "(empty query)");
     return std::nullopt;
   }
@@ -239,6 +299,22 @@ const char *ilk::getOutputKindName(SolverOutput::Kind K) {
     return "Jacobian";
   }
   ilk_unreachable("a solver output kind without a name");
+}
+
+const char *ilk::getDynamicsKeyword(DynamicsKind K) {
+  switch (K) {
+  case DynamicsKind::Inverse:
+    return "ID";
+  case DynamicsKind::Gravity:
+    return "Gravity";
+  case DynamicsKind::Bias:
+    return "Bias";
+  case DynamicsKind::MassMatrix:
+    return "MassMatrix";
+  case DynamicsKind::Forward:
+    return "FD";
+  }
+  ilk_unreachable("a dynamics kind without a keyword");
 }
 
 std::optional<Query> ilk::parseQuery(SourceMgr &SM, DiagEngine &Diags,

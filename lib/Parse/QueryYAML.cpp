@@ -16,6 +16,9 @@
 //       frames: {target, reference}
 //       method: numeric | analytic      (position level; default numeric)
 //       free: <joint>                   (analytic: a joint given as input)
+//     - name: <id>
+//       kind: ID | FD | gravity | bias | massMatrix      (docs/Dynamics.md)
+//       gravity: [gx, gy, gz]           (optional; base link coordinates)
 //
 // As in the original generator, velocities (and accelerations) are given in
 // the target's coordinates unless `cframe` names a frame; Jacobians in the
@@ -26,6 +29,7 @@
 #include "ilk/Parse/YAMLText.h"
 #include "ilk/Support/Format.h"
 
+#include <cmath>
 #include <yaml-cpp/yaml.h>
 
 using namespace ilk;
@@ -231,8 +235,39 @@ bool YAMLQueryReader::solver(const YAML::Node &N, Query &Q) {
     Q.Solvers.push_back(S);
     return true;
   }
-  Diags.error(KL) << "solver kind must be 'sweeping' or 'IK', not '" << Kind
-                  << "'";
+  static const std::pair<const char *, DynamicsKind> DynKinds[] = {
+      {"ID", DynamicsKind::Inverse},
+      {"FD", DynamicsKind::Forward},
+      {"gravity", DynamicsKind::Gravity},
+      {"bias", DynamicsKind::Bias},
+      {"massMatrix", DynamicsKind::MassMatrix}};
+  for (const auto &[Name, DK] : DynKinds) {
+    if (Kind != Name)
+      continue;
+    if (!keys(N, {"name", "kind", "gravity"}, "a dynamics solver"))
+      return false;
+    S.K = SolverSpec::Dynamics;
+    S.DynKind = DK;
+    if (YAML::Node G = N["gravity"]) {
+      S.GravityLoc = at(G);
+      if (!G.IsSequence() || G.size() != 3)
+        return fail(G, "'gravity' must be a list of three numbers [gx, gy, "
+                       "gz] (m/s^2, base link coordinates)");
+      for (size_t I = 0; I < 3; ++I) {
+        double V = 0;
+        if (!G[I].IsScalar() || !YAML::convert<double>::decode(G[I], V) ||
+            !std::isfinite(V) || std::fabs(V) > 1e12)
+          return fail(G[I], "'gravity' needs finite numbers of at most 1e12 "
+                            "in magnitude");
+        S.Gravity[I] = V;
+      }
+    }
+    Q.Solvers.push_back(S);
+    return true;
+  }
+  Diags.error(KL) << "solver kind must be 'sweeping', 'IK', 'ID', 'FD', "
+                     "'gravity', 'bias' or 'massMatrix', not '"
+                  << Kind << "'";
   return false;
 }
 

@@ -298,3 +298,27 @@ std::vector<std::string> RobotModel::getFrameSpellings() const {
   }
   return Out;
 }
+
+LinkInertia ilk::getLinkInertia(const Link &L) {
+  LinkInertia Out;
+  const InertiaSpec &I = L.Inertia;
+  if (!I.Present)
+    return Out;
+  // KinDSL: moments about the origin of RefFrame (the link frame when
+  // empty), in its coordinates, products with opposite sign; CoM in the
+  // same coordinates.
+  RigidPose Ref;
+  for (const UserFrame &F : L.Frames)
+    if (!I.RefFrame.empty() && F.Name == I.RefFrame)
+      Ref = F.Pose;
+  Eigen::Matrix3d Io;
+  Io << I.Ix, -I.Ixy, -I.Ixz, -I.Ixy, I.Iy, -I.Iyz, -I.Ixz, -I.Iyz, I.Iz;
+  const Eigen::Vector3d &C = I.CoM;
+  Eigen::Matrix3d Ic = Io - I.Mass * (C.squaredNorm() *
+                                          Eigen::Matrix3d::Identity() -
+                                      C * C.transpose());
+  Out.Mass = I.Mass;
+  Out.CoM = Ref.P + Ref.R * C;
+  Out.AboutCoM = Ref.R * Ic * Ref.R.transpose();
+  return Out;
+}

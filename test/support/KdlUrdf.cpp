@@ -26,11 +26,25 @@ static KDL::Joint toKdl(const urdf::Joint &J) {
   }
 }
 
+/// As kdl_parser: mass and centre of mass from the inertial origin, the
+/// tensor (about the centre of mass, in the inertial frame) rotated into the
+/// link frame.
+static KDL::RigidBodyInertia toKdl(const urdf::InertialSharedPtr &I) {
+  if (!I)
+    return KDL::RigidBodyInertia::Zero();
+  KDL::Frame O = toKdl(I->origin);
+  KDL::RotationalInertia Ic(I->ixx, I->iyy, I->izz, I->ixy, I->ixz, I->iyz);
+  KDL::RigidBodyInertia AtCoM(0, KDL::Vector::Zero(), Ic);
+  return KDL::RigidBodyInertia(I->mass, O.p,
+                               (O.M * AtCoM).getRotationalInertia());
+}
+
 static bool addChildren(const urdf::Link &L, KDL::Tree &T, std::string &Err) {
   for (const auto &C : L.child_links) {
     const urdf::Joint &J = *C->parent_joint;
     KDL::Segment S(C->name, toKdl(J),
-                   toKdl(J.parent_to_joint_origin_transform));
+                   toKdl(J.parent_to_joint_origin_transform),
+                   toKdl(C->inertial));
     if (!T.addSegment(S, L.name)) {
       Err = "KDL refused segment " + C->name;
       return false;

@@ -16,7 +16,8 @@
 namespace ilk {
 
 /// The KDL tree of \p U: one segment per link, named after it, whose joint
-/// carries the URDF joint's name (fixed joints become Joint::Fixed).
+/// carries the URDF joint's name (fixed joints become Joint::Fixed), with the
+/// link's inertia as kdl_parser reads it.
 bool buildKdlTree(const urdf::ModelInterface &U, KDL::Tree &Out,
                   std::string &Err);
 

@@ -43,8 +43,11 @@ struct SolverOutput {
   bool Implicit = false;
 };
 
+/// Rigid-body dynamics solvers (docs/Dynamics.md).
+enum class DynamicsKind { Inverse, Gravity, Bias, MassMatrix, Forward };
+
 struct SolverSpec {
-  enum Kind { Forward, Inverse } K = Forward;
+  enum Kind { Forward, Inverse, Dynamics } K = Forward;
   std::string Name;
   Location Loc;
   std::vector<SolverOutput> Outputs; ///< forward solvers
@@ -56,6 +59,11 @@ struct SolverSpec {
   Location MethodLoc;
   /// A closed form's joint given as an input (7-DoF arms); empty: none.
   FrameRef FreeJoint;
+  /// Dynamics solvers: which, and the gravity acceleration in the base
+  /// link's coordinates (m/s^2).
+  DynamicsKind DynKind = DynamicsKind::Inverse;
+  double Gravity[3] = {0, 0, -9.81};
+  Location GravityLoc;
 };
 
 struct Query {
@@ -81,6 +89,8 @@ std::optional<Query> parseQuery(SourceMgr &SM, DiagEngine &Diags, uint32_t File,
                                 size_t End = std::string::npos);
 
 const char *getOutputKindName(SolverOutput::Kind K);
+/// The seed query language's keyword of a dynamics solver ("ID", ...).
+const char *getDynamicsKeyword(DynamicsKind K);
 
 } // namespace ilk
 

@@ -49,6 +49,18 @@ struct InertiaSpec {
   Location MassLoc; ///< where the mass is written, if known
 };
 
+struct Link;
+/// The body of a link: its mass, centre of mass (link coordinates) and
+/// rotational inertia about the centre of mass (link coordinates), from the
+/// front end's InertiaSpec, whatever its reference frame (a link without
+/// one: all zero).
+struct LinkInertia {
+  double Mass = 0;
+  Eigen::Vector3d CoM = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d AboutCoM = Eigen::Matrix3d::Zero();
+};
+LinkInertia getLinkInertia(const Link &L);
+
 struct UserFrame {
   std::string Name;
   RigidPose Pose; ///< relative to the link frame

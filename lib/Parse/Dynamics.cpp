@@ -1,0 +1,461 @@
+//===- Dynamics.cpp - Rigid-body dynamics written as ILK ops --------------===//
+//
+// Featherstone's algorithms (Rigid Body Dynamics Algorithms, 2008) in body
+// coordinates, unrolled over the tree of moving joints:
+//
+//  - bodies: one per moving joint, its frame the joint's child link frame;
+//    links hanging by fixed joints are merged into the body they hang from
+//    (their inertias moved by the parallel-axis rule, at generation time);
+//  - spatial vectors are [angular; linear] (motion: w, v of the body origin;
+//    force: moment about the body origin, force), as ILK's twists;
+//  - a rigid body's spatial inertia is (m, h = m c, I_o), I_o the rotational
+//    inertia about the body origin: closed under moving and adding, with no
+//    division by the mass (massless links are common in URDFs);
+//  - gravity is a fictitious acceleration -g of the base (RNEA's usual
+//    trick), so ID, the bias and the gravity are one recursion with some
+//    inputs known to be zero, which the scalar folding removes.
+//
+//===----------------------------------------------------------------------===//
+#include "ilk/Parse/Dynamics.h"
+
+#include "ilk/IR/Builder.h"
+#include "ilk/Parse/ScalarBuilder.h"
+#include "ilk/Support/ErrorHandling.h"
+
+#include <array>
+
+using namespace ilk;
+using namespace ilk::sym;
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+namespace {
+
+/// A spatial motion or force vector: [angular; linear].
+struct SV {
+  V3 A, L;
+};
+
+/// A rigid body's spatial inertia about a frame's origin, in its axes.
+struct SI {
+  double M = 0;
+  Vector3d H = Vector3d::Zero(); ///< m c
+  Matrix3d Io = Matrix3d::Zero();
+};
+
+/// \p I of a frame moved to the frame in which that one has pose (R, P).
+SI moved(const SI &I, const RigidPose &X) {
+  auto Skew = [](const Vector3d &V) {
+    Matrix3d K;
+    K << 0, -V(2), V(1), V(2), 0, -V(0), -V(1), V(0), 0;
+    return K;
+  };
+  SI Out;
+  Out.M = I.M;
+  Vector3d Hr = X.R * I.H;
+  Out.H = Hr + I.M * X.P;
+  Matrix3d P = Skew(X.P), Hx = Skew(Hr);
+  Out.Io = X.R * I.Io * X.R.transpose() - I.M * P * P - P * Hx - Hx * P;
+  return Out;
+}
+
+SI added(const SI &A, const SI &B) {
+  return {A.M + B.M, A.H + B.H, A.Io + B.Io};
+}
+
+/// One moving joint and the body it moves.
+struct Body {
+  int Joint = -1;        ///< model joint
+  int Parent = -1;       ///< index of the parent body, -1: the base
+  unsigned Coord = 0;    ///< its joint coordinate
+  /// The joint's position is Scale * q[Coord] + Offset (mimic joints).
+  double Scale = 1, Offset = 0;
+  RigidPose Tree;        ///< joint frame relative to the parent body frame
+  Vector3d Axis;         ///< unit, in the joint (and body) frame
+  bool Revolute = true;
+  SI Inertia;            ///< of the body and what it carries, body frame
+};
+
+struct Tree {
+  std::vector<Body> Bodies; ///< parents first (depth first)
+  SI BaseInertia;           ///< unused: the base does not move
+  bool HasMimic = false;    ///< two bodies share a coordinate
+};
+
+/// Walks the links rigidly attached to \p Link (by fixed joints), adding
+/// their inertias, moved into the frame whose pose relative to the body
+/// frame is \p X, to \p Into, and collecting the moving joints below with
+/// their pose relative to the body frame.
+void collect(const RobotModel &RM, int Link, const RigidPose &X, SI &Into,
+             std::vector<std::pair<int, RigidPose>> &Moving) {
+  const ilk::Link &L = RM.Links[size_t(Link)];
+  LinkInertia LI = getLinkInertia(L);
+  SI Own;
+  Own.M = LI.Mass;
+  Own.H = LI.Mass * LI.CoM;
+  Own.Io = LI.AboutCoM - LI.Mass * (LI.CoM * LI.CoM.transpose() -
+                                    LI.CoM.squaredNorm() *
+                                        Matrix3d::Identity());
+  Into = added(Into, moved(Own, X));
+  for (int JI : L.ChildJoints) {
+    const ModelJoint &J = RM.Joints[size_t(JI)];
+    RigidPose XJ;
+    XJ.R = X.R * J.Origin.R;
+    XJ.P = X.P + X.R * J.Origin.P;
+    if (J.Kind == ModelJointKind::Fixed)
+      collect(RM, J.Child, XJ, Into, Moving);
+    else
+      Moving.push_back({JI, XJ});
+  }
+}
+
+Tree buildTree(const RobotModel &RM) {
+  Tree T;
+  std::vector<std::pair<int, RigidPose>> Moving;
+  collect(RM, 0, RigidPose(), T.BaseInertia, Moving);
+  // Depth first: each body's subtree follows it.
+  std::vector<std::pair<int, std::pair<int, RigidPose>>> Stack;
+  for (auto It = Moving.rbegin(); It != Moving.rend(); ++It)
+    Stack.push_back({-1, *It});
+  while (!Stack.empty()) {
+    auto [Parent, JX] = Stack.back();
+    Stack.pop_back();
+    const ModelJoint &J = RM.Joints[size_t(JX.first)];
+    Body B;
+    B.Joint = JX.first;
+    B.Parent = Parent;
+    // A mimic joint moves by its leader's coordinate.
+    int Lead = JX.first;
+    while (RM.Joints[size_t(Lead)].MimicOf >= 0) {
+      const ModelJoint &M = RM.Joints[size_t(Lead)];
+      B.Offset = B.Scale * M.MimicOffset + B.Offset;
+      B.Scale *= M.MimicMultiplier;
+      Lead = M.MimicOf;
+    }
+    B.Coord = unsigned(RM.Joints[size_t(Lead)].Coord);
+    T.HasMimic |= Lead != JX.first;
+    B.Tree = JX.second;
+    B.Axis = J.Axis.normalized();
+    B.Revolute = J.Kind == ModelJointKind::Revolute;
+    std::vector<std::pair<int, RigidPose>> Below;
+    collect(RM, J.Child, RigidPose(), B.Inertia, Below);
+    int Me = int(T.Bodies.size());
+    T.Bodies.push_back(B);
+    for (auto It = Below.rbegin(); It != Below.rend(); ++It)
+      Stack.push_back({Me, *It});
+  }
+  return T;
+}
+
+class DynBuilder : public ScalarBuilder {
+public:
+  DynBuilder(Function &F, Location L, const Tree &T, unsigned NumCoords)
+      : ScalarBuilder(F, L), T(T), NumCoords(NumCoords) {}
+
+  S get(Value *JS, unsigned I) {
+    auto O = makeOp(OpKind::JStateGet, Type::f64(), {JS}, L);
+    O->Ints = {int64_t(I)};
+    return S{F.append(std::move(O))->getResult(), 0};
+  }
+
+  /// Each body's pose relative to its parent body: rotation (row-major)
+  /// and origin.
+  void poses(Value *Q) {
+    for (const Body &B : T.Bodies) {
+      M3 R;
+      V3 P;
+      M3 R0;
+      for (int I = 0; I < 9; ++I)
+        R0[I] = c(B.Tree.R(I / 3, I % 3));
+      V3 P0 = cv(B.Tree.P);
+      S X = add(mul(c(B.Scale), get(Q, B.Coord)), c(B.Offset));
+      V3 A = cv(B.Axis);
+      if (B.Revolute) {
+        // Rodrigues: c 1 + s [a]x + (1 - c) a a^T.
+        S Co = cos(X), Si = sin(X), Vc = sub(c(1), Co);
+        M3 Rj;
+        for (int I = 0; I < 3; ++I)
+          for (int J = 0; J < 3; ++J) {
+            S E = mul(mul(A[I], A[J]), Vc);
+            if (I == J)
+              E = add(E, Co);
+            else {
+              // [a]x (i, j) = -eps_ijk a_k.
+              int K = 3 - I - J;
+              double Sign = (J == (I + 1) % 3) ? -1 : 1;
+              E = add(E, mul(c(Sign), mul(A[K], Si)));
+            }
+            Rj[I * 3 + J] = E;
+          }
+        R = matMat(R0, Rj);
+        P = P0;
+      } else {
+        R = R0;
+        P = addV(P0, matVec(R0, scale(X, A)));
+      }
+      Rs.push_back(R);
+      Ps.push_back(P);
+    }
+  }
+
+  /// The motion subspace of a body: [a; 0] or [0; a], times \p K.
+  SV subspace(const Body &B, S K) {
+    V3 A = scale(K, cv(B.Axis)), Z = {c(0), c(0), c(0)};
+    return B.Revolute ? SV{A, Z} : SV{Z, A};
+  }
+  /// S^T f.
+  S project(const Body &B, const SV &F) {
+    return dot(cv(B.Axis), B.Revolute ? F.A : F.L);
+  }
+  /// A motion of the parent body in body \p I's coordinates.
+  SV motionIn(unsigned I, const SV &M) {
+    const M3 &R = Rs[I];
+    V3 W = matVec(R, M.A, /*Transposed=*/true);
+    V3 V = matVec(R, addV(M.L, cross(M.A, Ps[I])), /*Transposed=*/true);
+    return {W, V};
+  }
+  /// A force of body \p I in its parent's coordinates.
+  SV forceOut(unsigned I, const SV &F) {
+    V3 Fr = matVec(Rs[I], F.L);
+    return {addV(matVec(Rs[I], F.A), cross(Ps[I], Fr)), Fr};
+  }
+  SV addS(const SV &X, const SV &Y) { return {addV(X.A, Y.A), addV(X.L, Y.L)}; }
+  /// v x m (motion cross product).
+  SV crossM(const SV &V, const SV &M) {
+    return {cross(V.A, M.A), addV(cross(V.A, M.L), cross(V.L, M.A))};
+  }
+  /// v x* f (force cross product).
+  SV crossF(const SV &V, const SV &F) {
+    return {addV(cross(V.A, F.A), cross(V.L, F.L)), cross(V.A, F.L)};
+  }
+  /// I m.
+  SV inertiaTimes(const SI &I, const SV &M) {
+    V3 H = cv(I.H);
+    M3 Io;
+    for (int K = 0; K < 9; ++K)
+      Io[K] = c(I.Io(K / 3, K % 3));
+    // n = I_o w + h x v, f = m v - h x w.
+    return {addV(matVec(Io, M.A), cross(H, M.L)),
+            subV(scale(c(I.M), M.L), cross(H, M.A))};
+  }
+
+  /// RNEA: the joint forces for (qd, qdd) with gravity \p G; Qd, Qdd null
+  /// for zero.
+  std::vector<S> rnea(Value *Qd, Value *Qdd, const Vector3d &G) {
+    size_t N = T.Bodies.size();
+    std::vector<SV> V(N), A(N), Fo(N);
+    V3 Z = {c(0), c(0), c(0)};
+    SV V0{Z, Z}, A0{Z, cv(-G)};
+    for (unsigned I = 0; I < N; ++I) {
+      const Body &B = T.Bodies[I];
+      int P = B.Parent;
+      S Qdi = Qd ? mul(c(B.Scale), get(Qd, B.Coord)) : c(0);
+      S Qddi = Qdd ? mul(c(B.Scale), get(Qdd, B.Coord)) : c(0);
+      SV Vj = subspace(B, Qdi);
+      V[I] = addS(motionIn(I, P < 0 ? V0 : V[size_t(P)]), Vj);
+      A[I] = addS(addS(motionIn(I, P < 0 ? A0 : A[size_t(P)]),
+                       subspace(B, Qddi)),
+                  crossM(V[I], Vj));
+      Fo[I] = addS(inertiaTimes(B.Inertia, A[I]),
+                   crossF(V[I], inertiaTimes(B.Inertia, V[I])));
+    }
+    std::vector<S> Tau(NumCoords, c(0));
+    for (unsigned I = unsigned(N); I-- > 0;) {
+      const Body &B = T.Bodies[I];
+      // A coordinate's force: the joint forces it drives, each times the
+      // rate at which it drives them (virtual work).
+      Tau[B.Coord] =
+          add(Tau[B.Coord], mul(c(B.Scale), project(B, Fo[I])));
+      if (B.Parent >= 0)
+        Fo[size_t(B.Parent)] = addS(Fo[size_t(B.Parent)], forceOut(I, Fo[I]));
+    }
+    return Tau;
+  }
+
+  /// CRBA: the joint-space inertia matrix, row-major by coordinate.
+  std::vector<S> crba() {
+    size_t N = T.Bodies.size();
+    // Composite inertias are symbolic (they depend on q): (m, h, I_o) with
+    // m constant.
+    struct CI {
+      double M;
+      V3 H;
+      M3 Io;
+    };
+    std::vector<CI> C(N);
+    for (unsigned I = 0; I < N; ++I) {
+      const SI &In = T.Bodies[I].Inertia;
+      C[I].M = In.M;
+      C[I].H = cv(In.H);
+      for (int K = 0; K < 9; ++K)
+        C[I].Io[K] = c(In.Io(K / 3, K % 3));
+    }
+    for (unsigned I = unsigned(N); I-- > 0;) {
+      int P = T.Bodies[I].Parent;
+      if (P < 0)
+        continue;
+      // Moved into the parent's frame (see moved()).
+      const M3 &R = Rs[I];
+      const V3 &X = Ps[I];
+      V3 Hr = matVec(R, C[I].H);
+      M3 RIo = matMat(matMat(R, C[I].Io), R, /*TransposeB=*/true);
+      CI &Q = C[size_t(P)];
+      Q.M += C[I].M;
+      Q.H = addV(Q.H, addV(Hr, scale(c(C[I].M), X)));
+      // - m [p]^2 - [p][h] - [h][p] = m (|p|^2 1 - p p^T)
+      //   + (2 p.h) 1 - p h^T - h p^T.
+      S Pp = dot(X, X), Ph = dot(X, Hr);
+      for (int A = 0; A < 3; ++A)
+        for (int B = 0; B < 3; ++B) {
+          S E = add(RIo[A * 3 + B],
+                    sub(mul(c(C[I].M), A == B ? Pp : c(0)),
+                        mul(c(C[I].M), mul(X[A], X[B]))));
+          E = sub(E, add(mul(X[A], Hr[B]), mul(Hr[A], X[B])));
+          if (A == B)
+            E = add(E, mul(c(2), Ph));
+          Q.Io[A * 3 + B] = add(Q.Io[A * 3 + B], E);
+        }
+    }
+    // M = J^T M_joints J with J the coordinates' rates to the joints'.
+    size_t NC = NumCoords;
+    std::vector<S> M(NC * NC, c(0));
+    auto Add = [&](unsigned A, unsigned B, S E) {
+      M[A * NC + B] = add(M[A * NC + B], E);
+    };
+    for (unsigned I = 0; I < N; ++I) {
+      const Body &B = T.Bodies[I];
+      // F = I^c_i S_i.
+      SV Fi;
+      V3 A = cv(B.Axis);
+      const CI &Ci = C[I];
+      if (B.Revolute)
+        Fi = {matVec(Ci.Io, A), negV(cross(Ci.H, A))};
+      else
+        Fi = {cross(Ci.H, A), scale(c(Ci.M), A)};
+      Add(B.Coord, B.Coord, mul(c(B.Scale * B.Scale), project(B, Fi)));
+      unsigned J = I;
+      while (T.Bodies[J].Parent >= 0) {
+        Fi = forceOut(J, Fi);
+        J = unsigned(T.Bodies[J].Parent);
+        const Body &BJ = T.Bodies[J];
+        S E = mul(c(B.Scale * BJ.Scale), project(BJ, Fi));
+        Add(B.Coord, BJ.Coord, E);
+        Add(BJ.Coord, B.Coord, E);
+      }
+    }
+    return M;
+  }
+
+  /// qdd with M qdd = tau - bias, by Featherstone's LTDL factorization of
+  /// M = L^T D L, L unit lower triangular. Over the coordinates in body
+  /// order (parents first), L has the tree's sparsity: only a coordinate's
+  /// ancestors. With mimic joints M has no such pattern; the coordinates
+  /// then form a chain in their own order, which makes L dense.
+  std::vector<S> forward(std::vector<S> M, const std::vector<S> &Rhs) {
+    size_t NC = NumCoords;
+    std::vector<unsigned> Ord;
+    std::vector<int> Par;
+    if (T.HasMimic) {
+      for (unsigned I = 0; I < NC; ++I) {
+        Ord.push_back(I);
+        Par.push_back(int(I) - 1);
+      }
+    } else {
+      for (const Body &B : T.Bodies) {
+        Ord.push_back(B.Coord);
+        Par.push_back(B.Parent);
+      }
+    }
+    auto At = [&](unsigned I, unsigned J) -> S & {
+      return M[Ord[I] * NC + Ord[J]];
+    };
+    auto P = [&](int I) { return Par[size_t(I)]; };
+    for (int K = int(NC); K-- > 0;) {
+      unsigned UK = unsigned(K);
+      for (int I = P(K); I >= 0; I = P(I)) {
+        S A = div(At(UK, unsigned(I)), At(UK, UK));
+        for (int J = I; J >= 0; J = P(J))
+          At(unsigned(I), unsigned(J)) =
+              sub(At(unsigned(I), unsigned(J)), mul(A, At(UK, unsigned(J))));
+        At(UK, unsigned(I)) = A;
+      }
+    }
+    std::vector<S> X(NC);
+    for (unsigned I = 0; I < NC; ++I)
+      X[I] = Rhs[Ord[I]];
+    // L^T y = b, then D z = y, then L x = z.
+    for (int I = int(NC); I-- > 0;)
+      for (int J = P(I); J >= 0; J = P(J))
+        X[unsigned(J)] =
+            sub(X[unsigned(J)], mul(At(unsigned(I), unsigned(J)), X[unsigned(I)]));
+    for (unsigned I = 0; I < NC; ++I)
+      X[I] = div(X[I], At(I, I));
+    for (unsigned I = 0; I < NC; ++I)
+      for (int J = P(int(I)); J >= 0; J = P(J))
+        X[I] = sub(X[I], mul(At(I, unsigned(J)), X[unsigned(J)]));
+    std::vector<S> Out(NC);
+    for (unsigned I = 0; I < NC; ++I)
+      Out[Ord[I]] = X[I];
+    return Out;
+  }
+
+  Value *jstate(const std::vector<S> &Xs) {
+    std::vector<Value *> Vs;
+    for (S X : Xs)
+      Vs.push_back(val(X));
+    return F
+        .append(makeOp(OpKind::JStateMake, Type::jstate(uint32_t(Vs.size())),
+                       Vs, L))
+        ->getResult();
+  }
+
+private:
+  const Tree &T;
+  unsigned NumCoords;
+  std::vector<M3> Rs;
+  std::vector<V3> Ps;
+};
+
+} // namespace
+
+bool ilk::checkDynamics(const RobotModel &RM, std::string &Why,
+                        Location &Where) {
+  if (RM.FloatingBase) {
+    Why = "the dynamics of a floating base are not generated yet; fix the "
+          "base or query the joints relative to the base";
+    Where = RM.FloatingLoc;
+    return false;
+  }
+  if (RM.getNumDofs() == 0) {
+    Why = "the model has no joint coordinates";
+    Where = RM.Loc;
+    return false;
+  }
+  return true;
+}
+
+Value *ilk::buildDynamics(Function &F, const RobotModel &RM, DynamicsKind K,
+                          const Vector3d &Gravity, Value *Q, Value *Qd,
+                          Value *In, Location L) {
+  Tree T = buildTree(RM);
+  DynBuilder B(F, L, T, RM.getNumDofs());
+  B.poses(Q);
+  switch (K) {
+  case DynamicsKind::Inverse:
+    return B.jstate(B.rnea(Qd, In, Gravity));
+  case DynamicsKind::Gravity:
+    return B.jstate(B.rnea(nullptr, nullptr, Gravity));
+  case DynamicsKind::Bias:
+    return B.jstate(B.rnea(Qd, nullptr, Gravity));
+  case DynamicsKind::MassMatrix:
+    return B.jstate(B.crba());
+  case DynamicsKind::Forward: {
+    std::vector<S> Bias = B.rnea(Qd, nullptr, Gravity);
+    std::vector<S> Rhs(Bias.size());
+    for (unsigned I = 0; I < Bias.size(); ++I)
+      Rhs[I] = B.sub(B.get(In, I), Bias[I]);
+    return B.jstate(B.forward(B.crba(), Rhs));
+  }
+  }
+  ilk_unreachable("a dynamics kind without an algorithm");
+}
