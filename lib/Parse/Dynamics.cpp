@@ -351,7 +351,10 @@ public:
   /// order (parents first), L has the tree's sparsity: only a coordinate's
   /// ancestors. With mimic joints M has no such pattern; the coordinates
   /// then form a chain in their own order, which makes L dense.
-  std::vector<S> forward(std::vector<S> M, const std::vector<S> &Rhs) {
+  /// Empty, with \p Singular the coordinate, when a pivot is a constant
+  /// not above 0 (a joint that moves no mass: M is singular).
+  std::vector<S> forward(std::vector<S> M, const std::vector<S> &Rhs,
+                         int &Singular) {
     size_t NC = NumCoords;
     std::vector<unsigned> Ord;
     std::vector<int> Par;
@@ -372,6 +375,10 @@ public:
     auto P = [&](int I) { return Par[size_t(I)]; };
     for (int K = int(NC); K-- > 0;) {
       unsigned UK = unsigned(K);
+      if (At(UK, UK).isConst() && !(At(UK, UK).C > 0)) {
+        Singular = int(Ord[UK]);
+        return {};
+      }
       for (int I = P(K); I >= 0; I = P(I)) {
         S A = div(At(UK, unsigned(I)), At(UK, UK));
         for (int J = I; J >= 0; J = P(J))
@@ -436,7 +443,7 @@ bool ilk::checkDynamics(const RobotModel &RM, std::string &Why,
 
 Value *ilk::buildDynamics(Function &F, const RobotModel &RM, DynamicsKind K,
                           const Vector3d &Gravity, Value *Q, Value *Qd,
-                          Value *In, Location L) {
+                          Value *In, Location L, std::string &Why) {
   Tree T = buildTree(RM);
   DynBuilder B(F, L, T, RM.getNumDofs());
   B.poses(Q);
@@ -454,7 +461,18 @@ Value *ilk::buildDynamics(Function &F, const RobotModel &RM, DynamicsKind K,
     std::vector<S> Rhs(Bias.size());
     for (unsigned I = 0; I < Bias.size(); ++I)
       Rhs[I] = B.sub(B.get(In, I), Bias[I]);
-    return B.jstate(B.forward(B.crba(), Rhs));
+    int Singular = -1;
+    std::vector<S> Qdd = B.forward(B.crba(), Rhs, Singular);
+    if (Singular >= 0) {
+      for (const ModelJoint &J : RM.Joints)
+        if (J.Coord == Singular)
+          Why = "joint '" + J.Name +
+                "' moves no mass or inertia along its axis, so the mass "
+                "matrix is singular and forward dynamics undefined (give its "
+                "links inertia)";
+      return nullptr;
+    }
+    return B.jstate(Qdd);
   }
   }
   ilk_unreachable("a dynamics kind without an algorithm");

@@ -924,7 +924,12 @@ void Lowering::lowerDynamics(const SolverSpec &S) {
     In = F->addArg(Syms.intern("tau"), JS);
   Value *R = buildDynamics(
       *F, RM, K, Eigen::Vector3d(S.Gravity[0], S.Gravity[1], S.Gravity[2]), Q,
-      Qd, In, S.Loc);
+      Qd, In, S.Loc, Why);
+  if (!R) {
+    Diags.error(S.Loc) << "dynamics solver '" << S.Name << "': " << Why;
+    Ok = false;
+    return;
+  }
   const char *Name = K == DynamicsKind::Inverse      ? "tau"
                      : K == DynamicsKind::Gravity    ? "tau_g"
                      : K == DynamicsKind::Bias       ? "bias"

@@ -19,18 +19,19 @@
 
 namespace ilk {
 
-/// Whether the dynamics of \p RM can be generated; if not, says why in
-/// \p Why and where in \p Where.
+/// Whether the dynamics of \p RM can be generated (not yet for a floating
+/// base); if not, says why in \p Why and where in \p Where.
 bool checkDynamics(const RobotModel &RM, std::string &Why, Location &Where);
 
 /// Appends to \p F the ops computing \p K for \p RM, returning the result
 /// (jstate<n>, or jstate<n * n> row-major for the mass matrix). \p Q, \p Qd
 /// and \p In (qdd for Inverse, tau for Forward) are jstate<n> arguments;
 /// the kinds that do not read one take null. \p Gravity is the gravity
-/// acceleration in the base link's coordinates.
+/// acceleration in the base link's coordinates. Null, with \p Why set,
+/// when forward dynamics is undefined (a joint that moves no mass).
 Value *buildDynamics(Function &F, const RobotModel &RM, DynamicsKind K,
                      const Eigen::Vector3d &Gravity, Value *Q, Value *Qd,
-                     Value *In, Location L);
+                     Value *In, Location L, std::string &Why);
 
 } // namespace ilk
 
