@@ -276,15 +276,15 @@ TEST(Dynamics, PlanarTwoLinkMatchesTheTextbook) {
     for (int I = 0; I < 2; ++I)
       Q(I) = U(Gen), Qd(I) = U(Gen), Qdd(I) = U(Gen);
     double Cq2 = std::cos(Q(1)), H = M2 * L1 * C2 * std::sin(Q(1));
-    double M11 = I1 + I2 + M1 * C1 * C1 +
-                 M2 * (L1 * L1 + C2 * C2 + 2 * L1 * C2 * Cq2);
+    double M11 =
+        I1 + I2 + M1 * C1 * C1 + M2 * (L1 * L1 + C2 * C2 + 2 * L1 * C2 * Cq2);
     double M12 = I2 + M2 * (C2 * C2 + L1 * C2 * Cq2), M22 = I2 + M2 * C2 * C2;
     double G1 = (M1 * C1 + M2 * L1) * G * std::cos(Q(0)) +
                 M2 * C2 * G * std::cos(Q(0) + Q(1));
     double G2 = M2 * C2 * G * std::cos(Q(0) + Q(1));
     Eigen::VectorXd Ref(2);
-    Ref(0) = M11 * Qdd(0) + M12 * Qdd(1) - H * (2 * Qd(0) * Qd(1) + Qd(1) * Qd(1)) +
-             G1;
+    Ref(0) = M11 * Qdd(0) + M12 * Qdd(1) -
+             H * (2 * Qd(0) * Qd(1) + Qd(1) * Qd(1)) + G1;
     Ref(1) = M12 * Qdd(0) + M22 * Qdd(1) + H * Qd(0) * Qd(0) + G2;
     Worst = std::max(Worst, relErr(L.run("id", {Q, Qd, Qdd}), Ref));
   }

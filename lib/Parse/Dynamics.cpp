@@ -65,15 +65,15 @@ SI added(const SI &A, const SI &B) {
 
 /// One moving joint and the body it moves.
 struct Body {
-  int Joint = -1;        ///< model joint
-  int Parent = -1;       ///< index of the parent body, -1: the base
-  unsigned Coord = 0;    ///< its joint coordinate
+  int Joint = -1;     ///< model joint
+  int Parent = -1;    ///< index of the parent body, -1: the base
+  unsigned Coord = 0; ///< its joint coordinate
   /// The joint's position is Scale * q[Coord] + Offset (mimic joints).
   double Scale = 1, Offset = 0;
-  RigidPose Tree;        ///< joint frame relative to the parent body frame
-  Vector3d Axis;         ///< unit, in the joint (and body) frame
+  RigidPose Tree; ///< joint frame relative to the parent body frame
+  Vector3d Axis;  ///< unit, in the joint (and body) frame
   bool Revolute = true;
-  SI Inertia;            ///< of the body and what it carries, body frame
+  SI Inertia; ///< of the body and what it carries, body frame
 };
 
 struct Tree {
@@ -93,9 +93,9 @@ void collect(const RobotModel &RM, int Link, const RigidPose &X, SI &Into,
   SI Own;
   Own.M = LI.Mass;
   Own.H = LI.Mass * LI.CoM;
-  Own.Io = LI.AboutCoM - LI.Mass * (LI.CoM * LI.CoM.transpose() -
-                                    LI.CoM.squaredNorm() *
-                                        Matrix3d::Identity());
+  Own.Io =
+      LI.AboutCoM - LI.Mass * (LI.CoM * LI.CoM.transpose() -
+                               LI.CoM.squaredNorm() * Matrix3d::Identity());
   Into = added(Into, moved(Own, X));
   for (int JI : L.ChildJoints) {
     const ModelJoint &J = RM.Joints[size_t(JI)];
@@ -253,9 +253,9 @@ public:
       S Qddi = Qdd ? mul(c(B.Scale), get(Qdd, B.Coord)) : c(0);
       SV Vj = subspace(B, Qdi);
       V[I] = addS(motionIn(I, P < 0 ? V0 : V[size_t(P)]), Vj);
-      A[I] = addS(addS(motionIn(I, P < 0 ? A0 : A[size_t(P)]),
-                       subspace(B, Qddi)),
-                  crossM(V[I], Vj));
+      A[I] =
+          addS(addS(motionIn(I, P < 0 ? A0 : A[size_t(P)]), subspace(B, Qddi)),
+               crossM(V[I], Vj));
       Fo[I] = addS(inertiaTimes(B.Inertia, A[I]),
                    crossF(V[I], inertiaTimes(B.Inertia, V[I])));
     }
@@ -264,8 +264,7 @@ public:
       const Body &B = T.Bodies[I];
       // A coordinate's force: the joint forces it drives, each times the
       // rate at which it drives them (virtual work).
-      Tau[B.Coord] =
-          add(Tau[B.Coord], mul(c(B.Scale), project(B, Fo[I])));
+      Tau[B.Coord] = add(Tau[B.Coord], mul(c(B.Scale), project(B, Fo[I])));
       if (B.Parent >= 0)
         Fo[size_t(B.Parent)] = addS(Fo[size_t(B.Parent)], forceOut(I, Fo[I]));
     }
@@ -307,9 +306,8 @@ public:
       S Pp = dot(X, X), Ph = dot(X, Hr);
       for (int A = 0; A < 3; ++A)
         for (int B = 0; B < 3; ++B) {
-          S E = add(RIo[A * 3 + B],
-                    sub(mul(c(C[I].M), A == B ? Pp : c(0)),
-                        mul(c(C[I].M), mul(X[A], X[B]))));
+          S E = add(RIo[A * 3 + B], sub(mul(c(C[I].M), A == B ? Pp : c(0)),
+                                        mul(c(C[I].M), mul(X[A], X[B]))));
           E = sub(E, add(mul(X[A], Hr[B]), mul(Hr[A], X[B])));
           if (A == B)
             E = add(E, mul(c(2), Ph));
@@ -393,8 +391,8 @@ public:
     // L^T y = b, then D z = y, then L x = z.
     for (int I = int(NC); I-- > 0;)
       for (int J = P(I); J >= 0; J = P(J))
-        X[unsigned(J)] =
-            sub(X[unsigned(J)], mul(At(unsigned(I), unsigned(J)), X[unsigned(I)]));
+        X[unsigned(J)] = sub(X[unsigned(J)],
+                             mul(At(unsigned(I), unsigned(J)), X[unsigned(I)]));
     for (unsigned I = 0; I < NC; ++I)
       X[I] = div(X[I], At(I, I));
     for (unsigned I = 0; I < NC; ++I)

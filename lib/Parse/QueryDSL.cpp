@@ -152,12 +152,12 @@ bool QueryParser::solver(Query &Q) {
   SolverSpec S;
   std::string Kw;
   S.Loc = Lex.loc();
-  if (!keyword({"FK", "IKpos", "IKvel", "ID", "FD", "Gravity", "Bias",
-                "MassMatrix"},
-               Kw,
-               Q.Solvers.empty() && !Q.HasFramesBlock && Q.Robot.empty()
-                   ? "at the start of a query ('Robot', 'Frames' or a solver)"
-                   : "to start a solver"))
+  if (!keyword(
+          {"FK", "IKpos", "IKvel", "ID", "FD", "Gravity", "Bias", "MassMatrix"},
+          Kw,
+          Q.Solvers.empty() && !Q.HasFramesBlock && Q.Robot.empty()
+              ? "at the start of a query ('Robot', 'Frames' or a solver)"
+              : "to start a solver"))
     return false;
   FrameRef N;
   if (!name(N, "a solver name") || !expectPunct('{'))

@@ -314,9 +314,9 @@ LinkInertia ilk::getLinkInertia(const Link &L) {
   Eigen::Matrix3d Io;
   Io << I.Ix, -I.Ixy, -I.Ixz, -I.Ixy, I.Iy, -I.Iyz, -I.Ixz, -I.Iyz, I.Iz;
   const Eigen::Vector3d &C = I.CoM;
-  Eigen::Matrix3d Ic = Io - I.Mass * (C.squaredNorm() *
-                                          Eigen::Matrix3d::Identity() -
-                                      C * C.transpose());
+  Eigen::Matrix3d Ic =
+      Io - I.Mass * (C.squaredNorm() * Eigen::Matrix3d::Identity() -
+                     C * C.transpose());
   Out.Mass = I.Mass;
   Out.CoM = Ref.P + Ref.R * C;
   Out.AboutCoM = Ref.R * Ic * Ref.R.transpose();

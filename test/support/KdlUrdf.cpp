@@ -42,8 +42,7 @@ static KDL::RigidBodyInertia toKdl(const urdf::InertialSharedPtr &I) {
 static bool addChildren(const urdf::Link &L, KDL::Tree &T, std::string &Err) {
   for (const auto &C : L.child_links) {
     const urdf::Joint &J = *C->parent_joint;
-    KDL::Segment S(C->name, toKdl(J),
-                   toKdl(J.parent_to_joint_origin_transform),
+    KDL::Segment S(C->name, toKdl(J), toKdl(J.parent_to_joint_origin_transform),
                    toKdl(C->inertial));
     if (!T.addSegment(S, L.name)) {
       Err = "KDL refused segment " + C->name;
