@@ -431,6 +431,14 @@ bool ilk::checkDynamics(const RobotModel &RM, std::string &Why,
     Where = RM.FloatingLoc;
     return false;
   }
+  for (const Link &L : RM.Links)
+    if (L.Inertia.FromGeoms) {
+      Why = "MuJoCo computes the inertia of body '" + L.Name +
+            "' from its geoms, which ILK does not; give the body an "
+            "<inertial> (and inertiafromgeom=\"auto\" or \"false\")";
+      Where = L.Inertia.Loc;
+      return false;
+    }
   if (RM.getNumDofs() == 0) {
     Why = "the model has no joint coordinates";
     Where = RM.Loc;

@@ -79,6 +79,9 @@ struct BodyRec {
   std::vector<JointRec> Joints;
   std::vector<UserFrame> Sites;
   Location Loc;
+  InertiaSpec Inertia; ///< from <inertial>, in the body frame
+  bool HasGeoms = false;
+  Location FirstGeom;
 };
 
 class MJCFReader {
@@ -158,6 +161,7 @@ private:
   void readJoint(const XElem &E, const DefaultClass *Cls, BodyRec &B);
   void readSite(const XElem &E, const DefaultClass *Cls, BodyRec &B,
                 const RigidPose &Outer);
+  void readInertial(const XElem &E, BodyRec &B);
   std::optional<RobotModel> build();
 
   SourceMgr &SM;
@@ -173,6 +177,9 @@ private:
   std::string EulerSeq = "xyz";
   /// <compiler autolimits>: current MuJoCo's default is true, 2.2.2's false.
   bool AutoLimits = Opts.Compat == MJCFOptions::Rules::Current;
+  /// <compiler inertiafromgeom>: "auto" (geoms only without <inertial>),
+  /// "true" or "false".
+  std::string InertiaFromGeom = "auto";
   const bool KeepNearUnit = Opts.Compat == MJCFOptions::Rules::Current;
   /// MuJoCo's class 0, which elements without a class use: every top-level
   /// <default> adds to it and names it (its 'class', else "main"), the last
@@ -631,6 +638,13 @@ void MJCFReader::readCompiler(const XElem &E) {
   }
   if (std::optional<bool> B = getBool(E, nullptr, "autolimits"))
     AutoLimits = *B;
+  if (const std::string *G = E.attr("inertiafromgeom")) {
+    if (*G == "auto" || *G == "true" || *G == "false")
+      InertiaFromGeom = *G;
+    else
+      error(E) << "<compiler inertiafromgeom=\"" << *G
+               << "\">: expected 'auto', 'true' or 'false'";
+  }
   if (const std::string *C = E.attr("coordinate"); C && *C != "local")
     error(E) << "<compiler coordinate=\"" << *C
              << "\">: ILK reads local coordinates only (MuJoCo's default)";
@@ -786,6 +800,40 @@ static RigidPose compose(const RigidPose &Outer, const RigidPose &Inner) {
   return P;
 }
 
+void MJCFReader::readInertial(const XElem &E, BodyRec &B) {
+  if (B.Inertia.Present) {
+    error(E) << "a body has at most one <inertial>";
+    return;
+  }
+  // <inertial> takes no class (MuJoCo's defaults have none).
+  RigidPose P = frame(E, nullptr);
+  double Mass = 0, D[6] = {0, 0, 0, 0, 0, 0};
+  const std::string *M = E.attr("mass");
+  if (!M) {
+    error(E) << "<inertial> needs 'mass'";
+    return;
+  }
+  if (!numbers(E, "mass", *M, 1, &Mass))
+    return;
+  const std::string *Diag = E.attr("diaginertia"),
+                    *Full = E.attr("fullinertia");
+  if (Diag && Full) {
+    error(E) << "<inertial> has both 'diaginertia' and 'fullinertia'";
+    return;
+  }
+  if (!Diag && !Full) {
+    error(E) << "<inertial> needs 'diaginertia' or 'fullinertia'";
+    return;
+  }
+  if (Diag ? !numbers(E, "diaginertia", *Diag, 3, D)
+           : !numbers(E, "fullinertia", *Full, 6, D))
+    return;
+  // fullinertia is M(1,1), M(2,2), M(3,3), M(1,2), M(1,3), M(2,3).
+  Eigen::Matrix3d Ic;
+  Ic << D[0], D[3], D[4], D[3], D[1], D[5], D[4], D[5], D[2];
+  B.Inertia = inertiaFromCoMFrame(Mass, P, Ic, E.Loc);
+}
+
 void MJCFReader::readSite(const XElem &E, const DefaultClass *Cls, BodyRec &B,
                           const RigidPose &Outer) {
   if (get(E, Cls, "fromto")) {
@@ -861,6 +909,15 @@ void MJCFReader::readChildren(const XElem &E, size_t Index,
     } else if (T == "site") {
       if (const DefaultClass *KC = classOf(*K, Cls))
         readSite(*K, KC, Bodies[Index], Outer);
+    } else if (T == "inertial") {
+      if (InFrame)
+        error(*K) << "<inertial> inside a <frame>: give it in its body";
+      else if (Index != 0)
+        readInertial(*K, Bodies[Index]);
+    } else if (T == "geom") {
+      if (!Bodies[Index].HasGeoms)
+        Bodies[Index].FirstGeom = K->Loc;
+      Bodies[Index].HasGeoms = true;
     } else if (T == "body") {
       readBody(*K, int(Index), Cls, Outer);
     } else if (T == "frame" && Opts.Compat == MJCFOptions::Rules::Current) {
@@ -960,22 +1017,35 @@ std::optional<RobotModel> MJCFReader::build() {
   for (const auto &[N, L] : JointNames)
     JointTaken.insert(N);
   auto AddLink = [&](const std::string &Name, Location Loc,
-                     std::vector<UserFrame> Sites) {
+                     std::vector<UserFrame> Sites,
+                     const BodyRec *Of = nullptr) {
     Link L;
     L.Name = Name;
     L.Id = int(B.model().Links.size());
     L.Loc = Loc;
     L.Frames = std::move(Sites);
+    if (Of) {
+      // MuJoCo's rule: geoms give the inertia without an <inertial>
+      // ("auto"), or always ("true").
+      L.Inertia = Of->Inertia;
+      bool Geoms = Of->HasGeoms && InertiaFromGeom != "false" &&
+                   (InertiaFromGeom == "true" || !Of->Inertia.Present);
+      if (Geoms) {
+        L.Inertia.FromGeoms = true;
+        L.Inertia.Loc = Of->Inertia.Present ? Of->Inertia.Loc : Of->FirstGeom;
+      }
+    }
     return B.addLink(L);
   };
   std::vector<int> LinkOf(Bodies.size(), -1);
   LinkOf[Root] =
-      AddLink(Bodies[Root].Name, Bodies[Root].Loc, Bodies[Root].Sites);
+      AddLink(Bodies[Root].Name, Bodies[Root].Loc, Bodies[Root].Sites,
+              Root == 0 ? nullptr : &Bodies[Root]);
   for (size_t I = 1; I < Bodies.size(); ++I) {
     if (int(I) == Root)
       continue;
     const BodyRec &Bd = Bodies[I];
-    int Body = AddLink(Bd.Name, Bd.Loc, Bd.Sites);
+    int Body = AddLink(Bd.Name, Bd.Loc, Bd.Sites, &Bd);
     LinkOf[I] = Body;
     int Prev = LinkOf[Bd.Parent];
     RigidPose Offset = Bd.Pose;

@@ -322,3 +322,24 @@ LinkInertia ilk::getLinkInertia(const Link &L) {
   Out.AboutCoM = Ref.R * Ic * Ref.R.transpose();
   return Out;
 }
+
+InertiaSpec ilk::inertiaFromCoMFrame(double Mass, const RigidPose &Frame,
+                                     const Eigen::Matrix3d &Ic, Location L) {
+  InertiaSpec S;
+  S.Present = true;
+  S.Mass = Mass;
+  S.Loc = L;
+  const Eigen::Vector3d &C = Frame.P;
+  // Rotated into the link frame, then moved to its origin (parallel axes).
+  Eigen::Matrix3d Io = Frame.R * Ic * Frame.R.transpose() +
+                       Mass * (C.squaredNorm() * Eigen::Matrix3d::Identity() -
+                               C * C.transpose());
+  S.CoM = C;
+  S.Ix = Io(0, 0);
+  S.Iy = Io(1, 1);
+  S.Iz = Io(2, 2);
+  S.Ixy = -Io(0, 1);
+  S.Ixz = -Io(0, 2);
+  S.Iyz = -Io(1, 2);
+  return S;
+}

@@ -405,30 +405,12 @@ bool URDFReader::checkTree() {
   return Good;
 }
 
-/// Inertia of a URDF link in KinDSL's convention: moments about the link
-/// frame origin in link coordinates, products with opposite sign.
+/// Inertia of a URDF link in KinDSL's convention.
 static InertiaSpec inertiaOf(const urdf::Inertial &In, const RigidPose &Frame,
                              Location L) {
-  InertiaSpec S;
-  S.Present = true;
-  S.Mass = In.mass;
-  S.Loc = L;
   Eigen::Matrix3d Ic;
   Ic << In.ixx, In.ixy, In.ixz, In.ixy, In.iyy, In.iyz, In.ixz, In.iyz, In.izz;
-  const Eigen::Vector3d &C = Frame.P;
-  // Rotated into the link frame, then moved to its origin (parallel axes).
-  Eigen::Matrix3d Io =
-      Frame.R * Ic * Frame.R.transpose() +
-      In.mass *
-          (C.squaredNorm() * Eigen::Matrix3d::Identity() - C * C.transpose());
-  S.CoM = C;
-  S.Ix = Io(0, 0);
-  S.Iy = Io(1, 1);
-  S.Iz = Io(2, 2);
-  S.Ixy = -Io(0, 1);
-  S.Ixz = -Io(0, 2);
-  S.Iyz = -Io(1, 2);
-  return S;
+  return inertiaFromCoMFrame(In.mass, Frame, Ic, L);
 }
 
 bool URDFReader::build(const urdf::ModelInterface &U, RobotModel &Out) {

@@ -47,6 +47,10 @@ struct InertiaSpec {
   std::string RefFrame;
   Location Loc;
   Location MassLoc; ///< where the mass is written, if known
+  /// MJCF: MuJoCo computes this body's inertia from its geoms (no
+  /// <inertial>, or inertiafromgeom="true"), which ILK does not; the
+  /// dynamics refuse it (docs/Dynamics.md). Loc says where.
+  bool FromGeoms = false;
 };
 
 struct Link;
@@ -60,6 +64,12 @@ struct LinkInertia {
   Eigen::Matrix3d AboutCoM = Eigen::Matrix3d::Zero();
 };
 LinkInertia getLinkInertia(const Link &L);
+/// The InertiaSpec (KinDSL's convention, link frame) of a body of mass
+/// \p Mass whose inertia tensor about its centre of mass is \p AboutCoM in
+/// the axes of \p Frame, the frame at the centre of mass (URDF's and MJCF's
+/// <inertial>), written at \p L.
+InertiaSpec inertiaFromCoMFrame(double Mass, const RigidPose &Frame,
+                                const Eigen::Matrix3d &AboutCoM, Location L);
 
 struct UserFrame {
   std::string Name;

@@ -624,3 +624,49 @@ RUN: ilk-translate --import-mjcf %s --split-input-file --verify-diagnostics -o %
     </body>
   </worldbody>
 </mujoco>
+
+// -----
+
+<!-- An <inertial> needs a mass and one kind of tensor. -->
+<mujoco>
+  <worldbody><body><joint/>
+    <!-- expected-error @+1 {{<inertial> needs 'mass'}} -->
+    <inertial pos="0 0 0" diaginertia="1 1 1"/>
+  </body></worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody><body><joint/>
+    <!-- expected-error @+1 {{<inertial> has both 'diaginertia' and 'fullinertia'}} -->
+    <inertial mass="1" diaginertia="1 1 1" fullinertia="1 1 1 0 0 0"/>
+  </body></worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody><body><joint/>
+    <!-- expected-error @+1 {{<inertial> needs 'diaginertia' or 'fullinertia'}} -->
+    <inertial mass="1"/>
+  </body></worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <worldbody><body><joint/>
+    <inertial mass="1" diaginertia="1 1 1"/>
+    <!-- expected-error @+1 {{a body has at most one <inertial>}} -->
+    <inertial mass="1" diaginertia="1 1 1"/>
+  </body></worldbody>
+</mujoco>
+
+// -----
+
+<mujoco>
+  <!-- expected-error @+1 {{<compiler inertiafromgeom="sometimes">: expected 'auto', 'true' or 'false'}} -->
+  <compiler inertiafromgeom="sometimes"/>
+  <worldbody><body><joint/></body></worldbody>
+</mujoco>
