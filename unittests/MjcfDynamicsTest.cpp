@@ -1,16 +1,18 @@
 //===- MjcfDynamicsTest.cpp - ILK's dynamics of MJCF models vs MuJoCo -----===//
 //
-// The dynamics solvers lowered from the fixed-base MJCF arms of
-// ../shared/data/mjcf (the ILK evaluator after -O2) against MuJoCo 2.2.2 on
-// the same file: ID against mj_rne (flg_acc = 1), the gravity and the bias
-// against mj_rne without accelerations, M against mj_fullM of the mj_crb
-// matrix less the joints' armature (MuJoCo adds rotor inertia to M; ILK's
-// rigid-body dynamics has none, docs/Dynamics.md). 1000 random states within
-// the joint ranges, relative to max(1, |MuJoCo|): 1e-12 (measured 8.5e-15)
-// where the file gives diaginertia. MuJoCo's compiler diagonalizes a
-// fullinertia (mju_eig3), which moves Panda's link 1 tensor by up to 4.6e-7
-// kg m^2: ID and M then differ by 2.8e-8 (the gravity, which reads no
-// tensor, by 3.7e-15), so Panda's tolerance is 1e-7.
+// The dynamics solvers lowered from the MJCF models of ../shared/data/mjcf
+// (the ILK evaluator after -O2), fixed-base arms and floating quadrupeds,
+// against MuJoCo 2.2.2 on the same file: ID against mj_rne (flg_acc = 1),
+// the gravity and the bias against mj_rne without accelerations, M against
+// mj_fullM of the mj_crb matrix less the joints' armature (MuJoCo adds
+// rotor inertia to M; ILK's rigid-body dynamics has none, docs/Dynamics.md),
+// and FD(ID) against the state. 1000 random states within the joint ranges
+// (floating: random base poses, twists and accelerations), relative to
+// max(1, |MuJoCo|): 1e-12 (measured 4e-16 to 3.6e-15) where the file gives
+// diaginertia. MuJoCo's compiler diagonalizes a fullinertia (mju_eig3),
+// which moves Panda's link 1 tensor by up to 4.6e-7 kg m^2: ID and M then
+// differ by up to 4e-8 (the gravity, which reads no tensor, by 4e-15), so
+// Panda's tolerance is 1e-7.
 //
 //===----------------------------------------------------------------------===//
 #include "MujocoLoad.h"
@@ -19,6 +21,7 @@
 #include "ilk/Passes/Pass.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -57,7 +60,8 @@ void compareWithMuJoCo(const std::string &File, double Tol) {
     << MM->opt.gravity[2] << ")";
   std::string QText =
       "ID id { gravity: " + G.str() + " }\nBias bias { gravity: " + G.str() +
-      " }\nGravity grav { gravity: " + G.str() + " }\nMassMatrix mm { }\n";
+      " }\nGravity grav { gravity: " + G.str() +
+      " }\nMassMatrix mm { }\nFD fd { gravity: " + G.str() + " }\n";
   auto Q = parseQueryDSL(SM, Diags, SM.addBuffer("query.dtdsl", QText));
   ASSERT_TRUE(Q) << Errs.str();
   SymbolTable Syms;
@@ -67,25 +71,30 @@ void compareWithMuJoCo(const std::string &File, double Tol) {
   PM.add("O2");
   ASSERT_TRUE(succeeded(PM.run(*M, Diags))) << Errs.str();
   Evaluator E(*M);
-  auto Run = [&](unsigned Fn, const std::vector<Eigen::VectorXd> &Args) {
-    std::vector<RtValue> In(Args.begin(), Args.end());
-    return Eigen::VectorXd(E.evalFunction(*M->Functions[Fn], In).at(0));
+  auto Run = [&](unsigned Fn, const std::vector<RtValue> &Args) {
+    return Eigen::VectorXd(E.evalFunction(*M->Functions[Fn], Args).at(0));
   };
 
-  const int N = MM->nv;
+  // A floating base: MuJoCo's free joint comes first, qpos [p; quat],
+  // qvel [R v_b; w_b], qacc [p''; dw/dt], forces dual to qvel; ILK's base
+  // arguments are the pose, [w_b; v_b] and [dw/dt; R^T p''], its forces
+  // [moment; force] in base coordinates, first.
+  const bool Floating = Model->FloatingBase;
+  const int NB = Floating ? 6 : 0, N = MM->nv - NB, NQ = Floating ? 7 : 0;
   ASSERT_EQ(unsigned(N), M->getNumDofs());
-  ASSERT_EQ(MM->nq, N) << "fixed-base models only";
+  ASSERT_EQ(MM->nq, N + NQ);
   std::mt19937_64 Gen(5);
   std::uniform_real_distribution<double> U(0, 1);
   auto Within = [&](int I) {
-    int J = MM->dof_jntid[I];
+    int J = MM->dof_jntid[NB + I];
     double Lo = MM->jnt_limited[J] ? MM->jnt_range[2 * J] : -3;
     double Hi = MM->jnt_limited[J] ? MM->jnt_range[2 * J + 1] : 3;
     return Lo + (Hi - Lo) * U(Gen);
   };
-  double WId = 0, WBias = 0, WG = 0, WM = 0;
-  std::vector<mjtNum> Res(static_cast<size_t>(N)),
-      Full(static_cast<size_t>(N * N));
+  double WId = 0, WBias = 0, WG = 0, WM = 0, WFd = 0;
+  const int NV = N + NB;
+  std::vector<mjtNum> Res(static_cast<size_t>(NV)),
+      Full(static_cast<size_t>(NV * NV));
   for (int S = 0; S < 1000; ++S) {
     Eigen::VectorXd Qv(N), Qd(N), Qdd(N), Zero = Eigen::VectorXd::Zero(N);
     for (int I = 0; I < N; ++I) {
@@ -93,31 +102,84 @@ void compareWithMuJoCo(const std::string &File, double Tol) {
       Qd(I) = 4 * U(Gen) - 2;
       Qdd(I) = 4 * U(Gen) - 2;
     }
-    auto Rne = [&](const Eigen::VectorXd &Vel, const Eigen::VectorXd *Acc) {
-      for (int I = 0; I < N; ++I) {
-        D->qpos[I] = Qv(I);
-        D->qvel[I] = Vel(I);
+    // The base: a random pose, body twist and acceleration.
+    Eigen::Quaterniond Qb(U(Gen) - 0.5, U(Gen) - 0.5, U(Gen) - 0.5,
+                          U(Gen) - 0.5);
+    Qb.normalize();
+    Eigen::Matrix3d Rb = Qb.toRotationMatrix();
+    Eigen::Vector3d Pb(U(Gen), U(Gen), U(Gen));
+    Eigen::Matrix4d Pose = Eigen::Matrix4d::Identity();
+    Pose.topLeftCorner<3, 3>() = Rb;
+    Pose.topRightCorner<3, 1>() = Pb;
+    Eigen::VectorXd Tw(6), Ac(6), Tw0 = Eigen::VectorXd::Zero(6);
+    for (int I = 0; I < 6; ++I) {
+      Tw(I) = 2 * U(Gen) - 1;
+      Ac(I) = 2 * U(Gen) - 1;
+    }
+    // T: ILK's base velocity (and acceleration) to MuJoCo's.
+    Eigen::MatrixXd T = Eigen::MatrixXd::Identity(NV, NV);
+    if (Floating) {
+      T.topLeftCorner(6, 6).setZero();
+      T.block(0, 3, 3, 3) = Rb;
+      T.block(3, 0, 3, 3).setIdentity();
+    }
+    auto Rne = [&](const Eigen::VectorXd &Vel, const Eigen::VectorXd &BTw,
+                   const Eigen::VectorXd *Acc, const Eigen::VectorXd *BAc) {
+      Eigen::VectorXd V(NV), A(NV);
+      V << BTw.head(NB), Vel;
+      if (Floating) {
+        D->qpos[0] = Pb(0), D->qpos[1] = Pb(1), D->qpos[2] = Pb(2);
+        D->qpos[3] = Qb.w(), D->qpos[4] = Qb.x(), D->qpos[5] = Qb.y();
+        D->qpos[6] = Qb.z();
       }
+      Eigen::VectorXd Vm = T * V;
+      for (int I = 0; I < N; ++I)
+        D->qpos[NQ + I] = Qv(I);
+      for (int I = 0; I < NV; ++I)
+        D->qvel[I] = Vm(I);
       mj_forward(MM, D);
-      if (Acc)
-        for (int I = 0; I < N; ++I)
-          D->qacc[I] = (*Acc)(I);
+      if (Acc) {
+        A << BAc->head(NB), *Acc;
+        Eigen::VectorXd Am = T * A;
+        for (int I = 0; I < NV; ++I)
+          D->qacc[I] = Am(I);
+      }
       mj_rne(MM, D, Acc ? 1 : 0, Res.data());
-      return Eigen::VectorXd(Eigen::Map<Eigen::VectorXd>(Res.data(), N));
+      // Forces dual to ILK's velocities: T^T f.
+      return Eigen::VectorXd(T.transpose() *
+                             Eigen::Map<Eigen::VectorXd>(Res.data(), NV));
     };
-    WId = std::max(WId, relErr(Run(0, {Qv, Qd, Qdd}), Rne(Qd, &Qdd)));
-    WBias = std::max(WBias, relErr(Run(1, {Qv, Qd}), Rne(Qd, nullptr)));
-    WG = std::max(WG, relErr(Run(2, {Qv}), Rne(Zero, nullptr)));
+    std::vector<RtValue> IdArgs = {Qv, Qd, Qdd}, BiasArgs = {Qv, Qd},
+                         GArgs = {Qv};
+    if (Floating) {
+      IdArgs.insert(IdArgs.end(), {Pose, Tw, Ac});
+      BiasArgs.insert(BiasArgs.end(), {Pose, Tw});
+      GArgs.push_back(Pose);
+    }
+    WId = std::max(WId, relErr(Run(0, IdArgs), Rne(Qd, Tw, &Qdd, &Ac)));
+    WBias = std::max(WBias,
+                     relErr(Run(1, BiasArgs), Rne(Qd, Tw, nullptr, nullptr)));
+    WG = std::max(WG, relErr(Run(2, GArgs), Rne(Zero, Tw0, nullptr, nullptr)));
     mj_fullM(MM, Full.data(), D->qM);
-    Eigen::VectorXd Ref = Eigen::Map<Eigen::VectorXd>(Full.data(), N * N);
-    for (int I = 0; I < N; ++I)
-      Ref(I * N + I) -= MM->dof_armature[I];
-    WM = std::max(WM, relErr(Run(3, {Qv}), Ref));
+    Eigen::MatrixXd Mm = Eigen::Map<Eigen::MatrixXd>(Full.data(), NV, NV);
+    for (int I = 0; I < NV; ++I)
+      Mm(I, I) -= MM->dof_armature[I];
+    Eigen::MatrixXd Mi = T.transpose() * Mm * T;
+    WM = std::max(WM, relErr(Run(3, {Qv}),
+                             Eigen::Map<Eigen::VectorXd>(Mi.data(), NV * NV)));
+    // FD inverts ID (the base's acceleration included).
+    std::vector<RtValue> FdArgs = {Qv, Qd, Run(0, IdArgs)};
+    if (Floating)
+      FdArgs.insert(FdArgs.end(), {Pose, Tw});
+    Eigen::VectorXd Acc(NV);
+    Acc << Ac.head(NB), Qdd;
+    WFd = std::max(WFd, relErr(Run(4, FdArgs), Acc));
   }
   EXPECT_LE(WId, Tol);
   EXPECT_LE(WBias, Tol);
   EXPECT_LE(WG, Tol);
   EXPECT_LE(WM, Tol);
+  EXPECT_LE(WFd, 1e-10); // FD(ID) against the state (measured 1.1e-13)
   mj_deleteData(D);
   mj_deleteModel(MM);
 }
@@ -132,4 +194,10 @@ TEST(MjcfDynamics, UR5eAgreesWithMuJoCo) {
 }
 TEST(MjcfDynamics, Iiwa14AgreesWithMuJoCo) {
   compareWithMuJoCo("iiwa14.xml", 1e-12);
+}
+TEST(MjcfDynamics, FloatingGo2AgreesWithMuJoCo) {
+  compareWithMuJoCo("go2.xml", 1e-12);
+}
+TEST(MjcfDynamics, FloatingAnymalCAgreesWithMuJoCo) {
+  compareWithMuJoCo("anymal_c.xml", 1e-12);
 }

@@ -149,8 +149,52 @@ Tree buildTree(const RobotModel &RM) {
 
 class DynBuilder : public ScalarBuilder {
 public:
-  DynBuilder(Function &F, Location L, const Tree &T, unsigned NumCoords)
-      : ScalarBuilder(F, L), T(T), NumCoords(NumCoords) {}
+  DynBuilder(Function &F, Location L, const Tree &T, unsigned NumCoords,
+             bool Floating)
+      : ScalarBuilder(F, L), T(T), NumCoords(NumCoords), NB(Floating ? 6 : 0),
+        NT(NB + NumCoords) {}
+
+  /// A component of an aggregate argument (OpKind \p K, e.g. pose.rot).
+  Value *part(OpKind K, Type Ty, Value *V) {
+    return F.append(makeOp(K, Ty, {V}, L))->getResult();
+  }
+  S elem(Value *V, std::vector<int64_t> Ints) {
+    auto O = makeOp(Ints.size() == 2 ? OpKind::Rot3Get : OpKind::Vec3Get,
+                    Type::f64(), {V}, L);
+    O->Ints = std::move(Ints);
+    return S{F.append(std::move(O))->getResult(), 0};
+  }
+  V3 vec(Value *V3v) {
+    return {elem(V3v, {0}), elem(V3v, {1}), elem(V3v, {2})};
+  }
+  /// A floating base's motion in body coordinates: its body twist, and its
+  /// spatial acceleration less gravity, from ILK's base arguments (null:
+  /// zero). ILK's base_accel is [dw/dt; R^T p''] (docs/Frontend.md); the
+  /// spatial acceleration's linear part is R^T p'' - w x v.
+  void baseMotion(const DynamicsArgs &A, const Vector3d &G) {
+    V3 Z = {c(0), c(0), c(0)};
+    V0 = {Z, Z};
+    A0 = {Z, cv(-G)};
+    if (!NB)
+      return;
+    if (A.BaseTwist)
+      V0 = {vec(part(OpKind::TwistAng, Type::vec3(), A.BaseTwist)),
+            vec(part(OpKind::TwistLin, Type::vec3(), A.BaseTwist))};
+    SV Ab{Z, Z};
+    if (A.BaseAccel)
+      Ab = {vec(part(OpKind::AccelAng, Type::vec3(), A.BaseAccel)),
+            vec(part(OpKind::AccelLin, Type::vec3(), A.BaseAccel))};
+    Ab.L = subV(Ab.L, cross(V0.A, V0.L));
+    V3 Gb = Z;
+    if (A.BasePose) {
+      Value *R = part(OpKind::PoseRot, Type::rot3(), A.BasePose);
+      M3 Rwb;
+      for (int I = 0; I < 9; ++I)
+        Rwb[I] = elem(R, {I / 3, I % 3});
+      Gb = matVec(Rwb, cv(G), /*Transposed=*/true);
+    }
+    A0 = {Ab.A, subV(Ab.L, Gb)};
+  }
 
   S get(Value *JS, unsigned I) {
     auto O = makeOp(OpKind::JStateGet, Type::f64(), {JS}, L);
@@ -241,11 +285,12 @@ public:
 
   /// RNEA: the joint forces for (qd, qdd) with gravity \p G; Qd, Qdd null
   /// for zero.
-  std::vector<S> rnea(Value *Qd, Value *Qdd, const Vector3d &G) {
+  /// The base's motion is baseMotion's (its acceleration with gravity's
+  /// fictitious -g); with a floating base the first six forces are the
+  /// wrench on the base, [moment about its origin; force], base coordinates.
+  std::vector<S> rnea(Value *Qd, Value *Qdd) {
     size_t N = T.Bodies.size();
     std::vector<SV> V(N), A(N), Fo(N);
-    V3 Z = {c(0), c(0), c(0)};
-    SV V0{Z, Z}, A0{Z, cv(-G)};
     for (unsigned I = 0; I < N; ++I) {
       const Body &B = T.Bodies[I];
       int P = B.Parent;
@@ -259,15 +304,24 @@ public:
       Fo[I] = addS(inertiaTimes(B.Inertia, A[I]),
                    crossF(V[I], inertiaTimes(B.Inertia, V[I])));
     }
-    std::vector<S> Tau(NumCoords, c(0));
+    std::vector<S> Tau(NT, c(0));
+    SV F0{};
+    if (NB)
+      F0 = addS(inertiaTimes(T.BaseInertia, A0),
+                crossF(V0, inertiaTimes(T.BaseInertia, V0)));
     for (unsigned I = unsigned(N); I-- > 0;) {
       const Body &B = T.Bodies[I];
       // A coordinate's force: the joint forces it drives, each times the
       // rate at which it drives them (virtual work).
-      Tau[B.Coord] = add(Tau[B.Coord], mul(c(B.Scale), project(B, Fo[I])));
+      unsigned C = NB + B.Coord;
+      Tau[C] = add(Tau[C], mul(c(B.Scale), project(B, Fo[I])));
       if (B.Parent >= 0)
         Fo[size_t(B.Parent)] = addS(Fo[size_t(B.Parent)], forceOut(I, Fo[I]));
+      else if (NB)
+        F0 = addS(F0, forceOut(I, Fo[I]));
     }
+    for (unsigned K = 0; K < NB; ++K)
+      Tau[K] = K < 3 ? F0.A[K] : F0.L[K - 3];
     return Tau;
   }
 
@@ -281,7 +335,11 @@ public:
       V3 H;
       M3 Io;
     };
-    std::vector<CI> C(N);
+    std::vector<CI> C(N + 1); // C[N]: the base (a floating one)
+    C[N].M = T.BaseInertia.M;
+    C[N].H = cv(T.BaseInertia.H);
+    for (int K = 0; K < 9; ++K)
+      C[N].Io[K] = c(T.BaseInertia.Io(K / 3, K % 3));
     for (unsigned I = 0; I < N; ++I) {
       const SI &In = T.Bodies[I].Inertia;
       C[I].M = In.M;
@@ -291,8 +349,10 @@ public:
     }
     for (unsigned I = unsigned(N); I-- > 0;) {
       int P = T.Bodies[I].Parent;
-      if (P < 0)
+      if (P < 0 && !NB)
         continue;
+      if (P < 0)
+        P = int(N);
       // Moved into the parent's frame (see moved()).
       const M3 &R = Rs[I];
       const V3 &X = Ps[I];
@@ -315,11 +375,29 @@ public:
         }
     }
     // M = J^T M_joints J with J the coordinates' rates to the joints'.
-    size_t NC = NumCoords;
+    size_t NC = NT;
     std::vector<S> M(NC * NC, c(0));
     auto Add = [&](unsigned A, unsigned B, S E) {
       M[A * NC + B] = add(M[A * NC + B], E);
     };
+    if (NB) {
+      // The base's block: the whole robot's composite inertia,
+      // [[I_o, [h]x], [[h]x^T, m 1]].
+      const CI &Cb = C[N];
+      for (unsigned A = 0; A < 3; ++A)
+        for (unsigned B = 0; B < 3; ++B) {
+          Add(A, B, Cb.Io[A * 3 + B]);
+          if (A == B)
+            Add(3 + A, 3 + B, c(Cb.M));
+          // [h]x (a, b) = -eps_abk h_k.
+          if (A != B) {
+            unsigned K = 3 - A - B;
+            S E = B == (A + 1) % 3 ? neg(Cb.H[K]) : Cb.H[K];
+            Add(A, 3 + B, E);
+            Add(3 + B, A, E);
+          }
+        }
+    }
     for (unsigned I = 0; I < N; ++I) {
       const Body &B = T.Bodies[I];
       // F = I^c_i S_i.
@@ -330,15 +408,25 @@ public:
         Fi = {matVec(Ci.Io, A), negV(cross(Ci.H, A))};
       else
         Fi = {cross(Ci.H, A), scale(c(Ci.M), A)};
-      Add(B.Coord, B.Coord, mul(c(B.Scale * B.Scale), project(B, Fi)));
+      unsigned CB = NB + B.Coord;
+      Add(CB, CB, mul(c(B.Scale * B.Scale), project(B, Fi)));
       unsigned J = I;
       while (T.Bodies[J].Parent >= 0) {
         Fi = forceOut(J, Fi);
         J = unsigned(T.Bodies[J].Parent);
         const Body &BJ = T.Bodies[J];
         S E = mul(c(B.Scale * BJ.Scale), project(BJ, Fi));
-        Add(B.Coord, BJ.Coord, E);
-        Add(BJ.Coord, B.Coord, E);
+        Add(CB, NB + BJ.Coord, E);
+        Add(NB + BJ.Coord, CB, E);
+      }
+      if (NB) {
+        // The base's rows: the force in base coordinates.
+        Fi = forceOut(J, Fi);
+        for (unsigned K = 0; K < 6; ++K) {
+          S E = mul(c(B.Scale), K < 3 ? Fi.A[K] : Fi.L[K - 3]);
+          Add(K, CB, E);
+          Add(CB, K, E);
+        }
       }
     }
     return M;
@@ -353,20 +441,20 @@ public:
   /// not above 0 (a joint that moves no mass: M is singular).
   std::vector<S> forward(std::vector<S> M, const std::vector<S> &Rhs,
                          int &Singular) {
-    size_t NC = NumCoords;
+    size_t NC = NT;
     std::vector<unsigned> Ord;
     std::vector<int> Par;
-    if (T.HasMimic) {
-      for (unsigned I = 0; I < NC; ++I) {
-        Ord.push_back(I);
-        Par.push_back(int(I) - 1);
-      }
-    } else {
-      for (const Body &B : T.Bodies) {
-        Ord.push_back(B.Coord);
-        Par.push_back(B.Parent);
-      }
+    // A floating base's six coordinates come first, as a chain (its block
+    // is dense); the bodies below hang from its last.
+    for (unsigned I = 0; I < (T.HasMimic ? NC : NB); ++I) {
+      Ord.push_back(I);
+      Par.push_back(int(I) - 1);
     }
+    if (!T.HasMimic)
+      for (const Body &B : T.Bodies) {
+        Ord.push_back(NB + B.Coord);
+        Par.push_back(B.Parent >= 0 ? int(NB) + B.Parent : int(NB) - 1);
+      }
     auto At = [&](unsigned I, unsigned J) -> S & {
       return M[Ord[I] * NC + Ord[J]];
     };
@@ -417,6 +505,8 @@ public:
 private:
   const Tree &T;
   unsigned NumCoords;
+  unsigned NB, NT; ///< the floating base's coordinates (0 or 6), all
+  SV V0, A0;       ///< the base's motion (baseMotion)
   std::vector<M3> Rs;
   std::vector<V3> Ps;
 };
@@ -425,12 +515,6 @@ private:
 
 bool ilk::checkDynamics(const RobotModel &RM, std::string &Why,
                         Location &Where) {
-  if (RM.FloatingBase) {
-    Why = "the dynamics of a floating base are not generated yet; fix the "
-          "base or query the joints relative to the base";
-    Where = RM.FloatingLoc;
-    return false;
-  }
   for (const Link &L : RM.Links)
     if (L.Inertia.FromGeoms) {
       Why = "MuJoCo computes the inertia of body '" + L.Name +
@@ -448,30 +532,41 @@ bool ilk::checkDynamics(const RobotModel &RM, std::string &Why,
 }
 
 Value *ilk::buildDynamics(Function &F, const RobotModel &RM, DynamicsKind K,
-                          const Vector3d &Gravity, Value *Q, Value *Qd,
-                          Value *In, Location L, std::string &Why) {
+                          const Vector3d &Gravity, const DynamicsArgs &A,
+                          Location L, std::string &Why) {
   Tree T = buildTree(RM);
-  DynBuilder B(F, L, T, RM.getNumDofs());
-  B.poses(Q);
+  DynBuilder B(F, L, T, RM.getNumDofs(), RM.FloatingBase);
+  B.poses(A.Q);
+  unsigned NB = RM.FloatingBase ? 6 : 0;
+  // Gravity, the bias and the right-hand side of FD have no acceleration.
+  DynamicsArgs Still = A;
+  Still.BaseAccel = nullptr;
+  B.baseMotion(K == DynamicsKind::Inverse ? A : Still,
+               K == DynamicsKind::MassMatrix ? Vector3d::Zero() : Gravity);
   switch (K) {
   case DynamicsKind::Inverse:
-    return B.jstate(B.rnea(Qd, In, Gravity));
+    return B.jstate(B.rnea(A.Qd, A.In));
   case DynamicsKind::Gravity:
-    return B.jstate(B.rnea(nullptr, nullptr, Gravity));
+    return B.jstate(B.rnea(nullptr, nullptr));
   case DynamicsKind::Bias:
-    return B.jstate(B.rnea(Qd, nullptr, Gravity));
+    return B.jstate(B.rnea(A.Qd, nullptr));
   case DynamicsKind::MassMatrix:
     return B.jstate(B.crba());
   case DynamicsKind::Forward: {
-    std::vector<S> Bias = B.rnea(Qd, nullptr, Gravity);
+    // ID is affine in (base_accel, qdd) with slope M, so the solve gives
+    // base_accel in ILK's convention directly.
+    std::vector<S> Bias = B.rnea(A.Qd, nullptr);
     std::vector<S> Rhs(Bias.size());
     for (unsigned I = 0; I < Bias.size(); ++I)
-      Rhs[I] = B.sub(B.get(In, I), Bias[I]);
+      Rhs[I] = B.sub(B.get(A.In, I), Bias[I]);
     int Singular = -1;
     std::vector<S> Qdd = B.forward(B.crba(), Rhs, Singular);
     if (Singular >= 0) {
+      Why = "the mass matrix is singular: ";
+      if (Singular < int(NB))
+        Why += "the robot has no mass";
       for (const ModelJoint &J : RM.Joints)
-        if (J.Coord == Singular)
+        if (J.Coord >= 0 && unsigned(J.Coord) + NB == unsigned(Singular))
           Why = "joint '" + J.Name +
                 "' moves no mass or inertia along its axis, so the mass "
                 "matrix is singular and forward dynamics undefined (give its "

@@ -911,20 +911,35 @@ void Lowering::lowerDynamics(const SolverSpec &S) {
   auto F = std::make_unique<Function>();
   F->Name = Syms.intern(S.Name);
   F->Loc = S.Loc;
-  Type JS = Type::jstate(IM->getNumDofs());
+  unsigned N = IM->getNumDofs();
+  // With a floating base, forces and accelerations have the base's six
+  // components first.
+  unsigned NB = World >= 0 ? 6 : 0;
+  Type JS = Type::jstate(N), Full = Type::jstate(NB + N);
   DynamicsKind K = S.DynKind;
-  Value *Q = F->addArg(Syms.intern("q"), JS);
-  Value *Qd = nullptr, *In = nullptr;
+  DynamicsArgs A;
+  A.Q = F->addArg(Syms.intern("q"), JS);
   if (K == DynamicsKind::Inverse || K == DynamicsKind::Bias ||
       K == DynamicsKind::Forward)
-    Qd = F->addArg(Syms.intern("qd"), JS);
+    A.Qd = F->addArg(Syms.intern("qd"), JS);
   if (K == DynamicsKind::Inverse)
-    In = F->addArg(Syms.intern("qdd"), JS);
+    A.In = F->addArg(Syms.intern("qdd"), JS);
   if (K == DynamicsKind::Forward)
-    In = F->addArg(Syms.intern("tau"), JS);
-  Value *R = buildDynamics(
-      *F, RM, K, Eigen::Vector3d(S.Gravity[0], S.Gravity[1], S.Gravity[2]), Q,
-      Qd, In, S.Loc, Why);
+    A.In = F->addArg(Syms.intern("tau"), Full);
+  Eigen::Vector3d Grav(S.Gravity[0], S.Gravity[1], S.Gravity[2]);
+  if (World >= 0) {
+    Symbol W = IM->Frames[size_t(World)].Name,
+           Bs = IM->Frames[size_t(G->getSuccessorFrame(FreeJoint))].Name;
+    if (K != DynamicsKind::MassMatrix && !Grav.isZero(0))
+      A.BasePose = F->addArg(Syms.intern("base_pose"), Type::pose(Bs, W));
+    if (K != DynamicsKind::MassMatrix && K != DynamicsKind::Gravity)
+      A.BaseTwist =
+          F->addArg(Syms.intern("base_twist"), Type::twist(Bs, W, Bs, Bs));
+    if (K == DynamicsKind::Inverse)
+      A.BaseAccel =
+          F->addArg(Syms.intern("base_accel"), Type::accel(Bs, W, Bs, Bs));
+  }
+  Value *R = buildDynamics(*F, RM, K, Grav, A, S.Loc, Why);
   if (!R) {
     Diags.error(S.Loc) << "dynamics solver '" << S.Name << "': " << Why;
     Ok = false;

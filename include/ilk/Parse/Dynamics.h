@@ -19,19 +19,28 @@
 
 namespace ilk {
 
-/// Whether the dynamics of \p RM can be generated (not yet for a floating
-/// base); if not, says why in \p Why and where in \p Where.
+/// Whether the dynamics of \p RM can be generated; if not, says why in
+/// \p Why and where in \p Where.
 bool checkDynamics(const RobotModel &RM, std::string &Why, Location &Where);
 
-/// Appends to \p F the ops computing \p K for \p RM, returning the result
-/// (jstate<n>, or jstate<n * n> row-major for the mass matrix). \p Q, \p Qd
-/// and \p In (qdd for Inverse, tau for Forward) are jstate<n> arguments;
-/// the kinds that do not read one take null. \p Gravity is the gravity
-/// acceleration in the base link's coordinates. Null, with \p Why set,
-/// when forward dynamics is undefined (a joint that moves no mass).
+/// The arguments of a dynamics solver (null: not an argument).
+struct DynamicsArgs {
+  Value *Q = nullptr, *Qd = nullptr;
+  Value *In = nullptr; ///< qdd (Inverse), tau (Forward)
+  /// A floating base's (docs/Frontend.md): base_pose (read for gravity),
+  /// base_twist, base_accel (Inverse).
+  Value *BasePose = nullptr, *BaseTwist = nullptr, *BaseAccel = nullptr;
+};
+
+/// Appends to \p F the ops computing \p K for \p RM, returning the result:
+/// a jstate of n (+ 6 first with a floating base: the wrench on the base,
+/// or for FD its base_accel), or of its square, row-major, for the mass
+/// matrix. \p Gravity is the gravity acceleration in the base link's
+/// coordinates (the world's with a floating base). Null, with \p Why set,
+/// when forward dynamics is undefined (M singular at every configuration).
 Value *buildDynamics(Function &F, const RobotModel &RM, DynamicsKind K,
-                     const Eigen::Vector3d &Gravity, Value *Q, Value *Qd,
-                     Value *In, Location L, std::string &Why);
+                     const Eigen::Vector3d &Gravity, const DynamicsArgs &A,
+                     Location L, std::string &Why);
 
 } // namespace ilk
 
