@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 import torch
 
-from conftest import ROOT, TOOLS
+from conftest import DATA, ROOT, TOOLS
 
 MODEL = os.path.join(ROOT, 'examples', 'ur5', 'ur5.kindsl')
 QUERY = os.path.join(ROOT, 'test', 'lit', 'CodeGen', 'Inputs', 'dynamics',
@@ -90,3 +90,41 @@ def test_numpy_agrees_with_the_evaluator(dyn):
     ref = np.array([float(x) for x in out[2:]])
     np.testing.assert_allclose(mod.id(q[0], qd[0], qdd[0]), ref, rtol=1e-13,
                                atol=1e-13)
+
+
+def test_floating_base_autograd_and_fd(tmp_path):
+    # go2 (MJCF, a free joint): autograd of ID wrt (base_accel, qdd) is the
+    # (6 + 12)^2 mass matrix, and FD recovers the base's acceleration and
+    # qdd from ID's forces (MuJoCo checks the numbers:
+    # unittests/MjcfDynamicsTest.cpp).
+    model = os.path.join(DATA, 'mjcf', 'go2.xml')
+    if not os.path.exists(model):
+        pytest.skip('../shared/data not present')
+    subprocess.run([os.path.join(TOOLS, 'ilkc'), model, QUERY, '--target',
+                    'python', '--namespace', 'go2_dyn', '-o',
+                    str(tmp_path / 'go2_dyn')], check=True,
+                   stdout=subprocess.DEVNULL)
+    sys.path.insert(0, str(tmp_path))
+    try:
+        mod = importlib.import_module('go2_dyn')
+    finally:
+        sys.path.remove(str(tmp_path))
+    n, b = 12, 8
+    q, qd, qdd = (RNG.uniform(-1, 1, (b, n)) for _ in range(3))
+    tw, acc = RNG.uniform(-1, 1, (b, 6)), RNG.uniform(-1, 1, (b, 6))
+    pose = np.zeros((b, 4, 4))
+    for i in range(b):
+        Q, _ = np.linalg.qr(RNG.normal(size=(3, 3)))
+        pose[i, :3, :3] = Q * np.sign(np.linalg.det(Q))
+        pose[i, :3, 3] = RNG.normal(size=3)
+        pose[i, 3, 3] = 1
+    tau = mod.id(q, qd, qdd, pose, tw, acc)
+    assert tau.shape == (b, 18)
+    got = mod.fd(q, qd, tau, pose, tw)
+    np.testing.assert_allclose(got, np.concatenate([acc, qdd], 1), rtol=0,
+                               atol=1e-9)
+    t = [torch.from_numpy(a[0]) for a in (q, qd, qdd, pose, tw, acc)]
+    J = torch.autograd.functional.jacobian(
+        lambda a, dd: mod.id(t[0], t[1], dd, t[3], t[4], a), (t[5], t[2]))
+    M = mod.mm(t[0]).reshape(18, 18).numpy()
+    np.testing.assert_allclose(torch.cat(J, 1).numpy(), M, rtol=0, atol=1e-12)
