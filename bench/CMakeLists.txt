@@ -201,6 +201,67 @@ target_compile_options(ilk-closed-form-bench PRIVATE -O3)
 set_target_properties(ilk-closed-form-bench PROPERTIES C_STANDARD 99
                       C_EXTENSIONS OFF)
 
+# Dynamics: ilk_dyn_robot(<ns> <model> <KDL|KDL_TREE|MUJOCO>) generates the
+# C99 package of bench/robots/dynamics.dtdsl and its op counts (ilk-opt -O2
+# --stats), compared with the reference the third argument names
+# (DynamicsBench.cpp).
+find_path(ILK_BENCH_MUJOCO_INCLUDE mujoco/mujoco.h)
+find_library(ILK_BENCH_MUJOCO_LIBRARY mujoco)
+set(ILK_DYN_INCLUDES "")
+set(ILK_DYN_ROBOTS "")
+set(ILK_DYN_SOURCES "")
+function(ilk_dyn_robot ns model ref)
+  set(dir ${ILK_BENCH_GEN}/${ns})
+  set(query ${CMAKE_CURRENT_SOURCE_DIR}/robots/dynamics.dtdsl)
+  ilk_bench_package(${ns} ${model} ${query} "" c99)
+  add_custom_command(
+    OUTPUT ${dir}.stats
+    COMMAND ilk-translate ${model} --query ${query} -o ${dir}.ilk
+    COMMAND ilk-opt -O2 --stats ${dir}.ilk -o ${dir}.O2.ilk 2> ${dir}.stats
+    DEPENDS ilk-translate ilk-opt ${model} ${query}
+    COMMENT "Counting the ops of ${ns}")
+  set(ILK_DYN_SOURCES ${ILK_DYN_SOURCES} ${dir}/${ns}.c ${dir}.stats
+      PARENT_SCOPE)
+  set(ILK_DYN_INCLUDES "${ILK_DYN_INCLUDES}#include \"${ns}/${ns}.h\"\n"
+      PARENT_SCOPE)
+  set(ILK_DYN_ROBOTS
+      "${ILK_DYN_ROBOTS}ILK_DYN_${ref}(${ns}, \"${model}\", \"${dir}.stats\")\n"
+      PARENT_SCOPE)
+endfunction()
+if(ILK_BENCH_MUJOCO_INCLUDE AND ILK_BENCH_MUJOCO_LIBRARY)
+  ilk_dyn_robot(ur5_dyn ${PROJECT_SOURCE_DIR}/examples/ur5/ur5.kindsl KDL)
+  if(EXISTS ${shared}/mjcf/panda_nohand.xml)
+    ilk_dyn_robot(panda_dyn ${shared}/mjcf/panda_nohand.xml MUJOCO)
+  endif()
+  if(EXISTS ${shared}/mjcf/panda_nohand.xml AND NOT ILK_BENCH_SMOKE)
+    ilk_dyn_robot(iiwa14_dyn ${urdfs}/iiwa14_no_collision.urdf KDL)
+    ilk_dyn_robot(ur5_urdf_dyn ${urdfs}/ur5_robot.urdf KDL)
+    ilk_dyn_robot(iiwa14_mj_dyn ${shared}/mjcf/iiwa14.xml MUJOCO)
+    ilk_dyn_robot(ur5e_dyn ${shared}/mjcf/ur5e.xml MUJOCO)
+    ilk_dyn_robot(solo12_dyn ${urdfs}/solo12.urdf KDL_TREE)
+    ilk_dyn_robot(talos_dyn ${urdfs}/talos_reduced.urdf KDL_TREE)
+  endif()
+  file(WRITE ${ILK_BENCH_GEN}/DynamicsRobots.inc.tmp
+       "${ILK_DYN_INCLUDES}\n#ifdef ILK_DYN_KDL\n${ILK_DYN_ROBOTS}#endif\n")
+  configure_file(${ILK_BENCH_GEN}/DynamicsRobots.inc.tmp
+                 ${ILK_BENCH_GEN}/DynamicsRobots.inc COPYONLY)
+  add_executable(ilk-dynamics-bench DynamicsBench.cpp ${ILK_DYN_SOURCES}
+                 ${PROJECT_SOURCE_DIR}/test/support/MujocoLoad.cpp)
+  target_include_directories(ilk-dynamics-bench PRIVATE ${ILK_BENCH_GEN})
+  target_include_directories(ilk-dynamics-bench SYSTEM PRIVATE
+                             ${ILK_BENCH_MUJOCO_INCLUDE})
+  target_link_libraries(ilk-dynamics-bench PRIVATE ILKKdlModel
+                        ${ILK_BENCH_MUJOCO_LIBRARY} ${ILK_TINYXML_LIBRARY})
+  target_compile_options(ilk-dynamics-bench PRIVATE -O3)
+  set_target_properties(ilk-dynamics-bench PROPERTIES C_STANDARD 99
+                        C_EXTENSIONS OFF)
+  if(ILK_BUILD_TESTS)
+    # Not a timing: every generated solver agrees with its reference.
+    add_test(NAME dynamics-bench-smoke
+             COMMAND ilk-dynamics-bench --samples 100 --check-only)
+  endif()
+endif()
+
 if(ILK_BUILD_TESTS)
   # Not a timing: every closed form solves every target of a short run.
   add_test(NAME closed-form-bench-smoke

@@ -3,6 +3,7 @@
 # Orocos KDL on the same configurations, then generated IK against KDL's
 # (ilk-ik-bench: the TRAC-IK protocol, written to build/bench/ik-results.md),
 # closed-form IK against the numeric solver (ilk-closed-form-bench),
+# dynamics against KDL and MuJoCo (ilk-dynamics-bench: dynamics-results.md),
 # then the Python back ends (bench/python_bench.py: python-results.md).
 # Prints the table and writes it to
 # build/bench/bench-results.md (raw numbers: bench-results.json).
@@ -15,7 +16,8 @@ ilk_ensure_deps "${ILK_PYTHON_PACKAGES[@]}"
 dir=build/bench
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DILK_BUILD_BENCH=ON \
       -DILK_BUILD_TESTS=OFF >/dev/null
-cmake --build "$dir" --target ilk-bench ilk-ik-bench ilk-closed-form-bench ilkc \
+cmake --build "$dir" --target ilk-bench ilk-ik-bench ilk-closed-form-bench \
+  ilk-dynamics-bench ilkc \
   -j "$(nproc)"
 cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
 "$dir/bin/ilk-bench" --benchmark_repetitions=5 \
@@ -33,6 +35,10 @@ echo
 # Closed-form IK (docs/IK.md, "Closed form"): closed-form-results.md.
 echo
 "$dir/bin/ilk-closed-form-bench" --out "$dir/closed-form-results.md"
+
+# Dynamics (docs/Dynamics.md, "Benchmark"): dynamics-results.md.
+echo
+"$dir/bin/ilk-dynamics-bench" --out "$dir/dynamics-results.md"
 
 # Python (docs/Python.md): generated NumPy/PyTorch code, the compiled
 # module, PyKDL and the C++ batch kernel, written to python-results.md.

@@ -206,16 +206,21 @@ file(WRITE ${mgen}/MjcfRobots.inc.tmp "${mincludes}")
 configure_file(${mgen}/MjcfRobots.inc.tmp ${mgen}/MjcfRobots.inc COPYONLY)
 file(WRITE ${mgen}/MjcfTests.inc.tmp "${mtests}")
 configure_file(${mgen}/MjcfTests.inc.tmp ${mgen}/MjcfTests.inc COPYONLY)
-add_executable(ILKMjcfMujocoTests MjcfMujocoTest.cpp MujocoLoad.cpp ${msources})
+add_executable(ILKMjcfMujocoTests MjcfMujocoTest.cpp
+               ${PROJECT_SOURCE_DIR}/test/support/MujocoLoad.cpp ${msources})
 target_include_directories(ILKMjcfMujocoTests PRIVATE ${mgen}
-                           ${PROJECT_SOURCE_DIR}/runtime/include)
+                           ${PROJECT_SOURCE_DIR}/runtime/include
+                           ${PROJECT_SOURCE_DIR}/test/support)
 target_include_directories(ILKMjcfMujocoTests SYSTEM PRIVATE ${ILK_MUJOCO_INCLUDE})
 target_link_libraries(ILKMjcfMujocoTests PRIVATE ${ILK_MUJOCO_LIBRARY} Eigen3::Eigen
                       ${ILK_TINYXML_LIBRARY} GTest::gtest GTest::gtest_main)
 gtest_discover_tests(ILKMjcfMujocoTests DISCOVERY_TIMEOUT 60)
 # ILK's dynamics of the shared MJCF arms against MuJoCo's (MjcfDynamicsTest.cpp),
 # through the evaluator: no generated code.
-add_executable(ILKMjcfDynamicsTests MjcfDynamicsTest.cpp MujocoLoad.cpp)
+add_executable(ILKMjcfDynamicsTests MjcfDynamicsTest.cpp
+               ${PROJECT_SOURCE_DIR}/test/support/MujocoLoad.cpp)
+target_include_directories(ILKMjcfDynamicsTests PRIVATE
+                           ${PROJECT_SOURCE_DIR}/test/support)
 target_include_directories(ILKMjcfDynamicsTests SYSTEM PRIVATE ${ILK_MUJOCO_INCLUDE})
 target_link_libraries(ILKMjcfDynamicsTests PRIVATE ILKParse ILKPasses ILKInterp
                       ${ILK_MUJOCO_LIBRARY} ${ILK_TINYXML_LIBRARY}

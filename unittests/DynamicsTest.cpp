@@ -24,8 +24,6 @@
 #include "ilk/Passes/Pass.h"
 
 #include <Eigen/Cholesky>
-#include <kdl/treeidsolver_recursive_newton_euler.hpp>
-#include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
 #include <fstream>
@@ -96,77 +94,12 @@ double relErr(const Eigen::VectorXd &A, const Eigen::VectorXd &Ref) {
   return (A - Ref).cwiseAbs().maxCoeff() / Scale;
 }
 
-/// KDL's inverse dynamics of the URDF at \p Path, mapped to ILK's
-/// coordinates.
-class KdlReference {
-public:
-  bool load(const std::string &Path, const RobotModel &RM, std::string &Err) {
-    std::ifstream In(Path);
-    std::stringstream SS;
-    SS << In.rdbuf();
-    urdf::ModelInterfaceSharedPtr U = urdf::parseURDF(SS.str());
-    if (!U) {
-      Err = "urdfdom refused " + Path;
-      return false;
-    }
-    if (!buildKdlTree(*U, Tree, Err))
-      return false;
-    for (const auto &[Name, Seg] : Tree.getSegments()) {
-      const KDL::Joint &J = Seg.segment.getJoint();
-      if (J.getType() == KDL::Joint::None)
-        continue;
-      int JI = RM.findJoint(J.getName());
-      if (JI < 0) {
-        Err = "ILK has no joint " + J.getName();
-        return false;
-      }
-      Map Mp{GetTreeElementQNr(Seg), 0, 1, 0};
-      const ModelJoint *MJ = &RM.Joints[size_t(JI)];
-      while (MJ->MimicOf >= 0) {
-        Mp.Offset = Mp.Scale * MJ->MimicOffset + Mp.Offset;
-        Mp.Scale *= MJ->MimicMultiplier;
-        MJ = &RM.Joints[size_t(MJ->MimicOf)];
-      }
-      Mp.Coord = MJ->Coord;
-      Joints.push_back(Mp);
-    }
-    return true;
-  }
-
-  Eigen::VectorXd id(const Eigen::VectorXd &Q, const Eigen::VectorXd &Qd,
-                     const Eigen::VectorXd &Qdd, double G) {
-    unsigned N = Tree.getNrOfJoints();
-    KDL::JntArray Kq(N), Kqd(N), Kqdd(N), Tau(N);
-    for (const Map &Mp : Joints) {
-      Kq(Mp.QNr) = Mp.Scale * Q(Mp.Coord) + Mp.Offset;
-      Kqd(Mp.QNr) = Mp.Scale * Qd(Mp.Coord);
-      Kqdd(Mp.QNr) = Mp.Scale * Qdd(Mp.Coord);
-    }
-    KDL::TreeIdSolver_RNE Solver(Tree, KDL::Vector(0, 0, -G));
-    KDL::WrenchMap Ext;
-    EXPECT_GE(Solver.CartToJnt(Kq, Kqd, Kqdd, Ext, Tau), 0);
-    Eigen::VectorXd Out = Eigen::VectorXd::Zero(Q.size());
-    for (const Map &Mp : Joints)
-      Out(Mp.Coord) += Mp.Scale * Tau(Mp.QNr);
-    return Out;
-  }
-
-private:
-  struct Map {
-    unsigned QNr;
-    int Coord;
-    double Scale, Offset;
-  };
-  KDL::Tree Tree;
-  std::vector<Map> Joints;
-};
-
 void compareUrdf(const std::string &File) {
   std::string Path = shared("robots/" + File);
   SCOPED_TRACE(Path);
   Lowered L;
   ASSERT_TRUE(L.load(Path, DynQuery)) << L.Errs.str();
-  KdlReference K;
+  KdlTreeDynamics K;
   std::string Err;
   ASSERT_TRUE(K.load(Path, *L.Model, Err)) << Err;
   unsigned N = L.M->getNumDofs();

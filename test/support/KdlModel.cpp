@@ -49,8 +49,16 @@ bool ilk::buildKdlChain(const RobotModel &M, const std::string &Base,
       else
         Out.Joints.push_back({MJ.Coord, 1.0, 0.0});
     }
-    // As kdl_parser: the segment's tip is the child link frame.
-    Out.Chain.addSegment(KDL::Segment(M.Links[MJ.Child].Name, KJ, Origin));
+    // As kdl_parser: the segment's tip is the child link frame, and the
+    // child link's inertia (about its centre of mass) is the segment's.
+    LinkInertia LI = getLinkInertia(M.Links[MJ.Child]);
+    const Eigen::Matrix3d &I = LI.AboutCoM;
+    KDL::RigidBodyInertia RB(
+        LI.Mass, KDL::Vector(LI.CoM(0), LI.CoM(1), LI.CoM(2)),
+        KDL::RotationalInertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2),
+                               I(1, 2)));
+    Out.Chain.addSegment(
+        KDL::Segment(M.Links[MJ.Child].Name, KJ, Origin, RB));
   }
   return true;
 }

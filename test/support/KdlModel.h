@@ -2,7 +2,9 @@
 //
 // The reference peer of the tests and benchmarks: the chain between two
 // links of a RobotModel, built the way kdl_parser builds it from a URDF, so
-// KDL computes poses and Jacobians with its own code from the same geometry.
+// KDL computes poses, Jacobians and (from the links' inertias, ILK's reading
+// of them: test/support/KdlUrdf.h reads URDFs on its own) dynamics with its
+// own code from the same geometry.
 //
 //===----------------------------------------------------------------------===//
 #ifndef ILK_TEST_SUPPORT_KDLMODEL_H

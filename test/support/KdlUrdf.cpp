@@ -1,6 +1,12 @@
 //===- KdlUrdf.cpp - An Orocos KDL tree straight from urdfdom -------------===//
 #include "KdlUrdf.h"
 
+#include <urdf_parser/urdf_parser.h>
+
+#include <fstream>
+#include <limits>
+#include <sstream>
+
 using namespace ilk;
 
 static KDL::Vector toKdl(const urdf::Vector3 &V) {
@@ -63,4 +69,63 @@ bool ilk::buildKdlTree(const urdf::ModelInterface &U, KDL::Tree &Out,
   }
   Out = KDL::Tree(Root->name);
   return addChildren(*Root, Out, Err);
+}
+
+bool KdlTreeDynamics::load(const std::string &Path, const RobotModel &RM,
+                           std::string &Err) {
+  std::ifstream In(Path);
+  std::stringstream SS;
+  SS << In.rdbuf();
+  urdf::ModelInterfaceSharedPtr U = urdf::parseURDF(SS.str());
+  if (!U) {
+    Err = "urdfdom refused " + Path;
+    return false;
+  }
+  if (!buildKdlTree(*U, Tree, Err))
+    return false;
+  for (const auto &[Name, Seg] : Tree.getSegments()) {
+    const KDL::Joint &J = Seg.segment.getJoint();
+    if (J.getType() == KDL::Joint::None)
+      continue;
+    int JI = RM.findJoint(J.getName());
+    if (JI < 0) {
+      Err = "ILK has no joint " + J.getName();
+      return false;
+    }
+    Map Mp{GetTreeElementQNr(Seg), 0, 1, 0};
+    const ModelJoint *MJ = &RM.Joints[size_t(JI)];
+    while (MJ->MimicOf >= 0) {
+      Mp.Offset = Mp.Scale * MJ->MimicOffset + Mp.Offset;
+      Mp.Scale *= MJ->MimicMultiplier;
+      MJ = &RM.Joints[size_t(MJ->MimicOf)];
+    }
+    Mp.Coord = MJ->Coord;
+    Joints.push_back(Mp);
+  }
+  Solver = std::make_shared<KDL::TreeIdSolver_RNE>(Tree,
+                                                   KDL::Vector(0, 0, -9.81));
+  return true;
+}
+
+Eigen::VectorXd KdlTreeDynamics::id(const Eigen::VectorXd &Q,
+                                    const Eigen::VectorXd &Qd,
+                                    const Eigen::VectorXd &Qdd,
+                                    double G) const {
+  unsigned N = Tree.getNrOfJoints();
+  KDL::JntArray Kq(N), Kqd(N), Kqdd(N), Tau(N);
+  for (const Map &Mp : Joints) {
+    Kq(Mp.QNr) = Mp.Scale * Q(Mp.Coord) + Mp.Offset;
+    Kqd(Mp.QNr) = Mp.Scale * Qd(Mp.Coord);
+    Kqdd(Mp.QNr) = Mp.Scale * Qdd(Mp.Coord);
+  }
+  std::shared_ptr<KDL::TreeIdSolver_RNE> S = Solver;
+  if (G != SolverG)
+    S = std::make_shared<KDL::TreeIdSolver_RNE>(Tree, KDL::Vector(0, 0, -G));
+  KDL::WrenchMap Ext;
+  Eigen::VectorXd Out = Eigen::VectorXd::Zero(Q.size());
+  if (S->CartToJnt(Kq, Kqd, Kqdd, Ext, Tau) < 0)
+    return Out * std::numeric_limits<double>::quiet_NaN();
+  for (const Map &Mp : Joints)
+    Out(Mp.Coord) += Mp.Scale * Tau(Mp.QNr);
+  return Out;
 }

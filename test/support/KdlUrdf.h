@@ -8,10 +8,16 @@
 #ifndef ILK_TEST_SUPPORT_KDLURDF_H
 #define ILK_TEST_SUPPORT_KDLURDF_H
 
+#include "ilk/Parse/RobotModel.h"
+
+#include <Eigen/Core>
 #include <kdl/tree.hpp>
+#include <kdl/treeidsolver_recursive_newton_euler.hpp>
 #include <urdf_model/model.h>
 
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace ilk {
 
@@ -20,6 +26,29 @@ namespace ilk {
 /// link's inertia as kdl_parser reads it.
 bool buildKdlTree(const urdf::ModelInterface &U, KDL::Tree &Out,
                   std::string &Err);
+
+/// KDL's inverse dynamics (TreeIdSolver_RNE) of the URDF file of an ILK
+/// model, in ILK's coordinates: a mimic joint is a KDL joint driven by its
+/// leader's coordinate, and its torque is summed into that coordinate times
+/// the multiplier.
+class KdlTreeDynamics {
+public:
+  bool load(const std::string &Path, const RobotModel &RM, std::string &Err);
+  /// Joint forces at (q, qd, qdd) with gravity -G along z.
+  Eigen::VectorXd id(const Eigen::VectorXd &Q, const Eigen::VectorXd &Qd,
+                     const Eigen::VectorXd &Qdd, double G) const;
+
+private:
+  struct Map {
+    unsigned QNr;
+    int Coord;
+    double Scale, Offset;
+  };
+  KDL::Tree Tree;
+  std::vector<Map> Joints;
+  std::shared_ptr<KDL::TreeIdSolver_RNE> Solver; ///< gravity -9.81 along z
+  double SolverG = 9.81;
+};
 
 } // namespace ilk
 
