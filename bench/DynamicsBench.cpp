@@ -335,16 +335,18 @@ void runKdlTree(const char *Name, const char *Model, const char *Stats,
       P.Id(&Pk.Q[size_t(S)], &Pk.Qd[size_t(S)], &Pk.Qdd[size_t(S)], &R);
       Sink = Sink + R.data[0];
     });
+    Eigen::VectorXd Ko(N);
     T[1] = timeNs(Samples, [&](int S) {
-      Sink = Sink + K.id(St.Q[size_t(S)], St.Qd[size_t(S)],
-                         St.Qdd[size_t(S)], 9.81)(0);
+      K.id(St.Q[size_t(S)], St.Qd[size_t(S)], St.Qdd[size_t(S)], Ko);
+      Sink = Sink + Ko(0);
     });
     T[2] = timeNs(Samples, [&](int S) {
       P.Grav(&Pk.Q[size_t(S)], &R);
       Sink = Sink + R.data[0];
     });
     T[3] = timeNs(Samples, [&](int S) {
-      Sink = Sink + K.id(St.Q[size_t(S)], Zero, Zero, 9.81)(0);
+      K.id(St.Q[size_t(S)], Zero, Zero, Ko);
+      Sink = Sink + Ko(0);
     });
   }
   row(Name, "KDL tree", "ID", Ops["id"], T[0], T[1], DId);

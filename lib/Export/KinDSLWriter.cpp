@@ -61,20 +61,8 @@ Eigen::Matrix3d shift(double M, const Eigen::Vector3d &C) {
 
 /// The inertia of link \p L in its own frame.
 Body bodyOf(const Link &L) {
-  Body B;
-  const InertiaSpec &I = L.Inertia;
-  if (!I.Present)
-    return B;
-  RigidPose Ref;
-  for (const UserFrame &F : L.Frames)
-    if (!I.RefFrame.empty() && F.Name == I.RefFrame)
-      Ref = F.Pose;
-  Eigen::Matrix3d Io;
-  Io << I.Ix, -I.Ixy, -I.Ixz, -I.Ixy, I.Iy, -I.Iyz, -I.Ixz, -I.Iyz, I.Iz;
-  B.Mass = I.Mass;
-  B.CoM = Ref.P + Ref.R * I.CoM;
-  B.Icom = Ref.R * (Io - shift(I.Mass, I.CoM)) * Ref.R.transpose();
-  return B;
+  LinkInertia LI = getLinkInertia(L);
+  return {LI.Mass, LI.CoM, LI.AboutCoM};
 }
 
 /// \p B, given in a frame whose pose is \p X, in the outer frame.

@@ -241,9 +241,8 @@ bool RobotModel::checkValues(DiagEngine &Diags) {
     Eigen::Matrix3d Io;
     Io << I.Ix, -I.Ixy, -I.Ixz, -I.Ixy, I.Iy, -I.Iyz, -I.Ixz, -I.Iyz, I.Iz;
     const Eigen::Vector3d &C = I.CoM;
-    Eigen::Matrix3d Ic =
-        Io - I.Mass * (C.squaredNorm() * Eigen::Matrix3d::Identity() -
-                       C * C.transpose());
+    // Its eigenvalues do not depend on the axes (RefFrame's or the link's).
+    Eigen::Matrix3d Ic = getLinkInertia(L).AboutCoM;
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> ES(Ic,
                                                       Eigen::EigenvaluesOnly);
     Eigen::Vector3d P = ES.eigenvalues();

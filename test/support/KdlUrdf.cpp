@@ -104,6 +104,8 @@ bool KdlTreeDynamics::load(const std::string &Path, const RobotModel &RM,
   }
   Solver = std::make_shared<KDL::TreeIdSolver_RNE>(Tree,
                                                    KDL::Vector(0, 0, -9.81));
+  unsigned N = Tree.getNrOfJoints();
+  Kq.resize(N), Kqd.resize(N), Kqdd.resize(N), Tau.resize(N);
   return true;
 }
 
@@ -111,21 +113,31 @@ Eigen::VectorXd KdlTreeDynamics::id(const Eigen::VectorXd &Q,
                                     const Eigen::VectorXd &Qd,
                                     const Eigen::VectorXd &Qdd,
                                     double G) const {
-  unsigned N = Tree.getNrOfJoints();
-  KDL::JntArray Kq(N), Kqd(N), Kqdd(N), Tau(N);
+  Eigen::VectorXd Out(Q.size());
+  if (G == SolverG) {
+    id(Q, Qd, Qdd, Out);
+    return Out;
+  }
+  KdlTreeDynamics Other = *this;
+  Other.Solver =
+      std::make_shared<KDL::TreeIdSolver_RNE>(Tree, KDL::Vector(0, 0, -G));
+  Other.id(Q, Qd, Qdd, Out);
+  return Out;
+}
+
+void KdlTreeDynamics::id(const Eigen::VectorXd &Q, const Eigen::VectorXd &Qd,
+                         const Eigen::VectorXd &Qdd,
+                         Eigen::VectorXd &Out) const {
   for (const Map &Mp : Joints) {
     Kq(Mp.QNr) = Mp.Scale * Q(Mp.Coord) + Mp.Offset;
     Kqd(Mp.QNr) = Mp.Scale * Qd(Mp.Coord);
     Kqdd(Mp.QNr) = Mp.Scale * Qdd(Mp.Coord);
   }
-  std::shared_ptr<KDL::TreeIdSolver_RNE> S = Solver;
-  if (G != SolverG)
-    S = std::make_shared<KDL::TreeIdSolver_RNE>(Tree, KDL::Vector(0, 0, -G));
-  KDL::WrenchMap Ext;
-  Eigen::VectorXd Out = Eigen::VectorXd::Zero(Q.size());
-  if (S->CartToJnt(Kq, Kqd, Kqdd, Ext, Tau) < 0)
-    return Out * std::numeric_limits<double>::quiet_NaN();
+  Out.setZero();
+  if (Solver->CartToJnt(Kq, Kqd, Kqdd, Ext, Tau) < 0) {
+    Out.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
   for (const Map &Mp : Joints)
     Out(Mp.Coord) += Mp.Scale * Tau(Mp.QNr);
-  return Out;
 }

@@ -37,6 +37,10 @@ public:
   /// Joint forces at (q, qd, qdd) with gravity -G along z.
   Eigen::VectorXd id(const Eigen::VectorXd &Q, const Eigen::VectorXd &Qd,
                      const Eigen::VectorXd &Qdd, double G) const;
+  /// The same into \p Out (of Q's size), with gravity -9.81 along z and no
+  /// allocation but KDL's own (for timings).
+  void id(const Eigen::VectorXd &Q, const Eigen::VectorXd &Qd,
+          const Eigen::VectorXd &Qdd, Eigen::VectorXd &Out) const;
 
 private:
   struct Map {
@@ -48,6 +52,8 @@ private:
   std::vector<Map> Joints;
   std::shared_ptr<KDL::TreeIdSolver_RNE> Solver; ///< gravity -9.81 along z
   double SolverG = 9.81;
+  mutable KDL::JntArray Kq, Kqd, Kqdd, Tau;
+  mutable KDL::WrenchMap Ext;
 };
 
 } // namespace ilk
