@@ -96,8 +96,9 @@ void row(const char *Robot, const char *Ref, const char *Op, long Ops,
          double Ilk, double Other, double Diff) {
   char Buf[256];
   if (CheckOnly)
-    std::snprintf(Buf, sizeof Buf, "| %s | %s | %s | %ld | - | - | - | %.2g |\n",
-                  Robot, Ref, Op, Ops, Diff);
+    std::snprintf(Buf, sizeof Buf,
+                  "| %s | %s | %s | %ld | - | - | - | %.2g |\n", Robot, Ref, Op,
+                  Ops, Diff);
   else
     std::snprintf(Buf, sizeof Buf,
                   "| %s | %s | %s | %ld | %.1f | %.1f | %.1f× | %.2g |\n",
@@ -175,9 +176,7 @@ Fixed<JS, MM> fixed(void (*Id)(const JS *, const JS *, const JS *, JS *),
 }
 
 /// Each state as the package's structs.
-template <class JS> struct Packed {
-  std::vector<JS> Q, Qd, Qdd, Tau;
-};
+template <class JS> struct Packed { std::vector<JS> Q, Qd, Qdd, Tau; };
 
 template <class JS, class MM>
 Packed<JS> pack(const States &St, const Fixed<JS, MM> &P) {
@@ -252,9 +251,9 @@ void runKdl(const char *Name, const char *Model, const char *Stats,
     DG = std::max(DG, relErr(get(R, N), Out.data));
     P.Mm(&Pk.Q[U], &Mm);
     Dyn.JntToMass(Kq[U], H);
-    DM = std::max(DM, relErr(get(Mm, N * N),
-                             Eigen::Map<Eigen::VectorXd>(H.data.data(),
-                                                         N * N)));
+    DM =
+        std::max(DM, relErr(get(Mm, N * N),
+                            Eigen::Map<Eigen::VectorXd>(H.data.data(), N * N)));
     P.Fd(&Pk.Q[U], &Pk.Qd[U], &Pk.Tau[U], &R);
     Fd.CartToJnt(Kq[U], Kqd[U], Ktau[U], Ext, Out);
     DFd = std::max(DFd, relErr(get(R, N), Out.data));
@@ -323,8 +322,8 @@ void runKdlTree(const char *Name, const char *Model, const char *Stats,
     size_t U = size_t(S);
     JS R;
     P.Id(&Pk.Q[U], &Pk.Qd[U], &Pk.Qdd[U], &R);
-    DId = std::max(DId, relErr(get(R, N), K.id(St.Q[U], St.Qd[U],
-                                                 St.Qdd[U], 9.81)));
+    DId = std::max(DId,
+                   relErr(get(R, N), K.id(St.Q[U], St.Qd[U], St.Qdd[U], 9.81)));
     P.Grav(&Pk.Q[U], &R);
     DG = std::max(DG, relErr(get(R, N), K.id(St.Q[U], Zero, Zero, 9.81)));
   }
@@ -441,9 +440,8 @@ void runMujoco(const char *Name, const char *Model, const char *Stats,
     MM Mm;
     P.Id(&Pk.Q[U], &Pk.Qd[U], &Pk.Qdd[U], &Out);
     R.set(St.Q[U].data(), St.Qd[U].data());
-    DId = std::max(DId, relErr(get(Out, N),
-                               Eigen::Map<const Eigen::VectorXd>(
-                                   R.rne(St.Qdd[U].data()), N)));
+    DId = std::max(DId, relErr(get(Out, N), Eigen::Map<const Eigen::VectorXd>(
+                                                R.rne(St.Qdd[U].data()), N)));
     P.Grav(&Pk.Q[U], &Out);
     R.set(St.Q[U].data(), Zero.data());
     DG = std::max(DG, relErr(get(Out, N), Eigen::Map<const Eigen::VectorXd>(
@@ -451,16 +449,16 @@ void runMujoco(const char *Name, const char *Model, const char *Stats,
     P.Mm(&Pk.Q[U], &Mm);
     Eigen::VectorXd Mi = get(Mm, N * N);
     addArmature(R.M, Mi);
-    DM = std::max(DM, relErr(Mi, Eigen::Map<const Eigen::VectorXd>(R.mass(),
-                                                                   N * N)));
+    DM = std::max(
+        DM, relErr(Mi, Eigen::Map<const Eigen::VectorXd>(R.mass(), N * N)));
     Eigen::VectorXd T = get(Pk.Tau[U], N);
     for (int I = 0; I < N; ++I)
       T(I) += R.M->dof_armature[I] * St.Qdd[U](I);
     TauMj.push_back(T);
     R.set(St.Q[U].data(), St.Qd[U].data());
-    DFd = std::max(DFd, relErr(Eigen::Map<const Eigen::VectorXd>(
-                                   R.forward(T.data()), N),
-                               St.Qdd[U]));
+    DFd = std::max(
+        DFd, relErr(Eigen::Map<const Eigen::VectorXd>(R.forward(T.data()), N),
+                    St.Qdd[U]));
   }
   // ILK's FD is checked against the state it came from.
   for (int S = 0; S < Samples; ++S) {
@@ -534,9 +532,9 @@ int main(int Argc, char **Argv) {
                      "|---|---|---|---|---|---|---|---|\n";
   Table << Head;
   std::fputs(Head, stdout);
-#define ILK_DYN_FIXED(NS)                                                      \
-  fixed(NS##_id, NS##_grav, NS##_bias, NS##_mm, NS##_fd)
-#define ILK_DYN_KDL(NS, MODEL, STATS) runKdl(#NS, MODEL, STATS, ILK_DYN_FIXED(NS));
+#define ILK_DYN_FIXED(NS) fixed(NS##_id, NS##_grav, NS##_bias, NS##_mm, NS##_fd)
+#define ILK_DYN_KDL(NS, MODEL, STATS)                                          \
+  runKdl(#NS, MODEL, STATS, ILK_DYN_FIXED(NS));
 #define ILK_DYN_KDL_TREE(NS, MODEL, STATS)                                     \
   runKdlTree(#NS, MODEL, STATS, ILK_DYN_FIXED(NS));
 #define ILK_DYN_MUJOCO(NS, MODEL, STATS)                                       \

@@ -10,6 +10,8 @@
 //    torques are summed into it times the multiplier;
 //  - identities: FD(q, qd, ID(q, qd, qdd)) = qdd, M symmetric positive
 //    definite, M qdd + bias = ID;
+//  - the power balance d/dt (qd^T M qd / 2) = qd^T (tau - g) along a
+//    trajectory (finite differences of the energy);
 //  - the textbook closed form of a planar two-link arm and a hand-worked
 //    KinDSL inertia with products of inertia (their sign convention).
 // Tolerances: 1e-12 relative to max(1, |reference|) (FD 1e-10), at 100
@@ -256,4 +258,52 @@ r_joint j2 { ref_frame { translation = (0, 0, 0)  rotation = (PI/2.0, 0, 0) } }
   EXPECT_NEAR(M(1), -0.1, 1e-15);
   EXPECT_NEAR(M(2), -0.1, 1e-15);
   EXPECT_NEAR(M(3), 4.0, 1e-15);
+}
+
+TEST(Dynamics, PowerBalanceAlongATrajectory) {
+  // Along q(t) = a sin(w t + p), d/dt (qd^T M qd / 2) = qd^T (tau - g): the
+  // kinetic energy changes by the power of the non-gravity forces (C's
+  // skew symmetry). Central differences of the energy, step 1e-5 s.
+  if (!haveShared())
+    GTEST_SKIP() << "../shared/data not present";
+  for (const char *File : {"ur5_robot.urdf", "panda.urdf"}) {
+    SCOPED_TRACE(File);
+    Lowered L;
+    ASSERT_TRUE(L.load(shared(std::string("robots/") + File), DynQuery))
+        << L.Errs.str();
+    unsigned N = L.M->getNumDofs();
+    std::mt19937_64 G(17);
+    std::uniform_real_distribution<double> U(0.2, 1.5);
+    Eigen::VectorXd A(N), W(N), P(N);
+    for (unsigned I = 0; I < N; ++I)
+      A(I) = U(G), W(I) = 2 * U(G), P(I) = 3 * U(G);
+    auto Q = [&](double T) {
+      return Eigen::VectorXd(
+          A.cwiseProduct((W * T + P).array().sin().matrix()));
+    };
+    auto Qd = [&](double T) {
+      return Eigen::VectorXd(
+          A.cwiseProduct(W).cwiseProduct((W * T + P).array().cos().matrix()));
+    };
+    auto Qdd = [&](double T) {
+      return Eigen::VectorXd(-W.cwiseProduct(W).cwiseProduct(Q(T)));
+    };
+    auto Energy = [&](double T) {
+      Eigen::VectorXd Mv = L.run("mm", {Q(T)});
+      Eigen::Map<Eigen::MatrixXd> M(Mv.data(), N, N);
+      return 0.5 * Qd(T).dot(M * Qd(T));
+    };
+    const double H = 1e-5;
+    double Worst = 0;
+    for (double T = 0; T < 1; T += 0.05) {
+      double Rate = (Energy(T + H) - Energy(T - H)) / (2 * H);
+      double Power =
+          Qd(T).dot(L.run("id", {Q(T), Qd(T), Qdd(T)}) - L.run("grav", {Q(T)}));
+      Worst = std::max(Worst, std::fabs(Rate - Power) /
+                                  std::max(1.0, std::fabs(Power)));
+    }
+    // Central differences: O(H^2) truncation, O(eps / H) rounding
+    // (measured 2e-10 UR5, 1e-9 Panda).
+    EXPECT_LE(Worst, 1e-7);
+  }
 }

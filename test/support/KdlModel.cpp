@@ -53,12 +53,11 @@ bool ilk::buildKdlChain(const RobotModel &M, const std::string &Base,
     // child link's inertia (about its centre of mass) is the segment's.
     LinkInertia LI = getLinkInertia(M.Links[MJ.Child]);
     const Eigen::Matrix3d &I = LI.AboutCoM;
-    KDL::RigidBodyInertia RB(
-        LI.Mass, KDL::Vector(LI.CoM(0), LI.CoM(1), LI.CoM(2)),
-        KDL::RotationalInertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2),
-                               I(1, 2)));
-    Out.Chain.addSegment(
-        KDL::Segment(M.Links[MJ.Child].Name, KJ, Origin, RB));
+    KDL::RigidBodyInertia RB(LI.Mass,
+                             KDL::Vector(LI.CoM(0), LI.CoM(1), LI.CoM(2)),
+                             KDL::RotationalInertia(I(0, 0), I(1, 1), I(2, 2),
+                                                    I(0, 1), I(0, 2), I(1, 2)));
+    Out.Chain.addSegment(KDL::Segment(M.Links[MJ.Child].Name, KJ, Origin, RB));
   }
   return true;
 }

@@ -102,8 +102,8 @@ bool KdlTreeDynamics::load(const std::string &Path, const RobotModel &RM,
     Mp.Coord = MJ->Coord;
     Joints.push_back(Mp);
   }
-  Solver = std::make_shared<KDL::TreeIdSolver_RNE>(Tree,
-                                                   KDL::Vector(0, 0, -9.81));
+  Solver =
+      std::make_shared<KDL::TreeIdSolver_RNE>(Tree, KDL::Vector(0, 0, -9.81));
   unsigned N = Tree.getNrOfJoints();
   Kq.resize(N), Kqd.resize(N), Kqdd.resize(N), Tau.resize(N);
   return true;
