@@ -151,8 +151,7 @@ class DynBuilder : public ScalarBuilder {
 public:
   DynBuilder(Function &F, Location L, const Tree &T, unsigned NumCoords,
              bool Floating)
-      : ScalarBuilder(F, L), T(T), NumCoords(NumCoords), NB(Floating ? 6 : 0),
-        NT(NB + NumCoords) {}
+      : ScalarBuilder(F, L), T(T), NB(Floating ? 6 : 0), NT(NB + NumCoords) {}
 
   /// A component of an aggregate argument (OpKind \p K, e.g. pose.rot).
   Value *part(OpKind K, Type Ty, Value *V) {
@@ -504,7 +503,6 @@ public:
 
 private:
   const Tree &T;
-  unsigned NumCoords;
   unsigned NB, NT; ///< the floating base's coordinates (0 or 6), all
   SV V0, A0;       ///< the base's motion (baseMotion)
   std::vector<M3> Rs;

@@ -222,7 +222,11 @@ def harness(robot, eigen_h, c_h, defs, samples, ik_targets, ilk):
         outs = [p for p in ep[1:] if not (p[0].startswith('const ') or p[1] == '')]
         ik_pos = any(t == 'ilk::ik_pos_cfg' for t, _, _ in [(p[0].replace('const ', ''), 0, 0) for p in ins])
         ik_vel = any('ik_vel_dbg' in p[0] for p in outs)
-        plain = all(p[0] in ('const joint_state', 'const ilk::vector3_t', 'const ilk::rot_m_t', 'double')
+        # Joint states of any size (a floating base's forces), vectors,
+        # rotations, poses and twists (the base's arguments) and scalars.
+        plain = all(p[0] in ('const joint_state', 'const ilk::vector3_t', 'const ilk::rot_m_t',
+                             'const ilk::pose_t', 'const ilk::twist_t', 'double')
+                    or p[0].startswith('const ilk::joint_state_t<')
                     for p in ins) and not ik_vel
         if plain and ins:
             code.append('  { // %s\n    double W = 0;\n    for (int S = 0; S < %d; ++S) {' % (name, samples))
