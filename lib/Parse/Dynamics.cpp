@@ -541,15 +541,20 @@ Value *ilk::buildDynamics(Function &F, const RobotModel &RM, DynamicsKind K,
   Still.BaseAccel = nullptr;
   B.baseMotion(K == DynamicsKind::Inverse ? A : Still,
                K == DynamicsKind::MassMatrix ? Vector3d::Zero() : Gravity);
+  Value *R = nullptr;
   switch (K) {
   case DynamicsKind::Inverse:
-    return B.jstate(B.rnea(A.Qd, A.In));
+    R = B.jstate(B.rnea(A.Qd, A.In));
+    break;
   case DynamicsKind::Gravity:
-    return B.jstate(B.rnea(nullptr, nullptr));
+    R = B.jstate(B.rnea(nullptr, nullptr));
+    break;
   case DynamicsKind::Bias:
-    return B.jstate(B.rnea(A.Qd, nullptr));
+    R = B.jstate(B.rnea(A.Qd, nullptr));
+    break;
   case DynamicsKind::MassMatrix:
-    return B.jstate(B.crba());
+    R = B.jstate(B.crba());
+    break;
   case DynamicsKind::Forward: {
     // ID is affine in (base_accel, qdd) with slope M, so the solve gives
     // base_accel in ILK's convention directly.
@@ -571,8 +576,17 @@ Value *ilk::buildDynamics(Function &F, const RobotModel &RM, DynamicsKind K,
                 "links inertia)";
       return nullptr;
     }
-    return B.jstate(Qdd);
+    R = B.jstate(Qdd);
+    break;
   }
   }
-  ilk_unreachable("a dynamics kind without an algorithm");
+  // Extreme inertias (within ILK's value range) can overflow a folded
+  // product, or a near-singular pivot a quotient.
+  if (B.nonFinite()) {
+    Why = "a constant of the model's dynamics is not finite (its masses, "
+          "inertias and lengths overflow double precision, or a pivot of "
+          "the mass matrix underflows)";
+    return nullptr;
+  }
+  return R;
 }

@@ -46,8 +46,13 @@ public:
   Value *val(S X) {
     if (X.V)
       return X.V;
+    // ILK constants are finite: a generator checks nonFinite() and reports
+    // instead of handing on invalid IR.
+    NonFinite |= !std::isfinite(X.C);
     return F.append(makeConst(X.C, L))->getResult();
   }
+  /// Whether a constant that folded to an infinity or NaN was emitted.
+  bool nonFinite() const { return NonFinite; }
   S emit(OpKind K, std::vector<S> A) {
     std::vector<Value *> Ops;
     for (S X : A)
@@ -224,6 +229,7 @@ protected:
   static constexpr double Pi_ = 3.14159265358979323846;
   Function &F;
   Location L;
+  bool NonFinite = false;
 };
 
 } // namespace sym
