@@ -6,13 +6,14 @@
 // the gravity and the bias against mj_rne without accelerations, M against
 // mj_fullM of the mj_crb matrix less the joints' armature (MuJoCo adds
 // rotor inertia to M; ILK's rigid-body dynamics has none, docs/Dynamics.md),
-// and FD(ID) against the state. 1000 random states within the joint ranges
-// (floating: random base poses, twists and accelerations), relative to
-// max(1, |MuJoCo|): 1e-12 (measured 4e-16 to 3.6e-15) where the file gives
-// diaginertia. MuJoCo's compiler diagonalizes a fullinertia (mju_eig3),
-// which moves Panda's link 1 tensor by up to 4.6e-7 kg m^2: ID and M then
-// differ by up to 4e-8 (the gravity, which reads no tensor, by 4e-15), so
-// Panda's tolerance is 1e-7.
+// FD(ID) against the state, and the centre of mass and its Jacobian
+// against the world body's subtree_com and mj_jacSubtreeCom. 1000 random states
+// within the joint ranges (floating: random base poses, twists and
+// accelerations), relative to max(1, |MuJoCo|): 1e-12 (measured 4e-16
+// to 3.6e-15) where the file gives diaginertia. MuJoCo's compiler diagonalizes
+// a fullinertia (mju_eig3), which moves Panda's link 1 tensor by up to 4.6e-7
+// kg m^2: ID and M then differ by up to 4e-8 (the gravity, which reads no
+// tensor, by 4e-15), so Panda's tolerance is 1e-7.
 //
 //===----------------------------------------------------------------------===//
 #include "MujocoLoad.h"
@@ -58,10 +59,11 @@ void compareWithMuJoCo(const std::string &File, double Tol) {
   G.precision(17);
   G << "(" << MM->opt.gravity[0] << ", " << MM->opt.gravity[1] << ", "
     << MM->opt.gravity[2] << ")";
-  std::string QText =
-      "ID id { gravity: " + G.str() + " }\nBias bias { gravity: " + G.str() +
-      " }\nGravity grav { gravity: " + G.str() +
-      " }\nMassMatrix mm { }\nFD fd { gravity: " + G.str() + " }\n";
+  std::string QText = "ID id { gravity: " + G.str() +
+                      " }\nBias bias { gravity: " + G.str() +
+                      " }\nGravity grav { gravity: " + G.str() +
+                      " }\nMassMatrix mm { }\nFD fd { gravity: " + G.str() +
+                      " }\nCoM com { }\n";
   auto Q = parseQueryDSL(SM, Diags, SM.addBuffer("query.dtdsl", QText));
   ASSERT_TRUE(Q) << Errs.str();
   SymbolTable Syms;
@@ -91,7 +93,8 @@ void compareWithMuJoCo(const std::string &File, double Tol) {
     double Hi = MM->jnt_limited[J] ? MM->jnt_range[2 * J + 1] : 3;
     return Lo + (Hi - Lo) * U(Gen);
   };
-  double WId = 0, WBias = 0, WG = 0, WM = 0, WFd = 0;
+  double WId = 0, WBias = 0, WG = 0, WM = 0, WFd = 0, WCom = 0, WJcom = 0;
+  std::vector<mjtNum> Jcom(static_cast<size_t>(3 * (N + NB)));
   const int NV = N + NB;
   std::vector<mjtNum> Res(static_cast<size_t>(NV)),
       Full(static_cast<size_t>(NV * NV));
@@ -167,6 +170,22 @@ void compareWithMuJoCo(const std::string &File, double Tol) {
     Eigen::MatrixXd Mi = T.transpose() * Mm * T;
     WM = std::max(WM, relErr(Run(3, {Qv}),
                              Eigen::Map<Eigen::VectorXd>(Mi.data(), NV * NV)));
+    // The centre of mass: MuJoCo's world subtree, its Jacobian per qvel.
+    std::vector<RtValue> ComArgs = {Qv};
+    if (Floating)
+      ComArgs.push_back(Pose);
+    std::vector<RtValue> Com = E.evalFunction(*M->Functions[5], ComArgs);
+    Rne(Qd, Tw, nullptr, nullptr); // MuJoCo's state at (q, base pose)
+    mj_jacSubtreeCom(MM, D, Jcom.data(), 0);
+    Eigen::Map<Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>> Jm(
+        Jcom.data(), 3, NV);
+    Eigen::MatrixXd Jref = Jm * T;
+    Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> Jilk =
+        Eigen::Map<Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>>(
+            Com[1].data(), 3, NV);
+    WCom = std::max(WCom, relErr(Eigen::VectorXd(Com[0]),
+                                 Eigen::Map<Eigen::Vector3d>(D->subtree_com)));
+    WJcom = std::max(WJcom, (Jilk - Jref).cwiseAbs().maxCoeff());
     // FD inverts ID (the base's acceleration included).
     std::vector<RtValue> FdArgs = {Qv, Qd, Run(0, IdArgs)};
     if (Floating)
@@ -180,6 +199,8 @@ void compareWithMuJoCo(const std::string &File, double Tol) {
   EXPECT_LE(WG, Tol);
   EXPECT_LE(WM, Tol);
   EXPECT_LE(WFd, 1e-10); // FD(ID) against the state (measured 1.1e-13)
+  EXPECT_LE(WCom, 1e-12);
+  EXPECT_LE(WJcom, 1e-12);
   mj_deleteData(D);
   mj_deleteModel(MM);
 }

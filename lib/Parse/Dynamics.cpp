@@ -491,6 +491,83 @@ public:
     return Out;
   }
 
+  /// The centre of mass (base coordinates; the world's with a floating
+  /// base, from \p BasePose) and its Jacobian, row-major 3 x (NB + n):
+  /// d com / dt = J [base_twist; qd]. Empty when the robot has no mass.
+  std::pair<V3, std::vector<S>> centreOfMass(Value *BasePose) {
+    size_t N = T.Bodies.size();
+    // Each body's pose in base coordinates, and first moments m c.
+    std::vector<M3> R0(N);
+    std::vector<V3> P0(N), Sub(N);
+    std::vector<double> MSub(N);
+    for (unsigned I = 0; I < N; ++I) {
+      int P = T.Bodies[I].Parent;
+      R0[I] = P < 0 ? Rs[I] : matMat(R0[size_t(P)], Rs[I]);
+      P0[I] = P < 0 ? Ps[I] : addV(P0[size_t(P)], matVec(R0[size_t(P)], Ps[I]));
+      const SI &In = T.Bodies[I].Inertia;
+      Sub[I] = addV(scale(c(In.M), P0[I]), matVec(R0[I], cv(In.H)));
+      MSub[I] = In.M;
+    }
+    V3 Total = cv(T.BaseInertia.H);
+    double Mass = T.BaseInertia.M;
+    for (unsigned I = unsigned(N); I-- > 0;) {
+      int P = T.Bodies[I].Parent;
+      if (P >= 0) {
+        Sub[size_t(P)] = addV(Sub[size_t(P)], Sub[I]);
+        MSub[size_t(P)] += MSub[I];
+      } else {
+        Total = addV(Total, Sub[I]);
+        Mass += MSub[I];
+      }
+    }
+    if (!(Mass > 0))
+      return {};
+    S Inv = c(1 / Mass);
+    V3 Com = scale(Inv, Total);
+    std::vector<S> J(3 * NT, c(0));
+    auto Add = [&](unsigned Col, const V3 &V) {
+      for (unsigned R = 0; R < 3; ++R)
+        J[R * NT + Col] = add(J[R * NT + Col], V[R]);
+    };
+    for (unsigned I = 0; I < N; ++I) {
+      const Body &B = T.Bodies[I];
+      V3 A = matVec(R0[I], cv(B.Axis));
+      // A moving subtree drags its centre of mass along.
+      V3 Col = B.Revolute ? cross(A, subV(Sub[I], scale(c(MSub[I]), P0[I])))
+                          : scale(c(MSub[I]), A);
+      Add(NB + B.Coord, scale(mul(c(B.Scale), Inv), Col));
+    }
+    if (!NB)
+      return {Com, J};
+    // The world's: p_b + R_b com, turned by the base's motion too.
+    M3 Rb;
+    V3 Pb;
+    Value *R = part(OpKind::PoseRot, Type::rot3(), BasePose);
+    Value *Pv = part(OpKind::PosePos, Type::vec3(), BasePose);
+    for (int K = 0; K < 9; ++K)
+      Rb[K] = elem(R, {K / 3, K % 3});
+    Pb = vec(Pv);
+    for (unsigned K = 0; K < 3; ++K) {
+      V3 E = {c(K == 0), c(K == 1), c(K == 2)};
+      Add(K, cross(E, Com)); // w_b x com
+      Add(3 + K, E);         // v_b
+    }
+    std::vector<S> Jw(3 * NT);
+    for (unsigned Col = 0; Col < NT; ++Col) {
+      V3 V = matVec(Rb, {J[Col], J[NT + Col], J[2 * NT + Col]});
+      for (unsigned Row = 0; Row < 3; ++Row)
+        Jw[Row * NT + Col] = V[Row];
+    }
+    return {addV(Pb, matVec(Rb, Com)), Jw};
+  }
+
+  Value *vec3(const V3 &X) {
+    return F
+        .append(makeOp(OpKind::Vec3Make, Type::vec3(),
+                       {val(X[0]), val(X[1]), val(X[2])}, L))
+        ->getResult();
+  }
+
   Value *jstate(const std::vector<S> &Xs) {
     std::vector<Value *> Vs;
     for (S X : Xs)
@@ -555,6 +632,8 @@ Value *ilk::buildDynamics(Function &F, const RobotModel &RM, DynamicsKind K,
   case DynamicsKind::MassMatrix:
     R = B.jstate(B.crba());
     break;
+  case DynamicsKind::CentreOfMass:
+    ilk_unreachable("the centre of mass is buildCentreOfMass's");
   case DynamicsKind::Forward: {
     // ID is affine in (base_accel, qdd) with slope M, so the solve gives
     // base_accel in ILK's convention directly.
@@ -589,4 +668,23 @@ Value *ilk::buildDynamics(Function &F, const RobotModel &RM, DynamicsKind K,
     return nullptr;
   }
   return R;
+}
+
+std::pair<Value *, Value *>
+ilk::buildCentreOfMass(Function &F, const RobotModel &RM, const DynamicsArgs &A,
+                       Location L, std::string &Why) {
+  Tree T = buildTree(RM);
+  DynBuilder B(F, L, T, RM.getNumDofs(), RM.FloatingBase);
+  B.poses(A.Q);
+  auto [Com, J] = B.centreOfMass(A.BasePose);
+  if (J.empty()) {
+    Why = "the robot has no mass: its links have no inertia";
+    return {nullptr, nullptr};
+  }
+  Value *C = B.vec3(Com), *Jv = B.jstate(J);
+  if (B.nonFinite()) {
+    Why = "a constant of the centre of mass is not finite";
+    return {nullptr, nullptr};
+  }
+  return {C, Jv};
 }

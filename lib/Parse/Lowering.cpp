@@ -930,14 +930,42 @@ void Lowering::lowerDynamics(const SolverSpec &S) {
   if (World >= 0) {
     Symbol W = IM->Frames[size_t(World)].Name,
            Bs = IM->Frames[size_t(G->getSuccessorFrame(FreeJoint))].Name;
-    if (K != DynamicsKind::MassMatrix && !Grav.isZero(0))
+    bool Com = K == DynamicsKind::CentreOfMass;
+    if ((K != DynamicsKind::MassMatrix && !Grav.isZero(0)) || Com)
       A.BasePose = F->addArg(Syms.intern("base_pose"), Type::pose(Bs, W));
-    if (K != DynamicsKind::MassMatrix && K != DynamicsKind::Gravity)
+    if (K != DynamicsKind::MassMatrix && K != DynamicsKind::Gravity && !Com)
       A.BaseTwist =
           F->addArg(Syms.intern("base_twist"), Type::twist(Bs, W, Bs, Bs));
     if (K == DynamicsKind::Inverse)
       A.BaseAccel =
           F->addArg(Syms.intern("base_accel"), Type::accel(Bs, W, Bs, Bs));
+  }
+  auto Out = [&](const char *N, Value *V) {
+    FuncOutput O;
+    O.Name = Syms.intern(N);
+    O.Ty = V->Ty;
+    O.Loc = S.Loc;
+    F->Outputs.push_back(O);
+    V->Name = O.Name;
+    return V;
+  };
+  if (K == DynamicsKind::CentreOfMass) {
+    if (S.GravityLoc.isKnown()) {
+      Diags.error(S.GravityLoc)
+          << "solver '" << S.Name << "': the centre of mass takes no gravity";
+      Ok = false;
+      return;
+    }
+    auto [C, J] = buildCentreOfMass(*F, RM, A, S.Loc, Why);
+    if (!C) {
+      Diags.error(S.Loc) << "dynamics solver '" << S.Name << "': " << Why;
+      Ok = false;
+      return;
+    }
+    F->append(makeOp(OpKind::Return, Type(),
+                     {Out("com", C), Out("com_jacobian", J)}, S.Loc));
+    IM->Functions.push_back(std::move(F));
+    return;
   }
   Value *R = buildDynamics(*F, RM, K, Grav, A, S.Loc, Why);
   if (!R) {
@@ -950,13 +978,7 @@ void Lowering::lowerDynamics(const SolverSpec &S) {
                      : K == DynamicsKind::Bias       ? "bias"
                      : K == DynamicsKind::MassMatrix ? "mass_matrix"
                                                      : "qdd";
-  FuncOutput O;
-  O.Name = Syms.intern(Name);
-  O.Ty = R->Ty;
-  O.Loc = S.Loc;
-  F->Outputs.push_back(O);
-  R->Name = O.Name;
-  F->append(makeOp(OpKind::Return, Type(), {R}, S.Loc));
+  F->append(makeOp(OpKind::Return, Type(), {Out(Name, R)}, S.Loc));
   IM->Functions.push_back(std::move(F));
 }
 

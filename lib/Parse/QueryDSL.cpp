@@ -10,7 +10,7 @@
 //   'jacobian')
 //                ':' pair
 //   pair     ::= ID 'wrt' ID ('in' ID)?
-//   solver   ::= ('ID' | 'FD' | 'Gravity' | 'Bias' | 'MassMatrix') ID
+//   solver   ::= ('ID' | 'FD' | 'Gravity' | 'Bias' | 'MassMatrix' | 'CoM') ID
 //                '{' ('gravity' ':' '(' num ',' num ',' num ')')? '}'
 //
 // Beyond the original: `acceleration`, the `in C` coordinate frame, outputs
@@ -152,21 +152,21 @@ bool QueryParser::solver(Query &Q) {
   SolverSpec S;
   std::string Kw;
   S.Loc = Lex.loc();
-  if (!keyword(
-          {"FK", "IKpos", "IKvel", "ID", "FD", "Gravity", "Bias", "MassMatrix"},
-          Kw,
-          Q.Solvers.empty() && !Q.HasFramesBlock && Q.Robot.empty()
-              ? "at the start of a query ('Robot', 'Frames' or a solver)"
-              : "to start a solver"))
+  if (!keyword({"FK", "IKpos", "IKvel", "ID", "FD", "Gravity", "Bias",
+                "MassMatrix", "CoM"},
+               Kw,
+               Q.Solvers.empty() && !Q.HasFramesBlock && Q.Robot.empty()
+                   ? "at the start of a query ('Robot', 'Frames' or a solver)"
+                   : "to start a solver"))
     return false;
   FrameRef N;
   if (!name(N, "a solver name") || !expectPunct('{'))
     return false;
   S.Name = N.Name;
   S.Loc = N.Loc;
-  for (DynamicsKind D :
-       {DynamicsKind::Inverse, DynamicsKind::Gravity, DynamicsKind::Bias,
-        DynamicsKind::MassMatrix, DynamicsKind::Forward})
+  for (DynamicsKind D : {DynamicsKind::Inverse, DynamicsKind::Gravity,
+                         DynamicsKind::Bias, DynamicsKind::MassMatrix,
+                         DynamicsKind::Forward, DynamicsKind::CentreOfMass})
     if (Kw == getDynamicsKeyword(D)) {
       S.K = SolverSpec::Dynamics;
       S.DynKind = D;
@@ -313,6 +313,8 @@ const char *ilk::getDynamicsKeyword(DynamicsKind K) {
     return "MassMatrix";
   case DynamicsKind::Forward:
     return "FD";
+  case DynamicsKind::CentreOfMass:
+    return "CoM";
   }
   ilk_unreachable("a dynamics kind without a keyword");
 }

@@ -17,7 +17,7 @@
 //       method: numeric | analytic      (position level; default numeric)
 //       free: <joint>                   (analytic: a joint given as input)
 //     - name: <id>
-//       kind: ID | FD | gravity | bias | massMatrix      (docs/Dynamics.md)
+//       kind: ID | FD | gravity | bias | massMatrix | com (docs/Dynamics.md)
 //       gravity: [gx, gy, gz]           (optional; base link coordinates)
 //
 // As in the original generator, velocities (and accelerations) are given in
@@ -240,7 +240,8 @@ bool YAMLQueryReader::solver(const YAML::Node &N, Query &Q) {
       {"FD", DynamicsKind::Forward},
       {"gravity", DynamicsKind::Gravity},
       {"bias", DynamicsKind::Bias},
-      {"massMatrix", DynamicsKind::MassMatrix}};
+      {"massMatrix", DynamicsKind::MassMatrix},
+      {"com", DynamicsKind::CentreOfMass}};
   for (const auto &[Name, DK] : DynKinds) {
     if (Kind != Name)
       continue;
@@ -266,7 +267,7 @@ bool YAMLQueryReader::solver(const YAML::Node &N, Query &Q) {
     return true;
   }
   Diags.error(KL) << "solver kind must be 'sweeping', 'IK', 'ID', 'FD', "
-                     "'gravity', 'bias' or 'massMatrix', not '"
+                     "'gravity', 'bias', 'massMatrix' or 'com', not '"
                   << Kind << "'";
   return false;
 }

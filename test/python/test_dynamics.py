@@ -128,3 +128,17 @@ def test_floating_base_autograd_and_fd(tmp_path):
         lambda a, dd: mod.id(t[0], t[1], dd, t[3], t[4], a), (t[5], t[2]))
     M = mod.mm(t[0]).reshape(18, 18).numpy()
     np.testing.assert_allclose(torch.cat(J, 1).numpy(), M, rtol=0, atol=1e-12)
+
+
+def test_com_jacobian_is_the_gradient_of_the_com(dyn):
+    # The generated Jacobian of the centre of mass against autograd of the
+    # generated centre of mass (MuJoCo checks both:
+    # unittests/MjcfDynamicsTest.cpp).
+    mod, _ = dyn
+    q, _, _ = states(10)
+    for i in range(10):
+        qt = torch.from_numpy(q[i])
+        J = torch.autograd.functional.jacobian(lambda x: mod.com(x)[0], qt)
+        np.testing.assert_allclose(
+            J.numpy(), mod.com(qt)[1].reshape(3, N).numpy(), rtol=0,
+            atol=1e-13)

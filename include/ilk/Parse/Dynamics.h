@@ -42,6 +42,14 @@ Value *buildDynamics(Function &F, const RobotModel &RM, DynamicsKind K,
                      const Eigen::Vector3d &Gravity, const DynamicsArgs &A,
                      Location L, std::string &Why);
 
+/// The centre of mass of \p RM (a vec3: in the base link's coordinates, or
+/// the world's with a floating base, from A.BasePose) and its Jacobian (a
+/// row-major jstate<3 (6 + n)> or <3 n>: d com / dt = J [base_twist; qd]),
+/// appended to \p F; nulls, with \p Why set, when the robot has no mass.
+std::pair<Value *, Value *> buildCentreOfMass(Function &F, const RobotModel &RM,
+                                              const DynamicsArgs &A, Location L,
+                                              std::string &Why);
+
 } // namespace ilk
 
 #endif // ILK_PARSE_DYNAMICS_H

@@ -44,7 +44,14 @@ struct SolverOutput {
 };
 
 /// Rigid-body dynamics solvers (docs/Dynamics.md).
-enum class DynamicsKind { Inverse, Gravity, Bias, MassMatrix, Forward };
+enum class DynamicsKind {
+  Inverse,
+  Gravity,
+  Bias,
+  MassMatrix,
+  Forward,
+  CentreOfMass
+};
 
 struct SolverSpec {
   enum Kind { Forward, Inverse, Dynamics } K = Forward;

@@ -25,7 +25,7 @@ solvers:
 // -----
 robot: branched
 solvers:
-  # expected-error @+2 {{solver kind must be 'sweeping', 'IK', 'ID', 'FD', 'gravity', 'bias' or 'massMatrix', not 'forward'}}
+  # expected-error @+2 {{solver kind must be 'sweeping', 'IK', 'ID', 'FD', 'gravity', 'bias', 'massMatrix' or 'com', not 'forward'}}
   - name: f
     kind: forward
 
