@@ -564,18 +564,10 @@ ClosedFormResult ilk::buildClosedFormIK(Module &M, Function &F,
                                         Value *Rot, Value *FreeAngle,
                                         Location L) {
   Builder B(F, L);
-  auto Get = [&](OpKind K, Value *V, std::vector<int64_t> Is) {
-    auto O = makeOp(K, Type::f64(), {V}, L);
-    O->Ints = std::move(Is);
-    return S{F.append(std::move(O))->getResult(), 0};
-  };
-  V3 Pt = {Get(OpKind::Vec3Get, Pos, {0}), Get(OpKind::Vec3Get, Pos, {1}),
-           Get(OpKind::Vec3Get, Pos, {2})};
+  V3 Pt = B.vec3Of(Pos);
   M3 Rt;
   if (Rot)
-    for (int I = 0; I < 3; ++I)
-      for (int J = 0; J < 3; ++J)
-        Rt[I * 3 + J] = Get(OpKind::Rot3Get, Rot, {I, J});
+    Rt = B.rot3Of(Rot);
   S FreeQ, FreeT;
   if (C.Free >= 0) {
     const Joint &J = M.Joints[C.Joints[size_t(C.Free)].Joint];
@@ -658,11 +650,7 @@ std::pair<Value *, Value *> ilk::buildNearestSolution(Module &M, Function &F,
                                                       Value *QRef, Location L) {
   Builder B(F, L);
   unsigned Dofs = M.getNumDofs();
-  auto Get = [&](Value *V, unsigned I) {
-    auto O = makeOp(OpKind::JStateGet, Type::f64(), {V}, L);
-    O->Ints = {int64_t(I)};
-    return S{F.append(std::move(O))->getResult(), 0};
-  };
+  auto Get = [&](Value *V, unsigned I) { return B.element(V, I); };
   std::vector<S> Ref(Dofs);
   for (unsigned I = 0; I < Dofs; ++I)
     Ref[I] = Get(QRef, I);

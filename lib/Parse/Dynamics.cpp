@@ -65,7 +65,6 @@ SI added(const SI &A, const SI &B) {
 
 /// One moving joint and the body it moves.
 struct Body {
-  int Joint = -1;     ///< model joint
   int Parent = -1;    ///< index of the parent body, -1: the base
   unsigned Coord = 0; ///< its joint coordinate
   /// The joint's position is Scale * q[Coord] + Offset (mimic joints).
@@ -78,7 +77,7 @@ struct Body {
 
 struct Tree {
   std::vector<Body> Bodies; ///< parents first (depth first)
-  SI BaseInertia;           ///< unused: the base does not move
+  SI BaseInertia;           ///< what moves with the base (floating, CoM)
   bool HasMimic = false;    ///< two bodies share a coordinate
 };
 
@@ -122,7 +121,6 @@ Tree buildTree(const RobotModel &RM) {
     Stack.pop_back();
     const ModelJoint &J = RM.Joints[size_t(JX.first)];
     Body B;
-    B.Joint = JX.first;
     B.Parent = Parent;
     // A mimic joint moves by its leader's coordinate.
     int Lead = JX.first;
@@ -157,15 +155,6 @@ public:
   Value *part(OpKind K, Type Ty, Value *V) {
     return F.append(makeOp(K, Ty, {V}, L))->getResult();
   }
-  S elem(Value *V, std::vector<int64_t> Ints) {
-    auto O = makeOp(Ints.size() == 2 ? OpKind::Rot3Get : OpKind::Vec3Get,
-                    Type::f64(), {V}, L);
-    O->Ints = std::move(Ints);
-    return S{F.append(std::move(O))->getResult(), 0};
-  }
-  V3 vec(Value *V3v) {
-    return {elem(V3v, {0}), elem(V3v, {1}), elem(V3v, {2})};
-  }
   /// A floating base's motion in body coordinates: its body twist, and its
   /// spatial acceleration less gravity, from ILK's base arguments (null:
   /// zero). ILK's base_accel is [dw/dt; R^T p''] (docs/Frontend.md); the
@@ -177,28 +166,19 @@ public:
     if (!NB)
       return;
     if (A.BaseTwist)
-      V0 = {vec(part(OpKind::TwistAng, Type::vec3(), A.BaseTwist)),
-            vec(part(OpKind::TwistLin, Type::vec3(), A.BaseTwist))};
+      V0 = {vec3Of(part(OpKind::TwistAng, Type::vec3(), A.BaseTwist)),
+            vec3Of(part(OpKind::TwistLin, Type::vec3(), A.BaseTwist))};
     SV Ab{Z, Z};
     if (A.BaseAccel)
-      Ab = {vec(part(OpKind::AccelAng, Type::vec3(), A.BaseAccel)),
-            vec(part(OpKind::AccelLin, Type::vec3(), A.BaseAccel))};
+      Ab = {vec3Of(part(OpKind::AccelAng, Type::vec3(), A.BaseAccel)),
+            vec3Of(part(OpKind::AccelLin, Type::vec3(), A.BaseAccel))};
     Ab.L = subV(Ab.L, cross(V0.A, V0.L));
     V3 Gb = Z;
     if (A.BasePose) {
       Value *R = part(OpKind::PoseRot, Type::rot3(), A.BasePose);
-      M3 Rwb;
-      for (int I = 0; I < 9; ++I)
-        Rwb[I] = elem(R, {I / 3, I % 3});
-      Gb = matVec(Rwb, cv(G), /*Transposed=*/true);
+      Gb = matVec(rot3Of(R), cv(G), /*Transposed=*/true);
     }
     A0 = {Ab.A, subV(Ab.L, Gb)};
-  }
-
-  S get(Value *JS, unsigned I) {
-    auto O = makeOp(OpKind::JStateGet, Type::f64(), {JS}, L);
-    O->Ints = {int64_t(I)};
-    return S{F.append(std::move(O))->getResult(), 0};
   }
 
   /// Each body's pose relative to its parent body: rotation (row-major)
@@ -211,7 +191,7 @@ public:
       for (int I = 0; I < 9; ++I)
         R0[I] = c(B.Tree.R(I / 3, I % 3));
       V3 P0 = cv(B.Tree.P);
-      S X = add(mul(c(B.Scale), get(Q, B.Coord)), c(B.Offset));
+      S X = add(mul(c(B.Scale), element(Q, B.Coord)), c(B.Offset));
       V3 A = cv(B.Axis);
       if (B.Revolute) {
         // Rodrigues: c 1 + s [a]x + (1 - c) a a^T.
@@ -293,8 +273,8 @@ public:
     for (unsigned I = 0; I < N; ++I) {
       const Body &B = T.Bodies[I];
       int P = B.Parent;
-      S Qdi = Qd ? mul(c(B.Scale), get(Qd, B.Coord)) : c(0);
-      S Qddi = Qdd ? mul(c(B.Scale), get(Qdd, B.Coord)) : c(0);
+      S Qdi = Qd ? mul(c(B.Scale), element(Qd, B.Coord)) : c(0);
+      S Qddi = Qdd ? mul(c(B.Scale), element(Qdd, B.Coord)) : c(0);
       SV Vj = subspace(B, Qdi);
       V[I] = addS(motionIn(I, P < 0 ? V0 : V[size_t(P)]), Vj);
       A[I] =
@@ -540,13 +520,8 @@ public:
     if (!NB)
       return {Com, J};
     // The world's: p_b + R_b com, turned by the base's motion too.
-    M3 Rb;
-    V3 Pb;
-    Value *R = part(OpKind::PoseRot, Type::rot3(), BasePose);
-    Value *Pv = part(OpKind::PosePos, Type::vec3(), BasePose);
-    for (int K = 0; K < 9; ++K)
-      Rb[K] = elem(R, {K / 3, K % 3});
-    Pb = vec(Pv);
+    M3 Rb = rot3Of(part(OpKind::PoseRot, Type::rot3(), BasePose));
+    V3 Pb = vec3Of(part(OpKind::PosePos, Type::vec3(), BasePose));
     for (unsigned K = 0; K < 3; ++K) {
       V3 E = {c(K == 0), c(K == 1), c(K == 2)};
       Add(K, cross(E, Com)); // w_b x com
@@ -640,7 +615,7 @@ Value *ilk::buildDynamics(Function &F, const RobotModel &RM, DynamicsKind K,
     std::vector<S> Bias = B.rnea(A.Qd, nullptr);
     std::vector<S> Rhs(Bias.size());
     for (unsigned I = 0; I < Bias.size(); ++I)
-      Rhs[I] = B.sub(B.get(A.In, I), Bias[I]);
+      Rhs[I] = B.sub(B.element(A.In, I), Bias[I]);
     int Singular = -1;
     std::vector<S> Qdd = B.forward(B.crba(), Rhs, Singular);
     if (Singular >= 0) {

@@ -31,6 +31,18 @@ static std::string valueNameOf(const std::string &S) {
   return Out;
 }
 
+/// Declares \p V, of its own type, as \p F's output \p N (solvers whose
+/// results are built whole: closed-form IK, dynamics).
+static Value *addOutput(Function &F, Symbol N, Value *V, Location L) {
+  FuncOutput O;
+  O.Name = N;
+  O.Ty = V->Ty;
+  O.Loc = L;
+  F.Outputs.push_back(O);
+  V->Name = N;
+  return V;
+}
+
 namespace {
 
 /// A model frame turned into an ILK frame.
@@ -872,25 +884,17 @@ void Lowering::lowerClosedForm(const SolverSpec &S, const Resolved &R) {
         Nearest ? F->addArg(Syms.intern("q_ref"), Type::jstate(Dofs)) : nullptr;
     ClosedFormResult Res =
         buildClosedFormIK(*IM, *F, *C, *Plan, P, Rot, Free, L);
-    auto Out = [&](const char *N, Type T, Value *V) {
-      FuncOutput O;
-      O.Name = Syms.intern(N);
-      O.Ty = T;
-      O.Loc = L;
-      F->Outputs.push_back(O);
-      V->Name = O.Name;
-      return V;
+    auto Out = [&](const char *N, Value *V) {
+      return addOutput(*F, Syms.intern(N), V, L);
     };
     std::vector<Value *> Rets;
     if (Nearest) {
       auto [Q, Kind] =
           buildNearestSolution(*IM, *F, Res, Plan->NumSolutions, QRef, L);
-      Rets = {Out("q_ik", Type::jstate(Dofs), Q),
-              Out("kind", Type::f64(), Kind)};
+      Rets = {Out("q_ik", Q), Out("kind", Kind)};
     } else {
-      Rets = {Out("solutions", Res.Solutions->Ty, Res.Solutions),
-              Out("kinds", Res.Kinds->Ty, Res.Kinds),
-              Out("num_solutions", Type::f64(), Res.Count)};
+      Rets = {Out("solutions", Res.Solutions), Out("kinds", Res.Kinds),
+              Out("num_solutions", Res.Count)};
     }
     F->append(makeOp(OpKind::Return, Type(), Rets, S.Loc));
     IM->Functions.push_back(std::move(F));
@@ -941,13 +945,7 @@ void Lowering::lowerDynamics(const SolverSpec &S) {
           F->addArg(Syms.intern("base_accel"), Type::accel(Bs, W, Bs, Bs));
   }
   auto Out = [&](const char *N, Value *V) {
-    FuncOutput O;
-    O.Name = Syms.intern(N);
-    O.Ty = V->Ty;
-    O.Loc = S.Loc;
-    F->Outputs.push_back(O);
-    V->Name = O.Name;
-    return V;
+    return addOutput(*F, Syms.intern(N), V, S.Loc);
   };
   if (K == DynamicsKind::CentreOfMass) {
     if (S.GravityLoc.isKnown()) {

@@ -114,27 +114,35 @@ Eigen::VectorXd KdlTreeDynamics::id(const Eigen::VectorXd &Q,
                                     const Eigen::VectorXd &Qdd,
                                     double G) const {
   Eigen::VectorXd Out(Q.size());
-  if (G == SolverG) {
+  if (G == 9.81) {
     id(Q, Qd, Qdd, Out);
     return Out;
   }
-  KdlTreeDynamics Other = *this;
-  Other.Solver =
-      std::make_shared<KDL::TreeIdSolver_RNE>(Tree, KDL::Vector(0, 0, -G));
-  Other.id(Q, Qd, Qdd, Out);
+  if (!OtherSolver || OtherG != G) {
+    OtherSolver =
+        std::make_shared<KDL::TreeIdSolver_RNE>(Tree, KDL::Vector(0, 0, -G));
+    OtherG = G;
+  }
+  run(*OtherSolver, Q, Qd, Qdd, Out);
   return Out;
 }
 
 void KdlTreeDynamics::id(const Eigen::VectorXd &Q, const Eigen::VectorXd &Qd,
                          const Eigen::VectorXd &Qdd,
                          Eigen::VectorXd &Out) const {
+  run(*Solver, Q, Qd, Qdd, Out);
+}
+
+void KdlTreeDynamics::run(KDL::TreeIdSolver_RNE &S, const Eigen::VectorXd &Q,
+                          const Eigen::VectorXd &Qd, const Eigen::VectorXd &Qdd,
+                          Eigen::VectorXd &Out) const {
   for (const Map &Mp : Joints) {
     Kq(Mp.QNr) = Mp.Scale * Q(Mp.Coord) + Mp.Offset;
     Kqd(Mp.QNr) = Mp.Scale * Qd(Mp.Coord);
     Kqdd(Mp.QNr) = Mp.Scale * Qdd(Mp.Coord);
   }
   Out.setZero();
-  if (Solver->CartToJnt(Kq, Kqd, Kqdd, Ext, Tau) < 0) {
+  if (S.CartToJnt(Kq, Kqd, Kqdd, Ext, Tau) < 0) {
     Out.setConstant(std::numeric_limits<double>::quiet_NaN());
     return;
   }

@@ -43,6 +43,9 @@ public:
           const Eigen::VectorXd &Qdd, Eigen::VectorXd &Out) const;
 
 private:
+  void run(KDL::TreeIdSolver_RNE &S, const Eigen::VectorXd &Q,
+           const Eigen::VectorXd &Qd, const Eigen::VectorXd &Qdd,
+           Eigen::VectorXd &Out) const;
   struct Map {
     unsigned QNr;
     int Coord;
@@ -51,7 +54,10 @@ private:
   KDL::Tree Tree;
   std::vector<Map> Joints;
   std::shared_ptr<KDL::TreeIdSolver_RNE> Solver; ///< gravity -9.81 along z
-  double SolverG = 9.81;
+  /// The last other gravity asked for, and its solver (mass matrices are
+  /// read with none).
+  mutable std::shared_ptr<KDL::TreeIdSolver_RNE> OtherSolver;
+  mutable double OtherG = 0;
   mutable KDL::JntArray Kq, Kqd, Kqdd, Tau;
   mutable KDL::WrenchMap Ext;
 };

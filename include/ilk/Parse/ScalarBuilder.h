@@ -11,6 +11,7 @@
 
 #include "ilk/IR/Builder.h"
 #include "ilk/IR/Geometry.h"
+#include "ilk/Support/ErrorHandling.h"
 
 #include <Eigen/Core>
 #include <array>
@@ -51,6 +52,27 @@ public:
     NonFinite |= !std::isfinite(X.C);
     return F.append(makeConst(X.C, L))->getResult();
   }
+  /// Element \p I of a joint state, or of a vec3.
+  S element(Value *V, unsigned I) {
+    ILK_ASSERT(V->Ty.isJState() || V->Ty.Kind == TypeKind::Vec3,
+               "an element of a joint state or vec3");
+    auto O = makeOp(V->Ty.isJState() ? OpKind::JStateGet : OpKind::Vec3Get,
+                    Type::f64(), {V}, L);
+    O->Ints = {int64_t(I)};
+    return S{F.append(std::move(O))->getResult(), 0};
+  }
+  V3 vec3Of(Value *V) { return {element(V, 0), element(V, 1), element(V, 2)}; }
+  /// The elements of a rot3, row-major.
+  M3 rot3Of(Value *V) {
+    M3 Out;
+    for (int I = 0; I < 9; ++I) {
+      auto O = makeOp(OpKind::Rot3Get, Type::f64(), {V}, L);
+      O->Ints = {I / 3, I % 3};
+      Out[size_t(I)] = S{F.append(std::move(O))->getResult(), 0};
+    }
+    return Out;
+  }
+
   /// Whether a constant that folded to an infinity or NaN was emitted.
   bool nonFinite() const { return NonFinite; }
   S emit(OpKind K, std::vector<S> A) {
