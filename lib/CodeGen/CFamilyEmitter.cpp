@@ -7,6 +7,7 @@
 //
 //===----------------------------------------------------------------------===//
 #include "ilk/CodeGen/CFamilyEmitter.h"
+#include "ilk/IR/Geometry.h"
 #include "ilk/IR/IK.h"
 #include "ilk/Support/ErrorHandling.h"
 #include "ilk/Support/Format.h"
@@ -336,6 +337,12 @@ void CFamilyEmitter::emitOp(const Op &O) {
     if (T.isF64() || T.isPose())
       return; // a literal or a constant of the target
     std::vector<std::string> L;
+    if (T.isInertia()) {
+      Eigen::Matrix<double, 6, 6> I = inertiaFromLiteral(O.Nums.data());
+      for (unsigned E = 0; E < 36; ++E)
+        L.push_back(num(I(E / 6, E % 6)));
+      return emitElements(O, L);
+    }
     for (double V : O.Nums)
       L.push_back(num(V));
     return emitElements(O, L);
@@ -398,9 +405,11 @@ void CFamilyEmitter::emitOp(const Op &O) {
     return emitStack(O);
   case OpKind::TwistAng:
   case OpKind::AccelAng:
+  case OpKind::ForceAng:
     return emitSlice(O, 0, 0);
   case OpKind::TwistLin:
   case OpKind::AccelLin:
+  case OpKind::ForceLin:
     return emitSlice(O, 3, 0);
   case OpKind::JacGet:
     return emitSlice(O, 0, O.getIndex());
@@ -455,6 +464,35 @@ void CFamilyEmitter::emitOp(const Op &O) {
     return call(O, "accel_transport", Refs());
   case OpKind::AccelAdd:
     return call(O, "accel_add", Refs());
+  case OpKind::InertiaApply:
+    return call(O, "inertia_apply", Refs());
+  case OpKind::InertiaTransport:
+    return call(O, "inertia_transport", Refs());
+  case OpKind::InertiaAdd: {
+    std::vector<std::string> L;
+    for (unsigned E = 0; E < 36; ++E)
+      L.push_back(paren(elem(O.Operands[0], E) + " + " +
+                        elem(O.Operands[1], E)));
+    return emitElements(O, L);
+  }
+  case OpKind::ForceInertial:
+    return call(O, "force_inertial", Refs());
+  case OpKind::ForceTransport:
+    return call(O, "force_transport", Refs());
+  case OpKind::ForceAdd:
+    return emitMotionArith(O, /*Neg=*/false);
+  case OpKind::ForceJoint: {
+    // s a . n (revolute) or s a . f (prismatic).
+    const Joint &J = T.Plan.joint(O);
+    unsigned Half = J.Kind == JointKind::Revolute ? 0 : 3;
+    std::string Dot;
+    for (unsigned I = 0; I < 3; ++I) {
+      std::string Term =
+          paren(num(J.Axis[I]) + " * " + elem(O.Operands[0], Half + I));
+      Dot = I ? paren(Dot + " + " + Term) : Term;
+    }
+    return assign(O, J.Scale == 1.0 ? Dot : num(J.Scale) + " * " + Dot);
+  }
   ILK_IK_OP_CASES:
     return emitIK(O);
   case OpKind::Return:

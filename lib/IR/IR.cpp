@@ -32,6 +32,10 @@ std::optional<TypeKind> ilk::getKindOfLetter(char Letter) {
     return TypeKind::Accel;
   case 'J':
     return TypeKind::Jac;
+  case 'F':
+    return TypeKind::Force;
+  case 'I':
+    return TypeKind::Inertia;
   case 'j':
   case 'q':
     return TypeKind::JState;

@@ -284,6 +284,33 @@ LogicalResult Parser::parseType(Type &T) {
       return failure();
     return parseMotionFrames(T);
   }
+  if (K == "force" || K == "inertia") {
+    // force<@P (in @C)?>, inertia<@A (at @P)? (in @C)?>: `in` defaults to
+    // the point, `at` to the body.
+    bool Force = K == "force";
+    consume();
+    Symbol A, P, C;
+    if (failed(expect(Tok::Less, "'<'")) ||
+        failed(parseSymbol(A, Force ? "a point frame '@name'"
+                                    : "a body frame '@name'")))
+      return failure();
+    P = A;
+    if (!Force && isKeyword("at")) {
+      consume();
+      if (failed(parseSymbol(P, "a frame '@name' after 'at'")))
+        return failure();
+    }
+    C = P;
+    if (isKeyword("in")) {
+      consume();
+      if (failed(parseSymbol(C, "a frame '@name' after 'in'")))
+        return failure();
+    }
+    if (failed(expect(Tok::Greater, "'>'")))
+      return failure();
+    T = Force ? Type::force(P, C) : Type::inertia(A, P, C);
+    return success();
+  }
   if (K == "jac") {
     consume();
     uint32_t N;

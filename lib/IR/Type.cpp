@@ -22,6 +22,10 @@ const char *ilk::getTypeKindName(TypeKind K) {
     return "jac";
   case TypeKind::JState:
     return "jstate";
+  case TypeKind::Force:
+    return "force";
+  case TypeKind::Inertia:
+    return "inertia";
   }
   ilk_unreachable("a type kind without a name");
 }
@@ -38,6 +42,8 @@ unsigned Type::rows() const {
   case TypeKind::Twist:
   case TypeKind::Accel:
   case TypeKind::Jac:
+  case TypeKind::Force:
+  case TypeKind::Inertia:
     return 6;
   case TypeKind::JState:
     return N;
@@ -53,6 +59,8 @@ unsigned Type::cols() const {
     return 4;
   case TypeKind::Jac:
     return N;
+  case TypeKind::Inertia:
+    return 6;
   default:
     return 1;
   }
@@ -62,6 +70,10 @@ unsigned Type::numLiteralValues() const {
   // A pose literal lists the top three rows of its homogeneous matrix.
   if (Kind == TypeKind::Pose)
     return 12;
+  // An inertia literal lists m, h = m c and the rotational inertia's upper
+  // triangle (docs/LangRef.md).
+  if (Kind == TypeKind::Inertia)
+    return 10;
   return rows() * cols();
 }
 
@@ -77,6 +89,18 @@ std::string ilk::typeToString(const Type &T, const SymbolTable &Syms) {
     return Out + "<" + std::to_string(T.N) + ">";
   case TypeKind::Pose:
     return Out + "<" + Sym(T.Target) + " wrt " + Sym(T.Ref) + ">";
+  case TypeKind::Force:
+    Out += "<" + Sym(T.Point);
+    if (T.Coord != T.Point)
+      Out += " in " + Sym(T.Coord);
+    return Out + ">";
+  case TypeKind::Inertia:
+    Out += "<" + Sym(T.Target);
+    if (T.Point != T.Target)
+      Out += " at " + Sym(T.Point);
+    if (T.Coord != T.Point)
+      Out += " in " + Sym(T.Coord);
+    return Out + ">";
   case TypeKind::Twist:
   case TypeKind::Accel:
   case TypeKind::Jac:

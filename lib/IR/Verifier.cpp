@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include <unordered_map>
+#include <cstring>
 #include <unordered_set>
 
 using namespace ilk;
@@ -223,12 +224,20 @@ bool Verifier::validType(const Type &T, Location L, const char *What) {
     Diags.error(L) << What << " type " << type(T) << " must have a size";
     return false;
   }
+  if (T.isSpatialDynamics() && std::strcmp(What, "result") != 0) {
+    Failed = true;
+    Diags.error(L) << What << " type " << type(T)
+                   << " is not allowed: forces and inertias are values "
+                      "inside a function (docs/LangRef.md)";
+    return false;
+  }
   if (!T.hasFrames())
     return true;
   Symbol Fs[4] = {T.Target, T.Ref, T.Point, T.Coord};
-  unsigned NumFrames = T.isPose() ? 2 : 4;
-  for (unsigned I = 0; I < NumFrames; ++I)
-    if (frame(Fs[I]) < 0) {
+  for (unsigned I = 0; I < 4; ++I)
+    if ((I < 2 || !T.isPose()) &&
+        !(T.isSpatialDynamics() && (I == 1 || (I == 0 && T.isForce()))) &&
+        frame(Fs[I]) < 0) {
       Failed = true;
       std::vector<std::string> Names;
       for (const Frame &F : M.Frames)
@@ -417,6 +426,10 @@ void Verifier::verifyOp(const Op &O) {
         return;
       }
     }
+    if (T.isInertia() && O.Nums[0] < 0) {
+      C.err() << "an inertia's mass must not be negative";
+      return;
+    }
     if (T.isPose()) {
       int A = frame(T.Target), B = frame(T.Ref);
       if (!G->connected(A, B)) {
@@ -454,6 +467,8 @@ void Verifier::verifyOp(const Op &O) {
   case OpKind::TwistLin:
   case OpKind::AccelAng:
   case OpKind::AccelLin:
+  case OpKind::ForceAng:
+  case OpKind::ForceLin:
   case OpKind::Return:
     return; // the kinds are the whole rule
   case OpKind::JStateGet:
@@ -678,6 +693,72 @@ void Verifier::verifyOp(const Op &O) {
     ExpectResult(Type::twist(Ty(0).Ref, Ty(0).Target, Ty(0).Point, Ty(0).Coord),
                  true);
     return;
+  case OpKind::InertiaApply: {
+    const Type &I = Ty(0), &V = Ty(1);
+    if (!sameBody(V.Target, I.Target) || V.Point != I.Point ||
+        V.Coord != I.Coord) {
+      C.err() << "inertia " << C.type(I) << " applies to a motion of its "
+              << "body at the same point in the same coordinates, not "
+              << C.type(V);
+      return;
+    }
+    ExpectResult(Type::force(I.Point, I.Coord), false);
+    return;
+  }
+  case OpKind::ForceInertial: {
+    const Type &I = Ty(0), &A = Ty(1);
+    if (!sameBody(A.Target, I.Target) || A.Point != I.Point ||
+        A.Coord != I.Coord) {
+      C.err() << "inertia " << C.type(I) << " needs the acceleration of its "
+              << "body at the same point in the same coordinates, not "
+              << C.type(A);
+      return;
+    }
+    if (!motionEqual(Ty(2), Type::twist(A.Target, A.Ref, A.Point, A.Coord))) {
+      C.err() << "operand #2 must be the twist matching " << C.type(A)
+              << ", but got " << C.type(Ty(2));
+      return;
+    }
+    ExpectResult(Type::force(I.Point, I.Coord), false);
+    return;
+  }
+  case OpKind::InertiaTransport:
+  case OpKind::ForceTransport: {
+    const Type &P = Ty(0), &X = Ty(1);
+    if (X.Point != P.Target || X.Coord != P.Target) {
+      C.err() << "transport by " << C.type(P) << " needs a value at and in "
+              << str(P.Target) << ", but got " << C.type(X);
+      return;
+    }
+    ExpectResult(X.isForce() ? Type::force(P.Ref, P.Ref)
+                             : Type::inertia(X.Target, P.Ref, P.Ref),
+                 false);
+    return;
+  }
+  case OpKind::InertiaAdd:
+  case OpKind::ForceAdd: {
+    const Type &X = Ty(0), &Y = Ty(1);
+    if (X.Point != Y.Point || X.Coord != Y.Coord) {
+      C.err() << "cannot add " << C.type(X) << " and " << C.type(Y)
+              << ": they must be about the same point in the same "
+              << "coordinates";
+      return;
+    }
+    ExpectResult(X, false);
+    return;
+  }
+  case OpKind::ForceJoint: {
+    int J, Jf, Succ;
+    if (!JointOf(J, Jf, Succ))
+      return;
+    const Type &X = Ty(0);
+    if (!(FrameIs(X.Point, Jf) || FrameIs(X.Point, Succ)) ||
+        !(FrameIs(X.Coord, Jf) || FrameIs(X.Coord, Succ)))
+      C.err() << "the force on joint " << str(O.Sym) << " must be at and in "
+              << str(M.Frames[Succ].Name) << " or " << str(M.Frames[Jf].Name)
+              << ", but got " << C.type(X);
+    return;
+  }
   ILK_IK_OP_CASES : {
     IKInfo IK;
     if (failed(getIKInfo(M, *G, O, CurF, IK, Diags))) {

@@ -19,6 +19,8 @@ Evaluator::Evaluator(const Module &M)
 RtValue Evaluator::literalToValue(const Type &T,
                                   const std::vector<double> &Nums) {
   RtValue V(T.rows(), T.cols());
+  if (T.isInertia())
+    return inertiaFromLiteral(Nums.data());
   if (T.isPose()) {
     V.setIdentity();
     for (unsigned R = 0; R < 3; ++R)
@@ -34,6 +36,11 @@ RtValue Evaluator::literalToValue(const Type &T,
 
 std::vector<double> Evaluator::valueToLiteral(const Type &T, const RtValue &V) {
   std::vector<double> Out;
+  if (T.isInertia()) {
+    Out.resize(10);
+    inertiaToLiteral(V, Out.data());
+    return Out;
+  }
   unsigned Rows = T.isPose() ? 3 : T.rows();
   for (unsigned R = 0; R < Rows; ++R)
     for (unsigned C = 0; C < T.cols(); ++C)
@@ -159,8 +166,10 @@ void Evaluator::evalOp(const Op &O, const std::vector<const RtValue *> &Ops,
     return;
   case OpKind::TwistAng:
   case OpKind::AccelAng:
+  case OpKind::ForceAng:
     Res = Ang(0);
     return;
+  case OpKind::ForceLin:
   case OpKind::TwistLin:
   case OpKind::AccelLin:
     Res = Lin(0);
@@ -256,6 +265,54 @@ void Evaluator::evalOp(const Op &O, const std::vector<const RtValue *> &Ops,
     Six(Ang(0) + Ang(1) + W2.cross(W1),
         Lin(0) + Lin(1) + 2.0 * W2.cross(Lin(2)));
     return;
+  }
+  case OpKind::InertiaApply:
+    Res = *Ops[0] * *Ops[1];
+    return;
+  case OpKind::InertiaTransport: {
+    // X* I X^-1 with X* the force transform of the pose (Featherstone's
+    // I_D = X*_{C->D} I_C X_{D->C}).
+    Eigen::Matrix<double, 6, 6> X = Eigen::Matrix<double, 6, 6>::Zero();
+    Matrix3d R = Rot(0), P;
+    Vector3d p = Pos(0);
+    P << 0, -p(2), p(1), p(2), 0, -p(0), -p(1), p(0), 0;
+    X.topLeftCorner<3, 3>() = R;
+    X.topRightCorner<3, 3>() = P * R;
+    X.bottomRightCorner<3, 3>() = R;
+    // The force transform is X; the motion transform's inverse is X^T.
+    Res = X * *Ops[1] * X.transpose();
+    return;
+  }
+  case OpKind::InertiaAdd:
+  case OpKind::ForceAdd:
+    Res = *Ops[0] + *Ops[1];
+    return;
+  case OpKind::ForceInertial: {
+    const RtValue &I = *Ops[0];
+    Vector3d W = Ang(2), V = Lin(2);
+    Eigen::Matrix<double, 6, 1> Tw, Sp;
+    Tw << W, V;
+    // The spatial acceleration of the classical one: the linear part less
+    // w x v.
+    Sp << Ang(1), Lin(1) - W.cross(V);
+    Eigen::Matrix<double, 6, 1> H = I * Tw;
+    Vector3d N = H.head<3>(), Fl = H.tail<3>();
+    Eigen::Matrix<double, 6, 1> Out = I * Sp;
+    Out.head<3>() += W.cross(N) + V.cross(Fl);
+    Out.tail<3>() += W.cross(Fl);
+    Res = Out;
+    return;
+  }
+  case OpKind::ForceTransport: {
+    Vector3d Fl = Rot(0) * Lin(1);
+    Six(Rot(0) * Ang(1) + Pos(0).cross(Fl), Fl);
+    return;
+  }
+  case OpKind::ForceJoint: {
+    const Joint &J = M.getJointOf(O);
+    Vector3d A = axisOf(J);
+    return Scalar(J.Scale *
+                  A.dot(J.Kind == JointKind::Revolute ? Ang(0) : Lin(0)));
   }
   ILK_IK_OP_CASES:
     evalIK(O, Ops, Res);

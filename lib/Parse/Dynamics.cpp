@@ -31,11 +31,6 @@ using Eigen::Vector3d;
 
 namespace {
 
-/// A spatial motion or force vector: [angular; linear].
-struct SV {
-  V3 A, L;
-};
-
 /// A rigid body's spatial inertia about a frame's origin, in its axes.
 struct SI {
   double M = 0;
@@ -65,6 +60,7 @@ SI added(const SI &A, const SI &B) {
 
 /// One moving joint and the body it moves.
 struct Body {
+  int Joint = -1;     ///< the model joint moving it
   int Parent = -1;    ///< index of the parent body, -1: the base
   unsigned Coord = 0; ///< its joint coordinate
   /// The joint's position is Scale * q[Coord] + Offset (mimic joints).
@@ -121,6 +117,7 @@ Tree buildTree(const RobotModel &RM) {
     Stack.pop_back();
     const ModelJoint &J = RM.Joints[size_t(JX.first)];
     Body B;
+    B.Joint = JX.first;
     B.Parent = Parent;
     // A mimic joint moves by its leader's coordinate.
     int Lead = JX.first;
@@ -147,42 +144,17 @@ Tree buildTree(const RobotModel &RM) {
 
 class DynBuilder : public ScalarBuilder {
 public:
-  DynBuilder(Function &F, Location L, const Tree &T, unsigned NumCoords,
-             bool Floating)
-      : ScalarBuilder(F, L), T(T), NB(Floating ? 6 : 0), NT(NB + NumCoords) {}
+  DynBuilder(Function &F, Location L, const Tree &T, const DynamicsFrames &Fr,
+             unsigned NumCoords, bool Floating)
+      : ScalarBuilder(F, L), T(T), Fr(Fr), NB(Floating ? 6 : 0),
+        NT(NB + NumCoords) {}
 
   /// A component of an aggregate argument (OpKind \p K, e.g. pose.rot).
   Value *part(OpKind K, Type Ty, Value *V) {
     return F.append(makeOp(K, Ty, {V}, L))->getResult();
   }
-  /// A floating base's motion in body coordinates: its body twist, and its
-  /// spatial acceleration less gravity, from ILK's base arguments (null:
-  /// zero). ILK's base_accel is [dw/dt; R^T p''] (docs/Frontend.md); the
-  /// spatial acceleration's linear part is R^T p'' - w x v.
-  void baseMotion(const DynamicsArgs &A, const Vector3d &G) {
-    V3 Z = {c(0), c(0), c(0)};
-    V0 = {Z, Z};
-    A0 = {Z, cv(-G)};
-    if (!NB)
-      return;
-    if (A.BaseTwist)
-      V0 = {vec3Of(part(OpKind::TwistAng, Type::vec3(), A.BaseTwist)),
-            vec3Of(part(OpKind::TwistLin, Type::vec3(), A.BaseTwist))};
-    SV Ab{Z, Z};
-    if (A.BaseAccel)
-      Ab = {vec3Of(part(OpKind::AccelAng, Type::vec3(), A.BaseAccel)),
-            vec3Of(part(OpKind::AccelLin, Type::vec3(), A.BaseAccel))};
-    Ab.L = subV(Ab.L, cross(V0.A, V0.L));
-    V3 Gb = Z;
-    if (A.BasePose) {
-      Value *R = part(OpKind::PoseRot, Type::rot3(), A.BasePose);
-      Gb = matVec(rot3Of(R), cv(G), /*Transposed=*/true);
-    }
-    A0 = {Ab.A, subV(Ab.L, Gb)};
-  }
-
-  /// Each body's pose relative to its parent body: rotation (row-major)
-  /// and origin.
+  /// Each body's pose relative to its parent body as scalars: rotation
+  /// (row-major) and origin (the centre of mass).
   void poses(Value *Q) {
     for (const Body &B : T.Bodies) {
       M3 R;
@@ -221,191 +193,240 @@ public:
     }
   }
 
-  /// The motion subspace of a body: [a; 0] or [0; a], times \p K.
-  SV subspace(const Body &B, S K) {
-    V3 A = scale(K, cv(B.Axis)), Z = {c(0), c(0), c(0)};
-    return B.Revolute ? SV{A, Z} : SV{Z, A};
+  // The recursions are written in ILK's spatial ops (twists, accelerations,
+  // forces, inertias; docs/LangRef.md), which lower-to-scalar expands and
+  // the scalar passes fold: body i's frame is its joint's successor, its
+  // parent's the parent body's (or the base's).
+
+  Symbol bodyFrame(int I) const {
+    return I < 0 ? Fr.Base : Fr.Child[size_t(T.Bodies[size_t(I)].Joint)];
   }
-  /// S^T f.
-  S project(const Body &B, const SV &F) {
-    return dot(cv(B.Axis), B.Revolute ? F.A : F.L);
+  Symbol jointFrame(unsigned I) const {
+    return Fr.JointFrame[size_t(T.Bodies[I].Joint)];
   }
-  /// A motion of the parent body in body \p I's coordinates.
-  SV motionIn(unsigned I, const SV &M) {
-    const M3 &R = Rs[I];
-    V3 W = matVec(R, M.A, /*Transposed=*/true);
-    V3 V = matVec(R, addV(M.L, cross(M.A, Ps[I])), /*Transposed=*/true);
-    return {W, V};
+  Symbol jointSym(unsigned I) const {
+    return Fr.Joint[size_t(T.Bodies[I].Joint)];
   }
-  /// A force of body \p I in its parent's coordinates.
-  SV forceOut(unsigned I, const SV &F) {
-    V3 Fr = matVec(Rs[I], F.L);
-    return {addV(matVec(Rs[I], F.A), cross(Ps[I], Fr)), Fr};
+  /// What the base's motion is relative to: the world, or the fixed base.
+  Symbol root() const { return NB ? Fr.World : Fr.Base; }
+  Value *emit(std::unique_ptr<Op> O) { return F.append(std::move(O))->getResult(); }
+  Value *op(OpKind K, Type Ty, std::vector<Value *> Ops, Symbol Sym = {}) {
+    auto O = makeOp(K, Ty, std::move(Ops), L);
+    O->Sym = Sym;
+    return emit(std::move(O));
   }
-  SV addS(const SV &X, const SV &Y) { return {addV(X.A, Y.A), addV(X.L, Y.L)}; }
-  /// v x m (motion cross product).
-  SV crossM(const SV &V, const SV &M) {
-    return {cross(V.A, M.A), addV(cross(V.A, M.L), cross(V.L, M.A))};
+  Value *inertiaConst(const SI &I, Symbol Body) {
+    std::vector<double> Lit = {I.M,        I.H(0),     I.H(1),     I.H(2),
+                               I.Io(0, 0), I.Io(0, 1), I.Io(0, 2), I.Io(1, 1),
+                               I.Io(1, 2), I.Io(2, 2)};
+    for (double X : Lit)
+      NonFiniteInertia |= !std::isfinite(X);
+    return emit(makeConst(Type::inertia(Body, Body, Body), Lit, L));
   }
-  /// v x* f (force cross product).
-  SV crossF(const SV &V, const SV &F) {
-    return {addV(cross(V.A, F.A), cross(V.L, F.L)), cross(V.A, F.L)};
+  Type motionAt(TypeKind K, Symbol A, Symbol B, Symbol P) const {
+    return Type::motion(K, A, B, P, P);
   }
-  /// I m.
-  SV inertiaTimes(const SI &I, const SV &M) {
-    V3 H = cv(I.H);
-    M3 Io;
-    for (int K = 0; K < 9; ++K)
-      Io[K] = c(I.Io(K / 3, K % 3));
-    // n = I_o w + h x v, f = m v - h x w.
-    return {addV(matVec(Io, M.A), cross(H, M.L)),
-            subV(scale(c(I.M), M.L), cross(H, M.A))};
+  Value *zeroMotion(TypeKind K, Symbol A, Symbol B, Symbol P) {
+    return emit(makeConst(motionAt(K, A, B, P), std::vector<double>(6, 0.0), L));
   }
 
-  /// RNEA: the joint forces for (qd, qdd) with gravity \p G; Qd, Qdd null
-  /// for zero.
-  /// The base's motion is baseMotion's (its acceleration with gravity's
-  /// fictitious -g); with a floating base the first six forces are the
-  /// wrench on the base, [moment about its origin; force], base coordinates.
+  /// Each body's pose relative to its parent body and the reverse:
+  /// pose.joint composed with the constant pose of its joint frame.
+  void spatialPoses(Value *Q) {
+    for (unsigned I = 0; I < T.Bodies.size(); ++I) {
+      const Body &B = T.Bodies[I];
+      Symbol P = bodyFrame(B.Parent), S = bodyFrame(int(I)),
+             Jf = jointFrame(I), J = jointSym(I);
+      auto Lit = [](const RigidPose &X) {
+        std::vector<double> N;
+        for (int R = 0; R < 3; ++R) {
+          for (int C = 0; C < 3; ++C)
+            N.push_back(X.R(R, C));
+          N.push_back(X.P(R));
+        }
+        return N;
+      };
+      RigidPose Inv;
+      Inv.R = B.Tree.R.transpose();
+      Inv.P = -(Inv.R * B.Tree.P);
+      Value *JfInP = emit(makeConst(Type::pose(Jf, P), Lit(B.Tree), L));
+      Value *PInJf = emit(makeConst(Type::pose(P, Jf), Lit(Inv), L));
+      Value *Down = op(OpKind::PoseJoint, Type::pose(S, Jf), {Q}, J);
+      Value *Up = op(OpKind::PoseJoint, Type::pose(Jf, S), {Q}, J);
+      XDown.push_back(op(OpKind::PoseCompose, Type::pose(S, P), {Down, JfInP}));
+      XUp.push_back(op(OpKind::PoseCompose, Type::pose(P, S), {PInJf, Up}));
+    }
+  }
+
+  /// The base's motion: a floating base's from ILK's base arguments (null:
+  /// zero), classical as ILK's (the linear part R^T p'', docs/Frontend.md),
+  /// and gravity as the fictitious acceleration -g of the base (RNEA's
+  /// trick), in base coordinates.
+  void spatialBase(const DynamicsArgs &A, const Vector3d &G) {
+    Symbol Bs = Fr.Base, W = root();
+    V0 = NB && A.BaseTwist ? A.BaseTwist
+                           : zeroMotion(TypeKind::Twist, Bs, W, Bs);
+    if (!NB) {
+      std::vector<double> N = {0, 0, 0, -G(0), -G(1), -G(2)};
+      A0 = emit(makeConst(motionAt(TypeKind::Accel, Bs, W, Bs), N, L));
+      return;
+    }
+    if (!A.BasePose || G.isZero(0)) {
+      A0 = A.BaseAccel ? A.BaseAccel : zeroMotion(TypeKind::Accel, Bs, W, Bs);
+      return;
+    }
+    V3 Ang = {c(0), c(0), c(0)}, Lin = Ang;
+    if (A.BaseAccel) {
+      Ang = vec3Of(part(OpKind::AccelAng, Type::vec3(), A.BaseAccel));
+      Lin = vec3Of(part(OpKind::AccelLin, Type::vec3(), A.BaseAccel));
+    }
+    Value *R = part(OpKind::PoseRot, Type::rot3(), A.BasePose);
+    Lin = subV(Lin, matVec(rot3Of(R), cv(G), /*Transposed=*/true));
+    A0 = op(OpKind::AccelMake, motionAt(TypeKind::Accel, Bs, W, Bs),
+            {vec3(Ang), vec3(Lin)});
+  }
+
+  /// The components of a force: [moment; force].
+  std::array<S, 6> forceParts(Value *Fv) {
+    std::array<S, 6> Out;
+    V3 N = vec3Of(part(OpKind::ForceAng, Type::vec3(), Fv));
+    V3 Fl = vec3Of(part(OpKind::ForceLin, Type::vec3(), Fv));
+    for (unsigned K = 0; K < 3; ++K)
+      Out[K] = N[K], Out[3 + K] = Fl[K];
+    return Out;
+  }
+  S joint(unsigned I, Value *Fv) {
+    return S{op(OpKind::ForceJoint, Type::f64(), {Fv}, jointSym(I)), 0};
+  }
+
+  /// RNEA: the joint forces for (qd, qdd) with the base's motion of
+  /// spatialBase; Qd, Qdd null for zero. With a floating base the first six
+  /// forces are the wrench on the base, [moment about its origin; force],
+  /// base coordinates.
   std::vector<S> rnea(Value *Qd, Value *Qdd) {
     size_t N = T.Bodies.size();
-    std::vector<SV> V(N), A(N), Fo(N);
+    std::vector<Value *> V(N), A(N), Fo(N);
     for (unsigned I = 0; I < N; ++I) {
       const Body &B = T.Bodies[I];
-      int P = B.Parent;
-      S Qdi = Qd ? mul(c(B.Scale), element(Qd, B.Coord)) : c(0);
-      S Qddi = Qdd ? mul(c(B.Scale), element(Qdd, B.Coord)) : c(0);
-      SV Vj = subspace(B, Qdi);
-      V[I] = addS(motionIn(I, P < 0 ? V0 : V[size_t(P)]), Vj);
-      A[I] =
-          addS(addS(motionIn(I, P < 0 ? A0 : A[size_t(P)]), subspace(B, Qddi)),
-               crossM(V[I], Vj));
-      Fo[I] = addS(inertiaTimes(B.Inertia, A[I]),
-                   crossF(V[I], inertiaTimes(B.Inertia, V[I])));
+      Symbol P = bodyFrame(B.Parent), Sb = bodyFrame(int(I)),
+             Jf = jointFrame(I), W = root();
+      Value *Vp = B.Parent < 0 ? V0 : V[size_t(B.Parent)];
+      Value *Ap = B.Parent < 0 ? A0 : A[size_t(B.Parent)];
+      Value *Vt = op(OpKind::TwistTransport, motionAt(TypeKind::Twist, P, W, Sb),
+                     {XUp[I], Vp});
+      Value *At = op(OpKind::AccelTransport, motionAt(TypeKind::Accel, P, W, Sb),
+                     {XUp[I], Ap, Vp});
+      Value *Vj = Qd ? op(OpKind::TwistJoint,
+                          motionAt(TypeKind::Twist, Sb, Jf, Sb), {Qd},
+                          jointSym(I))
+                     : zeroMotion(TypeKind::Twist, Sb, Jf, Sb);
+      Value *Aj = Qdd ? op(OpKind::AccelJoint,
+                           motionAt(TypeKind::Accel, Sb, Jf, Sb), {Qdd},
+                           jointSym(I))
+                      : zeroMotion(TypeKind::Accel, Sb, Jf, Sb);
+      V[I] = op(OpKind::TwistAdd, motionAt(TypeKind::Twist, Sb, W, Sb),
+                {Vj, Vt});
+      A[I] = op(OpKind::AccelAdd, motionAt(TypeKind::Accel, Sb, W, Sb),
+                {Aj, At, Vj, Vt});
+      Fo[I] = op(OpKind::ForceInertial, Type::force(Sb, Sb),
+                 {inertiaConst(B.Inertia, Sb), A[I], V[I]});
     }
     std::vector<S> Tau(NT, c(0));
-    SV F0{};
+    Value *F0 = nullptr;
     if (NB)
-      F0 = addS(inertiaTimes(T.BaseInertia, A0),
-                crossF(V0, inertiaTimes(T.BaseInertia, V0)));
+      F0 = op(OpKind::ForceInertial, Type::force(Fr.Base, Fr.Base),
+              {inertiaConst(T.BaseInertia, Fr.Base), A0, V0});
     for (unsigned I = unsigned(N); I-- > 0;) {
       const Body &B = T.Bodies[I];
       // A coordinate's force: the joint forces it drives, each times the
-      // rate at which it drives them (virtual work).
+      // rate at which it drives them (force.joint's scale: virtual work).
       unsigned C = NB + B.Coord;
-      Tau[C] = add(Tau[C], mul(c(B.Scale), project(B, Fo[I])));
-      if (B.Parent >= 0)
-        Fo[size_t(B.Parent)] = addS(Fo[size_t(B.Parent)], forceOut(I, Fo[I]));
-      else if (NB)
-        F0 = addS(F0, forceOut(I, Fo[I]));
+      Tau[C] = add(Tau[C], joint(I, Fo[I]));
+      if (B.Parent < 0 && !NB)
+        continue;
+      Symbol P = bodyFrame(B.Parent);
+      Value *Up = op(OpKind::ForceTransport, Type::force(P, P),
+                     {XDown[I], Fo[I]});
+      Value *&Into = B.Parent >= 0 ? Fo[size_t(B.Parent)] : F0;
+      Into = op(OpKind::ForceAdd, Type::force(P, P), {Into, Up});
     }
-    for (unsigned K = 0; K < NB; ++K)
-      Tau[K] = K < 3 ? F0.A[K] : F0.L[K - 3];
+    if (NB) {
+      std::array<S, 6> W = forceParts(F0);
+      for (unsigned K = 0; K < 6; ++K)
+        Tau[K] = W[K];
+    }
     return Tau;
   }
 
   /// CRBA: the joint-space inertia matrix, row-major by coordinate.
   std::vector<S> crba() {
     size_t N = T.Bodies.size();
-    // Composite inertias are symbolic (they depend on q): (m, h, I_o) with
-    // m constant.
-    struct CI {
-      double M;
-      V3 H;
-      M3 Io;
-    };
-    std::vector<CI> C(N + 1); // C[N]: the base (a floating one)
-    C[N].M = T.BaseInertia.M;
-    C[N].H = cv(T.BaseInertia.H);
-    for (int K = 0; K < 9; ++K)
-      C[N].Io[K] = c(T.BaseInertia.Io(K / 3, K % 3));
-    for (unsigned I = 0; I < N; ++I) {
-      const SI &In = T.Bodies[I].Inertia;
-      C[I].M = In.M;
-      C[I].H = cv(In.H);
-      for (int K = 0; K < 9; ++K)
-        C[I].Io[K] = c(In.Io(K / 3, K % 3));
-    }
+    std::vector<Value *> C(N);
+    for (unsigned I = 0; I < N; ++I)
+      C[I] = inertiaConst(T.Bodies[I].Inertia, bodyFrame(int(I)));
+    Value *Cb = NB ? inertiaConst(T.BaseInertia, Fr.Base) : nullptr;
+    // Composite inertias, leaves first.
     for (unsigned I = unsigned(N); I-- > 0;) {
       int P = T.Bodies[I].Parent;
       if (P < 0 && !NB)
         continue;
-      if (P < 0)
-        P = int(N);
-      // Moved into the parent's frame (see moved()).
-      const M3 &R = Rs[I];
-      const V3 &X = Ps[I];
-      V3 Hr = matVec(R, C[I].H);
-      M3 RIo = matMat(matMat(R, C[I].Io), R, /*TransposeB=*/true);
-      CI &Q = C[size_t(P)];
-      Q.M += C[I].M;
-      Q.H = addV(Q.H, addV(Hr, scale(c(C[I].M), X)));
-      // - m [p]^2 - [p][h] - [h][p] = m (|p|^2 1 - p p^T)
-      //   + (2 p.h) 1 - p h^T - h p^T.
-      S Pp = dot(X, X), Ph = dot(X, Hr);
-      for (int A = 0; A < 3; ++A)
-        for (int B = 0; B < 3; ++B) {
-          S E = add(RIo[A * 3 + B], sub(mul(c(C[I].M), A == B ? Pp : c(0)),
-                                        mul(c(C[I].M), mul(X[A], X[B]))));
-          E = sub(E, add(mul(X[A], Hr[B]), mul(Hr[A], X[B])));
-          if (A == B)
-            E = add(E, mul(c(2), Ph));
-          Q.Io[A * 3 + B] = add(Q.Io[A * 3 + B], E);
-        }
+      Symbol Pf = bodyFrame(P);
+      Value *&Into = P >= 0 ? C[size_t(P)] : Cb;
+      Value *Moved = op(OpKind::InertiaTransport,
+                        Type::inertia(bodyFrame(int(I)), Pf, Pf),
+                        {XDown[I], C[I]});
+      Into = op(OpKind::InertiaAdd, Into->Ty, {Into, Moved});
     }
-    // M = J^T M_joints J with J the coordinates' rates to the joints'.
     size_t NC = NT;
     std::vector<S> M(NC * NC, c(0));
     auto Add = [&](unsigned A, unsigned B, S E) {
       M[A * NC + B] = add(M[A * NC + B], E);
     };
     if (NB) {
-      // The base's block: the whole robot's composite inertia,
-      // [[I_o, [h]x], [[h]x^T, m 1]].
-      const CI &Cb = C[N];
-      for (unsigned A = 0; A < 3; ++A)
-        for (unsigned B = 0; B < 3; ++B) {
-          Add(A, B, Cb.Io[A * 3 + B]);
-          if (A == B)
-            Add(3 + A, 3 + B, c(Cb.M));
-          // [h]x (a, b) = -eps_abk h_k.
-          if (A != B) {
-            unsigned K = 3 - A - B;
-            S E = B == (A + 1) % 3 ? neg(Cb.H[K]) : Cb.H[K];
-            Add(A, 3 + B, E);
-            Add(3 + B, A, E);
-          }
-        }
+      // The base's block: the whole robot's composite inertia applied to
+      // the unit body twists.
+      for (unsigned K = 0; K < 6; ++K) {
+        std::vector<double> E(6, 0.0);
+        E[K] = 1;
+        Value *Ek = emit(makeConst(
+            motionAt(TypeKind::Twist, Fr.Base, Fr.World, Fr.Base), E, L));
+        std::array<S, 6> Col = forceParts(
+            op(OpKind::InertiaApply, Type::force(Fr.Base, Fr.Base), {Cb, Ek}));
+        for (unsigned R = 0; R < 6; ++R)
+          Add(R, K, Col[R]);
+      }
     }
     for (unsigned I = 0; I < N; ++I) {
       const Body &B = T.Bodies[I];
-      // F = I^c_i S_i.
-      SV Fi;
-      V3 A = cv(B.Axis);
-      const CI &Ci = C[I];
-      if (B.Revolute)
-        Fi = {matVec(Ci.Io, A), negV(cross(Ci.H, A))};
-      else
-        Fi = {cross(Ci.H, A), scale(c(Ci.M), A)};
+      Symbol Sb = bodyFrame(int(I));
+      // F = I^c_i S_i with S_i the joint's unit motion.
+      std::vector<double> Unit(6, 0.0);
+      for (unsigned K = 0; K < 3; ++K)
+        Unit[(B.Revolute ? 0 : 3) + K] = B.Axis(K);
+      Value *Si = emit(makeConst(
+          motionAt(TypeKind::Twist, Sb, jointFrame(I), Sb), Unit, L));
+      Value *Fi = op(OpKind::InertiaApply, Type::force(Sb, Sb), {C[I], Si});
       unsigned CB = NB + B.Coord;
-      Add(CB, CB, mul(c(B.Scale * B.Scale), project(B, Fi)));
+      Add(CB, CB, mul(c(B.Scale), joint(I, Fi)));
       unsigned J = I;
-      while (T.Bodies[J].Parent >= 0) {
-        Fi = forceOut(J, Fi);
-        J = unsigned(T.Bodies[J].Parent);
-        const Body &BJ = T.Bodies[J];
-        S E = mul(c(B.Scale * BJ.Scale), project(BJ, Fi));
-        Add(CB, NB + BJ.Coord, E);
-        Add(NB + BJ.Coord, CB, E);
-      }
-      if (NB) {
-        // The base's rows: the force in base coordinates.
-        Fi = forceOut(J, Fi);
-        for (unsigned K = 0; K < 6; ++K) {
-          S E = mul(c(B.Scale), K < 3 ? Fi.A[K] : Fi.L[K - 3]);
-          Add(K, CB, E);
-          Add(CB, K, E);
+      while (T.Bodies[J].Parent >= 0 || NB) {
+        int P = T.Bodies[J].Parent;
+        Symbol Pf = bodyFrame(P);
+        Fi = op(OpKind::ForceTransport, Type::force(Pf, Pf), {XDown[J], Fi});
+        if (P < 0) {
+          // The base's rows: the force in base coordinates.
+          std::array<S, 6> W = forceParts(Fi);
+          for (unsigned K = 0; K < 6; ++K) {
+            S E = mul(c(B.Scale), W[K]);
+            Add(K, CB, E);
+            Add(CB, K, E);
+          }
+          break;
         }
+        J = unsigned(P);
+        S E = mul(c(B.Scale), joint(J, Fi));
+        Add(CB, NB + T.Bodies[J].Coord, E);
+        Add(NB + T.Bodies[J].Coord, CB, E);
       }
     }
     return M;
@@ -553,11 +574,16 @@ public:
         ->getResult();
   }
 
+  bool nonFiniteInertia() const { return NonFiniteInertia; }
+
 private:
   const Tree &T;
+  const DynamicsFrames &Fr;
   unsigned NB, NT; ///< the floating base's coordinates (0 or 6), all
-  SV V0, A0;       ///< the base's motion (baseMotion)
-  std::vector<M3> Rs;
+  Value *V0 = nullptr, *A0 = nullptr; ///< the base's motion (spatialBase)
+  std::vector<Value *> XUp, XDown;    ///< parent wrt body, body wrt parent
+  bool NonFiniteInertia = false;
+  std::vector<M3> Rs; ///< poses(): the centre of mass's
   std::vector<V3> Ps;
 };
 
@@ -581,18 +607,63 @@ bool ilk::checkDynamics(const RobotModel &RM, std::string &Why,
   return true;
 }
 
-Value *ilk::buildDynamics(Function &F, const RobotModel &RM, DynamicsKind K,
+/// Whether a coordinate moves nothing: every body it drives carries no
+/// mass or inertia, nor does anything below it (with \p Floating, whether
+/// the robot has no mass: the coordinate -1).
+static int masslessCoordinate(const Tree &T, bool Floating) {
+  size_t N = T.Bodies.size();
+  std::vector<bool> Empty(N, true);
+  auto IsZero = [](const SI &I) {
+    return I.M == 0 && I.H.isZero(0) && I.Io.isZero(0);
+  };
+  bool All = IsZero(T.BaseInertia);
+  for (size_t I = N; I-- > 0;) {
+    Empty[I] = Empty[I] && IsZero(T.Bodies[I].Inertia);
+    All = All && Empty[I];
+    if (T.Bodies[I].Parent >= 0 && !Empty[I])
+      Empty[size_t(T.Bodies[I].Parent)] = false;
+  }
+  if (Floating && All)
+    return -1;
+  std::vector<int> Moving; // per coordinate: bodies with mass below
+  for (size_t I = 0; I < N; ++I) {
+    unsigned C = T.Bodies[I].Coord;
+    if (Moving.size() <= C)
+      Moving.resize(C + 1, 0);
+    Moving[C] += !Empty[I];
+  }
+  for (size_t C = 0; C < Moving.size(); ++C)
+    if (!Moving[C])
+      return int(C);
+  return -2;
+}
+
+Value *ilk::buildDynamics(Function &F, const RobotModel &RM,
+                          const DynamicsFrames &Fr, DynamicsKind K,
                           const Vector3d &Gravity, const DynamicsArgs &A,
                           Location L, std::string &Why) {
   Tree T = buildTree(RM);
-  DynBuilder B(F, L, T, RM.getNumDofs(), RM.FloatingBase);
-  B.poses(A.Q);
+  if (K == DynamicsKind::Forward) {
+    int C = masslessCoordinate(T, RM.FloatingBase);
+    if (C != -2) {
+      Why = "the mass matrix is singular: the robot has no mass";
+      for (const ModelJoint &J : RM.Joints)
+        if (C >= 0 && J.Coord == C)
+          Why = "joint '" + J.Name +
+                "' moves no mass or inertia along its axis, so the mass "
+                "matrix is singular and forward dynamics undefined (give its "
+                "links inertia)";
+      return nullptr;
+    }
+  }
+  DynBuilder B(F, L, T, Fr, RM.getNumDofs(), RM.FloatingBase);
+  B.spatialPoses(A.Q);
   unsigned NB = RM.FloatingBase ? 6 : 0;
   // Gravity, the bias and the right-hand side of FD have no acceleration.
   DynamicsArgs Still = A;
   Still.BaseAccel = nullptr;
-  B.baseMotion(K == DynamicsKind::Inverse ? A : Still,
-               K == DynamicsKind::MassMatrix ? Vector3d::Zero() : Gravity);
+  B.spatialBase(K == DynamicsKind::Inverse ? A : Still,
+                K == DynamicsKind::MassMatrix ? Vector3d::Zero() : Gravity);
   Value *R = nullptr;
   switch (K) {
   case DynamicsKind::Inverse:
@@ -636,7 +707,7 @@ Value *ilk::buildDynamics(Function &F, const RobotModel &RM, DynamicsKind K,
   }
   // Extreme inertias (within ILK's value range) can overflow a folded
   // product, or a near-singular pivot a quotient.
-  if (B.nonFinite()) {
+  if (B.nonFinite() || B.nonFiniteInertia()) {
     Why = "a constant of the model's dynamics is not finite (its masses, "
           "inertias and lengths overflow double precision, or a pivot of "
           "the mass matrix underflows)";
@@ -649,7 +720,8 @@ std::pair<Value *, Value *>
 ilk::buildCentreOfMass(Function &F, const RobotModel &RM, const DynamicsArgs &A,
                        Location L, std::string &Why) {
   Tree T = buildTree(RM);
-  DynBuilder B(F, L, T, RM.getNumDofs(), RM.FloatingBase);
+  DynamicsFrames None;
+  DynBuilder B(F, L, T, None, RM.getNumDofs(), RM.FloatingBase);
   B.poses(A.Q);
   auto [Com, J] = B.centreOfMass(A.BasePose);
   if (J.empty()) {

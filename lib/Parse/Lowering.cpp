@@ -965,7 +965,23 @@ void Lowering::lowerDynamics(const SolverSpec &S) {
     IM->Functions.push_back(std::move(F));
     return;
   }
-  Value *R = buildDynamics(*F, RM, K, Grav, A, S.Loc, Why);
+  DynamicsFrames Fr;
+  size_t NJ = RM.Joints.size();
+  Fr.Joint.resize(NJ), Fr.JointFrame.resize(NJ), Fr.Child.resize(NJ);
+  for (size_t J = 0; J < NJ; ++J) {
+    int IJ = ModelJointToILK[J];
+    if (IJ < 0 || IM->Joints[size_t(IJ)].isFree())
+      continue;
+    Fr.Joint[J] = IM->Joints[size_t(IJ)].Name;
+    Fr.JointFrame[J] = IM->Frames[size_t(G->getJointFrame(IJ))].Name;
+    Fr.Child[J] = IM->Frames[size_t(G->getSuccessorFrame(IJ))].Name;
+  }
+  for (size_t I = 0; I < RM.Frames.size(); ++I)
+    if (RM.Frames[I].K == ModelFrame::LinkFrame && RM.Frames[I].Link == 0)
+      Fr.Base = IM->Frames[size_t(ModelToILK[I])].Name;
+  if (World >= 0)
+    Fr.World = IM->Frames[size_t(World)].Name;
+  Value *R = buildDynamics(*F, RM, Fr, K, Grav, A, S.Loc, Why);
   if (!R) {
     Diags.error(S.Loc) << "dynamics solver '" << S.Name << "': " << Why;
     Ok = false;

@@ -2,8 +2,9 @@
 //
 // Every value of an aggregate type gets scalar components:
 //   pose   12: rotation row-major (9), then position (3)
-//   rot3 9, vec3 3, twist/accel 6 ([angular; linear]), jstate N,
-//   jac<N> 6N, column by column.
+//   rot3 9, vec3 3, twist/accel/force 6 ([angular; linear]), jstate N,
+//   jac<N> 6N, column by column, inertia 10 (its literal: m, h, the
+//   rotational inertia's upper triangle).
 // Each geometric op is expanded into f64 arithmetic on the components of its
 // operands; joint angles become one `sin` and one `cos` each (CSE merges the
 // repeats). Aggregates are rebuilt with *.make ops only where a value leaves
@@ -17,6 +18,7 @@
 #include "ilk/IR/IK.h"
 #include "ilk/Passes/Pass.h"
 #include "ilk/Passes/ScalarIdentities.h"
+#include "ilk/Support/ErrorHandling.h"
 #include "ilk/Support/PtrMap.h"
 
 #include <array>
@@ -31,6 +33,9 @@ using namespace ilk;
 namespace {
 
 using Comps = std::vector<Value *>;
+
+Comps slice(const Comps &C, size_t From, size_t N);
+Comps concat(Comps A, const Comps &B);
 
 class ScalarLowering {
 public:
@@ -58,6 +63,13 @@ private:
   Comps addV(const Comps &A, const Comps &B);
   Comps negV(const Comps &A);
   Comps scaleV(Value *S, const Comps &A);
+  Comps sub3(const Comps &A, const Comps &B);
+  Value *dot(const Comps &A, const Comps &B);
+  Comps transpose(const Comps &Rm);
+  /// The full row-major 3x3 rotational inertia of inertia components.
+  Comps symmetric(const Comps &I);
+  /// Inertia (components) times motion: [I w + h x v; m v - h x w].
+  Comps inertiaTimes(const Comps &I, const Comps &M);
 
   /// The components of any value (extracting them from values this pass
   /// did not expand).
@@ -124,6 +136,31 @@ Value *ScalarLowering::emit(OpKind K, std::vector<Value *> Ops) {
 
 static bool isAggregate(const Type &T) { return !T.isF64(); }
 
+Comps ScalarLowering::sub3(const Comps &A, const Comps &B) {
+  return {sub(A[0], B[0]), sub(A[1], B[1]), sub(A[2], B[2])};
+}
+
+Value *ScalarLowering::dot(const Comps &A, const Comps &B) {
+  return add(add(mul(A[0], B[0]), mul(A[1], B[1])), mul(A[2], B[2]));
+}
+
+Comps ScalarLowering::transpose(const Comps &Rm) {
+  Comps T(9);
+  for (int I = 0; I < 9; ++I)
+    T[I] = Rm[3 * (I % 3) + I / 3];
+  return T;
+}
+
+Comps ScalarLowering::symmetric(const Comps &I) {
+  return {I[4], I[5], I[6], I[5], I[7], I[8], I[6], I[8], I[9]};
+}
+
+Comps ScalarLowering::inertiaTimes(const Comps &I, const Comps &M) {
+  Comps H = {I[1], I[2], I[3]}, W = slice(M, 0, 3), V = slice(M, 3, 3);
+  return concat(addV(matVec(symmetric(I), W), cross(H, V)),
+                sub3(scaleV(I[0], V), cross(H, W)));
+}
+
 Comps ScalarLowering::cross(const Comps &A, const Comps &B) {
   return {sub(mul(A[1], B[2]), mul(A[2], B[1])),
           sub(mul(A[2], B[0]), mul(A[0], B[2])),
@@ -169,13 +206,15 @@ Comps ScalarLowering::scaleV(Value *S, const Comps &A) {
   return Out;
 }
 
-static Comps slice(const Comps &C, size_t From, size_t N) {
+namespace {
+Comps slice(const Comps &C, size_t From, size_t N) {
   return Comps(C.begin() + From, C.begin() + From + N);
 }
-static Comps concat(Comps A, const Comps &B) {
+Comps concat(Comps A, const Comps &B) {
   A.insert(A.end(), B.begin(), B.end());
   return A;
 }
+} // namespace
 
 Comps ScalarLowering::components(Value *V) {
   if (const Comps *C = Comp.lookup(V))
@@ -233,6 +272,10 @@ Comps ScalarLowering::components(Value *V) {
               I),
           true);
     break;
+  case TypeKind::Force:
+  case TypeKind::Inertia:
+    // No function takes them, and this pass lowers every op making them.
+    ilk_unreachable("a force or inertia this pass did not expand");
   }
   return Comp[V] = std::move(C);
 }
@@ -268,6 +311,10 @@ Value *ScalarLowering::build(const Type &T, const Comps &C) {
       Cols.push_back(build(Col, slice(C, 6 * I, 6)));
     return Make(OpKind::JacMake, T, Cols);
   }
+  case TypeKind::Force:
+  case TypeKind::Inertia:
+    // Only ops this pass lowers read them: none is rebuilt.
+    ilk_unreachable("a force or inertia leaving the scalar world");
   }
   return nullptr;
 }
@@ -363,10 +410,12 @@ bool ScalarLowering::lower(Op &O, Comps &Out) {
     return true;
   case OpKind::TwistAng:
   case OpKind::AccelAng:
+  case OpKind::ForceAng:
     Out = Ang(0);
     return true;
   case OpKind::TwistLin:
   case OpKind::AccelLin:
+  case OpKind::ForceLin:
     Out = Lin(0);
     return true;
   case OpKind::JacGet:
@@ -502,6 +551,64 @@ bool ScalarLowering::lower(Op &O, Comps &Out) {
     Comps A = addV(addV(Ang(0), Ang(1)), cross(W2, W1));
     Comps L = addV(addV(Lin(0), Lin(1)), scaleV(cst(2), cross(W2, Lin(2))));
     Six(A, L);
+    return true;
+  }
+  case OpKind::InertiaApply:
+    Out = inertiaTimes(C(0), C(1));
+    return true;
+  case OpKind::InertiaTransport: {
+    // m' = m, h' = R h + m p, I' = R I R^T - m [p]^2 - [p][Rh] - [Rh][p]
+    //   = R I R^T + m (|p|^2 1 - p p^T) + 2 (p . Rh) 1 - p (Rh)^T - Rh p^T.
+    Comps I = C(1), Rm = Rot(0), P = Pos(0);
+    Value *Mass = I[0];
+    Comps Hr = matVec(Rm, slice(I, 1, 3));
+    Comps Full = symmetric(I);
+    Comps RI = matMat(matMat(Rm, Full), transpose(Rm));
+    Value *Pp = dot(P, P), *Ph = dot(P, Hr);
+    Out = {Mass};
+    Out = concat(Out, addV(Hr, scaleV(Mass, P)));
+    for (int A = 0; A < 3; ++A)
+      for (int B = A; B < 3; ++B) {
+        Value *E =
+            add(RI[3 * A + B], sub(mul(Mass, A == B ? Pp : cst(0)),
+                                   mul(Mass, mul(P[A], P[B]))));
+        E = sub(E, add(mul(P[A], Hr[B]), mul(Hr[A], P[B])));
+        if (A == B)
+          E = add(E, mul(cst(2), Ph));
+        Out.push_back(E);
+      }
+    return true;
+  }
+  case OpKind::InertiaAdd:
+  case OpKind::ForceAdd: {
+    Comps X = C(0), Y = C(1);
+    for (size_t I = 0; I < X.size(); ++I)
+      Out.push_back(add(X[I], Y[I]));
+    return true;
+  }
+  case OpKind::ForceInertial: {
+    // I a^ + v x* (I v), a^ = [alpha; a - w x v] the spatial acceleration.
+    Comps I = C(0), V = C(2);
+    Comps W = slice(V, 0, 3), Vl = slice(V, 3, 3);
+    Comps Sp = concat(Ang(1), sub3(Lin(1), cross(W, Vl)));
+    Comps H = inertiaTimes(I, V);
+    Comps N = slice(H, 0, 3), Fl = slice(H, 3, 3);
+    Comps F = inertiaTimes(I, Sp);
+    Six(addV(slice(F, 0, 3), addV(cross(W, N), cross(Vl, Fl))),
+        addV(slice(F, 3, 3), cross(W, Fl)));
+    return true;
+  }
+  case OpKind::ForceTransport: {
+    Comps Fl = matVec(Rot(0), Lin(1));
+    Six(addV(matVec(Rot(0), Ang(1)), cross(Pos(0), Fl)), Fl);
+    return true;
+  }
+  case OpKind::ForceJoint: {
+    const Joint &J = joint(O);
+    Comps X = J.Kind == JointKind::Revolute ? Ang(0) : Lin(0);
+    Comps Axis = {cst(J.Axis[0]), cst(J.Axis[1]), cst(J.Axis[2])};
+    Value *P = dot(Axis, X);
+    Out.push_back(J.Scale == 1.0 ? P : mul(cst(J.Scale), P));
     return true;
   }
   // Scalars stay; anything else is kept with its operands rebuilt.

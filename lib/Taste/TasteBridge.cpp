@@ -320,6 +320,9 @@ LogicalResult TasteWriter::checkConfig() {
 
 std::string TasteWriter::asnType(const Param &P) {
   switch (P.K) {
+  case TypeKind::Force: // solvers take and return neither
+  case TypeKind::Inertia:
+    ilk_unreachable("a solver parameter that is a force or an inertia");
   case TypeKind::F64:
     return "asn1SccT_Double";
   case TypeKind::Vec3:
@@ -346,6 +349,9 @@ static std::string asnExpr(const std::string &Ptr) { return "*" + Ptr; }
 std::vector<Part> TasteWriter::parts(const Param &P) const {
   std::string N = std::to_string(P.N);
   switch (P.K) {
+  case TypeKind::Force: // solvers take and return neither
+  case TypeKind::Inertia:
+    ilk_unreachable("a solver parameter that is a force or an inertia");
   case TypeKind::F64:
     return {};
   case TypeKind::Vec3:
@@ -1082,6 +1088,9 @@ std::string TasteWriter::testInputs(const BSolver &S) const {
        << " " << A << ";\n      std::memset(&" << A << ", 0, sizeof " << A
        << ");\n";
     switch (P.K) {
+    case TypeKind::Force: // solvers take and return neither
+    case TypeKind::Inertia:
+      ilk_unreachable("a solver parameter that is a force or an inertia");
     case TypeKind::F64:
       OS << "      " << D << " = uniform(-1, 1);\n      " << A << " = " << D
          << ";\n";
@@ -1144,6 +1153,9 @@ std::string TasteWriter::testCompare(const BSolver &S) const {
     const std::string D = "d_" + P.Name, A = "a_" + P.Name;
     const std::string What = cppStringLiteral(S.Fn + " " + P.Name);
     switch (P.K) {
+    case TypeKind::Force: // solvers take and return neither
+    case TypeKind::Inertia:
+      ilk_unreachable("a solver parameter that is a force or an inertia");
     case TypeKind::F64:
       OS << "      check(" << What << ", " << A << ", " << D << ", Tol);\n";
       break;

@@ -35,9 +35,9 @@ struct CSyntax {
   const char *Arrow;      ///< selects a member of the parts' record
   const char *CommentOpen, *CommentClose;
   const char *AxisOpen, *AxisClose; ///< a joint axis as a runtime argument
-  /// The runtime's types of the fixed-size values (twists and
-  /// accelerations share one).
-  const char *Vec3, *Rot3, *Pose, *Motion;
+  /// The runtime's types of the fixed-size values (twists, accelerations
+  /// and forces share one).
+  const char *Vec3, *Rot3, *Pose, *Motion, *Inertia;
   /// Aggregates are passed by pointer (C), not by reference (C++).
   bool ByPointer;
   /// Every compound expression is parenthesized (MISRA C:2012 rule 12.1).
@@ -67,7 +67,10 @@ std::string cFamilyType(const CSyntax &Syn, const Type &T, SizedFn &&Sized) {
     return Syn.Pose;
   case TypeKind::Twist:
   case TypeKind::Accel:
+  case TypeKind::Force:
     return Syn.Motion;
+  case TypeKind::Inertia:
+    return Syn.Inertia;
   case TypeKind::Jac:
   case TypeKind::JState:
     return Sized(T);
@@ -165,7 +168,7 @@ protected:
   /// pose.rot, pose.pos, twist/accel.ang/lin, jac.get: the block of the
   /// operand of the result's shape at (\p Row, \p Col).
   virtual void emitSlice(const Op &O, unsigned Row, unsigned Col) = 0;
-  /// twist.add, twist.sum (\p Neg false) and twist.neg.
+  /// twist.add, twist.sum, force.add (\p Neg false) and twist.neg.
   virtual void emitMotionArith(const Op &O, bool Neg) = 0;
   virtual void emitReturn(const Op &O) = 0;
   /// After the common prelude of ik op \p O (its result declared, the

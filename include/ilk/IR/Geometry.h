@@ -21,6 +21,13 @@ bool isRotationMatrix(const Eigen::Matrix3d &R);
 double exactSin(double X);
 double exactCos(double X);
 
+/// The 6x6 matrix of an inertia literal [m, hx, hy, hz, Ixx, Ixy, Ixz, Iyy,
+/// Iyz, Izz]: [[I, [h]x], [[h]x^T, m 1]], mapping a twist [w; v] to the
+/// force [I w + h x v; m v - h x w] (docs/LangRef.md).
+Eigen::Matrix<double, 6, 6> inertiaFromLiteral(const double *Lit);
+/// The literal of such a matrix (its I, h and m blocks).
+void inertiaToLiteral(const Eigen::Matrix<double, 6, 6> &M, double *Lit);
+
 } // namespace ilk
 
 #endif // ILK_IR_GEOMETRY_H

@@ -30,7 +30,9 @@
   case OpKind::AccelAng:                                                       \
   case OpKind::AccelLin:                                                       \
   case OpKind::JacMake:                                                        \
-  case OpKind::JacGet
+  case OpKind::JacGet:                                                         \
+  case OpKind::ForceAng:                                                       \
+  case OpKind::ForceLin
 
 /// The ops with property Geometric.
 #define ILK_GEOMETRIC_OP_CASES                                                 \
@@ -47,7 +49,14 @@
   case OpKind::AccelJoint:                                                     \
   case OpKind::AccelTransport:                                                 \
   case OpKind::AccelRotate:                                                    \
-  case OpKind::AccelAdd
+  case OpKind::AccelAdd:                                                       \
+  case OpKind::InertiaApply:                                                   \
+  case OpKind::InertiaTransport:                                               \
+  case OpKind::InertiaAdd:                                                     \
+  case OpKind::ForceInertial:                                                  \
+  case OpKind::ForceTransport:                                                 \
+  case OpKind::ForceAdd:                                                       \
+  case OpKind::ForceJoint
 
 /// The ik.* ops, property Iterative.
 #define ILK_IK_OP_CASES                                                        \

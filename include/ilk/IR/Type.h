@@ -5,7 +5,10 @@
 // twist/accel<@A wrt @B at @P in @C> is the motion of body A relative to body
 // B, taken at the point of A that coincides with the origin of P, in the
 // coordinates of C; jac<N, @A wrt @B at @P in @C> maps joint rates to such a
-// twist. See docs/LangRef.md.
+// twist. force<@P in @C> is a wrench about the origin of P in C axes, and
+// inertia<@A at @P in @C> the spatial inertia of body A about the origin of
+// P in C axes (rigid-body dynamics; values inside a function only). See
+// docs/LangRef.md.
 //
 //===----------------------------------------------------------------------===//
 #ifndef ILK_IR_TYPE_H
@@ -26,16 +29,18 @@ enum class TypeKind : uint8_t {
   Twist,
   Accel,
   Jac,
-  JState
+  JState,
+  Force,
+  Inertia
 };
 
 struct Type {
   TypeKind Kind = TypeKind::F64;
   uint32_t N = 0; ///< columns of jac, size of jstate
-  Symbol Target;  ///< A
-  Symbol Ref;     ///< B
-  Symbol Point;   ///< P (twist, accel, jac)
-  Symbol Coord;   ///< C (twist, accel, jac)
+  Symbol Target;  ///< A (not for force)
+  Symbol Ref;     ///< B (not for force, inertia)
+  Symbol Point;   ///< P (twist, accel, jac, force, inertia)
+  Symbol Coord;   ///< C (twist, accel, jac, force, inertia)
 
   static Type f64() { return Type(); }
   static Type vec3() { return make(TypeKind::Vec3); }
@@ -71,18 +76,38 @@ struct Type {
     return T;
   }
 
+  static Type force(Symbol P, Symbol C) {
+    Type T = make(TypeKind::Force);
+    T.Point = P;
+    T.Coord = C;
+    return T;
+  }
+  static Type inertia(Symbol A, Symbol P, Symbol C) {
+    Type T = make(TypeKind::Inertia);
+    T.Target = A;
+    T.Point = P;
+    T.Coord = C;
+    return T;
+  }
+
   bool isF64() const { return Kind == TypeKind::F64; }
   bool isPose() const { return Kind == TypeKind::Pose; }
   bool isTwist() const { return Kind == TypeKind::Twist; }
   bool isAccel() const { return Kind == TypeKind::Accel; }
   bool isJac() const { return Kind == TypeKind::Jac; }
   bool isJState() const { return Kind == TypeKind::JState; }
+  bool isForce() const { return Kind == TypeKind::Force; }
+  bool isInertia() const { return Kind == TypeKind::Inertia; }
+  /// The dynamics types, which no function takes or returns.
+  bool isSpatialDynamics() const { return isForce() || isInertia(); }
   /// Types whose values are 6D motion vectors or maps onto them.
   bool isMotion() const {
     return Kind == TypeKind::Twist || Kind == TypeKind::Accel ||
            Kind == TypeKind::Jac;
   }
-  bool hasFrames() const { return isPose() || isMotion(); }
+  bool hasFrames() const {
+    return isPose() || isMotion() || isSpatialDynamics();
+  }
 
   /// Rows and columns of the value's matrix representation (see LangRef).
   unsigned rows() const;

@@ -3,8 +3,9 @@
 // Inverse dynamics (RNEA), the generalized gravity and bias forces, the
 // joint-space inertia matrix (CRBA) and forward dynamics (CRBA with the
 // branch-induced sparse LTDL factorization), unrolled over the model's tree
-// into f64 ops at generation time. Spatial inertias are constants folded as
-// the program is built; every back end prints the ops (docs/Dynamics.md).
+// at generation time. The recursions are ILK's spatial ops (twists,
+// accelerations, forces, constant inertias), the factorization and the
+// centre of mass f64 ops; every back end prints them (docs/Dynamics.md).
 //
 //===----------------------------------------------------------------------===//
 #ifndef ILK_PARSE_DYNAMICS_H
@@ -32,13 +33,22 @@ struct DynamicsArgs {
   Value *BasePose = nullptr, *BaseTwist = nullptr, *BaseAccel = nullptr;
 };
 
+/// The ILK names of the model's bodies: per model joint (moving ones), the
+/// ILK joint, its joint frame and its successor (the child link's frame);
+/// the base link's frame, and a floating base's world.
+struct DynamicsFrames {
+  std::vector<Symbol> Joint, JointFrame, Child;
+  Symbol Base, World;
+};
+
 /// Appends to \p F the ops computing \p K for \p RM, returning the result:
 /// a jstate of n (+ 6 first with a floating base: the wrench on the base,
 /// or for FD its base_accel), or of its square, row-major, for the mass
 /// matrix. \p Gravity is the gravity acceleration in the base link's
 /// coordinates (the world's with a floating base). Null, with \p Why set,
 /// when forward dynamics is undefined (M singular at every configuration).
-Value *buildDynamics(Function &F, const RobotModel &RM, DynamicsKind K,
+Value *buildDynamics(Function &F, const RobotModel &RM,
+                     const DynamicsFrames &Frames, DynamicsKind K,
                      const Eigen::Vector3d &Gravity, const DynamicsArgs &A,
                      Location L, std::string &Why);
 

@@ -54,6 +54,7 @@ static const CSyntax C99Syntax = {
     /*Rot3=*/"ilk_rot_t",
     /*Pose=*/"ilk_pose_t",
     /*Motion=*/"ilk_twist_t",
+    /*Inertia=*/"ilk_inertia_t",
     /*ByPointer=*/true,
     /*Parenthesize=*/true,
     /*OneDeclaratorPerLine=*/true,

@@ -34,6 +34,7 @@ static const CSyntax EigenSyntax = {
     /*Rot3=*/"ilk::rot_m_t",
     /*Pose=*/"ilk::pose_t",
     /*Motion=*/"ilk::twist_t",
+    /*Inertia=*/"ilk::inertia_t",
     /*ByPointer=*/false,
     /*Parenthesize=*/false,
     /*OneDeclaratorPerLine=*/false,

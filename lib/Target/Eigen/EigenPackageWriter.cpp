@@ -408,6 +408,9 @@ static const char *metatype(const std::string &ArgName, const Type &T) {
                               : "jointState";
   case TypeKind::F64:
     return "scalar";
+  case TypeKind::Force:
+  case TypeKind::Inertia:
+    break; // no function takes or returns them (the verifier)
   }
   ilk_unreachable("covered type kinds");
 }

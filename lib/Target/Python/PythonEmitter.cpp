@@ -94,7 +94,10 @@ std::vector<unsigned> ilk::pythonShape(const Type &T) {
     return {4, 4};
   case TypeKind::Twist:
   case TypeKind::Accel:
+  case TypeKind::Force:
     return {6};
+  case TypeKind::Inertia:
+    return {6, 6};
   case TypeKind::Jac:
     return {6, T.N};
   case TypeKind::JState:

@@ -285,4 +285,128 @@ static inline void ilk_jcol_prismatic(double k, double ax, double ay, double az,
   }
 }
 
+/* Rigid-body dynamics. A force is [moment about the point; force]; an
+ * inertia maps a twist at the same point to a force. */
+
+/* inertia.apply: i v. */
+static inline void ilk_inertia_apply(const ilk_inertia_t *in,
+                                     const ilk_twist_t *v, ilk_twist_t *out) {
+  double r[6];
+  int i;
+  int j;
+  for (i = 0; i < 6; i++) {
+    r[i] = in->data[6 * i] * v->data[0];
+    for (j = 1; j < 6; j++) {
+      r[i] = r[i] + (in->data[(6 * i) + j] * v->data[j]);
+    }
+  }
+  for (i = 0; i < 6; i++) {
+    out->data[i] = r[i];
+  }
+}
+
+/* The force transform of D_H_C: [[R, [p]R], [0, R]], row-major. */
+static inline void ilk_force_transform(const ilk_pose_t *c_wrt_d,
+                                       double x[36]) {
+  const double p[3] = {c_wrt_d->data[3], c_wrt_d->data[7], c_wrt_d->data[11]};
+  int i;
+  int j;
+  for (i = 0; i < 36; i++) {
+    x[i] = 0.0;
+  }
+  for (i = 0; i < 3; i++) {
+    for (j = 0; j < 3; j++) {
+      const double r = c_wrt_d->data[(4 * i) + j];
+      const int a = (i + 1) % 3;
+      const int b = (i + 2) % 3;
+      /* ([p]R)(i, j) = p[a] R(b, j) - p[b] R(a, j). */
+      x[(6 * i) + j] = r;
+      x[(6 * (i + 3)) + j + 3] = r;
+      x[(6 * i) + j + 3] = (p[a] * c_wrt_d->data[(4 * b) + j]) -
+                           (p[b] * c_wrt_d->data[(4 * a) + j]);
+    }
+  }
+}
+
+/* inertia.transport: X i X^T with X the force transform of D_H_C, for an
+ * inertia at and in C. */
+static inline void ilk_inertia_transport(const ilk_pose_t *c_wrt_d,
+                                         const ilk_inertia_t *in,
+                                         ilk_inertia_t *out) {
+  double x[36];
+  double xi[36];
+  int i;
+  int j;
+  int k;
+  ilk_force_transform(c_wrt_d, x);
+  for (i = 0; i < 6; i++) {
+    for (j = 0; j < 6; j++) {
+      xi[(6 * i) + j] = x[6 * i] * in->data[j];
+      for (k = 1; k < 6; k++) {
+        xi[(6 * i) + j] =
+            xi[(6 * i) + j] + (x[(6 * i) + k] * in->data[(6 * k) + j]);
+      }
+    }
+  }
+  for (i = 0; i < 6; i++) {
+    for (j = 0; j < 6; j++) {
+      double e = xi[6 * i] * x[6 * j];
+      for (k = 1; k < 6; k++) {
+        e = e + (xi[(6 * i) + k] * x[(6 * j) + k]);
+      }
+      out->data[(6 * i) + j] = e;
+    }
+  }
+}
+
+/* force.inertial: i a^ + v x* (i v), with a^ = [alpha; a - w x v] the
+ * spatial acceleration of the classical one. */
+static inline void ilk_force_inertial(const ilk_inertia_t *in,
+                                      const ilk_twist_t *a,
+                                      const ilk_twist_t *v, ilk_twist_t *out) {
+  ilk_twist_t sp;
+  ilk_twist_t h;
+  ilk_twist_t f;
+  double wv[3];
+  double wn[3];
+  double vf[3];
+  double wf[3];
+  int i;
+  ilk_cross3(&v->data[0], &v->data[3], wv);
+  for (i = 0; i < 3; i++) {
+    sp.data[i] = a->data[i];
+    sp.data[3 + i] = a->data[3 + i] - wv[i];
+  }
+  ilk_inertia_apply(in, v, &h);
+  ilk_inertia_apply(in, &sp, &f);
+  ilk_cross3(&v->data[0], &h.data[0], wn);
+  ilk_cross3(&v->data[3], &h.data[3], vf);
+  ilk_cross3(&v->data[0], &h.data[3], wf);
+  for (i = 0; i < 3; i++) {
+    out->data[i] = f.data[i] + (wn[i] + vf[i]);
+    out->data[3 + i] = f.data[3 + i] + wf[i];
+  }
+}
+
+/* force.transport: the force about D's origin in D's axes, given D_H_C and
+ * the force about C's origin in C's axes. */
+static inline void ilk_force_transport(const ilk_pose_t *c_wrt_d,
+                                       const ilk_twist_t *f, ilk_twist_t *out) {
+  double n[3];
+  double l[3];
+  double p[3];
+  double pl[3];
+  int i;
+  ilk_rotate3(c_wrt_d, &f->data[0], n);
+  ilk_rotate3(c_wrt_d, &f->data[3], l);
+  p[0] = c_wrt_d->data[3];
+  p[1] = c_wrt_d->data[7];
+  p[2] = c_wrt_d->data[11];
+  ilk_cross3(p, l, pl);
+  for (i = 0; i < 3; i++) {
+    out->data[i] = n[i] + pl[i];
+    out->data[3 + i] = l[i];
+  }
+}
+
 #endif /* ILK_C99_TRANSFORMS_H */

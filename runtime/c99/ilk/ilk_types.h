@@ -10,7 +10,9 @@
  *  - ilk_rot_t: a 3x3 rotation matrix, row-major (data[3 * r + c]);
  *  - ilk_vec3_t: a 3-vector;
  *  - ilk_twist_t: a twist or an acceleration [wx wy wz vx vy vz], the
- *    angular part first.
+ *    angular part first, or a force [nx ny nz fx fy fz] (moment first);
+ *  - ilk_inertia_t: a spatial inertia, the 6x6 matrix mapping a twist to a
+ *    force, row-major (data[6 * r + c]); values inside solvers only.
  *
  * Jacobians and joint states are types of each package (<robot>.h): a 6 x N
  * Jacobian is row-major, rows [wx wy wz vx vy vz], data[N * r + c].
@@ -34,5 +36,9 @@ typedef struct {
 typedef struct {
   double data[6];
 } ilk_twist_t;
+
+typedef struct {
+  double data[36];
+} ilk_inertia_t;
 
 #endif /* ILK_C99_TYPES_H */

@@ -24,6 +24,9 @@ using position_t = vector3_t;
 using vector6_t = Matrix<6, 1>;
 using twist_t = vector6_t;
 using accel_t = vector6_t;
+/// A force [moment; force] and a spatial inertia (twist to force).
+using force_t = vector6_t;
+using inertia_t = Matrix<6, 6>;
 template <int N> using jacobian_t = Matrix<6, N>;
 template <int N> using joint_state_t = Matrix<N, 1>;
 

@@ -90,6 +90,83 @@ inline void jcol_prismatic(double k, const vector3_t &axis,
   linear(col) = k * (rotation(joint_wrt_c) * axis);
 }
 
+// Rigid-body dynamics: the loops of the C99 runtime's functions of the same
+// names (ilk_transforms.h), in the same order, so both targets agree to the
+// last bit (Eigen's 6x6 products would sum in another order).
+
+/// inertia.apply: I v.
+template <class = void>
+inline void inertia_apply(const inertia_t &in, const twist_t &v,
+                          force_t &out) {
+  double r[6];
+  for (int i = 0; i < 6; i++) {
+    r[i] = in(i, 0) * v(0);
+    for (int j = 1; j < 6; j++)
+      r[i] = r[i] + in(i, j) * v(j);
+  }
+  for (int i = 0; i < 6; i++)
+    out(i) = r[i];
+}
+
+/// inertia.transport: X I X^T, X = [[R, [p]R], [0, R]] the force transform
+/// of D_H_C, for an inertia at and in C.
+template <class = void>
+inline void inertia_transport(const pose_t &c_wrt_d, const inertia_t &in,
+                              inertia_t &out) {
+  double x[6][6] = {};
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) {
+      const int a = (i + 1) % 3, b = (i + 2) % 3;
+      x[i][j] = x[i + 3][j + 3] = c_wrt_d(i, j);
+      x[i][j + 3] =
+          c_wrt_d(a, 3) * c_wrt_d(b, j) - c_wrt_d(b, 3) * c_wrt_d(a, j);
+    }
+  double xi[6][6];
+  for (int i = 0; i < 6; i++)
+    for (int j = 0; j < 6; j++) {
+      xi[i][j] = x[i][0] * in(0, j);
+      for (int k = 1; k < 6; k++)
+        xi[i][j] = xi[i][j] + x[i][k] * in(k, j);
+    }
+  for (int i = 0; i < 6; i++)
+    for (int j = 0; j < 6; j++) {
+      double e = xi[i][0] * x[j][0];
+      for (int k = 1; k < 6; k++)
+        e = e + xi[i][k] * x[j][k];
+      out(i, j) = e;
+    }
+}
+
+/// force.inertial: I a^ + v x* (I v), a^ = [alpha; a - w x v] the spatial
+/// acceleration of the classical one.
+template <class = void>
+inline void force_inertial(const inertia_t &in, const accel_t &a,
+                           const twist_t &v, force_t &out) {
+  const vector3_t w = angular(v), vl = linear(v);
+  twist_t sp;
+  angular(sp) = angular(a);
+  linear(sp) = linear(a) - cross(w, vl);
+  force_t h, f;
+  inertia_apply(in, v, h);
+  inertia_apply(in, sp, f);
+  const vector3_t wn = cross(w, vector3_t(angular(h))),
+                  vf = cross(vl, vector3_t(linear(h))),
+                  wf = cross(w, vector3_t(linear(h)));
+  angular(out) = angular(f) + (wn + vf);
+  linear(out) = linear(f) + wf;
+}
+
+/// force.transport: the force about D's origin in D's axes, given D_H_C and
+/// the force about C's origin in C's axes.
+template <class = void>
+inline void force_transport(const pose_t &c_wrt_d, const force_t &f,
+                            force_t &out) {
+  const auto R = rotation(c_wrt_d);
+  const vector3_t n = R * angular(f), l = R * linear(f);
+  angular(out) = n + cross(position(c_wrt_d), l);
+  linear(out) = l;
+}
+
 } // namespace ilk
 
 #endif // ILK_RUNTIME_CTRANSFORMS_H
