@@ -1,8 +1,10 @@
 //===- IRTest.cpp - IR building, verification and op semantics ------------===//
 //
 // The semantics of the geometric ops are checked against independent
-// sources: Eigen's AngleAxis for joint poses, and central finite differences
-// of poses for Jacobian columns, twists and accelerations.
+// sources: Eigen's AngleAxis for joint poses, central finite differences
+// of poses for Jacobian columns, twists and accelerations, and the
+// Newton-Euler equations about the centre of mass, power and kinetic energy
+// for the dynamics ops.
 //
 //===----------------------------------------------------------------------===//
 #include "TestUtils.h"
@@ -232,6 +234,86 @@ TEST(Semantics, TwistAndAccelerationMatchFiniteDifferences) {
     };
     Eigen::Matrix<double, 6, 1> Acc = (Tw(H) - Tw(-H)) / (2 * H);
     EXPECT_LT((Out[6] - Acc).cwiseAbs().maxCoeff(), 1e-6);
+  }
+}
+
+// One body (m 2.5, centre of mass c, inertia Ic about it) moved by @j.
+const char *Body = R"(module @body {
+  joint @j revolute coord 0 axis [0, 0.6, 0.8]
+  frame @w
+  frame @b : @w
+  frame @c : @b via @j
+  func @f(%T: pose<@c wrt @b>, %v: twist<@c wrt @w in @c>, %a: accel<@c wrt @w in @c>) -> (n: vec3, f: vec3, nt: vec3, ft: vec3, tau: f64, pn: vec3, pf: vec3, qn: vec3, qf: vec3) {
+    %I = const [2.5, 0.25, -0.5, 0.75, 0.45, 0.07, -0.11, 0.67, 0.13, 0.39] : inertia<@c>
+    %F = force.inertial %I, %a, %v : force<@c>
+    %n = force.ang %F : vec3
+    %f = force.lin %F : vec3
+    %Ft = force.transport %T, %F : force<@b>
+    %nt = force.ang %Ft : vec3
+    %ft = force.lin %Ft : vec3
+    %tau = force.joint @j, %F : f64
+    %It = inertia.transport %T, %I : inertia<@c at @b in @b>
+    %vt = twist.transport %T, %v : twist<@c wrt @w at @b in @b>
+    %P = inertia.apply %It, %vt : force<@b>
+    %pn = force.ang %P : vec3
+    %pf = force.lin %P : vec3
+    %H = inertia.apply %I, %v : force<@c>
+    %Q = force.transport %T, %H : force<@b>
+    %qn = force.ang %Q : vec3
+    %qf = force.lin %Q : vec3
+    return %n, %f, %nt, %ft, %tau, %pn, %pf, %qn, %qf
+  }
+})";
+
+TEST(Semantics, DynamicsOpsMatchNewtonEuler) {
+  auto T = parseIR(Body);
+  ASSERT_TRUE(T->M) << T->Errors;
+  const Function &F = *T->M->Functions[0];
+  // The literal's body about c's origin, and about its centre of mass.
+  const double M = 2.5;
+  Vector3d C = Vector3d(0.25, -0.5, 0.75) / M;
+  Matrix3d Io;
+  Io << 0.45, 0.07, -0.11, 0.07, 0.67, 0.13, -0.11, 0.13, 0.39;
+  Matrix3d Ic =
+      Io - M * (C.squaredNorm() * Matrix3d::Identity() - C * C.transpose());
+  std::mt19937_64 G(11);
+  std::uniform_real_distribution<double> U(-1.5, 1.5);
+  auto R3 = [&] { return Vector3d(U(G), U(G), U(G)); };
+  for (int S = 0; S < 20; ++S) {
+    Eigen::Matrix4d H = Eigen::Matrix4d::Identity();
+    H.topLeftCorner<3, 3>() =
+        Eigen::AngleAxisd(U(G) * 2, R3().normalized()).toRotationMatrix();
+    H.block<3, 1>(0, 3) = R3();
+    Vector3d W = R3(), V = R3(), Al = R3(), A = R3();
+    Eigen::Matrix<double, 6, 1> Tw, Ac;
+    Tw << W, V;
+    Ac << Al, A;
+    auto Out = evaluate(*T->M, F, {H, Tw, Ac});
+    // Newton-Euler about the centre of mass, whose (classical) acceleration
+    // is a + alpha x c + w x (w x c); the moment moved to c's origin.
+    Vector3d Acom = A + Al.cross(C) + W.cross(W.cross(C));
+    Vector3d Fn = M * Acom;
+    Vector3d Nn = Ic * Al + W.cross(Ic * W) + C.cross(Fn);
+    EXPECT_LT((Vector3d(Out[1]) - Fn).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((Vector3d(Out[0]) - Nn).cwiseAbs().maxCoeff(), 1e-12);
+    // A force does the same work on a motion wherever both are taken.
+    Eigen::Matrix<double, 6, 1> Fc, Ft, Vt;
+    Fc << Out[0], Out[1];
+    Ft << Out[2], Out[3];
+    Matrix3d R = H.topLeftCorner<3, 3>();
+    Vector3d P = H.block<3, 1>(0, 3);
+    Vt << R * W, R * V + P.cross(R * W);
+    EXPECT_NEAR(Ft.dot(Vt), Fc.dot(Tw), 1e-12 * (1 + std::abs(Fc.dot(Tw))));
+    EXPECT_NEAR(Out[4](0, 0), Vector3d(0, 0.6, 0.8).dot(Vector3d(Out[0])),
+                1e-14);
+    // Momentum moved with the inertia is the momentum moved, and kinetic
+    // energy does not depend on where it is computed.
+    Eigen::Matrix<double, 6, 1> Pm, Qm;
+    Pm << Out[5], Out[6];
+    Qm << Out[7], Out[8];
+    EXPECT_LT((Pm - Qm).cwiseAbs().maxCoeff(), 1e-12);
+    double E = M * V.squaredNorm() + 2 * V.dot(W.cross(M * C)) + W.dot(Io * W);
+    EXPECT_NEAR(Pm.dot(Vt), E, 1e-12 * (1 + E));
   }
 }
 

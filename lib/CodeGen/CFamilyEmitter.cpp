@@ -471,8 +471,8 @@ void CFamilyEmitter::emitOp(const Op &O) {
   case OpKind::InertiaAdd: {
     std::vector<std::string> L;
     for (unsigned E = 0; E < 36; ++E)
-      L.push_back(paren(elem(O.Operands[0], E) + " + " +
-                        elem(O.Operands[1], E)));
+      L.push_back(
+          paren(elem(O.Operands[0], E) + " + " + elem(O.Operands[1], E)));
     return emitElements(O, L);
   }
   case OpKind::ForceInertial:

@@ -9,8 +9,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include <unordered_map>
 #include <cstring>
+#include <unordered_map>
 #include <unordered_set>
 
 using namespace ilk;

@@ -209,7 +209,9 @@ public:
   }
   /// What the base's motion is relative to: the world, or the fixed base.
   Symbol root() const { return NB ? Fr.World : Fr.Base; }
-  Value *emit(std::unique_ptr<Op> O) { return F.append(std::move(O))->getResult(); }
+  Value *emit(std::unique_ptr<Op> O) {
+    return F.append(std::move(O))->getResult();
+  }
   Value *op(OpKind K, Type Ty, std::vector<Value *> Ops, Symbol Sym = {}) {
     auto O = makeOp(K, Ty, std::move(Ops), L);
     O->Sym = Sym;
@@ -227,7 +229,8 @@ public:
     return Type::motion(K, A, B, P, P);
   }
   Value *zeroMotion(TypeKind K, Symbol A, Symbol B, Symbol P) {
-    return emit(makeConst(motionAt(K, A, B, P), std::vector<double>(6, 0.0), L));
+    return emit(
+        makeConst(motionAt(K, A, B, P), std::vector<double>(6, 0.0), L));
   }
 
   /// Each body's pose relative to its parent body and the reverse:
@@ -235,8 +238,8 @@ public:
   void spatialPoses(Value *Q) {
     for (unsigned I = 0; I < T.Bodies.size(); ++I) {
       const Body &B = T.Bodies[I];
-      Symbol P = bodyFrame(B.Parent), S = bodyFrame(int(I)),
-             Jf = jointFrame(I), J = jointSym(I);
+      Symbol P = bodyFrame(B.Parent), S = bodyFrame(int(I)), Jf = jointFrame(I),
+             J = jointSym(I);
       auto Lit = [](const RigidPose &X) {
         std::vector<double> N;
         for (int R = 0; R < 3; ++R) {
@@ -312,20 +315,20 @@ public:
              Jf = jointFrame(I), W = root();
       Value *Vp = B.Parent < 0 ? V0 : V[size_t(B.Parent)];
       Value *Ap = B.Parent < 0 ? A0 : A[size_t(B.Parent)];
-      Value *Vt = op(OpKind::TwistTransport, motionAt(TypeKind::Twist, P, W, Sb),
-                     {XUp[I], Vp});
-      Value *At = op(OpKind::AccelTransport, motionAt(TypeKind::Accel, P, W, Sb),
-                     {XUp[I], Ap, Vp});
-      Value *Vj = Qd ? op(OpKind::TwistJoint,
-                          motionAt(TypeKind::Twist, Sb, Jf, Sb), {Qd},
-                          jointSym(I))
-                     : zeroMotion(TypeKind::Twist, Sb, Jf, Sb);
-      Value *Aj = Qdd ? op(OpKind::AccelJoint,
-                           motionAt(TypeKind::Accel, Sb, Jf, Sb), {Qdd},
-                           jointSym(I))
-                      : zeroMotion(TypeKind::Accel, Sb, Jf, Sb);
-      V[I] = op(OpKind::TwistAdd, motionAt(TypeKind::Twist, Sb, W, Sb),
-                {Vj, Vt});
+      Value *Vt = op(OpKind::TwistTransport,
+                     motionAt(TypeKind::Twist, P, W, Sb), {XUp[I], Vp});
+      Value *At = op(OpKind::AccelTransport,
+                     motionAt(TypeKind::Accel, P, W, Sb), {XUp[I], Ap, Vp});
+      Value *Vj =
+          Qd ? op(OpKind::TwistJoint, motionAt(TypeKind::Twist, Sb, Jf, Sb),
+                  {Qd}, jointSym(I))
+             : zeroMotion(TypeKind::Twist, Sb, Jf, Sb);
+      Value *Aj =
+          Qdd ? op(OpKind::AccelJoint, motionAt(TypeKind::Accel, Sb, Jf, Sb),
+                   {Qdd}, jointSym(I))
+              : zeroMotion(TypeKind::Accel, Sb, Jf, Sb);
+      V[I] =
+          op(OpKind::TwistAdd, motionAt(TypeKind::Twist, Sb, W, Sb), {Vj, Vt});
       A[I] = op(OpKind::AccelAdd, motionAt(TypeKind::Accel, Sb, W, Sb),
                 {Aj, At, Vj, Vt});
       Fo[I] = op(OpKind::ForceInertial, Type::force(Sb, Sb),
@@ -345,8 +348,8 @@ public:
       if (B.Parent < 0 && !NB)
         continue;
       Symbol P = bodyFrame(B.Parent);
-      Value *Up = op(OpKind::ForceTransport, Type::force(P, P),
-                     {XDown[I], Fo[I]});
+      Value *Up =
+          op(OpKind::ForceTransport, Type::force(P, P), {XDown[I], Fo[I]});
       Value *&Into = B.Parent >= 0 ? Fo[size_t(B.Parent)] : F0;
       Into = op(OpKind::ForceAdd, Type::force(P, P), {Into, Up});
     }
@@ -372,9 +375,9 @@ public:
         continue;
       Symbol Pf = bodyFrame(P);
       Value *&Into = P >= 0 ? C[size_t(P)] : Cb;
-      Value *Moved = op(OpKind::InertiaTransport,
-                        Type::inertia(bodyFrame(int(I)), Pf, Pf),
-                        {XDown[I], C[I]});
+      Value *Moved =
+          op(OpKind::InertiaTransport, Type::inertia(bodyFrame(int(I)), Pf, Pf),
+             {XDown[I], C[I]});
       Into = op(OpKind::InertiaAdd, Into->Ty, {Into, Moved});
     }
     size_t NC = NT;
@@ -403,8 +406,8 @@ public:
       std::vector<double> Unit(6, 0.0);
       for (unsigned K = 0; K < 3; ++K)
         Unit[(B.Revolute ? 0 : 3) + K] = B.Axis(K);
-      Value *Si = emit(makeConst(
-          motionAt(TypeKind::Twist, Sb, jointFrame(I), Sb), Unit, L));
+      Value *Si = emit(
+          makeConst(motionAt(TypeKind::Twist, Sb, jointFrame(I), Sb), Unit, L));
       Value *Fi = op(OpKind::InertiaApply, Type::force(Sb, Sb), {C[I], Si});
       unsigned CB = NB + B.Coord;
       Add(CB, CB, mul(c(B.Scale), joint(I, Fi)));

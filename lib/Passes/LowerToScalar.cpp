@@ -569,9 +569,8 @@ bool ScalarLowering::lower(Op &O, Comps &Out) {
     Out = concat(Out, addV(Hr, scaleV(Mass, P)));
     for (int A = 0; A < 3; ++A)
       for (int B = A; B < 3; ++B) {
-        Value *E =
-            add(RI[3 * A + B], sub(mul(Mass, A == B ? Pp : cst(0)),
-                                   mul(Mass, mul(P[A], P[B]))));
+        Value *E = add(RI[3 * A + B], sub(mul(Mass, A == B ? Pp : cst(0)),
+                                          mul(Mass, mul(P[A], P[B]))));
         E = sub(E, add(mul(P[A], Hr[B]), mul(Hr[A], P[B])));
         if (A == B)
           E = add(E, mul(cst(2), Ph));

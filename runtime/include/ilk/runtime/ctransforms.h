@@ -96,8 +96,7 @@ inline void jcol_prismatic(double k, const vector3_t &axis,
 
 /// inertia.apply: I v.
 template <class = void>
-inline void inertia_apply(const inertia_t &in, const twist_t &v,
-                          force_t &out) {
+inline void inertia_apply(const inertia_t &in, const twist_t &v, force_t &out) {
   double r[6];
   for (int i = 0; i < 6; i++) {
     r[i] = in(i, 0) * v(0);
