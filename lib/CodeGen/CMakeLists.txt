@@ -2,6 +2,7 @@
 # package skeleton, batch kernels, names, options, reference data and the
 # embedded templates and runtimes. The back ends are lib/Target/<name>.
 add_library(ILKCodeGen STATIC
+  ArrayBody.cpp
   BatchKernel.cpp
   CFamilyEmitter.cpp
   C99Runtime.cpp

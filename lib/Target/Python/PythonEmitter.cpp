@@ -10,6 +10,7 @@
 //
 //===----------------------------------------------------------------------===//
 #include "ilk/Target/PythonEmitter.h"
+#include "ilk/CodeGen/ArrayBody.h"
 #include "ilk/CodeGen/CppNames.h"
 #include "ilk/CodeGen/EmbeddedFiles.h"
 #include "ilk/CodeGen/EmissionPlan.h"
@@ -142,35 +143,6 @@ std::string ilk::pythonDescribeOutput(const ModulePlan &P, const SolverPlan &S,
 
 namespace {
 
-/// A scalar of the lowered program over the batch: a constant, an element
-/// of an array (`_t0[3]`), or arithmetic on other scalars. Scalars used
-/// once are written inline into their user (NumPy then reuses the
-/// temporaries' memory); the others become locals, deleted after their
-/// last use, so that only the frontier of the program is alive at a time.
-struct Node {
-  enum Kind { Const, Leaf, Neg, Binary, Call } K = Const;
-  double C = 0;
-  std::string Text; ///< Leaf: the expression; Binary: operator; Call: name
-  std::vector<unsigned> Args;
-  unsigned Uses = 0, Left = 0;
-  unsigned Depth = 0; ///< of its expression, when written inline
-  std::string Name;   ///< of its local, once written
-};
-
-/// A statement: text and, between it, references to scalars.
-struct Part {
-  std::string Text;
-  int Node = -1;
-};
-using Stmt = std::vector<Part>;
-
-/// A value: its scalars, or (an argument, an IK result) a whole array whose
-/// elements are read when first needed.
-struct PyVal {
-  std::vector<unsigned> E;
-  std::string Whole;
-};
-
 class PythonWriter {
 public:
   PythonWriter(const Module &M, const CodeGenOptions &Opts)
@@ -189,266 +161,82 @@ private:
   std::vector<std::vector<std::string>> ResultFields, ArgNamesOf;
 };
 
-/// The body of one generated function.
-class BodyWriter {
+/// The body of one generated function: NumPy/PyTorch array code.
+class BodyWriter : public ArrayBodyWriter {
 public:
   BodyWriter(const Module &M, const ModulePlan &Plan, const Function &F,
              const std::vector<std::string> &FnNames,
              const std::vector<std::string> &ArgNames, std::ostream &OS)
-      : M(M), Plan(Plan), F(F), FnNames(FnNames), ArgNames(ArgNames), OS(OS) {}
-  /// Writes the statements; returns the output expressions.
-  std::vector<std::string> run();
+      : ArrayBodyWriter(M, Plan, F, ArgNames, OS, PySyntax), FnNames(FnNames) {}
   /// The body of a forward solver (_ilk.blocked): outputs into _o.
   bool Blocked = false;
   /// The function has position IK: its velocity IK reports no diagnostics.
   bool HasPosIK = false;
 
 private:
-  const std::vector<unsigned> &elems(const Value *V);
-  /// A local holding the value as an array of the batch shape; when
-  /// assembled here for output \p Out of a blocked body, written into
-  /// _o[Out].
-  std::string whole(const Value *V, int Out = -1);
-  /// A local holding the array of type \p T of scalars \p E (into
-  /// _o[Out] when Out >= 0).
-  std::string assemble(const std::vector<unsigned> &E, const Type &T, int Out);
-  std::string fresh() { return "_t" + std::to_string(Next++); }
-  /// The comparison `x < y` (a boolean array).
-  unsigned less(unsigned X, unsigned Y) {
-    Node N;
-    N.K = Node::Binary;
-    N.Text = "<";
-    N.Args = {X, Y};
-    return node(N);
-  }
-  unsigned node(Node N) {
-    for (unsigned A : N.Args)
-      ++Nodes[A].Uses;
-    Nodes.push_back(std::move(N));
-    return unsigned(Nodes.size() - 1);
-  }
-  unsigned constant(double V) {
-    Node N;
-    N.C = V;
-    return node(N);
-  }
-  /// Appends statement `<Name> = <Parts>` (no name: the parts alone).
-  void stmt(const std::string &Name, Stmt Parts) {
-    if (!Name.empty())
-      Parts.insert(Parts.begin(), Part{Name + " = "});
-    for (const Part &P : Parts)
-      if (P.Node >= 0)
-        ++Nodes[P.Node].Uses;
-    Stmts.push_back(std::move(Parts));
+  static const ArraySyntax PySyntax;
+  void readWhole(const Value *V, Val &P) override;
+  std::string assemble(const std::vector<unsigned> &E, const Type &T,
+                       int Out) override;
+  void ikOp(const Op &O) override;
+  std::string release(const std::vector<std::string> &Names) override {
+    std::string S = "del ";
+    for (size_t I = 0; I < Names.size(); ++I)
+      S += (I ? ", " : "") + Names[I];
+    return S;
   }
   /// "[a, b, ...]" of scalars \p E, as parts.
-  Stmt list(const std::vector<unsigned> &E);
-  void op(const Op &O);
-  void ikOp(const Op &O);
+  Stmt bracketed(const std::vector<unsigned> &E) {
+    Stmt S{{"["}};
+    for (Part &X : list(E))
+      S.push_back(X);
+    S.push_back({"]"});
+    return S;
+  }
 
-  // Emission.
-  std::string ref(unsigned N, std::vector<std::string> &Dead);
-  std::string expr(unsigned N, std::vector<std::string> &Dead, unsigned &Depth);
-  void emit(const std::string &Line, std::vector<std::string> &Dead);
-
-  const Module &M;
-  const ModulePlan &Plan;
-  const Function &F;
   const std::vector<std::string> &FnNames;
-  const std::vector<std::string> &ArgNames;
-  std::ostream &OS;
-  PtrMap<Value, PyVal> Vals;
-  std::vector<Node> Nodes;
-  std::vector<Stmt> Stmts;
-  unsigned Next = 0;
 };
 
 } // namespace
 
 /// Inline expressions deeper than this become locals (Python's parser
 /// limits nesting).
-static const unsigned MaxInlineDepth = 24;
+const ArraySyntax BodyWriter::PySyntax = {
+    /*Indent=*/"    ",     /*End=*/"",         /*Mul=*/"*",
+    /*Div=*/"/",           /*NotEqual=*/"!=",  /*CallPrefix=*/"_xp.",
+    /*Sin=*/"sin",         /*Cos=*/"cos",      /*Sqrt=*/"sqrt",
+    /*Acos=*/"arccos",     /*Floor=*/"floor",  /*Atan2=*/"arctan2",
+    /*Where=*/"where",     /*Zero=*/"_z",      /*TempPrefix=*/"_t",
+    /*MaxInlineDepth=*/24, /*Number=*/pyDouble};
 
-static std::string constText(double V) {
-  std::string T = pyDouble(V);
-  return std::signbit(V) && !std::isnan(V) ? "(" + T + ")" : T;
-}
-
-Stmt BodyWriter::list(const std::vector<unsigned> &E) {
-  Stmt S{{"["}};
-  for (size_t I = 0; I < E.size(); ++I) {
-    if (I)
-      S.push_back({", "});
-    S.push_back({"", int(E[I])});
-  }
-  S.push_back({"]"});
-  return S;
-}
-
-const std::vector<unsigned> &BodyWriter::elems(const Value *V) {
-  PyVal &P = Vals[V];
-  if (P.E.empty() && !P.Whole.empty()) {
-    // Read once, contiguous (_ilk.elements).
-    std::vector<unsigned> Shape = pythonShape(V->Ty);
-    std::string L = fresh();
-    stmt(L, {{"_ilk.elements(_xp, " + P.Whole + ", " +
-              std::to_string(Shape.size()) + ")"}});
-    unsigned N = 1;
-    for (unsigned D : Shape)
-      N *= D;
-    if (V->Ty.isPose())
-      N = 12; // the bottom row is not an element of a pose
-    for (unsigned I = 0; I < N; ++I) {
-      Node E;
-      E.K = Node::Leaf;
-      E.Text = L + "[" + std::to_string(I) + "]";
-      P.E.push_back(node(E));
-    }
-  }
-  return P.E;
-}
-
-std::string BodyWriter::whole(const Value *V, int Out) {
-  PyVal &P = Vals[V];
-  if (P.Whole.empty())
-    P.Whole = assemble(P.E, V->Ty, Out);
-  return P.Whole;
+void BodyWriter::readWhole(const Value *V, Val &P) {
+  // Read once, contiguous (_ilk.elements).
+  std::vector<unsigned> Shape = pythonShape(V->Ty);
+  std::string L = fresh();
+  stmt(L, {{"_ilk.elements(_xp, " + P.Whole + ", " +
+            std::to_string(Shape.size()) + ")"}});
+  unsigned N = 1;
+  for (unsigned D : Shape)
+    N *= D;
+  if (V->Ty.isPose())
+    N = 12; // the bottom row is not an element of a pose
+  for (unsigned I = 0; I < N; ++I)
+    P.E.push_back(leaf(L + "[" + std::to_string(I) + "]"));
 }
 
 std::string BodyWriter::assemble(const std::vector<unsigned> &E, const Type &T,
                                  int Out) {
   Stmt S{{T.isPose() ? "_ilk.pose(_xp, " : "_ilk.assemble(_xp, "}};
-  for (Part &X : list(E))
+  for (Part &X : bracketed(E))
     S.push_back(X);
-  std::string Dest = Out < 0 ? "" : ", _o[" + std::to_string(Out) + "]";
+  std::string Dest =
+      Out < 0 || !Blocked ? "" : ", _o[" + std::to_string(Out) + "]";
   S.push_back({T.isPose()
                    ? ", _z" + Dest + ")"
                    : ", _z, " + shapeTuple(pythonShape(T)) + Dest + ")"});
   std::string Name = fresh();
   stmt(Name, S);
   return Name;
-}
-
-void BodyWriter::op(const Op &O) {
-  auto A = [&](unsigned I) { return elems(O.Operands[I])[0]; };
-  auto Set = [&](unsigned N) { Vals[&O.Result].E = {N}; };
-  auto IsConst = [&](unsigned N) { return Nodes[N].K == Node::Const; };
-  auto Binary = [&](const char *Sym, double (*Fold)(double, double)) {
-    unsigned X = A(0), Y = A(1);
-    if (IsConst(X) && IsConst(Y))
-      return Set(constant(Fold(Nodes[X].C, Nodes[Y].C)));
-    Node N;
-    N.K = Node::Binary;
-    N.Text = Sym;
-    N.Args = {X, Y};
-    Set(node(N));
-  };
-  auto Call = [&](const char *Fn, double (*Fold)(double)) {
-    unsigned X = A(0);
-    if (IsConst(X))
-      return Set(constant(Fold(Nodes[X].C)));
-    Node N;
-    N.K = Node::Call;
-    N.Text = Fn;
-    N.Args = {X};
-    Set(node(N));
-  };
-  std::vector<unsigned> Moved;
-  if (structuralElements<unsigned>(
-          O, [&](const Value *V) { return elems(V); }, Moved)) {
-    Vals[&O.Result].E = Moved;
-    return;
-  }
-  switch (O.Kind) {
-  case OpKind::Const: {
-    std::vector<unsigned> E;
-    for (double V : O.Nums)
-      E.push_back(constant(V));
-    Vals[&O.Result].E = E;
-    return;
-  }
-  case OpKind::Add:
-    return Binary("+", [](double X, double Y) { return X + Y; });
-  case OpKind::Sub:
-    return Binary("-", [](double X, double Y) { return X - Y; });
-  case OpKind::Mul:
-    return Binary("*", [](double X, double Y) { return X * Y; });
-  case OpKind::Div:
-    return Binary("/", [](double X, double Y) { return X / Y; });
-  case OpKind::Neg: {
-    unsigned X = A(0);
-    if (IsConst(X))
-      return Set(constant(-Nodes[X].C));
-    Node N;
-    N.K = Node::Neg;
-    N.Args = {X};
-    return Set(node(N));
-  }
-  case OpKind::Sin:
-    return Call("sin", [](double X) { return std::sin(X); });
-  case OpKind::Cos:
-    return Call("cos", [](double X) { return std::cos(X); });
-  case OpKind::Sqrt:
-    return Call("sqrt", [](double X) { return std::sqrt(X); });
-  case OpKind::Acos:
-    return Call("arccos", [](double X) { return std::acos(X); });
-  case OpKind::Floor:
-    return Call("floor", [](double X) { return std::floor(X); });
-  case OpKind::Lt: {
-    // A float array, so that arithmetic and outputs keep float64; a select
-    // tests the comparison itself.
-    unsigned X = A(0), Y = A(1);
-    if (IsConst(X) && IsConst(Y))
-      return Set(constant(Nodes[X].C < Nodes[Y].C ? 1.0 : 0.0));
-    Node Z;
-    Z.K = Node::Leaf;
-    Z.Text = "_z";
-    Node N;
-    N.K = Node::Binary;
-    N.Text = "+";
-    N.Args = {node(Z), less(X, Y)};
-    return Set(node(N));
-  }
-  case OpKind::Select: {
-    unsigned C = A(0);
-    if (IsConst(C))
-      return Set(Nodes[C].C != 0.0 ? A(1) : A(2));
-    const Op *Def = O.Operands[0]->Def;
-    unsigned Cond;
-    if (Def && Def->Kind == OpKind::Lt) {
-      Cond = less(elems(Def->Operands[0])[0], elems(Def->Operands[1])[0]);
-    } else {
-      Node Ne;
-      Ne.K = Node::Binary;
-      Ne.Text = "!=";
-      Ne.Args = {C, constant(0.0)};
-      Cond = node(Ne);
-    }
-    Node N;
-    N.K = Node::Call;
-    N.Text = "where";
-    N.Args = {Cond, A(1), A(2)};
-    return Set(node(N));
-  }
-  case OpKind::Atan2: {
-    unsigned Y = A(0), X = A(1);
-    if (IsConst(Y) && IsConst(X))
-      return Set(constant(std::atan2(Nodes[Y].C, Nodes[X].C)));
-    Node N;
-    N.K = Node::Call;
-    N.Text = "arctan2";
-    N.Args = {Y, X};
-    return Set(node(N));
-  }
-  ILK_IK_OP_CASES:
-    return ikOp(O);
-  ILK_MOVE_OP_CASES:
-    ilk_unreachable("a make or get op structuralElements did not take");
-  ILK_GEOMETRIC_OP_CASES:
-    ilk_unreachable("a geometric op after lower-to-scalar");
-  case OpKind::Return:
-    ilk_unreachable("the return op is written with the outputs");
-  }
 }
 
 static std::string pyList(const std::vector<double> &V) {
@@ -478,7 +266,7 @@ void BodyWriter::ikOp(const Op &O) {
   auto Flat = [&](const std::vector<unsigned> &E,
                   const std::vector<unsigned> &Shape) {
     Stmt S{{"_ilk.flat(_xp, _ilk.assemble(_xp, "}};
-    for (Part &X : list(E))
+    for (Part &X : bracketed(E))
       S.push_back(X);
     S.push_back(
         {", _z, " + shapeTuple(Shape) + "), _b, " + shapeTuple(Shape) + ")"});
@@ -536,120 +324,6 @@ void BodyWriter::ikOp(const Op &O) {
   std::string Res = fresh();
   stmt(Res, {{"_ilk.unflat(" + R + "[0], _b)"}});
   Vals[&O.Result].Whole = Res;
-}
-
-std::string BodyWriter::expr(unsigned I, std::vector<std::string> &Dead,
-                             unsigned &Depth) {
-  const Node &N = Nodes[I];
-  std::vector<std::string> A;
-  unsigned D = 0;
-  for (unsigned X : N.Args) {
-    unsigned DX = 0;
-    std::string T;
-    if (N.K == Node::Call && Nodes[X].K == Node::Const)
-      T = "(_z + " + constText(Nodes[X].C) + ")"; // calls take arrays only
-    else
-      T = ref(X, Dead);
-    const Node &C = Nodes[X];
-    bool Inlined = C.Name.empty() && C.K != Node::Const && C.K != Node::Leaf;
-    if (Inlined && (C.K == Node::Binary || C.K == Node::Neg))
-      T = "(" + T + ")";
-    if (Inlined)
-      DX = C.Depth;
-    D = std::max(D, DX);
-    A.push_back(T);
-  }
-  Depth = D + 1;
-  switch (N.K) {
-  case Node::Neg:
-    return "-" + A[0];
-  case Node::Binary:
-    return A[0] + " " + N.Text + " " + A[1];
-  case Node::Call: {
-    std::string L = "_xp." + N.Text + "(" + A[0];
-    for (size_t I = 1; I < A.size(); ++I)
-      L += ", " + A[I];
-    return L + ")";
-  }
-  default:
-    ilk_unreachable("leaves have no expression");
-  }
-}
-
-std::string BodyWriter::ref(unsigned I, std::vector<std::string> &Dead) {
-  Node &N = Nodes[I];
-  if (N.K == Node::Const)
-    return constText(N.C);
-  if (N.K == Node::Leaf)
-    return N.Text;
-  if (N.Name.empty()) {
-    unsigned Depth = 0;
-    std::string E = expr(I, Dead, Depth);
-    if (N.Uses == 1 && Depth < MaxInlineDepth) {
-      N.Depth = Depth;
-      return E;
-    }
-    // Written before the statement being built, which may still read
-    // what E reads: deletions wait for the end of that statement (Dead).
-    N.Name = fresh();
-    N.Left = N.Uses;
-    OS << "    " << N.Name << " = " << E << "\n";
-  }
-  if (--N.Left == 0)
-    Dead.push_back(N.Name);
-  return N.Name;
-}
-
-void BodyWriter::emit(const std::string &Line, std::vector<std::string> &Dead) {
-  OS << "    " << Line << "\n";
-  if (Dead.empty())
-    return;
-  OS << "    del ";
-  for (size_t I = 0; I < Dead.size(); ++I)
-    OS << (I ? ", " : "") << Dead[I];
-  OS << "\n";
-  Dead.clear();
-}
-
-std::vector<std::string> BodyWriter::run() {
-  for (size_t I = 0; I < F.Args.size(); ++I)
-    Vals[F.Args[I].get()].Whole = ArgNames[I];
-  // Liveness: what the return reads, transitively.
-  PtrSet<Op> Live;
-  PtrSet<Value> Used;
-  for (size_t I = F.Body.size(); I-- > 0;) {
-    const Op &O = *F.Body[I];
-    if (O.hasResult() && !Used.count(&O.Result))
-      continue;
-    Live.insert(&O);
-    for (const Value *V : O.Operands)
-      Used.insert(V);
-  }
-  std::vector<std::string> Outs;
-  for (const auto &O : F.Body) {
-    if (!Live.count(O.get()))
-      continue;
-    if (O->Kind != OpKind::Return) {
-      op(*O);
-      continue;
-    }
-    for (size_t K = 0; K < O->Operands.size(); ++K) {
-      const Value *V = O->Operands[K];
-      int Out = Blocked ? int(K) : -1;
-      // An argument returned as it is is assembled anew: of the batch's
-      // shape and dtype, and not the caller's array.
-      Outs.push_back(V->ArgNo >= 0 ? assemble(elems(V), V->Ty, Out)
-                                   : whole(V, Out));
-    }
-  }
-  for (const Stmt &S : Stmts) {
-    std::vector<std::string> Dead;
-    std::string Line;
-    for (const Part &P : S)
-      Line += P.Node >= 0 ? ref(unsigned(P.Node), Dead) : P.Text;
-    emit(Line, Dead);
-  }
-  return Outs;
 }
 
 void PythonWriter::writeFunction(const SolverPlan &S, std::ostream &OS) {
