@@ -43,10 +43,12 @@ endfunction()
 target_include_directories(ILKCodeGen PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 
 # The templates of generated packages; the runtimes the C99 and Python
-# packages carry (C99Runtime.h, PythonEmitter.h).
+# packages carry (C99Runtime.h, PythonEmitter.h, OctaveEmitter.h).
 ilk_embed(Templates.inc "the package templates"
           ${CMAKE_CURRENT_SOURCE_DIR}/Templates *.in)
 ilk_embed(C99Runtime.inc "the C99 runtime" ${PROJECT_SOURCE_DIR}/runtime/c99/ilk
           *.h *.c)
 ilk_embed(PythonRuntime.inc "the Python runtime"
           ${PROJECT_SOURCE_DIR}/runtime/python *.py)
+ilk_embed(OctaveRuntime.inc "the Octave runtime"
+          ${PROJECT_SOURCE_DIR}/runtime/octave *.m)

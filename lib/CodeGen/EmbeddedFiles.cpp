@@ -15,6 +15,9 @@ const std::vector<EmbeddedFile> &ilk::getEmbeddedFiles(EmbeddedSet Set) {
   static const std::vector<EmbeddedFile> PythonRuntime = {
 #include "PythonRuntime.inc"
   };
+  static const std::vector<EmbeddedFile> OctaveRuntime = {
+#include "OctaveRuntime.inc"
+  };
   switch (Set) {
   case EmbeddedSet::Templates:
     return Templates;
@@ -22,6 +25,8 @@ const std::vector<EmbeddedFile> &ilk::getEmbeddedFiles(EmbeddedSet Set) {
     return C99Runtime;
   case EmbeddedSet::PythonRuntime:
     return PythonRuntime;
+  case EmbeddedSet::OctaveRuntime:
+    return OctaveRuntime;
   }
   return Templates;
 }

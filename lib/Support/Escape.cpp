@@ -99,6 +99,22 @@ std::string ilk::commentText(std::string_view S) {
   return Out;
 }
 
+std::string ilk::matlabString(std::string_view S) {
+  bool Plain = true;
+  for (unsigned char C : S)
+    Plain = Plain && C >= 0x20 && C < 0x7F;
+  if (Plain) {
+    std::string Out = "'";
+    for (char C : S)
+      Out += C == '\'' ? std::string("''") : std::string(1, C);
+    return Out + "'";
+  }
+  std::string Out = "native2unicode(uint8([";
+  for (size_t I = 0; I < S.size(); ++I)
+    Out += (I ? " " : "") + std::to_string(unsigned((unsigned char)S[I]));
+  return Out + "]), 'UTF-8')";
+}
+
 std::string ilk::yamlScalar(std::string_view S) {
   static const char *const Keywords[] = {"true", "false", "yes", "no", "on",
                                          "off",  "null",  "y",   "n",  "~"};

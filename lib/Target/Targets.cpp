@@ -2,6 +2,7 @@
 #include "ilk/Target/Targets.h"
 #include "ilk/Target/C99Emitter.h"
 #include "ilk/Target/EigenEmitter.h"
+#include "ilk/Target/OctaveEmitter.h"
 #include "ilk/Target/PythonEmitter.h"
 
 using namespace ilk;

@@ -22,6 +22,7 @@ enum class EmbeddedSet {
   Templates,     ///< lib/CodeGen/Templates (renderTemplate)
   C99Runtime,    ///< runtime/c99/ilk
   PythonRuntime, ///< runtime/python
+  OctaveRuntime, ///< runtime/octave (the +ilk package)
 };
 
 /// The files of \p Set, in name order.

@@ -35,6 +35,11 @@ std::string commentText(std::string_view S);
 /// rule 3.1) survive: a space separates their characters.
 std::string cBlockCommentText(std::string_view S);
 
+/// A MATLAB/Octave character vector expression for \p S: `'...'` with `'`
+/// doubled when \p S is printable ASCII, else its UTF-8 bytes decoded,
+/// `native2unicode(uint8([...]), 'UTF-8')` (both languages read it alike).
+std::string matlabString(std::string_view S);
+
 /// A YAML scalar: \p S itself when it reads back as the same string (an
 /// identifier-like word that is no YAML keyword), otherwise double-quoted
 /// with escapes.

@@ -1,0 +1,2 @@
+add_library(ILKTargetOctave STATIC OctaveEmitter.cpp)
+target_link_libraries(ILKTargetOctave PUBLIC ILKCodeGen)
