@@ -4,7 +4,8 @@
 # (ilk-ik-bench: the TRAC-IK protocol, written to build/bench/ik-results.md),
 # closed-form IK against the numeric solver (ilk-closed-form-bench),
 # dynamics against KDL and MuJoCo (ilk-dynamics-bench: dynamics-results.md),
-# then the Python back ends (bench/python_bench.py: python-results.md).
+# then the Python back ends (bench/python_bench.py: python-results.md) and
+# the Octave back end (bench/octave_bench.py: octave-results.md).
 # Prints the table and writes it to
 # build/bench/bench-results.md (raw numbers: bench-results.json).
 # Extra arguments go to the benchmark binary (e.g. --benchmark_filter=ur5).
@@ -47,3 +48,9 @@ if [ -e ../shared/data/robots/panda.urdf ]; then
   /usr/bin/python3 bench/python_bench.py --ilkc "$dir/bin/ilkc" \
     --work "$dir/python" --out "$dir/python-results.md"
 fi
+
+# Octave (docs/Octave.md): single calls, a loop of them and batches of
+# 10,000 configurations, written to octave-results.md.
+echo
+/usr/bin/python3 bench/octave_bench.py --ilkc "$dir/bin/ilkc" \
+  --work "$dir/octave" --out "$dir/octave-results.md"

@@ -1,5 +1,6 @@
 # lit configuration of the ILK regression tests.
 import os
+import shutil
 
 import lit.formats
 
@@ -75,6 +76,11 @@ if os.path.isdir(config.shared_data_dir):
     config.available_features.add("shared-data")
 if config.sanitize:
     config.available_features.add("sanitize")
+# The Octave back end's tests run its code where GNU Octave is installed
+# (scripts/test.sh installs it; test/python/test_octave_target.py checks the
+# numbers).
+if shutil.which("octave-cli"):
+    config.available_features.add("octave")
 # Tests that run code compiled with -mfma need a CPU that has it.
 try:
     with open("/proc/cpuinfo") as f:

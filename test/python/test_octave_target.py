@@ -1,0 +1,426 @@
+"""The Octave back end (docs/Octave.md) against independent references: the
+generated function files (``ilkc --target octave``), run by GNU Octave in its
+default and ``--traditional`` (MATLAB-compatible) modes, against the compiled
+C++ package (``ilkc --python``), PyKDL, and the seed's UR5 dataset; and a
+lint of the MATLAB-incompatible constructs. Skipped when octave-cli is
+missing (scripts/test.sh installs octave)."""
+import os
+import re
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+from conftest import CPP_ROBOTS, DATA, ROBOTS, ROOT, TOOLS, model_path, run
+from kdl_chain import kdl_chain
+from test_python_targets import URDF_QUERIES, configurations, max_rel
+
+OCTAVE = shutil.which('octave-cli')
+pytestmark = pytest.mark.skipif(
+    OCTAVE is None, reason='octave-cli is not installed (the README\'s test '
+    'command, scripts/test.sh, installs the Debian package octave)')
+
+RNG = np.random.default_rng(35)
+#: Configurations per robot, and how many of them are also single calls.
+COUNT, SINGLE = 1000, 25
+
+
+def forward_query(query, out):
+    """The forward solvers of a query (the Octave target has no numeric IK
+    yet): the seed language's IK blocks removed."""
+    with open(query) as f:
+        text = f.read()
+    text = re.sub(r'\bIK\w+\s+\w+\s*\{[^}]*\}',
+                  lambda m: m.group(0) if 'analytic' in m.group(0) else '',
+                  text)
+    with open(out, 'w') as f:
+        f.write(text)
+    return out
+
+
+@pytest.fixture(scope='session')
+def octave_dir(tmp_path_factory):
+    return str(tmp_path_factory.mktemp('octave'))
+
+
+def octave_package(base, name, model, query, extra=()):
+    out = os.path.join(base, name)
+    if not os.path.isdir(out):
+        q = forward_query(query, os.path.join(base, name + '.dtdsl'))
+        run([os.path.join(TOOLS, 'ilkc'), model, q, '--target', 'octave',
+             '-o', out] + list(extra))
+    return out
+
+
+def signature(pkg, fn):
+    """(outputs, arguments) of function file fn."""
+    with open(os.path.join(pkg, fn + '.m')) as f:
+        line = f.readline()
+    m = re.match(r'function (?:\[(.*)\] = )?(\w+)\((.*)\)', line)
+    assert m and m.group(2) == fn, line
+    split = lambda s: [x.strip() for x in s.split(',') if x.strip()]
+    return split(m.group(1) or ''), split(m.group(3))
+
+
+def call(pkg, fn, args, traditional=False, single=0):
+    """Runs fn of package pkg on args (name -> (n, N) arrays, one column per
+    configuration) in one Octave session: the batch, then the first
+    ``single`` configurations one call each. Returns the outputs as flat
+    column-major arrays: [batched outputs], [[outputs of call k]]."""
+    outs, names = signature(pkg, fn)
+    work = os.path.join(pkg, '_io')
+    os.makedirs(work, exist_ok=True)
+    lines = ["addpath('%s');" % pkg]
+    for a in names:
+        path = os.path.join(work, a + '.bin')
+        args[a].astype('<f8').T.tofile(path)  # column k = configuration k
+        lines.append("f = fopen('%s', 'r'); %s = fread(f, [%d, Inf], "
+                     "'double'); fclose(f);" % (path, a, args[a].shape[0]))
+    lhs = '[' + ', '.join('o%d' % i for i in range(len(outs))) + ']'
+    res = os.path.join(work, 'out.bin')
+    lines.append("f = fopen('%s', 'w');" % res)
+    lines.append('%s = %s(%s);' % (lhs, fn, ', '.join(names)))
+    for i in range(len(outs)):
+        lines.append("fwrite(f, o%d, 'double');" % i)
+    lines.append('for k = 1:%d' % single)
+    lines.append('  %s = %s(%s);' % (lhs, fn, ', '.join(
+        '%s(:, k)' % a for a in names)))
+    for i in range(len(outs)):
+        lines.append("  fwrite(f, o%d, 'double');" % i)
+    lines.append('end')
+    lines.append('fclose(f);')
+    script = os.path.join(work, 'run.m')
+    with open(script, 'w') as f:
+        f.write('\n'.join(lines) + '\n')
+    cmd = [OCTAVE, '--no-gui', '--norc', '--quiet']
+    if traditional:
+        cmd.append('--traditional')
+    r = subprocess.run(cmd + [script], stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, universal_newlines=True)
+    assert r.returncode == 0, r.stdout
+    return np.fromfile(res, dtype='<f8')
+
+
+def unpack(flat, shapes, count, single):
+    """Splits call()'s output by the outputs' per-configuration shapes:
+    (batched list of (count, *shape) arrays, single list of lists)."""
+    pos, batched = 0, []
+    for s in shapes:
+        n = int(np.prod(s, dtype=int)) * count
+        a = flat[pos:pos + n].reshape(tuple(s) + (count,), order='F')
+        batched.append(np.moveaxis(a, -1, 0))
+        pos += n
+    singles = []
+    for _ in range(single):
+        one = []
+        for s in shapes:
+            n = int(np.prod(s, dtype=int))
+            one.append(flat[pos:pos + n].reshape(tuple(s), order='F'))
+            pos += n
+        singles.append(one)
+    assert pos == flat.size
+    return batched, singles
+
+
+def rates(q):
+    return {'q': q, 'qd': RNG.standard_normal(q.shape),
+            'qdd': RNG.standard_normal(q.shape)}
+
+
+def forward_solvers(pkg):
+    """The function files of a package with joint-state arguments only."""
+    out = []
+    for f in sorted(os.listdir(pkg)):
+        if f.endswith('.m') and not f.endswith('_info.m'):
+            _, args = signature(pkg, f[:-2])
+            if set(args) <= {'q', 'qd', 'qdd'}:
+                out.append(f[:-2])
+    return out
+
+
+@pytest.mark.parametrize('robot', CPP_ROBOTS)
+def test_forward_vs_cpp(packages, octave_dir, robot):
+    # Every pose, Jacobian, twist and acceleration output equals the C++
+    # package's at 1,000 configurations (1e-12), batched and one
+    # configuration per call; robot 'ur5' also under --traditional.
+    cpp = packages.cpp(robot)
+    model, query, extra = ROBOTS[robot]
+    pkg = octave_package(octave_dir, robot, model_path(model),
+                         model_path(query),
+                         [a if a.startswith('-') else model_path(a)
+                          for a in extra])
+    names = forward_solvers(pkg)
+    assert names
+    q = configurations(packages.py(robot), COUNT)
+    modes = [False, True] if robot == 'ur5' else [False]
+    for name in names:
+        outs, args = signature(pkg, name)
+        inputs = rates(q)
+        ref = getattr(cpp, name)(*[inputs[a] for a in args])
+        ref = list(ref) if isinstance(ref, tuple) else [ref]
+        assert len(ref) == len(outs)
+        shapes = [r.shape[1:] for r in ref]
+        for traditional in modes:
+            flat = call(pkg, name, {a: inputs[a].T for a in args},
+                        traditional, SINGLE)
+            batched, singles = unpack(flat, shapes, COUNT, SINGLE)
+            for r, b in zip(ref, batched):
+                assert max_rel(b, r) <= 1e-12, name
+            for k, one in enumerate(singles):
+                for r, s in zip(ref, one):
+                    assert max_rel(s, r[k]) <= 1e-12, (name, k)
+
+
+@pytest.mark.parametrize('robot,urdf,base,tip',
+                         [u for u in URDF_QUERIES
+                          if u[0] not in CPP_ROBOTS and u[0] != 'pendulum'])
+def test_forward_vs_kdl(octave_dir, robot, urdf, base, tip):
+    # The shared URDF robots without a C++ package here: pose, Jacobian and
+    # twist against PyKDL at 1,000 configurations (1e-12).
+    kdl = pytest.importorskip('PyKDL')
+    path = os.path.join(DATA, 'robots', urdf + '.urdf')
+    if not os.path.exists(path):
+        pytest.skip('%s is not in %s' % (urdf, DATA))
+    pkg = octave_package(octave_dir, robot, path,
+                         model_path(ROBOTS[robot][1]))
+    info = subprocess.run(
+        [OCTAVE, '--no-gui', '--norc', '--quiet', '--eval',
+         "addpath('%s'); i = %s_info(); fprintf('%%s\\n', "
+         "i.joint_names{:}); fprintf('--\\n'); fprintf('%%.17g %%.17g\\n', "
+         "[i.lower_limits; i.upper_limits]);" % (pkg, pkg_robot(pkg))],
+        stdout=subprocess.PIPE, universal_newlines=True, check=True).stdout
+    names_text, lim_text = info.split('--\n')
+    joint_names = names_text.split('\n')[:-1]
+    dofs = len(joint_names)
+    lim = np.array([[float(v) for v in x.split()]
+                    for x in lim_text.split('\n') if x])
+    chain, joints = kdl_chain(path, base, tip, with_names=True)
+    lo = np.where(np.isfinite(lim[:, 0]), lim[:, 0], -np.pi)
+    hi = np.where(np.isfinite(lim[:, 1]), lim[:, 1], np.pi)
+    q = lo + (hi - lo) * RNG.random((COUNT, dofs))
+    qd = RNG.standard_normal(q.shape)
+    coords = [joint_names.index(n) for n in joints]
+    order = np.argsort(coords)
+    outs, args = signature(pkg, 'fk')
+    flat = call(pkg, 'fk', {'q': q.T, 'qd': qd.T,
+                            'qdd': RNG.standard_normal(q.shape).T})
+    n = len(coords)
+    (T, J, V, _), _ = unpack(flat, [(4, 4), (6, n), (6,), (6,)], COUNT, 0)
+    fk = kdl.ChainFkSolverPos_recursive(chain)
+    jac = kdl.ChainJntToJacSolver(chain)
+    vel = kdl.ChainFkSolverVel_recursive(chain)
+    qa, frame, JK = kdl.JntArray(n), kdl.Frame(), kdl.Jacobian(n)
+    qv, fv = kdl.JntArrayVel(n), kdl.FrameVel()
+    for k in range(COUNT):
+        for i, c in enumerate(coords):
+            qa[i] = q[k, c]
+            qv.q[i] = q[k, c]
+            qv.qdot[i] = qd[k, c]
+        fk.JntToCart(qa, frame)
+        jac.JntToJac(qa, JK)
+        vel.JntToCart(qv, fv)
+        Tk = np.array([[frame.M[r, c] for c in range(3)] + [frame.p[r]]
+                       for r in range(3)])
+        Jk = np.array([[JK[r, c] for c in range(n)] for r in range(6)])
+        Jk = np.vstack([Jk[3:], Jk[:3]])[:, order]
+        tw = fv.GetTwist()
+        Vk = np.array([tw.rot[i] for i in range(3)] +
+                      [tw.vel[i] for i in range(3)])
+        assert max_rel(T[k][:3], Tk) <= 1e-12
+        assert max_rel(J[k], Jk) <= 1e-12
+        assert max_rel(V[k], Vk) <= 1e-12
+
+
+def pkg_robot(pkg):
+    """The <robot> of a package's <robot>_info.m."""
+    for f in os.listdir(pkg):
+        if f.endswith('_info.m'):
+            return f[:-len('_info.m')]
+    raise AssertionError('no _info.m in ' + pkg)
+
+
+def test_seed_dataset(octave_dir):
+    # The seed's 500 UR5 samples (float32) through the generated code: the
+    # pose of the wrist within 1e-6.
+    model = os.path.join(DATA, 'kin-gen', 'models', 'ur5', 'ur5-kul.kindsl')
+    data = os.path.join(DATA, 'kin-gen', 'sample-queries', 'fk-dataset')
+    if not os.path.exists(data):
+        pytest.skip('the dataset is not in %s' % DATA)
+    pkg = octave_package(octave_dir, 'seed', model, os.path.join(
+        ROOT, 'test', 'lit', 'CodeGen', 'Inputs', 'ur5.dtdsl'))
+    rec = np.fromfile(data, dtype='<f4').astype(float).reshape(-1, 18)
+    assert rec.shape[0] == 500
+    flat = call(pkg, 'pose', {'q': rec[:, :6].T})
+    (T,), _ = unpack(flat, [(4, 4)], len(rec), 0)
+    assert np.abs(T[:, :3, 3] - rec[:, 6:9]).max() <= 1e-6
+    assert np.abs(T[:, :3, :3].reshape(-1, 9) - rec[:, 9:]).max() <= 1e-6
+
+
+#: What Octave reads and MATLAB does not (issue 35): comments, operators,
+#: block ends, double-quoted strings, Octave-only functions.
+OCTAVE_ONLY = [
+    (r'(^|\s)#', "'#' comment"), (r'!=', "'!='"), (r'!(?!=)', "'!'"),
+    (r'\+\+|--(?!\S)', "'++' / '--'"), (r'[-+*/]=', 'assignment operator'),
+    (r'\*\*', "'**'"),
+    (r'\bend(function|if|for|while|switch|_try_catch|_unwind_protect)\b',
+     'Octave block end'),
+    (r'\bunwind_protect\b|\bdo\b|\buntil\b', 'Octave-only statement'),
+    (r'"', 'double-quoted string'),
+    (r'\b(printf|puts|fputs|fdisp)\s*\(', 'Octave-only function'),
+]
+
+
+def lint(path):
+    """The MATLAB-incompatible constructs of an .m file, outside strings and
+    comments' text, as (line, what)."""
+    bad = []
+    with open(path) as f:
+        for no, line in enumerate(f, 1):
+            code = re.sub(r"'(?:[^']|'')*'", "''", line.rstrip('\n'))
+            if code.lstrip().startswith('%'):
+                continue
+            code = code.split('%', 1)[0]
+            for pat, what in OCTAVE_ONLY:
+                if re.search(pat, code):
+                    bad.append((no, what))
+    return bad
+
+
+def test_lint_rejects_octave_only_code(tmp_path):
+    # The lint catches each construct in a hand-written file.
+    src = tmp_path / 'bad.m'
+    src.write_text('function y = bad(x)\n# c\n  if x != 1\n    y = "s";\n'
+                   '  endif\n  y += 1;\nendfunction\n')
+    found = {w for _, w in lint(str(src))}
+    assert {"'#' comment", "'!='", 'double-quoted string', 'Octave block end',
+            'assignment operator'} <= found
+
+
+@pytest.mark.parametrize('robot', ['ur5', 'panda'])
+def test_generated_code_is_matlab_code(octave_dir, robot):
+    # No generated file, runtime included, uses Octave-only syntax.
+    if robot not in ROBOTS or not os.path.exists(model_path(ROBOTS[robot][0])):
+        pytest.skip('%s is not available' % robot)
+    model, query, extra = ROBOTS[robot]
+    pkg = octave_package(octave_dir, robot, model_path(model),
+                         model_path(query),
+                         [a if a.startswith('-') else model_path(a)
+                          for a in extra])
+    files = []
+    for d, _, fs in os.walk(pkg):
+        files += [os.path.join(d, f) for f in fs
+                  if f.endswith('.m') and '_io' not in d]
+    assert len(files) >= 4
+    for f in files:
+        assert lint(f) == [], f
+
+
+def test_bad_arguments_are_errors(octave_dir):
+    # Wrong sizes, NaN, single precision and a missing argument are errors
+    # naming the function and the argument, in both modes.
+    model, query, extra = ROBOTS['ur5']
+    pkg = octave_package(octave_dir, 'ur5', model_path(model),
+                         model_path(query),
+                         [a if a.startswith('-') else model_path(a)
+                          for a in extra])
+    cases = [('fk1(zeros(5, 2))', 'fk1: argument q must be 6xN'),
+             ('fk1([NaN; zeros(5, 1)])', 'argument q has NaN'),
+             ('fk1(single(zeros(6, 1)))', 'must be a real double array'),
+             ('fk1()', 'fk1 takes 1 argument')]
+    for mode in ([], ['--traditional']):
+        for expr, want in cases:
+            r = subprocess.run(
+                [OCTAVE, '--no-gui', '--norc', '--quiet'] + mode +
+                ['--eval', "addpath('%s'); %s" % (pkg, expr)],
+                stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                universal_newlines=True)
+            # (--traditional --eval exits 0 after an error.)
+            assert want in r.stdout and 'error: ' in r.stdout, (expr, r.stdout)
+            assert mode or r.returncode != 0, expr
+
+
+def test_closed_form_ik(octave_dir, tmp_path):
+    # Closed-form IK (method: analytic) of the UR5 in Octave: at 200 random
+    # configurations every exact solution reaches the target (the forward
+    # pose checked above against the C++ package, 1e-9), each target has
+    # 2 to 8 of them (branches beyond the elbow's reach are least-squares
+    # ones), and <solver>_nearest returns the configuration the target came
+    # from (1e-9), batched.
+    query = tmp_path / 'cf.dtdsl'
+    query.write_text('FK fk { pose : fr_wrist_3 wrt fr_base }\n'
+                     'IKpos ikc { vect: pose frames: fr_wrist_3 wrt fr_base '
+                     'method: analytic }\n')
+    pkg = octave_package(octave_dir, 'closed_form',
+                         os.path.join(ROOT, 'examples', 'ur5', 'ur5.kindsl'),
+                         str(query))
+    q = RNG.uniform(-3.0, 3.0, (6, 200))
+    path = os.path.join(pkg, 'q.bin')
+    q.T.astype('<f8').tofile(path)
+    script = os.path.join(pkg, 'check.m')
+    with open(script, 'w') as f:
+        f.write("""addpath('%s');
+f = fopen('%s', 'r'); q = fread(f, [6, Inf], 'double'); fclose(f);
+T = fk(q);
+p = reshape(T(1:3, 4, :), 3, []);
+R = T(1:3, 1:3, :);
+[s, kinds, n] = ikc(p, R);
+worst = 0;
+for c = 1:size(q, 2)
+  for k = 1:n(c)
+    if kinds(k, c) == 0
+      e = abs(fk(s(6 * k - 5:6 * k, c)) - T(:, :, c));
+      worst = max(worst, max(e(:)));
+    end
+  end
+end
+qn = ikc_nearest(p, R, q);
+d = atan2(sin(qn - q), cos(qn - q));
+fprintf('%%d %%d %%.3g %%.3g\\n', min(n), max(n), worst, max(abs(d(:))));
+""" % (pkg, path))
+    r = subprocess.run([OCTAVE, '--no-gui', '--norc', '--quiet', script],
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       universal_newlines=True)
+    assert r.returncode == 0, r.stdout
+    lo, hi, worst, near = r.stdout.split()[:4]
+    assert 2 <= int(lo) and int(hi) == 8
+    assert float(worst) <= 1e-9 and float(near) <= 1e-9, r.stdout
+
+
+def test_dynamics_identities(octave_dir):
+    # The dynamics solvers of the UR5 in Octave, batched over 200 states:
+    # ID = M qdd + bias (1e-10), FD(ID(qdd)) = qdd (1e-8), gravity = the
+    # bias without velocities (1e-12). docs/Dynamics.md lists the
+    # references the algorithms themselves are checked against.
+    pkg = octave_package(octave_dir, 'dynamics',
+                         os.path.join(ROOT, 'examples', 'ur5', 'ur5.kindsl'),
+                         os.path.join(ROOT, 'bench', 'robots',
+                                      'dynamics.dtdsl'))
+    script = os.path.join(pkg, 'check.m')
+    with open(script, 'w') as f:
+        f.write("""addpath('%s');
+rand('seed', 3);
+q = rand(6, 200) * 6 - 3; qd = rand(6, 200) * 2 - 1;
+qdd = rand(6, 200) * 2 - 1;
+tau = id(q, qd, qdd);
+M = mm(q);
+b = bias(q, qd);
+e1 = 0; e2 = 0; e3 = 0;
+back = fd(q, qd, tau);
+g = grav(q);
+b0 = bias(q, zeros(6, 200));
+for c = 1:200
+  Mc = reshape(M(:, c), 6, 6)';
+  e1 = max(e1, max(abs(Mc * qdd(:, c) + b(:, c) - tau(:, c))) / ...
+           max(1, max(abs(tau(:, c)))));
+end
+e2 = max(abs(back(:) - qdd(:)));
+e3 = max(abs(g(:) - b0(:)));
+fprintf('%%.3g %%.3g %%.3g\\n', e1, e2, e3);
+""" % pkg)
+    r = subprocess.run([OCTAVE, '--no-gui', '--norc', '--quiet', script],
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       universal_newlines=True)
+    assert r.returncode == 0, r.stdout
+    e1, e2, e3 = (float(x) for x in r.stdout.split()[:3])
+    assert e1 <= 1e-10 and e2 <= 1e-8 and e3 <= 1e-12, r.stdout
