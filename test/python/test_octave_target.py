@@ -14,7 +14,8 @@ import pytest
 
 from conftest import CPP_ROBOTS, DATA, ROBOTS, ROOT, TOOLS, model_path, run
 from kdl_chain import kdl_chain
-from test_python_targets import URDF_QUERIES, configurations, max_rel
+from test_python_targets import (URDF_QUERIES, configurations, max_rel,
+                                 trac_ik_targets)
 
 OCTAVE = shutil.which('octave-cli')
 pytestmark = pytest.mark.skipif(
@@ -26,19 +27,6 @@ RNG = np.random.default_rng(35)
 COUNT, SINGLE = 1000, 25
 
 
-def forward_query(query, out):
-    """The forward solvers of a query (the Octave target has no numeric IK
-    yet): the seed language's IK blocks removed."""
-    with open(query) as f:
-        text = f.read()
-    text = re.sub(r'\bIK\w+\s+\w+\s*\{[^}]*\}',
-                  lambda m: m.group(0) if 'analytic' in m.group(0) else '',
-                  text)
-    with open(out, 'w') as f:
-        f.write(text)
-    return out
-
-
 @pytest.fixture(scope='session')
 def octave_dir(tmp_path_factory):
     return str(tmp_path_factory.mktemp('octave'))
@@ -47,8 +35,7 @@ def octave_dir(tmp_path_factory):
 def octave_package(base, name, model, query, extra=()):
     out = os.path.join(base, name)
     if not os.path.isdir(out):
-        q = forward_query(query, os.path.join(base, name + '.dtdsl'))
-        run([os.path.join(TOOLS, 'ilkc'), model, q, '--target', 'octave',
+        run([os.path.join(TOOLS, 'ilkc'), model, query, '--target', 'octave',
              '-o', out] + list(extra))
     return out
 
@@ -63,29 +50,37 @@ def signature(pkg, fn):
     return split(m.group(1) or ''), split(m.group(3))
 
 
-def call(pkg, fn, args, traditional=False, single=0):
+def call(pkg, fn, args, traditional=False, single=0, extra='', nout=None):
     """Runs fn of package pkg on args (name -> (n, N) arrays, one column per
-    configuration) in one Octave session: the batch, then the first
-    ``single`` configurations one call each. Returns the outputs as flat
-    column-major arrays: [batched outputs], [[outputs of call k]]."""
+    configuration, or (r, c, N) pages) in one Octave session: the batch,
+    then the first ``single`` configurations one call each (``extra``: more
+    arguments, Octave text). Returns the outputs as flat column-major
+    arrays: [batched outputs], [[outputs of call k]]."""
     outs, names = signature(pkg, fn)
+    names = [a for a in names if a in args]
+    if nout is not None:
+        outs = outs[:nout]
     work = os.path.join(pkg, '_io')
     os.makedirs(work, exist_ok=True)
     lines = ["addpath('%s');" % pkg]
     for a in names:
         path = os.path.join(work, a + '.bin')
-        args[a].astype('<f8').T.tofile(path)  # column k = configuration k
-        lines.append("f = fopen('%s', 'r'); %s = fread(f, [%d, Inf], "
-                     "'double'); fclose(f);" % (path, a, args[a].shape[0]))
+        x = args[a]
+        np.asfortranarray(x).astype('<f8').ravel(order='F').tofile(path)
+        lines.append("f = fopen('%s', 'r'); %s = reshape(fread(f, Inf, "
+                     "'double'), %s); fclose(f);" % (
+                         path, a, '[' + ' '.join(str(d) for d in x.shape) +
+                         ']'))
     lhs = '[' + ', '.join('o%d' % i for i in range(len(outs))) + ']'
     res = os.path.join(work, 'out.bin')
     lines.append("f = fopen('%s', 'w');" % res)
-    lines.append('%s = %s(%s);' % (lhs, fn, ', '.join(names)))
+    lines.append('%s = %s(%s);' % (lhs, fn, ', '.join(names) + extra))
     for i in range(len(outs)):
         lines.append("fwrite(f, o%d, 'double');" % i)
     lines.append('for k = 1:%d' % single)
     lines.append('  %s = %s(%s);' % (lhs, fn, ', '.join(
-        '%s(:, k)' % a for a in names)))
+        ('%s(:, k)' if args[a].ndim == 2 else '%s(:, :, k)') % a
+        for a in names) + extra))
     for i in range(len(outs)):
         lines.append("  fwrite(f, o%d, 'double');" % i)
     lines.append('end')
@@ -129,7 +124,8 @@ def rates(q):
 
 
 def forward_solvers(pkg):
-    """The function files of a package with joint-state arguments only."""
+    """The function files of a package with joint-state arguments only
+    (not the IK solvers)."""
     out = []
     for f in sorted(os.listdir(pkg)):
         if f.endswith('.m') and not f.endswith('_info.m'):
@@ -424,3 +420,108 @@ fprintf('%%.3g %%.3g %%.3g\\n', e1, e2, e3);
     assert r.returncode == 0, r.stdout
     e1, e2, e3 = (float(x) for x in r.stdout.split()[:3])
     assert e1 <= 1e-10 and e2 <= 1e-8 and e3 <= 1e-12, r.stdout
+
+
+def octave_run(pkg, inputs, body, traditional=False):
+    """Runs Octave text ``body`` in package pkg with the arrays ``inputs``
+    (name -> array, Octave's dimension order) defined; the text writes
+    doubles with fwrite(f, ...). Returns them, flat."""
+    work = os.path.join(pkg, '_io')
+    os.makedirs(work, exist_ok=True)
+    lines = ["addpath('%s');" % pkg]
+    for a, x in inputs.items():
+        path = os.path.join(work, a + '.bin')
+        np.asfortranarray(x).astype('<f8').ravel(order='F').tofile(path)
+        lines.append("f = fopen('%s', 'r'); %s = reshape(fread(f, Inf, "
+                     "'double'), [%s]); fclose(f);" % (
+                         path, a, ' '.join(str(d) for d in x.shape)))
+    res = os.path.join(work, 'out.bin')
+    lines += ["f = fopen('%s', 'w');" % res, body, 'fclose(f);']
+    script = os.path.join(work, 'run.m')
+    with open(script, 'w') as f:
+        f.write('\n'.join(lines) + '\n')
+    cmd = [OCTAVE, '--no-gui', '--norc', '--quiet'] + (
+        ['--traditional'] if traditional else []) + [script]
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       universal_newlines=True)
+    assert r.returncode == 0, r.stdout
+    return np.fromfile(res, dtype='<f8')
+
+
+def robot_package(octave_dir, robot):
+    model, query, extra = ROBOTS[robot]
+    return octave_package(octave_dir, robot, model_path(model),
+                          model_path(query),
+                          [a if a.startswith('-') else model_path(a)
+                           for a in extra])
+
+
+@pytest.mark.parametrize('robot,ik,fk', [('ur5', 'ik2', 'fk__ik1'),
+                                         ('panda', 'ik', 'fk__ik')])
+def test_position_ik_vs_cpp(packages, octave_dir, robot, ik, fk):
+    # Position IK in Octave (the default settings) on the TRAC-IK protocol
+    # (500 targets from configurations within the limits, every solve from
+    # mid-range): the C++ runtime's converged set, at least 98 % of the
+    # targets, the same solutions from the same guess, within the limits,
+    # errors within the tolerance; the UR5 also under --traditional.
+    py, cpp = packages.py(robot), packages.cpp(robot)
+    p, R, guess = trac_ik_targets(py, cpp, fk, 500)
+    q_cpp, d_cpp = getattr(cpp, ik)(p, R, guess)
+    pkg = robot_package(octave_dir, robot)
+    n = guess.shape[1]
+    inputs = {'p': p.T, 'R': R.transpose(1, 2, 0), 'g': guess.T}
+    body = ("[q, d] = %s(p, R, g); fwrite(f, q, 'double'); "
+            "fwrite(f, d.status, 'double'); fwrite(f, d.pos_error, 'double'); "
+            "fwrite(f, d.or_error, 'double');" % ik)
+    for traditional in ([False, True] if robot == 'ur5' else [False]):
+        out = octave_run(pkg, inputs, body, traditional)
+        q = out[:500 * n].reshape((n, 500), order='F').T
+        status, pe, oe = out[500 * n:].reshape(3, 500)
+        conv, conv_cpp = status == 0, d_cpp.status == 0
+        assert conv.mean() >= 0.98
+        assert np.array_equal(conv, conv_cpp)
+        diff = np.abs(q[conv] - q_cpp[conv]).max(axis=1)
+        print('%s %s: %.1f %% converged, max |q - q_cpp| %.2g, %.1f %% '
+              'within 1e-9' % (robot, 'traditional' if traditional else
+                               'default', 100 * conv.mean(), diff.max(),
+                               100 * np.mean(diff <= 1e-9)))
+        # Octave's sines (libm) and the C++ polynomial's differ in the last
+        # bit; a redundant arm may carry that along its null space.
+        assert np.mean(diff <= 1e-9) >= (1.0 if robot == 'ur5' else 0.99)
+        assert diff.max() <= 1e-6
+        lo, hi = np.array(py.LOWER_LIMITS), np.array(py.UPPER_LIMITS)
+        assert np.all((q >= lo) & (q <= hi))
+        assert np.all(pe[conv] <= 1e-6) and np.all(oe[conv] <= 1e-6)
+        # The pose reached is the C++ package's FK of the solution.
+        T = outputs_of(getattr(cpp, fk)(q))[0][conv]
+        assert max_rel(T[:, :3, 3], p[conv]) <= 1e-5
+
+
+def outputs_of(r):
+    return list(r) if isinstance(r, tuple) else [r]
+
+
+@pytest.mark.parametrize('robot,ik', [('ur5', 'ik1'), ('panda', 'ikvel')])
+def test_velocity_ik_vs_cpp(packages, octave_dir, robot, ik):
+    # Damped least squares in Octave equals the C++ runtime (1e-10),
+    # diagnostics included, near singularities too.
+    py, cpp = packages.py(robot), packages.cpp(robot)
+    q = configurations(py, 300)
+    q[:20, 1:] = 0.0  # stretched out: singular
+    v = RNG.standard_normal((300, 6 if robot == 'panda' else 3))
+    ref, rdbg = getattr(cpp, ik)(q, v, debug=True)
+    pkg = robot_package(octave_dir, robot)
+    body = ("[qd, d] = %s(q, v); fwrite(f, qd, 'double'); "
+            "fwrite(f, d.singular_values, 'double'); "
+            "fwrite(f, d.rank, 'double'); fwrite(f, d.damping, 'double');"
+            % ik)
+    out = octave_run(pkg, {'q': q.T, 'v': v.T}, body)
+    n, S = q.shape[1], rdbg.singular_values.shape[1]
+    got = out[:300 * n].reshape((n, 300), order='F').T
+    out = out[300 * n:]
+    sv = out[:300 * S].reshape((S, 300), order='F').T
+    rank, damping = out[300 * S:].reshape(2, 300)
+    assert max_rel(got, ref) <= 1e-10
+    assert max_rel(sv ** 2, rdbg.singular_values ** 2) <= 1e-10
+    assert np.array_equal(rank, rdbg.rank)
+    assert max_rel(damping, rdbg.damping) <= 1e-10

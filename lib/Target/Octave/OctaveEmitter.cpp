@@ -18,6 +18,7 @@
 #include "ilk/Support/ErrorHandling.h"
 #include "ilk/Support/Escape.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <sstream>
@@ -85,17 +86,29 @@ namespace {
 class OctaveBody : public ArrayBodyWriter {
 public:
   OctaveBody(const Module &M, const ModulePlan &Plan, const Function &F,
-             const std::vector<std::string> &ArgNames, std::ostream &OS)
-      : ArrayBodyWriter(M, Plan, F, ArgNames, OS, Syntax) {}
+             const std::vector<std::string> &ArgNames, std::ostream &OS,
+             const std::vector<std::string> &FnNames, bool HasPosIK,
+             size_t NumOuts)
+      : ArrayBodyWriter(M, Plan, F, ArgNames, OS, Syntax), FnNames(FnNames),
+        HasPosIK(HasPosIK), NumOuts(NumOuts) {}
+  /// The local functions the body calls (IK's forward callbacks).
+  std::string Locals;
 
 private:
   static const ArraySyntax Syntax;
   void readWhole(const Value *V, Val &P) override;
   std::string assemble(const std::vector<unsigned> &E, const Type &T,
                        int Out) override;
-  void ikOp(const Op &) override {
-    ilk_unreachable("emitOctavePackage refuses IK solvers");
-  }
+  void ikOp(const Op &O) override;
+  /// `[~, ~, Name] = fk(Q)`: output \p Out of forward function \p FK.
+  std::string fkOutputs(const IKInfo &Info, const std::vector<unsigned> &Want,
+                        const std::vector<std::string> &Names,
+                        const std::string &Q);
+
+  const std::vector<std::string> &FnNames;
+  bool HasPosIK;
+  size_t NumOuts; ///< the function's outputs before its IK diagnostics
+  unsigned NextFK = 0;
   std::string release(const std::vector<std::string> &) override {
     return ""; // `clear` in a function is slower than the memory it frees
   }
@@ -142,6 +155,90 @@ void OctaveBody::readWhole(const Value *V, Val &P) {
     unsigned R = I / Stride, C = I % Stride;
     P.E.push_back(leaf(Src + "(" + std::to_string(C * Rows + R + 1) + ", :)"));
   }
+}
+
+std::string OctaveBody::fkOutputs(const IKInfo &Info,
+                                  const std::vector<unsigned> &Want,
+                                  const std::vector<std::string> &Names,
+                                  const std::string &Q) {
+  unsigned Last = 0;
+  for (unsigned W : Want)
+    Last = std::max(Last, W);
+  std::string L = "[";
+  for (unsigned K = 0; K <= Last; ++K) {
+    std::string N = "~";
+    for (size_t I = 0; I < Want.size(); ++I)
+      if (Want[I] == K)
+        N = Names[I];
+    L += (K ? ", " : "") + N;
+  }
+  return L + "] = " + FnNames[Plan.indexOf(Info.FK)] + "(" + Q + ")";
+}
+
+void OctaveBody::ikOp(const Op &O) {
+  const IKInfo &Info = Plan.ikInfo(O);
+  const unsigned N = O.getType().N;
+  const IKSpace Space = getIKSpace(O.Kind);
+  const char *SpaceName = Space == IKSpace::Linear    ? "'linear'"
+                          : Space == IKSpace::Angular ? "'angular'"
+                                                      : "'pose'";
+  std::string Coords = "[";
+  for (size_t I = 0; I < Info.Coords.size(); ++I)
+    Coords += (I ? ", " : "") + std::to_string(Info.Coords[I] + 1);
+  Coords += "]";
+  std::string Q = whole(O.Operands[0]);
+  const std::vector<unsigned> T = elems(O.Operands[1]);
+  std::string R = fresh();
+  if (!isPositionIK(O.Kind)) {
+    // The twist [angular; linear] the runtime reads the requested half of.
+    std::vector<unsigned> V(6, constant(0));
+    for (unsigned I = 0; I < T.size(); ++I)
+      V[(Space == IKSpace::Linear ? 3 : 0) + I] = T[I];
+    std::string Tw = assemble(V, Type::twist({}, {}, {}, {}), -1);
+    std::string J = fresh();
+    stmt("", {{fkOutputs(Info, {Info.JacOut}, {J}, Q)}});
+    std::string Call = "ilk.ik_vel(" + J + ", " + SpaceName + ", " + Tw + ", " +
+                       Coords + ", " + std::to_string(N) + ")";
+    if (HasPosIK)
+      stmt(R, {{Call}});
+    else
+      stmt("", {{"if nargout > " + std::to_string(NumOuts) + "\n    [" + R +
+                 ", dbg] = " + Call + ";\n  else\n    " + R + " = " + Call +
+                 ";\n  end"}});
+  } else {
+    std::vector<unsigned> P(3, constant(0)), Rot(9, constant(0));
+    Rot[0] = Rot[4] = Rot[8] = constant(1);
+    if (Space == IKSpace::Linear)
+      P = T;
+    else if (Space == IKSpace::Angular)
+      Rot = T;
+    else
+      for (unsigned Row = 0; Row < 3; ++Row) {
+        for (unsigned C = 0; C < 3; ++C)
+          Rot[Row * 3 + C] = T[Row * 4 + C];
+        P[Row] = T[Row * 4 + 3];
+      }
+    std::string PD = assemble(P, Type::vec3(), -1);
+    std::string RD = assemble(Rot, Type::rot3(), -1);
+    std::vector<double> Lo, Hi;
+    getCoordLimits(M, Info.Coords, Lo, Hi);
+    auto Row = [](const std::vector<double> &V) {
+      std::string S = "[";
+      for (size_t I = 0; I < V.size(); ++I)
+        S += (I ? ", " : "") + octaveDouble(V[I]);
+      return S + "]";
+    };
+    // The runtime's iterates call the forward function through a local
+    // function returning the pose and the Jacobian.
+    std::string FK = "ilk_fk" + std::to_string(NextFK++);
+    Locals += "\nfunction [T, J] = " + FK + "(q)\n  " +
+              fkOutputs(Info, {Info.PoseOut, Info.JacOut}, {"T", "J"}, "q") +
+              ";\nend\n";
+    stmt("", {{"[" + R + ", dbg] = ilk.ik_pos(@" + FK + ", " + SpaceName +
+               ", " + PD + ", " + RD + ", " + Q + ", " + Coords + ", " +
+               Row(Lo) + ", " + Row(Hi) + ", cfg)"}});
+  }
+  Vals[&O.Result].Whole = R;
 }
 
 std::string OctaveBody::assemble(const std::vector<unsigned> &E, const Type &T,
@@ -212,17 +309,26 @@ std::string OctaveWriter::function(const SolverPlan &S) {
   const Function &F = *S.F;
   size_t I = Plan.indexOf(&F);
   const std::vector<std::string> &Args = ArgNames[I], &Outs = OutNames[I];
+  bool PosIK = false, VelIK = false;
+  for (const auto &O : F.Body)
+    if (isIKOp(O->Kind))
+      (isPositionIK(O->Kind) ? PosIK : VelIK) = true;
   std::ostringstream OS;
   std::string Sig;
-  if (!Outs.empty()) {
+  std::vector<std::string> SigOuts = Outs, SigArgs = Args;
+  if (PosIK || VelIK)
+    SigOuts.push_back("dbg");
+  if (PosIK)
+    SigArgs.push_back("cfg");
+  if (!SigOuts.empty()) {
     Sig = "[";
-    for (size_t K = 0; K < Outs.size(); ++K)
-      Sig += (K ? ", " : "") + Outs[K];
+    for (size_t K = 0; K < SigOuts.size(); ++K)
+      Sig += (K ? ", " : "") + SigOuts[K];
     Sig += "] = ";
   }
   Sig += FnNames[I] + "(";
-  for (size_t K = 0; K < Args.size(); ++K)
-    Sig += (K ? ", " : "") + Args[K];
+  for (size_t K = 0; K < SigArgs.size(); ++K)
+    Sig += (K ? ", " : "") + SigArgs[K];
   Sig += ")";
   OS << "function " << Sig << "\n"
      << header(FnNames[I], "Solver " + commentText(M.str(F.Name)) + " of " +
@@ -239,20 +345,41 @@ std::string OctaveWriter::function(const SolverPlan &S) {
                   : describeValue(M, Plan.getFrameGraph(), T, OctaveLayout))
        << "\n";
   }
+  if (PosIK)
+    OS << "%     cfg: (optional) the solver's settings, a struct of "
+          "ilk.ik_pos_config's\n%       fields (docs/IK.md); missing or []: "
+          "the defaults\n";
   OS << "%   Outputs (N configurations):\n";
   for (size_t K = 0; K < F.Outputs.size(); ++K)
     OS << "%     " << Outs[K] << ": " << shapeText(F.Outputs[K].Ty) << ", "
-       << commentText(describeValue(M, Plan.getFrameGraph(), F.Outputs[K].Ty,
-                                    OctaveLayout))
+       << commentText(S.HasIKForm && F.Outputs[K].Ty.isJState()
+                          ? describeIKResult(M, S.Form)
+                          : describeValue(M, Plan.getFrameGraph(),
+                                          F.Outputs[K].Ty, OctaveLayout))
        << "\n";
+  if (PosIK)
+    OS << "%     dbg: per configuration (1xN fields) status (0 converged, "
+          "1 iteration\n%       budget, 2 time budget, 3 singular, 4 "
+          "invalid input; ilk.status_name),\n%       iter_count, restarts, "
+          "pos_error, or_error; actual_pos (3xN), actual_or\n%       (3x3xN)"
+          ", the pose reached\n";
+  else if (VelIK)
+    OS << "%     dbg: (optional) per configuration singular_values (SxN, "
+          "largest\n%       first), rank, manipulability, damping (1xN)\n";
   OS << "%\n%   Generated by ILK";
   if (!Opts.Origin.empty())
     OS << " from " << commentText(Opts.Origin);
   OS << ". Do not edit. See " << Robot << "_info and docs/Octave.md.\n";
-  OS << "  if nargin ~= " << Args.size() << "\n    error('ilk:nargin', "
-     << matlabString(FnNames[I] + " takes " + std::to_string(Args.size()) +
-                     (Args.size() == 1 ? " argument" : " arguments"))
-     << ");\n  end\n";
+  std::string Takes = FnNames[I] + " takes " + std::to_string(Args.size()) +
+                      (Args.size() == 1 ? " argument" : " arguments");
+  if (PosIK)
+    OS << "  if nargin < " << Args.size() << " || nargin > " << Args.size() + 1
+       << "\n    error('ilk:nargin', " << matlabString(Takes + " and cfg")
+       << ");\n  end\n  if nargin < " << Args.size() + 1
+       << "\n    cfg = [];\n  end\n";
+  else
+    OS << "  if nargin ~= " << Args.size() << "\n    error('ilk:nargin', "
+       << matlabString(Takes) << ");\n  end\n";
   OS << "  ilk_n = ilk.batch_size(" << matlabString(FnNames[I]);
   for (size_t K = 0; K < F.Args.size(); ++K) {
     auto [R, C] = octaveShape(F.Args[K]->Ty);
@@ -260,11 +387,11 @@ std::string OctaveWriter::function(const SolverPlan &S) {
        << matlabString(Args[K]);
   }
   OS << ");\n  ilk_z = zeros(1, ilk_n);\n";
-  OctaveBody B(M, Plan, F, Args, OS);
+  OctaveBody B(M, Plan, F, Args, OS, FnNames, PosIK, Outs.size());
   std::vector<std::string> Results = B.run();
   for (size_t K = 0; K < Results.size(); ++K)
     OS << "  " << Outs[K] << " = " << Results[K] << ";\n";
-  OS << "end\n";
+  OS << "end\n" << B.Locals;
   return OS.str();
 }
 
@@ -331,13 +458,6 @@ LogicalResult OctaveWriter::run(DiagEngine &Diags, FileMap &Files,
                "lower-to-scalar first (ilkc and ilk-translate do)";
         return failure();
       }
-      if (isIKOp(O->Kind)) {
-        Diags.error(O->Loc)
-            << "the octave target does not generate numeric IK solvers "
-               "yet; use the eigen, c99 or python target for '"
-            << M.str(F->Name) << "'";
-        return failure();
-      }
     }
   NameScope Global;
   for (const char *R : Reserved)
@@ -358,6 +478,8 @@ LogicalResult OctaveWriter::run(DiagEngine &Diags, FileMap &Files,
     // Locals avoid the functions (a call would read the variable).
     NameScope Locals(Global.used());
     Locals.reservePrefix("ilk_");
+    Locals.reserve("cfg"); // IK solvers' settings and diagnostics
+    Locals.reserve("dbg");
     for (const auto &A : S.F->Args)
       ArgNames[I].push_back(octaveIdentifier(Locals, M.str(A->Name)));
     for (const FuncOutput &O : S.F->Outputs)
@@ -365,8 +487,11 @@ LogicalResult OctaveWriter::run(DiagEngine &Diags, FileMap &Files,
     Files[FnNames[I] + ".m"] = function(S);
   }
   Files[Robot + "_info.m"] = info();
+  // The IK runtime only where a solver calls it.
   for (const EmbeddedFile &E : getEmbeddedFiles(EmbeddedSet::OctaveRuntime))
-    Files[E.Name] = E.Text;
+    if (Plan.anyIK() || std::string(E.Name) == "+ilk/batch_size.m" ||
+        std::string(E.Name) == "+ilk/select.m")
+      Files[E.Name] = E.Text;
   if (PackageName)
     *PackageName = Robot;
   return success();
