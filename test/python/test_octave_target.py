@@ -173,7 +173,8 @@ def test_forward_vs_cpp(packages, octave_dir, robot):
                           if u[0] not in CPP_ROBOTS and u[0] != 'pendulum'])
 def test_forward_vs_kdl(octave_dir, robot, urdf, base, tip):
     # The shared URDF robots without a C++ package here: pose, Jacobian and
-    # twist against PyKDL at 1,000 configurations (1e-12).
+    # twist against PyKDL at 1,000 configurations (1e-12), batched and 25 of
+    # them one per call.
     kdl = pytest.importorskip('PyKDL')
     path = os.path.join(DATA, 'robots', urdf + '.urdf')
     if not os.path.exists(path):
@@ -200,9 +201,11 @@ def test_forward_vs_kdl(octave_dir, robot, urdf, base, tip):
     order = np.argsort(coords)
     outs, args = signature(pkg, 'fk')
     flat = call(pkg, 'fk', {'q': q.T, 'qd': qd.T,
-                            'qdd': RNG.standard_normal(q.shape).T})
+                            'qdd': RNG.standard_normal(q.shape).T},
+                single=SINGLE)
     n = len(coords)
-    (T, J, V, _), _ = unpack(flat, [(4, 4), (6, n), (6,), (6,)], COUNT, 0)
+    (T, J, V, _), singles = unpack(flat, [(4, 4), (6, n), (6,), (6,)], COUNT,
+                                   SINGLE)
     fk = kdl.ChainFkSolverPos_recursive(chain)
     jac = kdl.ChainJntToJacSolver(chain)
     vel = kdl.ChainFkSolverVel_recursive(chain)
@@ -226,6 +229,11 @@ def test_forward_vs_kdl(octave_dir, robot, urdf, base, tip):
         assert max_rel(T[k][:3], Tk) <= 1e-12
         assert max_rel(J[k], Jk) <= 1e-12
         assert max_rel(V[k], Vk) <= 1e-12
+        if k < SINGLE:  # one configuration per call
+            Ts, Js, Vs, _ = singles[k]
+            assert max_rel(Ts[:3], Tk) <= 1e-12
+            assert max_rel(Js, Jk) <= 1e-12
+            assert max_rel(Vs, Vk) <= 1e-12
 
 
 def pkg_robot(pkg):
