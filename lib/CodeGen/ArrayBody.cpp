@@ -62,6 +62,39 @@ ArrayBodyWriter::Stmt ArrayBodyWriter::list(const std::vector<unsigned> &E,
   return S;
 }
 
+const char *ArrayBodyWriter::ikSpaceLiteral(const Op &O) {
+  const IKSpace Space = getIKSpace(O.Kind);
+  return Space == IKSpace::Linear    ? "'linear'"
+         : Space == IKSpace::Angular ? "'angular'"
+                                     : "'pose'";
+}
+
+ArrayBodyWriter::IKTarget ArrayBodyWriter::ikTarget(const Op &O) {
+  const std::vector<unsigned> T = elems(O.Operands[1]);
+  const IKSpace Space = getIKSpace(O.Kind);
+  IKTarget Out;
+  if (!isPositionIK(O.Kind)) {
+    Out.Twist.assign(6, constant(0));
+    for (unsigned I = 0; I < T.size(); ++I)
+      Out.Twist[(Space == IKSpace::Linear ? 3 : 0) + I] = T[I];
+    return Out;
+  }
+  Out.Pos.assign(3, constant(0));
+  Out.Rot.assign(9, constant(0));
+  Out.Rot[0] = Out.Rot[4] = Out.Rot[8] = constant(1);
+  if (Space == IKSpace::Linear)
+    Out.Pos = T;
+  else if (Space == IKSpace::Angular)
+    Out.Rot = T;
+  else
+    for (unsigned Row = 0; Row < 3; ++Row) {
+      for (unsigned C = 0; C < 3; ++C)
+        Out.Rot[Row * 3 + C] = T[Row * 4 + C];
+      Out.Pos[Row] = T[Row * 4 + 3];
+    }
+  return Out;
+}
+
 const std::vector<unsigned> &ArrayBodyWriter::elems(const Value *V) {
   Val &P = Vals[V];
   if (P.E.empty() && !P.Whole.empty())

@@ -39,3 +39,34 @@ def kdl_chain(urdf, base, tip, with_names=False):
         return chain, [j.get('name') for j in reversed(path)
                        if j.get('type') != 'fixed']
     return chain
+
+
+def kdl_forward(chain, q, qd, coords, order):
+    """PyKDL's pose (3 x 4), Jacobian (6 x n, rows [angular; linear],
+    columns in ILK's coordinate order) and twist [angular; linear] of the
+    chain's tip at each configuration q[k] (rates qd[k]); coords: the ILK
+    coordinate of each chain joint, order: their ascending permutation."""
+    import numpy as np
+    import PyKDL as kdl
+    n = len(coords)
+    fk = kdl.ChainFkSolverPos_recursive(chain)
+    jac = kdl.ChainJntToJacSolver(chain)
+    vel = kdl.ChainFkSolverVel_recursive(chain)
+    qa, frame, JK = kdl.JntArray(n), kdl.Frame(), kdl.Jacobian(n)
+    qv, fv = kdl.JntArrayVel(n), kdl.FrameVel()
+    for k in range(len(q)):
+        for i, c in enumerate(coords):
+            qa[i] = q[k, c]
+            qv.q[i] = q[k, c]
+            qv.qdot[i] = qd[k, c]
+        fk.JntToCart(qa, frame)
+        jac.JntToJac(qa, JK)
+        vel.JntToCart(qv, fv)
+        Tk = np.array([[frame.M[r, c] for c in range(3)] + [frame.p[r]]
+                       for r in range(3)])
+        Jk = np.array([[JK[r, c] for c in range(n)] for r in range(6)])
+        Jk = np.vstack([Jk[3:], Jk[:3]])[:, order]
+        tw = fv.GetTwist()
+        Vk = np.array([tw.rot[i] for i in range(3)] +
+                      [tw.vel[i] for i in range(3)])
+        yield Tk, Jk, Vk

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from conftest import CPP_ROBOTS, DATA, ROBOTS, ROOT, TOOLS, model_path, run
-from kdl_chain import kdl_chain
+from kdl_chain import kdl_chain, kdl_forward
 from test_python_targets import (URDF_QUERIES, configurations, max_rel,
                                  trac_ik_targets)
 
@@ -175,7 +175,7 @@ def test_forward_vs_kdl(octave_dir, robot, urdf, base, tip):
     # The shared URDF robots without a C++ package here: pose, Jacobian and
     # twist against PyKDL at 1,000 configurations (1e-12), batched and 25 of
     # them one per call.
-    kdl = pytest.importorskip('PyKDL')
+    pytest.importorskip('PyKDL')
     path = os.path.join(DATA, 'robots', urdf + '.urdf')
     if not os.path.exists(path):
         pytest.skip('%s is not in %s' % (urdf, DATA))
@@ -199,33 +199,14 @@ def test_forward_vs_kdl(octave_dir, robot, urdf, base, tip):
     qd = RNG.standard_normal(q.shape)
     coords = [joint_names.index(n) for n in joints]
     order = np.argsort(coords)
-    outs, args = signature(pkg, 'fk')
     flat = call(pkg, 'fk', {'q': q.T, 'qd': qd.T,
                             'qdd': RNG.standard_normal(q.shape).T},
                 single=SINGLE)
     n = len(coords)
     (T, J, V, _), singles = unpack(flat, [(4, 4), (6, n), (6,), (6,)], COUNT,
                                    SINGLE)
-    fk = kdl.ChainFkSolverPos_recursive(chain)
-    jac = kdl.ChainJntToJacSolver(chain)
-    vel = kdl.ChainFkSolverVel_recursive(chain)
-    qa, frame, JK = kdl.JntArray(n), kdl.Frame(), kdl.Jacobian(n)
-    qv, fv = kdl.JntArrayVel(n), kdl.FrameVel()
-    for k in range(COUNT):
-        for i, c in enumerate(coords):
-            qa[i] = q[k, c]
-            qv.q[i] = q[k, c]
-            qv.qdot[i] = qd[k, c]
-        fk.JntToCart(qa, frame)
-        jac.JntToJac(qa, JK)
-        vel.JntToCart(qv, fv)
-        Tk = np.array([[frame.M[r, c] for c in range(3)] + [frame.p[r]]
-                       for r in range(3)])
-        Jk = np.array([[JK[r, c] for c in range(n)] for r in range(6)])
-        Jk = np.vstack([Jk[3:], Jk[:3]])[:, order]
-        tw = fv.GetTwist()
-        Vk = np.array([tw.rot[i] for i in range(3)] +
-                      [tw.vel[i] for i in range(3)])
+    for k, (Tk, Jk, Vk) in enumerate(kdl_forward(chain, q, qd, coords,
+                                                  order)):
         assert max_rel(T[k][:3], Tk) <= 1e-12
         assert max_rel(J[k], Jk) <= 1e-12
         assert max_rel(V[k], Vk) <= 1e-12

@@ -13,7 +13,7 @@ import pytest
 import torch
 
 from conftest import CPP_ROBOTS, DATA, ROBOTS, model_path
-from kdl_chain import kdl_chain
+from kdl_chain import kdl_chain, kdl_forward
 
 RNG = np.random.default_rng(20261223)
 
@@ -164,16 +164,12 @@ def test_forward_vs_kdl(packages, robot, urdf, base, tip):
     # against PyKDL at 1,000 configurations: pose, Jacobian and twist
     # (1e-12), and the acceleration against central differences of the
     # twist along q + t qd + t^2/2 qdd (1e-6).
-    kdl = pytest.importorskip('PyKDL')
+    pytest.importorskip('PyKDL')
     py = packages.py(robot)
     chain, names = kdl_chain(os.path.join(DATA, 'robots', urdf + '.urdf'),
                              base, tip, with_names=True)
     coords = [py.JOINT_NAMES.index(n) for n in names]
     order = np.argsort(coords)  # ILK's columns: coordinates ascending
-    n = len(coords)
-    fk = kdl.ChainFkSolverPos_recursive(chain)
-    jac = kdl.ChainJntToJacSolver(chain)
-    vel = kdl.ChainFkSolverVel_recursive(chain)
     q = configurations(py, 1000)
     qd = RNG.standard_normal(q.shape)
     qdd = RNG.standard_normal(q.shape)
@@ -182,24 +178,9 @@ def test_forward_vs_kdl(packages, robot, urdf, base, tip):
                            torch.tensor(qdd))[:4]
     for a, b in ((T, Tt), (J, Jt), (V, Vt), (A, At)):
         assert max_rel(b.numpy(), a) <= 1e-12
-    qa, frame, JK = kdl.JntArray(n), kdl.Frame(), kdl.Jacobian(n)
-    qv, fv = kdl.JntArrayVel(n), kdl.FrameVel()
     worst = 0.0
-    for k in range(len(q)):
-        for i, c in enumerate(coords):
-            qa[i] = q[k, c]
-            qv.q[i] = q[k, c]
-            qv.qdot[i] = qd[k, c]
-        fk.JntToCart(qa, frame)
-        jac.JntToJac(qa, JK)
-        vel.JntToCart(qv, fv)
-        Tk = np.array([[frame.M[r, c] for c in range(3)] + [frame.p[r]]
-                       for r in range(3)])
-        Jk = np.array([[JK[r, c] for c in range(n)] for r in range(6)])
-        Jk = np.vstack([Jk[3:], Jk[:3]])[:, order]
-        tw = fv.GetTwist()
-        Vk = np.array([tw.rot[i] for i in range(3)] +
-                      [tw.vel[i] for i in range(3)])
+    for k, (Tk, Jk, Vk) in enumerate(kdl_forward(chain, q, qd, coords,
+                                                  order)):
         worst = max(worst, np.abs(T[k, :3] - Tk).max(),
                     np.abs(J[k] - Jk).max(), np.abs(V[k] - Vk).max())
     assert worst <= 1e-12, worst

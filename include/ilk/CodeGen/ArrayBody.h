@@ -103,6 +103,17 @@ protected:
   /// "a, b, ..." of scalars \p E, as parts.
   Stmt list(const std::vector<unsigned> &E, const char *Sep = ", ");
   bool isConst(unsigned N) const { return Nodes[N].K == Node::Const; }
+  /// The target of ik op \p O as the runtimes take it: velocity IK a twist
+  /// [angular; linear] (6 scalars, the half not asked for zero), position
+  /// IK a position (3) and a row-major rotation (9), identity or zero
+  /// where the space does not ask for them.
+  struct IKTarget {
+    std::vector<unsigned> Twist, Pos, Rot;
+  };
+  IKTarget ikTarget(const Op &O);
+  /// The runtimes' name of ik op \p O's space, a string literal of both
+  /// languages: 'linear', 'angular' or 'pose'.
+  static const char *ikSpaceLiteral(const Op &O);
   std::string constText(double V) const;
 
   const Module &M;

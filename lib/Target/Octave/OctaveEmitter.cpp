@@ -178,23 +178,17 @@ std::string OctaveBody::fkOutputs(const IKInfo &Info,
 void OctaveBody::ikOp(const Op &O) {
   const IKInfo &Info = Plan.ikInfo(O);
   const unsigned N = O.getType().N;
-  const IKSpace Space = getIKSpace(O.Kind);
-  const char *SpaceName = Space == IKSpace::Linear    ? "'linear'"
-                          : Space == IKSpace::Angular ? "'angular'"
-                                                      : "'pose'";
+  const char *SpaceName = ikSpaceLiteral(O);
   std::string Coords = "[";
   for (size_t I = 0; I < Info.Coords.size(); ++I)
     Coords += (I ? ", " : "") + std::to_string(Info.Coords[I] + 1);
   Coords += "]";
   std::string Q = whole(O.Operands[0]);
-  const std::vector<unsigned> T = elems(O.Operands[1]);
+  const IKTarget T = ikTarget(O);
   std::string R = fresh();
   if (!isPositionIK(O.Kind)) {
     // The twist [angular; linear] the runtime reads the requested half of.
-    std::vector<unsigned> V(6, constant(0));
-    for (unsigned I = 0; I < T.size(); ++I)
-      V[(Space == IKSpace::Linear ? 3 : 0) + I] = T[I];
-    std::string Tw = assemble(V, Type::twist({}, {}, {}, {}), -1);
+    std::string Tw = assemble(T.Twist, Type::twist({}, {}, {}, {}), -1);
     std::string J = fresh();
     stmt("", {{fkOutputs(Info, {Info.JacOut}, {J}, Q)}});
     std::string Call = "ilk.ik_vel(" + J + ", " + SpaceName + ", " + Tw + ", " +
@@ -206,20 +200,8 @@ void OctaveBody::ikOp(const Op &O) {
                  ", dbg] = " + Call + ";\n  else\n    " + R + " = " + Call +
                  ";\n  end"}});
   } else {
-    std::vector<unsigned> P(3, constant(0)), Rot(9, constant(0));
-    Rot[0] = Rot[4] = Rot[8] = constant(1);
-    if (Space == IKSpace::Linear)
-      P = T;
-    else if (Space == IKSpace::Angular)
-      Rot = T;
-    else
-      for (unsigned Row = 0; Row < 3; ++Row) {
-        for (unsigned C = 0; C < 3; ++C)
-          Rot[Row * 3 + C] = T[Row * 4 + C];
-        P[Row] = T[Row * 4 + 3];
-      }
-    std::string PD = assemble(P, Type::vec3(), -1);
-    std::string RD = assemble(Rot, Type::rot3(), -1);
+    std::string PD = assemble(T.Pos, Type::vec3(), -1);
+    std::string RD = assemble(T.Rot, Type::rot3(), -1);
     std::vector<double> Lo, Hi;
     getCoordLimits(M, Info.Coords, Lo, Hi);
     auto Row = [](const std::vector<double> &V) {

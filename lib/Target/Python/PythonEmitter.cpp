@@ -249,10 +249,7 @@ static std::string pyList(const std::vector<double> &V) {
 void BodyWriter::ikOp(const Op &O) {
   const IKInfo &Info = Plan.ikInfo(O);
   const unsigned N = O.getType().N;
-  const IKSpace Space = getIKSpace(O.Kind);
-  const char *SpaceName = Space == IKSpace::Linear    ? "'linear'"
-                          : Space == IKSpace::Angular ? "'angular'"
-                                                      : "'pose'";
+  const char *SpaceName = ikSpaceLiteral(O);
   std::string Coords = "[";
   for (size_t I = 0; I < Info.Coords.size(); ++I)
     Coords += (I ? ", " : "") + std::to_string(Info.Coords[I]);
@@ -262,7 +259,7 @@ void BodyWriter::ikOp(const Op &O) {
   std::string Q = fresh();
   stmt(Q, {{"_ilk.flat(_xp, " + whole(O.Operands[0]) + ", _b, (" +
             std::to_string(N) + ",))"}});
-  const std::vector<unsigned> T = elems(O.Operands[1]);
+  const IKTarget T = ikTarget(O);
   auto Flat = [&](const std::vector<unsigned> &E,
                   const std::vector<unsigned> &Shape) {
     Stmt S{{"_ilk.flat(_xp, _ilk.assemble(_xp, "}};
@@ -277,29 +274,14 @@ void BodyWriter::ikOp(const Op &O) {
   std::string R = fresh();
   if (!isPositionIK(O.Kind)) {
     // The twist [angular; linear] the runtime reads the requested half of.
-    std::vector<unsigned> V(6, constant(0));
-    for (unsigned I = 0; I < T.size(); ++I)
-      V[(Space == IKSpace::Linear ? 3 : 0) + I] = T[I];
-    std::string Tw = Flat(V, {6});
+    std::string Tw = Flat(T.Twist, {6});
     std::string J = fresh();
     stmt(J, {{FK + "(" + Q + ")[" + std::to_string(Info.JacOut) + "]"}});
     stmt(R, {{"_ilk_ik.ik_vel(_xp, " + J + ", " + SpaceName + ", " + Tw + ", " +
               Coords + ", " + std::to_string(N) + ", " +
               (HasPosIK ? "False" : "debug") + ")"}});
   } else {
-    std::vector<unsigned> P(3, constant(0)), Rot(9, constant(0));
-    Rot[0] = Rot[4] = Rot[8] = constant(1);
-    if (Space == IKSpace::Linear)
-      P = T;
-    else if (Space == IKSpace::Angular)
-      Rot = T;
-    else
-      for (unsigned Row = 0; Row < 3; ++Row) {
-        for (unsigned C = 0; C < 3; ++C)
-          Rot[Row * 3 + C] = T[Row * 4 + C];
-        P[Row] = T[Row * 4 + 3];
-      }
-    std::string PD = Flat(P, {3}), RD = Flat(Rot, {3, 3});
+    std::string PD = Flat(T.Pos, {3}), RD = Flat(T.Rot, {3, 3});
     std::vector<double> Lo, Hi;
     getCoordLimits(M, Info.Coords, Lo, Hi);
     // The runtime's iterates need none of the public function's checks:
