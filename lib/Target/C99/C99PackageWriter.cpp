@@ -19,6 +19,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <set>
 #include <sstream>
 
 using namespace ilk;
@@ -56,6 +57,8 @@ private:
   std::string robotDefs();
   std::string cmake();
   std::string makefile();
+  /// tools/ilk-evidence.py, which `make evidence` runs (docs/C99.md).
+  std::string evidenceScript();
   std::string mainTest(const C99Model::Solver &S);
   std::string cmpTest(const C99Model::Solver &S);
   std::string ikTest(const C99Model::Solver &S);
@@ -536,6 +539,39 @@ std::string C99PackageWriter::cmake() {
        {"TESTS", OS.str()}});
 }
 
+std::string C99PackageWriter::evidenceScript() {
+  // The public solvers, with the IK callbacks each passes to the runtime
+  // (its indirect calls, which the call graph cannot see).
+  std::string Solvers = "[";
+  for (const C99Model::Solver &S : E.Solvers) {
+    std::set<std::string> Callbacks;
+    for (const auto &O : S.F->Body)
+      if (isIKOp(O->Kind) && isPositionIK(O->Kind))
+        Callbacks.insert("ik_fk_" + E.solverOf(E.Plan.ikInfo(*O).FK).Name);
+    Solvers += std::string(Solvers.size() > 1 ? ", " : "") + "[\"" + S.Name +
+               "\", \"" + cppIdentifier(M.str(S.F->Name)) + "\", [";
+    size_t K = 0;
+    for (const std::string &C : Callbacks)
+      Solvers += std::string(K++ ? ", " : "") + "\"" + C + "\"";
+    Solvers += "]]";
+  }
+  Solvers += "]";
+  // docs/C99.md's deviation table, as the package states it.
+  std::string Deviations =
+      "[[\"8.7\", \"<robot>.c\", \"<robot>_fk__<ik>\", \"The forward "
+      "function of an IK solver is public API (users and the generated tests "
+      "call it) and the IK callback of the same file calls it too; cppcheck "
+      "sees one translation unit and asks for internal linkage "
+      "(advisory).\"]]";
+  return renderTemplate("c99/ilk-evidence.py",
+                        {{"BANNER", banner(true)},
+                         {"PACKAGE", Pkg},
+                         {"ROBOT", E.Robot},
+                         {"SOURCES", joinWords(sources())},
+                         {"SOLVERS_JSON", pythonStringText(Solvers)},
+                         {"DEVIATIONS_JSON", pythonStringText(Deviations)}});
+}
+
 std::string C99PackageWriter::makefile() {
   std::string Names, Runs;
   for (const auto &[Name, Args] : tests()) {
@@ -561,6 +597,7 @@ void C99PackageWriter::run() {
     Files[Name] = Text;
   Files["CMakeLists.txt"] = cmake();
   Files["Makefile"] = makefile();
+  Files["tools/ilk-evidence.py"] = evidenceScript();
   Files[Pkg + "Config.cmake.in"] =
       renderTemplate("c99/Config.cmake.in", {{"PACKAGE", Pkg}});
   Files[Pkg + ".pc.in"] =
