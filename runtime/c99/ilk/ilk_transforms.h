@@ -286,7 +286,8 @@ static inline void ilk_jcol_prismatic(double k, double ax, double ay, double az,
 }
 
 /* Rigid-body dynamics. A force is [moment about the point; force]; an
- * inertia maps a twist at the same point to a force. */
+ * inertia maps a twist at the same point to a force. The C++ runtime calls
+ * these functions too (ctransforms.h). */
 
 /* inertia.apply: i v. */
 static inline void ilk_inertia_apply(const ilk_inertia_t *in,

@@ -90,21 +90,44 @@ inline void jcol_prismatic(double k, const vector3_t &axis,
   linear(col) = k * (rotation(joint_wrt_c) * axis);
 }
 
-// Rigid-body dynamics: the loops of the C99 runtime's functions of the same
-// names (ilk_transforms.h), in the same order, so both targets agree to the
-// last bit (Eigen's 6x6 products would sum in another order).
+// Rigid-body dynamics: the C99 runtime's functions (ilk_transforms.h),
+// called on copies in its layouts, so both targets run one arithmetic and
+// agree to the last bit.
+namespace detail {
+inline ilk_pose_t toC(const pose_t &h) {
+  ilk_pose_t c;
+  for (int r = 0; r < 4; r++)
+    for (int k = 0; k < 4; k++)
+      c.data[4 * r + k] = h(r, k);
+  return c;
+}
+inline ilk_twist_t toC(const vector6_t &v) {
+  ilk_twist_t c;
+  for (int i = 0; i < 6; i++)
+    c.data[i] = v(i);
+  return c;
+}
+inline ilk_inertia_t toC(const inertia_t &m) {
+  ilk_inertia_t c;
+  for (int r = 0; r < 6; r++)
+    for (int k = 0; k < 6; k++)
+      c.data[6 * r + k] = m(r, k);
+  return c;
+}
+inline void fromC(const ilk_twist_t &c, vector6_t &v) {
+  for (int i = 0; i < 6; i++)
+    v(i) = c.data[i];
+}
+} // namespace detail
 
 /// inertia.apply: I v.
 template <class = void>
 inline void inertia_apply(const inertia_t &in, const twist_t &v, force_t &out) {
-  double r[6];
-  for (int i = 0; i < 6; i++) {
-    r[i] = in(i, 0) * v(0);
-    for (int j = 1; j < 6; j++)
-      r[i] = r[i] + in(i, j) * v(j);
-  }
-  for (int i = 0; i < 6; i++)
-    out(i) = r[i];
+  const ilk_inertia_t i = detail::toC(in);
+  const ilk_twist_t x = detail::toC(v);
+  ilk_twist_t r;
+  ilk_inertia_apply(&i, &x, &r);
+  detail::fromC(r, out);
 }
 
 /// inertia.transport: X I X^T, X = [[R, [p]R], [0, R]] the force transform
@@ -112,28 +135,12 @@ inline void inertia_apply(const inertia_t &in, const twist_t &v, force_t &out) {
 template <class = void>
 inline void inertia_transport(const pose_t &c_wrt_d, const inertia_t &in,
                               inertia_t &out) {
-  double x[6][6] = {};
-  for (int i = 0; i < 3; i++)
-    for (int j = 0; j < 3; j++) {
-      const int a = (i + 1) % 3, b = (i + 2) % 3;
-      x[i][j] = x[i + 3][j + 3] = c_wrt_d(i, j);
-      x[i][j + 3] =
-          c_wrt_d(a, 3) * c_wrt_d(b, j) - c_wrt_d(b, 3) * c_wrt_d(a, j);
-    }
-  double xi[6][6];
-  for (int i = 0; i < 6; i++)
-    for (int j = 0; j < 6; j++) {
-      xi[i][j] = x[i][0] * in(0, j);
-      for (int k = 1; k < 6; k++)
-        xi[i][j] = xi[i][j] + x[i][k] * in(k, j);
-    }
-  for (int i = 0; i < 6; i++)
-    for (int j = 0; j < 6; j++) {
-      double e = xi[i][0] * x[j][0];
-      for (int k = 1; k < 6; k++)
-        e = e + xi[i][k] * x[j][k];
-      out(i, j) = e;
-    }
+  const ilk_pose_t h = detail::toC(c_wrt_d);
+  const ilk_inertia_t i = detail::toC(in);
+  ilk_inertia_t r;
+  ilk_inertia_transport(&h, &i, &r);
+  for (int k = 0; k < 36; k++)
+    out(k / 6, k % 6) = r.data[k];
 }
 
 /// force.inertial: I a^ + v x* (I v), a^ = [alpha; a - w x v] the spatial
@@ -141,18 +148,11 @@ inline void inertia_transport(const pose_t &c_wrt_d, const inertia_t &in,
 template <class = void>
 inline void force_inertial(const inertia_t &in, const accel_t &a,
                            const twist_t &v, force_t &out) {
-  const vector3_t w = angular(v), vl = linear(v);
-  twist_t sp;
-  angular(sp) = angular(a);
-  linear(sp) = linear(a) - cross(w, vl);
-  force_t h, f;
-  inertia_apply(in, v, h);
-  inertia_apply(in, sp, f);
-  const vector3_t wn = cross(w, vector3_t(angular(h))),
-                  vf = cross(vl, vector3_t(linear(h))),
-                  wf = cross(w, vector3_t(linear(h)));
-  angular(out) = angular(f) + (wn + vf);
-  linear(out) = linear(f) + wf;
+  const ilk_inertia_t i = detail::toC(in);
+  const ilk_twist_t x = detail::toC(a), y = detail::toC(v);
+  ilk_twist_t r;
+  ilk_force_inertial(&i, &x, &y, &r);
+  detail::fromC(r, out);
 }
 
 /// force.transport: the force about D's origin in D's axes, given D_H_C and
@@ -160,10 +160,11 @@ inline void force_inertial(const inertia_t &in, const accel_t &a,
 template <class = void>
 inline void force_transport(const pose_t &c_wrt_d, const force_t &f,
                             force_t &out) {
-  const auto R = rotation(c_wrt_d);
-  const vector3_t n = R * angular(f), l = R * linear(f);
-  angular(out) = n + cross(position(c_wrt_d), l);
-  linear(out) = l;
+  const ilk_pose_t h = detail::toC(c_wrt_d);
+  const ilk_twist_t x = detail::toC(f);
+  ilk_twist_t r;
+  ilk_force_transport(&h, &x, &r);
+  detail::fromC(r, out);
 }
 
 } // namespace ilk
