@@ -9,7 +9,6 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include <cstring>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -24,7 +23,9 @@ public:
 
 private:
   bool verifyFacts();
-  bool validType(const Type &T, Location L, const char *What);
+  /// \p Interface: the type of an argument or output.
+  bool validType(const Type &T, Location L, const char *What,
+                 bool Interface = false);
   void verifyFunction(const Function &F);
   void verifyOp(const Op &O);
 
@@ -218,13 +219,14 @@ bool Verifier::verifyFacts() {
   return Ok;
 }
 
-bool Verifier::validType(const Type &T, Location L, const char *What) {
+bool Verifier::validType(const Type &T, Location L, const char *What,
+                         bool Interface) {
   if ((T.isJState() || T.isJac()) && T.N == 0) {
     Failed = true;
     Diags.error(L) << What << " type " << type(T) << " must have a size";
     return false;
   }
-  if (T.isSpatialDynamics() && std::strcmp(What, "result") != 0) {
+  if (T.isSpatialDynamics() && Interface) {
     Failed = true;
     Diags.error(L) << What << " type " << type(T)
                    << " is not allowed: forces and inertias are values "
@@ -257,15 +259,16 @@ void Verifier::verifyFunction(const Function &F) {
   PtrMap<Value, size_t> DefIndex;
   DefIndex.reserve(F.Args.size() + F.Body.size());
   for (const auto &A : F.Args) {
-    if (!validType(A->Ty, F.Loc, "argument"))
+    if (!validType(A->Ty, F.Loc, "argument", /*Interface=*/true))
       BadValues.insert(A.get());
     DefIndex[A.get()] = 0;
   }
   std::unordered_set<Symbol> OutNames;
   std::vector<bool> OutOk; // reported once here, skipped at the return
   for (const FuncOutput &Out : F.Outputs) {
-    OutOk.push_back(
-        validType(Out.Ty, Out.Loc.isKnown() ? Out.Loc : F.Loc, "output"));
+    OutOk.push_back(validType(Out.Ty, Out.Loc.isKnown() ? Out.Loc : F.Loc,
+                              "output",
+                              /*Interface=*/true));
     if (!OutNames.insert(Out.Name).second) {
       Failed = true;
       Diags.error(Out.Loc.isKnown() ? Out.Loc : F.Loc)

@@ -50,51 +50,21 @@ def signature(pkg, fn):
     return split(m.group(1) or ''), split(m.group(3))
 
 
-def call(pkg, fn, args, traditional=False, single=0, extra='', nout=None):
+def call(pkg, fn, args, traditional=False, single=0):
     """Runs fn of package pkg on args (name -> (n, N) arrays, one column per
     configuration, or (r, c, N) pages) in one Octave session: the batch,
-    then the first ``single`` configurations one call each (``extra``: more
-    arguments, Octave text). Returns the outputs as flat column-major
-    arrays: [batched outputs], [[outputs of call k]]."""
+    then the first ``single`` configurations one call each. Returns the
+    outputs as flat column-major arrays: [batched outputs], [[outputs of
+    call k]]."""
     outs, names = signature(pkg, fn)
     names = [a for a in names if a in args]
-    if nout is not None:
-        outs = outs[:nout]
-    work = os.path.join(pkg, '_io')
-    os.makedirs(work, exist_ok=True)
-    lines = ["addpath('%s');" % pkg]
-    for a in names:
-        path = os.path.join(work, a + '.bin')
-        x = args[a]
-        np.asfortranarray(x).astype('<f8').ravel(order='F').tofile(path)
-        lines.append("f = fopen('%s', 'r'); %s = reshape(fread(f, Inf, "
-                     "'double'), %s); fclose(f);" % (
-                         path, a, '[' + ' '.join(str(d) for d in x.shape) +
-                         ']'))
     lhs = '[' + ', '.join('o%d' % i for i in range(len(outs))) + ']'
-    res = os.path.join(work, 'out.bin')
-    lines.append("f = fopen('%s', 'w');" % res)
-    lines.append('%s = %s(%s);' % (lhs, fn, ', '.join(names) + extra))
-    for i in range(len(outs)):
-        lines.append("fwrite(f, o%d, 'double');" % i)
-    lines.append('for k = 1:%d' % single)
-    lines.append('  %s = %s(%s);' % (lhs, fn, ', '.join(
-        ('%s(:, k)' if args[a].ndim == 2 else '%s(:, :, k)') % a
-        for a in names) + extra))
-    for i in range(len(outs)):
-        lines.append("  fwrite(f, o%d, 'double');" % i)
-    lines.append('end')
-    lines.append('fclose(f);')
-    script = os.path.join(work, 'run.m')
-    with open(script, 'w') as f:
-        f.write('\n'.join(lines) + '\n')
-    cmd = [OCTAVE, '--no-gui', '--norc', '--quiet']
-    if traditional:
-        cmd.append('--traditional')
-    r = subprocess.run(cmd + [script], stdout=subprocess.PIPE,
-                       stderr=subprocess.STDOUT, universal_newlines=True)
-    assert r.returncode == 0, r.stdout
-    return np.fromfile(res, dtype='<f8')
+    write = ''.join(" fwrite(f, o%d, 'double');" % i for i in range(len(outs)))
+    one = ', '.join(('%s(:, k)' if args[a].ndim == 2 else '%s(:, :, k)') % a
+                    for a in names)
+    body = ('%s = %s(%s);%s\nfor k = 1:%d\n  %s = %s(%s);%s\nend' % (
+        lhs, fn, ', '.join(names), write, single, lhs, fn, one, write))
+    return octave_run(pkg, {a: args[a] for a in names}, body, traditional)
 
 
 def unpack(flat, shapes, count, single):
@@ -340,13 +310,7 @@ def test_closed_form_ik(octave_dir, tmp_path):
                          os.path.join(ROOT, 'examples', 'ur5', 'ur5.kindsl'),
                          str(query))
     q = RNG.uniform(-3.0, 3.0, (6, 200))
-    path = os.path.join(pkg, 'q.bin')
-    q.T.astype('<f8').tofile(path)
-    script = os.path.join(pkg, 'check.m')
-    with open(script, 'w') as f:
-        f.write("""addpath('%s');
-f = fopen('%s', 'r'); q = fread(f, [6, Inf], 'double'); fclose(f);
-T = fk(q);
+    out = octave_run(pkg, {'q': q}, """T = fk(q);
 p = reshape(T(1:3, 4, :), 3, []);
 R = T(1:3, 1:3, :);
 [s, kinds, n] = ikc(p, R);
@@ -361,15 +325,10 @@ for c = 1:size(q, 2)
 end
 qn = ikc_nearest(p, R, q);
 d = atan2(sin(qn - q), cos(qn - q));
-fprintf('%%d %%d %%.3g %%.3g\\n', min(n), max(n), worst, max(abs(d(:))));
-""" % (pkg, path))
-    r = subprocess.run([OCTAVE, '--no-gui', '--norc', '--quiet', script],
-                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                       universal_newlines=True)
-    assert r.returncode == 0, r.stdout
-    lo, hi, worst, near = r.stdout.split()[:4]
-    assert 2 <= int(lo) and int(hi) == 8
-    assert float(worst) <= 1e-9 and float(near) <= 1e-9, r.stdout
+fwrite(f, [min(n), max(n), worst, max(abs(d(:)))], 'double');""")
+    lo, hi, worst, near = out
+    assert 2 <= lo and hi == 8
+    assert worst <= 1e-9 and near <= 1e-9, out
 
 
 def test_dynamics_identities(octave_dir):
@@ -381,10 +340,7 @@ def test_dynamics_identities(octave_dir):
                          os.path.join(ROOT, 'examples', 'ur5', 'ur5.kindsl'),
                          os.path.join(ROOT, 'bench', 'robots',
                                       'dynamics.dtdsl'))
-    script = os.path.join(pkg, 'check.m')
-    with open(script, 'w') as f:
-        f.write("""addpath('%s');
-rand('seed', 3);
+    e1, e2, e3 = octave_run(pkg, {}, """rand('seed', 3);
 q = rand(6, 200) * 6 - 3; qd = rand(6, 200) * 2 - 1;
 qdd = rand(6, 200) * 2 - 1;
 tau = id(q, qd, qdd);
@@ -401,14 +357,8 @@ for c = 1:200
 end
 e2 = max(abs(back(:) - qdd(:)));
 e3 = max(abs(g(:) - b0(:)));
-fprintf('%%.3g %%.3g %%.3g\\n', e1, e2, e3);
-""" % pkg)
-    r = subprocess.run([OCTAVE, '--no-gui', '--norc', '--quiet', script],
-                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                       universal_newlines=True)
-    assert r.returncode == 0, r.stdout
-    e1, e2, e3 = (float(x) for x in r.stdout.split()[:3])
-    assert e1 <= 1e-10 and e2 <= 1e-8 and e3 <= 1e-12, r.stdout
+fwrite(f, [e1, e2, e3], 'double');""")
+    assert e1 <= 1e-10 and e2 <= 1e-8 and e3 <= 1e-12, (e1, e2, e3)
 
 
 def octave_run(pkg, inputs, body, traditional=False):

@@ -236,11 +236,10 @@ std::string OctaveBody::assemble(const std::vector<unsigned> &E, const Type &T,
   // Column-major: the matrix literal's rows are the elements (r, c) in
   // the order reshape reads them.
   std::vector<unsigned> ColMajor;
-  unsigned Bottom = constant(0), One = constant(1);
   for (unsigned C = 0; C < Cols; ++C)
     for (unsigned R = 0; R < Rows; ++R) {
       if (T.isPose() && R == 3)
-        ColMajor.push_back(C == 3 ? One : Bottom);
+        ColMajor.push_back(constant(C == 3 ? 1 : 0));
       else
         ColMajor.push_back(E[R * (T.isPose() ? 4 : Cols) + C]);
     }
