@@ -3,6 +3,7 @@
 #include "ilk/Support/Escape.h"
 #include "ilk/Support/Format.h"
 #include "ilk/Support/PtrMap.h"
+#include "ilk/Support/SHA256.h"
 
 #include <cmath>
 #include <cstring>
@@ -30,6 +31,33 @@ TEST(Format, ShortestDoubleRoundTrips) {
   EXPECT_EQ(formatNumber(-0.0), "0");  // people's text does not
   EXPECT_EQ(formatNumber(-1.5), "-1.5");
   EXPECT_EQ(formatDouble(1.0), "1");
+}
+
+// What JSON parsers read back: quotes, backslashes, control characters and
+// bytes that are not UTF-8 escaped, UTF-8 kept.
+TEST(Escape, JsonString) {
+  EXPECT_EQ(jsonString("a\"b\\c"), "\"a\\\"b\\\\c\"");
+  EXPECT_EQ(jsonString("x\ny\t"), "\"x\\u000ay\\u0009\"");
+  EXPECT_EQ(jsonString("\xC3\xA9"), "\"\xC3\xA9\"");
+  EXPECT_EQ(jsonString("\xFF"), "\"\\u00ff\"");
+}
+
+// FIPS 180-4's examples (one and two blocks), the padding's edge at 55 and
+// 56 bytes, and a million 'a's (many blocks).
+TEST(SHA256, MatchesPublishedDigests) {
+  EXPECT_EQ(sha256Hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca"
+                           "495991b7852b855");
+  EXPECT_EQ(sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9"
+                              "cb410ff61f20015ad");
+  EXPECT_EQ(
+      sha256Hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+      "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  EXPECT_EQ(sha256Hex(std::string(55, 'a')),
+            "9f4390f8d30c2dd92ec9f095b65e2b9ae9b0a925a5258e241c9f1e910f734318");
+  EXPECT_EQ(sha256Hex(std::string(56, 'a')),
+            "b35439a4ac6f0948b6d6f9e3c6af0f5f590ce20f1bde7090ef7970686ec6738a");
+  EXPECT_EQ(sha256Hex(std::string(1000000, 'a')),
+            "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
 }
 
 TEST(Format, ParseDoubleRejectsBadText) {

@@ -1,6 +1,8 @@
 //===- CodeGenOptions.cpp - Options every back end takes ------------------===//
 #include "ilk/CodeGen/CodeGenOptions.h"
 #include "ilk/CodeGen/CppNames.h"
+#include "ilk/Support/SHA256.h"
+#include "ilk/Support/SourceMgr.h"
 
 #include <cctype>
 
@@ -76,3 +78,10 @@ const char *const ilk::APIOptionHelp =
     "The shape of the generated C++ API: 'ilk' (default) or 'kingen', the "
     "original tool chain's (<ilk/eigen/...> includes, kul:: types, the "
     "constant poses as mc_config members at every -O level; eigen target)";
+
+void ilk::recordInputs(SourceMgr &SM, CodeGenOptions &Opts) {
+  Opts.Inputs.clear();
+  for (uint32_t File : SM.getLoadedFiles())
+    if (const std::string *Text = SM.getText(File))
+      Opts.Inputs.push_back({SM.getFileName(File), sha256Hex(*Text)});
+}

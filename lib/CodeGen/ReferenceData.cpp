@@ -3,6 +3,8 @@
 #include "ilk/Interp/Evaluator.h"
 #include "ilk/Support/Format.h"
 
+#include <Eigen/Geometry>
+
 #include <random>
 #include <sstream>
 
@@ -43,4 +45,57 @@ std::string ilk::writeReferencePoses(const Module &M, const Function &F,
     OS << Line << "\n";
   }
   return OS.str();
+}
+
+std::vector<ReferenceCase> ilk::referenceCases(const Module &M,
+                                               const Function &F, unsigned N) {
+  Evaluator Ev(M);
+  FunctionEvaluator FE(Ev, F);
+  std::mt19937_64 G(20261224);
+  auto Uni = [&](double Lo, double Hi) {
+    return Lo + (Hi - Lo) * double(G() >> 11) * 0x1.0p-53;
+  };
+  auto Rotation = [&] {
+    Eigen::Vector3d W(Uni(-1, 1), Uni(-1, 1), Uni(-1, 1));
+    const double A = Uni(-3, 3);
+    return Eigen::Matrix3d(Eigen::AngleAxisd(
+        A, W.norm() > 1e-9 ? W.normalized() : Eigen::Vector3d::UnitZ()));
+  };
+  std::vector<ReferenceCase> Cases;
+  for (unsigned C = 0; C < N; ++C) {
+    std::vector<RtValue> In;
+    for (const auto &A : F.Args) {
+      const Type &T = A->Ty;
+      RtValue V(T.rows(), T.cols());
+      if (T.isPose()) {
+        V.setIdentity();
+        V.topLeftCorner<3, 3>() = Rotation();
+        for (int I = 0; I < 3; ++I)
+          V(I, 3) = Uni(-1, 1);
+      } else if (T.Kind == TypeKind::Rot3) {
+        V = Rotation();
+      } else {
+        const double R = T.isJState() ? 3 : 1;
+        for (Eigen::Index I = 0; I < V.size(); ++I)
+          V(I / V.cols(), I % V.cols()) = Uni(-R, R);
+      }
+      In.push_back(V);
+    }
+    std::vector<RtValue> Out;
+    FE.run(In, Out);
+    auto Flat = [](const RtValue &V) {
+      std::vector<double> X;
+      for (Eigen::Index R = 0; R < V.rows(); ++R)
+        for (Eigen::Index K = 0; K < V.cols(); ++K)
+          X.push_back(V(R, K));
+      return X;
+    };
+    ReferenceCase RC;
+    for (const RtValue &V : In)
+      RC.In.push_back(Flat(V));
+    for (const RtValue &V : Out)
+      RC.Out.push_back(Flat(V));
+    Cases.push_back(std::move(RC));
+  }
+  return Cases;
 }

@@ -8,6 +8,7 @@ add_library(ILKSupport STATIC
   OutputFile.cpp
   PackageDirectory.cpp
   Process.cpp
+  SHA256.cpp
   Signals.cpp
   SourceMgr.cpp
   ToolMain.cpp

@@ -70,6 +70,34 @@ std::string ilk::pythonStringText(std::string_view S) {
   return Out;
 }
 
+std::string ilk::jsonString(std::string_view S) {
+  static const char Hex[] = "0123456789abcdef";
+  const std::string Text(S);
+  std::string Out = "\"";
+  for (size_t I = 0; I < Text.size();) {
+    const unsigned char C = Text[I];
+    if (C >= 0x80) {
+      if (unsigned Len = validUtf8Length(Text, I, Text.size())) {
+        Out.append(Text, I, Len);
+        I += Len;
+        continue;
+      }
+    }
+    if (C == '\\' || C == '"') {
+      Out += '\\';
+      Out += char(C);
+    } else if (C >= 0x20 && C < 0x7F) {
+      Out += char(C);
+    } else {
+      Out += "\\u00";
+      Out += Hex[C >> 4];
+      Out += Hex[C & 15];
+    }
+    ++I;
+  }
+  return Out + "\"";
+}
+
 std::string ilk::commentText(std::string_view S) {
   std::string Out;
   appendUtf8Escaped(S, Out, [](unsigned char C, std::string &O) {

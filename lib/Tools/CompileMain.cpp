@@ -311,6 +311,7 @@ int CompileJob::emit() {
   EO.Origin = Opts.ModelPath +
               (Opts.QueryPath.empty() ? "" : " and " + Opts.QueryPath) +
               (O0 ? " at -O0" : " at -O2");
+  recordInputs(SM, EO);
   if (!EmitILK.empty())
     ILKText = printModuleToString(*M, SM);
   if (failed(prepareModuleFor(*Tgt, *M, Diags)) ||

@@ -159,6 +159,7 @@ static int emitPackage(const Options &O) {
         listTargetNames([](const Target &T) { return T.KinGenAPI; }) +
         " target");
   EO.Origin = SM.getFileName(*File);
+  recordInputs(SM, EO);
   if (failed(prepareModuleFor(*O.Emit, *M, Diags)) ||
       failed(O.Emit->Emit(*M, Diags, EO, Files, nullptr)))
     return 1;

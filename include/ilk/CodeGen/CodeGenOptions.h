@@ -11,6 +11,12 @@ namespace ilk {
 struct CodeGenOptions {
   /// Text placed in the header banners, e.g. how the package was made.
   std::string Origin;
+  /// The files the module was made from (model, query, parameters, limits),
+  /// each with the SHA-256 of its text: a C99 package's traceability.
+  struct InputDigest {
+    std::string Path, SHA256;
+  };
+  std::vector<InputDigest> Inputs;
   /// How sines and cosines are computed: one libm call each, or all joint
   /// angles of a call at once with the runtime's vectorized polynomial
   /// (ilk/runtime/sincos.h).
@@ -39,6 +45,10 @@ struct CodeGenOptions {
   /// stay mc_config members when optimized code has folded them in.
   std::vector<ConstantPoseText> KinGenConstants;
 };
+
+class SourceMgr;
+/// Fills \p Opts.Inputs with every file \p SM loaded, in order.
+void recordInputs(SourceMgr &SM, CodeGenOptions &Opts);
 
 bool parseAPI(const std::string &Name, CodeGenOptions &Opts);
 

@@ -30,6 +30,8 @@ struct PackageTest {
     Main,   ///< prints the outputs at fixed inputs
     Timing, ///< times the solver
     Cmp,    ///< poses against the reference file written with it
+    Ref,    ///< every output at fixed inputs of every kind against the
+            ///< evaluator's values (solvers Cmp cannot drive)
   } K;
   const TargetSolver *S;
   std::string Name; ///< <solver>-<kind>
@@ -39,19 +41,22 @@ struct PackageTest {
 /// \p Order: IK for IK solvers of the form tests call (HasIKForm, with
 /// coordinates); the others for \p Testable solvers, Batch where
 /// \p HasBatch and the solver has a batch entry point, Cmp where it has a
-/// pose output.
+/// pose output; Ref for the solvers without IK that are not \p Testable
+/// (a floating base's pose or twist among their inputs).
 template <class SolverT, class TestableFn>
 std::vector<PackageTest>
 packageTests(const TargetModel &E, const std::vector<SolverT> &Solvers,
              const std::vector<PackageTest::Kind> &Order, bool HasBatch,
              TestableFn &&Testable) {
-  static const char *const Suffix[] = {"-ik", "-batch", "-main", "-timing",
-                                       "-cmp"};
+  static const char *const Suffix[] = {"-ik",     "-batch", "-main",
+                                       "-timing", "-cmp",   "-ref"};
   std::vector<PackageTest> T;
   for (const SolverT &S : Solvers)
     for (PackageTest::Kind K : Order) {
-      const bool Has = K == PackageTest::IK
-                           ? E.Dofs && S.HasIKForm
+      const bool Has = K == PackageTest::IK ? E.Dofs && S.HasIKForm
+                       : K == PackageTest::Ref
+                           ? E.Dofs && !Testable(S) && !S.HasIKForm &&
+                                 !S.HasIKPos && !S.HasIKVel
                            : Testable(S) &&
                                  (K != PackageTest::Batch ||
                                   (HasBatch && hasBatchEntry(S))) &&

@@ -11,6 +11,7 @@
 #include "ilk/IR/IR.h"
 
 #include <string>
+#include <vector>
 
 namespace ilk {
 
@@ -21,6 +22,20 @@ namespace ilk {
 /// arguments are zero).
 std::string writeReferencePoses(const Module &M, const Function &F,
                                 const std::string &Solver);
+
+/// One evaluation of a function: every argument and every output as its
+/// elements, row-major (a pose 4x4, a twist [w; v], a Jacobian 6xN).
+struct ReferenceCase {
+  std::vector<std::vector<double>> In, Out;
+};
+
+/// \p N evaluations of \p F by ILK's evaluator at deterministic inputs of
+/// every argument type: joint values in [-3, 3], poses of random rotations
+/// and translations in [-1, 1], every other element in [-1, 1]. For the
+/// tests of solvers the reference poses cannot drive (a floating base's
+/// pose and twist).
+std::vector<ReferenceCase> referenceCases(const Module &M, const Function &F,
+                                          unsigned N);
 
 } // namespace ilk
 

@@ -24,6 +24,10 @@ std::string cppStringLiteral(std::string_view S);
 /// UTF-8 kept (Python source is UTF-8), other bytes as `\xNN`.
 std::string pythonStringText(std::string_view S);
 
+/// A JSON string, quotes included: `"` and `\` escaped, control characters
+/// and invalid UTF-8 bytes as `\u00NN`, valid UTF-8 kept.
+std::string jsonString(std::string_view S);
+
 /// Text that may stand anywhere in a `//` or `#` comment line (C, C++, CMake,
 /// YAML, shell): control characters are spelled as escapes (a newline would
 /// end the comment), `\` as `\x5c` (a line ending in it continues in C), `??`

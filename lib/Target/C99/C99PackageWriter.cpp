@@ -7,6 +7,7 @@
 //
 //===----------------------------------------------------------------------===//
 #include "C99EmitterImpl.h"
+#include "StackBound.h"
 #include "ilk/CodeGen/BatchKernel.h"
 #include "ilk/CodeGen/C99Runtime.h"
 #include "ilk/CodeGen/PackageSkeleton.h"
@@ -54,6 +55,13 @@ private:
   }
   std::string header();
   std::string source();
+  /// <ROBOT>_<SOLVER>_STACK_BYTES.
+  std::string stackMacro(const C99Model::Solver &S) const {
+    std::string N = S.Name + "_STACK_BYTES";
+    for (char &C : N)
+      C = char(std::toupper((unsigned char)C));
+    return N;
+  }
   std::string robotDefs();
   std::string cmake();
   std::string makefile();
@@ -62,6 +70,7 @@ private:
   std::string mainTest(const C99Model::Solver &S);
   std::string cmpTest(const C99Model::Solver &S);
   std::string ikTest(const C99Model::Solver &S);
+  std::string refTest(const C99Model::Solver &S);
   std::string describe(const Type &T) const;
   /// Declarations of the outputs \p Prefix<name> of a call of \p S.
   std::string outputDecls(const C99Model::Solver &S, const std::string &Ind,
@@ -82,7 +91,7 @@ private:
     return ilk::packageTests(
         E, E.Solvers,
         {PackageTest::IK, PackageTest::Main, PackageTest::Batch,
-         PackageTest::Cmp},
+         PackageTest::Cmp, PackageTest::Ref},
         true, [&](const C99Model::Solver &S) { return testable(S); });
   }
   /// The test of \p S's batch entry point against single calls.
@@ -95,6 +104,8 @@ private:
   const CodeGenOptions &O;
   FileMap &Files;
   std::string Pkg, DofsMacro;
+  /// The stack bound of each public solver (StackBound.h).
+  std::map<std::string, uint64_t> StackBytes;
 };
 
 } // namespace
@@ -130,6 +141,15 @@ std::string C99PackageWriter::header() {
       OS << " * " << (S.HasIKPos ? "vel_dbg" : "dbg")
          << " may be NULL (docs/IK.md).\n";
     OS << " */\n" << E.signature(S) << ";\n";
+    auto Bound = StackBytes.find(S.Name);
+    if (Bound != StackBytes.end())
+      OS << "/* A bound of the stack " << S.Name
+         << " and all it calls use, in bytes: ILK's\n * generation-time model "
+            "of this package's C; make evidence checks it\n * against the "
+            "compiler's (docs/C99.md, \"Evidence\"). */\n#define "
+         << stackMacro(S) << " " << Bound->second
+         << "U\nextern const unsigned int " << S.Name
+         << "_stack_bytes; /* the same, at run time */\n";
     for (size_t K = 0; K < S.F->Outputs.size(); ++K)
       if (!S.ColumnArrays[K].empty())
         OS << "/* The joint of each column of " << S.OutNames[K]
@@ -243,6 +263,10 @@ std::string C99PackageWriter::source() {
           OS << (C ? ", " : "") << cppStringLiteral(Cols[C]);
         OS << "};\n";
       }
+  for (const auto &S : E.Solvers)
+    if (StackBytes.count(S.Name))
+      OS << "const unsigned int " << S.Name
+         << "_stack_bytes = " << stackMacro(S) << ";\n";
   E.emitSolvers(OS);
   return OS.str();
 }
@@ -344,6 +368,58 @@ std::string C99PackageWriter::cmpTest(const C99Model::Solver &S) {
                          {"COMPARE", Compare}});
 }
 
+std::string C99PackageWriter::refTest(const C99Model::Solver &S) {
+  const Function &F = *S.F;
+  const std::vector<ReferenceCase> Cases = referenceCases(M, F, 8);
+  std::string Tables, Decls, Loads, Checks;
+  auto Table = [&](const std::string &Name, size_t I, bool Out) {
+    const Type &T = Out ? F.Outputs[I].Ty : F.Args[I]->Ty;
+    const size_t N = size_t(T.rows()) * T.cols();
+    Tables += "static const double " + Name + "[" +
+              std::to_string(Cases.size()) + "][" + std::to_string(N) +
+              "] = {\n";
+    for (const ReferenceCase &C : Cases) {
+      const std::vector<double> &X = Out ? C.Out[I] : C.In[I];
+      Tables += "  {";
+      for (size_t K = 0; K < X.size(); ++K)
+        Tables += (K ? ", " : "") + formatNumber(X[K]);
+      Tables += "},\n";
+    }
+    Tables += "};\n";
+    return N;
+  };
+  std::vector<std::string> Inputs;
+  for (size_t I = 0; I < F.Args.size(); ++I) {
+    const Type &T = F.Args[I]->Ty;
+    const std::string Name = "in" + std::to_string(I);
+    const size_t N = Table(Name, I, false);
+    Decls += "  " + E.cType(T) + " a" + std::to_string(I) + ";\n";
+    Loads += "    load(" +
+             (T.isF64() ? "&a" + std::to_string(I)
+                        : "a" + std::to_string(I) + ".data") +
+             ", " + Name + "[k], " + std::to_string(N) + ");\n";
+    Inputs.push_back((T.isF64() ? "a" : "&a") + std::to_string(I));
+  }
+  for (size_t K = 0; K < F.Outputs.size(); ++K) {
+    const std::string Name = "want" + std::to_string(K);
+    const size_t N = Table(Name, K, true);
+    const std::string Got = "o_" + S.OutNames[K];
+    Checks += "    check(" +
+              (F.Outputs[K].Ty.isF64() ? "&" + Got : Got + ".data") + ", " +
+              Name + "[k], " + std::to_string(N) + ");\n";
+  }
+  return renderTemplate("c99/ref.c",
+                        {{"BANNER", banner()},
+                         {"SOLVER", S.Name},
+                         {"ROBOT", E.Robot},
+                         {"CASES", std::to_string(Cases.size())},
+                         {"TABLES", Tables},
+                         {"DECLS", Decls + outputDecls(S, "  ", "o_")},
+                         {"LOADS", Loads},
+                         {"CALL", callSolver(S, "    ", Inputs, "o_", false)},
+                         {"CHECKS", Checks}});
+}
+
 std::string C99PackageWriter::ikTest(const C99Model::Solver &S) {
   const IKForm &F = S.Form;
   const C99Model::Solver &Fk = E.solverOf(F.Info.FK);
@@ -417,6 +493,73 @@ std::string C99PackageWriter::ikTest(const C99Model::Solver &S) {
               "      ok = ok && ep <= cfg.eps_pos_err_norm * (1 + 1e-9);\n",
               "      worst_rot = er > worst_rot ? er : worst_rot;\n"
               "      ok = ok && er <= cfg.eps_or_err_norm * (1 + 1e-9);\n")}});
+    // The corner cases: a target out of reach, and targets that are not
+    // finite or whose rotation is not one, as the solver reads them.
+    const bool WantsPos = Space != IKSpace::Angular;
+    const bool WantsOr = Space != IKSpace::Linear;
+    std::string Corrupt, Restore, Shift;
+    int Case = 11;
+    auto Add = [&](const std::string &Stmt) {
+      Corrupt +=
+          "      case " + std::to_string(Case++) + ": " + Stmt + " break;\n";
+    };
+    for (char R : F.Roles) {
+      if (R == 'p' && WantsPos) {
+        Add("target_p.data[0] = NAN;");
+        Shift = "target_p.data[0] += 1000.0;";
+      } else if (R == 'r' && WantsOr) {
+        // Not finite, not orthogonal, a reflection.
+        Add("target_r.data[0] = NAN;");
+        Add("target_r.data[0] += 0.5;");
+        Add("target_r.data[0] = -target_r.data[0]; target_r.data[1] = "
+            "-target_r.data[1]; target_r.data[2] = -target_r.data[2];");
+      } else if (R == 'T') {
+        if (WantsPos) {
+          Add("want.data[3] = NAN;");
+          Shift = "want.data[3] += 1000.0;";
+        }
+        if (WantsOr) {
+          Add("want.data[0] = NAN;");
+          Add("want.data[0] += 0.5;");
+          Add("want.data[0] = -want.data[0]; want.data[1] = -want.data[1]; "
+              "want.data[2] = -want.data[2];");
+        }
+      }
+    }
+    // Back to the generated target: the FK again.
+    auto RestoreAt = [&](const std::string &Ind) {
+      std::string R = FkCall(Ind, "&q", "want", "");
+      for (char Role : F.Roles)
+        if (Role == 'p')
+          R += Ind + "for (c = 0; c < 3; ++c) {\n" + Ind +
+               "  target_p.data[c] = want.data[4 * c + 3];\n" + Ind + "}\n";
+        else if (Role == 'r')
+          R += Ind + "for (c = 0; c < 9; ++c) {\n" + Ind +
+               "  target_r.data[c] = want.data[4 * (c / 3) + c % 3];\n" + Ind +
+               "}\n";
+      return R;
+    };
+    Restore = RestoreAt("      ");
+    std::string OutOfReach;
+    if (!Shift.empty())
+      OutOfReach =
+          "    " + Shift + "\n    ilk_ik_pos_cfg_init(&cfg);\n    (void)" +
+          S.Name + "(&cfg" + Args +
+          ", &sol, &dbg);\n    bad += !(dbg.pos_error > 100.0);\n"
+          "    if (dbg.status == ILK_IK_SINGULAR) {\n      dbg.status = "
+          "ILK_IK_ITERATION_BUDGET;\n    }\n    bad += corner(\"out of "
+          "reach\", &dbg, ILK_IK_ITERATION_BUDGET, sol.data, coords, "
+          "bounded, lo, hi, " +
+          std::to_string(L.K) + ", " + DofsMacro + ");\n" + RestoreAt("    ");
+    std::string AtQ = Args;
+    const size_t G = AtQ.find(", &mid");
+    if (G != std::string::npos)
+      AtQ.replace(G, 6, ", &q");
+    Vars.insert(Vars.end(), {{"IK_ARGS_AT_Q", AtQ},
+                             {"OUT_OF_REACH", OutOfReach},
+                             {"TARGET_CORRUPTIONS", std::to_string(Case - 11)},
+                             {"CORRUPT_TARGET", Corrupt},
+                             {"RESTORE_TARGET", Restore}});
     return renderTemplate("c99/ik-pos.c", Vars);
   }
   std::string Jac = "    {\n" + callSolver(Fk, "      ", {"&q"}, "fk_") +
@@ -563,8 +706,43 @@ std::string C99PackageWriter::evidenceScript() {
       "call it) and the IK callback of the same file calls it too; cppcheck "
       "sees one translation unit and asks for internal linkage "
       "(advisory).\"]]";
+  // Traceability: each query entry's function, signature, outputs and
+  // tests; the inputs' digests and ILK's version.
+  std::string Trace = "[";
+  const std::vector<PackageTest> Tests = packageTests();
+  for (const C99Model::Solver &S : E.Solvers) {
+    const Function &F = *S.F;
+    Trace += std::string(Trace.size() > 1 ? ", " : "") +
+             "{\"solver\": " + jsonString(M.str(F.Name)) +
+             ", \"function\": " + jsonString(S.Name) +
+             ", \"signature\": " + jsonString(E.signature(S)) +
+             ", \"outputs\": [";
+    for (size_t K = 0; K < F.Outputs.size(); ++K)
+      Trace += std::string(K ? ", " : "") + "[" + jsonString(S.OutNames[K]) +
+               ", " +
+               jsonString(S.HasIKForm ? describeIKResult(M, S.Form)
+                                      : describe(F.Outputs[K].Ty)) +
+               "]";
+    Trace += "], \"tests\": [";
+    size_t N = 0;
+    for (const PackageTest &T : Tests)
+      if (T.S == &S)
+        Trace += std::string(N++ ? ", " : "") + jsonString("test/" + T.Name);
+    Trace += "]}";
+  }
+  Trace += "]";
+  std::string Inputs = "[";
+  for (const CodeGenOptions::InputDigest &I : O.Inputs)
+    Inputs += std::string(Inputs.size() > 1 ? ", " : "") + "[" +
+              jsonString(I.Path) + ", " + jsonString(I.SHA256) + "]";
+  Inputs += "]";
+  const std::string Version = "[" + jsonString(getILKVersion()) + ", " +
+                              jsonString(getILKRevision()) + "]";
   return renderTemplate("c99/ilk-evidence.py",
                         {{"BANNER", banner(true)},
+                         {"TRACE_JSON", pythonStringText(Trace)},
+                         {"INPUTS_JSON", pythonStringText(Inputs)},
+                         {"VERSION_JSON", pythonStringText(Version)},
                          {"PACKAGE", Pkg},
                          {"ROBOT", E.Robot},
                          {"SOURCES", joinWords(sources())},
@@ -589,12 +767,24 @@ std::string C99PackageWriter::makefile() {
 }
 
 void C99PackageWriter::run() {
-  Files[E.Robot + ".h"] = header();
-  Files[E.Robot + ".c"] = source();
-  Files[E.Robot + "_batch.c"] = E.batchSource(banner());
+  // The header states the solvers' stack bounds, a model of the C the
+  // package consists of: that first.
   Files["robot-defs.h"] = robotDefs();
-  for (const auto &[Name, Text] : getC99RuntimeFiles(E.anyIK()))
+  std::vector<std::string> Texts = {Files["robot-defs.h"]};
+  for (const auto &[Name, Text] : getC99RuntimeFiles(E.anyIK())) {
     Files[Name] = Text;
+    Texts.push_back(Text);
+  }
+  // The source without the bounds' constants first: they are at file
+  // scope, no frame holds them.
+  Texts.push_back(source());
+  std::vector<std::string> Roots;
+  for (const auto &S : E.Solvers)
+    Roots.push_back(S.Name);
+  StackBytes = stackBounds(Texts, Roots);
+  Files[E.Robot + ".c"] = source();
+  Files[E.Robot + ".h"] = header();
+  Files[E.Robot + "_batch.c"] = E.batchSource(banner());
   Files["CMakeLists.txt"] = cmake();
   Files["Makefile"] = makefile();
   Files["tools/ilk-evidence.py"] = evidenceScript();
@@ -613,6 +803,8 @@ void C99PackageWriter::run() {
       return mainTest(S);
     case PackageTest::Cmp:
       return cmpTest(S);
+    case PackageTest::Ref:
+      return refTest(S);
     case PackageTest::Timing:
       break;
     }

@@ -3,5 +3,6 @@ add_library(ILKTargetC99 STATIC
   C99Emitter.cpp
   C99PackageWriter.cpp
   C99Taste.cpp
+  StackBound.cpp
 )
 target_link_libraries(ILKTargetC99 PUBLIC ILKCodeGen)

@@ -877,6 +877,8 @@ void PackageWriter::run() {
       return timingTest(S);
     case PackageTest::Cmp:
       return cmpTest(S);
+    case PackageTest::Ref:
+      break;
     }
     ilk_unreachable("a test kind without a writer");
   });

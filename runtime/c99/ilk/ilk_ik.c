@@ -72,7 +72,9 @@ ILK_IK_EXTERN const char *ilk_ik_status_name(ilk_ik_status status) {
   return name;
 }
 
-/* std::max and std::min, ties and all. */
+/* std::max and std::min, ties and all. Coverage: ilk_min returns its second
+ * operand only when position IK's damping reaches its cap (dozens of
+ * rejected steps in a row). */
 ILK_IK_STATIC double ilk_max(double a, double b) { return (a < b) ? b : a; }
 ILK_IK_STATIC double ilk_min(double a, double b) { return (b < a) ? b : a; }
 
@@ -105,7 +107,8 @@ ILK_IK_STATIC double ilk_rng_uniform(uint64_t *state, double lo, double hi) {
 
 /* The rotation vector (axis times angle in [0, pi]) of rotation r: through
  * its quaternion with w >= 0, computed as Eigen computes it from a matrix
- * (ilk_dconv_rot2quat). */
+ * (ilk_dconv_rot2quat). Coverage: runs for solvers with an orientation
+ * part only, as ilk_orientation_error and ilk_is_rotation. */
 ILK_IK_STATIC void ilk_rotation_vector(const double r[9], double out[3]) {
   double q[4]; /* w, x, y, z */
   double s;
@@ -124,7 +127,8 @@ ILK_IK_STATIC void ilk_rotation_vector(const double r[9], double out[3]) {
   }
 }
 
-/* log(r_des r_act^T), r_act the rotation block of pose t. */
+/* log(r_des r_act^T), r_act the rotation block of pose t. Coverage: runs
+ * for solvers with an orientation part only. */
 ILK_IK_STATIC void ilk_orientation_error(const double r_des[9],
                                          const double t[16], double out[3]) {
   double m[9];
@@ -144,6 +148,8 @@ ILK_IK_STATIC double ilk_norm3(const double v[3]) {
   return sqrt(((v[0] * v[0]) + (v[1] * v[1])) + (v[2] * v[2]));
 }
 
+/* Whether r is a rotation (orthonormal to 1e-6, determinant > 0).
+ * Coverage: runs for solvers with an orientation part only. */
 ILK_IK_STATIC int ilk_is_rotation(const double r[9]) {
   int ok = ilk_all_finite(r, 9);
   if (ok != 0) {
@@ -171,7 +177,8 @@ ILK_IK_STATIC int ilk_is_rotation(const double r[9]) {
 
 /* The task error [orientation; position] (or one half) into e (6, zero
  * beyond the rows), the matching rows of jac (6 x k) into a; returns the
- * number of rows. */
+ * number of rows. Coverage: the branches on the space take the sides the
+ * package's solvers ask for (a pose, a position or an orientation). */
 ILK_IK_STATIC int ilk_task_rows(ilk_ik_space space, const double t[16],
                                 const double jac[], int k,
                                 const double p_des[3], const double r_des[9],
@@ -218,7 +225,9 @@ ILK_IK_STATIC int ilk_task_rows(ilk_ik_space space, const double t[16],
 }
 
 /* m (s x s, stride s) = A A^T when the rows x k matrix A (rows <= 6) is at
- * least as wide as tall, else A^T A (then k <= 6); returns 1 for A A^T. */
+ * least as wide as tall, else A^T A (then k <= 6); returns 1 for A A^T.
+ * Coverage: a package's solvers have one shape or both: fewer coordinates
+ * than task rows (A^T A) or at least as many (A A^T). */
 ILK_IK_STATIC int ilk_normal_matrix(const double a[], int rows, int k,
                                     double m[36], int *size) {
   int wide = 0;
@@ -255,7 +264,11 @@ ILK_IK_STATIC int ilk_normal_matrix(const double a[], int rows, int k,
 }
 
 /* Cholesky factorization in place of the n x n matrix h (stride n): its
- * lower triangle becomes L, h = L L^T; 0 if h is not positive definite. */
+ * lower triangle becomes L, h = L L^T; 0 if h is not positive definite.
+ * Coverage: the failure runs only for a matrix that is not positive
+ * definite: velocity IK at an exactly singular configuration, position IK
+ * with a Jacobian that is not finite (defensive: a finite configuration
+ * has a finite Jacobian). */
 ILK_IK_STATIC int ilk_cholesky_factor(double h[], int n) {
   int ok = 1;
   int j;
@@ -305,7 +318,10 @@ ILK_IK_STATIC void ilk_cholesky_solve(const double lm[], int n, double b[]) {
 
 /* Eigen-decomposition of the symmetric n x n matrix a (n <= 6, destroyed)
  * by cyclic Jacobi rotations: ev the eigenvalues ascending, the columns of
- * v (when not NULL) the eigenvectors. */
+ * v (when not NULL) the eigenvectors. Coverage: the sweep bound (60) is
+ * defensive, cyclic Jacobi converges quadratically in far fewer sweeps for
+ * n <= 6; |theta| > 1e150 needs an off-diagonal entry 1e150 times smaller
+ * than its diagonal difference (zero up to rounding). */
 ILK_IK_STATIC void ilk_symmetric_eigen(double a[36], int n, double ev[6],
                                        double *v) {
   int sweep;
@@ -402,6 +418,12 @@ ILK_IK_STATIC void ilk_symmetric_eigen(double a[36], int n, double ev[6],
   }
 }
 
+/* Coverage: the branches on the space and on the shape (wide: at least as
+ * many coordinates as task rows) follow the package's velocity IK solvers;
+ * the damped path (a failed factorization, or a smallest singular value
+ * below 1e-2) runs near singular configurations only, which random
+ * configurations rarely reach; k = 0 is defensive (the generated solvers
+ * pass at least one coordinate). */
 ILK_IK_EXTERN void ilk_ik_vel_solve(const double jac[], int k,
                                     ilk_ik_space space, const double v[6],
                                     const int coords[], int n, double qd[],
@@ -601,7 +623,10 @@ ILK_IK_STATIC double ilk_cost(const double e[6]) {
 }
 
 /* The Levenberg-Marquardt step (A^T A + lambda (diag + I)) dq = A^T e at
- * q, recomputed without the coordinates a bound blocks. */
+ * q, recomputed without the coordinates a bound blocks. Coverage: the
+ * second pass and the blocked coordinates run only when a joint limit stops
+ * a step (robots with position limits); a failed factorization or a step
+ * that is not finite only for a Jacobian that is not finite (defensive). */
 ILK_IK_STATIC void ilk_lm_step(const ilk_ik_pos_state *st, const double q[],
                                const double e[6], double lambda,
                                double max_step) {
@@ -673,7 +698,8 @@ ILK_IK_STATIC void ilk_lm_step(const ilk_ik_pos_state *st, const double q[],
   }
 }
 
-/* Whether the task has a position part, an orientation part. */
+/* Whether the task has a position part, an orientation part. Coverage: as
+ * the package's position IK solvers ask, one side or both. */
 ILK_IK_STATIC int ilk_wants_pos(ilk_ik_space space) {
   int want = 0;
   if (space != ILK_IK_SPACE_ANGULAR) {
@@ -682,6 +708,7 @@ ILK_IK_STATIC int ilk_wants_pos(ilk_ik_space space) {
   return want;
 }
 
+/* Coverage: as ilk_wants_pos. */
 ILK_IK_STATIC int ilk_wants_or(ilk_ik_space space) {
   int want = 0;
   if (space != ILK_IK_SPACE_LINEAR) {
@@ -690,6 +717,8 @@ ILK_IK_STATIC int ilk_wants_or(ilk_ik_space space) {
   return want;
 }
 
+/* Coverage: a task without a position (or an orientation) part takes the
+ * first operand of its test; a package has those its solvers ask for. */
 ILK_IK_STATIC int ilk_converged(const ilk_ik_pos_cfg *cfg, int want_pos,
                                 int want_or, double p, double o) {
   int yes = 0;
@@ -707,6 +736,10 @@ ILK_IK_STATIC void ilk_copy(double dst[], const double src[], int n) {
   }
 }
 
+/* Coverage: the parts of the target a solver does not read are not tested
+ * (the first operands of the last two tests, as the package's spaces ask);
+ * lo > hi is defensive: the generated solvers pass the model's limits,
+ * which ILK's verifier holds to lower <= upper. */
 ILK_IK_STATIC int ilk_valid_input(const ilk_ik_pos_problem *prob,
                                   const double p_des[3], const double r_des[9],
                                   const double guess[],
@@ -746,7 +779,13 @@ ILK_IK_STATIC void ilk_finish(ilk_ik_pos_dbg *dbg, ilk_ik_status status,
   }
 }
 
-/* The solve once the input is known to be valid; t holds the FK at q. */
+/* The solve once the input is known to be valid; t holds the FK at q.
+ * Coverage: a forward kinematics that is not finite at a trial or a restart
+ * is defensive (finite joint values give a finite pose); the restart on
+ * the damping's cap needs dozens of rejected steps in a row; finite limits
+ * exist only for robots with position limits; the reported errors of a
+ * side the task does not have are 0 by the space; the singular verdict
+ * needs a best configuration where the task rows lose rank. */
 ILK_IK_STATIC ilk_ik_status ilk_ik_pos_iterate(const ilk_ik_pos_state *st,
                                                const ilk_ik_pos_cfg *cfg,
                                                double q[], double t[16],
@@ -871,6 +910,9 @@ ILK_IK_STATIC ilk_ik_status ilk_ik_pos_iterate(const ilk_ik_pos_state *st,
   return stop;
 }
 
+/* Coverage: a work array smaller than the problem needs is defensive (the
+ * generated solvers pass the size they need, C99Model::checkSizes), and so
+ * is a forward kinematics that is not finite at a finite guess. */
 ILK_IK_EXTERN ilk_ik_status ilk_ik_pos_solve(const ilk_ik_pos_problem *prob,
                                              const double p_des[3],
                                              const double r_des[9],

@@ -165,9 +165,13 @@ def main():
     if args.misra:
         out = run(['cppcheck', '--addon=misra', '--std=c99', '-q'] + inc +
                   [os.path.join(taste, bridge), os.path.join(taste, block + '.c')])
+        robot = [f[:-2] for f in os.listdir(pkg)
+                 if f.endswith('.c') and not f.endswith('_batch.c')]
+
         def key_of(f):
             key = f.replace(block, '<block>', 1) if f.startswith(block) else f
-            return key[3:] if key.startswith('../') else key
+            key = key[3:] if key.startswith('../') else key
+            return '<robot>.h' if robot and key == robot[0] + '.h' else key
         deviated = misra.check('check-taste', out, taste, key_of,
                                os.path.join(args.src, 'docs', 'TASTE.md'))
         print('misra: no violation in %s and %s.c (%d documented deviations)'
