@@ -178,6 +178,10 @@ def main():
                             kdl_loop(chain, qk, op == 'pose_jac'), m),
                         'kernel': kernel[op, n],
                     }
+                if n == 1:
+                    # The general path of the same call: a batch of one.
+                    q1 = q[None]
+                    r['binding_general'] = ns_per_config(lambda: f_cpp(q1), 1)
                 rows.append((name, op, n, r))
                 print(name, op, n, {k: round(v, 1) for k, v in r.items()},
                       file=sys.stderr)
@@ -205,6 +209,17 @@ def main():
                        r['binding_out'] / r['kernel'],
                        ratio(r['kdl'] / r['numpy']),
                        ratio(r['kdl'] / r['numpy_out'])))
+    out += ['', 'Single calls of the compiled module, us: the fast path (one '
+            'C-contiguous float64 configuration, the single solver) against '
+            'the general path (the same configuration as a batch of one):',
+            '', '| robot | operation | fast path | general path | general / '
+            'fast | C++ kernel |', '|---|---|---:|---:|---:|---:|']
+    for name, op, n, r in rows:
+        if n == 1:
+            out.append('| %s | %s | %.2f | %.2f | %.1f | %.3f |' % (
+                name, op.replace('_', '+'), r['binding'] / 1e3,
+                r['binding_general'] / 1e3,
+                r['binding_general'] / r['binding'], r['kernel'] / 1e3))
     text = '\n'.join(out) + '\n'
     print(text)
     if args.out:

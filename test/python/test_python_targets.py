@@ -222,6 +222,29 @@ def test_pykdl(packages):
     assert worst <= 1e-12
 
 
+@pytest.mark.parametrize('robot', CPP_ROBOTS)
+def test_single_call_fast_path(packages, robot):
+    # One C-contiguous float64 configuration takes the module's fast path
+    # (the single solver, no NumPy call): its results equal the batch
+    # path's to the bit, and so do those of a strided configuration, which
+    # the general path reads.
+    py, cpp = packages.py(robot), packages.cpp(robot)
+    q = configurations(py, 8)
+    for name in forward_functions(py):
+        fn = getattr(cpp, name)
+        args = arguments(py, name, q)
+        batch = outputs(fn(*args))
+        for k in range(8):
+            single = outputs(fn(*[np.ascontiguousarray(a[k]) for a in args]))
+            strided = [np.stack([a[k], a[k]], axis=-1)[..., 0] for a in args]
+            assert all(not s_.flags.c_contiguous or s_.size <= 1
+                       for s_ in strided)
+            for b, s_, t in zip(batch, single, outputs(fn(*strided))):
+                assert s_.shape == b.shape[1:], (robot, name)
+                assert np.array_equal(s_, b[k]), (robot, name)
+                assert np.array_equal(t, b[k]), (robot, name)
+
+
 def test_bad_inputs(packages):
     # Wrong shapes, dtypes, NaN and mixed array kinds raise TypeError or
     # ValueError naming the function and the argument, in every flavour.

@@ -65,8 +65,40 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
     if (S.HasIKVel && !S.HasIKPos)
       D << "bool debug, ";
     D << "unsigned threads" << (IK ? "" : ", py::object out")
-      << ") -> py::object {\n"
-      << "    const ilk_batch B = ilk_arguments(" << cppStringLiteral(Name)
+      << ") -> py::object {\n";
+    if (!IK) {
+      // One configuration, read in place and computed by the single
+      // solver: no NumPy call but the result arrays' creation.
+      D << "    if (out.is_none()";
+      for (size_t I = 0; I < NA; ++I)
+        D << " && ilk_single(a" << I << ", "
+          << braced(pythonShape(F.Args[I]->Ty)) << ")";
+      D << ") {\n      const std::size_t K = 0, N = 1;\n      (void)K;\n"
+        << "      (void)N;\n";
+      std::string Call = S.Name + "(ilk_mc()";
+      for (size_t I = 0; I < NA; ++I) {
+        const std::string P = "P" + std::to_string(I);
+        D << "      const double *" << P << " = ilk_single(a" << I << ", "
+          << braced(pythonShape(F.Args[I]->Ty)) << ");\n      "
+          << readArg(*this, F.Args[I]->Ty, "A" + std::to_string(I), P) << ";\n";
+        Call += ", A" + std::to_string(I);
+      }
+      for (size_t K = 0; K < NO; ++K) {
+        D << "      " << S.OutTypes[K] << " R" << K << ";\n";
+        Call += ", R" + std::to_string(K);
+      }
+      D << "      " << Call << ");\n";
+      std::string Res;
+      for (size_t K = 0; K < NO; ++K)
+        Res += (K ? ", " : "") + std::string("ilk_single_result(R") +
+               std::to_string(K) + ", " + braced(pythonShape(F.Outputs[K].Ty)) +
+               ")";
+      if (NO > 1)
+        Res = "m.attr(" + cppStringLiteral("_" + Name + "_result") + ")(" +
+              Res + ")";
+      D << "      return " << Res << ";\n    }\n";
+    }
+    D << "    const ilk_batch B = ilk_arguments(" << cppStringLiteral(Name)
       << ", {";
     for (size_t I = 0; I < NA; ++I)
       D << (I ? ", " : "") << "{" << cppStringLiteral(ArgNames[I]) << ", a" << I
