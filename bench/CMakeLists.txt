@@ -42,7 +42,12 @@ function(ilk_bench_robot name model query base tip)
   set(ns ${name}_c99)
   set(dir ${ILK_BENCH_GEN}/${ns})
   ilk_bench_package(${ns} ${model} ${query} "" c99 -O2)
-  list(APPEND ILK_BENCH_SOURCES ${dir}/${ns}.c)
+  list(APPEND ILK_BENCH_SOURCES ${dir}/${ns}.c ${dir}/${ns}_batch.c)
+  # As the package's CMakeLists.txt with <package>_OPENMP=ON: omp simd and
+  # OpenMP threads.
+  set_source_files_properties(${dir}/${ns}_batch.c PROPERTIES
+    COMPILE_OPTIONS "-fopenmp;-fno-math-errno"
+    COMPILE_DEFINITIONS ILK_OPENMP_SIMD)
   string(APPEND ILK_BENCH_INCLUDES "#include \"${ns}/${ns}.h\"\n")
   foreach(level O0 O2)
     set(ns ${name}_${level})
@@ -55,6 +60,23 @@ function(ilk_bench_robot name model query base tip)
       COMPILE_DEFINITIONS ILK_OPENMP_SIMD)
     string(APPEND ILK_BENCH_INCLUDES "#include \"${ns}/${ns}.h\"\n")
   endforeach()
+  # The same at -O2 with --fp-contract=fast, built as its package's
+  # <package>_FP_CONTRACT=ON does (docs/CodeGen.md, "Contraction"); not in
+  # the smoke build, whose test is its agreement with KDL (lit's
+  # fp-contract-fast.test checks contraction).
+  if(NOT ILK_BENCH_SMOKE)
+  set(ns ${name}_fma)
+  set(dir ${ILK_BENCH_GEN}/${ns})
+  ilk_bench_package(${ns} ${model} ${query} "" eigen -O2 --fp-contract=fast)
+  list(APPEND ILK_BENCH_SOURCES ${dir}/${ns}.cpp ${dir}/${ns}_batch.cpp)
+  set_source_files_properties(${dir}/${ns}.cpp PROPERTIES
+    COMPILE_OPTIONS "-ffp-contract=fast"
+    COMPILE_DEFINITIONS ILK_FP_CONTRACT_FAST)
+  set_source_files_properties(${dir}/${ns}_batch.cpp PROPERTIES
+    COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-ffp-contract=fast"
+    COMPILE_DEFINITIONS "ILK_OPENMP_SIMD;ILK_FP_CONTRACT_FAST")
+  string(APPEND ILK_BENCH_INCLUDES "#include \"${ns}/${ns}.h\"\n")
+  endif()
   string(APPEND ILK_BENCH_ROBOTS
          "ILK_BENCH_ROBOT(${name}, \"${model}\", \"${base}\", \"${tip}\")\n")
   set(ILK_BENCH_SOURCES ${ILK_BENCH_SOURCES} PARENT_SCOPE)
@@ -89,10 +111,14 @@ add_executable(ilk-bench KinematicsBench.cpp ${ILK_BENCH_SOURCES})
 target_include_directories(ilk-bench PRIVATE ${ILK_BENCH_GEN}
                            ${PROJECT_SOURCE_DIR}/runtime/include)
 find_package(Threads REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS C)
 target_link_libraries(ilk-bench PRIVATE ILKKdlModel benchmark::benchmark
-                      Threads::Threads)
+                      Threads::Threads OpenMP::OpenMP_C)
 # As a user would build generated code for speed; C99 as the package does.
 target_compile_options(ilk-bench PRIVATE -O3)
+if(NOT ILK_BENCH_SMOKE)
+  target_compile_definitions(ilk-bench PRIVATE ILK_BENCH_FMA=1)
+endif()
 set_target_properties(ilk-bench PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 
 # IK: ilk_ik_robot(<ns> <model> <limits or ""> <base link> <tip link>)

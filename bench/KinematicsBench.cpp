@@ -24,7 +24,9 @@
 #include <memory>
 #include <random>
 #include <sstream>
+#include <thread>
 #include <tuple>
+#include <type_traits>
 #include <vector>
 
 using namespace ilk;
@@ -109,6 +111,24 @@ J jacobianOf(void (*)(const Mc &, const Js &, ilk::pose_t &, J &));
 template <class Js, class J>
 J c99JacobianOf(void (*)(const Js *, ilk_pose_t *, J *));
 
+/// The --fp-contract=fast variant (not in the smoke build: void).
+#if ILK_BENCH_FMA
+#define ILK_BENCH_FMA_VARIANT(NS) ILK_BENCH_VARIANT(NS)
+#define ILK_BENCH_FMA_API(NS) NS##_api
+#else
+#define ILK_BENCH_FMA_VARIANT(NS)
+#define ILK_BENCH_FMA_API(NS) void
+#endif
+
+/// The C99 batch options of the C++ ones.
+inline ilk_batch_options c99Options(const ilk::batch_options &O) {
+  ilk_batch_options C;
+  C.layout = O.layout == ilk::batch_layout::aos ? ILK_BATCH_AOS : ILK_BATCH_SOA;
+  C.stride = O.stride;
+  C.threads = O.threads;
+  return C;
+}
+
 /// The C99 package's functions in the same form.
 #define ILK_BENCH_C99(NS)                                                      \
   struct NS##_api {                                                            \
@@ -118,6 +138,16 @@ J c99JacobianOf(void (*)(const Js *, ilk_pose_t *, J *));
     static void pose(const js &Q, ilk_pose_t &T) { NS##_pose(&Q, &T); }        \
     static void poseJac(const js &Q, ilk_pose_t &T, jac &J) {                  \
       NS##_pose_jac(&Q, &T, &J);                                               \
+    }                                                                          \
+    static void poseBatch(size_t N, const double *Q, double *T,                \
+                          const ilk::batch_options &O) {                       \
+      const ilk_batch_options C = c99Options(O);                               \
+      NS##_pose_batch(N, Q, T, &C);                                            \
+    }                                                                          \
+    static void poseJacBatch(size_t N, const double *Q, double *T, double *J,  \
+                             const ilk::batch_options &O) {                    \
+      const ilk_batch_options C = c99Options(O);                               \
+      NS##_pose_jac_batch(N, Q, T, J, &C);                                     \
     }                                                                          \
   };
 
@@ -264,14 +294,20 @@ void benchIlkPoseJac(benchmark::State &St, const RobotData *R) {
 }
 
 /// One batch call over N configurations (the robot's, repeated) per
-/// iteration, on Threads threads; report.py divides by N. Also checks the
-/// batch against single calls (the README's agreement column).
-template <class Api, bool Jac>
+/// iteration, on Threads threads (the entry point's own), or split by hand
+/// into two halves, each a one-thread call on its own std::thread (Split:
+/// what the machine gives two threads, to tell a busy machine from a weak
+/// scheduler); report.py divides by N. C99: the C package's entry points
+/// (OpenMP threads).
+template <class Api, bool Jac, bool C99>
 void benchIlkBatch(benchmark::State &St, const RobotData *R, size_t N,
-                   unsigned Threads) {
-  typename Api::mc Mc;
+                   unsigned Threads, bool Split) {
   const size_t D = R->Q.front().size();
-  const size_t Cols = size_t(Api::jac::ColsAtCompileTime);
+  size_t Cols;
+  if constexpr (C99)
+    Cols = Api::Cols;
+  else
+    Cols = size_t(Api::jac::ColsAtCompileTime);
   // A stride off the powers of two, as docs/CodeGen.md advises (1,024
   // configurations at stride 1,024 alias in the L1 cache).
   const size_t S = N + 8;
@@ -279,14 +315,32 @@ void benchIlkBatch(benchmark::State &St, const RobotData *R, size_t N,
   for (size_t K = 0; K < N; ++K)
     for (size_t E = 0; E < D; ++E)
       Q[E * S + K] = R->Q[K % R->Q.size()](Eigen::Index(E));
-  ilk::batch_options O;
-  O.threads = Threads;
-  O.stride = S;
+  auto Run = [&](size_t Off, size_t Count, unsigned Th) {
+    ilk::batch_options O;
+    O.threads = Th;
+    O.stride = S;
+    double *JOff = Jac ? J.data() + Off : nullptr;
+    if constexpr (C99) {
+      if (Jac)
+        Api::poseJacBatch(Count, Q.data() + Off, T.data() + Off, JOff, O);
+      else
+        Api::poseBatch(Count, Q.data() + Off, T.data() + Off, O);
+    } else {
+      static const typename Api::mc Mc;
+      if (Jac)
+        Api::poseJacBatch(Mc, Count, Q.data() + Off, T.data() + Off, JOff, O);
+      else
+        Api::poseBatch(Mc, Count, Q.data() + Off, T.data() + Off, O);
+    }
+  };
   for (auto _ : St) {
-    if (Jac)
-      Api::poseJacBatch(Mc, N, Q.data(), T.data(), J.data(), O);
-    else
-      Api::poseBatch(Mc, N, Q.data(), T.data(), O);
+    if (Split) {
+      std::thread Other([&] { Run(N / 2, N - N / 2, 1); });
+      Run(0, N / 2, 1);
+      Other.join();
+    } else {
+      Run(0, N, Threads);
+    }
     benchmark::DoNotOptimize(T.data());
     benchmark::ClobberMemory();
   }
@@ -347,7 +401,31 @@ void benchKdlPoseJac(benchmark::State &St, const RobotData *R) {
 
 std::vector<std::unique_ptr<RobotData>> Robots;
 
-template <class O0, class O2, class C99>
+/// The largest difference between the batches of two builds (contraction
+/// on and off), relative to max(1, |value|).
+template <class A, class B> double buildAgreement(const RobotData &R) {
+  typename A::mc Ma;
+  typename B::mc Mb;
+  const size_t N = R.Q.size(), D = R.Q.front().size();
+  const size_t Cols = size_t(A::jac::ColsAtCompileTime);
+  std::vector<double> Q(D * N), Ta(12 * N), Ja(6 * Cols * N), Tb(12 * N),
+      Jb(6 * Cols * N);
+  for (size_t K = 0; K < N; ++K)
+    for (size_t E = 0; E < D; ++E)
+      Q[E * N + K] = R.Q[K](Eigen::Index(E));
+  A::poseJacBatch(Ma, N, Q.data(), Ta.data(), Ja.data(), {});
+  B::poseJacBatch(Mb, N, Q.data(), Tb.data(), Jb.data(), {});
+  double Worst = 0;
+  for (size_t I = 0; I < Ta.size(); ++I)
+    Worst = std::max(Worst,
+                     std::abs(Ta[I] - Tb[I]) / std::max(1.0, std::abs(Tb[I])));
+  for (size_t I = 0; I < Ja.size(); ++I)
+    Worst = std::max(Worst,
+                     std::abs(Ja[I] - Jb[I]) / std::max(1.0, std::abs(Jb[I])));
+  return Worst;
+}
+
+template <class O0, class O2, class C99, class Fma>
 void registerRobot(const char *Name, const char *Model, const char *Base,
                    const char *Tip) {
   Robots.push_back(loadRobot(Name, Model, Base, Tip));
@@ -382,20 +460,53 @@ void registerRobot(const char *Name, const char *Model, const char *Base,
                  Agree);
     R->Ok = false;
   }
-  for (auto [Tag, Count, Threads] :
-       {std::tuple<const char *, size_t, unsigned>{"batch1k", 1024, 1},
-        {"batch1M", 1000000, 1},
-        {"batch1M-2t", 1000000, 2}}) {
+  // Contraction (--fp-contract=fast): within 2e-15 of the default build.
+  if constexpr (!std::is_void_v<Fma>) {
+    const double FmaAgree = buildAgreement<Fma, O2>(*R);
+    std::snprintf(Buf, sizeof Buf, "%.3g", FmaAgree);
+    benchmark::AddCustomContext("fma-agreement/" + N, Buf);
+    if (!(FmaAgree <= 2e-15)) {
+      std::fprintf(
+          stderr,
+          "ilk-bench: %s contracted batch differs by %g (bound 2e-15)\n", Name,
+          FmaAgree);
+      R->Ok = false;
+    }
+    for (auto [Tag, Count] : {std::pair<const char *, size_t>{"batch1k", 1024},
+                              {"batch1M", 1000000}}) {
+      benchmark::RegisterBenchmark((N + "/fk/fma-" + Tag).c_str(),
+                                   benchIlkBatch<Fma, false, false>, R, Count,
+                                   1, false);
+      benchmark::RegisterBenchmark((N + "/fk+jac/fma-" + Tag).c_str(),
+                                   benchIlkBatch<Fma, true, false>, R, Count, 1,
+                                   false);
+    }
+  }
+  for (auto [Tag, Count, Threads, Split] :
+       {std::tuple<const char *, size_t, unsigned, bool>{"batch1k", 1024, 1,
+                                                         false},
+        {"batch1M", 1000000, 1, false},
+        {"batch1M-2t", 1000000, 2, false},
+        {"batch1M-split", 1000000, 2, true}}) {
     benchmark::RegisterBenchmark((N + "/fk/ilk-" + Tag).c_str(),
-                                 benchIlkBatch<O2, false>, R, Count, Threads);
+                                 benchIlkBatch<O2, false, false>, R, Count,
+                                 Threads, Split);
     benchmark::RegisterBenchmark((N + "/fk+jac/ilk-" + Tag).c_str(),
-                                 benchIlkBatch<O2, true>, R, Count, Threads);
+                                 benchIlkBatch<O2, true, false>, R, Count,
+                                 Threads, Split);
+    benchmark::RegisterBenchmark((N + "/fk/c99-" + Tag).c_str(),
+                                 benchIlkBatch<C99, false, true>, R, Count,
+                                 Threads, Split);
+    benchmark::RegisterBenchmark((N + "/fk+jac/c99-" + Tag).c_str(),
+                                 benchIlkBatch<C99, true, true>, R, Count,
+                                 Threads, Split);
   }
 }
 
 #define ILK_BENCH_ROBOT(Name, Model, Base, Tip)                                \
   ILK_BENCH_VARIANT(Name##_O0)                                                 \
   ILK_BENCH_VARIANT(Name##_O2)                                                 \
+  ILK_BENCH_FMA_VARIANT(Name##_fma)                                            \
   ILK_BENCH_C99(Name##_c99)
 #include "BenchRobots.inc"
 #undef ILK_BENCH_ROBOT
@@ -407,8 +518,8 @@ int main(int Argc, char **Argv) {
   if (benchmark::ReportUnrecognizedArguments(Argc, Argv))
     return 1;
 #define ILK_BENCH_ROBOT(Name, Model, Base, Tip)                                \
-  registerRobot<Name##_O0_api, Name##_O2_api, Name##_c99_api>(#Name, Model,    \
-                                                              Base, Tip);
+  registerRobot<Name##_O0_api, Name##_O2_api, Name##_c99_api,                  \
+                ILK_BENCH_FMA_API(Name##_fma)>(#Name, Model, Base, Tip);
 #include "BenchRobots.inc"
 #undef ILK_BENCH_ROBOT
   bool Ok = true;

@@ -12,6 +12,19 @@ import statistics
 import sys
 
 
+def simd_width():
+    """The widest vector ISA of this CPU the batch kernels use."""
+    try:
+        flags = open("/proc/cpuinfo").read().split()
+    except OSError:
+        return "SIMD width unknown"
+    if "avx512f" in flags:
+        return "AVX-512: 8 doubles"
+    if "avx2" in flags:
+        return "AVX2: 4 doubles"
+    return "SSE2: 2 doubles"
+
+
 def main():
     with open(sys.argv[1]) as f:
         data = json.load(f)
@@ -27,9 +40,10 @@ def main():
         times.setdefault((robot, op), {}).setdefault(who, []).append(
             b["real_time"] * scale)
     ctx = data["context"]
-    print(f"ILK vs Orocos KDL, ns per call (median of repetitions), {cpu}, "
-          f"{ctx.get('num_cpus', '?')} cores, generated code built with "
-          "-O3 for the x86-64 baseline.\n")
+    print(f"ILK vs Orocos KDL, ns per call (median of repetitions), {cpu} "
+          f"({simd_width()}), {ctx.get('num_cpus', '?')} cores, generated "
+          "code built with -O3 for the x86-64 baseline (the batch kernels "
+          "dispatch to the widest ISA at load time).\n")
     print("| robot | operation | KDL | ILK -O0 | ILK -O2 | ILK C99 | KDL/ILK -O0 "
           "| KDL/ILK -O2 | C99/-O2 | max diff vs KDL (-O2) "
           "| ILK batch ns/config | -O2/batch | KDL/batch |")
@@ -56,7 +70,13 @@ def main():
         # Batch times are per call of N configurations: per configuration.
         per = {k: med[k] / n for k, n in (("ilk-batch1k", 1024),
                                           ("ilk-batch1M", 1e6),
-                                          ("ilk-batch1M-2t", 1e6))
+                                          ("ilk-batch1M-2t", 1e6),
+                                          ("ilk-batch1M-split", 1e6),
+                                          ("c99-batch1M", 1e6),
+                                          ("c99-batch1M-2t", 1e6),
+                                          ("c99-batch1M-split", 1e6),
+                                          ("fma-batch1k", 1024),
+                                          ("fma-batch1M", 1e6))
                if k in med}
         b = per.get("ilk-batch1k")
         batch = [f"{b:.1f}" if b else "-",
@@ -68,16 +88,46 @@ def main():
     print("\nBatches (`<solver>_batch`, structure-of-arrays, stride count + "
           "8), ns per configuration: in cache (1,024 configurations) "
           "and streaming (10^6, one and two threads); largest difference "
-          "from single calls.\n")
+          "from single calls. \"hand split\": the same 10^6 as two halves, "
+          "each a one-thread call on its own thread, what this machine gives "
+          "two threads; \"threads / split\" near 1 means the entry point's "
+          "threads lose nothing to sharing the batch.\n")
     print("| robot | operation | 1,024 | 10^6 | 10^6, 2 threads "
-          "| 2 threads speed-up | batch vs single |")
-    print("|---|---|---:|---:|---:|---:|---:|")
+          "| 2 threads speed-up | hand split speed-up | threads / split "
+          "| C99 10^6 | C99 2 threads | C99 speed-up | C99 hand split "
+          "speed-up | batch vs single |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for robot, op, per in batches:
-        one, two = per.get("ilk-batch1M"), per.get("ilk-batch1M-2t")
+        def up(one, two):
+            a, b = per.get(one), per.get(two)
+            return f"{a / b:.2f}×" if a and b else "-"
         cells = [f"{per[k]:.2f}" if k in per else "-"
                  for k in ("ilk-batch1k", "ilk-batch1M", "ilk-batch1M-2t")]
-        cells.append(f"{one / two:.2f}×" if one and two else "-")
+        cells.append(up("ilk-batch1M", "ilk-batch1M-2t"))
+        cells.append(up("ilk-batch1M", "ilk-batch1M-split"))
+        cells.append(up("ilk-batch1M-split", "ilk-batch1M-2t"))
+        cells += [f"{per[k]:.2f}" if k in per else "-"
+                  for k in ("c99-batch1M", "c99-batch1M-2t")]
+        cells.append(up("c99-batch1M", "c99-batch1M-2t"))
+        cells.append(up("c99-batch1M", "c99-batch1M-split"))
         cells.append(ctx.get(f"batch-agreement/{robot}", "-"))
+        print(f"| {robot} | {op} | " + " | ".join(cells) + " |")
+
+    print("\nContraction (`ilkc --fp-contract=fast`, docs/CodeGen.md): the "
+          "-O2 batch in cache and streaming, ns per configuration, against "
+          "the default build in the same run; largest difference, relative "
+          "to max(1, |value|).\n")
+    print("| robot | operation | 1,024 | 1,024, FMA | speed-up | 10^6 "
+          "| 10^6, FMA | speed-up | difference |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|---:|")
+    for robot, op, per in batches:
+        cells = []
+        for a, b in (("ilk-batch1k", "fma-batch1k"),
+                     ("ilk-batch1M", "fma-batch1M")):
+            x, y = per.get(a), per.get(b)
+            cells += [f"{x:.2f}" if x else "-", f"{y:.2f}" if y else "-",
+                      f"{x / y:.2f}×" if x and y else "-"]
+        cells.append(ctx.get(f"fma-agreement/{robot}", "-"))
         print(f"| {robot} | {op} | " + " | ".join(cells) + " |")
 
 

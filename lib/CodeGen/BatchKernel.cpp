@@ -218,17 +218,29 @@ const char *const ilk::BatchKernelMacros =
  * target_clones; define ILK_BATCH_NO_DISPATCH for the build's flags only).
  * Contraction into FMA is off so that every lane computes what the single
  * call does (GCC: here; Clang: in the lane function and the package's
- * -ffp-contract=off); GCC's dynamic cost model vectorizes at -O2 too. */
-#if defined(__GNUC__) && !defined(__clang__)
+ * -ffp-contract=off), unless the package was generated with
+ * --fp-contract=fast (ILK_FP_CONTRACT_FAST); GCC's dynamic cost model
+ * vectorizes at -O2 too. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(ILK_FP_CONTRACT_FAST)
+#define ILK_BATCH_OPTIMIZE \
+  optimize("fp-contract=fast", "vect-cost-model=dynamic")
+#elif defined(__GNUC__) && !defined(__clang__)
 #define ILK_BATCH_OPTIMIZE \
   optimize("fp-contract=off", "vect-cost-model=dynamic")
 #else
 #define ILK_BATCH_OPTIMIZE
 #endif
+/* With contraction (ilkc --fp-contract=fast) the AVX2 clone is x86-64-v3,
+ * which has FMA. */
+#if defined(ILK_FP_CONTRACT_FAST)
+#define ILK_BATCH_AVX2 "arch=x86-64-v3"
+#else
+#define ILK_BATCH_AVX2 "avx2"
+#endif
 #if defined(__GNUC__) && defined(__x86_64__) && defined(__GLIBC__) && \
     !defined(ILK_BATCH_NO_DISPATCH)
-#define ILK_BATCH_KERNEL                                       \
-  __attribute__((target_clones("avx512f", "avx2", "default"), \
+#define ILK_BATCH_KERNEL                                               \
+  __attribute__((target_clones("avx512f", ILK_BATCH_AVX2, "default"), \
                  ILK_BATCH_OPTIMIZE))
 /* Without AVX2 (x86-64 before 2013) the kernels' 2-lane SSE2 code is
  * slower than the single solver per configuration, which is taken there. */

@@ -53,7 +53,7 @@ public:
 private:
   std::vector<std::string> Pos, Params, CMakeArgs, TasteASN1;
   std::string Out, EmitILK, ParamFile, JointLimits, RuntimeDir, TasteFile,
-      Trig = "batch", Namespace, Api = "ilk", CMake = "cmake", MaxSize, Frames,
+      Trig = "batch", FPContract = "off", Namespace, Api = "ilk", CMake = "cmake", MaxSize, Frames,
       MJCFCompat, Wrt, TargetName = getTargets().front().Name;
   bool O0 = false, O2 = false, Build = false, FloatingBase = false,
        Python = false, IncludeOutside = false, Info = false, NoTests = false;
@@ -105,6 +105,7 @@ int CompileJob::parseOptions(int Argc, char **Argv) {
               "The back end: " + listTargetNames() +
                   " (default: " + TargetName + ")");
   P.addOption("--trig", Trig, "<libm|batch>", TrigOptionHelp);
+  P.addOption("--fp-contract", FPContract, "<off|fast>", FPContractOptionHelp);
   P.addOption("--max-function-size", MaxSize, "<n>", MaxFunctionSizeHelp);
   P.addOption("--namespace", Namespace, "<name>", NamespaceOptionHelp);
   P.addOption("--api", Api, "<ilk|kingen>", APIOptionHelp);
@@ -218,6 +219,9 @@ int CompileJob::validate() {
                      "' (targets: " + listTargetNames() + ")");
   if (!parseTrigMode(Trig, EO))
     return toolError("--trig must be 'libm' or 'batch', not '" + Trig + "'");
+  if (!parseFPContract(FPContract, EO))
+    return toolError("--fp-contract must be 'off' or 'fast', not '" +
+                     FPContract + "'");
   std::string SizeErr;
   if (!MaxSize.empty() && !parseMaxFunctionSize(MaxSize, EO, SizeErr))
     return toolError(SizeErr);

@@ -42,7 +42,7 @@ namespace {
 struct Options {
   std::vector<std::string> Positional, Params;
   std::string Query, Output, ParamFile, JointLimits, EmitLimits,
-      Trig = "batch", Namespace, Function, Target, Api = "ilk", MaxSize, Frames,
+      Trig = "batch", FPContract = "off", Namespace, Function, Target, Api = "ilk", MaxSize, Frames,
       MJCFCompat, Wrt;
   /// The --target, or the --emit-<target> given (the flag's spelling).
   const ilk::Target *Emit = nullptr;
@@ -144,6 +144,9 @@ static int emitPackage(const Options &O) {
               << O.Trig << "'\n";
     return 1;
   }
+  if (!parseFPContract(O.FPContract, EO))
+    return toolError("--fp-contract must be 'off' or 'fast', not '" +
+                     O.FPContract + "'");
   if (!O.Namespace.empty() && !parseNamespace(O.Namespace, EO, Err)) {
     return toolError(Err);
   }
@@ -222,6 +225,8 @@ int ilk::translateMain(int Argc, char **Argv) {
               "in directory -o (" +
                   listTargetNames() + ")");
   P.addOption("--trig", O.Trig, "<libm|batch>", TrigOptionHelp);
+  P.addOption("--fp-contract", O.FPContract, "<off|fast>",
+              FPContractOptionHelp);
   P.addOption("--max-function-size", O.MaxSize, "<n>", MaxFunctionSizeHelp);
   P.addOption("--namespace", O.Namespace, "<name>", NamespaceOptionHelp);
   P.addOption("--api", O.Api, "<ilk|kingen>", APIOptionHelp);

@@ -38,6 +38,10 @@ struct CodeGenOptions {
   /// of about half as many (BodySplit, docs/CodeGen.md, "Large bodies"), so
   /// that C compilers build it in time linear in its size; 0 never splits.
   size_t MaxFunctionElements = 4000;
+  /// --fp-contract=fast: the package's build contracts a * b + c into
+  /// fused multiply-adds where the ISA has them (faster, no longer the bits
+  /// of a baseline build; docs/CodeGen.md, "Contraction"). Off by default.
+  bool FPContractFast = false;
   /// Eigen target: also a pybind11 module of the package (ilkc --python,
   /// docs/Python.md).
   bool PythonBinding = false;
@@ -59,6 +63,16 @@ bool parseNamespace(const std::string &Name, CodeGenOptions &Opts,
 
 /// Reads the value of a --trig option ("libm" or "batch") into \p Opts.
 bool parseTrigMode(const std::string &Name, CodeGenOptions &Opts);
+
+/// Reads the value of a --fp-contract option ("off" or "fast") into \p Opts.
+bool parseFPContract(const std::string &Name, CodeGenOptions &Opts);
+extern const char *const FPContractOptionHelp;
+/// The compiler flags of a package's contraction setting (its Makefile's
+/// FPFLAGS), and the default of its CMake option <package>_FP_CONTRACT.
+std::string fpContractFlags(const CodeGenOptions &Opts);
+inline const char *fpContractDefault(const CodeGenOptions &Opts) {
+  return Opts.FPContractFast ? "ON" : "OFF";
+}
 
 /// Reads the value of a --max-function-size option (a count, 0 or more)
 /// into \p Opts; false with \p Err set when it is not one.

@@ -632,8 +632,15 @@ std::string C99PackageWriter::batchTest(const C99Model::Solver &S) {
               "0;\n"
            << "        checked++;\n        exact += same ? 1UL : 0UL;\n"
            << "        worst = (d > worst) ? d : worst;\n"
+           << "#if defined(ILK_FP_CONTRACT_FAST)\n"
+           << "        /* Contraction: vector and scalar code may fuse "
+              "differently. */\n"
+           << "        failures += (d <= (2e-15 * ((fabs(want) > 1.0) ? "
+              "fabs(want) : 1.0))) ? 0UL : 1UL;\n"
+           << "#else\n"
            << "        /* The same operations: the same bits. */\n"
-           << "        failures += same ? 0UL : 1UL;\n      }\n";
+           << "        failures += same ? 0UL : 1UL;\n"
+           << "#endif\n      }\n";
   }
   for (size_t I = 0; I < F.Args.size(); ++I)
     Frees << "    free(in" << I << ");\n";
@@ -679,6 +686,7 @@ std::string C99PackageWriter::cmake() {
        {"RUNTIME_HEADERS", joinWords(runtimeHeaders())},
        {"PKGCONFIG", renderTemplate("common/pkg-config.cmake",
                                     {{"PACKAGE", Pkg}, {"CFLAGS", ""}})},
+       {"FP_CONTRACT", fpContractDefault(O)},
        {"TESTS", OS.str()}});
 }
 
@@ -740,6 +748,7 @@ std::string C99PackageWriter::evidenceScript() {
                               jsonString(getILKRevision()) + "]";
   return renderTemplate("c99/ilk-evidence.py",
                         {{"BANNER", banner(true)},
+                         {"FPFLAGS", fpContractFlags(O)},
                          {"TRACE_JSON", pythonStringText(Trace)},
                          {"INPUTS_JSON", pythonStringText(Inputs)},
                          {"VERSION_JSON", pythonStringText(Version)},
@@ -758,6 +767,7 @@ std::string C99PackageWriter::makefile() {
   }
   return renderTemplate("c99/Makefile",
                         {{"BANNER", banner(true)},
+                         {"FPFLAGS", fpContractFlags(O)},
                          {"PACKAGE", Pkg},
                          {"SOURCES", joinWords(sources())},
                          {"HEADERS", E.Robot + ".h robot-defs.h"},

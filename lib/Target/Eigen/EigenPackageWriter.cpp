@@ -306,6 +306,7 @@ std::string PackageWriter::cmake() {
   return renderTemplate(
       "eigen/CMakeLists.txt",
       {{"BANNER", banner("#")},
+       {"FP_CONTRACT", fpContractDefault(O)},
        {"PKGCONFIG", PkgConfig},
        {"PACKAGE", P},
        {"ROBOT", E.Robot},
@@ -347,6 +348,7 @@ std::string PackageWriter::makefile() {
   return renderTemplate(
       "eigen/Makefile",
       {{"BANNER", banner("#")},
+       {"FPFLAGS", fpContractFlags(O)},
        {"PACKAGE", Pkg},
        {"ROBOT", E.Robot},
        {"SOURCES", Sources},
@@ -741,8 +743,15 @@ std::string PackageWriter::batchTest(const EigenModel::Solver &S) {
               "== 0;\n"
            << "        ++checked;\n        exact += same;\n"
            << "        worst = d > worst ? d : worst;\n"
+           << "#if defined(ILK_FP_CONTRACT_FAST)\n"
+           << "        // Contraction: vector and scalar code may fuse "
+              "differently.\n"
+           << "        failures += !(d <= 2e-15 * std::max(1.0, "
+              "std::fabs(want)));\n"
+           << "#else\n"
            << "        failures += !same; // the same operations: the same "
               "bits\n"
+           << "#endif\n"
            << "      }\n";
     // The views of configuration k as Eigen types.
     if (T.isPose())

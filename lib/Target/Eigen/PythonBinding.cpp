@@ -181,7 +181,8 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
       for (size_t K = 0; K < NO; ++K)
         D << "          ilk_store(R" << K << ", Out" << K << ", K, N);\n";
       D << "          " << (S.HasIKPos ? "" : "if (debug)\n            ")
-        << "Dbg.store(G, K, N);\n        }\n      });\n    }\n";
+        << "Dbg.store(G, K, N);\n        }\n      }"
+        << (S.HasIKPos ? ", ilk::batch_schedule::balanced" : "") << ");\n    }\n";
     }
     std::string Res;
     for (size_t K = 0; K < NO; ++K) {

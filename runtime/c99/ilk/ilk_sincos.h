@@ -31,7 +31,7 @@
  * meaningful. One lane of ilk_sincos_batch, which the batch kernels call in
  * their vectorized loops (always inlined there). */
 ILK_SINCOS_INLINE int ilk_sincos_lane(double x, double *s, double *c) {
-#if defined(__clang__)
+#if defined(__clang__) && !defined(ILK_FP_CONTRACT_FAST)
 #pragma STDC FP_CONTRACT OFF
 #endif
   /* pi/2 = P1 + P2 + P3, P1 and P2 with 33 significant bits. */
@@ -105,7 +105,7 @@ static inline void ilk_sincos_batch(const double x[], double s[], double c[],
  * glibc (RuntimeTest.cpp); NaN in, NaN out. Vectorizes like
  * ilk_sincos_lane: the batch kernels inline it in their loops. */
 ILK_SINCOS_INLINE double ilk_atan2_lane(double y, double x) {
-#if defined(__clang__)
+#if defined(__clang__) && !defined(ILK_FP_CONTRACT_FAST)
 #pragma STDC FP_CONTRACT OFF
 #endif
   const double pi = 3.14159265358979311600e+00;

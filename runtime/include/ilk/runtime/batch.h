@@ -50,15 +50,24 @@ inline std::size_t batch_stride(std::size_t Count, const batch_options &O) {
   return O.stride >= Count ? O.stride : 0;
 }
 
+/// How batch_run shares a batch between threads. Contiguous: each thread
+/// one contiguous range of whole chunks, so that threads never write next
+/// to each other (forward solvers, whose configurations all cost the same:
+/// alternating chunks made two threads share cache lines and pages at every
+/// chunk boundary of every output array, and stream no faster than one).
+/// Balanced: each thread claims the next chunk until none is left, for
+/// solves of very different lengths (IK).
+enum class batch_schedule { contiguous, balanced };
+
 /// Runs Body(begin, end) over [0, Count) on up to O.threads threads (the
-/// calling thread one of them), each claiming the next chunk of
-/// batch_chunk configurations until none is left: solves of very different
-/// lengths (IK) still share the work evenly, and every configuration is
-/// computed the same whoever computes it. A thread that cannot be started
-/// leaves its chunks to the others (with exceptions on; without, starting
-/// one aborts as std::thread does). Body must not throw.
+/// calling thread one of them), shared as \p Schedule says; every
+/// configuration is computed the same whoever computes it. A thread that
+/// cannot be started leaves its work to the calling thread (with exceptions
+/// on; without, starting one aborts as std::thread does). Body must not
+/// throw.
 template <class Fn>
-void batch_run(std::size_t Count, const batch_options &O, const Fn &Body) {
+void batch_run(std::size_t Count, const batch_options &O, const Fn &Body,
+               batch_schedule Schedule = batch_schedule::contiguous) {
   const std::size_t Chunks = (Count + batch_chunk - 1) / batch_chunk;
   std::size_t T = O.threads > 1 ? O.threads : 1;
   if (T > Chunks)
@@ -67,27 +76,40 @@ void batch_run(std::size_t Count, const batch_options &O, const Fn &Body) {
     Body(std::size_t(0), Count);
     return;
   }
+  // Contiguous: thread I takes chunks [I * Per, (I + 1) * Per).
+  const std::size_t Per = (Chunks + T - 1) / T;
   std::atomic<std::size_t> Next{0};
-  auto Work = [&] {
-    for (std::size_t C = Next++; C < Chunks; C = Next++) {
-      const std::size_t B = C * batch_chunk, E = B + batch_chunk;
+  auto Range = [&](std::size_t First, std::size_t Last) {
+    const std::size_t B = First * batch_chunk, E = Last * batch_chunk;
+    if (B < Count)
       Body(B, E < Count ? E : Count);
+  };
+  auto Work = [&](std::size_t I) {
+    if (Schedule == batch_schedule::contiguous) {
+      Range(I * Per, (I + 1) * Per);
+      return;
     }
+    for (std::size_t C = Next++; C < Chunks; C = Next++)
+      Range(C, C + 1);
   };
   std::vector<std::thread> Pool;
   Pool.reserve(T - 1);
+  std::size_t Started = 1;
   for (std::size_t I = 1; I < T; ++I) {
 #if defined(__cpp_exceptions)
     try {
-      Pool.emplace_back(Work);
+      Pool.emplace_back(Work, I);
     } catch (...) {
-      break; // the running threads take the rest
+      break; // the calling thread takes the rest
     }
 #else
-    Pool.emplace_back(Work);
+    Pool.emplace_back(Work, I);
 #endif
+    ++Started;
   }
-  Work();
+  Work(0);
+  if (Schedule == batch_schedule::contiguous && Started < T)
+    Range(Started * Per, Chunks);
   for (std::thread &Th : Pool)
     Th.join();
 }
