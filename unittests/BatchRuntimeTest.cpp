@@ -16,6 +16,7 @@ extern "C" {
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstring>
@@ -61,26 +62,40 @@ TEST(BatchRuntime, SinCosLaneIsTheBatchToTheBit) {
 // Every configuration once, in runs of whole chunks, whatever the thread
 // count.
 TEST(BatchRuntime, BatchRunCoversEveryConfigurationOnce) {
-  for (std::size_t Count : {0, 1, 255, 256, 257, 1000, 5000})
-    for (unsigned Threads : {0u, 1u, 2u, 3u, 8u}) {
-      std::vector<std::atomic<int>> Seen(Count);
-      std::atomic<int> Runs{0};
-      batch_options O;
-      O.threads = Threads;
-      batch_run(Count, O, [&](std::size_t B, std::size_t E) {
-        ++Runs;
-        EXPECT_EQ(B % batch_chunk, 0u);
-        EXPECT_LE(E, Count);
-        for (std::size_t K = B; K < E; ++K)
-          ++Seen[K];
-      });
-      for (std::size_t K = 0; K < Count; ++K)
-        ASSERT_EQ(Seen[K].load(), 1) << Count << " " << Threads << " " << K;
-      std::size_t Chunks = (Count + batch_chunk - 1) / batch_chunk;
-      // One run on one thread; one per chunk on several.
-      EXPECT_EQ(std::size_t(Runs.load()),
-                Threads > 1 && Chunks > 1 ? Chunks : 1);
-    }
+  for (batch_schedule Schedule :
+       {batch_schedule::contiguous, batch_schedule::balanced})
+    for (std::size_t Count : {0, 1, 255, 256, 257, 1000, 5000})
+      for (unsigned Threads : {0u, 1u, 2u, 3u, 8u}) {
+        std::vector<std::atomic<int>> Seen(Count);
+        std::atomic<int> Runs{0};
+        batch_options O;
+        O.threads = Threads;
+        batch_run(
+            Count, O,
+            [&](std::size_t B, std::size_t E) {
+              ++Runs;
+              EXPECT_EQ(B % batch_chunk, 0u);
+              EXPECT_LE(E, Count);
+              for (std::size_t K = B; K < E; ++K)
+                ++Seen[K];
+            },
+            Schedule);
+        for (std::size_t K = 0; K < Count; ++K)
+          ASSERT_EQ(Seen[K].load(), 1) << Count << " " << Threads << " " << K;
+        const std::size_t Chunks = (Count + batch_chunk - 1) / batch_chunk;
+        const std::size_t T = std::min<std::size_t>(Threads, Chunks);
+        // One run on one thread. On several: contiguous, one range per
+        // thread that has chunks (ceil(chunks / per-thread chunks));
+        // balanced, one per chunk.
+        std::size_t Want = 1;
+        if (T > 1) {
+          const std::size_t Per = (Chunks + T - 1) / T;
+          Want = Schedule == batch_schedule::balanced
+                     ? Chunks
+                     : (Chunks + Per - 1) / Per;
+        }
+        EXPECT_EQ(std::size_t(Runs.load()), Want) << Count << " " << Threads;
+      }
 }
 
 // Element (r, c) of a 6 x 3 value of configuration k at [(3r + c) * stride

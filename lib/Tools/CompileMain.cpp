@@ -53,8 +53,9 @@ public:
 private:
   std::vector<std::string> Pos, Params, CMakeArgs, TasteASN1;
   std::string Out, EmitILK, ParamFile, JointLimits, RuntimeDir, TasteFile,
-      Trig = "batch", FPContract = "off", Namespace, Api = "ilk", CMake = "cmake", MaxSize, Frames,
-      MJCFCompat, Wrt, TargetName = getTargets().front().Name;
+      Trig = "batch", FPContract = "off", Namespace, Api = "ilk",
+      CMake = "cmake", MaxSize, Frames, MJCFCompat, Wrt,
+      TargetName = getTargets().front().Name;
   bool O0 = false, O2 = false, Build = false, FloatingBase = false,
        Python = false, IncludeOutside = false, Info = false, NoTests = false;
   std::string Jobs;

@@ -42,8 +42,8 @@ namespace {
 struct Options {
   std::vector<std::string> Positional, Params;
   std::string Query, Output, ParamFile, JointLimits, EmitLimits,
-      Trig = "batch", FPContract = "off", Namespace, Function, Target, Api = "ilk", MaxSize, Frames,
-      MJCFCompat, Wrt;
+      Trig = "batch", FPContract = "off", Namespace, Function, Target,
+      Api = "ilk", MaxSize, Frames, MJCFCompat, Wrt;
   /// The --target, or the --emit-<target> given (the flag's spelling).
   const ilk::Target *Emit = nullptr;
   std::string EmitFlag;

@@ -10,13 +10,15 @@ ILK_DEB_PACKAGES=(
 )
 
 # What the Python back ends' tests need (docs/Python.md), and GNU Octave for
-# the Octave back end's, which run with them (docs/Octave.md): scripts/test.sh
-# and scripts/bench.sh install them; python3-torch is large (~175 packages,
+# the Octave back end's, which run with them (docs/Octave.md), and Dask for
+# the cluster example's test (examples/reachability): scripts/test.sh and
+# scripts/bench.sh install them; python3-torch is large (~175 packages,
 # about a minute), so nothing else does.
 ILK_PYTHON_PACKAGES=(
   python3-dev python3-numpy python3-pytest python3-pykdl pybind11-dev
   python3-torch
   octave
+  python3-distributed
 )
 
 ilk_missing_packages() {

@@ -182,7 +182,8 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
         D << "          ilk_store(R" << K << ", Out" << K << ", K, N);\n";
       D << "          " << (S.HasIKPos ? "" : "if (debug)\n            ")
         << "Dbg.store(G, K, N);\n        }\n      }"
-        << (S.HasIKPos ? ", ilk::batch_schedule::balanced" : "") << ");\n    }\n";
+        << (S.HasIKPos ? ", ilk::batch_schedule::balanced" : "")
+        << ");\n    }\n";
     }
     std::string Res;
     for (size_t K = 0; K < NO; ++K) {
@@ -242,7 +243,12 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
         << cppStringLiteral(Name + "_result") << ", py::make_tuple(";
       for (size_t K = 0; K < NO; ++K)
         D << (K ? ", " : "") << cppStringLiteral(OutNames[K]);
-      D << "));\n";
+      // Found by pickle (worker processes return results) as
+      // <module>._<name>_result.
+      D << "), py::arg(\"module\") = " << cppStringLiteral(Mod)
+        << ");\n  m.attr(" << cppStringLiteral("_" + Name + "_result")
+        << ").attr(\"__qualname__\") = "
+        << cppStringLiteral("_" + Name + "_result") << ";\n";
     }
   }
   std::string Doc = "Kinematics of " + M.str(M.Name) +
