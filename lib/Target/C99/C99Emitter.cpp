@@ -187,6 +187,17 @@ LogicalResult C99Model::collect() {
     if (Split.isSplit())
       S.RecordType = G.unique(S.Name + "_record");
   }
+  // The stack bounds' constants are file-scope names; their macros are
+  // unique among the macros (two solvers may differ in case only).
+  NameScope Macros;
+  Macros.reserve(dofsMacro());
+  for (Solver &S : Solvers) {
+    S.StackConst = G.unique(S.Name + "_stack_bytes");
+    std::string Upper = S.Name + "_STACK_BYTES";
+    for (char &C : Upper)
+      C = char(std::toupper((unsigned char)C));
+    S.StackMacro = Macros.unique(Upper);
+  }
   // Constant poses: static objects of the source file, named after their
   // frame pair.
   NameScope Consts;

@@ -23,6 +23,9 @@ struct C99Model : TargetModel {
     /// of the record they pass values on in.
     std::vector<std::string> PartNames;
     std::string RecordType;
+    /// The stack bound's constant <solver>_stack_bytes and its macro
+    /// <ROBOT>_<SOLVER>_STACK_BYTES (C99PackageWriter, StackBound.h).
+    std::string StackConst, StackMacro;
   };
 
   C99Model(const Module &M, DiagEngine &D, const CodeGenOptions &O)

@@ -55,13 +55,6 @@ private:
   }
   std::string header();
   std::string source();
-  /// <ROBOT>_<SOLVER>_STACK_BYTES.
-  std::string stackMacro(const C99Model::Solver &S) const {
-    std::string N = S.Name + "_STACK_BYTES";
-    for (char &C : N)
-      C = char(std::toupper((unsigned char)C));
-    return N;
-  }
   std::string robotDefs();
   std::string cmake();
   std::string makefile();
@@ -147,9 +140,9 @@ std::string C99PackageWriter::header() {
          << " and all it calls use, in bytes: ILK's\n * generation-time model "
             "of this package's C; make evidence checks it\n * against the "
             "compiler's (docs/C99.md, \"Evidence\"). */\n#define "
-         << stackMacro(S) << " " << Bound->second
-         << "U\nextern const unsigned int " << S.Name
-         << "_stack_bytes; /* the same, at run time */\n";
+         << S.StackMacro << " " << Bound->second
+         << "U\nextern const unsigned int " << S.StackConst
+         << "; /* the same, at run time */\n";
     for (size_t K = 0; K < S.F->Outputs.size(); ++K)
       if (!S.ColumnArrays[K].empty())
         OS << "/* The joint of each column of " << S.OutNames[K]
@@ -265,8 +258,8 @@ std::string C99PackageWriter::source() {
       }
   for (const auto &S : E.Solvers)
     if (StackBytes.count(S.Name))
-      OS << "const unsigned int " << S.Name
-         << "_stack_bytes = " << stackMacro(S) << ";\n";
+      OS << "const unsigned int " << S.StackConst << " = " << S.StackMacro
+         << ";\n";
   E.emitSolvers(OS);
   return OS.str();
 }
@@ -704,7 +697,7 @@ std::string C99PackageWriter::evidenceScript() {
     size_t K = 0;
     for (const std::string &C : Callbacks)
       Solvers += std::string(K++ ? ", " : "") + "\"" + C + "\"";
-    Solvers += "]]";
+    Solvers += "], \"" + S.StackMacro + "\"]";
   }
   Solvers += "]";
   // docs/C99.md's deviation table, as the package states it.
