@@ -49,20 +49,20 @@ def solve_block(positions, module_dir, module, ik, fk, budget=(100, 4)):
     cfg = m.IKPosConfig(max_iter=budget[0], max_restarts=budget[1])
     n = positions.shape[0]
     out = np.zeros((n, 2))
-    todo = np.ones(n, dtype=bool)
+    unsolved = np.ones(n, dtype=bool)
     rot = np.broadcast_to(DOWN, (n, 3, 3))
     for g in GUESSES:
-        if not todo.any():
+        if not unsolved.any():
             break
         guess = np.broadcast_to(g, (n, 6))
         q, dbg = getattr(m, ik)(positions, rot, guess, cfg)
-        ok = todo & (np.asarray(dbg.status) == m.CONVERGED)
+        ok = unsolved & (np.asarray(dbg.status) == m.CONVERGED)
         if ok.any():
             jac = getattr(m, fk)(q[ok])[-1]
             jj = jac @ np.swapaxes(jac, -1, -2)
             out[ok, 0] = 1.0
             out[ok, 1] = np.sqrt(np.clip(np.linalg.det(jj), 0.0, None))
-            todo &= ~ok
+            unsolved &= ~ok
     return out
 
 

@@ -41,6 +41,8 @@ std::string ilk::uniqueSolverName(NameScope &Scope, const std::string &Base) {
 
 bool ilk::hasBatchEntry(const SolverPlan &S) { return !S.F->Outputs.empty(); }
 
+bool ilk::balancedBatch(const SolverPlan &S) { return S.HasIKPos; }
+
 unsigned ilk::batchElements(const Type &T) {
   return T.isPose() ? 12 : T.rows() * T.cols();
 }

@@ -28,6 +28,11 @@ std::string uniqueSolverName(NameScope &Scope, const std::string &Base);
 /// Whether solver \p S has a batch entry point (it has outputs).
 bool hasBatchEntry(const SolverPlan &S);
 
+/// Whether threads share \p S's batch chunk by chunk, to whoever is free
+/// (position IK, whose solves differ in length), rather than one contiguous
+/// range each (forward solvers: threads never write next to each other).
+bool balancedBatch(const SolverPlan &S);
+
 /// The number of doubles a value of type \p T has in a batch: the values
 /// an ILK literal of the type lists, in that order (row-major; a pose its
 /// top three rows, 12).

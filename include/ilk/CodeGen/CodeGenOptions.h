@@ -70,6 +70,10 @@ extern const char *const FPContractOptionHelp;
 /// The compiler flags of a package's contraction setting (its Makefile's
 /// FPFLAGS), and the default of its CMake option <package>_FP_CONTRACT.
 std::string fpContractFlags(const CodeGenOptions &Opts);
+/// How far a contracted build's values may be from another build's or the
+/// single calls', relative to max(1, |value|): the generated batch tests'
+/// bound under ILK_FP_CONTRACT_FAST (docs/CodeGen.md, "Contraction").
+constexpr const char *FPContractTolerance = "2e-15";
 inline const char *fpContractDefault(const CodeGenOptions &Opts) {
   return Opts.FPContractFast ? "ON" : "OFF";
 }

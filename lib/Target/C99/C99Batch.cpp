@@ -106,11 +106,10 @@ static void writeEntry(const C99Model &E, const C99Model::Solver &S,
         "(size_t)opts->threads : nc;\n"
      << "    const int nt = (want < (size_t)INT_MAX) ? (int)want : INT_MAX;\n"
      << "    const long chunks = (long)nc;\n    long i;\n"
-     // Position IK's solves differ in length: chunks to whoever is free.
-     // Forward solvers: one contiguous range per thread, so that threads
-     // never write next to each other (runtime/include batch_schedule).
+     // balancedBatch: position IK's chunks to whoever is free, forward
+     // solvers one contiguous range per thread.
      << "#pragma omp parallel for num_threads(nt) schedule("
-     << (S.HasIKPos ? "dynamic" : "static") << ")\n"
+     << (balancedBatch(S) ? "dynamic" : "static") << ")\n"
      << "    for (i = 0; i < chunks; i++) {\n"
      << "      const size_t b = (size_t)i * ILK_BATCH_CHUNK;\n"
      << "      const size_t e = ((count - b) < ILK_BATCH_CHUNK) ? count : (b "

@@ -54,7 +54,9 @@ private:
     return G;
   }
   std::string header();
-  std::string source();
+  /// <robot>.c, whose solver definitions are \p Solvers
+  /// (C99Model::emitSolvers).
+  std::string source(const std::string &Solvers);
   std::string robotDefs();
   std::string cmake();
   std::string makefile();
@@ -219,7 +221,7 @@ std::string C99PackageWriter::robotDefs() {
   return OS.str();
 }
 
-std::string C99PackageWriter::source() {
+std::string C99PackageWriter::source(const std::string &Solvers) {
   std::ostringstream OS;
   const unsigned D = E.Dofs;
   OS << banner() << "#include \"" << E.Robot << ".h\"\n\n"
@@ -260,7 +262,7 @@ std::string C99PackageWriter::source() {
     if (StackBytes.count(S.Name))
       OS << "const unsigned int " << S.StackConst << " = " << S.StackMacro
          << ";\n";
-  E.emitSolvers(OS);
+  OS << Solvers;
   return OS.str();
 }
 
@@ -628,7 +630,8 @@ std::string C99PackageWriter::batchTest(const C99Model::Solver &S) {
            << "#if defined(ILK_FP_CONTRACT_FAST)\n"
            << "        /* Contraction: vector and scalar code may fuse "
               "differently. */\n"
-           << "        failures += (d <= (2e-15 * ((fabs(want) > 1.0) ? "
+           << "        failures += (d <= (" << FPContractTolerance
+           << " * ((fabs(want) > 1.0) ? "
               "fabs(want) : 1.0))) ? 0UL : 1UL;\n"
            << "#else\n"
            << "        /* The same operations: the same bits. */\n"
@@ -778,14 +781,16 @@ void C99PackageWriter::run() {
     Files[Name] = Text;
     Texts.push_back(Text);
   }
-  // The source without the bounds' constants first: they are at file
-  // scope, no frame holds them.
-  Texts.push_back(source());
+  // The solvers' definitions hold every frame; the rest of the source is
+  // file-scope data, among it the bounds' constants.
+  std::ostringstream Solvers;
+  E.emitSolvers(Solvers);
+  Texts.push_back(Solvers.str());
   std::vector<std::string> Roots;
   for (const auto &S : E.Solvers)
     Roots.push_back(S.Name);
   StackBytes = stackBounds(Texts, Roots);
-  Files[E.Robot + ".c"] = source();
+  Files[E.Robot + ".c"] = source(Texts.back());
   Files[E.Robot + ".h"] = header();
   Files[E.Robot + "_batch.c"] = E.batchSource(banner());
   Files["CMakeLists.txt"] = cmake();

@@ -87,7 +87,7 @@ static void writeEntry(const EigenModel &E, const EigenModel::Solver &S,
      << "  if (!aos && s == 0 && count > 0)\n    return -1;\n"
      << "  ilk::batch_run(count, opts, [&](std::size_t b, std::size_t e) {\n"
      << "    " << R.Name << "(b, e, s, aos ? 1 : 0, " << R.CtxArgs << Arrays
-     << ");\n  }" << (S.HasIKPos ? ", ilk::batch_schedule::balanced" : "")
+     << ");\n  }" << (balancedBatch(S) ? ", ilk::batch_schedule::balanced" : "")
      << ");\n  return 0;\n}\n\n";
   writeBatchForward(E.batchSignature(S, true), Entry, R, S.ArgNames, S.OutNames,
                     OS);

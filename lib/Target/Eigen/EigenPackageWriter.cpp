@@ -746,7 +746,8 @@ std::string PackageWriter::batchTest(const EigenModel::Solver &S) {
            << "#if defined(ILK_FP_CONTRACT_FAST)\n"
            << "        // Contraction: vector and scalar code may fuse "
               "differently.\n"
-           << "        failures += !(d <= 2e-15 * std::max(1.0, "
+           << "        failures += !(d <= " << FPContractTolerance
+           << " * std::max(1.0, "
               "std::fabs(want)));\n"
            << "#else\n"
            << "        failures += !same; // the same operations: the same "

@@ -8,6 +8,7 @@
 //
 //===----------------------------------------------------------------------===//
 #include "EigenEmitterImpl.h"
+#include "ilk/CodeGen/BatchKernel.h"
 #include "ilk/CodeGen/Templates.h"
 #include "ilk/IR/IK.h"
 #include "ilk/Support/Escape.h"
@@ -69,18 +70,22 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
     if (!IK) {
       // One configuration, read in place and computed by the single
       // solver: no NumPy call but the result arrays' creation.
-      D << "    if (out.is_none()";
-      for (size_t I = 0; I < NA; ++I)
-        D << " && ilk_single(a" << I << ", "
-          << braced(pythonShape(F.Args[I]->Ty)) << ")";
-      D << ") {\n      const std::size_t K = 0, N = 1;\n      (void)K;\n"
-        << "      (void)N;\n";
-      std::string Call = S.Name + "(ilk_mc()";
+      std::string Cond = "out.is_none()";
       for (size_t I = 0; I < NA; ++I) {
         const std::string P = "P" + std::to_string(I);
-        D << "      const double *" << P << " = ilk_single(a" << I << ", "
-          << braced(pythonShape(F.Args[I]->Ty)) << ");\n      "
-          << readArg(*this, F.Args[I]->Ty, "A" + std::to_string(I), P) << ";\n";
+        D << "    const double *" << P << " = " << Cond << " ? ilk_single(a"
+          << I << ", " << braced(pythonShape(F.Args[I]->Ty))
+          << ") : nullptr;\n";
+        Cond = P;
+      }
+      D << "    if (" << Cond << ") {\n      const std::size_t K = 0, N = 1;\n"
+        << "      (void)K;\n      (void)N;\n";
+      std::string Call = S.Name + "(ilk_mc()";
+      for (size_t I = 0; I < NA; ++I) {
+        D << "      "
+          << readArg(*this, F.Args[I]->Ty, "A" + std::to_string(I),
+                     "P" + std::to_string(I))
+          << ";\n";
         Call += ", A" + std::to_string(I);
       }
       for (size_t K = 0; K < NO; ++K) {
@@ -182,7 +187,7 @@ std::string EigenModel::pythonBinding(const std::string &Banner) const {
         D << "          ilk_store(R" << K << ", Out" << K << ", K, N);\n";
       D << "          " << (S.HasIKPos ? "" : "if (debug)\n            ")
         << "Dbg.store(G, K, N);\n        }\n      }"
-        << (S.HasIKPos ? ", ilk::batch_schedule::balanced" : "")
+        << (balancedBatch(S) ? ", ilk::batch_schedule::balanced" : "")
         << ");\n    }\n";
     }
     std::string Res;

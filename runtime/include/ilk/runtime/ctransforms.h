@@ -94,29 +94,32 @@ inline void jcol_prismatic(double k, const vector3_t &axis,
 // called on copies in its layouts, so both targets run one arithmetic and
 // agree to the last bit.
 namespace detail {
+/// The elements of fixed-size \p M into \p Out, row by row.
+template <class M> inline void rowMajor(const M &m, double *Out) {
+  using RowMajorM =
+      Eigen::Matrix<double, M::RowsAtCompileTime, M::ColsAtCompileTime,
+                    M::ColsAtCompileTime == 1 ? Eigen::ColMajor
+                                              : Eigen::RowMajor>;
+  Eigen::Map<RowMajorM> Dst(Out);
+  Dst = m;
+}
 inline ilk_pose_t toC(const pose_t &h) {
   ilk_pose_t c;
-  for (int r = 0; r < 4; r++)
-    for (int k = 0; k < 4; k++)
-      c.data[4 * r + k] = h(r, k);
+  rowMajor(h, c.data);
   return c;
 }
 inline ilk_twist_t toC(const vector6_t &v) {
   ilk_twist_t c;
-  for (int i = 0; i < 6; i++)
-    c.data[i] = v(i);
+  rowMajor(v, c.data);
   return c;
 }
 inline ilk_inertia_t toC(const inertia_t &m) {
   ilk_inertia_t c;
-  for (int r = 0; r < 6; r++)
-    for (int k = 0; k < 6; k++)
-      c.data[6 * r + k] = m(r, k);
+  rowMajor(m, c.data);
   return c;
 }
 inline void fromC(const ilk_twist_t &c, vector6_t &v) {
-  for (int i = 0; i < 6; i++)
-    v(i) = c.data[i];
+  v = Eigen::Map<const vector6_t>(c.data);
 }
 } // namespace detail
 
