@@ -13,7 +13,9 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/QR>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <random>
@@ -363,4 +365,39 @@ TEST(Runtime, Atan2AndAcosAreAccurate) {
   EXPECT_EQ(ilk_acos(-1.0), std::acos(-1.0));
   EXPECT_TRUE(std::isnan(ilk_acos(1.5)));
   EXPECT_TRUE(std::isnan(ilk_atan2(NAN, 1.0)));
+}
+
+// The single-call atan2 and acos (tables) are the batch lane's (selections)
+// to the bit, so that batches equal single calls: on random arguments, on
+// every interval breakpoint and its neighbours, and on zeros, infinities and
+// NaN in both half planes.
+TEST(Runtime, SingleCallAtan2IsTheLane) {
+  auto Bits = [](double V) {
+    uint64_t B;
+    std::memcpy(&B, &V, sizeof B);
+    return B;
+  };
+  auto Same = [&](double Y, double X) {
+    const double A = ilk_atan2(Y, X), L = ilk_atan2_lane(Y, X);
+    return (std::isnan(A) && std::isnan(L)) || Bits(A) == Bits(L);
+  };
+  Rng G(11);
+  for (int I = 0; I < 100000; ++I) {
+    const double Y = G.uniform(-1, 1) * std::pow(10.0, G.uniform(-6, 6));
+    const double X = G.uniform(-1, 1) * std::pow(10.0, G.uniform(-6, 6));
+    ASSERT_TRUE(Same(Y, X)) << Y << ", " << X;
+    const double C = G.uniform(-1, 1);
+    ASSERT_EQ(Bits(ilk_acos(C)), Bits(ilk_acos_lane(C))) << C;
+  }
+  const double Inf = INFINITY;
+  for (double T : {0.4375, 0.6875, 1.1875, 2.4375, 1.0, 4.0, 0.0, Inf})
+    for (double V : {T, std::nextafter(T, 0.0), std::nextafter(T, Inf)})
+      for (double Sy : {1.0, -1.0})
+        for (double Sx : {1.0, -1.0}) {
+          EXPECT_TRUE(Same(Sy * V, Sx)) << Sy * V << ", " << Sx;
+          EXPECT_TRUE(Same(Sy, Sx * V)) << Sy << ", " << Sx * V;
+        }
+  for (double Y : {0.0, -0.0, 1.0, -1.0, Inf, -Inf, double(NAN)})
+    for (double X : {0.0, -0.0, 1.0, -1.0, Inf, -Inf, double(NAN)})
+      EXPECT_TRUE(Same(Y, X)) << Y << ", " << X;
 }

@@ -168,10 +168,13 @@ public:
   S clamp(S X, double Lo, double Hi) {
     return select(lt(c(Hi), X), c(Hi), select(lt(X, c(Lo)), c(Lo), X));
   }
-  /// An angle in (-3pi, 3pi) brought into (-pi, pi].
+  /// An angle in (-3pi, 3pi) brought into (-pi, pi]: T - 2pi k with k the
+  /// difference of two comparisons, not selections, which scalar C compiles
+  /// to branches that random targets mispredict. Equal to the bit to
+  /// T -/+ 2pi or T (T - 2pi (-1) is T + 2pi exactly, T - 0 is T).
   S wrap(S T) {
-    return select(lt(c(Pi_), T), sub(T, c(2 * Pi_)),
-                  select(lt(T, c(-Pi_)), add(T, c(2 * Pi_)), T));
+    S K = sub(lt(c(Pi_), T), lt(T, c(-Pi_)));
+    return sub(T, mul(c(2 * Pi_), K));
   }
 
   // Vectors.

@@ -174,10 +174,69 @@ ILK_SINCOS_INLINE double ilk_acos_lane(double x) {
   return ilk_atan2_lane(sqrt((1.0 - x) * (1.0 + x)), x);
 }
 
-/* The single-call forms, which the compiler may leave as calls. */
+/* The single-call forms, which the compiler may leave as calls: the lane's
+ * arithmetic to the bit, but the interval and the half plane are indices
+ * into tables, not selections, which scalar code compiles to branches that
+ * random arguments mispredict (closed-form IK: 783 -> 600 ns for the UR5).
+ * Per interval, num = a t + b and den = c t + d give the lane's values
+ * exactly (1 t + 0 is t, 0 t + 1 is 1), with t at most 4 in num so that
+ * the last interval's 0 t is 0 for t = inf; the other half plane is
+ * pi + (-1) (a - pi_lo), which is pi - (a - pi_lo). */
 static inline double ilk_atan2(double y, double x) {
-  return ilk_atan2_lane(y, x);
+#if defined(__clang__) && !defined(ILK_FP_CONTRACT_FAST)
+#pragma STDC FP_CONTRACT OFF
+#endif
+  static const double num_a[5] = {1.0, 2.0, 1.0, 1.0, 0.0};
+  static const double num_b[5] = {0.0, -1.0, -1.0, -1.5, -1.0};
+  static const double den_c[5] = {0.0, 1.0, 1.0, 1.5, 1.0};
+  static const double den_d[5] = {1.0, 2.0, 1.0, 1.0, 0.0};
+  static const double atan_hi[5] = {
+      0.0, 4.63647609000806093515e-01, 7.85398163397448278999e-01,
+      9.82793723247329054082e-01, 1.57079632679489655800e+00};
+  static const double atan_lo[5] = {
+      0.0, 2.26987774529616870924e-17, 3.06161699786838301793e-17,
+      1.39033110312309984516e-17, 6.12323399573676603587e-17};
+  static const double half_base[2] = {0.0, 3.14159265358979311600e+00};
+  static const double half_sign[2] = {1.0, -1.0};
+  static const double half_lo[2] = {0.0, 1.22464679914735317720e-16};
+  const double ax = fabs(x);
+  const double ay = fabs(y);
+  const double q = ay / ((ax == 0.0) ? 1.0 : ax);
+  const double t =
+      (ay == 0.0) ? 0.0
+                  : ((ay == ax) ? 1.0 : ((ax == 0.0) ? (double)INFINITY : q));
+  const double tn = (t < 4.0) ? t : 4.0;
+  int i = 0;
+  int h = 0;
+  double r;
+  double z;
+  double w;
+  double s1;
+  double s2;
+  double a;
+  i += (t >= 0.4375) ? (int)1 : (int)0;
+  i += (t >= 0.6875) ? (int)1 : (int)0;
+  i += (t >= 1.1875) ? (int)1 : (int)0;
+  i += (t >= 2.4375) ? (int)1 : (int)0;
+  r = ((num_a[i] * tn) + num_b[i]) / ((den_c[i] * t) + den_d[i]);
+  z = r * r;
+  w = z * z;
+  s1 = (w * 1.62858201153657823623e-02) + 4.97687799461593236017e-02;
+  s2 = (w * -3.65315727442169155270e-02) - 5.83357013379057348645e-02;
+  s1 = (s1 * w) + 6.66107313738753120669e-02;
+  s1 = (s1 * w) + 9.09088713343650656196e-02;
+  s1 = (s1 * w) + 1.42857142725034663711e-01;
+  s1 = z * ((s1 * w) + 3.33333333333329318027e-01);
+  s2 = (s2 * w) - 7.69187620504482999495e-02;
+  s2 = (s2 * w) - 1.11111104054623557880e-01;
+  s2 = w * ((s2 * w) - 1.99999999998764832476e-01);
+  a = atan_hi[i] - (((r * (s1 + s2)) - atan_lo[i]) - r);
+  h += (copysign(1.0, x) < 0.0) ? (int)1 : (int)0;
+  a = half_base[h] + (half_sign[h] * (a - half_lo[h]));
+  return copysign(a, y);
 }
-static inline double ilk_acos(double x) { return ilk_acos_lane(x); }
+static inline double ilk_acos(double x) {
+  return ilk_atan2(sqrt((1.0 - x) * (1.0 + x)), x);
+}
 
 #endif /* ILK_C99_SINCOS_H */
