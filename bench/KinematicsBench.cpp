@@ -5,6 +5,9 @@
 // and -O2 (Eigen C++), by the C99 back end's code (-O2), and by KDL
 // (ChainFkSolverPos_recursive, ChainJntToJacSolver) on the chain built from the
 // same model, cycling over the same 1000 precomputed random configurations.
+// Cold calls: the same single calls in passes of 1,024 calls interleaved
+// with the other contenders' passes, and one call per control cycle between
+// other work, each beside its hot figure measured the same way.
 // Before timing, every contender is checked against KDL on all configurations;
 // the largest differences go into the output's context ("agreement/...") and
 // the run fails above 1e-12.
@@ -19,6 +22,7 @@
 #include <kdl/chainjnttojacsolver.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -399,6 +403,123 @@ void benchKdlPoseJac(benchmark::State &St, const RobotData *R) {
   }
 }
 
+/// Calls per pass of the interleaved benchmarks.
+constexpr int PassCalls = 1024;
+
+/// The contenders of the interleaved benchmarks.
+enum class Who { Kdl, IlkO2, IlkC99 };
+constexpr Who Contenders[] = {Who::Kdl, Who::IlkO2, Who::IlkC99};
+
+/// The data the rest of a control cycle writes: more than L1 and half of
+/// a 1 MiB L2 (AMD Zen 4; 256 KiB to 2 MiB on current x86 cores).
+constexpr size_t CycleSweepBytes = 512 * 1024;
+
+/// How the calls of benchPasses meet other work.
+enum class Mode {
+  Hot,         ///< passes of calls back to back
+  Interleaved, ///< each pass followed by a pass of every other contender
+  CycleHot,    ///< calls timed one by one, back to back
+  Cycle,       ///< one call per cycle, then the other work of the cycle
+};
+
+/// Cold calls, as in a controller, where kinematics runs once per cycle
+/// between other work: each iteration is PassCalls calls of \p Measured
+/// over the robot's configurations (report.py divides by PassCalls), timed
+/// as one pass, and in Interleaved mode followed by an untimed pass of each
+/// other contender (the protocol). The Cycle modes time each call
+/// by itself (the clock's own cost, measured before, subtracted): in Cycle
+/// mode each call is followed by the rest of a control cycle, a call of
+/// each other contender and a write over CycleSweepBytes, which takes the
+/// caches, the predictors and the TLB in between.
+template <class O2, class C99, bool Jac>
+void benchPasses(benchmark::State &St, const RobotData *R, Who Measured,
+                 Mode M) {
+  using Clock = std::chrono::steady_clock;
+  KDL::ChainFkSolverPos_recursive Fk(R->Kdl.Chain);
+  KDL::ChainJntToJacSolver JacS(R->Kdl.Chain);
+  KDL::Frame F;
+  KDL::Jacobian KJ(R->Kdl.Chain.getNrOfJoints());
+  typename O2::mc Mc;
+  auto Qs = toJointStates<O2>(*R);
+  ilk::pose_t T;
+  typename O2::jac J;
+  auto Cs = toC99JointStates<C99>(*R);
+  ilk_pose_t CT;
+  typename C99::jac CJ;
+  std::vector<double> Sweep(CycleSweepBytes / sizeof(double));
+  size_t Next[3] = {0, 0, 0};
+  const size_t N = Qs.size();
+  auto Call = [&](Who W) {
+    size_t &I = Next[int(W)];
+    switch (W) {
+    case Who::Kdl:
+      Fk.JntToCart(R->KdlQ[I], F);
+      if constexpr (Jac)
+        JacS.JntToJac(R->KdlQ[I], KJ);
+      benchmark::DoNotOptimize(F);
+      benchmark::DoNotOptimize(KJ.data.data());
+      break;
+    case Who::IlkO2:
+      if constexpr (Jac)
+        O2::poseJac(Mc, Qs[I], T, J);
+      else
+        O2::pose(Mc, Qs[I], T);
+      benchmark::DoNotOptimize(T.data());
+      benchmark::DoNotOptimize(J.data());
+      break;
+    case Who::IlkC99:
+      if constexpr (Jac)
+        C99::poseJac(Cs[I], CT, CJ);
+      else
+        C99::pose(Cs[I], CT);
+      benchmark::DoNotOptimize(CT.data);
+      benchmark::DoNotOptimize(CJ.data);
+      break;
+    }
+    benchmark::ClobberMemory();
+    I = I + 1 == N ? 0 : I + 1;
+  };
+  // The clock's cost: the least of many empty timed regions.
+  double ClockCost = 1;
+  for (int K = 0; K < 1000; ++K) {
+    const auto A = Clock::now();
+    benchmark::ClobberMemory();
+    const auto B = Clock::now();
+    ClockCost =
+        std::min(ClockCost, std::chrono::duration<double>(B - A).count());
+  }
+  for (auto _ : St) {
+    double Time = 0;
+    if (M == Mode::Hot || M == Mode::Interleaved) {
+      const auto Start = Clock::now();
+      for (int C = 0; C < PassCalls; ++C)
+        Call(Measured);
+      Time = std::chrono::duration<double>(Clock::now() - Start).count();
+      if (M == Mode::Interleaved)
+        for (Who W : Contenders)
+          if (W != Measured)
+            for (int C = 0; C < PassCalls; ++C)
+              Call(W);
+    } else {
+      for (int C = 0; C < PassCalls; ++C) {
+        const auto Start = Clock::now();
+        Call(Measured);
+        Time += std::chrono::duration<double>(Clock::now() - Start).count() -
+                ClockCost;
+        if (M == Mode::Cycle) {
+          for (Who W : Contenders)
+            if (W != Measured)
+              Call(W);
+          for (double &X : Sweep)
+            X += 1.0;
+          benchmark::DoNotOptimize(Sweep.data());
+        }
+      }
+    }
+    St.SetIterationTime(std::max(Time, 1e-12));
+  }
+}
+
 std::vector<std::unique_ptr<RobotData>> Robots;
 
 /// The largest difference between the batches of two builds (contraction
@@ -448,6 +569,26 @@ void registerRobot(const char *Name, const char *Model, const char *Base,
                                benchIlkPoseJac<O2>, R);
   benchmark::RegisterBenchmark((N + "/fk+jac/ilk-c99").c_str(),
                                benchC99PoseJac<C99>, R);
+  // Hot and cold (interleaved) passes of single calls.
+  const char *WhoName[] = {"kdl", "ilk-O2", "ilk-c99"};
+  for (Who W : Contenders)
+    for (auto [Tag, M] : {std::pair<const char *, Mode>{"-hot", Mode::Hot},
+                          {"-cold", Mode::Interleaved},
+                          {"-cyclehot", Mode::CycleHot},
+                          {"-cycle", Mode::Cycle}}) {
+      const std::string Name = WhoName[int(W)] + std::string(Tag);
+      // Fixed iterations: with manual time, a minimum time would count
+      // only the timed calls and run the untimed work for minutes.
+      const int Iterations = M == Mode::Cycle ? 50 : 500;
+      benchmark::RegisterBenchmark((N + "/fk/" + Name).c_str(),
+                                   benchPasses<O2, C99, false>, R, W, M)
+          ->UseManualTime()
+          ->Iterations(Iterations);
+      benchmark::RegisterBenchmark((N + "/fk+jac/" + Name).c_str(),
+                                   benchPasses<O2, C99, true>, R, W, M)
+          ->UseManualTime()
+          ->Iterations(Iterations);
+    }
   // Batches: in cache (1024 configurations) on one thread, streaming (10^6)
   // on one and two.
   const double Agree = batchAgreement<O2>(*R);

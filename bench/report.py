@@ -8,6 +8,7 @@ then the speed-ups KDL/ILK, the C99 code's time relative to ILK -O2 and the
 largest difference from KDL.
 """
 import json
+import re
 import statistics
 import sys
 
@@ -35,7 +36,10 @@ def main():
     for b in data["benchmarks"]:
         if have_medians and b.get("aggregate_name") != "median":
             continue
-        robot, op, who = b["run_name"].split("/")
+        # The cold-call runs' names carry their fixed iterations and
+        # manual timing.
+        name = re.sub(r"/(iterations:\d+|manual_time)", "", b["run_name"])
+        robot, op, who = name.split("/")
         scale = {"ns": 1, "us": 1e3, "ms": 1e6}[b["time_unit"]]
         times.setdefault((robot, op), {}).setdefault(who, []).append(
             b["real_time"] * scale)
@@ -128,6 +132,33 @@ def main():
             cells += [f"{x:.2f}" if x else "-", f"{y:.2f}" if y else "-",
                       f"{x / y:.2f}×" if x and y else "-"]
         cells.append(ctx.get(f"fma-agreement/{robot}", "-"))
+        print(f"| {robot} | {op} | " + " | ".join(cells) + " |")
+
+    print("\nCold calls, ns per call, each beside its hot figure measured "
+          "the same way. Passes: 1,024 calls back to back (hot), or each "
+          "pass followed by a pass of each other contender (interleaved). "
+          "Cycles: calls timed one by one, back to back (hot), or one call "
+          "per control cycle whose rest is a call of each other contender "
+          "and a 512 KiB write (cold caches, predictors and TLB). "
+          "cold / hot near 1: the call loses little when cold.\n")
+    heads = []
+    for who in ("KDL", "ILK -O2", "ILK C99"):
+        heads += [f"{who} hot", f"{who} interleaved", "ratio",
+                  f"{who} cycle hot", f"{who} cycle cold", "ratio"]
+    print("| robot | operation | " + " | ".join(heads) + " |")
+    print("|---|---|" + "---:|" * len(heads))
+    for (robot, op), who in rows:
+        med = {k: statistics.median(v) / 1024 for k, v in who.items()
+               if k.rsplit("-", 1)[-1] in ("hot", "cold", "cyclehot", "cycle")}
+        if not med:
+            continue
+        cells = []
+        for k in ("kdl", "ilk-O2", "ilk-c99"):
+          for a, b in (("-hot", "-cold"), ("-cyclehot", "-cycle")):
+            hot, cold = med.get(k + a), med.get(k + b)
+            cells += [f"{hot:.1f}" if hot else "-",
+                      f"{cold:.1f}" if cold else "-",
+                      f"{cold / hot:.2f}" if hot and cold else "-"]
         print(f"| {robot} | {op} | " + " | ".join(cells) + " |")
 
 

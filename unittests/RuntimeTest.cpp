@@ -367,6 +367,39 @@ TEST(Runtime, Atan2AndAcosAreAccurate) {
   EXPECT_TRUE(std::isnan(ilk_atan2(NAN, 1.0)));
 }
 
+// The sine lane's quadrant, turned by products with cos(q pi/2) and
+// sin(q pi/2) instead of selected, gives fdlibm's selection of +-sin r and
+// +-cos r (the form before, here as the reference) to the bit: random angles,
+// the neighbours of multiples of pi/2 and signed zeros.
+TEST(Runtime, SineQuadrantIsTheSelection) {
+  auto Bits = [](double V) {
+    uint64_t B;
+    std::memcpy(&B, &V, sizeof B);
+    return B;
+  };
+  auto Check = [&](double X) {
+    double Sinr, Cosr, S, C;
+    const double Q = ilk_sincos_reduced(X, &Sinr, &Cosr);
+    const double Ss = (Q == 1.0 || Q == 3.0) ? Cosr : Sinr;
+    const double Cc = (Q == 1.0 || Q == 3.0) ? Sinr : Cosr;
+    ilk_sincos_lane(X, &S, &C);
+    return Bits(S) == Bits(Q >= 2.0 ? -Ss : Ss) &&
+           Bits(C) == Bits(Q == 1.0 || Q == 2.0 ? -Cc : Cc);
+  };
+  Rng G(12);
+  for (int I = 0; I < 200000; ++I) {
+    const double X = G.uniform(-1, 1) * std::pow(10.0, G.uniform(-8, 5));
+    ASSERT_TRUE(Check(X)) << X;
+  }
+  for (int K = -8; K <= 8; ++K) {
+    const double X = K * (M_PI / 2);
+    for (double V : {X, std::nextafter(X, -1e9), std::nextafter(X, 1e9)})
+      EXPECT_TRUE(Check(V)) << V;
+  }
+  for (double X : {0.0, -0.0, 1e-300, -1e-300, 1e5, -1e5})
+    EXPECT_TRUE(Check(X)) << X;
+}
+
 // The single-call atan2 and acos (tables) are the batch lane's (selections)
 // to the bit, so that batches equal single calls: on random arguments, on
 // every interval breakpoint and its neighbours, and on zeros, infinities and

@@ -26,11 +26,11 @@
 #define ILK_SINCOS_INLINE static inline
 #endif
 
-/* *s = sin(x), *c = cos(x) by the polynomial, for |x| <= 1e5; returns 1
- * when x is outside that range (or NaN), where the results are not
- * meaningful. One lane of ilk_sincos_batch, which the batch kernels call in
- * their vectorized loops (always inlined there). */
-ILK_SINCOS_INLINE int ilk_sincos_lane(double x, double *s, double *c) {
+/* The polynomials on the reduced argument: *sinr = sin(r), *cosr = cos(r)
+ * for x = k pi/2 + r; returns k mod 4, exactly 0, 1, 2 or 3 for
+ * |x| <= 1e5. */
+ILK_SINCOS_INLINE double ilk_sincos_reduced(double x, double *sinr,
+                                            double *cosr) {
 #if defined(__clang__) && !defined(ILK_FP_CONTRACT_FAST)
 #pragma STDC FP_CONTRACT OFF
 #endif
@@ -46,31 +46,49 @@ ILK_SINCOS_INLINE int ilk_sincos_lane(double x, double *s, double *c) {
   const double r2 = r * r;
   double sn = (r2 * 1.58969099521155010221e-10) - 2.50507602534068634195e-08;
   double co = (r2 * -1.13596475577881948265e-11) + 2.08757232129817482790e-09;
-  double sinr;
-  double cosr;
   double hz;
   double w;
   double q;
-  double ss;
-  double cc;
   sn = (sn * r2) + 2.75573137070700676789e-06;
   sn = (sn * r2) - 1.98412698298579493134e-04;
   sn = (sn * r2) + 8.33333333332248946124e-03;
   sn = (sn * r2) - 1.66666666666666324348e-01;
-  sinr = r + ((r * r2) * sn);
+  *sinr = r + ((r * r2) * sn);
   co = (co * r2) - 2.75573143513906633035e-07;
   co = (co * r2) + 2.48015872894767294178e-05;
   co = (co * r2) - 1.38888888888741095749e-03;
   co = (co * r2) + 4.16666666666666019037e-02;
   hz = 0.5 * r2;
   w = 1.0 - hz;
-  cosr = w + (((1.0 - w) - hz) + ((r2 * r2) * co));
+  *cosr = w + (((1.0 - w) - hz) + ((r2 * r2) * co));
   /* The quadrant k mod 4: floor(k / 4) = round(k / 4 - 3 / 8). */
   q = k - (4.0 * ((((k * 0.25) - 0.375) + round_magic) - round_magic));
-  ss = ((q == 1.0) || (q == 3.0)) ? cosr : sinr;
-  cc = ((q == 1.0) || (q == 3.0)) ? sinr : cosr;
-  *s = (q >= 2.0) ? -ss : ss;
-  *c = ((q == 1.0) || (q == 2.0)) ? -cc : cc;
+  return q;
+}
+
+/* *s = sin(x), *c = cos(x) by the polynomial, for |x| <= 1e5; returns 1
+ * when x is outside that range (or NaN), where the results are not
+ * meaningful. One lane of ilk_sincos_batch, which the batch kernels call in
+ * their vectorized loops (always inlined there).
+ *
+ * The quadrant q = k mod 4 turns (sin r, cos r) by q pi/2 with the exact
+ * cos(q pi/2) = |q - 2| - 1 and sin(q pi/2) = 1 - |q - 1|: products with 0
+ * and +-1 and sums with a zero, which give fdlibm's selection of +-sin r or
+ * +-cos r to the bit (cos r > 0.7 is never zero, sin r is zero only at
+ * x = +-0, whose sign the difference keeps). Arithmetic rather than
+ * selections, because scalar code compiles selections to branches that
+ * random angles mispredict, the more so when other work between calls has
+ * taken the predictors (UR5 pose at -O2, cold: 2x the hot call). */
+ILK_SINCOS_INLINE int ilk_sincos_lane(double x, double *s, double *c) {
+  double sinr;
+  double cosr;
+  const double q = ilk_sincos_reduced(x, &sinr, &cosr);
+  const double cq = fabs(q - 2.0) - 1.0;
+  const double sq = 1.0 - fabs(q - 1.0);
+  /* -sin(q pi/2), +0 where sq is: s is sin r - (+0) at q = 0. */
+  const double nsq = fabs(q - 1.0) - 1.0;
+  *s = (sinr * cq) - (cosr * nsq);
+  *c = (cosr * cq) - (sinr * sq);
   /* NaN compares false: !(|x| <= 1e5) catches it. */
   return (fabs(x) <= 1e5) ? 0 : 1;
 }
@@ -97,6 +115,40 @@ static inline void ilk_sincos_batch(const double x[], double s[], double c[],
   }
 }
 
+/* atan(t) = hi + atan(r) - lo's correction: fdlibm's odd polynomial on the
+ * reduced argument r of t's interval, whose atan of the centre is hi + lo
+ * (both 0 below 7/16). Shared by both forms of ilk_atan2. */
+ILK_SINCOS_INLINE double ilk_atan_reduced(double r, double hi, double lo) {
+#if defined(__clang__) && !defined(ILK_FP_CONTRACT_FAST)
+#pragma STDC FP_CONTRACT OFF
+#endif
+  const double z = r * r;
+  const double w = z * z;
+  double s1 = (w * 1.62858201153657823623e-02) + 4.97687799461593236017e-02;
+  double s2 = (w * -3.65315727442169155270e-02) - 5.83357013379057348645e-02;
+  s1 = (s1 * w) + 6.66107313738753120669e-02;
+  s1 = (s1 * w) + 9.09088713343650656196e-02;
+  s1 = (s1 * w) + 1.42857142725034663711e-01;
+  s1 = z * ((s1 * w) + 3.33333333333329318027e-01);
+  s2 = (s2 * w) - 7.69187620504482999495e-02;
+  s2 = (s2 * w) - 1.11111104054623557880e-01;
+  s2 = w * ((s2 * w) - 1.99999999998764832476e-01);
+  /* hi = lo = 0 below 7/16: then this is r - r (s1 + s2) to the bit. */
+  return hi - (((r * (s1 + s2)) - lo) - r);
+}
+
+/* |y| / |x|, with 0 / 0 = 0, y / 0 = inf and inf / inf = 1 as atan2 wants
+ * them, dividing by no zero (no floating-point exception); the division is
+ * outside the selections, which then stay branch-free. */
+ILK_SINCOS_INLINE double ilk_atan2_ratio(double y, double x) {
+  const double ax = fabs(x);
+  const double ay = fabs(y);
+  const double q = ay / ((ax == 0.0) ? 1.0 : ax);
+  return (ay == 0.0)
+             ? 0.0
+             : ((ay == ax) ? 1.0 : ((ax == 0.0) ? (double)INFINITY : q));
+}
+
 /* atan2(y, x) without branches, for the closed-form IK (docs/IK.md): the
  * reduction and odd minimax polynomial of fdlibm's atan (breakpoints 7/16,
  * 11/16, 19/16, 39/16, each with atan of its centre in two parts), chosen
@@ -110,15 +162,7 @@ ILK_SINCOS_INLINE double ilk_atan2_lane(double y, double x) {
 #endif
   const double pi = 3.14159265358979311600e+00;
   const double pi_lo = 1.22464679914735317720e-16;
-  const double ax = fabs(x);
-  const double ay = fabs(y);
-  /* |y| / |x|, with 0 / 0 = 0, y / 0 = inf and inf / inf = 1 as atan2
-   * wants them, dividing by no zero (no floating-point exception); the
-   * division is outside the selections, which then stay branch-free. */
-  const double q = ay / ((ax == 0.0) ? 1.0 : ax);
-  const double t =
-      (ay == 0.0) ? 0.0
-                  : ((ay == ax) ? 1.0 : ((ax == 0.0) ? (double)INFINITY : q));
+  const double t = ilk_atan2_ratio(y, x);
   /* The interval of t, each breakpoint overriding the one below: two-way
    * selections that vectorizers turn into blends (a chain of nested ones
    * GCC turns back into branches). */
@@ -149,21 +193,7 @@ ILK_SINCOS_INLINE double ilk_atan2_lane(double y, double x) {
   den = (t >= 2.4375) ? t : den;
   hi = (t >= 2.4375) ? 1.57079632679489655800e+00 : hi;
   lo = (t >= 2.4375) ? 6.12323399573676603587e-17 : lo;
-  const double r = num / den;
-  const double z = r * r;
-  const double w = z * z;
-  double s1 = (w * 1.62858201153657823623e-02) + 4.97687799461593236017e-02;
-  double s2 = (w * -3.65315727442169155270e-02) - 5.83357013379057348645e-02;
-  double a;
-  s1 = (s1 * w) + 6.66107313738753120669e-02;
-  s1 = (s1 * w) + 9.09088713343650656196e-02;
-  s1 = (s1 * w) + 1.42857142725034663711e-01;
-  s1 = z * ((s1 * w) + 3.33333333333329318027e-01);
-  s2 = (s2 * w) - 7.69187620504482999495e-02;
-  s2 = (s2 * w) - 1.11111104054623557880e-01;
-  s2 = w * ((s2 * w) - 1.99999999998764832476e-01);
-  /* hi = lo = 0 below 7/16: then this is r - r (s1 + s2) to the bit. */
-  a = hi - (((r * (s1 + s2)) - lo) - r);
+  double a = ilk_atan_reduced(num / den, hi, lo);
   /* x < 0 (or -0): the other half plane; then y's sign. */
   a = (copysign(1.0, x) < 0.0) ? (pi - (a - pi_lo)) : a;
   return copysign(a, y);
@@ -177,7 +207,7 @@ ILK_SINCOS_INLINE double ilk_acos_lane(double x) {
 /* The single-call forms, which the compiler may leave as calls: the lane's
  * arithmetic to the bit, but the interval and the half plane are indices
  * into tables, not selections, which scalar code compiles to branches that
- * random arguments mispredict (closed-form IK: 783 -> 600 ns for the UR5).
+ * random arguments mispredict (closed-form IK of the UR5: 783 -> 600 ns).
  * Per interval, num = a t + b and den = c t + d give the lane's values
  * exactly (1 t + 0 is t, 0 t + 1 is 1), with t at most 4 in num so that
  * the last interval's 0 t is 0 for t = inf; the other half plane is
@@ -199,38 +229,18 @@ static inline double ilk_atan2(double y, double x) {
   static const double half_base[2] = {0.0, 3.14159265358979311600e+00};
   static const double half_sign[2] = {1.0, -1.0};
   static const double half_lo[2] = {0.0, 1.22464679914735317720e-16};
-  const double ax = fabs(x);
-  const double ay = fabs(y);
-  const double q = ay / ((ax == 0.0) ? 1.0 : ax);
-  const double t =
-      (ay == 0.0) ? 0.0
-                  : ((ay == ax) ? 1.0 : ((ax == 0.0) ? (double)INFINITY : q));
+  const double t = ilk_atan2_ratio(y, x);
   const double tn = (t < 4.0) ? t : 4.0;
   int i = 0;
   int h = 0;
-  double r;
-  double z;
-  double w;
-  double s1;
-  double s2;
   double a;
   i += (t >= 0.4375) ? (int)1 : (int)0;
   i += (t >= 0.6875) ? (int)1 : (int)0;
   i += (t >= 1.1875) ? (int)1 : (int)0;
   i += (t >= 2.4375) ? (int)1 : (int)0;
-  r = ((num_a[i] * tn) + num_b[i]) / ((den_c[i] * t) + den_d[i]);
-  z = r * r;
-  w = z * z;
-  s1 = (w * 1.62858201153657823623e-02) + 4.97687799461593236017e-02;
-  s2 = (w * -3.65315727442169155270e-02) - 5.83357013379057348645e-02;
-  s1 = (s1 * w) + 6.66107313738753120669e-02;
-  s1 = (s1 * w) + 9.09088713343650656196e-02;
-  s1 = (s1 * w) + 1.42857142725034663711e-01;
-  s1 = z * ((s1 * w) + 3.33333333333329318027e-01);
-  s2 = (s2 * w) - 7.69187620504482999495e-02;
-  s2 = (s2 * w) - 1.11111104054623557880e-01;
-  s2 = w * ((s2 * w) - 1.99999999998764832476e-01);
-  a = atan_hi[i] - (((r * (s1 + s2)) - atan_lo[i]) - r);
+  a = ilk_atan_reduced(((num_a[i] * tn) + num_b[i]) /
+                           ((den_c[i] * t) + den_d[i]),
+                       atan_hi[i], atan_lo[i]);
   h += (copysign(1.0, x) < 0.0) ? (int)1 : (int)0;
   a = half_base[h] + (half_sign[h] * (a - half_lo[h]));
   return copysign(a, y);
