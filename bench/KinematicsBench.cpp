@@ -410,8 +410,8 @@ constexpr int PassCalls = 1024;
 enum class Who { Kdl, IlkO2, IlkC99 };
 constexpr Who Contenders[] = {Who::Kdl, Who::IlkO2, Who::IlkC99};
 
-/// The data the rest of a control cycle writes: more than L1 and half of
-/// a 1 MiB L2 (AMD Zen 4; 256 KiB to 2 MiB on current x86 cores).
+/// The data the rest of a control cycle writes: more than any L1 and half
+/// of a 1 MiB L2.
 constexpr size_t CycleSweepBytes = 512 * 1024;
 
 /// How the calls of benchPasses meet other work.
