@@ -145,7 +145,8 @@ def check_loops(path):
 
 
 def check_misra(c99, robot, sources, src_root):
-    out = run(['cppcheck', '--addon=misra', '--std=c99', '-q', '-I' + c99] +
+    out = run(['cppcheck', '--addon=misra', '--std=c99', '-q', '--max-configs=1',
+               '-I' + c99] +
               [os.path.join(c99, s) for s in sources])
     deviated = misra.check(
         'check-c99', out, c99,

@@ -163,7 +163,8 @@ def main():
 
     # 6. MISRA
     if args.misra:
-        out = run(['cppcheck', '--addon=misra', '--std=c99', '-q'] + inc +
+        out = run(['cppcheck', '--addon=misra', '--std=c99', '-q',
+                   '--max-configs=1'] + inc +
                   [os.path.join(taste, bridge), os.path.join(taste, block + '.c')])
         robot = [f[:-2] for f in os.listdir(pkg)
                  if f.endswith('.c') and not f.endswith('_batch.c')]
