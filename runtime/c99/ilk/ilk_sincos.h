@@ -115,6 +115,20 @@ static inline void ilk_sincos_batch(const double x[], double s[], double c[],
   }
 }
 
+/* fdlibm's atan breakpoints: t = |y / x| in [0, 7/16), [7/16, 11/16),
+ * [11/16, 19/16), [19/16, 39/16) or [39/16, inf] is interval 0 to 4, whose
+ * centre's atan is ilk_atan_hi + ilk_atan_lo; pi in two parts for the other
+ * half plane (index 1; index 0 is the identity). Both forms of ilk_atan2
+ * read them, the lane at constant indices, which compilers fold. */
+static const double ilk_atan_hi[5] = {
+    0.0, 4.63647609000806093515e-01, 7.85398163397448278999e-01,
+    9.82793723247329054082e-01, 1.57079632679489655800e+00};
+static const double ilk_atan_lo[5] = {
+    0.0, 2.26987774529616870924e-17, 3.06161699786838301793e-17,
+    1.39033110312309984516e-17, 6.12323399573676603587e-17};
+static const double ilk_atan_pi[2] = {0.0, 3.14159265358979311600e+00};
+static const double ilk_atan_pi_lo[2] = {0.0, 1.22464679914735317720e-16};
+
 /* atan(t) = hi + atan(r) - lo's correction: fdlibm's odd polynomial on the
  * reduced argument r of t's interval, whose atan of the centre is hi + lo
  * (both 0 below 7/16). Shared by both forms of ilk_atan2. */
@@ -160,8 +174,6 @@ ILK_SINCOS_INLINE double ilk_atan2_lane(double y, double x) {
 #if defined(__clang__) && !defined(ILK_FP_CONTRACT_FAST)
 #pragma STDC FP_CONTRACT OFF
 #endif
-  const double pi = 3.14159265358979311600e+00;
-  const double pi_lo = 1.22464679914735317720e-16;
   const double t = ilk_atan2_ratio(y, x);
   /* The interval of t, each breakpoint overriding the one below: two-way
    * selections that vectorizers turn into blends (a chain of nested ones
@@ -179,23 +191,23 @@ ILK_SINCOS_INLINE double ilk_atan2_lane(double y, double x) {
   double lo = 0.0;
   num = (t >= 0.4375) ? n0 : num;
   den = (t >= 0.4375) ? d0 : den;
-  hi = (t >= 0.4375) ? 4.63647609000806093515e-01 : hi;
-  lo = (t >= 0.4375) ? 2.26987774529616870924e-17 : lo;
+  hi = (t >= 0.4375) ? ilk_atan_hi[1] : hi;
+  lo = (t >= 0.4375) ? ilk_atan_lo[1] : lo;
   num = (t >= 0.6875) ? n1 : num;
   den = (t >= 0.6875) ? d1 : den;
-  hi = (t >= 0.6875) ? 7.85398163397448278999e-01 : hi;
-  lo = (t >= 0.6875) ? 3.06161699786838301793e-17 : lo;
+  hi = (t >= 0.6875) ? ilk_atan_hi[2] : hi;
+  lo = (t >= 0.6875) ? ilk_atan_lo[2] : lo;
   num = (t >= 1.1875) ? n2 : num;
   den = (t >= 1.1875) ? d2 : den;
-  hi = (t >= 1.1875) ? 9.82793723247329054082e-01 : hi;
-  lo = (t >= 1.1875) ? 1.39033110312309984516e-17 : lo;
+  hi = (t >= 1.1875) ? ilk_atan_hi[3] : hi;
+  lo = (t >= 1.1875) ? ilk_atan_lo[3] : lo;
   num = (t >= 2.4375) ? -1.0 : num;
   den = (t >= 2.4375) ? t : den;
-  hi = (t >= 2.4375) ? 1.57079632679489655800e+00 : hi;
-  lo = (t >= 2.4375) ? 6.12323399573676603587e-17 : lo;
+  hi = (t >= 2.4375) ? ilk_atan_hi[4] : hi;
+  lo = (t >= 2.4375) ? ilk_atan_lo[4] : lo;
   double a = ilk_atan_reduced(num / den, hi, lo);
   /* x < 0 (or -0): the other half plane; then y's sign. */
-  a = (copysign(1.0, x) < 0.0) ? (pi - (a - pi_lo)) : a;
+  a = (copysign(1.0, x) < 0.0) ? (ilk_atan_pi[1] - (a - ilk_atan_pi_lo[1])) : a;
   return copysign(a, y);
 }
 
@@ -220,29 +232,23 @@ static inline double ilk_atan2(double y, double x) {
   static const double num_b[5] = {0.0, -1.0, -1.0, -1.5, -1.0};
   static const double den_c[5] = {0.0, 1.0, 1.0, 1.5, 1.0};
   static const double den_d[5] = {1.0, 2.0, 1.0, 1.0, 0.0};
-  static const double atan_hi[5] = {
-      0.0, 4.63647609000806093515e-01, 7.85398163397448278999e-01,
-      9.82793723247329054082e-01, 1.57079632679489655800e+00};
-  static const double atan_lo[5] = {
-      0.0, 2.26987774529616870924e-17, 3.06161699786838301793e-17,
-      1.39033110312309984516e-17, 6.12323399573676603587e-17};
-  static const double half_base[2] = {0.0, 3.14159265358979311600e+00};
   static const double half_sign[2] = {1.0, -1.0};
-  static const double half_lo[2] = {0.0, 1.22464679914735317720e-16};
   const double t = ilk_atan2_ratio(y, x);
   const double tn = (t < 4.0) ? t : 4.0;
   int i = 0;
   int h = 0;
   double a;
-  i += (t >= 0.4375) ? (int)1 : (int)0;
-  i += (t >= 0.6875) ? (int)1 : (int)0;
-  i += (t >= 1.1875) ? (int)1 : (int)0;
-  i += (t >= 2.4375) ? (int)1 : (int)0;
+  /* Sums, not initializers: cppcheck reads `int i = c ? 1 : 0` as a
+   * composite expression widened (MISRA 10.6). */
+  i += (t >= 0.4375) ? 1 : 0;
+  i += (t >= 0.6875) ? 1 : 0;
+  i += (t >= 1.1875) ? 1 : 0;
+  i += (t >= 2.4375) ? 1 : 0;
   a = ilk_atan_reduced(((num_a[i] * tn) + num_b[i]) /
                            ((den_c[i] * t) + den_d[i]),
-                       atan_hi[i], atan_lo[i]);
-  h += (copysign(1.0, x) < 0.0) ? (int)1 : (int)0;
-  a = half_base[h] + (half_sign[h] * (a - half_lo[h]));
+                       ilk_atan_hi[i], ilk_atan_lo[i]);
+  h += (copysign(1.0, x) < 0.0) ? 1 : 0;
+  a = ilk_atan_pi[h] + (half_sign[h] * (a - ilk_atan_pi_lo[h]));
   return copysign(a, y);
 }
 static inline double ilk_acos(double x) {
