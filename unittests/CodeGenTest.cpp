@@ -1,6 +1,10 @@
 //===- CodeGenTest.cpp - Generated files read back as what they say -------===//
 #include "TestUtils.h"
+#include "ilk/CodeGen/EmissionPlan.h"
 #include "ilk/Target/EigenEmitter.h"
+
+// The C99 runtime, for the bound of its small sines and cosines.
+#include "../runtime/c99/ilk/ilk_sincos.h"
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
@@ -35,4 +39,10 @@ TEST(CodeGen, MetadataIsYAMLWhateverTheNames) {
     EXPECT_EQ(Root["fk"]["outputs"][0]["meaning"].as<std::string>(),
               "pose of b: #c wrt a");
   }
+}
+
+// The emitter sends to the runtime's small sines and cosines the angles the
+// joint limits keep within its bound: the two must be the same number.
+TEST(CodeGen, SmallTrigBoundIsTheRuntimes) {
+  EXPECT_EQ(SmallTrigBound, ILK_SINCOS_SMALL);
 }

@@ -11,6 +11,7 @@
 #include "ilk/IR/Builder.h"
 #include "ilk/IR/OpCases.h"
 #include "ilk/IR/Printer.h"
+#include "ilk/IR/Range.h"
 #include "ilk/IR/Verifier.h"
 
 #include <Eigen/Geometry>
@@ -492,4 +493,55 @@ TEST(Ops, ClassifyingPropertiesMatchTheTyping) {
     EXPECT_FALSE(Has(OpProp::Geometric) && Has(OpProp::Iterative))
         << Info.Mnemonic;
   }
+}
+
+// What the joint limits bound (getValueRange, which picks the runtime's small
+// sines and cosines): a coordinate through its joint's scale and offset, the
+// intersection of two joints' limits on one coordinate, sums, differences
+// and products; a coordinate without limits, a product with an unbounded
+// factor, another argument than the positions and a division are unbounded.
+TEST(IR, ValueRangesFollowTheLimits) {
+  auto T = parseIR(
+      "module @r {\n"
+      "  joint @a revolute coord 0 scale 2 offset 1 axis [0, 0, 1] "
+      "limits [-3, 5]\n"
+      "  joint @b revolute coord 1 axis [0, 0, 1] limits [-1, 4]\n"
+      "  joint @m revolute coord 1 scale -1 axis [0, 0, 1] limits [-2, 3]\n"
+      "  joint @c revolute coord 2 axis [0, 0, 1]\n"
+      "  frame @f0\n  frame @f1 : @f0 via @a\n  frame @f2 : @f1 via @b\n"
+      "  frame @f3 : @f2 via @m\n  frame @f4 : @f3 via @c\n"
+      "  func @f(%q: jstate<3>, %v: jstate<3>) -> (r: f64) {\n"
+      "    %a = jstate.get %q, 0 : f64\n"
+      "    %b = jstate.get %q, 1 : f64\n"
+      "    %c = jstate.get %q, 2 : f64\n"
+      "    %v0 = jstate.get %v, 0 : f64\n"
+      "    %k = const -0.5 : f64\n"
+      "    %sum = add %a, %b : f64\n"
+      "    %diff = sub %a, %b : f64\n"
+      "    %prod = mul %k, %diff : f64\n"
+      "    %neg = neg %a : f64\n"
+      "    %cb = mul %c, %k : f64\n"
+      "    %quo = div %a, %b : f64\n"
+      "    return %a\n  }\n}\n");
+  ASSERT_TRUE(T->M) << T->Errors;
+  const Function &F = *T->M->Functions[0];
+  auto R = [&](const char *Name) {
+    for (const auto &O : F.Body)
+      if (O->hasResult() && O->Result.Name && T->M->str(O->Result.Name) == Name)
+        return getValueRange(*T->M, O->Result);
+    ADD_FAILURE() << Name;
+    return Range();
+  };
+  auto Is = [](Range X, double Lo, double Hi) {
+    return X.Lo == Lo && X.Hi == Hi;
+  };
+  EXPECT_TRUE(Is(R("a"), -2, 2)); // 2 q + 1 in [-3, 5]
+  EXPECT_TRUE(Is(R("b"), -1, 2)); // [-1, 4] and -q in [-2, 3]
+  EXPECT_TRUE(Is(R("sum"), -3, 4));
+  EXPECT_TRUE(Is(R("diff"), -4, 3));
+  EXPECT_TRUE(Is(R("prod"), -1.5, 2));
+  EXPECT_TRUE(Is(R("neg"), -2, 2));
+  EXPECT_TRUE(R("prod").within(2) && !R("sum").within(3.5));
+  for (const char *U : {"c", "cb", "v0", "quo"})
+    EXPECT_TRUE(Is(R(U), -INFINITY, INFINITY)) << U;
 }

@@ -400,6 +400,46 @@ TEST(Runtime, SineQuadrantIsTheSelection) {
     EXPECT_TRUE(Check(X)) << X;
 }
 
+// The small forms (angles the joint limits bound to |x| <= 7: pi/2 in two
+// parts, the quadrant from |k| <= 4) against glibc: 1 ulp, as the general
+// lane, on random angles and the neighbours of multiples of pi/2, where r is
+// smallest and the two reductions differ in the last bit. Outside the bound
+// (and for NaN) the lane says so and the batch gives the general form's
+// results.
+TEST(Runtime, SmallSinCosIsAccurate) {
+  double Worst = 0;
+  auto Check = [&](double X) {
+    double S, C;
+    ASSERT_EQ(sincos_small_lane(X, &S, &C), 0) << X;
+    Worst = std::max(Worst, ulps(S, std::sin(X)));
+    Worst = std::max(Worst, ulps(C, std::cos(X)));
+  };
+  Rng G(13);
+  for (int I = 0; I < 100000; ++I)
+    Check(G.uniform(-ILK_SINCOS_SMALL, ILK_SINCOS_SMALL));
+  for (int K = -4; K <= 4; ++K) {
+    double Lo = K * (M_PI / 2), Hi = Lo;
+    for (int I = 0; I < 2000; ++I) {
+      Check(Lo = std::nextafter(Lo, -10.0));
+      Check(Hi = std::nextafter(Hi, 10.0));
+    }
+  }
+  for (double X : {0.0, -0.0, 1e-300, -1e-300, 7.0, -7.0})
+    Check(X);
+  EXPECT_LE(Worst, 1.0);
+  double S, C;
+  for (double X :
+       {std::nextafter(7.0, 8.0), -7.5, 1e9, double(NAN), double(INFINITY)})
+    EXPECT_EQ(sincos_small_lane(X, &S, &C), 1) << X;
+  double X[3] = {0.5, 7.5, -2.0}, S3[3], C3[3], Sg[3], Cg[3];
+  sincos_small_batch(X, S3, C3, 3);
+  sincos_batch(X, Sg, Cg, 3);
+  for (int K = 0; K < 3; ++K) {
+    EXPECT_EQ(S3[K], Sg[K]) << X[K];
+    EXPECT_EQ(C3[K], Cg[K]) << X[K];
+  }
+}
+
 // The single-call atan2 and acos (tables) are the batch lane's (selections)
 // to the bit, so that batches equal single calls: on random arguments, on
 // every interval breakpoint and its neighbours, and on zeros, infinities and

@@ -111,8 +111,8 @@ const std::string &KernelWriter::trig(unsigned Slot, bool Sine) {
     std::string I = std::to_string(Slot);
     SlotSin[Slot] = "s" + I;
     SlotCos[Slot] = "c" + I;
-    OS << "    double s" << I << ", c" << I
-       << ";\n    big |= " << Syn.SinCosLane << "("
+    OS << "    double s" << I << ", c" << I << ";\n    big |= "
+       << (Slot < B.TrigSmall ? Syn.SinCosSmallLane : Syn.SinCosLane) << "("
        << elems(B.TrigArgs[Slot])[0] << ", &s" << I << ", &c" << I << ");\n";
   }
   return Sine ? SlotSin[Slot] : SlotCos[Slot];

@@ -266,8 +266,24 @@ void CFamilyEmitter::emitTrigBatch() {
     OS << "  double " << TrigS << "[" << N
        << (Syn.OneDeclaratorPerLine ? "];\n  double " : "], ") << TrigC << "["
        << N << "];\n";
-  OS << "  " << Syn.Runtime << "sincos_batch(" << TrigX << ", " << TrigS << ", "
-     << TrigC << (Syn.SinCosCount ? ", " + N : "") << ");\n";
+  // The angles the joint limits bound come first (BodyPlan::TrigSmall), for
+  // the small form; a count, and the rest from their first element, where
+  // the batch has both.
+  const unsigned Small = B.TrigSmall;
+  if (Small > 0)
+    OS << "  " << Syn.Runtime << "sincos_small_batch(" << TrigX << ", " << TrigS
+       << ", " << TrigC << ", " << Small << ");\n";
+  if (Small == 0) {
+    OS << "  " << Syn.Runtime << "sincos_batch(" << TrigX << ", " << TrigS
+       << ", " << TrigC << (Syn.SinCosCount ? ", " + N : "") << ");\n";
+  } else if (Small < B.TrigArgs.size()) {
+    auto From = [&](const std::string &A) {
+      return "&" + A + "[" + std::to_string(Small) + "]";
+    };
+    OS << "  " << Syn.Runtime << "sincos_batch(" << From(TrigX) << ", "
+       << From(TrigS) << ", " << From(TrigC) << ", "
+       << B.TrigArgs.size() - Small << ");\n";
+  }
 }
 
 void CFamilyEmitter::decl(const Op &O) {

@@ -1,6 +1,7 @@
 //===- EmissionPlan.cpp - What every back end prints ----------------------===//
 #include "ilk/CodeGen/EmissionPlan.h"
 #include "ilk/CodeGen/CppNames.h"
+#include "ilk/IR/Range.h"
 #include "ilk/Support/ErrorHandling.h"
 
 #include <algorithm>
@@ -108,6 +109,8 @@ ModulePlan::ModulePlan(const Module &M) : M(M), G(M), Dofs(M.getNumDofs()) {
     for (const auto &O : F.Body) {
       if (isTrig(*O)) {
         AnyTrig = true;
+        if (getValueRange(M, *O->Operands[0]).within(SmallTrigBound))
+          S.SmallTrig.insert(O->Operands[0]);
         const Op *D = O->Operands[0]->Def;
         PlainTrig &= D && D->Kind == OpKind::JStateGet &&
                      D->Operands[0] == F.Args[0].get();
@@ -287,6 +290,15 @@ BodyPlan::BodyPlan(const SolverPlan &S, TrigStrategy Trig,
     }
     if (TrigArgs.size() < 2) // nothing to gain over one libm call
       TrigArgs.clear();
+    // The angles the joint limits bound first: one call of the runtime's
+    // small form takes them.
+    TrigSmall =
+        unsigned(std::stable_partition(
+                     TrigArgs.begin(), TrigArgs.end(),
+                     [&](const Value *V) { return S.SmallTrig.count(V) > 0; }) -
+                 TrigArgs.begin());
+    for (unsigned I = 0; I < TrigArgs.size(); ++I)
+      ArgIndex[TrigArgs[I]] = I;
     if (!TrigArgs.empty()) {
       // The ops the arguments need, in program order, before the batch.
       std::unordered_set<const Op *> Need;

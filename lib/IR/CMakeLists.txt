@@ -4,6 +4,7 @@ add_library(ILKIR STATIC
   Geometry.cpp
   IK.cpp
   IR.cpp
+  Range.cpp
   Lexer.cpp
   Parser.cpp
   Printer.cpp

@@ -43,6 +43,9 @@ struct BatchSyntax {
   /// The runtime's one-lane sine and cosine: int f(double x, double *s,
   /// double *c), nonzero when x is outside the polynomial's range.
   const char *SinCosLane;
+  /// Its form for angles the joint limits bound (BodyPlan::TrigSmall),
+  /// nonzero beyond SmallTrigBound.
+  const char *SinCosSmallLane;
 };
 
 /// Whether the live body of \p B is arithmetic on the elements of the

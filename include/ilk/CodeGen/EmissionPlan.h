@@ -37,6 +37,11 @@ struct IKForm {
   std::string Roles;
 };
 
+/// The bound of the runtime's small sines and cosines, ILK_SINCOS_SMALL of
+/// ilk_sincos.h (a unit test checks they agree): angles the joint limits
+/// keep within +-SmallTrigBound take them.
+constexpr double SmallTrigBound = 7.0;
+
 /// What a back end needs to know of one function before printing it.
 struct SolverPlan {
   const Function *F = nullptr;
@@ -45,6 +50,9 @@ struct SolverPlan {
   /// Every sine and cosine is of a plain coordinate of the first input: an
   /// overload taking them precomputed can be emitted.
   bool TrigGiven = false;
+  /// Operands of sin/cos that the joint limits bound to |x| <=
+  /// SmallTrigBound (getValueRange): the runtime's small forms take them.
+  PtrSet<Value> SmallTrig;
   bool HasIKPos = false; ///< has ik.pos ops (solver settings, diagnostics)
   bool HasIKVel = false; ///< has ik.vel ops
   bool HasIKForm = false;
@@ -133,11 +141,14 @@ struct BodyPlan {
 
   const SolverPlan &S;
   TrigStrategy Trig;
-  PtrSet<Op> Live;                     ///< ops whose result or effect is needed
-  PtrMap<Value, unsigned> Uses;        ///< uses by live ops
-  PtrMap<Value, int> DirectOut;        ///< value computed into output slot K
-  PtrSet<Op> Inlined;                  ///< make ops written element-wise
-  std::vector<const Value *> TrigArgs; ///< arguments of the batch
+  PtrSet<Op> Live;              ///< ops whose result or effect is needed
+  PtrMap<Value, unsigned> Uses; ///< uses by live ops
+  PtrMap<Value, int> DirectOut; ///< value computed into output slot K
+  PtrSet<Op> Inlined;           ///< make ops written element-wise
+  /// Arguments of the batch: the first TrigSmall of them in
+  /// SolverPlan::SmallTrig, computed by the runtime's small form.
+  std::vector<const Value *> TrigArgs;
+  unsigned TrigSmall = 0;
   PtrMap<Op, unsigned> TrigSlot; ///< batched sin/cos op -> index in TrigArgs
   std::vector<Statement> Statements;
   /// The body reads the constant poses (or calls a function that does).

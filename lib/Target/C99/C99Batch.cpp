@@ -128,7 +128,7 @@ std::string C99Model::batchSource(const std::string &Banner) const {
      << "#include \"ilk/ilk_sincos.h\"\n\n#include <limits.h>\n#include "
         "<math.h>\n\n"
      << BatchKernelMacros;
-  static const BatchSyntax Syn = {"ilk_sincos_lane"};
+  static const BatchSyntax Syn = {"ilk_sincos_lane", "ilk_sincos_small_lane"};
   for (const Solver &S : Solvers) {
     if (!hasBatchEntry(S))
       continue;

@@ -103,7 +103,7 @@ std::string EigenModel::batchSource(const std::string &Banner) const {
      << "#include <ilk/runtime/sincos.h>\n\n#include <cmath>\n"
      << "#include <stddef.h>\n\n"
      << BatchKernelMacros << "\nnamespace " << Robot << " {\n";
-  static const BatchSyntax Syn = {"ilk::sincos_lane"};
+  static const BatchSyntax Syn = {"ilk::sincos_lane", "ilk::sincos_small_lane"};
   for (const Solver &S : Solvers) {
     if (!hasBatchEntry(S))
       continue;

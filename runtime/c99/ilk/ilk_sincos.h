@@ -6,7 +6,9 @@
  * pi/2 in three parts, fdlibm's minimax polynomials of degree 13 (sin) and
  * 14 (cos) on |r| <= pi/4, then the quadrant k mod 4; at most 1 ulp from
  * glibc on |x| <= 100, 2 ulp on |x| <= 1e5. Beyond 1e5, or for non-finite
- * input, the whole batch falls back to sin() and cos().
+ * input, the whole batch falls back to sin() and cos(). Angles the joint
+ * limits bound to |x| <= ILK_SINCOS_SMALL take a shorter reduction (the
+ * _small forms), with the general one where an angle is outside after all.
  *
  * Vectorization: the loop body is branch-free arithmetic with selections
  * that compilers turn into vector blends, so GCC (-O2 from GCC 12, -O3
@@ -26,6 +28,31 @@
 #define ILK_SINCOS_INLINE static inline
 #endif
 
+/* fdlibm's polynomials: *sinr = sin(r), *cosr = cos(r) for |r| <= pi/4 (a
+ * little beyond is fine), shared by both reductions. */
+ILK_SINCOS_INLINE void ilk_sincos_poly(double r, double *sinr, double *cosr) {
+#if defined(__clang__) && !defined(ILK_FP_CONTRACT_FAST)
+#pragma STDC FP_CONTRACT OFF
+#endif
+  const double r2 = r * r;
+  double sn = (r2 * 1.58969099521155010221e-10) - 2.50507602534068634195e-08;
+  double co = (r2 * -1.13596475577881948265e-11) + 2.08757232129817482790e-09;
+  double hz;
+  double w;
+  sn = (sn * r2) + 2.75573137070700676789e-06;
+  sn = (sn * r2) - 1.98412698298579493134e-04;
+  sn = (sn * r2) + 8.33333333332248946124e-03;
+  sn = (sn * r2) - 1.66666666666666324348e-01;
+  *sinr = r + ((r * r2) * sn);
+  co = (co * r2) - 2.75573143513906633035e-07;
+  co = (co * r2) + 2.48015872894767294178e-05;
+  co = (co * r2) - 1.38888888888741095749e-03;
+  co = (co * r2) + 4.16666666666666019037e-02;
+  hz = 0.5 * r2;
+  w = 1.0 - hz;
+  *cosr = w + (((1.0 - w) - hz) + ((r2 * r2) * co));
+}
+
 /* The polynomials on the reduced argument: *sinr = sin(r), *cosr = cos(r)
  * for x = k pi/2 + r; returns k mod 4, exactly 0, 1, 2 or 3 for
  * |x| <= 1e5. */
@@ -42,28 +69,9 @@ ILK_SINCOS_INLINE double ilk_sincos_reduced(double x, double *sinr,
   /* 2^52 + 2^51: adding and subtracting it rounds to the nearest integer. */
   const double round_magic = 6755399441055744.0;
   const double k = ((x * two_over_pi) + round_magic) - round_magic;
-  const double r = ((x - (k * p1)) - (k * p2)) - (k * p3);
-  const double r2 = r * r;
-  double sn = (r2 * 1.58969099521155010221e-10) - 2.50507602534068634195e-08;
-  double co = (r2 * -1.13596475577881948265e-11) + 2.08757232129817482790e-09;
-  double hz;
-  double w;
-  double q;
-  sn = (sn * r2) + 2.75573137070700676789e-06;
-  sn = (sn * r2) - 1.98412698298579493134e-04;
-  sn = (sn * r2) + 8.33333333332248946124e-03;
-  sn = (sn * r2) - 1.66666666666666324348e-01;
-  *sinr = r + ((r * r2) * sn);
-  co = (co * r2) - 2.75573143513906633035e-07;
-  co = (co * r2) + 2.48015872894767294178e-05;
-  co = (co * r2) - 1.38888888888741095749e-03;
-  co = (co * r2) + 4.16666666666666019037e-02;
-  hz = 0.5 * r2;
-  w = 1.0 - hz;
-  *cosr = w + (((1.0 - w) - hz) + ((r2 * r2) * co));
+  ilk_sincos_poly(((x - (k * p1)) - (k * p2)) - (k * p3), sinr, cosr);
   /* The quadrant k mod 4: floor(k / 4) = round(k / 4 - 3 / 8). */
-  q = k - (4.0 * ((((k * 0.25) - 0.375) + round_magic) - round_magic));
-  return q;
+  return k - (4.0 * ((((k * 0.25) - 0.375) + round_magic) - round_magic));
 }
 
 /* *s = sin(x), *c = cos(x) by the polynomial, for |x| <= 1e5; returns 1
@@ -75,7 +83,7 @@ ILK_SINCOS_INLINE double ilk_sincos_reduced(double x, double *sinr,
  * cos(q pi/2) = |q - 2| - 1 and sin(q pi/2) = 1 - |q - 1|: products with 0
  * and +-1 and sums with a zero, which give fdlibm's selection of +-sin r or
  * +-cos r to the bit (cos r > 0.7 is never zero, sin r is zero only at
- * x = +-0, whose sign the difference keeps). Arithmetic rather than
+ * x = +-0, where the polynomial gives +0). Arithmetic rather than
  * selections, because scalar code compiles selections to branches that
  * random angles mispredict, the more so when other work between calls has
  * taken the predictors (UR5 pose at -O2, cold: 2x the hot call). */
@@ -91,6 +99,46 @@ ILK_SINCOS_INLINE int ilk_sincos_lane(double x, double *s, double *c) {
   *c = (cosr * cq) - (sinr * sq);
   /* NaN compares false: !(|x| <= 1e5) catches it. */
   return (fabs(x) <= 1e5) ? 0 : 1;
+}
+
+/* The bound of the _small forms, |x| <= ILK_SINCOS_SMALL: 7 > 2 pi, so that
+ * joints turning +-360 degrees take them, and x = k pi/2 + r has
+ * |k| <= 4. */
+#define ILK_SINCOS_SMALL 7.0
+
+/* ilk_sincos_lane for |x| <= ILK_SINCOS_SMALL (returns 1 outside, or for
+ * NaN, where the results are not meaningful), with fewer operations (58
+ * against 62, 24 products against 26) for the angles the joint limits
+ * bound (docs/CodeGen.md, "Sines and cosines"): pi/2 in two parts, because
+ * P1, the double nearest pi/2, has 50 significant bits, so that k P1 is
+ * exact for |k| <= 8 and x - k P1 exact (Sterbenz), and the quadrant from
+ * |k| <= 4 directly, cos(k pi/2) = ||k| - 2| - 1 and
+ * sin(k pi/2) = sign(x) (|||k| - 1| - 2| - 1), without k mod 4. The same
+ * polynomials, as accurate as the general lane (<= 1 ulp from glibc, the
+ * same bits in RuntimeTest.cpp's angles); fdlibm's selection of +-sin r or
+ * +-cos r with exact products, as there. */
+ILK_SINCOS_INLINE int ilk_sincos_small_lane(double x, double *s, double *c) {
+#if defined(__clang__) && !defined(ILK_FP_CONTRACT_FAST)
+#pragma STDC FP_CONTRACT OFF
+#endif
+  const double p1 = 1.57079632679489655800e+00;
+  const double p2 = 6.12323399573676603587e-17;
+  const double two_over_pi = 6.36619772367581382433e-01;
+  const double round_magic = 6755399441055744.0;
+  const double k = ((x * two_over_pi) + round_magic) - round_magic;
+  double sinr;
+  double cosr;
+  double a;
+  double cq;
+  double sq;
+  ilk_sincos_poly((x - (k * p1)) - (k * p2), &sinr, &cosr);
+  a = fabs(k);
+  cq = fabs(a - 2.0) - 1.0;
+  /* sin(k pi/2) = sign(k) sin(|k| pi/2), and k has x's sign. */
+  sq = (fabs(fabs(a - 1.0) - 2.0) - 1.0) * copysign(1.0, x);
+  *s = (sinr * cq) + (cosr * sq);
+  *c = (cosr * cq) - (sinr * sq);
+  return (fabs(x) <= ILK_SINCOS_SMALL) ? 0 : 1;
 }
 
 /* s[i] = sin(x[i]), c[i] = cos(x[i]) for i < n. */
@@ -112,6 +160,21 @@ static inline void ilk_sincos_batch(const double x[], double s[], double c[],
     for (i = 0; i < n; i++) {
       (void)ilk_sincos_lane(x[i], &s[i], &c[i]);
     }
+  }
+}
+
+/* ilk_sincos_batch for angles the joint limits bound to
+ * |x| <= ILK_SINCOS_SMALL, by ilk_sincos_small_lane; if one is outside
+ * after all, all of them by ilk_sincos_batch. */
+static inline void ilk_sincos_small_batch(const double x[], double s[],
+                                          double c[], int n) {
+  int out = 0;
+  int i;
+  for (i = 0; i < n; i++) {
+    out |= ilk_sincos_small_lane(x[i], &s[i], &c[i]);
+  }
+  if (out != 0) {
+    ilk_sincos_batch(x, s, c, n);
   }
 }
 

@@ -12,6 +12,8 @@
 // Measured against glibc over 10^7 random angles (unittests/RuntimeTest.cpp):
 // at most 1 ulp apart on |x| <= 100, at most 2 ulp for |x| <= 1e5. Beyond 1e5,
 // or for non-finite inputs, the batch falls back to std::sin and std::cos.
+// Angles the joint limits bound to |x| <= 7 take the _small forms: pi/2 in
+// two parts and the quadrant without k mod 4 (58 operations, not 62).
 //
 //===----------------------------------------------------------------------===//
 #ifndef ILK_RUNTIME_SINCOS_H
@@ -35,6 +37,13 @@ inline void sincos_batch(const double (&Xs)[N], double (&Ss)[N],
   ::ilk_sincos_batch(Xs, Ss, Cs, N);
 }
 
+/// sincos_batch for angles the joint limits bound to |X| <= ILK_SINCOS_SMALL
+/// (7): a shorter reduction, the same accuracy; the general one for all N
+/// if an angle is outside after all.
+inline void sincos_small_batch(const double *X, double *S, double *C, int N) {
+  ::ilk_sincos_small_batch(X, S, C, N);
+}
+
 #if defined(__GNUC__)
 #define ILK_SINCOS_LANE_INLINE __attribute__((always_inline)) inline
 #else
@@ -48,6 +57,12 @@ inline void sincos_batch(const double (&Xs)[N], double (&Ss)[N],
 /// their vectorized loops, always inlined.
 ILK_SINCOS_LANE_INLINE int sincos_lane(double X, double *S, double *C) {
   return ::ilk_sincos_lane(X, S, C);
+}
+
+/// One lane of sincos_small_batch: returns 1 when |X| > ILK_SINCOS_SMALL (or
+/// NaN), where the results are not meaningful.
+ILK_SINCOS_LANE_INLINE int sincos_small_lane(double X, double *S, double *C) {
+  return ::ilk_sincos_small_lane(X, S, C);
 }
 
 } // namespace ilk
