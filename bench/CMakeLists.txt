@@ -33,15 +33,17 @@ function(ilk_bench_package ns model query limits target)
     COMMENT "Generating ${ns}")
 endfunction()
 
-# ilk_bench_robot(<name> <model> <query> <base link> <tip link>): generates
-# namespaces <name>_O0 and <name>_O2 from the query, whose solvers must be
-# `pose` (tip wrt base) and `pose_jac` (the same and its Jacobian), and the
-# C99 package <name>_c99 (-O2).
+# ilk_bench_robot(<name> <model> <query> <base link> <tip link> [<limits>]):
+# generates namespaces <name>_O0 and <name>_O2 from the query, whose solvers
+# must be `pose` (tip wrt base) and `pose_jac` (the same and its Jacobian),
+# and the C99 package <name>_c99 (-O2), with the joint limits file if one is
+# given (else the model's limits).
 enable_language(C)
 function(ilk_bench_robot name model query base tip)
+  set(limits "${ARGN}")
   set(ns ${name}_c99)
   set(dir ${ILK_BENCH_GEN}/${ns})
-  ilk_bench_package(${ns} ${model} ${query} "" c99 -O2)
+  ilk_bench_package(${ns} ${model} ${query} "${limits}" c99 -O2)
   list(APPEND ILK_BENCH_SOURCES ${dir}/${ns}.c ${dir}/${ns}_batch.c)
   # As the package's CMakeLists.txt with <package>_OPENMP=ON: omp simd and
   # OpenMP threads.
@@ -52,7 +54,7 @@ function(ilk_bench_robot name model query base tip)
   foreach(level O0 O2)
     set(ns ${name}_${level})
     set(dir ${ILK_BENCH_GEN}/${ns})
-    ilk_bench_package(${ns} ${model} ${query} "" eigen -${level})
+    ilk_bench_package(${ns} ${model} ${query} "${limits}" eigen -${level})
     list(APPEND ILK_BENCH_SOURCES ${dir}/${ns}.cpp ${dir}/${ns}_batch.cpp)
     # As the package's CMakeLists.txt compiles its batch entry points.
     set_source_files_properties(${dir}/${ns}_batch.cpp PROPERTIES
@@ -67,7 +69,8 @@ function(ilk_bench_robot name model query base tip)
   if(NOT ILK_BENCH_SMOKE)
   set(ns ${name}_fma)
   set(dir ${ILK_BENCH_GEN}/${ns})
-  ilk_bench_package(${ns} ${model} ${query} "" eigen -O2 --fp-contract=fast)
+  ilk_bench_package(${ns} ${model} ${query} "${limits}" eigen -O2
+                    --fp-contract=fast)
   list(APPEND ILK_BENCH_SOURCES ${dir}/${ns}.cpp ${dir}/${ns}_batch.cpp)
   set_source_files_properties(${dir}/${ns}.cpp PROPERTIES
     COMPILE_OPTIONS "-ffp-contract=fast"
@@ -75,6 +78,19 @@ function(ilk_bench_robot name model query base tip)
   set_source_files_properties(${dir}/${ns}_batch.cpp PROPERTIES
     COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-ffp-contract=fast"
     COMPILE_DEFINITIONS "ILK_OPENMP_SIMD;ILK_FP_CONTRACT_FAST")
+  string(APPEND ILK_BENCH_INCLUDES "#include \"${ns}/${ns}.h\"\n")
+  # The -O2 package built with the general sines and cosines only
+  # (ILK_SINCOS_NO_SMALL): what the small forms of bounded angles gain
+  # (docs/CodeGen.md, "Sines and cosines"), in the same run.
+  set(ns ${name}_gen)
+  set(dir ${ILK_BENCH_GEN}/${ns})
+  ilk_bench_package(${ns} ${model} ${query} "${limits}" eigen -O2)
+  list(APPEND ILK_BENCH_SOURCES ${dir}/${ns}.cpp ${dir}/${ns}_batch.cpp)
+  set_source_files_properties(${dir}/${ns}.cpp PROPERTIES
+    COMPILE_DEFINITIONS ILK_SINCOS_NO_SMALL)
+  set_source_files_properties(${dir}/${ns}_batch.cpp PROPERTIES
+    COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno"
+    COMPILE_DEFINITIONS "ILK_OPENMP_SIMD;ILK_SINCOS_NO_SMALL")
   string(APPEND ILK_BENCH_INCLUDES "#include \"${ns}/${ns}.h\"\n")
   endif()
   string(APPEND ILK_BENCH_ROBOTS
@@ -85,8 +101,9 @@ function(ilk_bench_robot name model query base tip)
 endfunction()
 
 set(q ${CMAKE_CURRENT_SOURCE_DIR}/robots)
+# The UR5 with its joint limits (+-360 degrees), as the IK benchmarks take it.
 ilk_bench_robot(ur5 ${PROJECT_SOURCE_DIR}/examples/ur5/ur5.kindsl ${q}/ur5.dtdsl
-                base wrist_3)
+                base wrist_3 ${PROJECT_SOURCE_DIR}/examples/ur5/ur5-joint-limits.yaml)
 # Third-party URDFs, when ../shared/data is next to the repository.
 set(urdfs ${PROJECT_SOURCE_DIR}/../shared/data/robots)
 if(EXISTS ${urdfs}/panda.urdf)

@@ -124,6 +124,16 @@ J c99JacobianOf(void (*)(const Js *, ilk_pose_t *, J *));
 #define ILK_BENCH_FMA_API(NS) void
 #endif
 
+/// The -O2 package with the general sines and cosines only
+/// (ILK_SINCOS_NO_SMALL; not in the smoke build: void).
+#if ILK_BENCH_FMA
+#define ILK_BENCH_GEN_VARIANT(NS) ILK_BENCH_VARIANT(NS)
+#define ILK_BENCH_GEN_API(NS) NS##_api
+#else
+#define ILK_BENCH_GEN_VARIANT(NS)
+#define ILK_BENCH_GEN_API(NS) void
+#endif
+
 /// The C99 batch options of the C++ ones.
 inline ilk_batch_options c99Options(const ilk::batch_options &O) {
   ilk_batch_options C;
@@ -546,7 +556,7 @@ template <class A, class B> double buildAgreement(const RobotData &R) {
   return Worst;
 }
 
-template <class O0, class O2, class C99, class Fma>
+template <class O0, class O2, class C99, class Fma, class Gen>
 void registerRobot(const char *Name, const char *Model, const char *Base,
                    const char *Tip) {
   Robots.push_back(loadRobot(Name, Model, Base, Tip));
@@ -623,6 +633,29 @@ void registerRobot(const char *Name, const char *Model, const char *Base,
                                    false);
     }
   }
+  // The general sines and cosines where the joint limits bound the angles:
+  // single calls and the batch in cache, within 1e-15 of the small forms.
+  if constexpr (!std::is_void_v<Gen>) {
+    const double GenAgree = buildAgreement<Gen, O2>(*R);
+    std::snprintf(Buf, sizeof Buf, "%.3g", GenAgree);
+    benchmark::AddCustomContext("gen-agreement/" + N, Buf);
+    if (!(GenAgree <= 1e-15)) {
+      std::fprintf(stderr,
+                   "ilk-bench: %s general sines differ by %g (bound 1e-15)\n",
+                   Name, GenAgree);
+      R->Ok = false;
+    }
+    benchmark::RegisterBenchmark((N + "/fk/gen-O2").c_str(), benchIlkPose<Gen>,
+                                 R);
+    benchmark::RegisterBenchmark((N + "/fk+jac/gen-O2").c_str(),
+                                 benchIlkPoseJac<Gen>, R);
+    benchmark::RegisterBenchmark((N + "/fk/gen-batch1k").c_str(),
+                                 benchIlkBatch<Gen, false, false>, R, 1024, 1,
+                                 false);
+    benchmark::RegisterBenchmark((N + "/fk+jac/gen-batch1k").c_str(),
+                                 benchIlkBatch<Gen, true, false>, R, 1024, 1,
+                                 false);
+  }
   for (auto [Tag, Count, Threads, Split] :
        {std::tuple<const char *, size_t, unsigned, bool>{"batch1k", 1024, 1,
                                                          false},
@@ -648,6 +681,7 @@ void registerRobot(const char *Name, const char *Model, const char *Base,
   ILK_BENCH_VARIANT(Name##_O0)                                                 \
   ILK_BENCH_VARIANT(Name##_O2)                                                 \
   ILK_BENCH_FMA_VARIANT(Name##_fma)                                            \
+  ILK_BENCH_GEN_VARIANT(Name##_gen)                                            \
   ILK_BENCH_C99(Name##_c99)
 #include "BenchRobots.inc"
 #undef ILK_BENCH_ROBOT
@@ -660,7 +694,8 @@ int main(int Argc, char **Argv) {
     return 1;
 #define ILK_BENCH_ROBOT(Name, Model, Base, Tip)                                \
   registerRobot<Name##_O0_api, Name##_O2_api, Name##_c99_api,                  \
-                ILK_BENCH_FMA_API(Name##_fma)>(#Name, Model, Base, Tip);
+                ILK_BENCH_FMA_API(Name##_fma), ILK_BENCH_GEN_API(Name##_gen)>( \
+      #Name, Model, Base, Tip);
 #include "BenchRobots.inc"
 #undef ILK_BENCH_ROBOT
   bool Ok = true;

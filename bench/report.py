@@ -1,13 +1,16 @@
 #!/usr/bin/env python3
 """Turns ilk-bench's JSON output into the Markdown table of the README.
 
-Usage: report.py RESULTS.json [CPU-NAME]
+Usage: report.py RESULTS.json [CPU-NAME [GEN-DIR]]
+GEN-DIR, the generated packages (build/bench/bench/gen), gives the batch
+kernels' operations per configuration.
 Rows: robot and operation; columns: ns/call of KDL, ILK -O0, ILK -O2 and the
 C99 back end's code (the median of the repetitions when there are several),
 then the speed-ups KDL/ILK, the C99 code's time relative to ILK -O2 and the
 largest difference from KDL.
 """
 import json
+import os
 import re
 import statistics
 import sys
@@ -24,6 +27,40 @@ def simd_width():
     if "avx2" in flags:
         return "AVX2: 4 doubles"
     return "SSE2: 2 doubles"
+
+
+# Operations of the runtime's sine-and-cosine lanes (ilk_sincos.h): the
+# general one and the small one of angles the joint limits bound.
+LANE_OPS = {"ilk::sincos_lane": 62, "ilk::sincos_small_lane": 58}
+
+
+def kernel_ops(path):
+    """Floating-point operations per configuration of each batch kernel of a
+    generated <ns>_batch.cpp: the body's (+, -, *, / and negations of its
+    `const double x = ...;` lines) and its sine lanes', with the lanes'
+    counts (small, general)."""
+    out, name = {}, None
+    with open(path) as f:
+        for line in f:
+            m = re.match(r".*static int (\w+)_batch_kernel\(", line)
+            if m:
+                name = m.group(1)
+                out[name] = [0, 0, 0]
+                continue
+            if name is None:
+                continue
+            m = re.match(r"\s*const double x\d+ = (.*);$", line)
+            if m:
+                e = m.group(1)
+                out[name][0] += len(re.findall(r" [-+*/] ", e))
+                out[name][0] += 1 if re.match(r"-[A-Za-z_(]", e) else 0
+            m = re.search(r"big \|= (ilk::sincos_\w*lane)\(", line)
+            if m:
+                out[name][0] += LANE_OPS[m.group(1)]
+                out[name][1 if "small" in m.group(1) else 2] += 1
+            if line.startswith("}"):
+                name = None
+    return out
 
 
 def main():
@@ -132,6 +169,41 @@ def main():
             cells += [f"{x:.2f}" if x else "-", f"{y:.2f}" if y else "-",
                       f"{x / y:.2f}×" if x and y else "-"]
         cells.append(ctx.get(f"fma-agreement/{robot}", "-"))
+        print(f"| {robot} | {op} | " + " | ".join(cells) + " |")
+
+    gen = sys.argv[3] if len(sys.argv) > 3 else None
+    print("\nSines and cosines of the angles the joint limits bound to "
+          "|x| <= 7, by the small forms (default) or the general ones "
+          "(`ILK_SINCOS_NO_SMALL`, the same source), ILK -O2: single calls and "
+          "the batch in cache (ns per configuration), with the kernel's "
+          "floating-point operations per configuration and its lanes "
+          "(small / general).\n")
+    print("| robot | operation | lanes | ops general | ops small | single general "
+          "| single small | speed-up | batch general | batch small | speed-up "
+          "| difference |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for (robot, op), who in rows:
+        med = {k: statistics.median(v) for k, v in who.items()}
+        if "gen-O2" not in med:
+            continue
+        ops = {}
+        if gen:
+            path = os.path.join(gen, f"{robot}_O2", f"{robot}_O2_batch.cpp")
+            if os.path.exists(path):
+                ops = kernel_ops(path)
+        k = ops.get("pose" if op == "fk" else "pose_jac")
+        lanes = f"{k[1]} / {k[2]}" if k else "-"
+        ops_small = str(k[0]) if k else "-"
+        ops_gen = str(k[0] + (LANE_OPS["ilk::sincos_lane"] -
+                              LANE_OPS["ilk::sincos_small_lane"]) * k[1]) \
+            if k else "-"
+        cells = [lanes, ops_gen, ops_small]
+        for a, b, n in (("gen-O2", "ilk-O2", 1),
+                        ("gen-batch1k", "ilk-batch1k", 1024)):
+            x, y = med.get(a), med.get(b)
+            cells += [f"{x / n:.2f}" if x else "-", f"{y / n:.2f}" if y else "-",
+                      f"{x / y:.2f}×" if x and y else "-"]
+        cells.append(ctx.get(f"gen-agreement/{robot}", "-"))
         print(f"| {robot} | {op} | " + " | ".join(cells) + " |")
 
     print("\nCold calls, ns per call, each beside its hot figure measured "

@@ -26,7 +26,7 @@ cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
   --benchmark_out="$dir/bench-results.json" --benchmark_out_format=json \
   --benchmark_report_aggregates_only=true "$@" >/dev/null
 python3 bench/report.py "$dir/bench-results.json" "${cpu:-unknown CPU}" \
-  | tee "$dir/bench-results.md"
+  "$dir/bench/gen" | tee "$dir/bench-results.md"
 
 echo
 "$dir/bin/ilk-ik-bench" --ik-out "$dir/ik-results.md" \

@@ -103,7 +103,8 @@ ILK_SINCOS_INLINE int ilk_sincos_lane(double x, double *s, double *c) {
 
 /* The bound of the _small forms, |x| <= ILK_SINCOS_SMALL: 7 > 2 pi, so that
  * joints turning +-360 degrees take them, and x = k pi/2 + r has
- * |k| <= 4. */
+ * |k| <= 4. Defining ILK_SINCOS_NO_SMALL makes them the general forms, to
+ * measure what they gain (bench/) or to rule them out. */
 #define ILK_SINCOS_SMALL 7.0
 
 /* ilk_sincos_lane for |x| <= ILK_SINCOS_SMALL (returns 1 outside, or for
@@ -117,6 +118,11 @@ ILK_SINCOS_INLINE int ilk_sincos_lane(double x, double *s, double *c) {
  * polynomials, as accurate as the general lane (<= 1 ulp from glibc, the
  * same bits in RuntimeTest.cpp's angles); fdlibm's selection of +-sin r or
  * +-cos r with exact products, as there. */
+#if defined(ILK_SINCOS_NO_SMALL)
+ILK_SINCOS_INLINE int ilk_sincos_small_lane(double x, double *s, double *c) {
+  return ilk_sincos_lane(x, s, c);
+}
+#else
 ILK_SINCOS_INLINE int ilk_sincos_small_lane(double x, double *s, double *c) {
 #if defined(__clang__) && !defined(ILK_FP_CONTRACT_FAST)
 #pragma STDC FP_CONTRACT OFF
@@ -140,6 +146,7 @@ ILK_SINCOS_INLINE int ilk_sincos_small_lane(double x, double *s, double *c) {
   *c = (cosr * cq) - (sinr * sq);
   return (fabs(x) <= ILK_SINCOS_SMALL) ? 0 : 1;
 }
+#endif
 
 /* s[i] = sin(x[i]), c[i] = cos(x[i]) for i < n. */
 static inline void ilk_sincos_batch(const double x[], double s[], double c[],
