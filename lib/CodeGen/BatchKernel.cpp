@@ -202,8 +202,26 @@ void KernelWriter::run(const std::string &Name) {
                     " * s + k]");
     Vals[A] = E;
   }
+  // Every sine and cosine first, after the ops their arguments need, then
+  // the rest: the lanes are independent of each other and of the body, and
+  // interleaved with it they held its registers (UR5 pose batch 6.9 -> 6.1
+  // ns per configuration with them first).
+  PtrSet<Op> Early;
+  std::vector<const Value *> Work(B.TrigArgs.begin(), B.TrigArgs.end());
+  while (!Work.empty()) {
+    const Value *V = Work.back();
+    Work.pop_back();
+    if (V->Def && Early.insert(V->Def))
+      for (const Value *X : V->Def->Operands)
+        Work.push_back(X);
+  }
   for (const auto &O : F.Body)
-    if (B.Live.count(O.get()))
+    if (Early.count(O.get()))
+      op(*O);
+  for (unsigned Slot = 0; Slot < B.TrigArgs.size(); ++Slot)
+    trig(Slot, /*Sine=*/true);
+  for (const auto &O : F.Body)
+    if (B.Live.count(O.get()) && !Early.count(O.get()))
       op(*O);
   OS << "  }\n  return big;\n}\n";
 }

@@ -175,13 +175,20 @@ static inline void ilk_sincos_batch(const double x[], double s[], double c[],
  * after all, all of them by ilk_sincos_batch. */
 static inline void ilk_sincos_small_batch(const double x[], double s[],
                                           double c[], int n) {
-  int out = 0;
+  /* As ilk_sincos_batch: the test first, in a loop of its own, so that
+   * both loops vectorize. */
+  double out = 0.0;
   int i;
   for (i = 0; i < n; i++) {
-    out |= ilk_sincos_small_lane(x[i], &s[i], &c[i]);
+    /* NaN compares false: !(|x| <= bound) catches it. */
+    out = (fabs(x[i]) <= ILK_SINCOS_SMALL) ? out : 1.0;
   }
-  if (out != 0) {
+  if (out != 0.0) {
     ilk_sincos_batch(x, s, c, n);
+  } else {
+    for (i = 0; i < n; i++) {
+      (void)ilk_sincos_small_lane(x[i], &s[i], &c[i]);
+    }
   }
 }
 
