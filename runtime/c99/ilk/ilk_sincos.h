@@ -115,9 +115,10 @@ ILK_SINCOS_INLINE int ilk_sincos_lane(double x, double *s, double *c) {
  * exact for |k| <= 8 and x - k P1 exact (Sterbenz), and the quadrant from
  * |k| <= 4 directly, cos(k pi/2) = ||k| - 2| - 1 and
  * sin(k pi/2) = sign(x) (|||k| - 1| - 2| - 1), without k mod 4. The same
- * polynomials, as accurate as the general lane (<= 1 ulp from glibc, the
- * same bits in RuntimeTest.cpp's angles); fdlibm's selection of +-sin r or
- * +-cos r with exact products, as there. */
+ * polynomials, as accurate as the general lane (<= 1 ulp from glibc; the
+ * last bit differs from its next to multiples of pi/2, where r is
+ * smallest); fdlibm's selection of +-sin r or +-cos r with exact products,
+ * as there. */
 #if defined(ILK_SINCOS_NO_SMALL)
 ILK_SINCOS_INLINE int ilk_sincos_small_lane(double x, double *s, double *c) {
   return ilk_sincos_lane(x, s, c);
