@@ -53,6 +53,22 @@ ILK_SINCOS_INLINE void ilk_sincos_poly(double r, double *sinr, double *cosr) {
   *cosr = w + (((1.0 - w) - hz) + ((r2 * r2) * co));
 }
 
+/* The nearest integer to t (ties to even), for |t| < 2^51: adding and
+ * subtracting 2^52 + 2^51 rounds it away. */
+ILK_SINCOS_INLINE double ilk_sincos_nearest(double t) {
+  const double round_magic = 6755399441055744.0;
+  return (t + round_magic) - round_magic;
+}
+
+/* k of x = k pi/2 + r, |r| <= pi/4 (a little beyond where x 2/pi rounds):
+ * the nearest integer to x 2/pi, shared by both reductions. */
+ILK_SINCOS_INLINE double ilk_sincos_quarter_turns(double x) {
+#if defined(__clang__) && !defined(ILK_FP_CONTRACT_FAST)
+#pragma STDC FP_CONTRACT OFF
+#endif
+  return ilk_sincos_nearest(x * 6.36619772367581382433e-01);
+}
+
 /* The polynomials on the reduced argument: *sinr = sin(r), *cosr = cos(r)
  * for x = k pi/2 + r; returns k mod 4, exactly 0, 1, 2 or 3 for
  * |x| <= 1e5. */
@@ -65,13 +81,10 @@ ILK_SINCOS_INLINE double ilk_sincos_reduced(double x, double *sinr,
   const double p1 = 1.57079632673412561417e+00;
   const double p2 = 6.07710050630396597660e-11;
   const double p3 = 2.02226624879595063154e-21;
-  const double two_over_pi = 6.36619772367581382433e-01;
-  /* 2^52 + 2^51: adding and subtracting it rounds to the nearest integer. */
-  const double round_magic = 6755399441055744.0;
-  const double k = ((x * two_over_pi) + round_magic) - round_magic;
+  const double k = ilk_sincos_quarter_turns(x);
   ilk_sincos_poly(((x - (k * p1)) - (k * p2)) - (k * p3), sinr, cosr);
   /* The quadrant k mod 4: floor(k / 4) = round(k / 4 - 3 / 8). */
-  return k - (4.0 * ((((k * 0.25) - 0.375) + round_magic) - round_magic));
+  return k - (4.0 * ilk_sincos_nearest((k * 0.25) - 0.375));
 }
 
 /* *s = sin(x), *c = cos(x) by the polynomial, for |x| <= 1e5; returns 1
@@ -130,9 +143,7 @@ ILK_SINCOS_INLINE int ilk_sincos_small_lane(double x, double *s, double *c) {
 #endif
   const double p1 = 1.57079632679489655800e+00;
   const double p2 = 6.12323399573676603587e-17;
-  const double two_over_pi = 6.36619772367581382433e-01;
-  const double round_magic = 6755399441055744.0;
-  const double k = ((x * two_over_pi) + round_magic) - round_magic;
+  const double k = ilk_sincos_quarter_turns(x);
   double sinr;
   double cosr;
   double a;
