@@ -202,24 +202,23 @@ void KernelWriter::run(const std::string &Name) {
                     " * s + k]");
     Vals[A] = E;
   }
-  // Every sine and cosine first, after the ops their arguments need, then
-  // the rest: the lanes are independent of each other and of the body, and
-  // interleaved with it they held its registers (UR5 pose batch 6.9 -> 6.1
-  // ns per configuration with them first).
+  // As the single call: the ops the angles need (the plan's statements
+  // before its TrigBatch), every sine and cosine, then the rest. The lanes
+  // are independent of each other and of the body; interleaved with it, at
+  // first use, they held its registers (UR5 pose batch 6.9 -> 6.1 ns per
+  // configuration with them first).
   PtrSet<Op> Early;
-  std::vector<const Value *> Work(B.TrigArgs.begin(), B.TrigArgs.end());
-  while (!Work.empty()) {
-    const Value *V = Work.back();
-    Work.pop_back();
-    if (V->Def && Early.insert(V->Def))
-      for (const Value *X : V->Def->Operands)
-        Work.push_back(X);
+  if (!B.TrigArgs.empty()) {
+    for (const Statement &St : B.Statements) {
+      if (St.K == Statement::TrigBatch)
+        break;
+      ILK_ASSERT(St.K == Statement::Compute, "the batch's arguments first");
+      Early.insert(St.O);
+      op(*St.O);
+    }
+    for (unsigned Slot = 0; Slot < B.TrigArgs.size(); ++Slot)
+      trig(Slot, /*Sine=*/true);
   }
-  for (const auto &O : F.Body)
-    if (Early.count(O.get()))
-      op(*O);
-  for (unsigned Slot = 0; Slot < B.TrigArgs.size(); ++Slot)
-    trig(Slot, /*Sine=*/true);
   for (const auto &O : F.Body)
     if (B.Live.count(O.get()) && !Early.count(O.get()))
       op(*O);
