@@ -160,17 +160,23 @@ ILK_SINCOS_INLINE int ilk_sincos_small_lane(double x, double *s, double *c) {
 }
 #endif
 
-/* s[i] = sin(x[i]), c[i] = cos(x[i]) for i < n. */
-static inline void ilk_sincos_batch(const double x[], double s[], double c[],
-                                    int n) {
+/* Whether some |x[i]|, i < n, exceeds bound (or is NaN): the batches' test,
+ * in a loop of its own, so that it and the lanes' loop both vectorize. */
+static inline int ilk_sincos_beyond(const double x[], int n, double bound) {
   double big = 0.0;
   int i;
   for (i = 0; i < n; i++) {
-    const double a = fabs(x[i]);
-    /* NaN compares false: !(a <= 1e5) catches it. */
-    big = (a <= 1e5) ? big : 1.0;
+    /* NaN compares false: !(|x| <= bound) catches it. */
+    big = (fabs(x[i]) <= bound) ? big : 1.0;
   }
-  if (big != 0.0) {
+  return (big != 0.0) ? 1 : 0;
+}
+
+/* s[i] = sin(x[i]), c[i] = cos(x[i]) for i < n. */
+static inline void ilk_sincos_batch(const double x[], double s[], double c[],
+                                    int n) {
+  int i;
+  if (ilk_sincos_beyond(x, n, 1e5) != 0) {
     for (i = 0; i < n; i++) {
       s[i] = sin(x[i]);
       c[i] = cos(x[i]);
@@ -187,15 +193,8 @@ static inline void ilk_sincos_batch(const double x[], double s[], double c[],
  * after all, all of them by ilk_sincos_batch. */
 static inline void ilk_sincos_small_batch(const double x[], double s[],
                                           double c[], int n) {
-  /* As ilk_sincos_batch: the test first, in a loop of its own, so that
-   * both loops vectorize. */
-  double out = 0.0;
   int i;
-  for (i = 0; i < n; i++) {
-    /* NaN compares false: !(|x| <= bound) catches it. */
-    out = (fabs(x[i]) <= ILK_SINCOS_SMALL) ? out : 1.0;
-  }
-  if (out != 0.0) {
+  if (ilk_sincos_beyond(x, n, ILK_SINCOS_SMALL) != 0) {
     ilk_sincos_batch(x, s, c, n);
   } else {
     for (i = 0; i < n; i++) {
