@@ -134,7 +134,7 @@ target_link_libraries(ilk-bench PRIVATE ILKKdlModel benchmark::benchmark
 # As a user would build generated code for speed; C99 as the package does.
 target_compile_options(ilk-bench PRIVATE -O3)
 if(NOT ILK_BENCH_SMOKE)
-  target_compile_definitions(ilk-bench PRIVATE ILK_BENCH_FMA=1)
+  target_compile_definitions(ilk-bench PRIVATE ILK_BENCH_VARIANTS=1)
 endif()
 set_target_properties(ilk-bench PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 

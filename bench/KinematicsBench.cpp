@@ -115,23 +115,15 @@ J jacobianOf(void (*)(const Mc &, const Js &, ilk::pose_t &, J &));
 template <class Js, class J>
 J c99JacobianOf(void (*)(const Js *, ilk_pose_t *, J *));
 
-/// The --fp-contract=fast variant (not in the smoke build: void).
-#if ILK_BENCH_FMA
-#define ILK_BENCH_FMA_VARIANT(NS) ILK_BENCH_VARIANT(NS)
-#define ILK_BENCH_FMA_API(NS) NS##_api
+/// The variants of the full build, not of the smoke one (void there): the
+/// --fp-contract=fast package (_fma) and the -O2 package with the general
+/// sines and cosines only (_gen, ILK_SINCOS_NO_SMALL).
+#if ILK_BENCH_VARIANTS
+#define ILK_BENCH_EXTRA_VARIANT(NS) ILK_BENCH_VARIANT(NS)
+#define ILK_BENCH_EXTRA_API(NS) NS##_api
 #else
-#define ILK_BENCH_FMA_VARIANT(NS)
-#define ILK_BENCH_FMA_API(NS) void
-#endif
-
-/// The -O2 package with the general sines and cosines only
-/// (ILK_SINCOS_NO_SMALL; not in the smoke build: void).
-#if ILK_BENCH_FMA
-#define ILK_BENCH_GEN_VARIANT(NS) ILK_BENCH_VARIANT(NS)
-#define ILK_BENCH_GEN_API(NS) NS##_api
-#else
-#define ILK_BENCH_GEN_VARIANT(NS)
-#define ILK_BENCH_GEN_API(NS) void
+#define ILK_BENCH_EXTRA_VARIANT(NS)
+#define ILK_BENCH_EXTRA_API(NS) void
 #endif
 
 /// The C99 batch options of the C++ ones.
@@ -680,8 +672,8 @@ void registerRobot(const char *Name, const char *Model, const char *Base,
 #define ILK_BENCH_ROBOT(Name, Model, Base, Tip)                                \
   ILK_BENCH_VARIANT(Name##_O0)                                                 \
   ILK_BENCH_VARIANT(Name##_O2)                                                 \
-  ILK_BENCH_FMA_VARIANT(Name##_fma)                                            \
-  ILK_BENCH_GEN_VARIANT(Name##_gen)                                            \
+  ILK_BENCH_EXTRA_VARIANT(Name##_fma)                                          \
+  ILK_BENCH_EXTRA_VARIANT(Name##_gen)                                          \
   ILK_BENCH_C99(Name##_c99)
 #include "BenchRobots.inc"
 #undef ILK_BENCH_ROBOT
@@ -694,8 +686,8 @@ int main(int Argc, char **Argv) {
     return 1;
 #define ILK_BENCH_ROBOT(Name, Model, Base, Tip)                                \
   registerRobot<Name##_O0_api, Name##_O2_api, Name##_c99_api,                  \
-                ILK_BENCH_FMA_API(Name##_fma), ILK_BENCH_GEN_API(Name##_gen)>( \
-      #Name, Model, Base, Tip);
+                ILK_BENCH_EXTRA_API(Name##_fma),                               \
+                ILK_BENCH_EXTRA_API(Name##_gen)>(#Name, Model, Base, Tip);
 #include "BenchRobots.inc"
 #undef ILK_BENCH_ROBOT
   bool Ok = true;
