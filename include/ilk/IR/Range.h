@@ -1,5 +1,4 @@
-//===- Range.h - Intervals of scalar values from the joint limits -*- C++
-//-*-===//
+//===- Range.h - Intervals of scalars from the joint limits -----*- C++ -*-===//
 //
 // What the joint limits say about a scalar of a function body: an interval
 // that holds it whenever every joint is within its limits. Back ends use it
